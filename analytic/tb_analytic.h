@@ -1,0 +1,137 @@
+/*
+ * tb_analytic.h - closed-form benchmark solutions for tether dynamics.
+ *
+ * Pure functions of their arguments: no state, no allocation except where an
+ * output array is documented as caller-owned. SI units, angles in radians.
+ * Every function returning int returns TB_ANALYTIC_OK (0) or a negative
+ * status; tb_analytic_strerror() gives a message a caller can print.
+ */
+#ifndef TB_ANALYTIC_H
+#define TB_ANALYTIC_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Earth, as fixed by the project's design brief (section 3). */
+#define TB_EARTH_MU       3.986004418e14   /* m^3/s^2 */
+#define TB_EARTH_RADIUS   6378137.0        /* m, equatorial, zonal reference radius */
+#define TB_EARTH_J2       1.08262668e-3
+#define TB_EARTH_J3      -2.53265649e-6
+#define TB_EARTH_J4      -1.61962159e-6
+#define TB_EARTH_ROTATION 7.2921150e-5     /* rad/s */
+
+enum {
+  TB_ANALYTIC_OK = 0,
+  TB_ANALYTIC_EDOMAIN = -1,     /* an argument is outside the solution's validity */
+  TB_ANALYTIC_ENOCONVERGE = -2, /* a root or eigenvalue solver failed */
+};
+const char *tb_analytic_strerror(int status);
+
+/* Circular-orbit rate n = sqrt(mu / R^3) (spherical gravity); NaN unless
+ * mu and R are positive and finite. */
+double tb_orbit_rate(double mu, double radius);
+
+/* ---- Rigid dumbbell libration, circular orbit, spherical gravity ---- */
+
+/* Small-amplitude frequencies: in-plane sqrt(3) n, out-of-plane 2 n. */
+double tb_libration_omega_in(double n);
+double tb_libration_omega_out(double n);
+
+/*
+ * Exact period of planar (in-plane) libration of amplitude theta0 (rad,
+ * 0 <= theta0 < pi/2): T = 4 K(sin theta0) / (sqrt(3) n), K the complete
+ * elliptic integral of the first kind (GSL, modulus convention).
+ * Out-of-plane (plane = 1): the same pendulum with 2 n in place of sqrt(3) n;
+ * exact only while the in-plane angle stays zero (it is driven at O(phi0^2)).
+ * Full double precision up to the separatrix (close to pi/2 the integral is
+ * evaluated from cos(theta0), not from 1 - sin^2).
+ */
+int tb_libration_period(double n, double amplitude, int out_of_plane, double *period);
+
+/* In-plane angle driven by an out-of-plane start phi0 with theta(0) = theta'(0) = 0,
+ * to second order in phi0: (2 phi0^2 / 13) [sin 4nt - (4/sqrt 3) sin(sqrt 3 n t)]. */
+double tb_libration_coupling_theta(double n, double phi0, double t);
+
+/* Forced periodic pitch in an orbit of small eccentricity e at true anomaly nu:
+ * e sin(nu), first order in e. */
+double tb_libration_eccentric_pitch(double e, double nu);
+
+/*
+ * Rigid dumbbell in an equatorial circular orbit with J2 (eps = J2 (Re/R)^2):
+ * n^2 = mu/R^3 (1 + 1.5 eps), (omega_in/n)^2 = (3 + 7.5 eps)/(1 + 1.5 eps),
+ * (omega_out/n)^2 = (4 + 12 eps)/(1 + 1.5 eps). Any output pointer may be NULL.
+ */
+int tb_j2_libration(double mu, double radius, double J2, double Re,
+                    double *n, double *omega_in, double *omega_out);
+
+/* ---- Elastic massless tether between two end masses ---- */
+
+typedef struct {
+  double mu;      /* gravitational parameter, m^3/s^2 */
+  double radius;  /* radius of the CM's circular orbit, m */
+  double J2, Re;  /* equatorial-orbit J2 and its reference radius; J2 = 0: spherical */
+  double m1, m2;  /* lower and upper end mass, kg */
+  double EA;      /* axial stiffness, N */
+  double length;  /* unstretched length, m */
+} tb_dumbbell;
+
+typedef struct {
+  double n;                  /* orbital rate of the CM, rad/s */
+  double eps;                /* J2 (Re/R)^2 */
+  double K;                  /* k / (m_r n^2), k = EA / length */
+  double stretched_length;   /* equilibrium distance between the masses along the vertical, m */
+  double finite_length;      /* delta L / R, delta = (m1 - m2)/(m1 + m2) */
+  double omega_libration;    /* in-plane low root, rad/s */
+  double omega_longitudinal; /* in-plane high root ("bobbing"), rad/s */
+  double omega_out;          /* out-of-plane, rad/s */
+} tb_dumbbell_modes;
+
+/* Exact linear elastic solution with the first-order finite-length (delta L/R)
+ * correction and, optionally, equatorial J2. Neglected: O((L/R)^2) and the
+ * cross terms J2 * delta L/R. EA = INFINITY is a rigid rod (stretched_length =
+ * length, omega_libration = n sqrt(a), omega_longitudinal = INFINITY).
+ * omega_out is first order in delta L/R: n sqrt(b) (1 - 0.75 delta L/R), b = 4
+ * or (4 + 12 eps)/(1 + 1.5 eps).
+ * TB_ANALYTIC_EDOMAIN: masses not positive and finite, EA <= 0, length not in
+ * (0, radius), or K too small for a stable equilibrium (K <= a: tidal
+ * stretching beats the spring). */
+int tb_dumbbell_solve(const tb_dumbbell *d, tb_dumbbell_modes *out);
+
+/* ---- Massive tether (continuum) and discrete chains ---- */
+
+#define TB_ENDS_FIXED_FIXED 0
+#define TB_ENDS_FREE_FREE   1
+
+/* Longitudinal modes of a tether of mass tether_mass between end masses M1, M2
+ * (either may be INFINITY): roots beta_j = omega_j L / sqrt(EA/rho) of
+ * tan beta = (mu1 + mu2) beta / (mu1 mu2 beta^2 - 1), mu_i = M_i / tether_mass.
+ * Orbital O(n^2) terms are neglected. beta and omega: caller-owned, `modes` long;
+ * either may be NULL, not both. The rigid-body zero root is never reported:
+ * beta_j is the j-th positive root, (j-1) pi < beta_j <= j pi. */
+int tb_longitudinal_modes(double M1, double M2, double tether_mass, double EA,
+                          double length, int modes, double *beta, double *omega);
+
+/* Lateral modes of a free massive tether with no end masses, CM at its middle,
+ * gravity-gradient tension: omega_in,m = n sqrt(1.5 m (m+1)),
+ * omega_out,m = n sqrt(1.5 m (m+1) + 1), m = 1..modes (shapes P_m(2s/L)).
+ * Either output may be NULL, not both. */
+int tb_lateral_modes_free(double n, int modes, double *omega_in, double *omega_out);
+
+/* Transverse modes of a string of mass tether_mass, length L, uniform tension T,
+ * with end masses M1, M2 free to move transversely (either may be INFINITY).
+ * omega_j = beta_j c / L, c = sqrt(T L / tether_mass), beta_j the roots of the
+ * longitudinal equation above with mu_i = M_i / tether_mass; the rigid
+ * translation (omega = 0) is excluded. Orbital terms are neglected. */
+int tb_lateral_modes_string(double M1, double M2, double tether_mass, double length,
+                            double tension, int modes, double *omega);
+
+/* Discrete chain of `beads` equal masses m joined by springs k (transverse:
+ * k = T/a): fixed-fixed omega_j = 2 sqrt(k/m) sin(j pi / (2 (N+1))), j = 1..N;
+ * free-free omega_j = 2 sqrt(k/m) sin(j pi / (2 N)), j = 0..N-1. omega: N long. */
+int tb_chain_modes(int beads, double k, double m, int ends, double *omega);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,18 @@
+# Writes OUTPUT: a C file holding each case file in CASES (a ;-list) as a
+# string, so that the built-in cases travel inside the tetherbench binary.
+set(body "/* Generated from the testcases folder by cmake/EmbedCases.cmake. */\n#include \"case.h\"\n\n")
+set(table "")
+set(i 0)
+foreach(file IN LISTS CASES)
+  get_filename_component(id "${file}" NAME_WE)
+  file(READ "${file}" hex HEX)
+  string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," bytes "${hex}")
+  string(APPEND body "static const char case_${i}[] = {${bytes}0x00};\n")
+  string(APPEND table "  {\"${id}\", case_${i}},\n")
+  math(EXPR i "${i} + 1")
+endforeach()
+string(APPEND body "\nconst tb_builtin_case tb_builtin_cases[] = {\n${table}};\n")
+string(APPEND body "const int tb_builtin_case_count = ${i};\n")
+file(WRITE "${OUTPUT}.new" "${body}")
+file(COPY_FILE "${OUTPUT}.new" "${OUTPUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUTPUT}.new")

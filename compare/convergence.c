@@ -1,0 +1,102 @@
+/*
+ * convergence.c - observed order of convergence and Richardson extrapolation.
+ *
+ * With the exact value known the errors e_i = |v_i - exact| are fitted as
+ * log e = log C - p log N (gsl_fit_linear, all points given: the caller passes
+ * only the asymptotic range). Without it the successive differences
+ * d_i = |v_{i+1} - v_i|, attributed to N_i, are fitted the same way: for
+ * v = v* + C N^-p and a geometric N sequence d_i = C (1 - r^-p) N_i^-p, so the
+ * slope is exactly -p. The value is extrapolated from the two finest points
+ * with the fitted order.
+ */
+#include "tb_compare.h"
+
+#include <gsl/gsl_fit.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static int fail(char *err, size_t errlen, int status, const char *fmt, ...)
+{
+  if (err && errlen > 0) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+  }
+  return status;
+}
+
+int tb_convergence_fit(const double *N, const double *values, int count, double exact,
+                       tb_convergence *out, char *err, size_t errlen)
+{
+  if (!N || !values || !out) return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: NULL argument");
+  const int known = isfinite(exact);
+  if (!known && !isnan(exact))
+    return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: exact value is infinite (use NAN for unknown)");
+  const int need = known ? 2 : 3;
+  if (count < need)
+    return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: %d points, need at least %d%s", count, need,
+                known ? "" : " when the exact value is unknown");
+  for (int i = 0; i < count; i++) {
+    if (!(isfinite(N[i]) && N[i] > 0.0))
+      return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: N[%d] = %g, must be finite and > 0", i, N[i]);
+    if (!isfinite(values[i]))
+      return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: value at N = %g is not finite", N[i]);
+    if (i > 0 && !(N[i] > N[i - 1]))
+      return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: N not increasing (%g after %g)", N[i], N[i - 1]);
+  }
+
+  const int m = known ? count : count - 1; /* points in the fit */
+  double *lx = malloc((size_t)m * sizeof *lx), *ly = malloc((size_t)m * sizeof *ly);
+  if (!lx || !ly) {
+    free(lx);
+    free(ly);
+    return fail(err, errlen, TB_COMPARE_ENOMEM, "convergence: out of memory");
+  }
+  int zeros = 0, zero_at = -1;
+  for (int i = 0; i < m; i++) {
+    const double e = known ? fabs(values[i] - exact) : fabs(values[i + 1] - values[i]);
+    if (e == 0.0) {
+      zeros++;
+      if (zero_at < 0) zero_at = i;
+    }
+    lx[i] = log(N[i]);
+    ly[i] = e > 0.0 ? log(e) : 0.0;
+  }
+  const double vn = values[count - 1], vp = values[count - 2];
+  int status = TB_COMPARE_OK;
+  if (zeros == m) {
+    /* exact at every resolution (or a constant sequence): converged beyond
+     * measurement */
+    out->order = INFINITY;
+    out->order_stderr = 0.0;
+    out->extrapolated = vn;
+    out->extrap_error = 0.0;
+  } else if (zeros > 0) {
+    status = fail(err, errlen, TB_COMPARE_EINVAL,
+                  known ? "convergence: error is zero at N = %g but not everywhere: cannot fit an order"
+                        : "convergence: difference is zero at N = %g but not everywhere: cannot fit an order",
+                  N[zero_at]);
+  } else {
+    double c0, c1, cov00, cov01, cov11, sumsq;
+    gsl_fit_linear(lx, 1, ly, 1, (size_t)m, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+    const double p = -c1;
+    out->order = p;
+    /* two points define the line exactly: no residual to estimate the error */
+    out->order_stderr = m > 2 ? sqrt(cov11) : NAN;
+    if (p > 0.0) {
+      const double factor = pow(N[count - 1] / N[count - 2], p) - 1.0;
+      out->extrapolated = vn + (vn - vp) / factor;
+      out->extrap_error = fabs(out->extrapolated - vn);
+    } else {
+      /* not converging: there is nothing to extrapolate to */
+      out->extrapolated = NAN;
+      out->extrap_error = INFINITY;
+    }
+  }
+  free(lx);
+  free(ly);
+  return status;
+}

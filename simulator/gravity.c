@@ -1,0 +1,126 @@
+#include "gravity.h"
+
+#include <complex.h>
+#include <math.h>
+
+/*
+ * Zonal terms are written once, in complex arithmetic: with a zero imaginary
+ * part they give the acceleration, and a complex step x + i h gives its exact
+ * derivative Im(a(x + ih))/h with no subtraction, which the Jacobian needs.
+ */
+typedef double complex cplx;
+
+bool tb_gravity_has_zonal(const tb_gravity_model *g)
+{
+  return g->J2 != 0.0 || g->J3 != 0.0 || g->J4 != 0.0;
+}
+
+static void zonal_accel(const tb_gravity_model *g, const cplx r[3], cplx a[3])
+{
+  const cplx x = r[0], y = r[1], z = r[2];
+  const cplx r2 = x * x + y * y + z * z;
+  const cplx rn = csqrt(r2);
+  const cplx s2 = z * z / r2; /* sin^2 of latitude */
+  const double mu = g->mu, Re = g->Re;
+  a[0] = a[1] = a[2] = 0.0;
+  if (g->J2 != 0.0) {
+    const cplx f = -1.5 * g->J2 * mu * Re * Re / (r2 * r2 * rn);
+    a[0] += f * x * (1.0 - 5.0 * s2);
+    a[1] += f * y * (1.0 - 5.0 * s2);
+    a[2] += f * z * (3.0 - 5.0 * s2);
+  }
+  if (g->J3 != 0.0) {
+    const cplx f = -2.5 * g->J3 * mu * Re * Re * Re / (r2 * r2 * r2 * rn);
+    const cplx h = 3.0 * z - 7.0 * z * s2;
+    a[0] += f * x * h;
+    a[1] += f * y * h;
+    a[2] += f * (6.0 * z * z - 7.0 * z * z * s2 - 0.6 * r2);
+  }
+  if (g->J4 != 0.0) {
+    const cplx f = 1.875 * g->J4 * mu * Re * Re * Re * Re / (r2 * r2 * r2 * rn);
+    const cplx h = 1.0 - 14.0 * s2 + 21.0 * s2 * s2;
+    a[0] += f * x * h;
+    a[1] += f * y * h;
+    a[2] += f * z * (5.0 - 70.0 / 3.0 * s2 + 21.0 * s2 * s2);
+  }
+}
+
+static void zonal_accel_real(const tb_gravity_model *g, const double r[3], double a[3])
+{
+  const cplx rc[3] = {r[0], r[1], r[2]};
+  cplx ac[3];
+  zonal_accel(g, rc, ac);
+  for (int i = 0; i < 3; i++) a[i] = creal(ac[i]);
+}
+
+double tb_gravity_potential(const tb_gravity_model *g, const double r[3])
+{
+  const double rn = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  const double s = r[2] / rn, q = g->Re / rn;
+  /* U = -mu/r [1 - sum J_n (Re/r)^n P_n(sin lat)] */
+  const double P2 = 0.5 * (3.0 * s * s - 1.0);
+  const double P3 = 0.5 * (5.0 * s * s * s - 3.0 * s);
+  const double P4 = 0.125 * (35.0 * s * s * s * s - 30.0 * s * s + 3.0);
+  const double zonal = g->J2 * q * q * P2 + g->J3 * q * q * q * P3 + g->J4 * q * q * q * q * P4;
+  return -g->mu / rn * (1.0 - zonal);
+}
+
+void tb_gravity_accel(const tb_gravity_model *g, const double r[3], double a[3])
+{
+  const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+  const double f = -g->mu / (r2 * sqrt(r2));
+  for (int i = 0; i < 3; i++) a[i] = f * r[i];
+  if (tb_gravity_has_zonal(g)) {
+    double az[3];
+    zonal_accel_real(g, r, az);
+    for (int i = 0; i < 3; i++) a[i] += az[i];
+  }
+}
+
+void tb_gravity_tidal(const tb_gravity_model *g, const double R[3], const double d[3],
+                      double a[3])
+{
+  /*
+   * Point mass, Encke's way: (R+d)/r^3 - R/R^3 = d/r^3 + R (R^3 - r^3)/(R^3 r^3),
+   * with R^2 - r^2 = -(2 R.d + d.d) formed from d alone and
+   * R^3 - r^3 = (R^2 - r^2)(R^2 + R r + r^2)/(R + r): no large terms cancel.
+   */
+  double rr[3];
+  for (int i = 0; i < 3; i++) rr[i] = R[i] + d[i];
+  const double R2 = R[0] * R[0] + R[1] * R[1] + R[2] * R[2];
+  const double r2 = rr[0] * rr[0] + rr[1] * rr[1] + rr[2] * rr[2];
+  const double Rn = sqrt(R2), rn = sqrt(r2);
+  const double Rd = R[0] * d[0] + R[1] * d[1] + R[2] * d[2];
+  const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  const double dR2 = -(2.0 * Rd + dd); /* R^2 - r^2 */
+  const double dR3 = dR2 * (R2 + Rn * rn + r2) / (Rn + rn);
+  const double r3 = r2 * rn, R3 = R2 * Rn;
+  for (int i = 0; i < 3; i++) a[i] = -g->mu * (d[i] / r3 + R[i] * dR3 / (R3 * r3));
+  if (tb_gravity_has_zonal(g)) {
+    /* Zonal terms are ~1e-3 of the central term, so plain differencing keeps
+     * about 13 digits of their tidal part. */
+    double a1[3], a0[3];
+    zonal_accel_real(g, rr, a1);
+    zonal_accel_real(g, R, a0);
+    for (int i = 0; i < 3; i++) a[i] += a1[i] - a0[i];
+  }
+}
+
+void tb_gravity_gradient(const tb_gravity_model *g, const double r[3], double G[9])
+{
+  const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+  const double rn = sqrt(r2);
+  const double f = g->mu / (r2 * rn);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      G[3 * i + j] = f * (3.0 * r[i] * r[j] / r2 - (i == j ? 1.0 : 0.0));
+  if (tb_gravity_has_zonal(g)) {
+    const double h = 1e-20 * rn; /* complex step: any tiny h is exact */
+    for (int j = 0; j < 3; j++) {
+      cplx rc[3] = {r[0], r[1], r[2]}, ac[3];
+      rc[j] += I * h;
+      zonal_accel(g, rc, ac);
+      for (int i = 0; i < 3; i++) G[3 * i + j] += cimag(ac[i]) / h;
+    }
+  }
+}

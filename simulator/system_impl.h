@@ -1,0 +1,92 @@
+/* Internal: the tb_system structure shared by the simulator's sources. */
+#ifndef TB_SYSTEM_IMPL_H
+#define TB_SYSTEM_IMPL_H
+
+#include <stdbool.h>
+
+#include "gravity.h"
+#include "tb_simulator.h"
+
+typedef struct {
+  char *name;
+  double mass;
+  double inv_mass; /* 0 for an infinite mass */
+} tb_body;
+
+typedef struct {
+  char *name;
+  int lower, upper;       /* body indices */
+  double length;          /* unstretched, m */
+  double EA;              /* N */
+  double damping;         /* N s */
+} tb_segment;
+
+/* One 3x3 block of the sparse Jacobian: entry (r, c) of the block lives at
+ * data[base + c * stride + r] of the CSC arrays. */
+typedef struct {
+  int row_block, col_block;
+  int base, stride;
+} tb_block;
+
+typedef struct {
+  int nblocks, cap;
+  tb_block *blocks;
+  int nnz;
+  int *colptr;   /* state_size + 1 */
+  int *rowind;   /* nnz */
+} tb_pattern;
+
+/* Block ids the Jacobian fill writes, per body and per segment. */
+typedef struct {
+  int dd, dv, vd, vv, vR;
+} tb_body_blocks;
+typedef struct {
+  int va_db, vb_da, va_vb, vb_va;
+} tb_segment_blocks;
+
+struct tb_system {
+  char id[128];
+  char error[512];
+  tb_gravity_model gravity;
+  tb_orbit orbit;
+  tb_attitude attitude;
+
+  int nbodies, cap_bodies;
+  tb_body *bodies;
+  int nsegments, cap_segments;
+  tb_segment *segments;
+
+  /* Filled by tb_system_prepare. */
+  bool prepared;
+  double orbit_rate;       /* n of the relative equilibrium */
+  double frame_rate;       /* rate of the orbital frame at the start */
+  double length_scale;     /* stretched end-to-end length, for tolerances */
+  double *eq_length;       /* per segment */
+  double *y0;              /* initial state */
+  tb_pattern pattern;
+  tb_body_blocks *body_blocks;
+  tb_segment_blocks *segment_blocks;
+  int RR, RV, VR, VV;      /* reference-particle blocks */
+};
+
+int tb_fail(tb_system *sys, int status, const char *fmt, ...)
+  __attribute__((format(printf, 3, 4)));
+
+static inline int state_size(const tb_system *sys) { return 6 + 6 * sys->nbodies; }
+static inline int body_offset(int i) { return 6 + 6 * i; }
+
+/* Tension of a segment from the relative positions and velocities of its
+ * ends: unit vector u (lower to upper), length l, tension T >= 0, and whether
+ * it is taut (T > 0). */
+bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
+                        const double *db, const double *vb, double u[3], double *l,
+                        double *T);
+
+/* Builds the Jacobian's block pattern (dynamics.c). */
+int tb_pattern_build(tb_system *sys);
+void tb_pattern_free(tb_pattern *p);
+/* Fills CSC values (pattern.nnz long) of df/dy at y. */
+void tb_jacobian_fill(const tb_system *sys, const double *y, double *values);
+void tb_rhs_eval(const tb_system *sys, const double *y, double *ydot);
+
+#endif

@@ -1,0 +1,137 @@
+/*
+ * tb_simulator.h - tetherbench's lumped-mass tether simulator.
+ *
+ * A tb_system is a chain of point masses joined by massless, tension-only
+ * elastic segments (Kelvin-Voigt damping optional), in point-mass or zonal
+ * (J2, J3, J4) gravity. It is built with the add/set calls below, started
+ * from the relative equilibrium along the local vertical (stretch solved),
+ * tilted by the given libration angles and rates, and integrated with
+ * SUNDIALS: CVODE BDF with an analytic sparse Jacobian solved by KLU, CVODE
+ * Adams, or ARKODE explicit Runge-Kutta (Verner 8(6)).
+ *
+ * Positions are integrated relative to a reference particle that moves in
+ * the full gravity field, never as raw inertial positions (docs/simulator.md).
+ *
+ * Conventions: SI units, angles in radians. Every int-returning call returns
+ * TB_SIM_OK (0) or a negative status; tb_system_error() then holds a message.
+ * Ownership: the system copies every string it is given; the caller owns the
+ * tb_system and frees it with tb_system_free(). No global state: systems are
+ * independent and may be used from different threads.
+ */
+#ifndef TB_SIMULATOR_H
+#define TB_SIMULATOR_H
+
+#include <stdio.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum {
+  TB_SIM_OK = 0,
+  TB_SIM_EINVAL = -1,     /* bad argument; message names it */
+  TB_SIM_ENOMEM = -2,
+  TB_SIM_EINTEGRATE = -3, /* the integrator failed (message from SUNDIALS) */
+  TB_SIM_EIO = -4,        /* output file could not be written */
+  TB_SIM_EEQUILIBRIUM = -5 /* no relative equilibrium found (tether too soft?) */
+};
+
+typedef struct tb_system tb_system;
+
+typedef struct {
+  double mu;      /* m^3/s^2 */
+  double Re;      /* reference radius of the zonal terms, m */
+  double J2, J3, J4;
+} tb_gravity;
+
+typedef struct {
+  double radius;        /* initial radius of the CM (perigee when eccentric), m */
+  double eccentricity;  /* 0 <= e < 1; the run starts at perigee */
+  double inclination;   /* rad; the CM starts at the ascending node */
+} tb_orbit;
+
+typedef struct {
+  double theta, phi;            /* in-plane and out-of-plane tilt, rad */
+  double theta_rate, phi_rate;  /* their rates in the orbital frame, rad/s */
+} tb_attitude;
+
+typedef enum {
+  TB_INTEGRATOR_BDF = 0,   /* CVODE BDF + Newton + KLU: stiff tethers */
+  TB_INTEGRATOR_ADAMS = 1, /* CVODE Adams-Moulton + fixed point: smooth, non-stiff */
+  TB_INTEGRATOR_ERK = 2    /* ARKODE ERK, Verner 8(6): non-stiff, high order */
+} tb_integrator;
+
+typedef struct {
+  tb_integrator integrator;
+  double rtol;    /* relative tolerance; absolute ones scale with the tether length */
+  double t_end;   /* s */
+  double dt_out;  /* output interval, s */
+} tb_run_options;
+
+typedef struct {
+  double cpu_seconds;   /* process CPU time spent integrating */
+  long steps;
+  long rhs_evals;
+  long jac_evals;
+} tb_run_stats;
+
+/* Called after each output row with the current and final time; return
+ * non-zero to stop the run early (it then fails with TB_SIM_EINTEGRATE). */
+typedef int (*tb_progress_fn)(double t, double t_end, void *user);
+
+tb_system *tb_system_create(void);
+void tb_system_free(tb_system *sys);
+const char *tb_system_error(const tb_system *sys);
+
+/* Case id written to the output's metadata. */
+int tb_system_set_id(tb_system *sys, const char *id);
+int tb_system_set_gravity(tb_system *sys, const tb_gravity *gravity);
+int tb_system_set_orbit(tb_system *sys, const tb_orbit *orbit);
+int tb_system_set_attitude(tb_system *sys, const tb_attitude *attitude);
+
+/* Adds a point mass (kg; INFINITY allowed: it then moves with gravity alone).
+ * Bodies are listed from the lower end of the chain to the upper end.
+ * Returns the body's index (>= 0) or a negative status. */
+int tb_system_add_body(tb_system *sys, const char *name, double mass);
+
+/* Adds a tether segment between consecutive bodies `lower` and `lower + 1`:
+ * unstretched length (m), axial stiffness EA (N), Kelvin-Voigt coefficient
+ * (N s: tension = EA strain + damping * strain rate, never negative).
+ * Returns the segment's index or a negative status. */
+int tb_system_add_segment(tb_system *sys, const char *name, int lower, double length,
+                          double EA, double damping);
+
+int tb_system_body_count(const tb_system *sys);
+int tb_system_segment_count(const tb_system *sys);
+
+/* Solves the relative equilibrium and the initial state; called by
+ * tb_system_run, callable before it to read the quantities below. */
+int tb_system_prepare(tb_system *sys);
+/* Angular rate of the equilibrium configuration's circular orbit (rad/s). */
+double tb_system_orbit_rate(const tb_system *sys);
+/* Stretched length of segment k at equilibrium (m). */
+double tb_system_equilibrium_length(const tb_system *sys, int segment);
+
+/* Integrates and writes the uniform CSV (docs/output-format.md) to csv_path,
+ * atomically (a temporary file renamed into place). stats and progress may
+ * be NULL. */
+int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv_path,
+                  tb_progress_fn progress, void *user, tb_run_stats *stats);
+
+/* Right-hand side and sparse Jacobian of the state equations, exposed for
+ * the unit tests that check the Jacobian against finite differences.
+ * The state has 6 (reference particle) + 6 per body entries. */
+int tb_system_state_size(const tb_system *sys);
+int tb_system_initial_state(tb_system *sys, double *y);
+int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot);
+/* Dense copy of the analytic Jacobian (n*n, row-major) at (t, y). */
+int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *J);
+
+const char *tb_integrator_name(tb_integrator integrator);
+/* Parses "bdf", "adams" or "erk"; returns the value or -1. */
+int tb_integrator_parse(const char *name);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
