@@ -1,1 +1,4 @@
-
+# Benchmarks print figures; they are run by hand (see docs/benchmarks.md),
+# never as timed tests.
+add_executable(bench_orbit bench_orbit.c)
+target_link_libraries(bench_orbit PRIVATE tb_cli)
