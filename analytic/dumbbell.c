@@ -14,6 +14,7 @@
  */
 #include "tb_analytic.h"
 
+#include <gsl/gsl_poly.h>
 #include <math.h>
 #include <stddef.h>
 
@@ -96,5 +97,36 @@ int tb_dumbbell_solve(const tb_dumbbell *d, tb_dumbbell_modes *out) {
   out->omega_longitudinal = n * sqrt(w_hi);
   /* First-order form of n sqrt(out0 (1 - 1.5 delta L/R)), as in the design brief. */
   out->omega_out = n * sqrt(out0) * (1.0 - 0.75 * fl);
+  return TB_ANALYTIC_OK;
+}
+
+int tb_dumbbell_damped(const tb_dumbbell *d, double damping, tb_dumbbell_damped_modes *out) {
+  tb_dumbbell_modes m;
+  if (out == NULL || !(damping >= 0.0) || isinf(damping)) return TB_ANALYTIC_EDOMAIN;
+  int status = tb_dumbbell_solve(d, &m);
+  if (status != TB_ANALYTIC_OK) return status;
+  if (isinf(m.K)) return TB_ANALYTIC_EDOMAIN; /* a rigid tether has no damped mode */
+  const double mr = d->m1 / (d->m1 + d->m2) * d->m2;
+  const double G = damping / (mr * d->length) / m.n; /* gamma / n */
+  /* The same tidal coefficient a as the undamped solution. */
+  const double K = m.K, aa = (3.0 + 7.5 * m.eps) / (1.0 + 1.5 * m.eps) * (1.0 - 2.0 * m.finite_length);
+  /* s/n: x^4 + G x^3 + (K+4) x^2 + G aa x + aa (K - aa), lowest power first for GSL. */
+  const double c[5] = {aa * (K - aa), G * aa, K + 4.0, G, 1.0};
+  double z[8];
+  gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc(5);
+  if (w == NULL) return TB_ANALYTIC_ENOCONVERGE;
+  status = gsl_poly_complex_solve(c, 5, w, z);
+  gsl_poly_complex_workspace_free(w);
+  if (status != 0) return TB_ANALYTIC_ENOCONVERGE;
+  /* Two conjugate pairs: the faster one is the longitudinal mode. */
+  int hi = 0, lo = 0;
+  for (int i = 1; i < 4; i++) {
+    if (fabs(z[2 * i + 1]) > fabs(z[2 * hi + 1])) hi = i;
+    if (fabs(z[2 * i + 1]) < fabs(z[2 * lo + 1])) lo = i;
+  }
+  out->decay_longitudinal = -z[2 * hi] * m.n;
+  out->omega_longitudinal = fabs(z[2 * hi + 1]) * m.n;
+  out->decay_libration = -z[2 * lo] * m.n;
+  out->omega_libration = fabs(z[2 * lo + 1]) * m.n;
   return TB_ANALYTIC_OK;
 }

@@ -98,6 +98,17 @@ typedef struct {
  * stretching beats the spring). */
 int tb_dumbbell_solve(const tb_dumbbell *d, tb_dumbbell_modes *out);
 
+/* The same linear in-plane problem with Kelvin-Voigt damping c (N s: tension
+ * EA e + c e'), gamma = c / (m_r l0) on the relative coordinate: roots of
+ *   s^4 + gamma s^3 + n^2 (K + 4) s^2 + gamma n^2 a s + n^4 a (K - a) = 0
+ * (GSL's polynomial solver). Each mode ~ exp(-decay t) cos(omega t).
+ * For small damping the longitudinal decay is gamma/2 (1 - O(1/K)). */
+typedef struct {
+  double decay_longitudinal, omega_longitudinal; /* 1/s, rad/s */
+  double decay_libration, omega_libration;
+} tb_dumbbell_damped_modes;
+int tb_dumbbell_damped(const tb_dumbbell *d, double damping, tb_dumbbell_damped_modes *out);
+
 /* ---- Massive tether (continuum) and discrete chains ---- */
 
 #define TB_ENDS_FIXED_FIXED 0

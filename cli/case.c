@@ -309,7 +309,7 @@ static int parse_initial(parse_ctx *p, map_ref root, tb_case *c)
   map_ref m;
   static const char *const keys[] = {"in_plane_deg", "in_plane", "out_of_plane_deg", "out_of_plane",
                                      "in_plane_rate", "in_plane_rate_n", "out_of_plane_rate",
-                                     "out_of_plane_rate_n", NULL};
+                                     "out_of_plane_rate_n", "stretch", NULL};
   memset(&c->attitude, 0, sizeof c->attitude);
   c->theta_rate_n = c->phi_rate_n = 0;
   if (get_map(p, root, "", "initial", false, &m)) return -1;
@@ -317,7 +317,8 @@ static int parse_initial(parse_ctx *p, map_ref root, tb_case *c)
   if (check_keys(p, m, "initial", keys) || get_angle(p, m, "initial", "in_plane", &c->attitude.theta) ||
       get_angle(p, m, "initial", "out_of_plane", &c->attitude.phi) ||
       get_rate(p, m, "initial", "in_plane_rate", &c->attitude.theta_rate, &c->theta_rate_n) ||
-      get_rate(p, m, "initial", "out_of_plane_rate", &c->attitude.phi_rate, &c->phi_rate_n))
+      get_rate(p, m, "initial", "out_of_plane_rate", &c->attitude.phi_rate, &c->phi_rate_n) ||
+      get_number(p, m, "initial", "stretch", false, &c->attitude.stretch) < 0)
     return -1;
   if (fabs(c->attitude.phi) >= M_PI / 2) return fail(p, m.line, "initial.out_of_plane", "must be below 90 deg");
   return 0;
@@ -382,7 +383,17 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case *c)
     if (!strcmp(measure, "frequency")) k->measure = TB_MEASURE_FREQUENCY;
     else if (!strcmp(measure, "amplitude")) k->measure = TB_MEASURE_AMPLITUDE;
     else if (!strcmp(measure, "max-deviation")) k->measure = TB_MEASURE_MAX_DEVIATION;
-    else return fail(p, mline, "measure", "'%s' is not one of frequency, amplitude, max-deviation", measure);
+    else if (!strcmp(measure, "max-out-of-plane")) k->measure = TB_MEASURE_MAX_OUT_OF_PLANE;
+    else if (!strcmp(measure, "energy-drift")) k->measure = TB_MEASURE_ENERGY_DRIFT;
+    else if (!strcmp(measure, "axial-momentum-drift")) k->measure = TB_MEASURE_AXIAL_MOMENTUM_DRIFT;
+    else if (!strcmp(measure, "jacobi-drift")) k->measure = TB_MEASURE_JACOBI_DRIFT;
+    else if (!strcmp(measure, "energy-increase")) k->measure = TB_MEASURE_ENERGY_INCREASE;
+    else if (!strcmp(measure, "decay-rate")) k->measure = TB_MEASURE_DECAY_RATE;
+    else
+      return fail(p, mline, "measure",
+                  "'%s' is not one of frequency, amplitude, max-deviation, max-out-of-plane, energy-drift, "
+                  "axial-momentum-drift, jacobi-drift, energy-increase, decay-rate",
+                  measure);
     if (!(k->tolerance > 0) || isinf(k->tolerance)) return fail(p, nline, "tolerance", "must be positive");
     c->nchecks++;
   }

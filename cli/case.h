@@ -11,9 +11,15 @@
 #define TB_NAME_MAX 64
 
 typedef enum {
-  TB_MEASURE_FREQUENCY,     /* a spectral line's frequency */
-  TB_MEASURE_AMPLITUDE,     /* a spectral line's amplitude */
-  TB_MEASURE_MAX_DEVIATION  /* max |column - expected(t)| over the record, / max |expected| */
+  TB_MEASURE_FREQUENCY,        /* a spectral line's frequency */
+  TB_MEASURE_AMPLITUDE,        /* a spectral line's amplitude */
+  TB_MEASURE_MAX_DEVIATION,    /* max |column - expected(t)| over the record, / max |expected| */
+  TB_MEASURE_MAX_OUT_OF_PLANE, /* max distance of any body from the initial orbit plane, / L0 */
+  TB_MEASURE_ENERGY_DRIFT,     /* max |E - E0| / |E0| */
+  TB_MEASURE_AXIAL_MOMENTUM_DRIFT, /* max |Hz - Hz0| / |Hz0|, z the planet's axis */
+  TB_MEASURE_JACOBI_DRIFT,     /* max |J - J0| / |J0|, J = E - n z0.H */
+  TB_MEASURE_ENERGY_INCREASE,  /* max (E[k+1] - E[k]) / |E0|, or 0 */
+  TB_MEASURE_DECAY_RATE        /* decay rate of a column's line, from its two halves */
 } tb_measure;
 
 typedef struct {

@@ -15,34 +15,39 @@ bool tb_gravity_has_zonal(const tb_gravity_model *g)
   return g->J2 != 0.0 || g->J3 != 0.0 || g->J4 != 0.0;
 }
 
+static const double *pole_of(const tb_gravity_model *g)
+{
+  static const double z_axis[3] = {0, 0, 1};
+  return (g->pole[0] == 0 && g->pole[1] == 0 && g->pole[2] == 0) ? z_axis : g->pole;
+}
+
+/* The zonal terms in vector form, a = A(s) r + B(s) p with p the pole and
+ * z = r.p, s = z/r: the textbook component formulas rotated to any axis. */
 static void zonal_accel(const tb_gravity_model *g, const cplx r[3], cplx a[3])
 {
-  const cplx x = r[0], y = r[1], z = r[2];
-  const cplx r2 = x * x + y * y + z * z;
+  const double *p = pole_of(g);
+  const cplx r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
   const cplx rn = csqrt(r2);
+  const cplx z = r[0] * p[0] + r[1] * p[1] + r[2] * p[2];
   const cplx s2 = z * z / r2; /* sin^2 of latitude */
   const double mu = g->mu, Re = g->Re;
-  a[0] = a[1] = a[2] = 0.0;
+  cplx A = 0.0, B = 0.0;
   if (g->J2 != 0.0) {
     const cplx f = -1.5 * g->J2 * mu * Re * Re / (r2 * r2 * rn);
-    a[0] += f * x * (1.0 - 5.0 * s2);
-    a[1] += f * y * (1.0 - 5.0 * s2);
-    a[2] += f * z * (3.0 - 5.0 * s2);
+    A += f * (1.0 - 5.0 * s2);
+    B += f * 2.0 * z;
   }
   if (g->J3 != 0.0) {
     const cplx f = -2.5 * g->J3 * mu * Re * Re * Re / (r2 * r2 * r2 * rn);
-    const cplx h = 3.0 * z - 7.0 * z * s2;
-    a[0] += f * x * h;
-    a[1] += f * y * h;
-    a[2] += f * (6.0 * z * z - 7.0 * z * z * s2 - 0.6 * r2);
+    A += f * (3.0 * z - 7.0 * z * s2);
+    B += f * (3.0 * z * z - 0.6 * r2);
   }
   if (g->J4 != 0.0) {
     const cplx f = 1.875 * g->J4 * mu * Re * Re * Re * Re / (r2 * r2 * r2 * rn);
-    const cplx h = 1.0 - 14.0 * s2 + 21.0 * s2 * s2;
-    a[0] += f * x * h;
-    a[1] += f * y * h;
-    a[2] += f * z * (5.0 - 70.0 / 3.0 * s2 + 21.0 * s2 * s2);
+    A += f * (1.0 - 14.0 * s2 + 21.0 * s2 * s2);
+    B += f * z * (4.0 - 28.0 / 3.0 * s2);
   }
+  for (int i = 0; i < 3; i++) a[i] = A * r[i] + B * p[i];
 }
 
 static void zonal_accel_real(const tb_gravity_model *g, const double r[3], double a[3])
@@ -55,8 +60,9 @@ static void zonal_accel_real(const tb_gravity_model *g, const double r[3], doubl
 
 double tb_gravity_potential(const tb_gravity_model *g, const double r[3])
 {
+  const double *p = pole_of(g);
   const double rn = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  const double s = r[2] / rn, q = g->Re / rn;
+  const double s = (r[0] * p[0] + r[1] * p[1] + r[2] * p[2]) / rn, q = g->Re / rn;
   /* U = -mu/r [1 - sum J_n (Re/r)^n P_n(sin lat)] */
   const double P2 = 0.5 * (3.0 * s * s - 1.0);
   const double P3 = 0.5 * (5.0 * s * s * s - 3.0 * s);

@@ -7,6 +7,10 @@
 
 typedef struct {
   double mu, Re, J2, J3, J4;
+  /* The planet's axis in the frame of the computation (unit vector); all
+   * zeros means +z. The simulator works in the frame of the initial orbit
+   * plane, where the pole is tilted by the inclination. */
+  double pole[3];
 } tb_gravity_model;
 
 bool tb_gravity_has_zonal(const tb_gravity_model *g);

@@ -147,9 +147,14 @@ static void write_row(const tb_system *sys, FILE *f, double t, const double *y)
   cross3(Rcm, Vcm, ez);
   normalise(ez);
   cross3(ez, ex, ey);
+  /* The CM on the planet's inertial axes: rotate the orbit frame of the
+   * computation back by the inclination about the node line (x). */
+  const double ci = cos(sys->orbit.inclination), si = sin(sys->orbit.inclination);
+  const double Ri[3] = {Rcm[0], ci * Rcm[1] - si * Rcm[2], si * Rcm[1] + ci * Rcm[2]};
+  const double Vi[3] = {Vcm[0], ci * Vcm[1] - si * Vcm[2], si * Vcm[1] + ci * Vcm[2]};
   fprintf(f, "%.17g", t);
-  for (int j = 0; j < 3; j++) fprintf(f, ",%.17g", Rcm[j]);
-  for (int j = 0; j < 3; j++) fprintf(f, ",%.17g", Vcm[j]);
+  for (int j = 0; j < 3; j++) fprintf(f, ",%.17g", Ri[j]);
+  for (int j = 0; j < 3; j++) fprintf(f, ",%.17g", Vi[j]);
   double first[3] = {0}, last[3] = {0};
   for (int i = 0; i < sys->nbodies; i++) {
     const double *d = y + body_offset(i);

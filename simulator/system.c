@@ -86,7 +86,7 @@ int tb_system_set_gravity(tb_system *sys, const tb_gravity *g)
   if (!isfinite(g->J2) || !isfinite(g->J3) || !isfinite(g->J4))
     return tb_fail(sys, TB_SIM_EINVAL, "gravity: J2, J3, J4 must be finite");
   unprepare(sys);
-  sys->gravity = (tb_gravity_model){g->mu, g->Re, g->J2, g->J3, g->J4};
+  sys->gravity = (tb_gravity_model){g->mu, g->Re, g->J2, g->J3, g->J4, {0, 0, 1}};
   return TB_SIM_OK;
 }
 
@@ -104,8 +104,9 @@ int tb_system_set_orbit(tb_system *sys, const tb_orbit *o)
 
 int tb_system_set_attitude(tb_system *sys, const tb_attitude *a)
 {
-  if (!isfinite(a->theta) || !isfinite(a->phi) || !isfinite(a->theta_rate) || !isfinite(a->phi_rate))
-    return tb_fail(sys, TB_SIM_EINVAL, "initial: angles and rates must be finite");
+  if (!isfinite(a->theta) || !isfinite(a->phi) || !isfinite(a->theta_rate) || !isfinite(a->phi_rate) ||
+      !isfinite(a->stretch))
+    return tb_fail(sys, TB_SIM_EINVAL, "initial: angles, rates and stretch must be finite");
   if (fabs(a->phi) >= M_PI / 2) return tb_fail(sys, TB_SIM_EINVAL, "initial: |phi| must be below 90 deg");
   unprepare(sys);
   sys->attitude = *a;
@@ -315,6 +316,10 @@ int tb_system_prepare(tb_system *sys)
     unprepare(sys);
     return tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
   }
+  const double inc = sys->orbit.inclination;
+  sys->gravity.pole[0] = 0;
+  sys->gravity.pole[1] = sin(inc);
+  sys->gravity.pole[2] = cos(inc);
   int status = solve_equilibrium(sys, x);
   if (status == TB_SIM_OK) status = tb_pattern_build(sys);
   if (status != TB_SIM_OK) {
@@ -323,10 +328,22 @@ int tb_system_prepare(tb_system *sys)
     return status;
   }
   sys->length_scale = x[nb - 1] - x[0];
+  /* A ringing start: the chain stretched about its CM, each segment in
+   * proportion to its length. */
+  const double ring = 1.0 + sys->attitude.stretch / sys->length_scale;
+  if (!(ring > 0)) {
+    free(x);
+    unprepare(sys);
+    return tb_fail(sys, TB_SIM_EINVAL, "initial: stretch would fold the tether");
+  }
+  for (int i = 0; i < nb; i++) x[i] *= ring;
 
-  /* Orbital frame at the start: CM at the ascending node, on the x axis. */
-  const double R = sys->orbit.radius, inc = sys->orbit.inclination;
-  const double ex[3] = {1, 0, 0}, ey[3] = {0, cos(inc), sin(inc)}, ez[3] = {0, -sin(inc), cos(inc)};
+  /* The computation's frame is that of the initial orbit: x to the
+   * ascending node (where the CM starts), z along the orbit normal. Motion in
+   * the orbit plane then has z = 0 exactly, not to the round-off of
+   * 6.7e6 m coordinates; the planet's pole is tilted by the inclination. */
+  const double R = sys->orbit.radius;
+  const double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0}, ez[3] = {0, 0, 1};
   /* At perigee the speed is sqrt(1 + e) times the circular one. */
   const double V = sys->orbit_rate * R * sqrt(1.0 + sys->orbit.eccentricity);
   sys->frame_rate = V / R;
@@ -363,6 +380,18 @@ int tb_system_initial_state(tb_system *sys, double *y)
   if (status != TB_SIM_OK) return status;
   memcpy(y, sys->y0, (size_t)state_size(sys) * sizeof *y);
   return TB_SIM_OK;
+}
+
+double tb_gravity_potential_at(const tb_gravity *g, const double r[3])
+{
+  const tb_gravity_model m = {g->mu, g->Re, g->J2, g->J3, g->J4, {0, 0, 1}};
+  return tb_gravity_potential(&m, r);
+}
+
+void tb_gravity_acceleration_at(const tb_gravity *g, const double r[3], double a[3])
+{
+  const tb_gravity_model m = {g->mu, g->Re, g->J2, g->J3, g->J4, {0, 0, 1}};
+  tb_gravity_accel(&m, r, a);
 }
 
 const char *tb_integrator_name(tb_integrator integrator)

@@ -53,6 +53,8 @@ typedef struct {
 typedef struct {
   double theta, phi;            /* in-plane and out-of-plane tilt, rad */
   double theta_rate, phi_rate;  /* their rates in the orbital frame, rad/s */
+  double stretch;               /* extra end-to-end length, m, shared by the segments in
+                                   proportion to their length: rings the longitudinal mode */
 } tb_attitude;
 
 typedef enum {
@@ -126,6 +128,11 @@ int tb_system_initial_state(tb_system *sys, double *y);
 int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot);
 /* Dense copy of the analytic Jacobian (n*n, row-major) at (t, y). */
 int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *J);
+
+/* Gravity potential per unit mass (a = -grad U) and acceleration at r, for
+ * checks that evaluate energies from a simulator's output. */
+double tb_gravity_potential_at(const tb_gravity *gravity, const double r[3]);
+void tb_gravity_acceleration_at(const tb_gravity *gravity, const double r[3], double a[3]);
 
 const char *tb_integrator_name(tb_integrator integrator);
 /* Parses "bdf", "adams" or "erk"; returns the value or -1. */
