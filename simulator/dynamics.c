@@ -1,40 +1,89 @@
 /*
  * State equations and their analytic sparse Jacobian.
  *
- * State: reference particle R, V (moving in the full gravity field), then per
- * body its offset d = r - R and velocity offset v. Equations:
- *   R' = V,  V' = g(R),  d' = v,  v' = [g(R + d) - g(R)] + F / m,
- * F the tether forces. The Jacobian is block-sparse (3x3 blocks): each body
- * couples to its chain neighbours and to R, so its cost grows linearly with
- * the number of bodies.
+ * Reference: the point R_ref(t) = R (cos nt, sin nt, 0) of the circle the
+ * relative equilibrium turns on, and the reference configuration
+ * c_i(t) = Q(t) (x_i, 0, 0) of every body about it (Q the rotation by nt
+ * about z). The state is each body's departure delta_i from c_i(t) and its
+ * rate, so that an oscillation of 1 mm on a 20 km tether is integrated to
+ * the relative accuracy asked for, not to that of 20 km. With d = c + delta
+ * the offset from R_ref,
+ *   delta'' = [g(R_ref + d) - g(R_ref)] + [g(R_ref) + n^2 R_ref] + n^2 c + F/m,
+ * each bracket formed without cancelling large terms (see gravity.c and
+ * reference_accel below). F are the tether forces. The Jacobian is
+ * block-sparse (3x3 blocks): each body couples to its chain neighbours
+ * only, so its cost grows linearly with the number of bodies.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "system_impl.h"
 
-enum { BLK_R = 0, BLK_V = 1 };
-static inline int blk_d(int i) { return 2 + 2 * i; }
-static inline int blk_v(int i) { return 3 + 2 * i; }
+static inline int blk_d(int i) { return 2 * i; }
+static inline int blk_v(int i) { return 2 * i + 1; }
 
-void tb_rhs_eval(const tb_system *sys, const double *y, double *ydot)
+void tb_reference_point(const tb_system *sys, double t, double R[3], double V[3])
 {
-  const double *R = y, *V = y + 3;
-  memcpy(ydot, V, 3 * sizeof *ydot);
-  tb_gravity_accel(&sys->gravity, R, ydot + 3);
+  const double n = sys->orbit_rate, c = cos(n * t), s = sin(n * t), r = sys->orbit.radius;
+  R[0] = r * c, R[1] = r * s, R[2] = 0;
+  V[0] = -n * r * s, V[1] = n * r * c, V[2] = 0;
+}
+
+void tb_body_offset(const tb_system *sys, double t, const double *y, int i, double d[3], double v[3])
+{
+  const double n = sys->orbit_rate, c = cos(n * t), s = sin(n * t), x = sys->eq_offset[i];
+  const double *q = y + body_offset(i);
+  d[0] = x * c + q[0], d[1] = x * s + q[1], d[2] = q[2];
+  v[0] = -n * x * s + q[3], v[1] = n * x * c + q[4], v[2] = q[5];
+}
+
+/*
+ * g(R_ref) + n^2 R_ref, the pull that the circle's own curvature does not
+ * balance: zero for the point mass up to n2_excess (the O((L/R)^2) difference
+ * of the equilibrium's rate), plus what the zonal terms add away from the
+ * start point (with an inclined orbit).
+ */
+static void reference_accel(const tb_system *sys, const double R[3], double a[3])
+{
+  double az[3] = {0, 0, 0};
+  if (tb_gravity_has_zonal(&sys->gravity)) {
+    double full[3], r3 = pow(sys->orbit.radius, 3);
+    tb_gravity_accel(&sys->gravity, R, full);
+    /* full - point mass = the zonal part, exactly as the model sums it. */
+    for (int j = 0; j < 3; j++) az[j] = full[j] + sys->gravity.mu / r3 * R[j];
+  }
+  /* g0/R R_ref with g0 = mu/R^2 - node_zonal cancels the point mass exactly. */
+  const double k = sys->n2_excess - sys->node_zonal / sys->orbit.radius;
+  for (int j = 0; j < 3; j++) a[j] = az[j] + k * R[j];
+}
+
+void tb_rhs_eval(const tb_system *sys, double t, const double *y, double *ydot)
+{
+  double R[3], V[3], a0[3];
+  tb_reference_point(sys, t, R, V);
+  reference_accel(sys, R, a0);
+  const double n2 = sys->orbit_rate * sys->orbit_rate;
+  const double c = cos(sys->orbit_rate * t), s = sin(sys->orbit_rate * t);
   for (int i = 0; i < sys->nbodies; i++) {
-    const double *d = y + body_offset(i);
-    double *dd = ydot + body_offset(i);
-    memcpy(dd, d + 3, 3 * sizeof *dd);
-    tb_gravity_tidal(&sys->gravity, R, d, dd + 3);
+    const double *q = y + body_offset(i);
+    double *dq = ydot + body_offset(i), d[3], v[3];
+    tb_body_offset(sys, t, y, i, d, v);
+    memcpy(dq, q + 3, 3 * sizeof *dq);
+    tb_gravity_tidal(&sys->gravity, R, d, dq + 3);
+    const double x = sys->eq_offset[i];
+    dq[3] += a0[0] + n2 * x * c;
+    dq[4] += a0[1] + n2 * x * s;
+    dq[5] += a0[2];
   }
   for (int k = 0; k < sys->nsegments; k++) {
-    const tb_segment *s = &sys->segments[k];
-    const double *da = y + body_offset(s->lower), *db = y + body_offset(s->upper);
-    double u[3], l, T;
-    if (!tb_segment_tension(s, da, da + 3, db, db + 3, u, &l, &T)) continue;
-    double *aa = ydot + body_offset(s->lower) + 3, *ab = ydot + body_offset(s->upper) + 3;
-    const double fa = T * sys->bodies[s->lower].inv_mass, fb = T * sys->bodies[s->upper].inv_mass;
+    const tb_segment *sg = &sys->segments[k];
+    double da[3], va[3], db[3], vb[3], u[3], l, T;
+    tb_body_offset(sys, t, y, sg->lower, da, va);
+    tb_body_offset(sys, t, y, sg->upper, db, vb);
+    if (!tb_segment_tension(sg, da, va, db, vb, u, &l, &T)) continue;
+    double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
+    const double fa = T * sys->bodies[sg->lower].inv_mass, fb = T * sys->bodies[sg->upper].inv_mass;
     for (int j = 0; j < 3; j++) {
       aa[j] += fa * u[j];
       ab[j] -= fb * u[j];
@@ -92,15 +141,13 @@ static int find_block(const tb_pattern *p, int rb, int cb)
 int tb_pattern_build(tb_system *sys)
 {
   tb_pattern *p = &sys->pattern;
-  const int nb = sys->nbodies, n = state_size(sys), nblk = n / 3;
+  const int nb = sys->nbodies, n = state_size(sys);
   /* Diagonal blocks are kept (zero where the physics has none) so that
    * I - gamma J never needs new entries. */
-  bool ok = add_block(p, BLK_R, BLK_R) >= 0 && add_block(p, BLK_R, BLK_V) >= 0 &&
-            add_block(p, BLK_V, BLK_R) >= 0 && add_block(p, BLK_V, BLK_V) >= 0;
+  bool ok = true;
   for (int i = 0; ok && i < nb; i++)
     ok = add_block(p, blk_d(i), blk_d(i)) >= 0 && add_block(p, blk_d(i), blk_v(i)) >= 0 &&
-         add_block(p, blk_v(i), blk_d(i)) >= 0 && add_block(p, blk_v(i), blk_v(i)) >= 0 &&
-         add_block(p, blk_v(i), BLK_R) >= 0;
+         add_block(p, blk_v(i), blk_d(i)) >= 0 && add_block(p, blk_v(i), blk_v(i)) >= 0;
   for (int k = 0; ok && k < sys->nsegments; k++) {
     int a = sys->segments[k].lower, b = sys->segments[k].upper;
     ok = add_block(p, blk_v(a), blk_d(b)) >= 0 && add_block(p, blk_v(b), blk_d(a)) >= 0 &&
@@ -132,17 +179,11 @@ int tb_pattern_build(tb_system *sys)
     first = last;
   }
   p->colptr[n] = offset;
-  (void)nblk;
 
-  sys->RR = find_block(p, BLK_R, BLK_R);
-  sys->RV = find_block(p, BLK_R, BLK_V);
-  sys->VR = find_block(p, BLK_V, BLK_R);
-  sys->VV = find_block(p, BLK_V, BLK_V);
   for (int i = 0; i < nb; i++)
     sys->body_blocks[i] = (tb_body_blocks){
       .dd = find_block(p, blk_d(i), blk_d(i)), .dv = find_block(p, blk_d(i), blk_v(i)),
-      .vd = find_block(p, blk_v(i), blk_d(i)), .vv = find_block(p, blk_v(i), blk_v(i)),
-      .vR = find_block(p, blk_v(i), BLK_R)};
+      .vd = find_block(p, blk_v(i), blk_d(i)), .vv = find_block(p, blk_v(i), blk_v(i))};
   for (int k = 0; k < sys->nsegments; k++) {
     int a = sys->segments[k].lower, b = sys->segments[k].upper;
     sys->segment_blocks[k] = (tb_segment_blocks){
@@ -163,30 +204,26 @@ static void put(const tb_pattern *p, double *values, int block, const double M[9
 
 static const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 
-void tb_jacobian_fill(const tb_system *sys, const double *y, double *values)
+void tb_jacobian_fill(const tb_system *sys, double t, const double *y, double *values)
 {
   const tb_pattern *p = &sys->pattern;
   memset(values, 0, (size_t)p->nnz * sizeof *values);
-  const double *R = y;
-  double GR[9];
-  tb_gravity_gradient(&sys->gravity, R, GR);
-  put(p, values, sys->RV, identity, 1.0);
-  put(p, values, sys->VR, GR, 1.0);
+  double R[3], V[3];
+  tb_reference_point(sys, t, R, V);
   for (int i = 0; i < sys->nbodies; i++) {
-    const double *d = y + body_offset(i);
-    double r[3] = {R[0] + d[0], R[1] + d[1], R[2] + d[2]}, G[9];
+    double d[3], v[3], G[9];
+    tb_body_offset(sys, t, y, i, d, v);
+    double r[3] = {R[0] + d[0], R[1] + d[1], R[2] + d[2]};
     tb_gravity_gradient(&sys->gravity, r, G);
     put(p, values, sys->body_blocks[i].dv, identity, 1.0);
     put(p, values, sys->body_blocks[i].vd, G, 1.0);
-    /* d(v')/dR = G(R + d) - G(R): the reference particle's own pull cancels. */
-    put(p, values, sys->body_blocks[i].vR, G, 1.0);
-    put(p, values, sys->body_blocks[i].vR, GR, -1.0);
   }
   for (int k = 0; k < sys->nsegments; k++) {
     const tb_segment *s = &sys->segments[k];
-    const double *da = y + body_offset(s->lower), *db = y + body_offset(s->upper);
-    double u[3], l, T;
-    if (!tb_segment_tension(s, da, da + 3, db, db + 3, u, &l, &T)) continue;
+    double da[3], va[3], db[3], vb[3], u[3], l, T;
+    tb_body_offset(sys, t, y, s->lower, da, va);
+    tb_body_offset(sys, t, y, s->upper, db, vb);
+    if (!tb_segment_tension(s, da, va, db, vb, u, &l, &T)) continue;
     /*
      * Force on the lower body T u, with r = d_b - d_a, w = v_b - v_a:
      * d(Tu)/dr = u (dT/dr)^T + (T/l)(I - u u^T), dT/dr = (EA/l0) u + (c/l0)(w - (u.w)u)/l,
@@ -194,7 +231,7 @@ void tb_jacobian_fill(const tb_system *sys, const double *y, double *values)
      */
     double w[3], uw = 0;
     for (int j = 0; j < 3; j++) {
-      w[j] = db[3 + j] - da[3 + j];
+      w[j] = vb[j] - va[j];
       uw += u[j] * w[j];
     }
     const double kl = s->EA / s->length, cl = s->damping / s->length;
@@ -220,23 +257,21 @@ void tb_jacobian_fill(const tb_system *sys, const double *y, double *values)
 
 int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot)
 {
-  (void)t;
   int status = tb_system_prepare(sys);
   if (status != TB_SIM_OK) return status;
-  tb_rhs_eval(sys, y, ydot);
+  tb_rhs_eval(sys, t, y, ydot);
   return TB_SIM_OK;
 }
 
 int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *J)
 {
-  (void)t;
   int status = tb_system_prepare(sys);
   if (status != TB_SIM_OK) return status;
   const tb_pattern *p = &sys->pattern;
   const int n = state_size(sys);
   double *values = malloc((size_t)p->nnz * sizeof *values);
   if (!values) return tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
-  tb_jacobian_fill(sys, y, values);
+  tb_jacobian_fill(sys, t, y, values);
   memset(J, 0, (size_t)n * (size_t)n * sizeof *J);
   for (int c = 0; c < n; c++)
     for (int q = p->colptr[c]; q < p->colptr[c + 1]; q++) J[(size_t)p->rowind[q] * n + c] += values[q];

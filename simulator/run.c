@@ -1,4 +1,5 @@
 /* Integration with SUNDIALS and the uniform CSV output. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,15 +24,14 @@
 
 static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
-  (void)t;
-  tb_rhs_eval(user, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  tb_rhs_eval(user, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
   return 0;
 }
 
 static int jac_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1,
                   N_Vector t2, N_Vector t3)
 {
-  (void)t, (void)fy, (void)t1, (void)t2, (void)t3;
+  (void)fy, (void)t1, (void)t2, (void)t3;
   const tb_system *sys = user;
   const tb_pattern *p = &sys->pattern;
   /* CVODE may hand back a matrix it has modified; restore the fixed pattern. */
@@ -39,7 +39,7 @@ static int jac_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *use
   const int n = state_size(sys);
   for (int c = 0; c <= n; c++) cp[c] = p->colptr[c];
   for (int q = 0; q < p->nnz; q++) ri[q] = p->rowind[q];
-  tb_jacobian_fill(sys, N_VGetArrayPointer(y), SUNSparseMatrix_Data(J));
+  tb_jacobian_fill(sys, t, N_VGetArrayPointer(y), SUNSparseMatrix_Data(J));
   return 0;
 }
 
@@ -123,15 +123,16 @@ static void normalise(double *a)
  * then everything relative to it on the orbital-frame axes. */
 static void write_row(const tb_system *sys, FILE *f, double t, const double *y)
 {
-  double dcm[3] = {0}, vcm[3] = {0}, W = 0;
+  double dcm[3] = {0}, vcm[3] = {0}, W = 0, R[3], V[3];
   bool any_inf = false;
+  tb_reference_point(sys, t, R, V);
   for (int i = 0; i < sys->nbodies; i++) any_inf |= sys->bodies[i].inv_mass == 0;
   for (int i = 0; i < sys->nbodies; i++) {
-    double w = any_inf ? (sys->bodies[i].inv_mass == 0) : sys->bodies[i].mass;
-    const double *d = y + body_offset(i);
+    double w = any_inf ? (sys->bodies[i].inv_mass == 0) : sys->bodies[i].mass, d[3], v[3];
+    tb_body_offset(sys, t, y, i, d, v);
     for (int j = 0; j < 3; j++) {
       dcm[j] += w * d[j];
-      vcm[j] += w * d[3 + j];
+      vcm[j] += w * v[j];
     }
     W += w;
   }
@@ -139,8 +140,8 @@ static void write_row(const tb_system *sys, FILE *f, double t, const double *y)
   for (int j = 0; j < 3; j++) {
     dcm[j] /= W;
     vcm[j] /= W;
-    Rcm[j] = y[j] + dcm[j];
-    Vcm[j] = y[3 + j] + vcm[j];
+    Rcm[j] = R[j] + dcm[j];
+    Vcm[j] = V[j] + vcm[j];
   }
   double ex[3] = {Rcm[0], Rcm[1], Rcm[2]}, ez[3], ey[3];
   normalise(ex);
@@ -157,11 +158,11 @@ static void write_row(const tb_system *sys, FILE *f, double t, const double *y)
   for (int j = 0; j < 3; j++) fprintf(f, ",%.17g", Vi[j]);
   double first[3] = {0}, last[3] = {0};
   for (int i = 0; i < sys->nbodies; i++) {
-    const double *d = y + body_offset(i);
-    double rho[3], nu[3];
+    double d[3], v[3], rho[3], nu[3];
+    tb_body_offset(sys, t, y, i, d, v);
     for (int j = 0; j < 3; j++) {
       rho[j] = d[j] - dcm[j];
-      nu[j] = d[3 + j] - vcm[j];
+      nu[j] = v[j] - vcm[j];
     }
     double p[3] = {dot3(rho, ex), dot3(rho, ey), dot3(rho, ez)};
     fprintf(f, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", p[0], p[1], p[2], dot3(nu, ex), dot3(nu, ey),
@@ -171,9 +172,10 @@ static void write_row(const tb_system *sys, FILE *f, double t, const double *y)
   }
   for (int k = 0; k < sys->nsegments; k++) {
     const tb_segment *s = &sys->segments[k];
-    const double *da = y + body_offset(s->lower), *db = y + body_offset(s->upper);
-    double u[3], l, T;
-    tb_segment_tension(s, da, da + 3, db, db + 3, u, &l, &T);
+    double da[3], va[3], db[3], vb[3], u[3], l, T;
+    tb_body_offset(sys, t, y, s->lower, da, va);
+    tb_body_offset(sys, t, y, s->upper, db, vb);
+    tb_segment_tension(s, da, va, db, vb, u, &l, &T);
     fprintf(f, ",%.17g,%.17g", T, l);
   }
   double line[3] = {last[0] - first[0], last[1] - first[1], last[2] - first[2]};
@@ -203,17 +205,15 @@ static void solver_free(tb_solver *s)
   if (s->ctx) SUNContext_Free(&s->ctx);
 }
 
-/* Absolute tolerances on the scales of each part of the state: the
- * reference orbit on its radius and speed, the offsets on the tether length
- * and the speed at which the frame sweeps it. */
+/* Absolute tolerances: rtol times the scale of the departure from the
+ * reference configuration (tb_system_prepare) and the speed at which the
+ * frame sweeps it. */
 static void fill_atol(const tb_system *sys, double rtol, double *atol)
 {
-  const double R = sys->orbit.radius, V = sys->frame_rate * R;
-  const double L = sys->length_scale, vL = sys->frame_rate * L;
-  for (int j = 0; j < 3; j++) {
-    atol[j] = rtol * R;
-    atol[3 + j] = rtol * V;
-  }
+  /* Never below 64 ulps of the tether's length: the offsets are formed
+   * from it, and asking for less makes the steps chase round-off. */
+  const double L = fmax(rtol * sys->atol_length, 64 * DBL_EPSILON * sys->length_scale) / rtol;
+  const double vL = sys->frame_rate * L;
   for (int i = 0; i < sys->nbodies; i++)
     for (int j = 0; j < 3; j++) {
       atol[body_offset(i) + j] = rtol * L;

@@ -50,6 +50,8 @@ static void unprepare(tb_system *sys)
 {
   free(sys->eq_length);
   free(sys->y0);
+  free(sys->eq_offset);
+  sys->eq_offset = NULL;
   free(sys->body_blocks);
   free(sys->segment_blocks);
   tb_pattern_free(&sys->pattern);
@@ -264,6 +266,7 @@ static int solve_equilibrium(tb_system *sys, double *x)
       rmean += w * x[i] / W;
     }
     n2 = (g0 - tmean) / (R + rmean);
+    sys->n2_excess = -(tmean * R + g0 * rmean) / (R * (R + rmean)); /* n2 - g0/R, no cancellation */
     /* Tilted start: the along-line specific force per unit length of a
      * rigid line at (theta, phi) with the given rates, kappa, over its value
      * on the vertical at rest, scales the tensions so that the longitudinal
@@ -328,6 +331,19 @@ int tb_system_prepare(tb_system *sys)
     return status;
   }
   sys->length_scale = x[nb - 1] - x[0];
+  sys->eq_offset = malloc((size_t)nb * sizeof *sys->eq_offset);
+  if (!sys->eq_offset) {
+    free(x);
+    unprepare(sys);
+    return tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
+  }
+  memcpy(sys->eq_offset, x, (size_t)nb * sizeof *x);
+  {
+    const double Rv[3] = {sys->orbit.radius, 0, 0};
+    double a[3];
+    tb_gravity_accel(&sys->gravity, Rv, a);
+    sys->node_zonal = a[0] + sys->gravity.mu / (sys->orbit.radius * sys->orbit.radius);
+  }
   /* A ringing start: the chain stretched about its CM, each segment in
    * proportion to its length. */
   const double ring = 1.0 + sys->attitude.stretch / sys->length_scale;
@@ -342,10 +358,10 @@ int tb_system_prepare(tb_system *sys)
    * ascending node (where the CM starts), z along the orbit normal. Motion in
    * the orbit plane then has z = 0 exactly, not to the round-off of
    * 6.7e6 m coordinates; the planet's pole is tilted by the inclination. */
-  const double R = sys->orbit.radius;
+  const double R = sys->orbit.radius, n = sys->orbit_rate;
   const double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0}, ez[3] = {0, 0, 1};
   /* At perigee the speed is sqrt(1 + e) times the circular one. */
-  const double V = sys->orbit_rate * R * sqrt(1.0 + sys->orbit.eccentricity);
+  const double V = n * R * sqrt(1.0 + sys->orbit.eccentricity);
   sys->frame_rate = V / R;
   const tb_attitude *a = &sys->attitude;
   const double ct = cos(a->theta), st = sin(a->theta), cp = cos(a->phi), sp = sin(a->phi);
@@ -355,20 +371,25 @@ int tb_system_prepare(tb_system *sys)
     edot[j] = a->theta_rate * cp * (-st * ex[j] + ct * ey[j]) +
               a->phi_rate * (-sp * ct * ex[j] - sp * st * ey[j] + cp * ez[j]);
   }
-  double *y = sys->y0;
-  for (int j = 0; j < 3; j++) {
-    y[j] = R * ex[j];
-    y[3 + j] = V * ey[j];
-  }
+  /* Each body's offset from the reference point and its velocity (the CM's
+   * departure from the reference circle's speed, the attitude rates, the
+   * frame's rotation), less the reference configuration at t = 0. */
+  double dmax = 0;
   for (int i = 0; i < nb; i++) {
-    double *d = y + body_offset(i), *v = d + 3;
+    double *q = sys->y0 + body_offset(i);
+    double d[3], v[3];
     for (int j = 0; j < 3; j++) d[j] = x[i] * e[j];
-    /* Rotating-frame rate plus the frame's rotation, omega ez x d. */
     const double w = sys->frame_rate;
-    double wxd[3] = {w * (ez[1] * d[2] - ez[2] * d[1]), w * (ez[2] * d[0] - ez[0] * d[2]),
-                     w * (ez[0] * d[1] - ez[1] * d[0])};
-    for (int j = 0; j < 3; j++) v[j] = x[i] * edot[j] + wxd[j];
+    const double wxd[3] = {-w * d[1], w * d[0], 0};
+    for (int j = 0; j < 3; j++) v[j] = (V - n * R) * ey[j] + x[i] * edot[j] + wxd[j];
+    const double c = sys->eq_offset[i];
+    q[0] = d[0] - c, q[1] = d[1], q[2] = d[2];
+    q[3] = v[0], q[4] = v[1] - n * c, q[5] = v[2];
+    dmax = fmax(dmax, fmax(fabs(q[0]), fmax(fabs(q[1]), fabs(q[2]))));
   }
+  /* Offsets are integrated to rtol of the initial departure, or of 1e-6 of
+   * the tether's length when the start is the equilibrium itself. */
+  sys->atol_length = fmax(dmax, 1e-6 * sys->length_scale);
   free(x);
   sys->prepared = true;
   return TB_SIM_OK;

@@ -38,7 +38,7 @@ typedef struct {
 
 /* Block ids the Jacobian fill writes, per body and per segment. */
 typedef struct {
-  int dd, dv, vd, vv, vR;
+  int dd, dv, vd, vv;
 } tb_body_blocks;
 typedef struct {
   int va_db, vb_da, va_vb, vb_va;
@@ -63,17 +63,28 @@ struct tb_system {
   double length_scale;     /* stretched end-to-end length, for tolerances */
   double *eq_length;       /* per segment */
   double *y0;              /* initial state */
+  double *eq_offset;       /* per body: equilibrium offset from the CM along x, m */
+  double n2_excess;        /* n^2 - g0/R: the equilibrium rate's departure from the point's own */
+  double node_zonal;       /* radial zonal acceleration at the start point, m/s^2 */
+  double atol_length;      /* absolute tolerance scale of the offsets, m (before rtol) */
   tb_pattern pattern;
   tb_body_blocks *body_blocks;
   tb_segment_blocks *segment_blocks;
-  int RR, RV, VR, VV;      /* reference-particle blocks */
 };
 
 int tb_fail(tb_system *sys, int status, const char *fmt, ...)
   __attribute__((format(printf, 3, 4)));
 
-static inline int state_size(const tb_system *sys) { return 6 + 6 * sys->nbodies; }
-static inline int body_offset(int i) { return 6 + 6 * i; }
+/* The state: per body its departure delta from the reference configuration
+ * and the rate of that departure (6 numbers a body). */
+static inline int state_size(const tb_system *sys) { return 6 * sys->nbodies; }
+static inline int body_offset(int i) { return 6 * i; }
+
+/* The reference circle at time t: R_ref = radius (cos nt, sin nt, 0) and its
+ * velocity. */
+void tb_reference_point(const tb_system *sys, double t, double R[3], double V[3]);
+/* Body i's offset d from R_ref and its velocity offset v at (t, y). */
+void tb_body_offset(const tb_system *sys, double t, const double *y, int i, double d[3], double v[3]);
 
 /* Tension of a segment from the relative positions and velocities of its
  * ends: unit vector u (lower to upper), length l, tension T >= 0, and whether
@@ -85,8 +96,8 @@ bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
 /* Builds the Jacobian's block pattern (dynamics.c). */
 int tb_pattern_build(tb_system *sys);
 void tb_pattern_free(tb_pattern *p);
-/* Fills CSC values (pattern.nnz long) of df/dy at y. */
-void tb_jacobian_fill(const tb_system *sys, const double *y, double *values);
-void tb_rhs_eval(const tb_system *sys, const double *y, double *ydot);
+/* Fills CSC values (pattern.nnz long) of df/dy at (t, y). */
+void tb_jacobian_fill(const tb_system *sys, double t, const double *y, double *values);
+void tb_rhs_eval(const tb_system *sys, double t, const double *y, double *ydot);
 
 #endif

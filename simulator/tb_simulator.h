@@ -129,6 +129,17 @@ int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot);
 /* Dense copy of the analytic Jacobian (n*n, row-major) at (t, y). */
 int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *J);
 
+/* Exact modes of the linearised model: the relative equilibrium (all bodies
+ * on the local vertical, one orbit rate n) linearised in the frame turning at
+ * n about the planet's centre, M q'' + G q' + K q = 0 with tether stiffness,
+ * gravity gradient, centrifugal and Coriolis terms; eigenvalues of the
+ * first-order system with LAPACK (dgeev). Writes up to max_modes angular
+ * frequencies omega > 0 (rad/s), ascending, of the oscillatory modes
+ * (complex-conjugate pairs, one omega per pair; zero and real roots are
+ * skipped); returns their count or a negative status. Infinite-mass bodies
+ * are held on their circular orbit (their coordinates are not modes). */
+int tb_system_linear_modes(tb_system *sys, int max_modes, double *omega);
+
 /* Gravity potential per unit mass (a = -grad U) and acceleration at r, for
  * checks that evaluate energies from a simulator's output. */
 double tb_gravity_potential_at(const tb_gravity *gravity, const double r[3]);

@@ -8,7 +8,14 @@
 
 #include "gravity.h"
 
-static const tb_gravity_model point_mass = {T_MU, T_RE, 0, 0, 0};
+/* A model with the pole left at its default (+z). */
+static tb_gravity_model model(double J2, double J3, double J4)
+{
+  const tb_gravity_model g = {.mu = T_MU, .Re = T_RE, .J2 = J2, .J3 = J3, .J4 = J4};
+  return g;
+}
+
+static const tb_gravity_model point_mass = {.mu = T_MU, .Re = T_RE};
 
 /* Points at r = 7e6 m and several latitudes (deg) and longitudes. */
 static void point_at(double r, double lat_deg, double lon_deg, double p[3])
@@ -38,10 +45,21 @@ static void legendre(int n, ld s, ld *P, ld *dP)
   }
 }
 
+/* The model's pole (all zeros: +z). */
+static void pole_of(const tb_gravity_model *g, ld p[3])
+{
+  const bool unset = g->pole[0] == 0 && g->pole[1] == 0 && g->pole[2] == 0;
+  for (int i = 0; i < 3; i++) p[i] = unset ? (i == 2) : g->pole[i];
+}
+
+/* s = r.p / r, ds/dr_i = p_i / r - (r.p) r_i / r^3. */
 static void zonal_ref(const tb_gravity_model *g, const ld r[3], ld a[3])
 {
   const ld J[5] = {0, 0, g->J2, g->J3, g->J4};
-  const ld rn = sqrtl(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]), s = r[2] / rn;
+  ld p[3];
+  pole_of(g, p);
+  const ld rn = sqrtl(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]), z = r[0] * p[0] + r[1] * p[1] + r[2] * p[2];
+  const ld s = z / rn;
   a[0] = a[1] = a[2] = 0;
   for (int n = 2; n <= 4; n++) {
     if (J[n] == 0) continue;
@@ -49,7 +67,7 @@ static void zonal_ref(const tb_gravity_model *g, const ld r[3], ld a[3])
     legendre(n, s, &P, &dP);
     const ld c = (ld)g->mu * J[n] * powl(g->Re, n), rp = powl(rn, n + 1);
     for (int i = 0; i < 3; i++) {
-      const ld ds = ((i == 2) ? 1 / rn : 0) - r[2] * r[i] / (rn * rn * rn);
+      const ld ds = p[i] / rn - z * r[i] / (rn * rn * rn);
       const ld grad = c * (-(n + 1) * P * r[i] / (rp * rn * rn) + dP * ds / rp);
       a[i] -= grad;
     }
@@ -113,7 +131,7 @@ Test(gravity, point_mass_is_mu_over_r_squared)
 
 Test(gravity, j2_textbook_equator_and_pole)
 {
-  const tb_gravity_model g = {T_MU, T_RE, T_J2, 0, 0};
+  const tb_gravity_model g = model(T_J2, 0, 0);
   const double r = 7e6, q = T_RE / r;
   /* Equator: a_r = -mu/r^2 (1 + 1.5 J2 (Re/r)^2), no other component. */
   double p[3] = {r, 0, 0}, a[3], a0[3];
@@ -169,8 +187,8 @@ Test(gravity, accel_is_minus_grad_potential_earth)
    * Legendre reference and exaggerated-J tests below pin them down further. */
   const double h = 1.0;
   check_gradient_of_potential(&point_mass, h, 0, "point mass");
-  const tb_gravity_model j2 = {T_MU, T_RE, T_J2, 0, 0}, j3 = {T_MU, T_RE, 0, T_J3, 0}, j4 = {T_MU, T_RE, 0, 0, T_J4},
-                         all = {T_MU, T_RE, T_J2, T_J3, T_J4};
+  const tb_gravity_model j2 = model(T_J2, 0, 0), j3 = model(0, T_J3, 0), j4 = model(0, 0, T_J4),
+                         all = model(T_J2, T_J3, T_J4);
   check_gradient_of_potential(&j2, h, 0, "J2");
   check_gradient_of_potential(&j3, h, 0, "J3");
   check_gradient_of_potential(&j4, h, 0, "J4");
@@ -182,8 +200,8 @@ Test(gravity, accel_is_minus_grad_potential_exaggerated_zonal)
   /* The formulas are linear in each J_n: with J_n of order 0.1 every zonal
    * term is comparable to the central one, so the same 1 m differences check
    * each term to ~1e-8 of itself. */
-  const tb_gravity_model j2 = {T_MU, T_RE, 0.3, 0, 0}, j3 = {T_MU, T_RE, 0, 0.2, 0}, j4 = {T_MU, T_RE, 0, 0, 0.1},
-                         all = {T_MU, T_RE, 0.3, -0.2, 0.1};
+  const tb_gravity_model j2 = model(0.3, 0, 0), j3 = model(0, 0.2, 0), j4 = model(0, 0, 0.1),
+                         all = model(0.3, -0.2, 0.1);
   check_gradient_of_potential(&j2, 1.0, 0, "J2 = 0.3");
   check_gradient_of_potential(&j3, 1.0, 0, "J3 = 0.2");
   check_gradient_of_potential(&j4, 1.0, 0, "J4 = 0.1");
@@ -196,8 +214,8 @@ Test(gravity, zonal_terms_match_legendre_reference)
    * Legendre form. The difference carries the rounding of the 8 m/s^2 total,
    * 2 ulp = 3.6e-15 m/s^2; the zonal expression itself a few eps of its
    * size (8 eps). */
-  const tb_gravity_model models[] = {{T_MU, T_RE, T_J2, 0, 0}, {T_MU, T_RE, 0, T_J3, 0}, {T_MU, T_RE, 0, 0, T_J4},
-                                     {T_MU, T_RE, T_J2, T_J3, T_J4}};
+  const tb_gravity_model models[] = {model(T_J2, 0, 0), model(0, T_J3, 0), model(0, 0, T_J4),
+                                     model(T_J2, T_J3, T_J4)};
   for (size_t m = 0; m < sizeof models / sizeof models[0]; m++)
     for (size_t k = 0; k < NLAT; k++) {
       double p[3], a[3], a0[3];
@@ -307,7 +325,7 @@ Test(gravity, tidal_point_mass_textbook_small_offset)
 
 Test(gravity, tidal_with_zonal_matches_extended_reference)
 {
-  const tb_gravity_model g = {T_MU, T_RE, T_J2, T_J3, T_J4};
+  const tb_gravity_model g = model(T_J2, T_J3, T_J4);
   double dirs[4][3], a0[3], az[3];
   tidal_dirs(dirs);
   tb_gravity_accel(&g, tidal_R, a0);
@@ -380,11 +398,11 @@ static void check_gradient(const tb_gravity_model *g, const char *label)
 Test(gravity, gradient_matches_differences_of_accel)
 {
   check_gradient(&point_mass, "point mass");
-  const tb_gravity_model all = {T_MU, T_RE, T_J2, T_J3, T_J4};
+  const tb_gravity_model all = model(T_J2, T_J3, T_J4);
   check_gradient(&all, "J2+J3+J4");
   /* exaggerated: each zonal term's gradient large enough that the
    * differences resolve it to ~1e-9 of itself */
-  const tb_gravity_model big = {T_MU, T_RE, 0.3, -0.2, 0.1}, b3 = {T_MU, T_RE, 0, 0.2, 0}, b4 = {T_MU, T_RE, 0, 0, 0.1};
+  const tb_gravity_model big = model(0.3, -0.2, 0.1), b3 = model(0, 0.2, 0), b4 = model(0, 0, 0.1);
   check_gradient(&big, "J2, J3, J4 = 0.3, -0.2, 0.1");
   check_gradient(&b3, "J3 = 0.2");
   check_gradient(&b4, "J4 = 0.1");
@@ -402,4 +420,103 @@ Test(gravity, gradient_point_mass_closed_form)
   assert_rel(G[8], -n2, 4 * DBL_EPSILON);
   for (int i = 0; i < 9; i++)
     if (i % 4) cr_assert(G[i] == 0, "G[%d] = %g off the diagonal", i, G[i]);
+}
+
+/* ---- a tilted pole ---- */
+
+/* Orthonormal Q = [e1 e2 p] with third column the pole p. */
+static void frame_of_pole(const double p[3], double e1[3], double e2[3])
+{
+  const double x[3] = {1, 0, 0};
+  double c[3] = {p[1] * x[2] - p[2] * x[1], p[2] * x[0] - p[0] * x[2], p[0] * x[1] - p[1] * x[0]};
+  const double n = norm3(c);
+  for (int i = 0; i < 3; i++) e1[i] = c[i] / n;
+  e2[0] = p[1] * e1[2] - p[2] * e1[1];
+  e2[1] = p[2] * e1[0] - p[0] * e1[2];
+  e2[2] = p[0] * e1[1] - p[1] * e1[0];
+}
+
+Test(gravity, tilted_pole_is_rotated_field)
+{
+  /* A model whose pole is p gives at r the +z model's values at Q^T r,
+   * rotated back: U_p(r) = U_z(Q^T r), a_p(r) = Q a_z(Q^T r), G_p = Q G_z Q^T. */
+  const double pole[3] = {0.36, -0.48, 0.8}; /* unit */
+  double e1[3], e2[3];
+  frame_of_pole(pole, e1, e2);
+  tb_gravity_model gp = model(T_J2, T_J3, T_J4), gz = model(T_J2, T_J3, T_J4);
+  for (int i = 0; i < 3; i++) gp.pole[i] = pole[i];
+  for (size_t k = 0; k < NLAT; k++) {
+    double r[3], rz[3];
+    point_at(7e6, latitudes[k], 10.0 + 47.0 * (double)k, r);
+    /* r' = Q^T r */
+    rz[0] = e1[0] * r[0] + e1[1] * r[1] + e1[2] * r[2];
+    rz[1] = e2[0] * r[0] + e2[1] * r[1] + e2[2] * r[2];
+    rz[2] = pole[0] * r[0] + pole[1] * r[1] + pole[2] * r[2];
+    /* rotations cost a few roundings of the 7e6 m coordinates and of the
+     * 8 m/s^2 acceleration: 16 eps of the magnitudes */
+    const double U = tb_gravity_potential(&gp, r), Uz = tb_gravity_potential(&gz, rz);
+    cr_assert(fabs(U - Uz) <= 16 * DBL_EPSILON * fabs(U), "lat %g: U %.17g vs %.17g", latitudes[k], U, Uz);
+    double a[3], az[3], G[9], Gz[9];
+    tb_gravity_accel(&gp, r, a);
+    tb_gravity_accel(&gz, rz, az);
+    tb_gravity_gradient(&gp, r, G);
+    tb_gravity_gradient(&gz, rz, Gz);
+    double gmax = 0;
+    for (int i = 0; i < 9; i++) gmax = fmax(gmax, fabs(G[i]));
+    const double *Q[3] = {e1, e2, pole}; /* columns */
+    for (int i = 0; i < 3; i++) {
+      const double back = Q[0][i] * az[0] + Q[1][i] * az[1] + Q[2][i] * az[2];
+      cr_assert(fabs(a[i] - back) <= 16 * DBL_EPSILON * norm3(a), "lat %g, a[%d]: %.17g vs rotated %.17g", latitudes[k],
+                i, a[i], back);
+      for (int j = 0; j < 3; j++) {
+        double rot = 0;
+        for (int u = 0; u < 3; u++)
+          for (int v = 0; v < 3; v++) rot += Q[u][i] * Gz[3 * u + v] * Q[v][j];
+        cr_assert(fabs(G[3 * i + j] - rot) <= 16 * DBL_EPSILON * gmax, "lat %g, G[%d][%d]: %.17g vs rotated %.17g",
+                  latitudes[k], i, j, G[3 * i + j], rot);
+      }
+    }
+    /* and the independent Legendre form, evaluated with the tilted pole
+     * (zonal part: 4 eps of the total, 8 eps of itself, as above) */
+    double a0[3];
+    tb_gravity_accel(&point_mass, r, a0);
+    const ld rl[3] = {r[0], r[1], r[2]};
+    ld zr[3];
+    zonal_ref(&gp, rl, zr);
+    const double zn = (double)sqrtl(zr[0] * zr[0] + zr[1] * zr[1] + zr[2] * zr[2]);
+    for (int i = 0; i < 3; i++)
+      cr_assert(fabs((a[i] - a0[i]) - (double)zr[i]) <= 4 * DBL_EPSILON * norm3(a0) + 8 * DBL_EPSILON * zn,
+                "lat %g, zonal[%d]: %.17g vs reference %.17Lg", latitudes[k], i, a[i] - a0[i], zr[i]);
+  }
+}
+
+Test(gravity, tilted_pole_tidal_and_gradient)
+{
+  /* The simulator's own use: pole (0, sin i, cos i) for inclination i. */
+  const double inc = 51.6 * M_PI / 180;
+  tb_gravity_model g = model(T_J2, T_J3, T_J4);
+  g.pole[1] = sin(inc);
+  g.pole[2] = cos(inc);
+  check_gradient(&g, "tilted pole, J2+J3+J4");
+  double dirs[4][3], a0[3], az[3];
+  tidal_dirs(dirs);
+  tb_gravity_accel(&g, tidal_R, a0);
+  tb_gravity_accel(&point_mass, tidal_R, az);
+  const double zonal = diff3(a0, az);
+  for (int k = 0; k < 4; k++)
+    for (double mag = 1e-2; mag <= 1.0001e4; mag *= 100) {
+      double d[3], a[3];
+      for (int i = 0; i < 3; i++) d[i] = mag * dirs[k][i];
+      tb_gravity_tidal(&g, tidal_R, d, a);
+      ld ref[3];
+      tidal_ref(&g, tidal_R, d, ref);
+      ld en = 0, rn = 0;
+      for (int i = 0; i < 3; i++) {
+        en += (a[i] - ref[i]) * (a[i] - ref[i]);
+        rn += ref[i] * ref[i];
+      }
+      /* as in tidal_with_zonal_matches_extended_reference */
+      const double err = (double)sqrtl(en), tol = 1e-13 * (double)sqrtl(rn) + 4 * DBL_EPSILON * zonal;
+      cr_assert(err <= tol, "dir %d, |d| = %g m: error %.3e > %.3e", k, mag, err, tol);
+    }
 }

@@ -13,7 +13,7 @@ static tb_system *three_body_system(double m0)
   cr_assert_not_null(sys);
   const tb_gravity g = {T_MU, T_RE, T_J2, T_J3, T_J4};
   const tb_orbit o = {T_R300, 0.0, 51.6 * M_PI / 180};
-  const tb_attitude at = {0.3, -0.2, 2e-4, -1.5e-4};
+  const tb_attitude at = {.theta = 0.3, .phi = -0.2, .theta_rate = 2e-4, .phi_rate = -1.5e-4};
   assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
   assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
   assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
@@ -25,32 +25,56 @@ static tb_system *three_body_system(double m0)
   return sys;
 }
 
-/* Moves the state off equilibrium: every offset scaled by (1 + 1e-3) (each
- * segment stretched by 1e-3 of its length, tension ~ EA 1e-3 = 100-200 N,
- * far from slack), bodies displaced sideways by metres (segments bent), and
- * relative velocities of a few cm/s (strain rates ~1e-4/s: damping terms of
- * ~20-50 N, well below the elastic ones, so no segment goes slack). */
-static void perturb(double *y, int nbodies)
+/*
+ * The state's layout, as far as these tests rely on it: it ends with 6
+ * numbers per body, in chain order, its position (3) then velocity (3) on the
+ * axes of the initial orbital frame (x radial, y along-track, z normal),
+ * whether they are offsets from a reference particle or departures from a
+ * reference configuration; anything before them (a reference particle) is
+ * position then velocity too.
+ */
+static int body_base(const tb_system *sys, int i)
+{
+  return tb_system_state_size(sys) - 6 * (tb_system_body_count(sys) - i);
+}
+
+/* The chain's line at the start, from the attitude (theta, phi). */
+static void line_direction(double theta, double phi, double e[3])
+{
+  e[0] = cos(phi) * cos(theta);
+  e[1] = cos(phi) * sin(theta);
+  e[2] = sin(phi);
+}
+
+/* Moves the state off equilibrium: every body moved along the line by 1e-3
+ * of its distance from body 0 (each segment stretched by 1e-3 of its length,
+ * tension ~ EA 1e-3 = 100-200 N, far from slack), displaced sideways by
+ * metres (segments bent; that only lengthens them), and given relative
+ * velocities of a few cm/s (strain rates ~1e-4/s: damping terms of ~20-50 N,
+ * below the elastic ones, so no segment goes slack). */
+static void perturb(tb_system *sys, double *y, const double e[3])
 {
   static const double dp[3][3] = {{0.7, -1.3, 2.1}, {-2.4, 0.9, -0.5}, {1.6, 3.2, -1.1}};
   static const double dv[3][3] = {{0.03, -0.02, 0.01}, {-0.015, 0.04, -0.025}, {0.02, 0.01, 0.035}};
-  for (int i = 0; i < nbodies; i++) {
-    double *d = y + 6 + 6 * i;
+  double s = 0;
+  for (int i = 0; i < tb_system_body_count(sys); i++) {
+    if (i > 0) s += tb_system_equilibrium_length(sys, i - 1);
+    double *q = y + body_base(sys, i);
     for (int j = 0; j < 3; j++) {
-      d[j] = d[j] * (1 + 1e-3) + dp[i % 3][j];
-      d[3 + j] += dv[i % 3][j];
+      q[j] += 1e-3 * s * e[j] + dp[i % 3][j];
+      q[3 + j] += dv[i % 3][j];
     }
   }
 }
 
-/* Typical size of each state component, per 3-vector block: R, V, then per
- * body offset (tether scale) and velocity offset (frame rate x tether scale). */
-static double component_scale(const double *y, int j, double L)
+/* Typical size of each state component: a reference particle's on its own
+ * values; a body's position on the tether length, its velocity on n L, the
+ * orbital frame's sweep of the tether. */
+static double component_scale(const tb_system *sys, const double *y, int j, double L)
 {
-  if (j < 3) return norm3(y);
-  if (j < 6) return norm3(y + 3);
-  const int k = (j - 6) % 6;
-  return k < 3 ? L : 1.2e-3 * L; /* n L: the orbital frame's sweep of the tether */
+  const int ref = body_base(sys, 0);
+  if (j < ref) return norm3(y + 3 * (j / 3));
+  return (j - ref) % 6 < 3 ? L : 1.2e-3 * L;
 }
 
 /*
@@ -66,25 +90,25 @@ static double component_scale(const double *y, int j, double L)
  *                                     good to a few ulp of |f_i|).
  * An absent coupling gives exactly zero in both.
  */
-static void compare_columns(tb_system *sys, const double *y, double L, const char *label)
+static void compare_columns(tb_system *sys, double t, const double *y, double L, const char *label)
 {
   const int n = tb_system_state_size(sys);
   double *J = malloc(sizeof(double) * (size_t)n * (size_t)n), *fp = malloc(sizeof(double) * (size_t)n),
          *fm = malloc(sizeof(double) * (size_t)n), *yp = malloc(sizeof(double) * (size_t)n),
          *ym = malloc(sizeof(double) * (size_t)n), *f0 = malloc(sizeof(double) * (size_t)n);
   cr_assert(J && fp && fm && yp && ym && f0);
-  assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
-  assert_sim(sys, tb_system_rhs(sys, 0.0, y, f0), TB_SIM_OK);
+  assert_sim(sys, tb_system_jacobian_dense(sys, t, y, J), TB_SIM_OK);
+  assert_sim(sys, tb_system_rhs(sys, t, y, f0), TB_SIM_OK);
   int nonzero = 0;
   double worst = 0;
   for (int j = 0; j < n; j++) {
-    const double h = 1e-6 * component_scale(y, j, L);
+    const double h = 1e-6 * component_scale(sys, y, j, L);
     memcpy(yp, y, sizeof(double) * (size_t)n);
     memcpy(ym, y, sizeof(double) * (size_t)n);
     yp[j] += h;
     ym[j] -= h;
-    assert_sim(sys, tb_system_rhs(sys, 0.0, yp, fp), TB_SIM_OK);
-    assert_sim(sys, tb_system_rhs(sys, 0.0, ym, fm), TB_SIM_OK);
+    assert_sim(sys, tb_system_rhs(sys, t, yp, fp), TB_SIM_OK);
+    assert_sim(sys, tb_system_rhs(sys, t, ym, fm), TB_SIM_OK);
     const double step = yp[j] - ym[j];
     for (int i = 0; i < n; i++) {
       const double fd = (fp[i] - fm[i]) / step, Jij = J[(size_t)i * n + j];
@@ -103,28 +127,40 @@ static void compare_columns(tb_system *sys, const double *y, double L, const cha
   free(J), free(fp), free(fm), free(yp), free(ym), free(f0);
 }
 
-/* Every segment taut in the perturbed state (else the test would skip the
- * tension terms): length above the unstretched one. */
-static void assert_taut(const double *y, const double *l0, int nseg)
+/* Each segment carries its tension in the state: the coupling of body a's
+ * acceleration to body b's position is about EA/(l0 m_a) along the line. */
+static void assert_taut(tb_system *sys, const double *y, const double e[3])
 {
-  for (int k = 0; k < nseg; k++) {
-    const double *a = y + 6 + 6 * k, *b = y + 6 + 6 * (k + 1);
-    const double l = diff3(a, b);
-    cr_assert_gt(l, l0[k] * (1 + 5e-4), "segment %d: length %.9g not well above %.9g", k, l, l0[k]);
+  const int n = tb_system_state_size(sys);
+  double *J = malloc(sizeof(double) * (size_t)n * (size_t)n);
+  assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
+  for (int k = 0; k < tb_system_segment_count(sys); k++) {
+    const int a = body_base(sys, k), b = body_base(sys, k + 1);
+    double along = 0; /* e . d(accel_a)/d(pos_b) e */
+    for (int r = 0; r < 3; r++)
+      for (int c = 0; c < 3; c++) along += e[r] * J[(size_t)(a + 3 + r) * n + (b + c)] * e[c];
+    cr_assert_gt(along, 0, "segment %d: no tension coupling (slack?)", k);
   }
+  free(J);
 }
+
+/* 3-body system of three_body_system(), its attitude's line. */
+static const double attitude_theta = 0.3, attitude_phi = -0.2;
 
 Test(jacobian, three_bodies_zonal_damped_matches_differences)
 {
   tb_system *sys = three_body_system(80.0);
   const int n = tb_system_state_size(sys);
-  cr_assert_eq(n, 6 + 6 * 3);
-  double y[24];
+  cr_assert(n == 6 * 3 || n == 6 + 6 * 3, "state size %d for 3 bodies", n);
+  double y[24], e[3];
+  line_direction(attitude_theta, attitude_phi, e);
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
-  perturb(y, 3);
-  const double l0[2] = {400.0, 600.0};
-  assert_taut(y, l0, 2);
-  compare_columns(sys, y, 1000.0, "3 bodies, J2+J3+J4, damped");
+  perturb(sys, y, e);
+  assert_taut(sys, y, e);
+  compare_columns(sys, 0.0, y, 1000.0, "3 bodies, J2+J3+J4, damped");
+  /* the equations may depend on time (a rotating reference): the same at
+   * a later time */
+  compare_columns(sys, 1234.5, y, 1000.0, "3 bodies, t = 1234.5 s");
   tb_system_free(sys);
 }
 
@@ -135,63 +171,72 @@ Test(jacobian, at_initial_state_matches_differences)
   tb_system *sys = three_body_system(80.0);
   double y[24];
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
-  compare_columns(sys, y, 1000.0, "3 bodies at the start");
+  compare_columns(sys, 0.0, y, 1000.0, "3 bodies at the start");
   tb_system_free(sys);
 }
 
 Test(jacobian, infinite_mass_end_matches_differences)
 {
   tb_system *sys = three_body_system(INFINITY);
-  double y[24], J[24 * 24];
+  const int n = tb_system_state_size(sys);
+  double y[24], J[24 * 24], e[3];
+  line_direction(attitude_theta, attitude_phi, e);
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
-  perturb(y, 3);
-  const double l0[2] = {400.0, 600.0};
-  assert_taut(y, l0, 2);
-  compare_columns(sys, y, 1000.0, "infinite lower mass");
-  /* The infinite mass feels no tension: its velocity row depends on its own
-   * offset and on R only through gravity (rows 9..11: v' of body 0), not on
-   * the neighbour's offset or velocity (columns 12..17). */
+  perturb(sys, y, e);
+  assert_taut(sys, y, e);
+  compare_columns(sys, 0.0, y, 1000.0, "infinite lower mass");
+  /* The infinite mass feels no tension: its acceleration does not depend
+   * on the neighbour's position or velocity. */
   assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
-  for (int i = 9; i < 12; i++)
-    for (int j = 12; j < 18; j++) cr_assert(J[i * 24 + j] == 0, "J[%d][%d] = %g for an infinite mass", i, j, J[i * 24 + j]);
+  const int a = body_base(sys, 0), b = body_base(sys, 1);
+  for (int i = a + 3; i < a + 6; i++)
+    for (int j = b; j < b + 6; j++) cr_assert(J[i * n + j] == 0, "J[%d][%d] = %g for an infinite mass", i, j, J[i * n + j]);
   tb_system_free(sys);
 }
 
 Test(jacobian, slack_segment_has_no_tension_terms)
 {
-  /* Bodies 1 and 2 pushed together: segment 2 slack, its blocks vanish and
-   * the differences agree (zero) too. */
+  /* Body 2 moved back along the line by half of segment 2's length: that
+   * segment is slack, its blocks vanish, and the differences agree (zero). */
   tb_system *sys = three_body_system(80.0);
-  double y[24], J[24 * 24];
+  const int n = tb_system_state_size(sys);
+  double y[24], J[24 * 24], e[3];
+  line_direction(attitude_theta, attitude_phi, e);
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
-  perturb(y, 3);
-  for (int j = 0; j < 3; j++) y[18 + j] = y[12 + j] + 0.5 * (y[18 + j] - y[12 + j]); /* 300 m < 600 m */
-  compare_columns(sys, y, 1000.0, "slack segment");
+  perturb(sys, y, e);
+  const double half = 0.5 * tb_system_equilibrium_length(sys, 1);
+  for (int j = 0; j < 3; j++) y[body_base(sys, 2) + j] -= half * e[j]; /* ~300 m < 600 m */
+  compare_columns(sys, 0.0, y, 1000.0, "slack segment");
   assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
-  /* rows of body 2's acceleration (21..23) against body 1's offset/velocity (12..17) */
-  for (int i = 21; i < 24; i++)
-    for (int j = 12; j < 18; j++) cr_assert(J[i * 24 + j] == 0, "J[%d][%d] = %g across a slack segment", i, j, J[i * 24 + j]);
+  /* body 2's acceleration against body 1's position and velocity */
+  const int a = body_base(sys, 2), b = body_base(sys, 1);
+  for (int i = a + 3; i < a + 6; i++)
+    for (int j = b; j < b + 6; j++) cr_assert(J[i * n + j] == 0, "J[%d][%d] = %g across a slack segment", i, j, J[i * n + j]);
   tb_system_free(sys);
 }
 
 Test(jacobian, two_bodies_point_mass_equatorial)
 {
-  /* The simplest system, spherical gravity: also a check of the
-   * reference-particle blocks (R' = V, V' = g(R)). */
+  /* The simplest system, spherical gravity, no tilt. */
   tb_system *sys = tb_system_create();
   cr_assert_eq(tb_system_add_body(sys, "a", 1000.0), 0);
   cr_assert_eq(tb_system_add_body(sys, "b", 250.0), 1);
   cr_assert_eq(tb_system_add_segment(sys, "t", 0, 2000.0, 3e5, 1e4), 0);
+  const int n = tb_system_state_size(sys);
   double y[18], J[18 * 18];
+  const double e[3] = {1, 0, 0};
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
-  perturb(y, 2);
-  compare_columns(sys, y, 2000.0, "2 bodies, point mass");
+  perturb(sys, y, e);
+  assert_taut(sys, y, e);
+  compare_columns(sys, 0.0, y, 2000.0, "2 bodies, point mass");
   assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
-  /* dR'/dV = I exactly, dR'/dR = 0 */
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 6; j++) cr_assert(J[i * 18 + j] == (j == i + 3 ? 1.0 : 0.0));
-  /* dd'/dv = I exactly for each body */
+  /* position' = velocity: an exact identity block per body, nothing else in
+   * those rows */
   for (int b = 0; b < 2; b++)
-    for (int i = 0; i < 3; i++) cr_assert(J[(6 + 6 * b + i) * 18 + 6 + 6 * b + 3 + i] == 1.0);
+    for (int i = 0; i < 3; i++) {
+      const int row = body_base(sys, b) + i;
+      for (int j = 0; j < n; j++)
+        cr_assert(J[row * n + j] == (j == row + 3 ? 1.0 : 0.0), "J[%d][%d] = %g", row, j, J[row * n + j]);
+    }
   tb_system_free(sys);
 }

@@ -1,0 +1,152 @@
+# RunCli.cmake - runs the tetherbench command once and checks what it did.
+# Used as `cmake -D... -P RunCli.cmake` by the cli_* tests (tests/cli/CMakeLists.txt).
+#
+#   EXE           the tetherbench executable
+#   WORKDIR       working directory, emptied first (fresh per test)
+#   CWD           run in this directory instead, as it is (read-only use)
+#   PRE           arguments of a preparatory run that must exit 0
+#   ARGS          arguments of the run under test
+#                 (arguments are separated by "|"; none contains one)
+#   RC            expected exit status
+#   STDERR        exact expected stderr, "\n" written as the two characters
+#                 backslash n; a final newline is implied. EMPTY: no output.
+#   STDOUT        the same for stdout
+#   STDERR_REGEX  regular expression stderr must match (CMake syntax)
+#   STDOUT_REGEX  regular expression stdout must match
+#   JSON_EQ       "path=value|...": stdout is JSON whose value at the dotted
+#                 path (array indices as numbers) is exactly value
+#   JSON_LENGTH   "path=N|...": the array at path has N elements
+#   FILE          a file the run must leave, relative to the working directory
+#   FILE_REGEX    regular expression FILE's contents must match
+#   NO_FILE       a file the run must not leave
+cmake_minimum_required(VERSION 3.25)
+
+function(fail what)
+  message(FATAL_ERROR "tetherbench ${ARGS_TEXT}: ${what}")
+endfunction()
+
+function(expand_text var text)
+  if(text STREQUAL "EMPTY")
+    set(${var} "" PARENT_SCOPE)
+  else()
+    string(REPLACE "\\n" "\n" t "${text}")
+    set(${var} "${t}\n" PARENT_SCOPE)
+  endif()
+endfunction()
+
+function(split var text)
+  if(text STREQUAL "")
+    set(${var} "" PARENT_SCOPE)
+  else()
+    string(REPLACE "|" ";" l "${text}")
+    set(${var} "${l}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+string(REPLACE "|" " " ARGS_TEXT "${ARGS}")
+if(CWD)
+  set(dir "${CWD}")
+else()
+  set(dir "${WORKDIR}")
+  file(REMOVE_RECURSE "${dir}")
+  file(MAKE_DIRECTORY "${dir}")
+endif()
+
+if(PRE)
+  split(pre "${PRE}")
+  execute_process(COMMAND "${EXE}" ${pre} WORKING_DIRECTORY "${dir}" RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    string(REPLACE "|" " " t "${PRE}")
+    message(FATAL_ERROR "preparatory run 'tetherbench ${t}' exited ${rc}:\n${err}")
+  endif()
+endif()
+
+split(args "${ARGS}")
+execute_process(COMMAND "${EXE}" ${args} WORKING_DIRECTORY "${dir}" RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+
+if(NOT "${rc}" STREQUAL "${RC}")
+  fail("exit status ${rc}, expected ${RC}\n--- stderr:\n${err}--- stdout:\n${out}")
+endif()
+if(DEFINED STDERR AND NOT STDERR STREQUAL "")
+  expand_text(expected "${STDERR}")
+  if(NOT err STREQUAL expected)
+    fail("stderr\n[${err}]\nexpected\n[${expected}]")
+  endif()
+endif()
+if(DEFINED STDOUT AND NOT STDOUT STREQUAL "")
+  expand_text(expected "${STDOUT}")
+  if(NOT out STREQUAL expected)
+    fail("stdout\n[${out}]\nexpected\n[${expected}]")
+  endif()
+endif()
+if(STDERR_REGEX AND NOT err MATCHES "${STDERR_REGEX}")
+  fail("stderr\n[${err}]\ndoes not match\n[${STDERR_REGEX}]")
+endif()
+if(STDOUT_REGEX AND NOT out MATCHES "${STDOUT_REGEX}")
+  fail("stdout\n[${out}]\ndoes not match\n[${STDOUT_REGEX}]")
+endif()
+
+function(json_path var path)
+  string(REPLACE "." ";" keys "${path}")
+  string(JSON v ERROR_VARIABLE e GET "${out}" ${keys})
+  if(e)
+    fail("JSON: ${path}: ${e}\n${out}")
+  endif()
+  set(${var} "${v}" PARENT_SCOPE)
+endfunction()
+
+if(JSON_EQ)
+  split(pairs "${JSON_EQ}")
+  foreach(pair IN LISTS pairs)
+    string(FIND "${pair}" "=" eq)
+    string(SUBSTRING "${pair}" 0 ${eq} path)
+    math(EXPR from "${eq} + 1")
+    string(SUBSTRING "${pair}" ${from} -1 value)
+    json_path(got "${path}")
+    if(NOT got STREQUAL value)
+      fail("JSON: ${path} = '${got}', expected '${value}'")
+    endif()
+  endforeach()
+endif()
+if(JSON_LENGTH)
+  split(pairs "${JSON_LENGTH}")
+  foreach(pair IN LISTS pairs)
+    string(FIND "${pair}" "=" eq)
+    string(SUBSTRING "${pair}" 0 ${eq} path)
+    math(EXPR from "${eq} + 1")
+    string(SUBSTRING "${pair}" ${from} -1 value)
+    string(REPLACE "." ";" keys "${path}")
+    string(JSON n ERROR_VARIABLE e LENGTH "${out}" ${keys})
+    if(e)
+      fail("JSON: ${path}: ${e}\n${out}")
+    endif()
+    if(NOT n EQUAL value)
+      fail("JSON: ${path} has ${n} elements, expected ${value}")
+    endif()
+  endforeach()
+endif()
+if(FILE)
+  if(NOT EXISTS "${dir}/${FILE}")
+    fail("${FILE} was not written")
+  endif()
+  if(FILE_REGEX)
+    file(READ "${dir}/${FILE}" content)
+    if(NOT content MATCHES "${FILE_REGEX}")
+      fail("${FILE} does not match [${FILE_REGEX}]")
+    endif()
+  endif()
+endif()
+if(NO_FILE AND EXISTS "${dir}/${NO_FILE}")
+  fail("${NO_FILE} must not exist")
+endif()
+if(NOT CWD)
+  # nothing but the expected files: no temporary left behind
+  file(GLOB left RELATIVE "${dir}" "${dir}/*")
+  foreach(f IN LISTS left)
+    if(f MATCHES "tmp")
+      fail("temporary file ${f} left behind")
+    endif()
+  endforeach()
+endif()

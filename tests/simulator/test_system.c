@@ -1,0 +1,489 @@
+/*
+ * test_system.c - the system builder: its errors, the relative equilibrium
+ * (stretched lengths and orbit rate) against the exact balance of forces and
+ * against the analytic library's first-order solution.
+ */
+#include "sim_test.h"
+
+#include <unistd.h>
+
+#include "tb_analytic.h"
+#include "tb_compare.h"
+
+/* ---- API errors ---- */
+
+#define assert_error(sys, call, status, message)                                                 \
+  do {                                                                                            \
+    const int s_ = (call);                                                                        \
+    cr_assert_eq(s_, (status), "%s returned %d, expected %d", #call, s_, (status));               \
+    cr_assert_str_eq(tb_system_error(sys), (message), "%s: message", #call);                     \
+  } while (0)
+
+Test(system_api, duplicate_names)
+{
+  tb_system *sys = tb_system_create();
+  cr_assert_eq(tb_system_add_body(sys, "a", 10.0), 0);
+  assert_error(sys, tb_system_add_body(sys, "a", 20.0), TB_SIM_EINVAL, "a: duplicate body name");
+  cr_assert_eq(tb_system_body_count(sys), 1, "a rejected body must not be added");
+  cr_assert_eq(tb_system_add_body(sys, "b", 20.0), 1);
+  cr_assert_eq(tb_system_add_body(sys, "c", 20.0), 2);
+  cr_assert_eq(tb_system_add_segment(sys, "s", 0, 100.0, 1e4, 0.0), 0);
+  assert_error(sys, tb_system_add_segment(sys, "s", 1, 100.0, 1e4, 0.0), TB_SIM_EINVAL, "s: duplicate segment name");
+  cr_assert_eq(tb_system_segment_count(sys), 1);
+  tb_system_free(sys);
+}
+
+Test(system_api, bad_masses)
+{
+  tb_system *sys = tb_system_create();
+  assert_error(sys, tb_system_add_body(sys, "zero", 0.0), TB_SIM_EINVAL, "zero: mass must be positive");
+  assert_error(sys, tb_system_add_body(sys, "neg", -5.0), TB_SIM_EINVAL, "neg: mass must be positive");
+  assert_error(sys, tb_system_add_body(sys, "nan", NAN), TB_SIM_EINVAL, "nan: mass must be positive");
+  assert_error(sys, tb_system_add_body(sys, "-inf", -INFINITY), TB_SIM_EINVAL, "-inf: mass must be positive");
+  cr_assert_eq(tb_system_body_count(sys), 0);
+  cr_assert_eq(tb_system_add_body(sys, "inf", INFINITY), 0, "an infinite mass is allowed");
+  tb_system_free(sys);
+}
+
+Test(system_api, bad_names)
+{
+  tb_system *sys = tb_system_create();
+  const char *msg = "body: name must be letters, digits, '_', '-' or '.'";
+  assert_error(sys, tb_system_add_body(sys, "", 1.0), TB_SIM_EINVAL, msg);
+  assert_error(sys, tb_system_add_body(sys, "two words", 1.0), TB_SIM_EINVAL, msg);
+  assert_error(sys, tb_system_add_body(sys, "a,b", 1.0), TB_SIM_EINVAL, msg); /* would break the CSV header */
+  assert_error(sys, tb_system_add_body(sys, NULL, 1.0), TB_SIM_EINVAL, msg);
+  cr_assert_eq(tb_system_add_body(sys, "Ok_1-2.x", 1.0), 0);
+  cr_assert_eq(tb_system_add_body(sys, "b", 1.0), 1);
+  assert_error(sys, tb_system_add_segment(sys, "t t", 0, 1.0, 1.0, 0.0), TB_SIM_EINVAL,
+               "segment: name must be letters, digits, '_', '-' or '.'");
+  tb_system_free(sys);
+}
+
+Test(system_api, segment_needs_consecutive_existing_bodies)
+{
+  tb_system *sys = tb_system_create();
+  tb_system_add_body(sys, "a", 1.0);
+  tb_system_add_body(sys, "b", 1.0);
+  tb_system_add_body(sys, "c", 1.0);
+  /* a segment joins `lower` and `lower + 1`: lower = 2 would need body 3 */
+  assert_error(sys, tb_system_add_segment(sys, "s", 2, 100.0, 1e4, 0.0), TB_SIM_EINVAL, "s: needs bodies 2 and 3 to exist");
+  assert_error(sys, tb_system_add_segment(sys, "s", -1, 100.0, 1e4, 0.0), TB_SIM_EINVAL, "s: needs bodies -1 and 0 to exist");
+  cr_assert_eq(tb_system_add_segment(sys, "s1", 0, 100.0, 1e4, 0.0), 0);
+  /* two segments on the same pair */
+  assert_error(sys, tb_system_add_segment(sys, "s2", 0, 100.0, 1e4, 0.0), TB_SIM_EINVAL,
+               "s2: bodies a and b are already joined");
+  /* a pair without a segment: prepare refuses the chain */
+  assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL,
+               "every pair of consecutive bodies needs one segment (3 bodies, 1 segments)");
+  cr_assert(isnan(tb_system_orbit_rate(sys)), "no orbit rate before a successful prepare");
+  cr_assert_eq(tb_system_add_segment(sys, "s2", 1, 100.0, 1e4, 0.0), 1);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  tb_system_free(sys);
+}
+
+Test(system_api, bad_segment_parameters)
+{
+  tb_system *sys = tb_system_create();
+  tb_system_add_body(sys, "a", 1.0);
+  tb_system_add_body(sys, "b", 1.0);
+  assert_error(sys, tb_system_add_segment(sys, "s", 0, 0.0, 1e4, 0.0), TB_SIM_EINVAL, "s: length must be positive");
+  assert_error(sys, tb_system_add_segment(sys, "s", 0, INFINITY, 1e4, 0.0), TB_SIM_EINVAL, "s: length must be positive");
+  assert_error(sys, tb_system_add_segment(sys, "s", 0, 10.0, -1.0, 0.0), TB_SIM_EINVAL, "s: EA must be positive and finite");
+  assert_error(sys, tb_system_add_segment(sys, "s", 0, 10.0, INFINITY, 0.0), TB_SIM_EINVAL, "s: EA must be positive and finite");
+  assert_error(sys, tb_system_add_segment(sys, "s", 0, 10.0, 1e4, -1.0), TB_SIM_EINVAL, "s: damping must be >= 0");
+  assert_error(sys, tb_system_add_segment(sys, "s", 0, 10.0, 1e4, NAN), TB_SIM_EINVAL, "s: damping must be >= 0");
+  cr_assert_eq(tb_system_segment_count(sys), 0);
+  tb_system_free(sys);
+}
+
+Test(system_api, infinite_masses)
+{
+  tb_system *sys = tb_system_create();
+  tb_system_add_body(sys, "a", INFINITY);
+  tb_system_add_body(sys, "b", INFINITY);
+  tb_system_add_segment(sys, "s", 0, 100.0, 1e4, 0.0);
+  assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "at most one body may have infinite mass");
+  tb_system_free(sys);
+
+  sys = tb_system_create();
+  tb_system_add_body(sys, "a", 10.0);
+  tb_system_add_body(sys, "mid", INFINITY);
+  tb_system_add_body(sys, "c", 10.0);
+  tb_system_add_segment(sys, "s", 0, 100.0, 1e4, 0.0);
+  tb_system_add_segment(sys, "t", 1, 100.0, 1e4, 0.0);
+  assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "mid: only an end body may have infinite mass");
+  /* the failed prepare leaves nothing half-built */
+  cr_assert(isnan(tb_system_orbit_rate(sys)));
+  cr_assert(isnan(tb_system_equilibrium_length(sys, 0)));
+  double y[24];
+  assert_error(sys, tb_system_initial_state(sys, y), TB_SIM_EINVAL, "mid: only an end body may have infinite mass");
+  tb_system_free(sys);
+}
+
+Test(system_api, too_few_bodies)
+{
+  tb_system *sys = tb_system_create();
+  assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "the system needs at least two bodies");
+  tb_system_add_body(sys, "a", 1.0);
+  assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "the system needs at least two bodies");
+  tb_system_free(sys);
+}
+
+Test(system_api, bad_orbit_gravity_attitude)
+{
+  tb_system *sys = tb_system_create();
+  tb_orbit o = {T_RE - 1.0, 0, 0};
+  assert_error(sys, tb_system_set_orbit(sys, &o), TB_SIM_EINVAL,
+               "orbit: radius 6.37814e+06 m is not above the planet's surface");
+  o = (tb_orbit){T_R300, 1.0, 0};
+  assert_error(sys, tb_system_set_orbit(sys, &o), TB_SIM_EINVAL, "orbit: eccentricity must be in [0, 1)");
+  o = (tb_orbit){T_R300, -0.1, 0};
+  assert_error(sys, tb_system_set_orbit(sys, &o), TB_SIM_EINVAL, "orbit: eccentricity must be in [0, 1)");
+  o = (tb_orbit){T_R300, 0, NAN};
+  assert_error(sys, tb_system_set_orbit(sys, &o), TB_SIM_EINVAL, "orbit: inclination must be finite");
+  tb_gravity g = {0, T_RE, 0, 0, 0};
+  assert_error(sys, tb_system_set_gravity(sys, &g), TB_SIM_EINVAL, "gravity: mu must be positive");
+  g = (tb_gravity){T_MU, -1, 0, 0, 0};
+  assert_error(sys, tb_system_set_gravity(sys, &g), TB_SIM_EINVAL, "gravity: Re must be positive");
+  g = (tb_gravity){T_MU, T_RE, NAN, 0, 0};
+  assert_error(sys, tb_system_set_gravity(sys, &g), TB_SIM_EINVAL, "gravity: J2, J3, J4 must be finite");
+  tb_attitude a = {.phi = M_PI / 2};
+  assert_error(sys, tb_system_set_attitude(sys, &a), TB_SIM_EINVAL, "initial: |phi| must be below 90 deg");
+  a = (tb_attitude){.theta = INFINITY};
+  assert_error(sys, tb_system_set_attitude(sys, &a), TB_SIM_EINVAL, "initial: angles, rates and stretch must be finite");
+  a = (tb_attitude){.stretch = NAN};
+  assert_error(sys, tb_system_set_attitude(sys, &a), TB_SIM_EINVAL, "initial: angles, rates and stretch must be finite");
+  char longid[200];
+  memset(longid, 'x', sizeof longid - 1);
+  longid[sizeof longid - 1] = 0;
+  assert_error(sys, tb_system_set_id(sys, longid), TB_SIM_EINVAL, "id: missing or too long");
+  assert_sim(sys, tb_system_set_id(sys, "ok"), TB_SIM_OK);
+  tb_system_free(sys);
+}
+
+Test(system_api, no_equilibrium)
+{
+  /* A tether far too soft for the tidal pull: K = EA/(l0 m_r n^2) = 0.75 < 3. */
+  tb_system *sys = tb_system_create();
+  tb_system_add_body(sys, "a", 1000.0);
+  tb_system_add_body(sys, "b", 1000.0);
+  tb_system_add_segment(sys, "soft", 0, 1000.0, 1000.0 * 500.0 * 1.34e-6 * 0.75, 0.0);
+  const int s = tb_system_prepare(sys);
+  cr_assert_eq(s, TB_SIM_EEQUILIBRIUM, "prepare returned %d (%s)", s, tb_system_error(sys));
+  cr_assert_gt(strlen(tb_system_error(sys)), 0);
+  cr_assert(!strncmp(tb_system_error(sys), "equilibrium: ", 13), "message '%s'", tb_system_error(sys));
+  tb_system_free(sys);
+
+  /* Spun backwards at -n while tilted 60 deg: the along-line force is
+   * n^2 (3 cos^2 60 - 1) = -0.25 n^2 per unit length, compression. */
+  sys = tb_system_create();
+  tb_system_add_body(sys, "a", 1000.0);
+  tb_system_add_body(sys, "b", 1000.0);
+  tb_system_add_segment(sys, "t", 0, 1000.0, 1e6, 0.0);
+  const tb_attitude at = {.theta = M_PI / 3, .theta_rate = -tb_orbit_rate(T_MU, T_R300)};
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  assert_error(sys, tb_system_prepare(sys), TB_SIM_EEQUILIBRIUM, "equilibrium: segment t would be compressed on the vertical");
+  tb_system_free(sys);
+}
+
+Test(system_api, integrator_names)
+{
+  cr_assert_eq(tb_integrator_parse("bdf"), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_integrator_parse("adams"), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(tb_integrator_parse("erk"), TB_INTEGRATOR_ERK);
+  cr_assert_eq(tb_integrator_parse("BDF"), -1);
+  cr_assert_eq(tb_integrator_parse("rk4"), -1);
+  cr_assert_eq(tb_integrator_parse(""), -1);
+  cr_assert_str_eq(tb_integrator_name(TB_INTEGRATOR_BDF), "bdf");
+  cr_assert_str_eq(tb_integrator_name(TB_INTEGRATOR_ADAMS), "adams");
+  cr_assert_str_eq(tb_integrator_name(TB_INTEGRATOR_ERK), "erk");
+  cr_assert_str_eq(tb_integrator_name((tb_integrator)7), "unknown");
+}
+
+Test(system_api, counts_and_state_size)
+{
+  tb_system *sys = tb_system_create();
+  cr_assert_eq(tb_system_body_count(sys), 0);
+  for (int i = 0; i < 5; i++) {
+    char name[8];
+    snprintf(name, sizeof name, "b%d", i);
+    cr_assert_eq(tb_system_add_body(sys, name, 10.0 + i), i);
+  }
+  for (int k = 0; k < 4; k++) {
+    char name[8];
+    snprintf(name, sizeof name, "s%d", k);
+    cr_assert_eq(tb_system_add_segment(sys, name, k, 50.0, 1e4, 1.0), k);
+  }
+  cr_assert_eq(tb_system_body_count(sys), 5);
+  cr_assert_eq(tb_system_segment_count(sys), 4);
+  /* 6 numbers per body, plus 6 for a reference particle if the
+   * formulation has one */
+  const int n = tb_system_state_size(sys);
+  cr_assert(n == 30 || n == 36, "state size %d for 5 bodies", n);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  cr_assert(isnan(tb_system_equilibrium_length(sys, 4)), "segment 4 does not exist");
+  cr_assert(isnan(tb_system_equilibrium_length(sys, -1)));
+  for (int k = 0; k < 4; k++) cr_assert_gt(tb_system_equilibrium_length(sys, k), 50.0, "segment %d stretched", k);
+  tb_system_free(sys);
+}
+
+/* ---- relative equilibrium ---- */
+
+typedef struct {
+  double m1, m2, l0, EA;
+} dumbbell_case;
+
+static tb_system *dumbbell(const dumbbell_case *d, double inclination)
+{
+  tb_system *sys = tb_system_create();
+  const tb_orbit o = {T_R300, 0, inclination};
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "lower", d->m1), 0);
+  cr_assert_eq(tb_system_add_body(sys, "upper", d->m2), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "tether", 0, d->l0, d->EA, 0.0), 0);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  return sys;
+}
+
+/* The 1 km and 20 km systems of the built-in cases, and an equal-mass 20 km one. */
+static const dumbbell_case cases[] = {
+  {1e5, 500.0, 1000.0, 2e4},
+  {1e5, 500.0, 20e3, 6e4},
+  {1000.0, 1000.0, 20e3, 6e4},
+};
+
+/* Tension of the upper and lower body's balance on circular orbits of rate n
+ * at R + x_i, x_1 = -m2 l / M, x_2 = m1 l / M (CM at R), in long double:
+ *   T = m2 [n^2 (R + x2) - mu/(R + x2)^2] = m1 [mu/(R + x1)^2 - n^2 (R + x1)]. */
+static void balance_tensions(const dumbbell_case *d, double R, double n, double l, long double *Tu,
+                             long double *Tl)
+{
+  typedef long double ld;
+  const ld M = (ld)d->m1 + d->m2, x1 = -(ld)d->m2 * l / M, x2 = (ld)d->m1 * l / M, n2 = (ld)n * n;
+  const ld r1 = R + x1, r2 = R + x2;
+  *Tu = d->m2 * (n2 * r2 - T_MU / (r2 * r2));
+  *Tl = d->m1 * (T_MU / (r1 * r1) - n2 * r1);
+}
+
+Test(equilibrium, tension_balances_gravity_and_stretch)
+{
+  for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+    const dumbbell_case *d = &cases[c];
+    tb_system *sys = dumbbell(d, 28.5 * M_PI / 180);
+    const double l = tb_system_equilibrium_length(sys, 0), n = tb_system_orbit_rate(sys);
+    long double Tu, Tl;
+    balance_tensions(d, T_R300, n, l, &Tu, &Tl);
+    const double T_el = d->EA * (l - d->l0) / d->l0;
+    /* n and l are doubles good to a few ulp: n^2 R (~9 m/s^2) against the
+     * tidal T/m (1e-1 to 4e-4 m/s^2) amplifies their rounding by n^2 R m / T,
+     * up to 2e4 for the heavy body. 64 eps of n^2 R relative to T/m of the
+     * heavier body; plus the stretch's own rounding, ulp(l) / (l - l0). */
+    const double amp = n * n * T_R300 * fmax(d->m1, d->m2) / (double)Tu;
+    const double tol = 64 * DBL_EPSILON * amp + 8 * DBL_EPSILON * l / (l - d->l0);
+    cr_log_info("case %zu: l = %.12f m, T = %.12g N, tol %.2e", c, l, T_el, tol);
+    cr_assert(fabsl(Tu - Tl) <= tol * fabsl(Tu), "case %zu: upper body needs T = %.15Lg N, lower %.15Lg N (rel %.3Lg > %.3g)",
+              c, Tu, Tl, fabsl(Tu - Tl) / Tu, tol);
+    cr_assert(fabsl(T_el - Tu) <= tol * fabsl(Tu), "case %zu: EA strain = %.15g N, balance %.15Lg N (rel %.3Lg > %.3g)", c,
+              T_el, Tu, fabsl(T_el - Tu) / Tu, tol);
+    tb_system_free(sys);
+  }
+}
+
+Test(equilibrium, stretch_and_rate_match_analytic_dumbbell)
+{
+  for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+    const dumbbell_case *d = &cases[c];
+    tb_system *sys = dumbbell(d, 28.5 * M_PI / 180);
+    const double l = tb_system_equilibrium_length(sys, 0), n = tb_system_orbit_rate(sys);
+    const tb_dumbbell db = {T_MU, T_R300, 0.0, T_RE, d->m1, d->m2, d->EA, d->l0};
+    tb_dumbbell_modes m;
+    cr_assert_eq(tb_dumbbell_solve(&db, &m), TB_ANALYTIC_OK);
+    const double LR = d->l0 / T_R300;
+    /* The analytic solution keeps the first-order finite-length term
+     * (1 - delta L/R); the next terms of the exact balance, relative to the
+     * leading 3 x2 n^2, are [4 x2^2 - 4 <x^3>/x2 + 3 <x^2>]/(3 R^2) <= 4/3 (L/R)^2:
+     * bound 2 (L/R)^2 (4.5e-8 for 1 km, 1.8e-5 for 20 km). */
+    const double s_sim = l - d->l0, s_an = m.stretched_length - d->l0;
+    cr_log_info("case %zu: stretch %.12g m vs analytic %.12g m: rel %.3e, (L/R)^2 = %.3e", c, s_sim, s_an,
+                fabs(s_sim - s_an) / s_an, LR * LR);
+    assert_rel(s_sim, s_an, 2 * LR * LR);
+    /* and the first-order term is really there: for unequal masses the
+     * difference from the zeroth-order stretch (no delta L/R) is resolved */
+    const double delta = (d->m1 - d->m2) / (d->m1 + d->m2);
+    if (delta != 0)
+      cr_assert(fabs(s_sim - s_an) < 0.1 * fabs(delta * LR * s_an), "case %zu: the delta L/R term is not resolved", c);
+
+    /* Rate: n^2 = n0^2 (1 + 3<xi^2> - 4<xi^3> + O(xi^4)), xi = x/R, so
+     * n/n0 - 1 = 1.5<xi^2> - 2<xi^3> + O(xi^4): O((L/R)^2), given exactly
+     * here to third order; the rest is ~ 3 (L/R)^4 < 1e-18 plus the
+     * rounding of n (4 eps). */
+    const double n0 = tb_orbit_rate(T_MU, T_R300);
+    const double M = d->m1 + d->m2, x1 = -d->m2 * l / M / T_R300, x2 = d->m1 * l / M / T_R300;
+    const double m2x = (d->m1 * x1 * x1 + d->m2 * x2 * x2) / M, m3x = (d->m1 * x1 * x1 * x1 + d->m2 * x2 * x2 * x2) / M;
+    assert_le("|n/n0 - 1| / (L/R)^2", fabs(n / n0 - 1) / (LR * LR), 2.0);
+    const double pred = 1.5 * m2x - 2 * m3x;
+    cr_assert(fabs((n / n0 - 1) - pred) <= 3 * LR * LR * LR * LR + 4 * DBL_EPSILON,
+              "case %zu: n/n0 - 1 = %.6e, predicted %.6e", c, n / n0 - 1, pred);
+    tb_system_free(sys);
+  }
+}
+
+Test(equilibrium, infinite_lower_mass)
+{
+  /* The infinite mass is the CM and moves on its own circular orbit: the
+   * rate is exactly sqrt(mu/R^3) (a few ulp), and the upper body's balance
+   * gives the tension. */
+  tb_system *sys = tb_system_create();
+  tb_system_add_body(sys, "station", INFINITY);
+  tb_system_add_body(sys, "tip", 500.0);
+  tb_system_add_segment(sys, "tether", 0, 5000.0, 3e4, 0.0);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  const double n = tb_system_orbit_rate(sys), n0 = tb_orbit_rate(T_MU, T_R300);
+  /* g0/R and sqrt: 4 ulp */
+  assert_rel(n, n0, 4 * DBL_EPSILON);
+  const double l = tb_system_equilibrium_length(sys, 0);
+  const long double r = (long double)T_R300 + l;
+  const long double T = 500.0L * ((long double)n * n * r - T_MU / (r * r));
+  /* as above: n^2 R / (T/m) amplification of n's rounding, plus ulp(l)/stretch */
+  const double tol = 64 * DBL_EPSILON * n * n * T_R300 / ((double)T / 500.0) + 8 * DBL_EPSILON * l / (l - 5000.0);
+  assert_rel(3e4 * (l - 5000.0) / 5000.0, (double)T, tol);
+  tb_system_free(sys);
+}
+
+/* The first output row (t = 0) of a run: the initial state as the uniform
+ * CSV describes it, whatever the state's internal layout. */
+static tb_table *first_rows(tb_system *sys)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[600];
+  scratch_path(&s, "start.csv", path, sizeof path);
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 1.0, 1.0};
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
+  char err[512];
+  tb_table *t = tb_table_read(path, err, sizeof err);
+  cr_assert_not_null(t, "%s", err);
+  cr_assert_eq(tb_table_rows(t), 2);
+  unlink(path);
+  rmdir(s.dir);
+  return t;
+}
+
+static double col0(const tb_table *t, const char *name)
+{
+  const double *c = tb_table_column(t, name);
+  cr_assert_not_null(c, "column %s", name);
+  return c[0];
+}
+
+Test(equilibrium, tilted_start_scales_stretch)
+{
+  /* Tilted 60 deg in plane, at rest in the orbital frame: the along-line
+   * force per unit length of the rigid line is 3 n^2 cos^2(theta), a quarter
+   * of the vertical's, so the quasi-static stretch is a quarter (times the
+   * ratio of the stretched lengths, since the force grows with length).
+   * What remains is second order: strain x L/R ~ 1e-8; bound 1e-7. */
+  const dumbbell_case *d = &cases[0];
+  tb_system *v = dumbbell(d, 0.3);
+  tb_system *t = tb_system_create();
+  const tb_orbit o = {T_R300, 0, 0.3};
+  const tb_attitude at = {.theta = M_PI / 3};
+  tb_system_set_orbit(t, &o);
+  tb_system_set_attitude(t, &at);
+  tb_system_add_body(t, "lower", d->m1);
+  tb_system_add_body(t, "upper", d->m2);
+  tb_system_add_segment(t, "tether", 0, d->l0, d->EA, 0.0);
+  assert_sim(t, tb_system_prepare(t), TB_SIM_OK);
+  const double lv = tb_system_equilibrium_length(v, 0), lt = tb_system_equilibrium_length(t, 0);
+  assert_rel((lt - d->l0) / (lv - d->l0), 0.25 * lt / lv, 1e-7);
+  /* the start lays the line at 60 deg in the orbital frame, at its stretched
+   * length, CM at the origin */
+  tb_table *tab = first_rows(t);
+  /* angles and lengths from km-sized coordinates: a few ulp */
+  assert_rel(col0(tab, "line.theta"), M_PI / 3, 8 * DBL_EPSILON);
+  cr_assert(fabs(col0(tab, "line.phi")) <= 8 * DBL_EPSILON, "phi = %g", col0(tab, "line.phi"));
+  assert_rel(col0(tab, "tether.length"), lt, 8 * DBL_EPSILON);
+  const double x2 = d->m1 * lt / (d->m1 + d->m2);
+  assert_rel(col0(tab, "upper.x"), x2 * cos(M_PI / 3), 16 * DBL_EPSILON);
+  assert_rel(col0(tab, "upper.y"), x2 * sin(M_PI / 3), 16 * DBL_EPSILON);
+  cr_assert(fabs(col0(tab, "upper.z")) <= 8 * DBL_EPSILON * lt);
+  /* the tension is the quasi-static one of the tilted line */
+  assert_rel(col0(tab, "tether.tension"), d->EA * (lt - d->l0) / d->l0, 1e-11);
+  tb_table_free(tab);
+  tb_system_free(v);
+  tb_system_free(t);
+}
+
+Test(equilibrium, initial_state_is_circular_orbit)
+{
+  /* The start as written to the CSV: CM at the ascending node on the
+   * inertial x axis, moving at n R along (0, cos i, sin i); the bodies on the
+   * local vertical at x1 = -m2 l / M and x2 = m1 l / M, with the inertial
+   * velocity offsets of the frame's rotation, n x along-track. */
+  const dumbbell_case *d = &cases[1];
+  const double inc = 28.5 * M_PI / 180;
+  tb_system *sys = dumbbell(d, inc);
+  const double n = tb_system_orbit_rate(sys), V = n * T_R300, l = tb_system_equilibrium_length(sys, 0);
+  tb_table *t = first_rows(sys);
+  cr_assert_eq(tb_table_column(t, "t")[0], 0.0);
+  /* CM from the mass-weighted offsets: rounding of 20 km offsets, 4 ulp of l */
+  cr_assert(fabs(col0(t, "cm.rx") - T_R300) <= 4 * DBL_EPSILON * l, "cm.rx = %.17g", col0(t, "cm.rx"));
+  cr_assert(fabs(col0(t, "cm.ry")) <= 4 * DBL_EPSILON * l && fabs(col0(t, "cm.rz")) <= 4 * DBL_EPSILON * l);
+  /* velocities: products and rotations of correctly rounded values, 8 ulp */
+  cr_assert(fabs(col0(t, "cm.vx")) <= 8 * DBL_EPSILON * V, "cm.vx = %g", col0(t, "cm.vx"));
+  assert_rel(col0(t, "cm.vy"), V * cos(inc), 8 * DBL_EPSILON);
+  assert_rel(col0(t, "cm.vz"), V * sin(inc), 8 * DBL_EPSILON);
+  const double M = d->m1 + d->m2, x1 = -d->m2 * l / M, x2 = d->m1 * l / M;
+  /* offsets from the CM: a few roundings of l */
+  cr_assert(fabs(col0(t, "lower.x") - x1) <= 8 * DBL_EPSILON * l, "lower.x = %.17g, expected %.17g", col0(t, "lower.x"), x1);
+  cr_assert(fabs(col0(t, "upper.x") - x2) <= 8 * DBL_EPSILON * l, "upper.x = %.17g, expected %.17g", col0(t, "upper.x"), x2);
+  const char *zero[] = {"lower.y", "lower.z", "upper.y", "upper.z"};
+  for (int i = 0; i < 4; i++) cr_assert(fabs(col0(t, zero[i])) <= 8 * DBL_EPSILON * l, "%s = %g", zero[i], col0(t, zero[i]));
+  cr_assert(fabs(col0(t, "upper.vy") - n * x2) <= 8 * DBL_EPSILON * n * l, "upper.vy = %.17g, expected %.17g",
+            col0(t, "upper.vy"), n * x2);
+  cr_assert(fabs(col0(t, "lower.vy") - n * x1) <= 8 * DBL_EPSILON * n * l);
+  const char *still[] = {"lower.vx", "lower.vz", "upper.vx", "upper.vz"};
+  for (int i = 0; i < 4; i++)
+    cr_assert(fabs(col0(t, still[i])) <= 8 * DBL_EPSILON * n * l, "%s = %g", still[i], col0(t, still[i]));
+  assert_rel(col0(t, "tether.length"), l, 8 * DBL_EPSILON);
+  tb_table_free(t);
+  tb_system_free(sys);
+}
+
+Test(equilibrium, ringing_stretch_start)
+{
+  /* initial.stretch adds that much end-to-end length, shared by the
+   * segments in proportion to their length, about the CM. */
+  tb_system *sys = tb_system_create();
+  const tb_attitude at = {.stretch = 0.5};
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  tb_system_add_body(sys, "a", 300.0);
+  tb_system_add_body(sys, "b", 100.0);
+  tb_system_add_body(sys, "c", 200.0);
+  tb_system_add_segment(sys, "s1", 0, 400.0, 1e5, 0.0);
+  tb_system_add_segment(sys, "s2", 1, 600.0, 1e5, 0.0);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  const double l1 = tb_system_equilibrium_length(sys, 0), l2 = tb_system_equilibrium_length(sys, 1);
+  const double L = l1 + l2, ring = 1 + 0.5 / L;
+  tb_table *t = first_rows(sys);
+  /* a few roundings of km-sized offsets: 8 eps of L */
+  cr_assert(fabs((col0(t, "c.x") - col0(t, "a.x")) - (L + 0.5)) <= 8 * DBL_EPSILON * L, "end to end %.15g, expected %.15g",
+            col0(t, "c.x") - col0(t, "a.x"), L + 0.5);
+  cr_assert(fabs(col0(t, "s1.length") - l1 * ring) <= 8 * DBL_EPSILON * L, "s1: %.15g vs %.15g", col0(t, "s1.length"), l1 * ring);
+  cr_assert(fabs(col0(t, "s2.length") - l2 * ring) <= 8 * DBL_EPSILON * L, "s2: %.15g vs %.15g", col0(t, "s2.length"), l2 * ring);
+  /* the tensions follow from the stretched lengths: 1e5 (l - l0)/l0 */
+  assert_rel(col0(t, "s1.tension"), 1e5 * (l1 * ring - 400.0) / 400.0, 1e-10);
+  tb_table_free(t);
+  tb_system_free(sys);
+
+  /* a negative stretch longer than the chain would fold it */
+  sys = tb_system_create();
+  const tb_attitude fold = {.stretch = -2000.0};
+  assert_sim(sys, tb_system_set_attitude(sys, &fold), TB_SIM_OK);
+  tb_system_add_body(sys, "a", 300.0);
+  tb_system_add_body(sys, "b", 100.0);
+  tb_system_add_segment(sys, "s1", 0, 1000.0, 1e5, 0.0);
+  assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "initial: stretch would fold the tether");
+  tb_system_free(sys);
+}
