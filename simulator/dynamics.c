@@ -38,6 +38,16 @@ void tb_body_offset(const tb_system *sys, double t, const double *y, int i, doub
   v[0] = -n * x * s + q[3], v[1] = n * x * c + q[4], v[2] = q[5];
 }
 
+void tb_segment_vectors(const tb_system *sys, double t, const double *y, int k, double r[3], double w[3])
+{
+  const tb_segment *sg = &sys->segments[k];
+  const double n = sys->orbit_rate, c = cos(n * t), s = sin(n * t);
+  const double dx = sys->eq_length[k]; /* = eq_offset[upper] - eq_offset[lower], unrounded */
+  const double *qa = y + body_offset(sg->lower), *qb = y + body_offset(sg->upper);
+  r[0] = dx * c + (qb[0] - qa[0]), r[1] = dx * s + (qb[1] - qa[1]), r[2] = qb[2] - qa[2];
+  w[0] = -n * dx * s + (qb[3] - qa[3]), w[1] = n * dx * c + (qb[4] - qa[4]), w[2] = qb[5] - qa[5];
+}
+
 /*
  * g(R_ref) + n^2 R_ref, the pull that the circle's own curvature does not
  * balance: zero for the point mass up to n2_excess (the O((L/R)^2) difference
@@ -78,10 +88,9 @@ void tb_rhs_eval(const tb_system *sys, double t, const double *y, double *ydot)
   }
   for (int k = 0; k < sys->nsegments; k++) {
     const tb_segment *sg = &sys->segments[k];
-    double da[3], va[3], db[3], vb[3], u[3], l, T;
-    tb_body_offset(sys, t, y, sg->lower, da, va);
-    tb_body_offset(sys, t, y, sg->upper, db, vb);
-    if (!tb_segment_tension(sg, da, va, db, vb, u, &l, &T)) continue;
+    double r[3], w[3], u[3], l, T;
+    tb_segment_vectors(sys, t, y, k, r, w);
+    if (!tb_segment_tension_rw(sg, r, w, u, &l, &T)) continue;
     double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
     const double fa = T * sys->bodies[sg->lower].inv_mass, fb = T * sys->bodies[sg->upper].inv_mass;
     for (int j = 0; j < 3; j++) {
@@ -220,20 +229,16 @@ void tb_jacobian_fill(const tb_system *sys, double t, const double *y, double *v
   }
   for (int k = 0; k < sys->nsegments; k++) {
     const tb_segment *s = &sys->segments[k];
-    double da[3], va[3], db[3], vb[3], u[3], l, T;
-    tb_body_offset(sys, t, y, s->lower, da, va);
-    tb_body_offset(sys, t, y, s->upper, db, vb);
-    if (!tb_segment_tension(s, da, va, db, vb, u, &l, &T)) continue;
+    double r[3], w[3], u[3], l, T;
+    tb_segment_vectors(sys, t, y, k, r, w);
+    if (!tb_segment_tension_rw(s, r, w, u, &l, &T)) continue;
     /*
      * Force on the lower body T u, with r = d_b - d_a, w = v_b - v_a:
      * d(Tu)/dr = u (dT/dr)^T + (T/l)(I - u u^T), dT/dr = (EA/l0) u + (c/l0)(w - (u.w)u)/l,
      * d(Tu)/dw = (c/l0) u u^T.
      */
-    double w[3], uw = 0;
-    for (int j = 0; j < 3; j++) {
-      w[j] = vb[j] - va[j];
-      uw += u[j] * w[j];
-    }
+    double uw = 0;
+    for (int j = 0; j < 3; j++) uw += u[j] * w[j];
     const double kl = s->EA / s->length, cl = s->damping / s->length;
     double dTdr[3], Kr[9], Kw[9];
     for (int j = 0; j < 3; j++) dTdr[j] = kl * u[j] + cl * (w[j] - uw * u[j]) / l;

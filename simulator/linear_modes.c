@@ -89,10 +89,12 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
   const double n = sys->orbit_rate, n2 = n * n, R = sys->orbit.radius;
 
   int status = TB_SIM_ENOMEM;
-  double *x = malloc((size_t)nb * sizeof *x);
-  int *fi = malloc((size_t)nb * sizeof *fi); /* finite index, -1 for an infinite mass */
+  double *x = malloc((size_t)nb * sizeof *x), *f = malloc((size_t)nb * sizeof *f);
+  double *tension = malloc((size_t)nb * sizeof *tension); /* per segment */
+  int *fi = malloc((size_t)nb * sizeof *fi);    /* finite index, -1 for an infinite mass */
+  int *below = malloc((size_t)nb * sizeof *below); /* segment below body i (i >= 1) */
   double *A = NULL, *wr = NULL, *wi = NULL, *V = NULL;
-  if (!x || !fi) goto nomem;
+  if (!x || !f || !tension || !fi || !below) goto nomem;
 
   /* Equilibrium positions along the vertical, as tb_system_prepare has them
    * before tilting: body 0 at 0, the CM (or the infinite mass) shifted to 0. */
@@ -100,6 +102,7 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
   for (int i = 1; i < nb; i++) {
     int k = 0;
     while (sys->segments[k].upper != i) k++; /* prepare checked there is one */
+    below[i] = k;
     x[i] = x[i - 1] + sys->eq_length[k];
   }
   int nf = 0, inf_body = -1;
@@ -118,6 +121,33 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
   }
   c /= W;
   for (int i = 0; i < nb; i++) x[i] -= c;
+
+  /* Tensions from the balance of forces, summed from the end without an
+   * infinite mass, as tb_system_prepare solves them: T = EA (l - l0)/l0 from
+   * the stored length loses eps l/(l - l0) (5e-6 at a strain of 4e-11, which
+   * a stiff, short segment reaches), and the lateral modes scale with T. The
+   * net outward specific force on body i besides tension is
+   * t_i + n^2 x_i - <t>, t_i the radial tidal acceleration at x_i and <t>
+   * its mass average (n^2 R - g(R) without cancellation). */
+  {
+    const double Rv[3] = {R, 0.0, 0.0};
+    double tmean = 0.0;
+    for (int i = 0; i < nb; i++) {
+      const double d[3] = {x[i], 0.0, 0.0};
+      double a[3];
+      tb_gravity_tidal(&sys->gravity, Rv, d, a);
+      f[i] = a[0];
+      tmean += (inf_body >= 0 ? (i == inf_body) : sys->bodies[i].mass) * a[0] / W;
+    }
+    for (int i = 0; i < nb; i++) f[i] += n2 * x[i] - tmean;
+    const bool from_top = inf_body != nb - 1;
+    double sum = 0.0;
+    for (int step = 0; step < nb - 1; step++) {
+      const int i = from_top ? nb - 1 - step : step; /* body whose force is added */
+      sum += sys->bodies[i].mass * f[i];
+      tension[below[from_top ? i : i + 1]] = from_top ? sum : -sum;
+    }
+  }
 
   /* A z = z', z = (q, dq/dtau), tau = n t; column-major, N x N. */
   const int nq = 3 * nf, N = 2 * nq;
@@ -147,7 +177,7 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
       status = tb_fail(sys, TB_SIM_EEQUILIBRIUM, "linear modes: segment %s is slack at equilibrium", s->name);
       goto done;
     }
-    segment_stiffness(s, u, l, T, K);
+    segment_stiffness(s, u, l, tension[k], K);
     const int ends[2] = {s->lower, s->upper};
     for (int e = 0; e < 2; e++) {
       const int i = ends[e], j = ends[1 - e];
@@ -204,7 +234,10 @@ nomem:
   status = tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
 done:
   free(x);
+  free(f);
+  free(tension);
   free(fi);
+  free(below);
   free(A);
   free(wr);
   free(wi);

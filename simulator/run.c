@@ -171,11 +171,9 @@ static void write_row(const tb_system *sys, FILE *f, double t, const double *y)
     if (i == sys->nbodies - 1) memcpy(last, p, sizeof p);
   }
   for (int k = 0; k < sys->nsegments; k++) {
-    const tb_segment *s = &sys->segments[k];
-    double da[3], va[3], db[3], vb[3], u[3], l, T;
-    tb_body_offset(sys, t, y, s->lower, da, va);
-    tb_body_offset(sys, t, y, s->upper, db, vb);
-    tb_segment_tension(s, da, va, db, vb, u, &l, &T);
+    double r[3], w[3], u[3], l, T;
+    tb_segment_vectors(sys, t, y, k, r, w);
+    tb_segment_tension_rw(&sys->segments[k], r, w, u, &l, &T);
     fprintf(f, ",%.17g,%.17g", T, l);
   }
   double line[3] = {last[0] - first[0], last[1] - first[1], last[2] - first[2]};
@@ -210,9 +208,11 @@ static void solver_free(tb_solver *s)
  * frame sweeps it. */
 static void fill_atol(const tb_system *sys, double rtol, double *atol)
 {
-  /* Never below 64 ulps of the tether's length: the offsets are formed
-   * from it, and asking for less makes the steps chase round-off. */
-  const double L = fmax(rtol * sys->atol_length, 64 * DBL_EPSILON * sys->length_scale) / rtol;
+  /* Never below 64 ulps of the longest segment: tensions are formed from
+   * segment vectors, and asking for less makes the steps chase round-off. */
+  double longest = 0;
+  for (int k = 0; k < sys->nsegments; k++) longest = fmax(longest, sys->eq_length[k]);
+  const double L = fmax(rtol * sys->atol_length, 64 * DBL_EPSILON * longest) / rtol;
   const double vL = sys->frame_rate * L;
   for (int i = 0; i < sys->nbodies; i++)
     for (int j = 0; j < 3; j++) {

@@ -175,14 +175,9 @@ double tb_system_equilibrium_length(const tb_system *sys, int k)
   return sys->eq_length[k];
 }
 
-bool tb_segment_tension(const tb_segment *s, const double *da, const double *va, const double *db,
-                        const double *vb, double u[3], double *l, double *T)
+bool tb_segment_tension_rw(const tb_segment *s, const double r[3], const double w[3], double u[3], double *l,
+                           double *T)
 {
-  double r[3], w[3];
-  for (int i = 0; i < 3; i++) {
-    r[i] = db[i] - da[i];
-    w[i] = vb[i] - va[i];
-  }
   *l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   for (int i = 0; i < 3; i++) u[i] = r[i] / *l;
   *T = 0.0;
@@ -193,6 +188,14 @@ bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
   if (T_ <= 0) return false;
   *T = T_;
   return true;
+}
+
+bool tb_segment_tension(const tb_segment *s, const double *da, const double *va, const double *db,
+                        const double *vb, double u[3], double *l, double *T)
+{
+  const double r[3] = {db[0] - da[0], db[1] - da[1], db[2] - da[2]};
+  const double w[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
+  return tb_segment_tension_rw(s, r, w, u, l, T);
 }
 
 /* Index of the segment joining upper_body to the body below it; prepare has

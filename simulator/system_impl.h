@@ -93,6 +93,14 @@ bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
                         const double *db, const double *vb, double u[3], double *l,
                         double *T);
 
+/* The same from the segment's vector r (lower to upper end) and its rate w. */
+bool tb_segment_tension_rw(const tb_segment *s, const double r[3], const double w[3], double u[3], double *l,
+                           double *T);
+/* Segment k's vector and rate at (t, y), formed as the turned equilibrium
+ * segment plus the difference of the ends' departures: its length keeps the
+ * precision of the segment, not that of the whole tether. */
+void tb_segment_vectors(const tb_system *sys, double t, const double *y, int k, double r[3], double w[3]);
+
 /* Builds the Jacobian's block pattern (dynamics.c). */
 int tb_pattern_build(tb_system *sys);
 void tb_pattern_free(tb_pattern *p);

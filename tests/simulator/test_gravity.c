@@ -364,8 +364,9 @@ static void check_gradient(const tb_gravity_model *g, const char *label)
     tb_gravity_gradient(g, p, G);
     tb_gravity_accel(g, p, a);
     const double r = norm3(p), h = 10.0;
-    double gmax = 0;
-    for (int i = 0; i < 9; i++) gmax = fmax(gmax, fabs(G[i]));
+    /* size of the largest single term of the gradient: 2 mu/r^3 for the
+     * point mass, at most ~30 J_n mu/r^3 for a zonal one (n <= 4, Re < r) */
+    const double gmax = g->mu / (r * r * r) * (2 + 30 * (fabs(g->J2) + fabs(g->J3) + fabs(g->J4)));
     /* Rounding: each component of a (<= |a|, ~8 m/s^2) to 2 ulp, 4 eps |a| / (2h);
      * truncation h^2/6 |a'''| with |a'''| <= 24 mu/r^5 (1 + zonal) < 48 mu/r^5.
      * For the exaggerated-J models |a| bounds the terms the same way. */
@@ -385,7 +386,7 @@ static void check_gradient(const tb_gravity_model *g, const char *label)
     }
     /* A potential field: the gradient is symmetric (Hessian of U), and
      * outside the planet U is harmonic, so the trace is zero. Both to a few
-     * roundings of the largest entry (the complex step is exact). */
+     * roundings of the largest term (the complex step is exact). */
     for (int i = 0; i < 3; i++)
       for (int j = 0; j < i; j++)
         cr_assert(fabs(G[3 * i + j] - G[3 * j + i]) <= 8 * DBL_EPSILON * gmax, "%s, lat %g: G not symmetric (%d,%d): %.3e",

@@ -60,8 +60,9 @@ static void perturb(tb_system *sys, double *y, const double e[3])
   for (int i = 0; i < tb_system_body_count(sys); i++) {
     if (i > 0) s += tb_system_equilibrium_length(sys, i - 1);
     double *q = y + body_base(sys, i);
+    const double *p = dp[i % 3], pe = p[0] * e[0] + p[1] * e[1] + p[2] * e[2];
     for (int j = 0; j < 3; j++) {
-      q[j] += 1e-3 * s * e[j] + dp[i % 3][j];
+      q[j] += 1e-3 * s * e[j] + (p[j] - pe * e[j]); /* sideways: across the line */
       q[3 + j] += dv[i % 3][j];
     }
   }
@@ -90,7 +91,7 @@ static double component_scale(const tb_system *sys, const double *y, int j, doub
  *                                     good to a few ulp of |f_i|).
  * An absent coupling gives exactly zero in both.
  */
-static void compare_columns(tb_system *sys, double t, const double *y, double L, const char *label)
+static void compare_columns(tb_system *sys, double t, const double *y, double L, double hpos, const char *label)
 {
   const int n = tb_system_state_size(sys);
   double *J = malloc(sizeof(double) * (size_t)n * (size_t)n), *fp = malloc(sizeof(double) * (size_t)n),
@@ -102,7 +103,8 @@ static void compare_columns(tb_system *sys, double t, const double *y, double L,
   int nonzero = 0;
   double worst = 0;
   for (int j = 0; j < n; j++) {
-    const double h = 1e-6 * component_scale(sys, y, j, L);
+    double h = 1e-6 * component_scale(sys, y, j, L);
+    if (hpos > 0 && j >= body_base(sys, 0) && (j - body_base(sys, 0)) % 6 < 3) h = hpos;
     memcpy(yp, y, sizeof(double) * (size_t)n);
     memcpy(ym, y, sizeof(double) * (size_t)n);
     yp[j] += h;
@@ -127,8 +129,8 @@ static void compare_columns(tb_system *sys, double t, const double *y, double L,
   free(J), free(fp), free(fm), free(yp), free(ym), free(f0);
 }
 
-/* Each segment carries its tension in the state: the coupling of body a's
- * acceleration to body b's position is about EA/(l0 m_a) along the line. */
+/* Each segment carries tension in the state: the coupling of one end's
+ * acceleration to the other end's position along the line is EA/(l0 m). */
 static void assert_taut(tb_system *sys, const double *y, const double e[3])
 {
   const int n = tb_system_state_size(sys);
@@ -136,9 +138,12 @@ static void assert_taut(tb_system *sys, const double *y, const double e[3])
   assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
   for (int k = 0; k < tb_system_segment_count(sys); k++) {
     const int a = body_base(sys, k), b = body_base(sys, k + 1);
-    double along = 0; /* e . d(accel_a)/d(pos_b) e */
+    /* e . d(accel_a)/d(pos_b) e + e . d(accel_b)/d(pos_a) e: each EA/(l0 m)
+     * (zero for an infinite mass's own acceleration) */
+    double along = 0;
     for (int r = 0; r < 3; r++)
-      for (int c = 0; c < 3; c++) along += e[r] * J[(size_t)(a + 3 + r) * n + (b + c)] * e[c];
+      for (int c = 0; c < 3; c++)
+        along += e[r] * (J[(size_t)(a + 3 + r) * n + (b + c)] + J[(size_t)(b + 3 + r) * n + (a + c)]) * e[c];
     cr_assert_gt(along, 0, "segment %d: no tension coupling (slack?)", k);
   }
   free(J);
@@ -157,10 +162,10 @@ Test(jacobian, three_bodies_zonal_damped_matches_differences)
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
   perturb(sys, y, e);
   assert_taut(sys, y, e);
-  compare_columns(sys, 0.0, y, 1000.0, "3 bodies, J2+J3+J4, damped");
+  compare_columns(sys, 0.0, y, 1000.0, 0, "3 bodies, J2+J3+J4, damped");
   /* the equations may depend on time (a rotating reference): the same at
    * a later time */
-  compare_columns(sys, 1234.5, y, 1000.0, "3 bodies, t = 1234.5 s");
+  compare_columns(sys, 1234.5, y, 1000.0, 0, "3 bodies, t = 1234.5 s");
   tb_system_free(sys);
 }
 
@@ -171,7 +176,13 @@ Test(jacobian, at_initial_state_matches_differences)
   tb_system *sys = three_body_system(80.0);
   double y[24];
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
-  compare_columns(sys, 0.0, y, 1000.0, "3 bodies at the start");
+  /* Here the segments carry only the quasi-static stretch, 2.6e-4 and
+   * 5.8e-4 m: the position steps must stay well inside it (the tension has
+   * a kink at slack), 1e-2 of the smaller; the rounding term of the
+   * tolerance grows accordingly. */
+  const double s1 = tb_system_equilibrium_length(sys, 0) - 400.0, s2 = tb_system_equilibrium_length(sys, 1) - 600.0;
+  cr_assert(s1 > 0 && s2 > 0, "stretches %g %g", s1, s2);
+  compare_columns(sys, 0.0, y, 1000.0, 1e-2 * fmin(s1, s2), "3 bodies at the start");
   tb_system_free(sys);
 }
 
@@ -184,7 +195,7 @@ Test(jacobian, infinite_mass_end_matches_differences)
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
   perturb(sys, y, e);
   assert_taut(sys, y, e);
-  compare_columns(sys, 0.0, y, 1000.0, "infinite lower mass");
+  compare_columns(sys, 0.0, y, 1000.0, 0, "infinite lower mass");
   /* The infinite mass feels no tension: its acceleration does not depend
    * on the neighbour's position or velocity. */
   assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
@@ -206,7 +217,7 @@ Test(jacobian, slack_segment_has_no_tension_terms)
   perturb(sys, y, e);
   const double half = 0.5 * tb_system_equilibrium_length(sys, 1);
   for (int j = 0; j < 3; j++) y[body_base(sys, 2) + j] -= half * e[j]; /* ~300 m < 600 m */
-  compare_columns(sys, 0.0, y, 1000.0, "slack segment");
+  compare_columns(sys, 0.0, y, 1000.0, 0, "slack segment");
   assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
   /* body 2's acceleration against body 1's position and velocity */
   const int a = body_base(sys, 2), b = body_base(sys, 1);
@@ -228,7 +239,7 @@ Test(jacobian, two_bodies_point_mass_equatorial)
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
   perturb(sys, y, e);
   assert_taut(sys, y, e);
-  compare_columns(sys, 0.0, y, 2000.0, "2 bodies, point mass");
+  compare_columns(sys, 0.0, y, 2000.0, 0, "2 bodies, point mass");
   assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
   /* position' = velocity: an exact identity block per body, nothing else in
    * those rows */
