@@ -17,6 +17,7 @@ typedef struct {
   const char *source;
   char *err;
   size_t errlen;
+  int value_line; /* line of the last value read, for range errors */
 } parse_ctx;
 
 static int node_line(struct fy_node *n, int fallback)
@@ -112,6 +113,7 @@ static int get_number(parse_ctx *p, map_ref m, const char *where, const char *ke
   char field[160];
   field_name(field, sizeof field, where, key);
   if (!n) return required ? fail(p, m.line, field, "missing") : 0;
+  p->value_line = node_line(n, line);
   size_t len;
   const char *s = fy_node_get_type(n) == FYNT_SCALAR ? fy_node_get_scalar(n, &len) : NULL;
   if (!s || len == 0 || len > 63) return fail(p, node_line(n, line), field, "must be a number");
@@ -120,7 +122,8 @@ static int get_number(parse_ctx *p, map_ref m, const char *where, const char *ke
   buf[len] = 0;
   char *end;
   errno = 0;
-  double v = strtod(buf, &end);
+  /* YAML spells infinity .inf; C's strtod, inf. */
+  double v = (!strcmp(buf, ".inf") || !strcmp(buf, ".Inf")) ? (end = buf + len, INFINITY) : strtod(buf, &end);
   if (*end || errno == ERANGE || isnan(v))
     return fail(p, node_line(n, line), field, "not a number: '%s'", buf);
   *value = v;
@@ -158,16 +161,18 @@ static int parse_orbit(parse_ctx *p, map_ref root, tb_case *c)
   if (get_map(p, root, "", "orbit", true, &m) || check_keys(p, m, "orbit", keys)) return -1;
   double alt = NAN, radius = NAN, deg = NAN;
   int ha = get_number(p, m, "orbit", "altitude", false, &alt);
+  const int aline = p->value_line;
   int hr = get_number(p, m, "orbit", "radius", false, &radius);
   if (ha < 0 || hr < 0) return -1;
+  if (ha) p->value_line = aline;
   if (ha + hr != 1) return fail(p, m.line, "orbit", "give exactly one of altitude and radius");
   c->orbit.radius = ha ? c->gravity.Re + alt : radius;
   if (!(c->orbit.radius > c->gravity.Re) || isinf(c->orbit.radius))
-    return fail(p, m.line, ha ? "orbit.altitude" : "orbit.radius", "the orbit must lie above the surface");
+    return fail(p, p->value_line, ha ? "orbit.altitude" : "orbit.radius", "the orbit must lie above the surface");
   c->orbit.eccentricity = 0;
   if (get_number(p, m, "orbit", "eccentricity", false, &c->orbit.eccentricity) < 0) return -1;
   if (!(c->orbit.eccentricity >= 0 && c->orbit.eccentricity < 1))
-    return fail(p, m.line, "orbit.eccentricity", "must be in [0, 1)");
+    return fail(p, p->value_line, "orbit.eccentricity", "must be in [0, 1)");
   int hd = get_number(p, m, "orbit", "inclination_deg", false, &deg);
   int hi = get_number(p, m, "orbit", "inclination", false, &c->orbit.inclination);
   if (hd < 0 || hi < 0) return -1;
@@ -229,11 +234,13 @@ static int parse_bodies(parse_ctx *p, map_ref root, tb_case *c)
         get_string(p, m, where, "name", true, b->name, sizeof b->name, &nline) < 0)
       return -1;
     m.line = nline;
+    char f[48];
+    snprintf(f, sizeof f, "%s.mass", where);
     if (get_number(p, m, where, "mass", true, &b->mass) < 0) return -1;
-    if (need_positive(p, nline, where, b->mass, true)) return -1;
+    if (need_positive(p, p->value_line, f, b->mass, true)) return -1;
     c->nbodies++;
   }
-  if (c->nbodies < 2) return fail(p, line, "bodies", "at least two bodies are needed");
+  if (c->nbodies == 1) return fail(p, line, "bodies", "give none (a free tether) or at least two");
   return 0;
 }
 
@@ -244,38 +251,91 @@ static int parse_tether(parse_ctx *p, map_ref root, tb_case *c)
   if (!seq) return fail(p, 1, "tether", "missing");
   if (fy_node_get_type(seq) != FYNT_SEQUENCE)
     return fail(p, line, "tether", "must be a list of segments, one per pair of consecutive bodies");
-  static const char *const keys[] = {"name", "length", "EA", "damping", NULL};
+  static const char *const keys[] = {"name", "length", "EA", "damping", "mass", "beads", "discretisation", NULL};
+  const int wanted = c->nbodies ? c->nbodies - 1 : 1;
   void *it = NULL;
   struct fy_node *item;
   c->nsegments = 0;
   while ((item = fy_node_sequence_iterate(seq, &it))) {
     char where[32];
     snprintf(where, sizeof where, "tether[%d]", c->nsegments);
-    if (c->nsegments == c->nbodies - 1) return fail(p, line, where, "one segment more than pairs of bodies");
     if (fy_node_get_type(item) != FYNT_MAPPING) return fail(p, line, where, "must be a mapping {name, length, EA}");
     map_ref m = {item, line};
     tb_case_segment *s = &c->segments[c->nsegments];
     int nline;
     if (check_keys(p, m, where, keys) || get_string(p, m, where, "name", true, s->name, sizeof s->name, &nline) < 0)
       return -1;
+    if (c->nsegments == wanted) return fail(p, nline, where, "one segment more than pairs of bodies");
     m.line = nline;
     s->damping = 0;
-    char f[64];
-    if (get_number(p, m, where, "length", true, &s->length) < 0 ||
-        get_number(p, m, where, "EA", true, &s->EA) < 0 ||
-        get_number(p, m, where, "damping", false, &s->damping) < 0)
-      return -1;
+    s->mass = 0;
+    double beads = 0;
+    char f[64], disc[16] = "node";
     snprintf(f, sizeof f, "%s.length", where);
-    if (need_positive(p, nline, f, s->length, false)) return -1;
+    if (get_number(p, m, where, "length", true, &s->length) < 0 ||
+        need_positive(p, p->value_line, f, s->length, false))
+      return -1;
     snprintf(f, sizeof f, "%s.EA", where);
-    if (need_positive(p, nline, f, s->EA, false)) return -1;
+    if (get_number(p, m, where, "EA", true, &s->EA) < 0 || need_positive(p, p->value_line, f, s->EA, false))
+      return -1;
+    if (get_number(p, m, where, "damping", false, &s->damping) < 0 ||
+        get_number(p, m, where, "mass", false, &s->mass) < 0 ||
+        get_number(p, m, where, "beads", false, &beads) < 0 ||
+        get_string(p, m, where, "discretisation", false, disc, sizeof disc, NULL) < 0)
+      return -1;
     if (!(s->damping >= 0) || isinf(s->damping))
       return fail(p, nline, where, "damping must be >= 0 and finite");
+    if (!(s->mass >= 0) || isinf(s->mass)) return fail(p, nline, where, "mass must be >= 0 and finite");
+    if (s->mass > 0 && !(beads >= 1 && beads <= TB_CASE_MAX_BEADS && beads == floor(beads)))
+      return fail(p, nline, where, "a tether with mass needs beads: an integer from 1 to %d", TB_CASE_MAX_BEADS);
+    if (s->mass == 0 && beads != 0) return fail(p, nline, where, "beads need a tether mass");
+    s->beads = (int)beads;
+    if (!strcmp(disc, "node")) s->discretisation = TB_DISCRETISATION_NODE;
+    else if (!strcmp(disc, "cell")) s->discretisation = TB_DISCRETISATION_CELL;
+    else return fail(p, nline, where, "discretisation '%s' is not node or cell", disc);
     c->nsegments++;
   }
-  if (c->nsegments != c->nbodies - 1)
+  if (c->nsegments != wanted)
     return fail(p, line, "tether", "%d segments for %d bodies: give one per pair of consecutive bodies",
                 c->nsegments, c->nbodies);
+  if (c->nbodies == 0 && !(c->segments[0].mass > 0 && c->segments[0].beads >= 2))
+    return fail(p, line, "tether", "a free tether (no bodies) needs a mass and at least 2 beads");
+  return 0;
+}
+
+static int parse_ring(parse_ctx *p, map_ref initial, tb_case *c)
+{
+  map_ref m;
+  static const char *const keys[] = {"direction", "legendre", NULL};
+  c->ring_terms = 0;
+  if (get_map(p, initial, "initial", "ring", false, &m)) return -1;
+  if (!m.map) return 0;
+  char dir[32];
+  int dline, line;
+  if (check_keys(p, m, "initial.ring", keys) ||
+      get_string(p, m, "initial.ring", "direction", true, dir, sizeof dir, &dline) < 0)
+    return -1;
+  if (!strcmp(dir, "longitudinal")) c->ring_direction = TB_RING_LONGITUDINAL;
+  else if (!strcmp(dir, "in-plane")) c->ring_direction = TB_RING_IN_PLANE;
+  else if (!strcmp(dir, "out-of-plane")) c->ring_direction = TB_RING_OUT_OF_PLANE;
+  else return fail(p, dline, "initial.ring.direction", "'%s' is not longitudinal, in-plane or out-of-plane", dir);
+  struct fy_node *seq = lookup(m, "legendre", &line);
+  if (!seq || fy_node_get_type(seq) != FYNT_SEQUENCE)
+    return fail(p, line, "initial.ring.legendre", "give the Legendre coefficients (m) as a list");
+  void *it = NULL;
+  struct fy_node *item;
+  while ((item = fy_node_sequence_iterate(seq, &it))) {
+    size_t len;
+    const char *t = fy_node_get_type(item) == FYNT_SCALAR ? fy_node_get_scalar(item, &len) : NULL;
+    char buf[64], *end;
+    if (c->ring_terms == TB_RING_MAX_TERMS) return fail(p, line, "initial.ring.legendre", "at most %d terms", TB_RING_MAX_TERMS);
+    if (!t || len == 0 || len >= sizeof buf) return fail(p, node_line(item, line), "initial.ring.legendre", "must be numbers");
+    memcpy(buf, t, len);
+    buf[len] = 0;
+    double v = strtod(buf, &end);
+    if (*end || !isfinite(v)) return fail(p, node_line(item, line), "initial.ring.legendre", "not a number: '%s'", buf);
+    c->ring[c->ring_terms++] = v;
+  }
   return 0;
 }
 
@@ -309,7 +369,7 @@ static int parse_initial(parse_ctx *p, map_ref root, tb_case *c)
   map_ref m;
   static const char *const keys[] = {"in_plane_deg", "in_plane", "out_of_plane_deg", "out_of_plane",
                                      "in_plane_rate", "in_plane_rate_n", "out_of_plane_rate",
-                                     "out_of_plane_rate_n", "stretch", NULL};
+                                     "out_of_plane_rate_n", "stretch", "ring", NULL};
   memset(&c->attitude, 0, sizeof c->attitude);
   c->theta_rate_n = c->phi_rate_n = 0;
   if (get_map(p, root, "", "initial", false, &m)) return -1;
@@ -318,9 +378,13 @@ static int parse_initial(parse_ctx *p, map_ref root, tb_case *c)
       get_angle(p, m, "initial", "out_of_plane", &c->attitude.phi) ||
       get_rate(p, m, "initial", "in_plane_rate", &c->attitude.theta_rate, &c->theta_rate_n) ||
       get_rate(p, m, "initial", "out_of_plane_rate", &c->attitude.phi_rate, &c->phi_rate_n) ||
-      get_number(p, m, "initial", "stretch", false, &c->attitude.stretch) < 0)
+      get_number(p, m, "initial", "stretch", false, &c->attitude.stretch) < 0 || parse_ring(p, m, c))
     return -1;
-  if (fabs(c->attitude.phi) >= M_PI / 2) return fail(p, m.line, "initial.out_of_plane", "must be below 90 deg");
+  if (fabs(c->attitude.phi) >= M_PI / 2) {
+    int l1, l2;
+    struct fy_node *a = lookup(m, "out_of_plane_deg", &l1), *b = lookup(m, "out_of_plane", &l2);
+    return fail(p, node_line(a ? a : b, a ? l1 : l2), "initial.out_of_plane", "must be below 90 deg");
+  }
   return 0;
 }
 
@@ -332,16 +396,18 @@ static int parse_run(parse_ctx *p, map_ref root, tb_case *c)
   c->run = (tb_run_options){TB_INTEGRATOR_BDF, 1e-10, NAN, NAN};
   c->orbits = NAN;
   int ho = get_number(p, m, "run", "orbits", false, &c->orbits);
+  if (ho > 0 && need_positive(p, p->value_line, "run.orbits", c->orbits, false)) return -1;
   int ht = get_number(p, m, "run", "t_end", false, &c->run.t_end);
+  if (ht > 0 && need_positive(p, p->value_line, "run.t_end", c->run.t_end, false)) return -1;
   if (ho < 0 || ht < 0) return -1;
   if (ho + ht != 1) return fail(p, m.line, "run", "give exactly one of orbits and t_end");
-  if (ho && need_positive(p, m.line, "run.orbits", c->orbits, false)) return -1;
-  if (ht && need_positive(p, m.line, "run.t_end", c->run.t_end, false)) return -1;
   if (get_number(p, m, "run", "dt_out", true, &c->run.dt_out) < 0 ||
-      need_positive(p, m.line, "run.dt_out", c->run.dt_out, false) ||
-      get_number(p, m, "run", "rtol", false, &c->run.rtol) < 0)
+      need_positive(p, p->value_line, "run.dt_out", c->run.dt_out, false))
     return -1;
-  if (!(c->run.rtol > 0 && c->run.rtol < 1)) return fail(p, m.line, "run.rtol", "must be in (0, 1)");
+  int hrt = get_number(p, m, "run", "rtol", false, &c->run.rtol);
+  if (hrt < 0) return -1;
+  if (!(c->run.rtol > 0 && c->run.rtol < 1))
+    return fail(p, hrt ? p->value_line : m.line, "run.rtol", "must be in (0, 1)");
   char name[16] = "bdf";
   int line;
   if (get_string(p, m, "run", "integrator", false, name, sizeof name, &line) < 0) return -1;
@@ -358,7 +424,7 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case *c)
   struct fy_node *seq = lookup(root, "checks", &line);
   if (!seq) return 0;
   if (fy_node_get_type(seq) != FYNT_SEQUENCE) return fail(p, line, "checks", "must be a list");
-  static const char *const keys[] = {"name", "measure", "column", "expected", "tolerance", "reason", NULL};
+  static const char *const keys[] = {"name", "measure", "column", "expected", "tolerance", "reason", "every_n", NULL};
   void *it = NULL;
   struct fy_node *item;
   while ((item = fy_node_sequence_iterate(seq, &it))) {
@@ -380,6 +446,11 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case *c)
         get_number(p, m, where, "tolerance", true, &k->tolerance) < 0 ||
         get_string(p, m, where, "reason", true, k->reason, sizeof k->reason, NULL) < 0)
       return -1;
+    char every[8] = "false";
+    int eline;
+    if (get_string(p, m, where, "every_n", false, every, sizeof every, &eline) < 0) return -1;
+    if (strcmp(every, "true") && strcmp(every, "false")) return fail(p, eline, "every_n", "must be true or false");
+    k->every_n = !strcmp(every, "true");
     if (!strcmp(measure, "frequency")) k->measure = TB_MEASURE_FREQUENCY;
     else if (!strcmp(measure, "amplitude")) k->measure = TB_MEASURE_AMPLITUDE;
     else if (!strcmp(measure, "max-deviation")) k->measure = TB_MEASURE_MAX_DEVIATION;
@@ -389,12 +460,19 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case *c)
     else if (!strcmp(measure, "jacobi-drift")) k->measure = TB_MEASURE_JACOBI_DRIFT;
     else if (!strcmp(measure, "energy-increase")) k->measure = TB_MEASURE_ENERGY_INCREASE;
     else if (!strcmp(measure, "decay-rate")) k->measure = TB_MEASURE_DECAY_RATE;
-    else
-      return fail(p, mline, "measure",
+    else {
+      char f[48];
+      snprintf(f, sizeof f, "%s.measure", where);
+      return fail(p, mline, f,
                   "'%s' is not one of frequency, amplitude, max-deviation, max-out-of-plane, energy-drift, "
                   "axial-momentum-drift, jacobi-drift, energy-increase, decay-rate",
                   measure);
-    if (!(k->tolerance > 0) || isinf(k->tolerance)) return fail(p, nline, "tolerance", "must be positive");
+    }
+    if (!(k->tolerance > 0) || isinf(k->tolerance)) {
+      char f[48];
+      snprintf(f, sizeof f, "%s.tolerance", where);
+      return fail(p, nline, f, "must be positive");
+    }
     c->nchecks++;
   }
   return 0;
@@ -404,13 +482,13 @@ static int first_error(parse_ctx *p, struct fy_diag *diag)
 {
   void *it = NULL;
   struct fy_diag_error *e = fy_diag_errors_iterate(diag, &it);
-  if (e) return fail(p, e->line + 1, "yaml", "%s", e->msg);
+  if (e) return fail(p, e->line, "yaml", "%s", e->msg); /* libfyaml's lines are 1-based here */
   return fail(p, 1, "yaml", "not a valid YAML document");
 }
 
 int tb_case_parse(const char *source, const char *text, size_t len, tb_case *c, char *err, size_t errlen)
 {
-  parse_ctx p = {source, err, errlen};
+  parse_ctx p = {source, err, errlen, 1};
   memset(c, 0, sizeof *c);
   snprintf(c->source, sizeof c->source, "%s", source);
   struct fy_diag_cfg dcfg;
@@ -425,7 +503,7 @@ int tb_case_parse(const char *source, const char *text, size_t len, tb_case *c, 
   int status = -1;
   if (!doc) {
     first_error(&p, diag);
-    fy_diag_unref(diag);
+    fy_diag_destroy(diag); /* unref leaves the collected errors behind */
     return -1;
   }
   struct fy_node *root = fy_document_root(doc);
@@ -443,7 +521,7 @@ int tb_case_parse(const char *source, const char *text, size_t len, tb_case *c, 
     status = 0;
   }
   fy_document_destroy(doc);
-  fy_diag_unref(diag);
+  fy_diag_destroy(diag);
   return status;
 }
 
@@ -487,6 +565,71 @@ int tb_case_load(const char *id_or_path, tb_case *c, char *err, size_t errlen)
 
 double tb_case_nominal_rate(const tb_case *c) { return tb_orbit_rate(c->gravity.mu, c->orbit.radius); }
 
+void tb_case_set_beads(tb_case *c, int beads)
+{
+  for (int k = 0; k < c->nsegments; k++)
+    if (c->segments[k].mass > 0) c->segments[k].beads = beads;
+}
+
+const tb_case_segment *tb_case_massive_segment(const tb_case *c)
+{
+  const tb_case_segment *found = NULL;
+  for (int k = 0; k < c->nsegments; k++)
+    if (c->segments[k].mass > 0) {
+      if (found) return NULL;
+      found = &c->segments[k];
+    }
+  return found;
+}
+
+/* Lumped mass of case body i: node-based segments put half a piece's mass
+ * into each end body. */
+static double lumped_mass(const tb_case *c, int i)
+{
+  double m = c->bodies[i].mass;
+  for (int k = i - 1; k <= i; k++)
+    if (k >= 0 && k < c->nsegments && c->segments[k].mass > 0 &&
+        c->segments[k].discretisation == TB_DISCRETISATION_NODE)
+      m += 0.5 * c->segments[k].mass / (c->segments[k].beads + 1);
+  return m;
+}
+
+/*
+ * A massive segment of N beads. Between end bodies: node-based, N beads at
+ * the interior nodes of N + 1 equal pieces (end half-masses lumped into the
+ * bodies); cell-centred, N equal beads at the centres of N cells, half cells
+ * to the bodies. Free ends (no bodies): node-based, N beads at the nodes of
+ * N - 1 pieces with half-mass end beads; cell-centred, N equal beads, N - 1
+ * pieces. Adds the beads and the pieces between them after body `prev`
+ * (-1: none); returns the last bead, or a negative status.
+ */
+static int add_beads(tb_system *sys, const tb_case_segment *s, int prev, bool free_ends, int *piece)
+{
+  const int N = s->beads;
+  const bool node = s->discretisation == TB_DISCRETISATION_NODE;
+  char name[2 * TB_NAME_MAX];
+  for (int b = 1; b <= N; b++) {
+    double m, len;
+    if (free_ends) {
+      m = node ? s->mass / (N - 1) * ((b == 1 || b == N) ? 0.5 : 1.0) : s->mass / N;
+      len = node ? s->length / (N - 1) : s->length / N;
+    } else {
+      m = node ? s->mass / (N + 1) : s->mass / N;
+      len = node ? s->length / (N + 1) : (b == 1 ? 0.5 : 1.0) * s->length / N;
+    }
+    snprintf(name, sizeof name, "%s.b%d", s->name, b);
+    int idx = tb_system_add_body(sys, name, m);
+    if (idx < 0) return idx;
+    if (prev >= 0) {
+      snprintf(name, sizeof name, "%s.s%d", s->name, ++*piece);
+      int st = tb_system_add_segment(sys, name, prev, len, s->EA, s->damping);
+      if (st < 0) return st;
+    }
+    prev = idx;
+  }
+  return prev;
+}
+
 tb_system *tb_case_build(tb_case *c, char *err, size_t errlen)
 {
   tb_system *sys = tb_system_create();
@@ -502,11 +645,44 @@ tb_system *tb_case_build(tb_case *c, char *err, size_t errlen)
   if (!status) status = tb_system_set_gravity(sys, &c->gravity);
   if (!status) status = tb_system_set_orbit(sys, &c->orbit);
   if (!status) status = tb_system_set_attitude(sys, &a);
-  for (int i = 0; !status && i < c->nbodies; i++)
-    status = tb_system_add_body(sys, c->bodies[i].name, c->bodies[i].mass) < 0 ? -1 : 0;
-  for (int k = 0; !status && k < c->nsegments; k++)
-    status = tb_system_add_segment(sys, c->segments[k].name, k, c->segments[k].length, c->segments[k].EA,
-                                   c->segments[k].damping) < 0 ? -1 : 0;
+  if (!status && c->ring_terms) status = tb_system_set_ring(sys, c->ring_direction, c->ring_terms, c->ring);
+  int piece = 0;
+  if (!status && c->nbodies == 0) {
+    int last = add_beads(sys, &c->segments[0], -1, true, &piece);
+    if (last < 0) status = last;
+  }
+  /* The chain in order: body, the beads of the segment above it, body, ... */
+  int prev = -1;
+  for (int i = 0; !status && i < c->nbodies; i++) {
+    const tb_case_segment *below = i > 0 ? &c->segments[i - 1] : NULL;
+    piece = 0;
+    if (below && below->mass > 0) {
+      prev = add_beads(sys, below, prev, false, &piece);
+      if (prev < 0) {
+        status = prev;
+        break;
+      }
+    }
+    int idx = tb_system_add_body(sys, c->bodies[i].name, lumped_mass(c, i));
+    if (idx < 0) {
+      status = idx;
+      break;
+    }
+    if (below) {
+      char name[2 * TB_NAME_MAX];
+      double len = below->length;
+      if (below->mass > 0) {
+        const bool node = below->discretisation == TB_DISCRETISATION_NODE;
+        len = node ? below->length / (below->beads + 1) : 0.5 * below->length / below->beads;
+        snprintf(name, sizeof name, "%s.s%d", below->name, piece + 1);
+      } else {
+        snprintf(name, sizeof name, "%s", below->name);
+      }
+      int st = tb_system_add_segment(sys, name, prev, len, below->EA, below->damping);
+      if (st < 0) status = st;
+    }
+    prev = idx;
+  }
   if (!status) status = tb_system_prepare(sys);
   if (status) {
     snprintf(err, errlen, "%s: %s", c->source, tb_system_error(sys));

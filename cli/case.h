@@ -2,6 +2,7 @@
 #ifndef TB_CASE_H
 #define TB_CASE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "tb_simulator.h"
@@ -9,6 +10,7 @@
 #define TB_CASE_MAX_BODIES 16
 #define TB_CASE_MAX_CHECKS 8
 #define TB_NAME_MAX 64
+#define TB_CASE_MAX_BEADS 1024
 
 typedef enum {
   TB_MEASURE_FREQUENCY,        /* a spectral line's frequency */
@@ -29,6 +31,7 @@ typedef struct {
   char expected[TB_NAME_MAX]; /* "solution.result", see checks.c */
   double tolerance;
   char reason[256];           /* why this tolerance */
+  bool every_n;               /* converge: must hold at every bead count */
   int line;                   /* of the check in its file, for messages */
 } tb_check_spec;
 
@@ -37,9 +40,14 @@ typedef struct {
   double mass;
 } tb_case_body;
 
+typedef enum { TB_DISCRETISATION_NODE = 0, TB_DISCRETISATION_CELL = 1 } tb_discretisation;
+
 typedef struct {
   char name[TB_NAME_MAX];
   double length, EA, damping;
+  double mass;                 /* tether mass, kg; 0: massless */
+  int beads;                   /* beads the mass is split into (mass > 0) */
+  tb_discretisation discretisation;
 } tb_case_segment;
 
 typedef struct {
@@ -52,7 +60,10 @@ typedef struct {
   double theta_rate_n, phi_rate_n; /* rates given in units of the orbit rate */
   int nbodies, nsegments;
   tb_case_body bodies[TB_CASE_MAX_BODIES];
-  tb_case_segment segments[TB_CASE_MAX_BODIES - 1];
+  tb_case_segment segments[TB_CASE_MAX_BODIES];  /* one massive segment with no bodies: a free tether */
+  tb_ring_direction ring_direction;
+  int ring_terms;
+  double ring[TB_RING_MAX_TERMS];
   tb_run_options run;
   double orbits;             /* run length in orbits, when t_end is not given */
   int nchecks;
@@ -64,6 +75,11 @@ typedef struct {
 int tb_case_parse(const char *source, const char *text, size_t len, tb_case *c, char *err, size_t errlen);
 /* Load a case by built-in id or file path. */
 int tb_case_load(const char *id_or_path, tb_case *c, char *err, size_t errlen);
+
+/* Sets the bead count of every massive segment (convergence studies). */
+void tb_case_set_beads(tb_case *c, int beads);
+/* The case's tether mass in total and its massive segment, if exactly one. */
+const tb_case_segment *tb_case_massive_segment(const tb_case *c);
 
 /* Nominal orbit rate sqrt(mu / R^3) of the case's initial radius. */
 double tb_case_nominal_rate(const tb_case *c);

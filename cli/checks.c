@@ -69,6 +69,54 @@ int tb_checks_expected(const tb_case *c, const char *name, double t, double *val
     *value = tb_libration_coupling_theta(n, c->attitude.phi, t);
     return 0;
   }
+  if (!strncmp(name, "longitudinal-modes.omega", 24) || !strncmp(name, "lateral-modes.omega_in", 22) ||
+      !strncmp(name, "lateral-modes.omega_out", 23)) {
+    const bool longitudinal = name[1] == 'o';
+    const char *digits = name + (longitudinal ? 24 : (name[20] == 'i' ? 22 : 23));
+    char *end;
+    long k = strtol(digits, &end, 10);
+    if (*end || k < 1 || k > 32) return expect_fail(err, errlen, c, name, "needs a mode number 1..32 at its end");
+    const tb_case_segment *s = tb_case_massive_segment(c);
+    if (!s) return expect_fail(err, errlen, c, name, "needs exactly one tether segment with mass");
+    double w[32], w2[32];
+    int st;
+    if (longitudinal) {
+      if (c->nbodies != 2) return expect_fail(err, errlen, c, name, "needs two end bodies");
+      st = tb_longitudinal_modes(c->bodies[0].mass, c->bodies[1].mass, s->mass, s->EA, s->length, (int)k, w2, w);
+    } else {
+      if (c->nbodies != 0) return expect_fail(err, errlen, c, name, "is the free tether's (no end bodies)");
+      st = tb_lateral_modes_free(n, (int)k, w, w2);
+      if (!strncmp(name, "lateral-modes.omega_out", 23)) memcpy(w, w2, sizeof w);
+    }
+    if (st) return expect_fail(err, errlen, c, name, tb_analytic_strerror(st));
+    *value = *omega_hint = w[k - 1];
+    return 0;
+  }
+  if (!strncmp(name, "bead-model:", 11)) {
+    /* The linearised bead model's own mode nearest the continuum one: the
+     * "precise numerical" reference for this N. */
+    double target, hint;
+    if (tb_checks_expected(c, name + 11, t, &target, &hint, err, errlen)) return -1;
+    tb_case copy = *c;
+    tb_system *sys = tb_case_build(&copy, err, errlen);
+    if (!sys) return -1;
+    enum { MAX = 4096 };
+    double *w = malloc(MAX * sizeof *w);
+    int nm = w ? tb_system_linear_modes(sys, MAX, w) : -1;
+    if (nm <= 0) {
+      snprintf(err, errlen, "%s: expected: '%s': %s", c->source, name, w ? tb_system_error(sys) : "out of memory");
+      free(w);
+      tb_system_free(sys);
+      return -1;
+    }
+    int best = 0;
+    for (int i = 1; i < nm; i++)
+      if (fabs(w[i] - target) < fabs(w[best] - target)) best = i;
+    *value = *omega_hint = w[best];
+    free(w);
+    tb_system_free(sys);
+    return 0;
+  }
   if (!strcmp(name, "zero")) {
     *value = 0; /* invariants: the measure itself is the relative error */
     return 0;
@@ -219,6 +267,11 @@ static void energy_momentum(const tb_case *c, const state_columns *sc, size_t k,
 
 static int finite_masses(const tb_case *c, const char *check, char *err, size_t errlen)
 {
+  if (tb_case_massive_segment(c) || (c->nsegments && c->segments[0].mass > 0)) {
+    snprintf(err, errlen, "%s: check '%s': energy checks take massless segments (the beads' masses are not in the case)",
+             c->source, check);
+    return -1;
+  }
   for (int i = 0; i < c->nbodies; i++)
     if (isinf(c->bodies[i].mass)) {
       snprintf(err, errlen, "%s: %s: check '%s' needs finite masses", c->source, c->bodies[i].name, check);
@@ -295,7 +348,7 @@ static int nearest_line(const double *x, size_t rows, double dt, double t0, doub
   }
   int best = 0;
   for (int i = 1; i < np; i++)
-    if (peaks[i].amplitude >= 1e-3 * peaks[0].amplitude && fabs(peaks[i].omega - omega_hint) < fabs(peaks[best].omega - omega_hint))
+    if (peaks[i].amplitude >= 1e-6 * peaks[0].amplitude && fabs(peaks[i].omega - omega_hint) < fabs(peaks[best].omega - omega_hint))
       best = i;
   *line = peaks[best];
   return 0;

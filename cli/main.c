@@ -35,6 +35,8 @@ static const char usage[] =
   "  check CASE [options] [--json]          simulate CASE and compare with its analytic solution\n"
   "  validate CASE FILE.csv [--json]        run CASE's checks on another simulator's output\n"
   "  suite [--json]                         run every built-in check, print a table\n"
+  "  converge CASE --beads N1,N2,... [--expect-order P[:TOL]] [run options] [--json]\n"
+  "                                         bead-count convergence of CASE's frequency checks\n"
   "\n"
   "CASE is a built-in case id (see 'list') or the path of a YAML case file.\n"
   "run/check options (override the case's run: section):\n"
@@ -137,7 +139,9 @@ static int simulate(tb_case *c, const char *csv_path, tb_run_stats *stats)
   int s = tb_system_run(sys, &c->run, csv_path, tty ? progress : NULL, c->id, stats);
   if (s != TB_SIM_OK) fprintf(stderr, "%s: %s\n", c->source, tb_system_error(sys));
   tb_system_free(sys);
-  return s == TB_SIM_OK ? EXIT_PASS : (s == TB_SIM_EINVAL ? EXIT_BAD_INPUT : EXIT_CHECK_FAILED);
+  /* Bad parameters and unwritable output are the user's to fix (2); a run
+   * that fails to integrate is a failed check (1). */
+  return s == TB_SIM_OK ? EXIT_PASS : (s == TB_SIM_EINVAL || s == TB_SIM_EIO ? EXIT_BAD_INPUT : EXIT_CHECK_FAILED);
 }
 
 /* ---- commands ---- */
@@ -313,14 +317,14 @@ static int evaluate_case(tb_case *c, const char *csv_path, const char *table_nam
   }
   if (print_table)
     for (int i = 0; i < c->nchecks; i++)
-      printf("%-26s %-22s %-6s %22.15g %22.15g %9.2e %8.1e\n", i == 0 ? c->id : "", r[i].name,
+      printf("%-30s %-22s %-6s %22.15g %22.15g %9.2e %8.1e\n", i == 0 ? c->id : "", r[i].name,
              r[i].passed ? "pass" : "FAIL", r[i].measured, r[i].expected, r[i].rel_error, r[i].tolerance);
   return passed ? EXIT_PASS : EXIT_CHECK_FAILED;
 }
 
 static void table_header(void)
 {
-  printf("%-26s %-22s %-6s %22s %22s %9s %8s\n", "case", "check", "result", "measured", "expected", "rel.err",
+  printf("%-30s %-22s %-6s %22s %22s %9s %8s\n", "case", "check", "result", "measured", "expected", "rel.err",
          "tol");
 }
 
@@ -407,6 +411,173 @@ static int cmd_validate(int argc, char **argv)
   return status;
 }
 
+/* ---- converge ---- */
+
+#define MAX_RESOLUTIONS 16
+
+static int parse_beads(const char *text, int *beads, int *count)
+{
+  *count = 0;
+  const char *p = text;
+  while (*p) {
+    char *end;
+    long v = strtol(p, &end, 10);
+    if (end == p || v < 1 || v > TB_CASE_MAX_BEADS || *count == MAX_RESOLUTIONS) return -1;
+    if (*count && v <= beads[*count - 1]) return -1;
+    beads[(*count)++] = (int)v;
+    p = end;
+    if (*p == ',') p++;
+    else if (*p) return -1;
+  }
+  return *count >= 2 ? 0 : -1;
+}
+
+static int cmd_converge(int argc, char **argv)
+{
+  int beads[MAX_RESOLUTIONS], nres = 0;
+  double want_order = NAN, order_tol = 0.25;
+  int k = 0;
+  for (int i = 0; i < argc; i++) {
+    if (!strcmp(argv[i], "--beads") && i + 1 < argc) {
+      if (parse_beads(argv[++i], beads, &nres))
+        return usage_error("converge: --beads: '%s' is not an increasing list such as 4,8,16,32", argv[i]);
+    } else if (!strcmp(argv[i], "--expect-order") && i + 1 < argc) {
+      char *end;
+      want_order = strtod(argv[++i], &end);
+      if (*end == ':') order_tol = strtod(end + 1, &end);
+      if (*end || !(want_order > 0) || !(order_tol > 0))
+        return usage_error("converge: --expect-order: '%s' is not P or P:TOL", argv[i]);
+    } else {
+      argv[k++] = argv[i];
+    }
+  }
+  run_args a;
+  if (parse_run_args(k, argv, &a, false)) return EXIT_BAD_INPUT;
+  if (nres < 2) return usage_error("%s", "converge: give --beads N1,N2,... (at least two, increasing)");
+  tb_case base;
+  char err[768];
+  if (tb_case_load(a.case_arg, &base, err, sizeof err)) {
+    fprintf(stderr, "%s\n", err);
+    return EXIT_BAD_INPUT;
+  }
+  if (!tb_case_massive_segment(&base)) {
+    fprintf(stderr, "%s: tether: converge needs a segment with mass and beads\n", base.source);
+    return EXIT_BAD_INPUT;
+  }
+  apply_overrides(&base, &a);
+  int nmodes = 0, idx[TB_CASE_MAX_CHECKS];
+  for (int i = 0; i < base.nchecks; i++)
+    if (base.checks[i].measure == TB_MEASURE_FREQUENCY) idx[nmodes++] = i;
+  if (!nmodes) {
+    fprintf(stderr, "%s: checks: converge needs frequency checks (one per mode)\n", base.source);
+    return EXIT_BAD_INPUT;
+  }
+  double measured[TB_CASE_MAX_CHECKS][MAX_RESOLUTIONS], expected[TB_CASE_MAX_CHECKS][MAX_RESOLUTIONS];
+  bool held[TB_CASE_MAX_CHECKS][MAX_RESOLUTIONS];
+  bool failed = false;
+  for (int r = 0; r < nres; r++) {
+    tb_case c = base;
+    tb_case_set_beads(&c, beads[r]);
+    char path[512];
+    if (temp_csv(path, sizeof path)) {
+      fprintf(stderr, "tetherbench: cannot create a temporary file (TMPDIR?)\n");
+      return EXIT_BAD_INPUT;
+    }
+    fprintf(stderr, "%s: N = %d ...\n", c.id, beads[r]);
+    tb_run_stats st;
+    int status = simulate(&c, path, &st);
+    tb_table *t = status == EXIT_PASS ? tb_table_read(path, err, sizeof err) : NULL;
+    remove(path);
+    if (!t) {
+      if (status == EXIT_PASS) fprintf(stderr, "%s\n", err);
+      return status == EXIT_PASS ? EXIT_BAD_INPUT : status;
+    }
+    tb_check_result res[TB_CASE_MAX_CHECKS];
+    status = tb_checks_evaluate(&c, t, c.id, res, err, sizeof err);
+    tb_table_free(t);
+    if (status) {
+      fprintf(stderr, "%s\n", err);
+      return EXIT_BAD_INPUT;
+    }
+    for (int m = 0; m < nmodes; m++) {
+      measured[m][r] = res[idx[m]].measured;
+      expected[m][r] = res[idx[m]].expected;
+      held[m][r] = res[idx[m]].passed;
+      if (c.checks[idx[m]].every_n && !res[idx[m]].passed) failed = true;
+    }
+  }
+  tb_json j;
+  if (a.json) {
+    tb_json_begin(&j, stdout);
+    tb_json_object(&j, NULL);
+    tb_json_string(&j, "case", base.id);
+    tb_json_array(&j, "beads");
+    for (int r = 0; r < nres; r++) tb_json_number(&j, NULL, beads[r]);
+    tb_json_close_array(&j);
+    tb_json_array(&j, "modes");
+  }
+  for (int m = 0; m < nmodes; m++) {
+    const tb_check_spec *ck = &base.checks[idx[m]];
+    /* The continuum value does not depend on N; a bead-model reference does,
+     * and then the fit is of the measured values alone. */
+    bool same = true;
+    for (int r = 1; r < nres; r++) same &= expected[m][r] == expected[m][0];
+    double Nd[MAX_RESOLUTIONS];
+    for (int r = 0; r < nres; r++) Nd[r] = beads[r];
+    tb_convergence fit;
+    int fs = tb_convergence_fit(Nd, measured[m], nres, same ? expected[m][0] : NAN, &fit, err, sizeof err);
+    bool order_ok = true;
+    if (fs == 0 && !isnan(want_order) && !ck->every_n)
+      order_ok = fabs(fit.order - want_order) <= order_tol;
+    if (!order_ok) failed = true;
+    if (a.json) {
+      tb_json_object(&j, NULL);
+      tb_json_string(&j, "name", ck->name);
+      tb_json_string(&j, "expected_from", ck->expected);
+      tb_json_array(&j, "per_beads");
+      for (int r = 0; r < nres; r++) {
+        tb_json_object(&j, NULL);
+        tb_json_number(&j, "beads", beads[r]);
+        tb_json_number(&j, "measured", measured[m][r]);
+        tb_json_number(&j, "expected", expected[m][r]);
+        tb_json_number(&j, "error", fabs(measured[m][r] - expected[m][r]) / fabs(expected[m][r]));
+        tb_json_bool(&j, "passed", held[m][r]);
+        tb_json_close_object(&j);
+      }
+      tb_json_close_array(&j);
+      if (fs == 0) {
+        tb_json_number(&j, "order", fit.order);
+        tb_json_number(&j, "order_stderr", fit.order_stderr);
+        tb_json_number(&j, "extrapolated", fit.extrapolated);
+        tb_json_number(&j, "extrapolation_error", fit.extrap_error);
+      }
+      tb_json_bool(&j, "passed", order_ok);
+      tb_json_close_object(&j);
+      continue;
+    }
+    printf("%s: %s (expected: %s)\n", base.id, ck->name, ck->expected);
+    printf("  %6s %24s %24s %10s %s\n", "beads", "measured [rad/s]", "expected [rad/s]", "rel.err", "check");
+    for (int r = 0; r < nres; r++)
+      printf("  %6d %24.16g %24.16g %10.3e %s\n", beads[r], measured[m][r], expected[m][r],
+             fabs(measured[m][r] - expected[m][r]) / fabs(expected[m][r]), held[m][r] ? "pass" : "fail");
+    if (fs == 0)
+      printf("  observed order %.3f +- %.3f%s; Richardson: %.16g +- %.2e\n", fit.order, fit.order_stderr,
+             isnan(want_order) || ck->every_n ? "" : (order_ok ? " (as expected)" : " (NOT as expected)"),
+             fit.extrapolated, fit.extrap_error);
+    else
+      printf("  no order fit: %s\n", err);
+  }
+  if (a.json) {
+    tb_json_close_array(&j);
+    tb_json_bool(&j, "passed", !failed);
+    tb_json_close_object(&j);
+    tb_json_end(&j);
+  } else {
+    printf("converge %s: %s\n", base.id, failed ? "FAILED" : "passed");
+  }
+  return failed ? EXIT_CHECK_FAILED : EXIT_PASS;
+}
+
 static int cmd_suite(int argc, char **argv)
 {
   bool json = argc > 0 && !strcmp(argv[0], "--json");
@@ -477,5 +648,6 @@ int main(int argc, char **argv)
   if (!strcmp(cmd, "check")) return cmd_check(argc, argv);
   if (!strcmp(cmd, "validate")) return cmd_validate(argc, argv);
   if (!strcmp(cmd, "suite")) return cmd_suite(argc, argv);
+  if (!strcmp(cmd, "converge")) return cmd_converge(argc, argv);
   return usage_error("unknown command '%s'", cmd);
 }

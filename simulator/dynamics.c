@@ -38,14 +38,20 @@ void tb_body_offset(const tb_system *sys, double t, const double *y, int i, doub
   v[0] = -n * x * s + q[3], v[1] = n * x * c + q[4], v[2] = q[5];
 }
 
-void tb_segment_vectors(const tb_system *sys, double t, const double *y, int k, double r[3], double w[3])
+double tb_segment_vectors(const tb_system *sys, double t, const double *y, int k, double r[3], double w[3])
 {
   const tb_segment *sg = &sys->segments[k];
   const double n = sys->orbit_rate, c = cos(n * t), s = sin(n * t);
   const double dx = sys->eq_length[k]; /* = eq_offset[upper] - eq_offset[lower], unrounded */
   const double *qa = y + body_offset(sg->lower), *qb = y + body_offset(sg->upper);
-  r[0] = dx * c + (qb[0] - qa[0]), r[1] = dx * s + (qb[1] - qa[1]), r[2] = qb[2] - qa[2];
+  const double e[3] = {qb[0] - qa[0], qb[1] - qa[1], qb[2] - qa[2]};
+  r[0] = dx * c + e[0], r[1] = dx * s + e[1], r[2] = e[2];
   w[0] = -n * dx * s + (qb[3] - qa[3]), w[1] = n * dx * c + (qb[4] - qa[4]), w[2] = qb[5] - qa[5];
+  /* l^2 = dx^2 + 2 dx p + e.e with p = e along the turned segment, so
+   * l - dx = (2 dx p + e.e)/(l + dx); dx - l0 is the equilibrium stretch. */
+  const double p = c * e[0] + s * e[1], ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+  const double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  return (dx - sg->length) + (2.0 * dx * p + ee) / (l + dx);
 }
 
 /*
@@ -89,8 +95,8 @@ void tb_rhs_eval(const tb_system *sys, double t, const double *y, double *ydot)
   for (int k = 0; k < sys->nsegments; k++) {
     const tb_segment *sg = &sys->segments[k];
     double r[3], w[3], u[3], l, T;
-    tb_segment_vectors(sys, t, y, k, r, w);
-    if (!tb_segment_tension_rw(sg, r, w, u, &l, &T)) continue;
+    const double stretch = tb_segment_vectors(sys, t, y, k, r, w);
+    if (!tb_segment_tension_rw(sg, r, w, stretch, u, &l, &T)) continue;
     double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
     const double fa = T * sys->bodies[sg->lower].inv_mass, fb = T * sys->bodies[sg->upper].inv_mass;
     for (int j = 0; j < 3; j++) {
@@ -230,8 +236,8 @@ void tb_jacobian_fill(const tb_system *sys, double t, const double *y, double *v
   for (int k = 0; k < sys->nsegments; k++) {
     const tb_segment *s = &sys->segments[k];
     double r[3], w[3], u[3], l, T;
-    tb_segment_vectors(sys, t, y, k, r, w);
-    if (!tb_segment_tension_rw(s, r, w, u, &l, &T)) continue;
+    const double stretch = tb_segment_vectors(sys, t, y, k, r, w);
+    if (!tb_segment_tension_rw(s, r, w, stretch, u, &l, &T)) continue;
     /*
      * Force on the lower body T u, with r = d_b - d_a, w = v_b - v_a:
      * d(Tu)/dr = u (dT/dr)^T + (T/l)(I - u u^T), dT/dr = (EA/l0) u + (c/l0)(w - (u.w)u)/l,

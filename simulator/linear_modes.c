@@ -30,8 +30,13 @@
  *
  * The first-order system is built in the time unit 1/n, so that its entries
  * are O(1) for the orbital terms and k/(m n^2) for the tether; dgeev balances
- * it. The cost is that of a dense eigenproblem of size 6 N (N finite bodies):
- * O(N^3) time, O(N^2) memory.
+ * it. A free chain is written in CM and segment-stretch coordinates (an exact
+ * change of basis) so that its rigid radial motion does not rest on the
+ * cancellation of k/(m n^2) terms, and the equilibrium tensions come from the
+ * balance of forces rather than from EA (l - l0)/l0 (see modes_prepared).
+ * What is left is dgeev's round-off, about eps sqrt(k/(m n^2)) n. The cost is
+ * that of a dense eigenproblem of size 6 N (N finite bodies): O(N^3) time,
+ * O(N^2) memory.
  */
 #include <lapacke.h>
 #include <math.h>
@@ -81,6 +86,15 @@ static int check_equilibrium_exists(tb_system *sys)
   return TB_SIM_OK;
 }
 
+/* Adds scale * B (3x3, row-major) to block (rb, cb) of the stiffness part of
+ * A: rows nq + 3 rb.., columns 3 cb.. of the column-major N x N matrix. */
+static void add_block(double *A, int N, int nq, int rb, int cb, const double B[9], double scale)
+{
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++)
+      A[(size_t)(3 * cb + b) * (size_t)N + (size_t)(nq + 3 * rb + a)] += scale * B[3 * a + b];
+}
+
 /* The modes of a prepared system whose eq_length is that of the vertical at
  * rest. Returns the count written or a negative status. */
 static int modes_prepared(tb_system *sys, int max_modes, double *omega)
@@ -89,16 +103,20 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
   const double n = sys->orbit_rate, n2 = n * n, R = sys->orbit.radius;
 
   int status = TB_SIM_ENOMEM;
-  double *x = malloc((size_t)nb * sizeof *x), *f = malloc((size_t)nb * sizeof *f);
-  double *tension = malloc((size_t)nb * sizeof *tension); /* per segment */
-  int *fi = malloc((size_t)nb * sizeof *fi);    /* finite index, -1 for an infinite mass */
-  int *below = malloc((size_t)nb * sizeof *below); /* segment below body i (i >= 1) */
+  double *x = malloc((size_t)nb * sizeof *x), *fnet = malloc((size_t)nb * sizeof *fnet);
+  double *tension = malloc((size_t)nb * sizeof *tension);   /* per segment */
+  double *Gb = malloc((size_t)nb * 9 * sizeof *Gb);         /* G(r_i*) / n^2 per body */
+  double *Kb = calloc((size_t)nb * 9, sizeof *Kb);          /* K_r / n^2 of the segment below body i */
+  double *beta = malloc((size_t)nb * sizeof *beta), *mu = malloc((size_t)nb * sizeof *mu);
+  int *fi = malloc((size_t)nb * sizeof *fi);                /* finite index, -1 for an infinite mass */
+  int *below = malloc((size_t)nb * sizeof *below);          /* segment below body i (i >= 1) */
   double *A = NULL, *wr = NULL, *wi = NULL, *V = NULL;
-  if (!x || !f || !tension || !fi || !below) goto nomem;
+  if (!x || !fnet || !tension || !Gb || !Kb || !beta || !mu || !fi || !below) goto nomem;
 
   /* Equilibrium positions along the vertical, as tb_system_prepare has them
    * before tilting: body 0 at 0, the CM (or the infinite mass) shifted to 0. */
   x[0] = 0.0;
+  below[0] = -1;
   for (int i = 1; i < nb; i++) {
     int k = 0;
     while (sys->segments[k].upper != i) k++; /* prepare checked there is one */
@@ -129,27 +147,43 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
    * net outward specific force on body i besides tension is
    * t_i + n^2 x_i - <t>, t_i the radial tidal acceleration at x_i and <t>
    * its mass average (n^2 R - g(R) without cancellation). */
-  {
-    const double Rv[3] = {R, 0.0, 0.0};
-    double tmean = 0.0;
-    for (int i = 0; i < nb; i++) {
-      const double d[3] = {x[i], 0.0, 0.0};
-      double a[3];
-      tb_gravity_tidal(&sys->gravity, Rv, d, a);
-      f[i] = a[0];
-      tmean += (inf_body >= 0 ? (i == inf_body) : sys->bodies[i].mass) * a[0] / W;
-    }
-    for (int i = 0; i < nb; i++) f[i] += n2 * x[i] - tmean;
-    const bool from_top = inf_body != nb - 1;
-    double sum = 0.0;
-    for (int step = 0; step < nb - 1; step++) {
-      const int i = from_top ? nb - 1 - step : step; /* body whose force is added */
-      sum += sys->bodies[i].mass * f[i];
-      tension[below[from_top ? i : i + 1]] = from_top ? sum : -sum;
-    }
+  const double Rv[3] = {R, 0.0, 0.0};
+  double tmean = 0.0;
+  for (int i = 0; i < nb; i++) {
+    const double d[3] = {x[i], 0.0, 0.0};
+    double a[3];
+    tb_gravity_tidal(&sys->gravity, Rv, d, a);
+    fnet[i] = a[0];
+    tmean += (inf_body >= 0 ? (i == inf_body) : sys->bodies[i].mass) * a[0] / W;
+  }
+  for (int i = 0; i < nb; i++) fnet[i] += n2 * x[i] - tmean;
+  const bool from_top = inf_body != nb - 1;
+  double sum = 0.0;
+  for (int step = 0; step < nb - 1; step++) {
+    const int i = from_top ? nb - 1 - step : step; /* body whose force is added */
+    sum += sys->bodies[i].mass * fnet[i];
+    tension[below[from_top ? i : i + 1]] = from_top ? sum : -sum;
   }
 
-  /* A z = z', z = (q, dq/dtau), tau = n t; column-major, N x N. */
+  /* Per-body gravity gradients and per-segment stiffness, in units of n^2. */
+  for (int i = 0; i < nb; i++) {
+    const double r[3] = {R + x[i], 0.0, 0.0};
+    tb_gravity_gradient(&sys->gravity, r, Gb + 9 * i);
+    for (int q = 0; q < 9; q++) Gb[9 * i + q] /= n2;
+  }
+  for (int i = 1; i < nb; i++) {
+    const tb_segment *s = &sys->segments[below[i]];
+    const double da[3] = {x[i - 1], 0, 0}, db[3] = {x[i], 0, 0}, zero[3] = {0, 0, 0};
+    double u[3], l, T;
+    if (!tb_segment_tension(s, da, zero, db, zero, u, &l, &T)) {
+      status = tb_fail(sys, TB_SIM_EEQUILIBRIUM, "linear modes: segment %s is slack at equilibrium", s->name);
+      goto done;
+    }
+    segment_stiffness(s, u, l, tension[below[i]], Kb + 9 * i);
+    for (int q = 0; q < 9; q++) Kb[9 * i + q] /= n2;
+  }
+
+  /* A z = z', z = (p, dp/dtau), tau = n t; column-major, N x N. */
   const int nq = 3 * nf, N = 2 * nq;
   A = calloc((size_t)N * (size_t)N, sizeof *A);
   wr = malloc((size_t)N * sizeof *wr);
@@ -157,50 +191,89 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
   if (!A || !wr || !wi) goto nomem;
 #define AT(r, col) A[(size_t)(col) * (size_t)N + (size_t)(r)]
   for (int r = 0; r < nq; r++) AT(r, nq + r) = 1.0;
-  for (int i = 0; i < nb; i++) {
-    if (fi[i] < 0) continue;
-    const int o = 3 * fi[i];
-    const double r[3] = {R + x[i], 0.0, 0.0};
-    double G[9];
-    tb_gravity_gradient(&sys->gravity, r, G);
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) AT(nq + o + a, o + b) = G[3 * a + b] / n2 + (a == b && a < 2);
-    /* Coriolis, -2 z x q' in units of n. */
-    AT(nq + o + 0, nq + o + 1) = 2.0;
-    AT(nq + o + 1, nq + o + 0) = -2.0;
+  for (int b = 0; b < nf; b++) {
+    /* Coriolis, -2 z x p' in units of n (the same in both coordinate sets). */
+    AT(nq + 3 * b + 0, nq + 3 * b + 1) = 2.0;
+    AT(nq + 3 * b + 1, nq + 3 * b + 0) = -2.0;
   }
-  for (int k = 0; k < sys->nsegments; k++) {
-    const tb_segment *s = &sys->segments[k];
-    const double da[3] = {x[s->lower], 0, 0}, db[3] = {x[s->upper], 0, 0}, zero[3] = {0, 0, 0};
-    double u[3], l, T, K[9];
-    if (!tb_segment_tension(s, da, zero, db, zero, u, &l, &T)) {
-      status = tb_fail(sys, TB_SIM_EEQUILIBRIUM, "linear modes: segment %s is slack at equilibrium", s->name);
-      goto done;
-    }
-    segment_stiffness(s, u, l, tension[k], K);
-    const int ends[2] = {s->lower, s->upper};
-    for (int e = 0; e < 2; e++) {
-      const int i = ends[e], j = ends[1 - e];
+  static const double centrifugal[9] = {1, 0, 0, 0, 1, 0, 0, 0, 0};
+  if (inf_body >= 0) {
+    /* Held by the infinite mass: the bodies' own displacements, p = q. */
+    for (int i = 0; i < nb; i++) {
       if (fi[i] < 0) continue;
-      const double f = sys->bodies[i].inv_mass / n2;
-      const int oi = 3 * fi[i], oj = fi[j] >= 0 ? 3 * fi[j] : -1;
-      for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++) {
-          AT(nq + oi + a, oi + b) -= f * K[3 * a + b];
-          if (oj >= 0) AT(nq + oi + a, oj + b) += f * K[3 * a + b];
-        }
+      add_block(A, N, nq, fi[i], fi[i], Gb + 9 * i, 1.0);
+      add_block(A, N, nq, fi[i], fi[i], centrifugal, 1.0);
     }
-  }
-  if (inf_body < 0) {
-    /* Deflate the along-track rotation V = ((R + x_i) y, 0): A + V c^T,
-     * c = -V / |V|^2. */
+    for (int i = 1; i < nb; i++) {
+      const int ends[2] = {i - 1, i};
+      for (int e = 0; e < 2; e++) {
+        const int a = ends[e], b = ends[1 - e];
+        if (fi[a] < 0) continue;
+        const double im = sys->bodies[a].inv_mass;
+        add_block(A, N, nq, fi[a], fi[a], Kb + 9 * i, -im);
+        if (fi[b] >= 0) add_block(A, N, nq, fi[a], fi[b], Kb + 9 * i, im);
+      }
+    }
+  } else {
+    /*
+     * A free chain: p = (Q, e_1 .. e_{nb-1}), Q the CM's displacement and
+     * e_k = q_k - q_{k-1} the stretch of the segment below body k, so that
+     * q_i = Q + sum_k c_ik e_k with c_ik = beta_k (k <= i) or -mu_k (k > i),
+     * beta_k and mu_k the mass fractions below and above segment k. In the
+     * bodies' own coordinates the chain's rigid radial motion (the orbital
+     * epicycle) is the near-null vector of the tether's stiffness, formed
+     * as sums of k/m ~ K n^2 terms that cancel only to eps K: 5e-6 of n
+     * with K = 6e10. Here the tether acts on the e_k alone and Q sees none
+     * of it, exactly. Stiffness part, with S_i = n^2 diag(1,1,0) + G_i:
+     *   Q row:   sum_i (m_i/M) S_i (Q + sum_l c_il e_l)
+     *   e_k row: D_k Q + sum_l c_kl D_k e_l + S_{k-1} e_k, D_k = G_k - G_{k-1},
+     *            - (1/m_k + 1/m_{k-1}) K_k e_k + K_{k+1} e_{k+1}/m_k + K_{k-1} e_{k-1}/m_{k-1}.
+     */
+    const double M = W;
+    double acc = 0.0;
+    for (int k = 0; k < nb; k++) {
+      beta[k] = acc / M;
+      acc += sys->bodies[k].mass;
+    }
+    acc = 0.0;
+    for (int k = nb - 1; k >= 0; k--) {
+      acc += sys->bodies[k].mass;
+      mu[k] = acc / M;
+    }
+#define CIK(i, k) ((k) <= (i) ? beta[k] : -mu[k])
+    for (int i = 0; i < nb; i++) {
+      const double w = sys->bodies[i].mass / M;
+      add_block(A, N, nq, 0, 0, Gb + 9 * i, w);
+      add_block(A, N, nq, 0, 0, centrifugal, w);
+      for (int l = 1; l < nb; l++) {
+        add_block(A, N, nq, 0, l, Gb + 9 * i, w * CIK(i, l));
+        add_block(A, N, nq, 0, l, centrifugal, w * CIK(i, l));
+      }
+    }
+    for (int k = 1; k < nb; k++) {
+      double D[9];
+      for (int q = 0; q < 9; q++) D[q] = Gb[9 * k + q] - Gb[9 * (k - 1) + q];
+      add_block(A, N, nq, k, 0, D, 1.0);
+      for (int l = 1; l < nb; l++) add_block(A, N, nq, k, l, D, CIK(k, l));
+      add_block(A, N, nq, k, k, Gb + 9 * (k - 1), 1.0);
+      add_block(A, N, nq, k, k, centrifugal, 1.0);
+      const double ik = sys->bodies[k].inv_mass, ik1 = sys->bodies[k - 1].inv_mass;
+      add_block(A, N, nq, k, k, Kb + 9 * k, -(ik + ik1));
+      if (k + 1 < nb) add_block(A, N, nq, k, k + 1, Kb + 9 * (k + 1), ik);
+      if (k - 1 >= 1) add_block(A, N, nq, k, k - 1, Kb + 9 * (k - 1), ik1);
+    }
+#undef CIK
+    /* Deflate the along-track rotation of the chain about the planet's
+     * centre, q_i = (R + x_i) y: Q = (R + <x>) y, e_k = (x_k - x_{k-1}) y,
+     * zero rates. A + V c^T with c = -V / |V|^2. */
     V = calloc((size_t)N, sizeof *V);
     if (!V) goto nomem;
+    double xm = 0.0;
+    for (int i = 0; i < nb; i++) xm += sys->bodies[i].mass / M * x[i];
+    V[1] = R + xm;
+    for (int k = 1; k < nb; k++) V[3 * k + 1] = x[k] - x[k - 1];
     double vv = 0.0;
-    for (int i = 0; i < nb; i++) {
-      V[3 * fi[i] + 1] = R + x[i];
-      vv += (R + x[i]) * (R + x[i]);
-    }
+    for (int r = 0; r < nq; r++) vv += V[r] * V[r];
     for (int col = 0; col < nq; col++)
       for (int r = 0; r < nq; r++) AT(r, col) -= V[r] * V[col] / vv;
   }
@@ -234,8 +307,12 @@ nomem:
   status = tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
 done:
   free(x);
-  free(f);
+  free(fnet);
   free(tension);
+  free(Gb);
+  free(Kb);
+  free(beta);
+  free(mu);
   free(fi);
   free(below);
   free(A);

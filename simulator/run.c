@@ -172,8 +172,8 @@ static void write_row(const tb_system *sys, FILE *f, double t, const double *y)
   }
   for (int k = 0; k < sys->nsegments; k++) {
     double r[3], w[3], u[3], l, T;
-    tb_segment_vectors(sys, t, y, k, r, w);
-    tb_segment_tension_rw(&sys->segments[k], r, w, u, &l, &T);
+    const double stretch = tb_segment_vectors(sys, t, y, k, r, w);
+    tb_segment_tension_rw(&sys->segments[k], r, w, stretch, u, &l, &T);
     fprintf(f, ",%.17g,%.17g", T, l);
   }
   double line[3] = {last[0] - first[0], last[1] - first[1], last[2] - first[2]};

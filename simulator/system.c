@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_sf_legendre.h>
+
 #include "system_impl.h"
 
 int tb_fail(tb_system *sys, int status, const char *fmt, ...)
@@ -115,6 +117,21 @@ int tb_system_set_attitude(tb_system *sys, const tb_attitude *a)
   return TB_SIM_OK;
 }
 
+int tb_system_set_ring(tb_system *sys, tb_ring_direction direction, int count, const double *coeffs)
+{
+  if (direction < TB_RING_LONGITUDINAL || direction > TB_RING_OUT_OF_PLANE)
+    return tb_fail(sys, TB_SIM_EINVAL, "ring: unknown direction");
+  if (count < 0 || count > TB_RING_MAX_TERMS)
+    return tb_fail(sys, TB_SIM_EINVAL, "ring: 0 to %d Legendre terms", TB_RING_MAX_TERMS);
+  for (int k = 0; k < count; k++)
+    if (!isfinite(coeffs[k])) return tb_fail(sys, TB_SIM_EINVAL, "ring: coefficients must be finite");
+  unprepare(sys);
+  sys->ring_direction = direction;
+  sys->ring_terms = count;
+  for (int k = 0; k < count; k++) sys->ring[k] = coeffs[k];
+  return TB_SIM_OK;
+}
+
 int tb_system_add_body(tb_system *sys, const char *name, double mass)
 {
   if (!valid_name(name)) return tb_fail(sys, TB_SIM_EINVAL, "body: name must be letters, digits, '_', '-' or '.'");
@@ -175,14 +192,14 @@ double tb_system_equilibrium_length(const tb_system *sys, int k)
   return sys->eq_length[k];
 }
 
-bool tb_segment_tension_rw(const tb_segment *s, const double r[3], const double w[3], double u[3], double *l,
-                           double *T)
+bool tb_segment_tension_rw(const tb_segment *s, const double r[3], const double w[3], double stretch,
+                           double u[3], double *l, double *T)
 {
   *l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   for (int i = 0; i < 3; i++) u[i] = r[i] / *l;
   *T = 0.0;
-  if (*l <= s->length) return false; /* slack: a tether does not push */
-  const double strain = (*l - s->length) / s->length;
+  if (!(stretch > 0)) return false; /* slack: a tether does not push */
+  const double strain = stretch / s->length;
   const double rate = (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) / s->length;
   const double T_ = s->EA * strain + s->damping * rate;
   if (T_ <= 0) return false;
@@ -195,7 +212,7 @@ bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
 {
   const double r[3] = {db[0] - da[0], db[1] - da[1], db[2] - da[2]};
   const double w[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
-  return tb_segment_tension_rw(s, r, w, u, l, T);
+  return tb_segment_tension_rw(s, r, w, sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - s->length, u, l, T);
 }
 
 /* Index of the segment joining upper_body to the body below it; prepare has
@@ -356,6 +373,34 @@ int tb_system_prepare(tb_system *sys)
     return tb_fail(sys, TB_SIM_EINVAL, "initial: stretch would fold the tether");
   }
   for (int i = 0; i < nb; i++) x[i] *= ring;
+  /* The Legendre ring's displacement of every body. A lateral one keeps
+   * every segment's length: the along-line positions close up by
+   * l - sqrt(l^2 - du^2), so that the tensions, and the longitudinal modes,
+   * are not disturbed at second order. */
+  double *u = calloc((size_t)nb, sizeof *u);
+  if (!u) {
+    free(x);
+    unprepare(sys);
+    return tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
+  }
+  for (int i = 0; sys->ring_terms > 0 && i < nb; i++) {
+    const double sh = fmin(1.0, fmax(-1.0, 2.0 * (x[i] - x[0]) / (x[nb - 1] - x[0]) - 1.0));
+    for (int k = 0; k < sys->ring_terms; k++) u[i] += sys->ring[k] * gsl_sf_legendre_Pl(k, sh);
+  }
+  if (sys->ring_terms > 0 && sys->ring_direction != TB_RING_LONGITUDINAL) {
+    double shift = 0, W = 0, prev = x[0];
+    for (int i = 1; i < nb; i++) {
+      const double dx = x[i] - prev, du = u[i] - u[i - 1];
+      prev = x[i];
+      x[i] = x[i - 1] + sqrt(dx * dx - du * du);
+    }
+    for (int i = 0; i < nb; i++) {
+      const double w = sys->bodies[i].inv_mass == 0 ? 1e300 : sys->bodies[i].mass;
+      shift += w * (x[i] - sys->eq_offset[i] * ring);
+      W += w;
+    }
+    for (int i = 0; i < nb; i++) x[i] -= shift / W; /* the CM stays put */
+  }
 
   /* The computation's frame is that of the initial orbit: x to the
    * ascending node (where the CM starts), z along the orbit normal. Motion in
@@ -382,6 +427,16 @@ int tb_system_prepare(tb_system *sys)
     double *q = sys->y0 + body_offset(i);
     double d[3], v[3];
     for (int j = 0; j < 3; j++) d[j] = x[i] * e[j];
+    if (sys->ring_terms > 0) {
+      /* Directions: along the line, across it in the plane, normal to both. */
+      const double across[3] = {-st, ct, 0};
+      const double normal[3] = {e[1] * across[2] - e[2] * across[1], e[2] * across[0] - e[0] * across[2],
+                                e[0] * across[1] - e[1] * across[0]};
+      const double *dir = sys->ring_direction == TB_RING_LONGITUDINAL ? e
+                          : sys->ring_direction == TB_RING_IN_PLANE   ? across
+                                                                      : normal;
+      for (int j = 0; j < 3; j++) d[j] += u[i] * dir[j];
+    }
     const double w = sys->frame_rate;
     const double wxd[3] = {-w * d[1], w * d[0], 0};
     for (int j = 0; j < 3; j++) v[j] = (V - n * R) * ey[j] + x[i] * edot[j] + wxd[j];
@@ -393,6 +448,7 @@ int tb_system_prepare(tb_system *sys)
   /* Offsets are integrated to rtol of the initial departure, or of 1e-6 of
    * the tether's length when the start is the equilibrium itself. */
   sys->atol_length = fmax(dmax, 1e-6 * sys->length_scale);
+  free(u);
   free(x);
   sys->prepared = true;
   return TB_SIM_OK;

@@ -50,6 +50,9 @@ struct tb_system {
   tb_gravity_model gravity;
   tb_orbit orbit;
   tb_attitude attitude;
+  tb_ring_direction ring_direction;
+  int ring_terms;
+  double ring[TB_RING_MAX_TERMS];
 
   int nbodies, cap_bodies;
   tb_body *bodies;
@@ -93,13 +96,15 @@ bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
                         const double *db, const double *vb, double u[3], double *l,
                         double *T);
 
-/* The same from the segment's vector r (lower to upper end) and its rate w. */
-bool tb_segment_tension_rw(const tb_segment *s, const double r[3], const double w[3], double u[3], double *l,
-                           double *T);
+/* The same from the segment's vector r (lower to upper end), its rate w and
+ * its stretch l - l0 (given separately: see tb_segment_vectors). */
+bool tb_segment_tension_rw(const tb_segment *s, const double r[3], const double w[3], double stretch,
+                           double u[3], double *l, double *T);
 /* Segment k's vector and rate at (t, y), formed as the turned equilibrium
- * segment plus the difference of the ends' departures: its length keeps the
- * precision of the segment, not that of the whole tether. */
-void tb_segment_vectors(const tb_system *sys, double t, const double *y, int k, double r[3], double w[3]);
+ * segment plus the difference of the ends' departures, and its stretch
+ * l - l0 formed from the small quantities alone (no 100 m lengths are
+ * subtracted): the tension keeps the precision of the stretch. Returns it. */
+double tb_segment_vectors(const tb_system *sys, double t, const double *y, int k, double r[3], double w[3]);
 
 /* Builds the Jacobian's block pattern (dynamics.c). */
 int tb_pattern_build(tb_system *sys);

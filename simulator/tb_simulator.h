@@ -103,6 +103,14 @@ int tb_system_add_body(tb_system *sys, const char *name, double mass);
 int tb_system_add_segment(tb_system *sys, const char *name, int lower, double length,
                           double EA, double damping);
 
+/* A ringing start: every body displaced from the (tilted) equilibrium line
+ * by u(s) = sum_k coeffs[k] P_k(2 s/L - 1) metres, s its arc position from
+ * the lower end over the end-to-end length L, P_k the Legendre polynomials;
+ * along the line, across it in the orbit plane, or normal to the plane. */
+typedef enum { TB_RING_LONGITUDINAL = 0, TB_RING_IN_PLANE = 1, TB_RING_OUT_OF_PLANE = 2 } tb_ring_direction;
+#define TB_RING_MAX_TERMS 16
+int tb_system_set_ring(tb_system *sys, tb_ring_direction direction, int count, const double *coeffs);
+
 int tb_system_body_count(const tb_system *sys);
 int tb_system_segment_count(const tb_system *sys);
 

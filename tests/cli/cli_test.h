@@ -37,4 +37,15 @@ static inline void parse_ok(const char *text, tb_case *c)
     cr_assert_str_eq(err_, (message));                                                            \
   } while (0)
 
+/* The same as a non-fatal expectation: every mismatch of a test is listed. */
+#define expect_parse_error(text, message)                                                        \
+  do {                                                                                            \
+    tb_case c_;                                                                                   \
+    char err_[1024] = "";                                                                         \
+    const char *t_ = (text);                                                                      \
+    const int s_ = tb_case_parse("t.yaml", t_, strlen(t_), &c_, err_, sizeof err_);               \
+    cr_expect_eq(s_, -1, "parse must fail (expected '%s')", (message));                          \
+    cr_expect_str_eq(err_, (message));                                                            \
+  } while (0)
+
 #endif

@@ -28,7 +28,7 @@ static const char full_case[] =
   "  - {name: lower, mass: 1e4}\n"                              /* 12 */
   "  - name: mid\n"                                             /* 13 */
   "    mass: 50\n"                                              /* 14 */
-  "  - {name: upper, mass: .inf}\n"                             /* 15 */
+  "  - {name: upper, mass: inf}\n"                              /* 15 */
   "tether:\n"                                                   /* 16 */
   "  - {name: s1, length: 500, EA: 3e4, damping: 12.5}\n"       /* 17 */
   "  - {name: s2, length: 1500, EA: 4e4}\n"                     /* 18 */
@@ -76,7 +76,7 @@ Test(case_parse, every_field)
   cr_assert_str_eq(c.bodies[1].name, "mid");
   cr_assert_eq(c.bodies[1].mass, 50.0);
   cr_assert_str_eq(c.bodies[2].name, "upper");
-  cr_assert(isinf(c.bodies[2].mass) && c.bodies[2].mass > 0, "YAML .inf is an infinite mass");
+  cr_assert(isinf(c.bodies[2].mass) && c.bodies[2].mass > 0, "inf is an infinite mass");
   cr_assert_eq(c.nsegments, 2);
   cr_assert_str_eq(c.segments[0].name, "s1");
   cr_assert_eq(c.segments[0].length, 500.0);
@@ -262,16 +262,6 @@ Test(case_errors, wrong_number_of_segments)
                      "  - {name: s, length: 1000, EA: 2e4}\n"
                      "run: {orbits: 1, dt_out: 10}\n",
                      "t.yaml:7: tether: 1 segments for 3 bodies: give one per pair of consecutive bodies");
-  assert_parse_error("id: t\n"
-                     "orbit: {altitude: 300e3}\n"
-                     "bodies:\n"
-                     "  - {name: a, mass: 1}\n"
-                     "  - {name: b, mass: 1}\n"
-                     "tether:\n"
-                     "  - {name: s, length: 1000, EA: 2e4}\n"
-                     "  - {name: t, length: 1000, EA: 2e4}\n"
-                     "run: {orbits: 1, dt_out: 10}\n",
-                     "t.yaml:6: tether[1]: one segment more than pairs of bodies");
 }
 
 Test(case_errors, unknown_integrator)
@@ -296,7 +286,8 @@ Test(case_errors, bad_measure)
              "    expected: zero\n"
              "    tolerance: 1e-3\n"
              "    reason: r\n");
-  assert_parse_error(text, "t.yaml:14: measure: 'freq' is not one of frequency, amplitude, max-deviation, "
+  /* The field carries its item, as every other message does. */
+  assert_parse_error(text, "t.yaml:14: checks[0].measure: 'freq' is not one of frequency, amplitude, max-deviation, "
                            "max-out-of-plane, energy-drift, axial-momentum-drift, jacobi-drift, energy-increase, "
                            "decay-rate");
 }
@@ -314,22 +305,30 @@ Test(case_errors, check_without_reason)
   assert_parse_error(text, "t.yaml:14: checks[1].reason: missing");
 }
 
+/*
+ * libfyaml 0.7.12 reports struct fy_diag_error.line 1-based (a duplicate key
+ * on line 2 comes back as line 2): the message must name that line.
+ */
 Test(case_errors, yaml_syntax_error)
 {
-  /* an unclosed flow mapping on line 5 */
-  assert_parse_error("id: t\n"
+  /* an unclosed flow mapping on line 5: libfyaml stops at the '{' of line 6 */
+  expect_parse_error("id: t\n"
                      "orbit:\n"
                      "  altitude: 300e3\n"
                      "bodies:\n"
                      "  - {name: a, mass: 1000\n"
                      "  - {name: b, mass: 500}\n",
-                     "t.yaml:6: yaml: flow mapping without a closing brace");
+                     "t.yaml:6: yaml: missing comma in flow mapping");
   /* a mapping key at the wrong indentation, line 4 */
-  assert_parse_error("id: t\n"
+  expect_parse_error("id: t\n"
                      "orbit:\n"
                      "    altitude: 300e3\n"
                      "  radius: 7e6\n",
-                     "t.yaml:4: yaml: wrong indentation");
+                     "t.yaml:4: yaml: invalid indentation in mapping");
+  /* a duplicate key, line 2 */
+  expect_parse_error("id: t\n"
+                     "id: u\n",
+                     "t.yaml:2: yaml: duplicate key");
 }
 
 Test(case_errors, more_mistakes)
@@ -341,45 +340,85 @@ Test(case_errors, more_mistakes)
   assert_parse_error(text, "t.yaml:1: run: missing");
   snprintf(text, sizeof text, "%s  t_end: 100\n", minimal);
   assert_parse_error(text, "t.yaml:9: run: give exactly one of orbits and t_end");
-  snprintf(text, sizeof text, "%s  rtol: 2\n", minimal);
-  assert_parse_error(text, "t.yaml:9: run.rtol: must be in (0, 1)");
   assert_parse_error("id: t\n"
                      "gravity:\n"
                      "  zonal: [J2, J5]\n",
                      "t.yaml:3: gravity.zonal: entries are J2, J3 or J4 (Earth values)");
   assert_parse_error("id: t\n"
                      "orbit:\n"
-                     "  altitude: -7e6\n",
-                     "t.yaml:2: orbit.altitude: the orbit must lie above the surface");
-  assert_parse_error("id: t\n"
-                     "orbit:\n"
                      "  altitude: 300e3\n"
                      "  inclination: 0.1\n"
                      "  inclination_deg: 5\n",
                      "t.yaml:2: orbit: give inclination_deg or inclination, not both");
-  assert_parse_error("id: t\n"
-                     "orbit:\n"
-                     "  altitude: 300e3\n"
-                     "  eccentricity: 1\n",
-                     "t.yaml:2: orbit.eccentricity: must be in [0, 1)");
-  snprintf(text, sizeof text, "%sinitial:\n  out_of_plane_deg: 90\n", minimal);
-  assert_parse_error(text, "t.yaml:12: initial.out_of_plane: must be below 90 deg");
   snprintf(text, sizeof text, "%sinitial:\n  in_plane: 1\n  in_plane_deg: 1\n", minimal);
   assert_parse_error(text, "t.yaml:12: initial: give in_plane_deg or in_plane, not both");
-  with_check(text, sizeof text,
-             "  - {name: c, measure: frequency, column: line.theta, expected: zero, tolerance: -1, reason: r}\n");
-  assert_parse_error(text, "t.yaml:13: tolerance: must be positive");
   assert_parse_error("id: t\n"
                      "orbit: {altitude: 300e3}\n"
                      "bodies:\n"
                      "  - {name: a, mass: 1}\n",
-                     "t.yaml:3: bodies: at least two bodies are needed");
-  assert_parse_error("id: t\n"
+                     "t.yaml:3: bodies: give none (a free tether) or at least two");
+}
+
+/*
+ * A value that parses but is out of range, and an item too many, are
+ * reported at the line of the value (or of the item) itself, not at the line
+ * of the enclosing key.
+ */
+Test(case_errors, range_errors_point_at_the_value)
+{
+  char text[1024];
+  snprintf(text, sizeof text, "%s  rtol: 2\n", minimal);
+  expect_parse_error(text, "t.yaml:12: run.rtol: must be in (0, 1)");
+  snprintf(text, sizeof text, "%.*s", (int)(strstr(minimal, "run:") - minimal), minimal);
+  strcat(text, "run:\n  orbits: 1\n  dt_out: -10\n");
+  expect_parse_error(text, "t.yaml:11: run.dt_out: must be positive and finite");
+  expect_parse_error("id: t\n"
+                     "orbit:\n"
+                     "  altitude: -7e6\n",
+                     "t.yaml:3: orbit.altitude: the orbit must lie above the surface");
+  expect_parse_error("id: t\n"
+                     "orbit:\n"
+                     "  altitude: 300e3\n"
+                     "  eccentricity: 1\n",
+                     "t.yaml:4: orbit.eccentricity: must be in [0, 1)");
+  snprintf(text, sizeof text, "%sinitial:\n  out_of_plane_deg: 90\n", minimal);
+  expect_parse_error(text, "t.yaml:13: initial.out_of_plane: must be below 90 deg");
+  expect_parse_error("id: t\n"
+                     "orbit: {altitude: 300e3}\n"
+                     "bodies:\n"
+                     "  - {name: a, mass: 1}\n"
+                     "  - {name: b, mass: 1}\n"
+                     "tether:\n"
+                     "  - {name: s, length: 1000, EA: 2e4}\n"
+                     "  - {name: t, length: 1000, EA: 2e4}\n"
+                     "run: {orbits: 1, dt_out: 10}\n",
+                     "t.yaml:8: tether[1]: one segment more than pairs of bodies");
+  expect_parse_error("id: t\n"
+                     "orbit: {altitude: 300e3}\n"
+                     "bodies: [{name: a, mass: 1}, {name: b, mass: 1}]\n"
+                     "tether:\n"
+                     "  - name: s\n"
+                     "    length: 1000\n"
+                     "    EA: -2e4\n",
+                     "t.yaml:7: tether[0].EA: must be positive and finite");
+}
+
+/*
+ * Every message names the field with its item: "bodies[1].mass",
+ * "checks[0].measure", "checks[0].tolerance", like "tether[0].EA".
+ */
+Test(case_errors, item_value_field_names)
+{
+  expect_parse_error("id: t\n"
                      "orbit: {altitude: 300e3}\n"
                      "bodies:\n"
                      "  - {name: a, mass: 1}\n"
                      "  - {name: b, mass: -1}\n",
                      "t.yaml:5: bodies[1].mass: must be positive");
+  char text[1024];
+  with_check(text, sizeof text,
+             "  - {name: c, measure: frequency, column: line.theta, expected: zero, tolerance: -1, reason: r}\n");
+  expect_parse_error(text, "t.yaml:13: checks[0].tolerance: must be positive");
 }
 
 /* ---- loading ---- */
@@ -436,7 +475,7 @@ Test(case_build, reports_simulator_errors)
   tb_case c;
   parse_ok("id: t\n"
            "orbit: {altitude: 300e3}\n"
-           "bodies: [{name: a, mass: .inf}, {name: b, mass: .inf}]\n"
+           "bodies: [{name: a, mass: inf}, {name: b, mass: inf}]\n"
            "tether: [{name: s, length: 10, EA: 1e3}]\n"
            "run: {orbits: 1, dt_out: 10}\n",
            &c);

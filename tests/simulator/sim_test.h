@@ -4,6 +4,7 @@
 
 #include <criterion/criterion.h>
 #include <float.h>
+#include <stdbool.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -267,7 +267,7 @@ static double rel_vec_err(const double a[3], const ld ref[3])
 
 Test(gravity, tidal_point_mass_matches_extended_reference)
 {
-  double dirs[4][3];
+  double dirs[4][3], worst = 0, best_plain = INFINITY;
   tidal_dirs(dirs);
   for (int k = 0; k < 4; k++)
     for (double mag = 1e-3; mag <= 1.0001e5; mag *= 10) {
@@ -277,11 +277,13 @@ Test(gravity, tidal_point_mass_matches_extended_reference)
       ld ref[3];
       tidal_ref(&point_mass, tidal_R, d, ref);
       /* Encke's form has no cancellation of large terms: about ten rounded
-       * operations, and its two terms (d/r^3 and the R term) cancel at most
-       * by a factor 3 (radial: 1 - 3 = -2), so ~30 eps = 7e-15; 1e-13 leaves
-       * room for the square roots. The reference is good to ~1e-18. */
+       * operations (two square roots among them), and its two terms (d/r^3
+       * and the R term) cancel at most by a factor 3 (radial: 1 - 3 = -2),
+       * so at most ~30 eps = 7e-15: bound 1e-14 (measured 4e-16). The
+       * reference is good to ~1e-18. */
       const double e = rel_vec_err(a, ref);
-      cr_assert(e <= 1e-13, "dir %d, |d| = %g m: relative error %.3e > 1e-13", k, mag, e);
+      worst = fmax(worst, e);
+      cr_assert(e <= 1e-14, "dir %d, |d| = %g m: relative error %.3e > 1e-14", k, mag, e);
       /* plain double subtraction g(R + d) - g(R): R + d loses the low bits of
        * d (ulp of 7e6 m is 9e-10 m) and the 9 m/s^2 values cancel; at 1 mm
        * that is ~1e-6 relative. Show that it is far worse below 1 m. */
@@ -292,12 +294,14 @@ Test(gravity, tidal_point_mass_matches_extended_reference)
         tb_gravity_accel(&point_mass, tidal_R, g0);
         for (int i = 0; i < 3; i++) plain[i] = g1[i] - g0[i];
         const double ep = rel_vec_err(plain, ref);
+        best_plain = fmin(best_plain, ep * mag);
         /* at 1 m the lost digits are ~7e6 / 1 of 1e-16: > 1e-11 expected;
          * scaled for smaller d */
         cr_assert(ep > 1e-12 / mag && ep > 1000 * e,
                   "dir %d, |d| = %g m: plain subtraction error %.3e should be far worse than %.3e", k, mag, ep, e);
       }
     }
+  cr_log_info("tidal, point mass: worst relative error %.2e; plain subtraction at least %.2e m / |d|", worst, best_plain);
   /* d = 0: exactly no tidal acceleration */
   const double z[3] = {0, 0, 0};
   double a[3];
@@ -340,7 +344,7 @@ Test(gravity, tidal_with_zonal_matches_extended_reference)
       tidal_ref(&g, tidal_R, d, ref);
       /* The zonal part is differenced plainly (gravity.c): its two ~1e-2 m/s^2
        * values each carry ~2 ulp, 4 eps |a_zonal| = 1e-17 m/s^2 absolute,
-       * on top of the central term's 1e-13 relative. (At 1 mm that absolute
+       * on top of the central term's 1e-14 relative. (At 1 mm that absolute
        * floor is ~1e-9 of the tidal acceleration; at tether scales, >= 10 m,
        * below 1e-12.) */
       ld en = 0, rn = 0;
@@ -348,7 +352,7 @@ Test(gravity, tidal_with_zonal_matches_extended_reference)
         en += (a[i] - ref[i]) * (a[i] - ref[i]);
         rn += ref[i] * ref[i];
       }
-      const double err = (double)sqrtl(en), tol = 1e-13 * (double)sqrtl(rn) + 4 * DBL_EPSILON * zonal;
+      const double err = (double)sqrtl(en), tol = 1e-14 * (double)sqrtl(rn) + 4 * DBL_EPSILON * zonal;
       cr_assert(err <= tol, "dir %d, |d| = %g m: error %.3e > %.3e (|tidal| %.3e)", k, mag, err, tol,
                 (double)sqrtl(rn));
     }
@@ -517,7 +521,7 @@ Test(gravity, tilted_pole_tidal_and_gradient)
         rn += ref[i] * ref[i];
       }
       /* as in tidal_with_zonal_matches_extended_reference */
-      const double err = (double)sqrtl(en), tol = 1e-13 * (double)sqrtl(rn) + 4 * DBL_EPSILON * zonal;
+      const double err = (double)sqrtl(en), tol = 1e-14 * (double)sqrtl(rn) + 4 * DBL_EPSILON * zonal;
       cr_assert(err <= tol, "dir %d, |d| = %g m: error %.3e > %.3e", k, mag, err, tol);
     }
 }

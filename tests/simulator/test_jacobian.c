@@ -86,12 +86,17 @@ static double component_scale(const tb_system *sys, const double *y, int j, doub
  *                                     the damping/geometry terms' curvature;
  *                                     1e-7 keeps 5 orders of margin,
  *   + 64 eps max|f_i(y +- h e_j)| / h rounding of the two evaluations (each
- *                                     a sum of tension, tidal and, for the
- *                                     zonal part, plainly differenced terms
- *                                     good to a few ulp of |f_i|).
+ *                                     a sum of tension and tidal terms good
+ *                                     to a few ulp of |f_i|),
+ *   + 8 eps a_zonal / h               the tidal difference of the zonal terms
+ *                                     is formed plainly (gravity.c), good to
+ *                                     ~2 ulp of the zonal acceleration
+ *                                     a_zonal <= 3 (|J2|+|J3|+|J4|) mu/R^2
+ *                                     (0.03 m/s^2) in each evaluation.
  * An absent coupling gives exactly zero in both.
  */
-static void compare_columns(tb_system *sys, double t, const double *y, double L, double hpos, const char *label)
+static void compare_columns(tb_system *sys, double t, const double *y, double L, double hpos, bool zonal,
+                            const char *label)
 {
   const int n = tb_system_state_size(sys);
   double *J = malloc(sizeof(double) * (size_t)n * (size_t)n), *fp = malloc(sizeof(double) * (size_t)n),
@@ -102,6 +107,8 @@ static void compare_columns(tb_system *sys, double t, const double *y, double L,
   assert_sim(sys, tb_system_rhs(sys, t, y, f0), TB_SIM_OK);
   int nonzero = 0;
   double worst = 0;
+  /* every system here uses Earth's J2, J3, J4 or none */
+  const double zonal_accel = zonal ? 3 * (fabs(T_J2) + fabs(T_J3) + fabs(T_J4)) * T_MU / (T_R300 * T_R300) : 0;
   for (int j = 0; j < n; j++) {
     double h = 1e-6 * component_scale(sys, y, j, L);
     if (hpos > 0 && j >= body_base(sys, 0) && (j - body_base(sys, 0)) % 6 < 3) h = hpos;
@@ -114,7 +121,8 @@ static void compare_columns(tb_system *sys, double t, const double *y, double L,
     const double step = yp[j] - ym[j];
     for (int i = 0; i < n; i++) {
       const double fd = (fp[i] - fm[i]) / step, Jij = J[(size_t)i * n + j];
-      const double tol = 1e-7 * fabs(Jij) + 64 * DBL_EPSILON * fmax(fabs(fp[i]), fabs(fm[i])) / step;
+      const double tol =
+        1e-7 * fabs(Jij) + (64 * DBL_EPSILON * fmax(fabs(fp[i]), fabs(fm[i])) + 8 * DBL_EPSILON * zonal_accel) / step;
       cr_assert(fabs(fd - Jij) <= tol, "%s: J[%d][%d] = %.15e, differences give %.15e (diff %.3e > tol %.3e)", label,
                 i, j, Jij, fd, fabs(fd - Jij), tol);
       if (Jij != 0) {
@@ -162,10 +170,10 @@ Test(jacobian, three_bodies_zonal_damped_matches_differences)
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
   perturb(sys, y, e);
   assert_taut(sys, y, e);
-  compare_columns(sys, 0.0, y, 1000.0, 0, "3 bodies, J2+J3+J4, damped");
+  compare_columns(sys, 0.0, y, 1000.0, 0, true, "3 bodies, J2+J3+J4, damped");
   /* the equations may depend on time (a rotating reference): the same at
    * a later time */
-  compare_columns(sys, 1234.5, y, 1000.0, 0, "3 bodies, t = 1234.5 s");
+  compare_columns(sys, 1234.5, y, 1000.0, 0, true, "3 bodies, t = 1234.5 s");
   tb_system_free(sys);
 }
 
@@ -182,7 +190,7 @@ Test(jacobian, at_initial_state_matches_differences)
    * tolerance grows accordingly. */
   const double s1 = tb_system_equilibrium_length(sys, 0) - 400.0, s2 = tb_system_equilibrium_length(sys, 1) - 600.0;
   cr_assert(s1 > 0 && s2 > 0, "stretches %g %g", s1, s2);
-  compare_columns(sys, 0.0, y, 1000.0, 1e-2 * fmin(s1, s2), "3 bodies at the start");
+  compare_columns(sys, 0.0, y, 1000.0, 1e-2 * fmin(s1, s2), true, "3 bodies at the start");
   tb_system_free(sys);
 }
 
@@ -195,7 +203,7 @@ Test(jacobian, infinite_mass_end_matches_differences)
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
   perturb(sys, y, e);
   assert_taut(sys, y, e);
-  compare_columns(sys, 0.0, y, 1000.0, 0, "infinite lower mass");
+  compare_columns(sys, 0.0, y, 1000.0, 0, true, "infinite lower mass");
   /* The infinite mass feels no tension: its acceleration does not depend
    * on the neighbour's position or velocity. */
   assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
@@ -217,7 +225,7 @@ Test(jacobian, slack_segment_has_no_tension_terms)
   perturb(sys, y, e);
   const double half = 0.5 * tb_system_equilibrium_length(sys, 1);
   for (int j = 0; j < 3; j++) y[body_base(sys, 2) + j] -= half * e[j]; /* ~300 m < 600 m */
-  compare_columns(sys, 0.0, y, 1000.0, 0, "slack segment");
+  compare_columns(sys, 0.0, y, 1000.0, 0, true, "slack segment");
   assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
   /* body 2's acceleration against body 1's position and velocity */
   const int a = body_base(sys, 2), b = body_base(sys, 1);
@@ -239,7 +247,7 @@ Test(jacobian, two_bodies_point_mass_equatorial)
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
   perturb(sys, y, e);
   assert_taut(sys, y, e);
-  compare_columns(sys, 0.0, y, 2000.0, 0, "2 bodies, point mass");
+  compare_columns(sys, 0.0, y, 2000.0, 0, false, "2 bodies, point mass");
   assert_sim(sys, tb_system_jacobian_dense(sys, 0.0, y, J), TB_SIM_OK);
   /* position' = velocity: an exact identity block per body, nothing else in
    * those rows */

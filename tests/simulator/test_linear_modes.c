@@ -59,10 +59,13 @@ Test(linear_modes, elastic_dumbbell)
   assert_rel(w[2], m.omega_libration, tol);
   assert_rel(w[3], m.omega_out, tol);
   assert_rel(w[4], m.omega_longitudinal, tol);
-  /* The libration must carry the octupole shift -delta L/R = -1.5e-4 that a
-   * rigid, short-line model would miss: it lies far outside the tolerance. */
-  assert_le("|libration / (sqrt(3) n (1 - 2/K)) - 1 + delta L/R|",
-            fabs(w[2] / (sqrt(3.0) * n * (1.0 - 2.0 / m.K)) - 1.0 + m.finite_length), 2e-8 + 1e-7);
+  /* The libration carries the octupole shift -delta L/R = -1.5e-4 (far
+   * outside the tolerance above) against the elastic value without it,
+   * sqrt(3) n (1 - 2/K): to 1e-3 of the shift, which bounds the (L/R)^2
+   * (1.5e-4 of it) and K^-2, delta L/(R K) terms (3e-5 of it). */
+  const double shift = w[2] / (sqrt(3.0) * n * (1.0 - 2.0 / m.K)) - 1.0;
+  cr_log_info("dumbbell: octupole shift %.6e vs -delta L/R = %.6e", shift, -m.finite_length);
+  assert_rel(shift, -m.finite_length, 1e-3);
   tb_system_free(sys);
 }
 
@@ -124,50 +127,76 @@ static void fixed_free_chain(int nbodies, const double *mass, double k, double *
   gsl_matrix_free(A);
 }
 
+/* The chain from its fixed end outward: CHAIN_BEADS beads of mb, then the heavy end
+ * mass mt; the anchor is body 0 (below the chain) or the top body (the chain
+ * hangs from it). Segments are added top first, to exercise the lookup of a
+ * body's segment by its index. */
+enum { CHAIN_BEADS = 5, CHAIN_FINITE = CHAIN_BEADS + 1 };
+
+static tb_system *anchored_chain(int hanging, double mb, double mt, double l0, double EA, double *mass)
+{
+  tb_system *sys = tb_system_create();
+  for (int i = 0; i < CHAIN_FINITE; i++) mass[i] = i < CHAIN_BEADS ? mb : mt;
+  for (int b = 0; b <= CHAIN_FINITE; b++) {
+    /* body b from the bottom; its place from the anchor outward */
+    const int from_anchor = hanging ? CHAIN_FINITE - b : b;
+    char name[16];
+    snprintf(name, sizeof name, "b%d", b);
+    cr_assert_eq(tb_system_add_body(sys, name, from_anchor == 0 ? INFINITY : mass[from_anchor - 1]), b);
+  }
+  for (int k = CHAIN_FINITE - 1; k >= 0; k--) {
+    char name[16];
+    snprintf(name, sizeof name, "s%d", k);
+    cr_assert_eq(tb_system_add_segment(sys, name, k, l0, EA, 0.0), CHAIN_FINITE - 1 - k);
+  }
+  return sys;
+}
+
 Test(linear_modes, stiff_fixed_free_chain)
 {
-  enum { BEADS = 5, FINITE = BEADS + 1 };
   const double mb = 10.0, mt = 100.0, l0 = 100.0, EA = 2e7, k = EA / l0;
-  tb_system *sys = tb_system_create();
-  cr_assert_eq(tb_system_add_body(sys, "anchor", INFINITY), 0);
-  double mass[FINITE];
-  for (int i = 0; i < FINITE; i++) {
-    char name[16];
-    snprintf(name, sizeof name, "b%d", i);
-    mass[i] = i < BEADS ? mb : mt;
-    cr_assert_eq(tb_system_add_body(sys, name, mass[i]), i + 1);
-    snprintf(name, sizeof name, "s%d", i);
-    cr_assert_eq(tb_system_add_segment(sys, name, i, l0, EA, 0.0), i);
+  for (int hanging = 0; hanging < 2; hanging++) {
+    double mass[CHAIN_FINITE], w[MAXM], w2[CHAIN_FINITE];
+    tb_system *sys = anchored_chain(hanging, mb, mt, l0, EA, mass);
+    const int count = tb_system_linear_modes(sys, MAXM, w);
+    /* Held by the infinite mass: no orbital modes and no zero root, 3 per body. */
+    cr_assert_eq(count, 3 * CHAIN_FINITE, "count %d (%s)", count, tb_system_error(sys));
+    fixed_free_chain(CHAIN_FINITE, mass, k, w2);
+    const double n = tb_system_orbit_rate(sys);
+    /* The orbital terms against the stiffness: n^2 / (k/mb) = 6.7e-11. */
+    assert_le("n^2 mb / k", n * n * mb / k, 1e-10);
+    /* The lateral modes (tension ~ 3 n^2 mt L = 0.24 N, sqrt(T/(l0 mb)) ~ 0.02
+     * rad/s) lie far below the longitudinal ones (> 10 rad/s): the top CHAIN_FINITE
+     * modes are longitudinal. */
+    assert_le("highest lateral / lowest longitudinal", w[2 * CHAIN_FINITE - 1] / w[2 * CHAIN_FINITE], 1e-2);
+    double worst = 0.0, worst_n2 = 0.0;
+    for (int i = 0; i < CHAIN_FINITE; i++) {
+      const double expected = sqrt(w2[i]), got = w[2 * CHAIN_FINITE + i];
+      worst = fmax(worst, fabs(got / expected - 1.0));
+      /* The bead model adds the orbital terms, O(n^2 / omega^2) = 5e-9 at the
+       * lowest mode (17 rad/s); the axial stiffness is EA/l0 in both, the
+       * tension only enters the lateral terms (T/EA = 1e-8). */
+      assert_rel(got, expected, 1e-6);
+      /* Those terms to first order: the tidal -3 n^2 and the Coriolis coupling
+       * to the (much slower) lateral motion, +4 n^2, so omega^2 + n^2 (the
+       * dumbbell's sqrt(K + 1) n). Left: n^2/omega^2 times x/R (1e-4), 5e-13,
+       * or times (omega_lat/omega)^2, and the round-off eps sqrt(k/(mb n^2))
+       * n = 1e-15 omega: 1e-11 bounds them. */
+      const double with_n2 = sqrt(w2[i] + n * n);
+      worst_n2 = fmax(worst_n2, fabs(got / with_n2 - 1.0));
+      assert_rel(got, with_n2, 1e-11);
+    }
+    cr_log_info("fixed-free chain (%s): worst relative difference %.3e, %.3e with the n^2 term (lowest %.6g rad/s)",
+                hanging ? "hanging" : "standing", worst, worst_n2, sqrt(w2[0]));
+    tb_system_free(sys);
   }
-  double w[MAXM], w2[FINITE];
-  const int count = tb_system_linear_modes(sys, MAXM, w);
-  /* Held by the infinite mass: no orbital modes and no zero root, 3 per body. */
-  cr_assert_eq(count, 3 * FINITE, "count %d (%s)", count, tb_system_error(sys));
-  fixed_free_chain(FINITE, mass, k, w2);
-  const double n = tb_system_orbit_rate(sys);
-  /* The orbital terms against the stiffness: n^2 / (k/mb) = 1.3e-10. */
-  assert_le("n^2 mb / k", n * n * mb / k, 1e-10);
-  /* The lateral modes (tension ~ 3 n^2 mt L = 0.24 N, sqrt(T/(l0 mb)) ~ 0.02
-   * rad/s) lie far below the longitudinal ones (> 10 rad/s): the top FINITE
-   * modes are longitudinal. */
-  assert_le("highest lateral / lowest longitudinal", w[2 * FINITE - 1] / w[2 * FINITE], 1e-2);
-  double worst = 0.0;
-  for (int i = 0; i < FINITE; i++) {
-    const double expected = sqrt(w2[i]), got = w[2 * FINITE + i];
-    worst = fmax(worst, fabs(got / expected - 1.0));
-    /* The bead model adds the tidal 3 n^2 and a Coriolis coupling, O(n^2 / omega^2)
-     * <= 2e-8 at the lowest mode (omega ~ 12 rad/s); the axial stiffness is
-     * EA/l0 in both, the tension only enters the lateral terms (T/EA = 2e-8). */
-    assert_rel(got, expected, 1e-6);
-  }
-  cr_log_info("fixed-free chain: worst relative difference %.3e (lowest mode %.6g rad/s)", worst, sqrt(w2[0]));
-  tb_system_free(sys);
 }
 
 /* A cell-centred chain of N equal beads (a free massive tether, CM in the
  * middle, no end masses) reproduces the continuum's lateral modes exactly for
- * m < N: in-plane n sqrt(1.5 m (m+1)), out-of-plane n sqrt(1.5 m (m+1) + 1). */
-Test(linear_modes, cell_centred_chain_lateral_modes)
+ * m < N: in-plane n sqrt(1.5 m (m+1)), out-of-plane n sqrt(1.5 m (m+1) + 1).
+ * Its longitudinal modes are those of the free-free spring-mass chain. */
+Test(linear_modes, cell_centred_chain)
 {
   enum { BEADS = 8 };
   const double mb = 100.0, L = 100.0, a = L / BEADS, EA = 1e8;
@@ -187,11 +216,12 @@ Test(linear_modes, cell_centred_chain_lateral_modes)
    * root: 3 N - 1 modes. */
   cr_assert_eq(count, 3 * BEADS - 1, "count %d (%s)", count, tb_system_error(sys));
   const double n = tb_system_orbit_rate(sys);
-  double lat_in[BEADS], lat_out[BEADS];
+  double lat_in[BEADS], lat_out[BEADS], chain[BEADS];
   cr_assert_eq(tb_lateral_modes_free(n, BEADS - 1, lat_in, lat_out), TB_ANALYTIC_OK);
+  cr_assert_eq(tb_chain_modes(BEADS, EA / a, mb, TB_ENDS_FREE_FREE, chain), TB_ANALYTIC_OK);
   /* Expected low spectrum, merged: out-of-plane m = 0 (n, the orbit tilt), the
-   * in-plane epicycle (n), then the lateral pairs, then N - 1 longitudinal
-   * modes far above (k/mb / n^2 = 6e12). */
+   * in-plane epicycle (n, where the free-free chain has its rigid mode), then
+   * the lateral pairs; above them the N - 1 elastic longitudinal modes. */
   double expected[2 * BEADS];
   int ne = 0;
   expected[ne++] = n;
@@ -204,13 +234,20 @@ Test(linear_modes, cell_centred_chain_lateral_modes)
   double worst = 0.0;
   for (int j = 0; j < ne; j++) {
     worst = fmax(worst, fabs(w[j] / expected[j] - 1.0));
-    /* Corrections: (L/R)^2 = 2.2e-8 (symmetric chain: no first-order term),
-     * strain T/EA < 1e-8 that makes the spacing uneven, Coriolis coupling to
-     * the longitudinal modes n^2 mb l0 / EA ~ 1e-12: 1e-7 bounds their sum. */
-    assert_rel(w[j], expected[j], 1e-7);
+    /* Corrections: (L/R)^2 = 2.2e-10 (a symmetric chain has no first-order
+     * term), the strain T/EA <= 4e-10 that makes the spacing uneven, the
+     * round-off of dgeev eps sqrt(k/(mb n^2)) = 5e-11: 1e-9 bounds their sum. */
+    assert_rel(w[j], expected[j], 1e-9);
   }
-  cr_log_info("cell-centred chain: worst relative difference %.3e over %d modes", worst, ne);
-  assert_ge("lowest longitudinal / n", w[ne] / n, 1e5); /* sqrt(k/mb)/n ~ 2e6 */
+  double worst_long = 0.0;
+  for (int j = 1; j < BEADS; j++) {
+    worst_long = fmax(worst_long, fabs(w[ne + j - 1] / chain[j] - 1.0));
+    /* The tidal 3 n^2 and the Coriolis coupling add O(n^2/omega^2) = 1.1e-10
+     * at the lowest (omega = 9.5e4 n); the axial stiffness is EA/l0 in both. */
+    assert_rel(w[ne + j - 1], chain[j], 1e-9);
+  }
+  cr_log_info("cell-centred chain: worst relative difference %.3e (lateral, %d modes), %.3e (longitudinal)",
+              worst, ne, worst_long);
   tb_system_free(sys);
 }
 
@@ -284,9 +321,10 @@ Test(linear_modes, errors)
   assert_error(sys, tb_system_linear_modes(sys, 0, NULL), TB_SIM_EINVAL,
                "every pair of consecutive bodies needs one segment (2 bodies, 0 segments)");
   /* too soft: K = k / (m_r n^2) = 2 < 3 (m_r = 5 kg, n^2 = 1.34e-6 s^-2), the
-   * tidal stretching wins */
+   * tidal stretching wins: prepare's error comes through */
   cr_assert_eq(tb_system_add_segment(sys, "s", 0, 100.0, 2.0 * 5.0 * 1.34e-6 * 100.0, 0.0), 0);
-  assert_error(sys, tb_system_linear_modes(sys, MAXM, w), TB_SIM_EEQUILIBRIUM, "XX");
+  assert_error(sys, tb_system_linear_modes(sys, MAXM, w), TB_SIM_EEQUILIBRIUM,
+               "equilibrium: segment s would be compressed on the vertical");
   tb_system_free(sys);
 
   sys = tss_1km();

@@ -264,7 +264,7 @@ static void hold_equilibrium(tb_integrator integ)
   char path[600];
   scratch_path(&s, "out.csv", path, sizeof path);
   tb_system *sys = dumbbell_1km();
-  const tb_run_options o = {integ, 1e-10, 1000.0, 10.0};
+  const tb_run_options o = {integ, 1e-12, 1000.0, 10.0};
   assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
   char err[512];
   tb_table *t = tb_table_read(path, err, sizeof err);
@@ -278,15 +278,17 @@ static void hold_equilibrium(tb_integrator integ)
     wtheta = fmax(wtheta, fabs(theta[k]));
   }
   cr_log_info("%s: max |T - T0|/T0 = %.3e, max |theta| = %.3e", tb_integrator_name(integ), worst, wtheta);
-  /* rtol 1e-10 with absolute tolerances rtol L = 1e-7 m on the offsets: each
-   * step may err by ~1e-7 m, 1e-6 of the 0.1 m stretch; the longitudinal
-   * mode (period ~30 s) does not grow, so over 1000 s the tension stays
-   * within 1e-4 of T0 (measured: about 1e-6). A wrong initial velocity
-   * (frame rotation missed) or tidal term would swing it by O(1). */
-  assert_le("relative tension variation", worst, 1e-4);
-  /* the line stays on the local vertical: the same error budget, 1e-7 m
-   * across 1 km, makes 1e-10 rad; bound 1e-8 */
-  assert_le("|theta|", wtheta, 1e-8);
+  /* rtol 1e-12, absolute tolerances on the tether's scale (tb_simulator.h),
+   * at most rtol L = 1e-9 m: each step errs by ~1e-8 of the 0.1 m stretch;
+   * the longitudinal mode (period ~30 s) is undamped but does not grow, so
+   * over 1000 s the tension stays within 1e-6 of T0 (measured 1e-12 to
+   * 1e-10). An initial velocity off by 1e-8 of n x (the orbit rate and the
+   * equilibrium not matching) would ring the mode at 5e-7; a missed frame
+   * rotation or tidal term by O(1). */
+  assert_le("relative tension variation", worst, 1e-6);
+  /* the line stays on the local vertical: the same error budget, 1e-9 m
+   * across 1 km, makes 1e-12 rad per step; bound 1e-9 */
+  assert_le("|theta|", wtheta, 1e-9);
   tb_table_free(t);
   tb_system_free(sys);
   unlink(path);

@@ -302,12 +302,19 @@ Test(equilibrium, stretch_and_rate_match_analytic_dumbbell)
     const double LR = d->l0 / T_R300;
     /* The analytic solution keeps the first-order finite-length term
      * (1 - delta L/R); the next terms of the exact balance, relative to the
-     * leading 3 x2 n^2, are [4 x2^2 - 4 <x^3>/x2 + 3 <x^2>]/(3 R^2) <= 4/3 (L/R)^2:
-     * bound 2 (L/R)^2 (4.5e-8 for 1 km, 1.8e-5 for 20 km). */
+     * leading 3 x2 n0^2, are c3 = [4 xi2^3 - 4 <xi^3> + 3 <xi^2> xi2] / (3 xi2),
+     * xi = x/R (with n^2 = n0^2 (1 + 3<xi^2> - 4<xi^3>)): O((L/R)^2), at most
+     * 4/3 (L/R)^2. Bound 2 (L/R)^2 (4.5e-8 for 1 km, 1.8e-5 for 20 km), and
+     * the difference must be c3 itself to 1e-2 of it: what remains is
+     * O(L/R) of c3 (<= 3e-3) and, at 1 km, the stretch's rounding (1e-12). */
     const double s_sim = l - d->l0, s_an = m.stretched_length - d->l0;
-    cr_log_info("case %zu: stretch %.12g m vs analytic %.12g m: rel %.3e, (L/R)^2 = %.3e", c, s_sim, s_an,
-                fabs(s_sim - s_an) / s_an, LR * LR);
+    const double M = d->m1 + d->m2, x1 = -d->m2 * l / M / T_R300, x2 = d->m1 * l / M / T_R300;
+    const double m2x = (d->m1 * x1 * x1 + d->m2 * x2 * x2) / M, m3x = (d->m1 * x1 * x1 * x1 + d->m2 * x2 * x2 * x2) / M;
+    const double c3 = (4 * x2 * x2 * x2 - 4 * m3x + 3 * m2x * x2) / (3 * x2);
+    cr_log_info("case %zu: stretch %.12g m vs analytic %.12g m: rel %.6e, predicted %.6e, (L/R)^2 = %.3e", c, s_sim,
+                s_an, (s_sim - s_an) / s_an, c3, LR * LR);
     assert_rel(s_sim, s_an, 2 * LR * LR);
+    assert_rel((s_sim - s_an) / s_an, c3, 1e-2);
     /* and the first-order term is really there: for unequal masses the
      * difference from the zeroth-order stretch (no delta L/R) is resolved */
     const double delta = (d->m1 - d->m2) / (d->m1 + d->m2);
@@ -319,8 +326,6 @@ Test(equilibrium, stretch_and_rate_match_analytic_dumbbell)
      * here to third order; the rest is ~ 3 (L/R)^4 < 1e-18 plus the
      * rounding of n (4 eps). */
     const double n0 = tb_orbit_rate(T_MU, T_R300);
-    const double M = d->m1 + d->m2, x1 = -d->m2 * l / M / T_R300, x2 = d->m1 * l / M / T_R300;
-    const double m2x = (d->m1 * x1 * x1 + d->m2 * x2 * x2) / M, m3x = (d->m1 * x1 * x1 * x1 + d->m2 * x2 * x2 * x2) / M;
     assert_le("|n/n0 - 1| / (L/R)^2", fabs(n / n0 - 1) / (LR * LR), 2.0);
     const double pred = 1.5 * m2x - 2 * m3x;
     cr_assert(fabs((n / n0 - 1) - pred) <= 3 * LR * LR * LR * LR + 4 * DBL_EPSILON,
