@@ -29,6 +29,8 @@ static const char usage[] =
   "commands:\n"
   "  list [--json]                          built-in cases and analytic solutions\n"
   "  analytic NAME [key=value ...] [--json] evaluate a closed-form solution\n"
+  "  analytic bead-model-modes case=CASE [beads=N] [modes=K] [--json]\n"
+  "                                         exact modes of the linearised bead model\n"
   "  run CASE [options] [-o FILE.csv]       simulate CASE, write the uniform CSV\n"
   "  spectrum FILE.csv --column COL [--peaks K] [--json]\n"
   "                                         spectral lines of a column\n"
@@ -180,6 +182,9 @@ static int cmd_list(int argc, char **argv)
   }
   printf("\nanalytic solutions (tetherbench analytic NAME key=value ...):\n");
   tb_analytic_list(stdout, false, NULL);
+  printf("  %-20s %s\n      %-16s %s\n      %-16s %s\n      %-16s %s\n", "bead-model-modes",
+         "exact modes of the linearised bead model of a case", "case", "built-in id or YAML file", "beads",
+         "bead count of the massive segment (default: the case's)", "modes", "number of modes (default 10)");
   return EXIT_PASS;
 }
 
@@ -411,6 +416,79 @@ static int cmd_validate(int argc, char **argv)
   return status;
 }
 
+/* `analytic bead-model-modes case=CASE [beads=N] [modes=K] [--json]`: the
+ * exact modes of the linearised bead model of a case (tb_system_linear_modes). */
+static int cmd_bead_modes(int argc, char **argv)
+{
+  const char *case_arg = NULL;
+  long beads = 0, modes = 10;
+  bool json = false;
+  for (int i = 0; i < argc; i++) {
+    char *end;
+    if (!strcmp(argv[i], "--json")) json = true;
+    else if (!strncmp(argv[i], "case=", 5)) case_arg = argv[i] + 5;
+    else if (!strncmp(argv[i], "beads=", 6) && (beads = strtol(argv[i] + 6, &end, 10), !*end) && beads >= 1 &&
+             beads <= TB_CASE_MAX_BEADS)
+      ;
+    else if (!strncmp(argv[i], "modes=", 6) && (modes = strtol(argv[i] + 6, &end, 10), !*end) && modes >= 1 &&
+             modes <= 4096)
+      ;
+    else
+      return usage_error("analytic bead-model-modes: '%s' is not case=CASE, beads=N (1..1024) or modes=K (1..4096)",
+                         argv[i]);
+  }
+  if (!case_arg) return usage_error("%s", "analytic bead-model-modes: give case=CASE (built-in id or YAML file)");
+  tb_case c;
+  char err[768];
+  if (tb_case_load(case_arg, &c, err, sizeof err)) {
+    fprintf(stderr, "%s\n", err);
+    return EXIT_BAD_INPUT;
+  }
+  if (beads) tb_case_set_beads(&c, (int)beads);
+  tb_system *sys = tb_case_build(&c, err, sizeof err);
+  if (!sys) {
+    fprintf(stderr, "%s\n", err);
+    return EXIT_BAD_INPUT;
+  }
+  double *w = malloc((size_t)modes * sizeof *w);
+  int nm = w ? tb_system_linear_modes(sys, (int)modes, w) : -1;
+  if (nm < 0) {
+    fprintf(stderr, "%s: %s\n", c.source, w ? tb_system_error(sys) : "out of memory");
+    free(w);
+    tb_system_free(sys);
+    return EXIT_BAD_INPUT;
+  }
+  const tb_case_segment *ms = tb_case_massive_segment(&c);
+  if (json) {
+    tb_json j;
+    tb_json_begin(&j, stdout);
+    tb_json_object(&j, NULL);
+    tb_json_string(&j, "name", "bead-model-modes");
+    tb_json_object(&j, "params");
+    tb_json_string(&j, "case", c.id);
+    if (ms) tb_json_number(&j, "beads", ms->beads);
+    tb_json_close_object(&j);
+    tb_json_object(&j, "results");
+    tb_json_number(&j, "n", tb_system_orbit_rate(sys));
+    tb_json_array(&j, "omega");
+    for (int i = 0; i < nm; i++) tb_json_number(&j, NULL, w[i]);
+    tb_json_close_array(&j);
+    tb_json_close_object(&j);
+    tb_json_close_object(&j);
+    tb_json_end(&j);
+  } else {
+    printf("bead-model-modes of %s%s (orbit rate n = %.15g rad/s)\n", c.id, ms ? "" : " (massless segments)",
+           tb_system_orbit_rate(sys));
+    if (ms) printf("  beads %d (%s)\n", ms->beads, ms->discretisation == TB_DISCRETISATION_NODE ? "node" : "cell");
+    for (int i = 0; i < nm; i++)
+      printf("  omega[%d]%*s %.15g rad/s  (%.6g n)\n", i + 1, i + 1 < 10 ? 11 : 10, "", w[i],
+             w[i] / tb_system_orbit_rate(sys));
+  }
+  free(w);
+  tb_system_free(sys);
+  return EXIT_PASS;
+}
+
 /* ---- converge ---- */
 
 #define MAX_RESOLUTIONS 16
@@ -560,7 +638,11 @@ static int cmd_converge(int argc, char **argv)
     for (int r = 0; r < nres; r++)
       printf("  %6d %24.16g %24.16g %10.3e %s\n", beads[r], measured[m][r], expected[m][r],
              fabs(measured[m][r] - expected[m][r]) / fabs(expected[m][r]), held[m][r] ? "pass" : "fail");
-    if (fs == 0)
+    if (fs == 0 && isnan(fit.order_stderr))
+      printf("  observed order %.3f (two points)%s; Richardson: %.16g +- %.2e\n", fit.order,
+             isnan(want_order) || ck->every_n ? "" : (order_ok ? " (as expected)" : " (NOT as expected)"),
+             fit.extrapolated, fit.extrap_error);
+    else if (fs == 0)
       printf("  observed order %.3f +- %.3f%s; Richardson: %.16g +- %.2e\n", fit.order, fit.order_stderr,
              isnan(want_order) || ck->every_n ? "" : (order_ok ? " (as expected)" : " (NOT as expected)"),
              fit.extrapolated, fit.extrap_error);
@@ -634,6 +716,7 @@ int main(int argc, char **argv)
   argc -= 2;
   argv += 2;
   if (!strcmp(cmd, "list")) return cmd_list(argc, argv);
+  if (!strcmp(cmd, "analytic") && argc > 0 && !strcmp(argv[0], "bead-model-modes")) return cmd_bead_modes(argc - 1, argv + 1);
   if (!strcmp(cmd, "analytic")) {
     bool json = false;
     int k = 0;

@@ -21,3 +21,27 @@ foreach(file IN LISTS case_files)
   add_test(NAME check_${id} COMMAND tetherbench check ${id})
   set_tests_properties(check_${id} PROPERTIES LABELS benchmark)
 endforeach()
+
+# Convergence studies (label "convergence"): the observed order of the
+# node-based longitudinal modes against the continuum, the bead model's own
+# modes matched to 1e-8 at every N, and the cell-centred chain's exact
+# Legendre modes at every N. The quick default runs in about a minute; the
+# long study (more and larger N) is switched on with -DTB_LONG_TESTS=ON.
+option(TB_LONG_TESTS "Also run the long convergence studies" OFF)
+function(tb_convergence_test name case beads)
+  add_test(NAME ${name} COMMAND tetherbench converge ${case} --beads ${beads} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS convergence)
+endfunction()
+# Node-based: O(N^-2); the fitted order over 8..32 is 1.87 and rises towards 2
+# with N (1.91 over 8..64), within the 0.25 the study allows for the
+# pre-asymptotic range.
+tb_convergence_test(converge_longitudinal_fixed modes-longitudinal-fixed 8,16,32 --expect-order 2:0.25)
+tb_convergence_test(converge_longitudinal_two_masses modes-longitudinal-two-masses 8,16,32 --expect-order 2:0.25)
+tb_convergence_test(converge_lateral_cell modes-lateral-free 4,8)
+if(TB_LONG_TESTS)
+  tb_convergence_test(converge_longitudinal_fixed_long modes-longitudinal-fixed 8,16,32,64,128 --expect-order 2:0.25)
+  tb_convergence_test(converge_longitudinal_two_masses_long modes-longitudinal-two-masses 8,16,32,64,128 --expect-order 2:0.25)
+  tb_convergence_test(converge_lateral_cell_long modes-lateral-free 4,8,16,32)
+  set_tests_properties(converge_longitudinal_fixed_long converge_longitudinal_two_masses_long
+                       converge_lateral_cell_long PROPERTIES LABELS convergence-long)
+endif()
