@@ -267,7 +267,9 @@ static void energy_momentum(const tb_case *c, const state_columns *sc, size_t k,
 
 static int finite_masses(const tb_case *c, const char *check, char *err, size_t errlen)
 {
-  if (tb_case_massive_segment(c) || (c->nsegments && c->segments[0].mass > 0)) {
+  bool massive = false;
+  for (int k = 0; k < c->nsegments; k++) massive |= c->segments[k].mass > 0;
+  if (massive) {
     snprintf(err, errlen, "%s: check '%s': energy checks take massless segments (the beads' masses are not in the case)",
              c->source, check);
     return -1;
