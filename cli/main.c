@@ -283,8 +283,10 @@ static int cmd_spectrum(int argc, char **argv)
 }
 
 /* One case's check document / table lines. Returns an exit status. */
+static void table_header(void);
+
 static int evaluate_case(tb_case *c, const char *csv_path, const char *table_name, double cpu, tb_json *j,
-                         bool print_table)
+                         bool print_table, bool print_header)
 {
   char err[768];
   tb_table *t = tb_table_read(csv_path, err, sizeof err);
@@ -292,6 +294,7 @@ static int evaluate_case(tb_case *c, const char *csv_path, const char *table_nam
     fprintf(stderr, "%s\n", err);
     return EXIT_BAD_INPUT;
   }
+  if (print_header) table_header();
   tb_check_result r[TB_CASE_MAX_CHECKS];
   int s = tb_checks_evaluate(c, t, table_name, r, err, sizeof err);
   tb_table_free(t);
@@ -361,7 +364,7 @@ static int check_case(tb_case *c, tb_json *j, bool print_table, double *cpu_out)
   if (status == EXIT_PASS) {
     char name[300];
     snprintf(name, sizeof name, "%s (simulated)", c->id);
-    status = evaluate_case(c, path, name, st.cpu_seconds, j, print_table);
+    status = evaluate_case(c, path, name, st.cpu_seconds, j, print_table, false);
     if (cpu_out) *cpu_out = st.cpu_seconds;
   }
   remove(path);
@@ -409,8 +412,7 @@ static int cmd_validate(int argc, char **argv)
   }
   tb_json j;
   if (json) tb_json_begin(&j, stdout);
-  else table_header();
-  int status = evaluate_case(&c, file, file, NAN, json ? &j : NULL, !json);
+  int status = evaluate_case(&c, file, file, NAN, json ? &j : NULL, !json, !json);
   if (json) tb_json_end(&j);
   else if (status != EXIT_BAD_INPUT) printf("%s on %s: %s\n", c.id, file, status ? "FAILED" : "passed");
   return status;
