@@ -23,25 +23,32 @@
 static inline int blk_d(int i) { return 2 * i; }
 static inline int blk_v(int i) { return 2 * i + 1; }
 
-void tb_reference_point(const tb_system *sys, double t, double R[3], double V[3])
+tb_turn tb_turn_at(const tb_system *sys, double t)
 {
-  const double n = sys->orbit_rate, c = cos(n * t), s = sin(n * t), r = sys->orbit.radius;
+  const double n = sys->orbit_rate;
+  return (tb_turn){n, cos(n * t), sin(n * t)};
+}
+
+void tb_reference_point(const tb_system *sys, const tb_turn *q, double R[3], double V[3])
+{
+  const double n = q->n, c = q->c, s = q->s, r = sys->orbit.radius;
   R[0] = r * c, R[1] = r * s, R[2] = 0;
   V[0] = -n * r * s, V[1] = n * r * c, V[2] = 0;
 }
 
-void tb_body_offset(const tb_system *sys, double t, const double *y, int i, double d[3], double v[3])
+void tb_body_offset(const tb_system *sys, const tb_turn *tq, const double *y, int i, double d[3], double v[3])
 {
-  const double n = sys->orbit_rate, c = cos(n * t), s = sin(n * t), x = sys->eq_offset[i];
+  const double n = tq->n, c = tq->c, s = tq->s, x = sys->eq_offset[i];
   const double *q = y + body_offset(i);
   d[0] = x * c + q[0], d[1] = x * s + q[1], d[2] = q[2];
   v[0] = -n * x * s + q[3], v[1] = n * x * c + q[4], v[2] = q[5];
 }
 
-double tb_segment_vectors(const tb_system *sys, double t, const double *y, int k, double r[3], double w[3])
+double tb_segment_vectors(const tb_system *sys, const tb_turn *tq, const double *y, int k, double r[3],
+                          double w[3])
 {
   const tb_segment *sg = &sys->segments[k];
-  const double n = sys->orbit_rate, c = cos(n * t), s = sin(n * t);
+  const double n = tq->n, c = tq->c, s = tq->s;
   const double dx = sys->eq_length[k]; /* = eq_offset[upper] - eq_offset[lower], unrounded */
   const double *qa = y + body_offset(sg->lower), *qb = y + body_offset(sg->upper);
   const double e[3] = {qb[0] - qa[0], qb[1] - qa[1], qb[2] - qa[2]};
@@ -77,14 +84,14 @@ static void reference_accel(const tb_system *sys, const double R[3], double a[3]
 void tb_rhs_eval(const tb_system *sys, double t, const double *y, double *ydot)
 {
   double R[3], V[3], a0[3];
-  tb_reference_point(sys, t, R, V);
+  const tb_turn tq = tb_turn_at(sys, t);
+  tb_reference_point(sys, &tq, R, V);
   reference_accel(sys, R, a0);
-  const double n2 = sys->orbit_rate * sys->orbit_rate;
-  const double c = cos(sys->orbit_rate * t), s = sin(sys->orbit_rate * t);
+  const double n2 = tq.n * tq.n, c = tq.c, s = tq.s;
   for (int i = 0; i < sys->nbodies; i++) {
     const double *q = y + body_offset(i);
     double *dq = ydot + body_offset(i), d[3], v[3];
-    tb_body_offset(sys, t, y, i, d, v);
+    tb_body_offset(sys, &tq, y, i, d, v);
     memcpy(dq, q + 3, 3 * sizeof *dq);
     tb_gravity_tidal(&sys->gravity, R, d, dq + 3);
     const double x = sys->eq_offset[i];
@@ -95,7 +102,7 @@ void tb_rhs_eval(const tb_system *sys, double t, const double *y, double *ydot)
   for (int k = 0; k < sys->nsegments; k++) {
     const tb_segment *sg = &sys->segments[k];
     double r[3], w[3], u[3], l, T;
-    const double stretch = tb_segment_vectors(sys, t, y, k, r, w);
+    const double stretch = tb_segment_vectors(sys, &tq, y, k, r, w);
     if (!tb_segment_tension_rw(sg, r, w, stretch, u, &l, &T)) continue;
     double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
     const double fa = T * sys->bodies[sg->lower].inv_mass, fb = T * sys->bodies[sg->upper].inv_mass;
@@ -224,10 +231,11 @@ void tb_jacobian_fill(const tb_system *sys, double t, const double *y, double *v
   const tb_pattern *p = &sys->pattern;
   memset(values, 0, (size_t)p->nnz * sizeof *values);
   double R[3], V[3];
-  tb_reference_point(sys, t, R, V);
+  const tb_turn tq = tb_turn_at(sys, t);
+  tb_reference_point(sys, &tq, R, V);
   for (int i = 0; i < sys->nbodies; i++) {
     double d[3], v[3], G[9];
-    tb_body_offset(sys, t, y, i, d, v);
+    tb_body_offset(sys, &tq, y, i, d, v);
     double r[3] = {R[0] + d[0], R[1] + d[1], R[2] + d[2]};
     tb_gravity_gradient(&sys->gravity, r, G);
     put(p, values, sys->body_blocks[i].dv, identity, 1.0);
@@ -236,7 +244,7 @@ void tb_jacobian_fill(const tb_system *sys, double t, const double *y, double *v
   for (int k = 0; k < sys->nsegments; k++) {
     const tb_segment *s = &sys->segments[k];
     double r[3], w[3], u[3], l, T;
-    const double stretch = tb_segment_vectors(sys, t, y, k, r, w);
+    const double stretch = tb_segment_vectors(sys, &tq, y, k, r, w);
     if (!tb_segment_tension_rw(s, r, w, stretch, u, &l, &T)) continue;
     /*
      * Force on the lower body T u, with r = d_b - d_a, w = v_b - v_a:

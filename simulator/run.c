@@ -125,11 +125,12 @@ static void write_row(const tb_system *sys, FILE *f, double t, const double *y)
 {
   double dcm[3] = {0}, vcm[3] = {0}, W = 0, R[3], V[3];
   bool any_inf = false;
-  tb_reference_point(sys, t, R, V);
+  const tb_turn tq = tb_turn_at(sys, t);
+  tb_reference_point(sys, &tq, R, V);
   for (int i = 0; i < sys->nbodies; i++) any_inf |= sys->bodies[i].inv_mass == 0;
   for (int i = 0; i < sys->nbodies; i++) {
     double w = any_inf ? (sys->bodies[i].inv_mass == 0) : sys->bodies[i].mass, d[3], v[3];
-    tb_body_offset(sys, t, y, i, d, v);
+    tb_body_offset(sys, &tq, y, i, d, v);
     for (int j = 0; j < 3; j++) {
       dcm[j] += w * d[j];
       vcm[j] += w * v[j];
@@ -159,7 +160,7 @@ static void write_row(const tb_system *sys, FILE *f, double t, const double *y)
   double first[3] = {0}, last[3] = {0};
   for (int i = 0; i < sys->nbodies; i++) {
     double d[3], v[3], rho[3], nu[3];
-    tb_body_offset(sys, t, y, i, d, v);
+    tb_body_offset(sys, &tq, y, i, d, v);
     for (int j = 0; j < 3; j++) {
       rho[j] = d[j] - dcm[j];
       nu[j] = v[j] - vcm[j];
@@ -172,7 +173,7 @@ static void write_row(const tb_system *sys, FILE *f, double t, const double *y)
   }
   for (int k = 0; k < sys->nsegments; k++) {
     double r[3], w[3], u[3], l, T;
-    const double stretch = tb_segment_vectors(sys, t, y, k, r, w);
+    const double stretch = tb_segment_vectors(sys, &tq, y, k, r, w);
     tb_segment_tension_rw(&sys->segments[k], r, w, stretch, u, &l, &T);
     fprintf(f, ",%.17g,%.17g", T, l);
   }

@@ -83,11 +83,17 @@ int tb_fail(tb_system *sys, int status, const char *fmt, ...)
 static inline int state_size(const tb_system *sys) { return 6 * sys->nbodies; }
 static inline int body_offset(int i) { return 6 * i; }
 
-/* The reference circle at time t: R_ref = radius (cos nt, sin nt, 0) and its
- * velocity. */
-void tb_reference_point(const tb_system *sys, double t, double R[3], double V[3]);
+/* The turn of the reference configuration at time t, nt, as its cosine and
+ * sine: formed once per evaluation, not once per body. */
+typedef struct {
+  double n, c, s;
+} tb_turn;
+tb_turn tb_turn_at(const tb_system *sys, double t);
+
+/* The reference circle: R_ref = radius (cos nt, sin nt, 0) and its velocity. */
+void tb_reference_point(const tb_system *sys, const tb_turn *q, double R[3], double V[3]);
 /* Body i's offset d from R_ref and its velocity offset v at (t, y). */
-void tb_body_offset(const tb_system *sys, double t, const double *y, int i, double d[3], double v[3]);
+void tb_body_offset(const tb_system *sys, const tb_turn *q, const double *y, int i, double d[3], double v[3]);
 
 /* Tension of a segment from the relative positions and velocities of its
  * ends: unit vector u (lower to upper), length l, tension T >= 0, and whether
@@ -104,7 +110,8 @@ bool tb_segment_tension_rw(const tb_segment *s, const double r[3], const double 
  * segment plus the difference of the ends' departures, and its stretch
  * l - l0 formed from the small quantities alone (no 100 m lengths are
  * subtracted): the tension keeps the precision of the stretch. Returns it. */
-double tb_segment_vectors(const tb_system *sys, double t, const double *y, int k, double r[3], double w[3]);
+double tb_segment_vectors(const tb_system *sys, const tb_turn *q, const double *y, int k, double r[3],
+                          double w[3]);
 
 /* Builds the Jacobian's block pattern (dynamics.c). */
 int tb_pattern_build(tb_system *sys);
