@@ -9,8 +9,9 @@
  * SUNDIALS: CVODE BDF with an analytic sparse Jacobian solved by KLU, CVODE
  * Adams, or ARKODE explicit Runge-Kutta (Verner 8(6)).
  *
- * Positions are integrated relative to a reference particle that moves in
- * the full gravity field, never as raw inertial positions (docs/simulator.md).
+ * Positions are integrated as departures from the reference configuration
+ * turning on the equilibrium's circular orbit, never as raw inertial
+ * positions (docs/simulator.md).
  *
  * Conventions: SI units, angles in radians. Every int-returning call returns
  * TB_SIM_OK (0) or a negative status; tb_system_error() then holds a message.
@@ -130,7 +131,9 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
 
 /* Right-hand side and sparse Jacobian of the state equations, exposed for
  * the unit tests that check the Jacobian against finite differences.
- * The state has 6 (reference particle) + 6 per body entries. */
+ * The state has 6 entries per body: its departure from the reference
+ * configuration and that departure's rate, on the axes of the initial orbit
+ * plane (x to the ascending node, z along the orbit normal). */
 int tb_system_state_size(const tb_system *sys);
 int tb_system_initial_state(tb_system *sys, double *y);
 int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot);
