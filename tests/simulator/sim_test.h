@@ -76,4 +76,12 @@ static inline void scratch_path(const scratch_dir *s, const char *name, char *ou
   snprintf(out, n, "%s/%s", s->dir, name);
 }
 
+/* A call fails with the given status and exact message. */
+#define assert_error(sys, call, status, message)                                                 \
+  do {                                                                                            \
+    const int s_ = (call);                                                                        \
+    cr_assert_eq(s_, (status), "%s returned %d, expected %d", #call, s_, (status));               \
+    cr_assert_str_eq(tb_system_error(sys), (message), "%s: message", #call);                     \
+  } while (0)
+
 #endif

@@ -299,13 +299,6 @@ Test(linear_modes, max_modes_truncates)
   tb_system_free(sys);
 }
 
-#define assert_error(sys, call, status, message)                                                 \
-  do {                                                                                            \
-    const int s_ = (call);                                                                        \
-    cr_assert_eq(s_, (status), "%s returned %d, expected %d", #call, s_, (status));               \
-    cr_assert_str_eq(tb_system_error(sys), (message), "%s: message", #call);                     \
-  } while (0)
-
 Test(linear_modes, errors)
 {
   double w[MAXM];

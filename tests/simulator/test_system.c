@@ -12,13 +12,6 @@
 
 /* ---- API errors ---- */
 
-#define assert_error(sys, call, status, message)                                                 \
-  do {                                                                                            \
-    const int s_ = (call);                                                                        \
-    cr_assert_eq(s_, (status), "%s returned %d, expected %d", #call, s_, (status));               \
-    cr_assert_str_eq(tb_system_error(sys), (message), "%s: message", #call);                     \
-  } while (0)
-
 Test(system_api, duplicate_names)
 {
   tb_system *sys = tb_system_create();
