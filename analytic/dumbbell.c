@@ -55,9 +55,9 @@ int tb_dumbbell_solve(const tb_dumbbell *d, tb_dumbbell_modes *out) {
     return TB_ANALYTIC_EDOMAIN;
 
   double eps = d->J2 * (d->Re / d->radius) * (d->Re / d->radius);
+  if (!(fabs(eps) <= TB_J2_EPS_MAX) || (d->J2 != 0.0 && !(d->radius > d->Re)))
+    return TB_ANALYTIC_EDOMAIN; /* first order in eps only; and the orbit above the surface */
   double orbit = 1.0 + 1.5 * eps;
-  if (orbit <= 0.0 || 3.0 + 7.5 * eps <= 0.0 || 4.0 + 12.0 * eps <= 0.0)
-    return TB_ANALYTIC_EDOMAIN;
   double n = sqrt(d->mu / (d->radius * d->radius * d->radius) * orbit);
   double a0 = (3.0 + 7.5 * eps) / orbit;    /* radial tidal + centrifugal, / n^2 */
   double out0 = (4.0 + 12.0 * eps) / orbit; /* out-of-plane stiffness, / n^2 */

@@ -31,13 +31,13 @@ double tb_libration_omega_out(double n) {
   return 2.0 * n;
 }
 
-int tb_libration_period(double n, double amplitude, int out_of_plane, double *period) {
+int tb_libration_period(double n, double amplitude, tb_plane plane, double *period) {
   if (period == NULL || !positive_finite(n) || !isfinite(amplitude) || amplitude < 0.0 ||
       amplitude >= M_PI / 2.0)
     return TB_ANALYTIC_EDOMAIN;
   /* theta'' + w0^2 sin(theta) cos(theta) = 0 is a pendulum in 2 theta, whose
    * modulus is sin(amplitude); at pi/2 it reaches the separatrix (K infinite). */
-  double omega0 = out_of_plane ? tb_libration_omega_out(n) : tb_libration_omega_in(n);
+  double omega0 = plane == TB_PLANE_OUT ? tb_libration_omega_out(n) : tb_libration_omega_in(n);
   gsl_sf_result K;
   double kc = cos(amplitude); /* complementary modulus */
   int status;
@@ -70,13 +70,12 @@ double tb_libration_eccentric_pitch(double e, double nu) {
 int tb_j2_libration(double mu, double radius, double J2, double Re, double *n, double *omega_in,
                     double *omega_out) {
   if (!positive_finite(mu) || !positive_finite(radius) || !isfinite(J2) || !isfinite(Re) ||
-      Re < 0.0)
+      Re < 0.0 || radius <= Re)
     return TB_ANALYTIC_EDOMAIN;
   double eps = J2 * (Re / radius) * (Re / radius);
+  if (!(fabs(eps) <= TB_J2_EPS_MAX))
+    return TB_ANALYTIC_EDOMAIN; /* the first-order expansion in eps no longer holds */
   double orbit = 1.0 + 1.5 * eps, in = 3.0 + 7.5 * eps, out = 4.0 + 12.0 * eps;
-  /* A J2 this large would leave no circular orbit or no stable libration. */
-  if (orbit <= 0.0 || in <= 0.0 || out <= 0.0)
-    return TB_ANALYTIC_EDOMAIN;
   double rate = sqrt(mu / (radius * radius * radius) * orbit);
   if (n != NULL)
     *n = rate;

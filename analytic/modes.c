@@ -154,7 +154,7 @@ int tb_lateral_modes_string(double M1, double M2, double tether_mass, double len
                         omega);
 }
 
-int tb_chain_modes(int beads, double k, double m, int ends, double *omega) {
+int tb_chain_modes(int beads, double k, double m, tb_chain_ends ends, double *omega) {
   if (beads < 1 || !positive_finite(k) || !positive_finite(m) || omega == NULL ||
       (ends != TB_ENDS_FIXED_FIXED && ends != TB_ENDS_FREE_FREE))
     return TB_ANALYTIC_EDOMAIN;

@@ -9,24 +9,24 @@
 #ifndef TB_ANALYTIC_H
 #define TB_ANALYTIC_H
 
+#include "tb_physics.h" /* the Earth constants */
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* Earth, as fixed by the project's design brief (section 3). */
-#define TB_EARTH_MU       3.986004418e14   /* m^3/s^2 */
-#define TB_EARTH_RADIUS   6378137.0        /* m, equatorial, zonal reference radius */
-#define TB_EARTH_J2       1.08262668e-3
-#define TB_EARTH_J3      -2.53265649e-6
-#define TB_EARTH_J4      -1.61962159e-6
-#define TB_EARTH_ROTATION 7.2921150e-5     /* rad/s */
-
+/* Status codes: 0 or this library's own negative range, -100 to -199
+ * (each tetherbench library has its own range, so codes never collide). */
 enum {
   TB_ANALYTIC_OK = 0,
-  TB_ANALYTIC_EDOMAIN = -1,     /* an argument is outside the solution's validity */
-  TB_ANALYTIC_ENOCONVERGE = -2, /* a root or eigenvalue solver failed */
+  TB_ANALYTIC_EDOMAIN = -101,     /* an argument is outside the solution's validity */
+  TB_ANALYTIC_ENOCONVERGE = -102, /* a root or eigenvalue solver failed */
 };
+/* A printable message for any status of this library (never NULL). */
 const char *tb_analytic_strerror(int status);
+
+/* Which libration: in the orbit plane (pitch) or out of it (roll). */
+typedef enum { TB_PLANE_IN = 0, TB_PLANE_OUT = 1 } tb_plane;
 
 /* Circular-orbit rate n = sqrt(mu / R^3) (spherical gravity); NaN unless
  * mu and R are positive and finite. */
@@ -42,12 +42,12 @@ double tb_libration_omega_out(double n);
  * Exact period of planar (in-plane) libration of amplitude theta0 (rad,
  * 0 <= theta0 < pi/2): T = 4 K(sin theta0) / (sqrt(3) n), K the complete
  * elliptic integral of the first kind (GSL, modulus convention).
- * Out-of-plane (plane = 1): the same pendulum with 2 n in place of sqrt(3) n;
+ * Out of plane (TB_PLANE_OUT): the same pendulum with 2 n in place of sqrt(3) n;
  * exact only while the in-plane angle stays zero (it is driven at O(phi0^2)).
  * Full double precision up to the separatrix (close to pi/2 the integral is
  * evaluated from cos(theta0), not from 1 - sin^2).
  */
-int tb_libration_period(double n, double amplitude, int out_of_plane, double *period);
+int tb_libration_period(double n, double amplitude, tb_plane plane, double *period);
 
 /* In-plane angle driven by an out-of-plane start phi0 with theta(0) = theta'(0) = 0,
  * to second order in phi0: (2 phi0^2 / 13) [sin 4nt - (4/sqrt 3) sin(sqrt 3 n t)]. */
@@ -57,10 +57,16 @@ double tb_libration_coupling_theta(double n, double phi0, double t);
  * e sin(nu), first order in e. */
 double tb_libration_eccentric_pitch(double e, double nu);
 
+/* The J2 solutions are first order in eps = J2 (Re/R)^2: beyond this the
+ * neglected eps^2 terms exceed 4e-4 and TB_ANALYTIC_EDOMAIN is returned
+ * (Earth at 300 km: eps = 9.8e-4). */
+#define TB_J2_EPS_MAX 0.02
+
 /*
  * Rigid dumbbell in an equatorial circular orbit with J2 (eps = J2 (Re/R)^2):
  * n^2 = mu/R^3 (1 + 1.5 eps), (omega_in/n)^2 = (3 + 7.5 eps)/(1 + 1.5 eps),
  * (omega_out/n)^2 = (4 + 12 eps)/(1 + 1.5 eps). Any output pointer may be NULL.
+ * TB_ANALYTIC_EDOMAIN: mu, R not positive and finite, R <= Re, |eps| > TB_J2_EPS_MAX.
  */
 int tb_j2_libration(double mu, double radius, double J2, double Re,
                     double *n, double *omega_in, double *omega_out);
@@ -111,8 +117,7 @@ int tb_dumbbell_damped(const tb_dumbbell *d, double damping, tb_dumbbell_damped_
 
 /* ---- Massive tether (continuum) and discrete chains ---- */
 
-#define TB_ENDS_FIXED_FIXED 0
-#define TB_ENDS_FREE_FREE   1
+typedef enum { TB_ENDS_FIXED_FIXED = 0, TB_ENDS_FREE_FREE = 1 } tb_chain_ends;
 
 /* Longitudinal modes of a tether of mass tether_mass between end masses M1, M2
  * (either may be INFINITY): roots beta_j = omega_j L / sqrt(EA/rho) of
@@ -140,7 +145,7 @@ int tb_lateral_modes_string(double M1, double M2, double tether_mass, double len
 /* Discrete chain of `beads` equal masses m joined by springs k (transverse:
  * k = T/a): fixed-fixed omega_j = 2 sqrt(k/m) sin(j pi / (2 (N+1))), j = 1..N;
  * free-free omega_j = 2 sqrt(k/m) sin(j pi / (2 N)), j = 0..N-1. omega: N long. */
-int tb_chain_modes(int beads, double k, double m, int ends, double *omega);
+int tb_chain_modes(int beads, double k, double m, tb_chain_ends ends, double *omega);
 
 #ifdef __cplusplus
 }

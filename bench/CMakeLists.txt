@@ -1,6 +1,10 @@
 # Benchmarks print figures; they are run by hand (see docs/benchmarks.md),
 # never as timed tests.
 add_executable(bench_orbit bench_orbit.c)
-target_link_libraries(bench_orbit PRIVATE tb_cli)
+target_link_libraries(bench_orbit PRIVATE tb_runner)
 add_executable(bench_beads bench_beads.c)
-target_link_libraries(bench_beads PRIVATE tb_cli tb::gslall)
+target_link_libraries(bench_beads PRIVATE tb_runner PkgConfig::tb_gsl m)
+# What each built-in check detects (docs/cases.md); --controls is the ctest
+# test negative_controls.
+add_executable(check_power check_power.c)
+target_link_libraries(check_power PRIVATE tb_runner m)

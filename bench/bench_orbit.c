@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-#include "case.h"
+#include "tb_runner.h"
 
 int main(int argc, char **argv)
 {
@@ -20,35 +20,31 @@ int main(int argc, char **argv)
   printf("case %s, %g orbits per run, output every 100 s\n", id, orbits);
   printf("%-8s %-8s %12s %10s %10s %14s\n", "integr.", "rtol", "steps/orbit", "rhs/orbit", "jac/orbit",
          "CPU s/orbit");
+  tb_case *c = tb_case_create();
+  tb_runner *r = tb_runner_create();
+  if (!c || !r || tb_case_load(c, id)) {
+    fprintf(stderr, "%s\n", c ? tb_case_error(c) : "out of memory");
+    return 2;
+  }
+  const double period = tb_case_get(c)->run.period;
   for (int integ = 0; integ <= TB_INTEGRATOR_ERK; integ++)
     for (size_t k = 0; k < sizeof rtols / sizeof rtols[0]; k++) {
-      tb_case c;
-      char err[768];
-      if (tb_case_load(id, &c, err, sizeof err)) {
-        fprintf(stderr, "%s\n", err);
-        return 2;
-      }
-      c.orbits = orbits;
-      c.run.integrator = (tb_integrator)integ;
-      c.run.rtol = rtols[k];
-      c.run.dt_out = 100;
-      tb_system *sys = tb_case_build(&c, err, sizeof err);
-      if (!sys) {
-        fprintf(stderr, "%s\n", err);
+      const char *name = tb_integrator_name((tb_integrator)integ);
+      if (tb_case_set_run(c, name, rtols[k], orbits * period, 100)) {
+        fprintf(stderr, "%s\n", tb_case_error(c));
         return 2;
       }
       tb_run_stats st;
-      int s = tb_system_run(sys, &c.run, path, NULL, NULL, &st);
-      if (s) {
-        fprintf(stderr, "%s\n", tb_system_error(sys));
-        tb_system_free(sys);
+      if (tb_runner_simulate(r, c, path, &st)) {
+        fprintf(stderr, "%s\n", tb_runner_error(r));
         return 1;
       }
-      printf("%-8s %-8.0e %12.0f %10.0f %10.0f %14.4f\n", tb_integrator_name(c.run.integrator), c.run.rtol,
-             st.steps / orbits, st.rhs_evals / orbits, st.jac_evals / orbits, st.cpu_seconds / orbits);
+      printf("%-8s %-8.0e %12.0f %10.0f %10.0f %14.4f\n", name, rtols[k], st.steps / orbits, st.rhs_evals / orbits,
+             st.jac_evals / orbits, st.cpu_seconds / orbits);
       fflush(stdout);
-      tb_system_free(sys);
     }
+  tb_runner_free(r);
+  tb_case_free(c);
   remove(path);
   return 0;
 }

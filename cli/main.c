@@ -1,4 +1,6 @@
-/* tetherbench: the command line. Thin: parsing, printing, exit codes. */
+/* tetherbench: the command line. Thin: it parses arguments, calls the
+ * libraries (tetherbench::verify and ::runner) and prints. */
+#include <errno.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -7,16 +9,11 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "analytic_cmd.h"
-#include "case.h"
-#include "checks.h"
 #include "json.h"
 #include "tb_compare.h"
+#include "tb_runner.h"
 #include "tb_simulator.h"
-
-#ifndef TB_VERSION
-#define TB_VERSION "unknown"
-#endif
+#include "tb_verify.h"
 
 enum { EXIT_PASS = 0, EXIT_CHECK_FAILED = 1, EXIT_BAD_INPUT = 2 };
 
@@ -28,24 +25,28 @@ static const char usage[] =
   "\n"
   "commands:\n"
   "  list [--json]                          built-in cases and analytic solutions\n"
+  "  show CASE [--initial-state] [--json]   everything a case specifies, resolved, in full precision\n"
   "  analytic NAME [key=value ...] [--json] evaluate a closed-form solution\n"
   "  analytic bead-model-modes case=CASE [beads=N] [modes=K] [--json]\n"
   "                                         exact modes of the linearised bead model\n"
-  "  run CASE [options] [-o FILE.csv]       simulate CASE, write the uniform CSV\n"
+  "  run CASE [run options] [-o FILE.csv]   simulate CASE, write the uniform CSV ('-o -': stdout)\n"
   "  spectrum FILE.csv --column COL [--peaks K] [--json]\n"
   "                                         spectral lines of a column\n"
-  "  check CASE [options] [--json]          simulate CASE and compare with its analytic solution\n"
-  "  validate CASE FILE.csv [--json]        run CASE's checks on another simulator's output\n"
-  "  suite [--json]                         run every built-in check, print a table\n"
+  "  check CASE [run options] [--json]      simulate CASE and run its checks\n"
+  "  validate CASE FILE.csv [--json]        run CASE's checks on any simulator's output\n"
+  "  suite [--json] [--quiet]               check every built-in case, print a table\n"
   "  converge CASE --beads N1,N2,... [--expect-order P[:TOL]] [run options] [--json]\n"
   "                                         bead-count convergence of CASE's frequency checks\n"
   "\n"
   "CASE is a built-in case id (see 'list') or the path of a YAML case file.\n"
-  "run/check options (override the case's run: section):\n"
-  "  --integrator bdf|adams|erk   --rtol X   --t-end SECONDS   --dt-out SECONDS\n"
+  "run options (override the case's run: section):\n"
+  "  --integrator bdf|adams|erk|dirk|auto   --max-order K (bdf, adams)   --rtol X\n"
+  "  --t-end SECONDS   --dt-out SECONDS\n"
+  "  --max-output-mb N (default 1024)   --quiet (no progress line)\n"
   "\n"
   "exit status: 0 passed, 1 a check failed, 2 bad usage or bad input.\n"
-  "Documentation: docs/ (user guide: docs/user-guide.md; formats: docs/output-format.md).\n";
+  "Documentation: docs/ (user guide: docs/user-guide.md; cases: docs/cases.md;\n"
+  "formats: docs/output-format.md).\n";
 
 static int usage_error(const char *fmt, const char *arg)
 {
@@ -55,19 +56,75 @@ static int usage_error(const char *fmt, const char *arg)
   return EXIT_BAD_INPUT;
 }
 
-/* ---- option parsing shared by run / check ---- */
+/* A user's or a file's text for the terminal: bytes that are not printable
+ * ASCII as \xHH, so nothing echoed can be an escape sequence. */
+static const char *printable(const char *s, char *buf, size_t n)
+{
+  size_t o = 0;
+  for (; *s && o + 5 < n; s++) {
+    const unsigned char c = (unsigned char)*s;
+    if (c >= 0x20 && c < 0x7f) buf[o++] = (char)c;
+    else o += (size_t)snprintf(buf + o, n - o, "\\x%02x", c);
+  }
+  buf[o] = 0;
+  return buf;
+}
+
+/* ---- progress on a terminal ---- */
 
 typedef struct {
-  const char *case_arg;
-  const char *output;
-  const char *integrator;
-  double rtol, t_end, dt_out;
-  bool json;
+  const char *label;
+  bool shown;
+  double last; /* monotonic seconds of the last line drawn, 0: none yet */
+} progress_state;
+
+static double monotonic_seconds(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Called at every output row: redraws at most 5 times a second (a line per
+ * row would send megabytes to a slow terminal). */
+static int show_progress(const tb_progress *p, void *user)
+{
+  progress_state *s = user;
+  const double now = monotonic_seconds();
+  if (s->last == 0) s->last = now; /* the first line after 0.2 s: none for a quick run */
+  if (now - s->last < 0.2) return 0;
+  s->last = now;
+  const double f = p->t_end > 0 ? p->t / p->t_end : 0;
+  char left[48] = "";
+  if (f > 1e-3 && f < 1) snprintf(left, sizeof left, ", ~%.0f s left", p->cpu_seconds * (1 - f) / f);
+  fprintf(stderr, "\r\033[K%s: %5.1f%%  t = %.6g of %.6g s, %ld steps, %.1f CPU s%s", s->label, 100 * f, p->t,
+          p->t_end, p->steps, p->cpu_seconds, left);
+  s->shown = true;
+  return 0;
+}
+
+static void end_progress(progress_state *s)
+{
+  if (s->shown) fputs("\r\033[K", stderr);
+  s->shown = false;
+  s->last = 0;
+}
+
+/* ---- run options shared by run / check / converge ---- */
+
+typedef struct {
+  const char *case_arg, *output, *integrator;
+  double rtol, t_end, dt_out, max_output_mb, max_order;
+  bool json, quiet, initial_state;
 } run_args;
 
-static int parse_double(const char *opt, const char *text, double *v)
+static int parse_positive(const char *opt, const char *text, double *v)
 {
   char *end;
+  if (!isnan(*v)) {
+    fprintf(stderr, "tetherbench: %s: given twice\n", opt);
+    return -1;
+  }
   *v = strtod(text, &end);
   if (!*text || *end || !(*v > 0) || isinf(*v)) {
     fprintf(stderr, "tetherbench: %s: '%s' is not a positive number\n", opt, text);
@@ -76,26 +133,42 @@ static int parse_double(const char *opt, const char *text, double *v)
   return 0;
 }
 
-static int parse_run_args(int argc, char **argv, run_args *a, bool allow_output)
+/* allowed: which of -o, --initial-state the command takes. */
+static int parse_run_args(int argc, char **argv, run_args *a, bool allow_output, bool allow_state)
 {
-  *a = (run_args){.rtol = NAN, .t_end = NAN, .dt_out = NAN};
+  *a = (run_args){.rtol = NAN, .t_end = NAN, .dt_out = NAN, .max_output_mb = NAN, .max_order = NAN};
   for (int i = 0; i < argc; i++) {
     const char *o = argv[i];
     const bool has_value = i + 1 < argc;
     if (!strcmp(o, "--json")) a->json = true;
-    else if (!strcmp(o, "--integrator") && has_value) a->integrator = argv[++i];
-    else if (!strcmp(o, "--rtol") && has_value) {
-      if (parse_double(o, argv[++i], &a->rtol)) return -1;
+    else if (!strcmp(o, "--quiet")) a->quiet = true;
+    else if (allow_state && !strcmp(o, "--initial-state")) a->initial_state = true;
+    else if (!strcmp(o, "--integrator") && has_value) {
+      if (a->integrator) return fprintf(stderr, "tetherbench: --integrator: given twice\n"), -1;
+      a->integrator = argv[++i];
+    } else if (!strcmp(o, "--rtol") && has_value) {
+      if (parse_positive(o, argv[++i], &a->rtol)) return -1;
     } else if (!strcmp(o, "--t-end") && has_value) {
-      if (parse_double(o, argv[++i], &a->t_end)) return -1;
+      if (parse_positive(o, argv[++i], &a->t_end)) return -1;
     } else if (!strcmp(o, "--dt-out") && has_value) {
-      if (parse_double(o, argv[++i], &a->dt_out)) return -1;
-    } else if (allow_output && !strcmp(o, "-o") && has_value) a->output = argv[++i];
-    else if (o[0] == '-') {
+      if (parse_positive(o, argv[++i], &a->dt_out)) return -1;
+    } else if (!strcmp(o, "--max-output-mb") && has_value) {
+      if (parse_positive(o, argv[++i], &a->max_output_mb)) return -1;
+    } else if (!strcmp(o, "--max-order") && has_value) {
+      if (parse_positive(o, argv[++i], &a->max_order)) return -1;
+      if (a->max_order != floor(a->max_order) || a->max_order > 12)
+        return fprintf(stderr, "tetherbench: --max-order: '%s' is not an order (1 to 5 for bdf, 1 to 12 for adams)\n",
+                       argv[i]), -1;
+    } else if (allow_output && !strcmp(o, "-o") && has_value) {
+      if (a->output) return fprintf(stderr, "tetherbench: -o: given twice\n"), -1;
+      a->output = argv[++i];
+      if (!*a->output) return fprintf(stderr, "tetherbench: -o: the path is empty\n"), -1;
+    } else if (o[0] == '-' && o[1]) {
       fprintf(stderr, "tetherbench: unknown option or missing value: %s\n", o);
       return -1;
-    } else if (!a->case_arg) a->case_arg = o;
-    else {
+    } else if (!a->case_arg) {
+      a->case_arg = o;
+    } else {
       fprintf(stderr, "tetherbench: unexpected argument: %s\n", o);
       return -1;
     }
@@ -104,158 +177,574 @@ static int parse_run_args(int argc, char **argv, run_args *a, bool allow_output)
     fprintf(stderr, "tetherbench: give a CASE (built-in id or YAML file; see 'tetherbench list')\n");
     return -1;
   }
-  if (a->integrator && tb_integrator_parse(a->integrator) < 0) {
-    fprintf(stderr, "tetherbench: --integrator: '%s' is not one of bdf, adams, erk\n", a->integrator);
-    return -1;
-  }
   return 0;
 }
 
-static void apply_overrides(tb_case *c, const run_args *a)
+/* Loads the case and applies the command's overrides; prints what is wrong. */
+static tb_case *load_case(const char *arg, const run_args *a)
 {
-  if (a->integrator) c->run.integrator = (tb_integrator)tb_integrator_parse(a->integrator);
-  if (!isnan(a->rtol)) c->run.rtol = a->rtol;
-  if (!isnan(a->t_end)) c->run.t_end = a->t_end;
-  if (!isnan(a->dt_out)) c->run.dt_out = a->dt_out;
-}
-
-/* Progress on a terminal only, so that logs and pipes stay clean. */
-static int progress(double t, double t_end, void *user)
-{
-  const char *id = user;
-  fprintf(stderr, "\r%s: %5.1f%% (t = %.0f of %.0f s)", id, 100.0 * t / t_end, t, t_end);
-  if (t >= t_end) fputs("\r\033[K", stderr);
-  return 0;
-}
-
-/* Simulates c into csv_path. Returns an exit status. */
-static int simulate(tb_case *c, const char *csv_path, tb_run_stats *stats)
-{
-  char err[768];
-  tb_system *sys = tb_case_build(c, err, sizeof err);
-  if (!sys) {
-    fprintf(stderr, "%s\n", err);
-    return EXIT_BAD_INPUT;
+  tb_case *c = tb_case_create();
+  if (!c) {
+    fprintf(stderr, "tetherbench: out of memory\n");
+    return NULL;
   }
-  bool tty = isatty(STDERR_FILENO);
-  int s = tb_system_run(sys, &c->run, csv_path, tty ? progress : NULL, c->id, stats);
-  if (s != TB_SIM_OK) fprintf(stderr, "%s: %s\n", c->source, tb_system_error(sys));
-  tb_system_free(sys);
-  /* Bad parameters and unwritable output are the user's to fix (2); a run
-   * that fails to integrate is a failed check (1). */
-  return s == TB_SIM_OK ? EXIT_PASS : (s == TB_SIM_EINVAL || s == TB_SIM_EIO ? EXIT_BAD_INPUT : EXIT_CHECK_FAILED);
+  if (tb_case_load(c, arg)) {
+    fprintf(stderr, "%s\n", tb_case_error(c));
+    tb_case_free(c);
+    return NULL;
+  }
+  if (a && (a->integrator || !isnan(a->rtol) || !isnan(a->t_end) || !isnan(a->dt_out)) &&
+      tb_case_set_run(c, a->integrator, a->rtol, a->t_end, a->dt_out)) {
+    /* The engine names the field; the user typed an option. A dt_out
+     * that only --t-end made wrong (longer than the run, too many rows) is
+     * the case's: the option to blame is --t-end. */
+    const char *m = tb_case_error(c);
+    const bool dt = !strncmp(m, "dt_out", 6);
+    const char *opt = !strncmp(m, "rtol", 4) ? "--rtol" : !strncmp(m, "t_end", 5) ? "--t-end"
+                      : dt ? (isnan(a->dt_out) ? "--t-end" : "--dt-out") : "--integrator";
+    const char *colon = strchr(m, ':');
+    if (dt && isnan(a->dt_out)) fprintf(stderr, "tetherbench: %s: the case's %s\n", opt, m);
+    else fprintf(stderr, "tetherbench: %s:%s\n", opt, colon ? colon + 1 : m);
+    tb_case_free(c);
+    return NULL;
+  }
+  if (a && a->integrator && tb_integrator_parse(a->integrator) < 0) {
+    fprintf(stderr, "tetherbench: --integrator: '%s' is not one of %s\n", a->integrator, TB_INTEGRATOR_NAMES);
+    tb_case_free(c);
+    return NULL;
+  }
+  return c;
 }
 
-/* ---- commands ---- */
+static tb_runner *make_runner(const run_args *a, progress_state *ps)
+{
+  tb_runner *r = tb_runner_create();
+  if (!r) return NULL;
+  if (!a->quiet && isatty(STDERR_FILENO)) tb_runner_set_progress(r, show_progress, ps);
+  /* --help's default, in the option's unit (MB, not the library's 1 GiB) */
+  tb_runner_set_output_limit(r, (isnan(a->max_output_mb) ? 1024 : a->max_output_mb) * 1e6);
+  if (!isnan(a->max_order)) tb_runner_set_max_order(r, (int)a->max_order);
+  return r;
+}
+
+/* A failed simulation's message. The runner's output problems are about
+ * options, not the case file: an output path (-o, or the default ID.csv),
+ * the size limit (--max-output-mb). */
+static void print_runner_error(const tb_runner *r, int status, const char *output_option)
+{
+  const char *m = tb_runner_error(r);
+  if (status == TB_RUNNER_ELIMIT) fprintf(stderr, "tetherbench: --max-output-mb: %s\n", m);
+  else if (status == TB_RUNNER_EINVAL) fprintf(stderr, "tetherbench: %s\n", m);
+  else if (status == TB_RUNNER_EIO && output_option) fprintf(stderr, "tetherbench: %s: %s\n", output_option, m);
+  else if (status == TB_RUNNER_EIO) fprintf(stderr, "tetherbench: %s\n", m);
+  else fprintf(stderr, "%s\n", m);
+}
+
+/* Exit status of a runner failure: the user's input (2) or a failed run (1). */
+static int runner_exit(int status)
+{
+  return status == TB_RUNNER_ESIM ? EXIT_CHECK_FAILED : EXIT_BAD_INPUT;
+}
+
+/* ---- list / show ---- */
+
+static void print_solution(const tb_solution *s)
+{
+  printf("  %-20s %s\n", s->name, s->summary);
+  for (int k = 0; k < s->nkeys; k++) {
+    const tb_solution_key *key = &s->keys[k];
+    if (key->choices) {
+      printf("      %-16s %s (default %s)\n", key->name, key->help, key->choices[(int)key->fallback]);
+    } else if (isnan(key->fallback)) {
+      printf("      %-16s %s\n", key->name, key->help);
+    } else {
+      printf("      %-16s %s (default %.17g)\n", key->name, key->help, key->fallback);
+    }
+  }
+}
 
 static int cmd_list(int argc, char **argv)
 {
-  bool json = argc > 0 && !strcmp(argv[0], "--json");
+  const bool json = argc > 0 && !strcmp(argv[0], "--json");
   if (argc > (json ? 1 : 0)) return usage_error("list: unexpected argument %s", argv[json ? 1 : 0]);
+  tb_case *c = tb_case_create();
+  if (!c) return EXIT_BAD_INPUT;
+  tb_json j;
   if (json) {
-    tb_json j;
     tb_json_begin(&j, stdout);
     tb_json_object(&j, NULL);
     tb_json_array(&j, "cases");
-    for (int i = 0; i < tb_builtin_case_count; i++) {
-      tb_case c;
-      char err[512];
+  } else {
+    printf("built-in cases (tetherbench show ID prints one in full):\n");
+  }
+  for (int i = 0; i < tb_case_builtin_count(); i++) {
+    const bool ok = tb_case_load(c, tb_case_builtin_id(i)) == TB_VERIFY_OK;
+    const tb_case_spec *s = tb_case_get(c);
+    if (json) {
       tb_json_object(&j, NULL);
-      tb_json_string(&j, "id", tb_builtin_cases[i].id);
-      if (!tb_case_load(tb_builtin_cases[i].id, &c, err, sizeof err)) tb_json_string(&j, "description", c.description);
+      tb_json_string(&j, "id", tb_case_builtin_id(i));
+      if (ok) tb_json_string(&j, "description", s->description);
       tb_json_close_object(&j);
+    } else if (ok) {
+      printf("  %-30s %s\n", s->id, s->description);
+    } else {
+      printf("  %-30s (invalid: %s)\n", tb_case_builtin_id(i), tb_case_error(c));
     }
+  }
+  tb_case_free(c);
+  if (json) {
     tb_json_close_array(&j);
     tb_json_array(&j, "analytic");
-    tb_analytic_list(stdout, true, &j);
+    for (int i = 0; i < tb_solution_count(); i++) {
+      const tb_solution *s = tb_solution_at(i);
+      tb_json_object(&j, NULL);
+      tb_json_string(&j, "name", s->name);
+      tb_json_string(&j, "summary", s->summary);
+      tb_json_array(&j, "keys");
+      for (int k = 0; k < s->nkeys; k++) tb_json_string(&j, NULL, s->keys[k].name);
+      tb_json_close_array(&j);
+      tb_json_close_object(&j);
+    }
     tb_json_close_array(&j);
     tb_json_close_object(&j);
     tb_json_end(&j);
     return EXIT_PASS;
   }
-  printf("built-in cases:\n");
-  for (int i = 0; i < tb_builtin_case_count; i++) {
-    tb_case c;
-    char err[512];
-    if (tb_case_load(tb_builtin_cases[i].id, &c, err, sizeof err)) printf("  %-28s (invalid: %s)\n", tb_builtin_cases[i].id, err);
-    else printf("  %-28s %s\n", c.id, c.description);
-  }
   printf("\nanalytic solutions (tetherbench analytic NAME key=value ...):\n");
-  tb_analytic_list(stdout, false, NULL);
+  for (int i = 0; i < tb_solution_count(); i++) print_solution(tb_solution_at(i));
   printf("  %-20s %s\n      %-16s %s\n      %-16s %s\n      %-16s %s\n", "bead-model-modes",
          "exact modes of the linearised bead model of a case", "case", "built-in id or YAML file", "beads",
          "bead count of the massive segment (default: the case's)", "modes", "number of modes (default 10)");
   return EXIT_PASS;
 }
 
+static const char *ring_name(tb_ring r)
+{
+  return r == TB_RING_ALONG ? "longitudinal" : r == TB_RING_ACROSS ? "in-plane" : r == TB_RING_NORMAL ? "out-of-plane" : "none";
+}
+
+static int cmd_show(int argc, char **argv)
+{
+  run_args a;
+  if (parse_run_args(argc, argv, &a, false, true)) return EXIT_BAD_INPUT;
+  tb_case *c = load_case(a.case_arg, &a);
+  if (!c) return EXIT_BAD_INPUT;
+  const tb_case_spec *s = tb_case_get(c);
+  tb_system *sys = NULL;
+  tb_runner *r = NULL;
+  if (a.initial_state) {
+    r = tb_runner_create();
+    const int st = r ? tb_runner_build(r, c, &sys) : TB_RUNNER_ENOMEM;
+    if (st) {
+      fprintf(stderr, "%s\n", r ? tb_runner_error(r) : "out of memory");
+      tb_runner_free(r);
+      tb_case_free(c);
+      return EXIT_BAD_INPUT;
+    }
+  }
+  const double n0 = sqrt(s->gravity.mu / (s->radius * s->radius * s->radius));
+  if (a.json) {
+    tb_json j;
+    tb_json_begin(&j, stdout);
+    tb_json_object(&j, NULL);
+    tb_json_string(&j, "id", s->id);
+    tb_json_string(&j, "description", s->description);
+    tb_json_object(&j, "gravity");
+    tb_json_number(&j, "mu", s->gravity.mu);
+    tb_json_number(&j, "Re", s->gravity.Re);
+    tb_json_number(&j, "J2", s->gravity.J2);
+    tb_json_number(&j, "J3", s->gravity.J3);
+    tb_json_number(&j, "J4", s->gravity.J4);
+    tb_json_close_object(&j);
+    tb_json_object(&j, "orbit");
+    tb_json_number(&j, "radius", s->radius);
+    tb_json_number(&j, "eccentricity", s->eccentricity);
+    tb_json_number(&j, "inclination", s->inclination);
+    tb_json_number(&j, "n0", n0);
+    tb_json_close_object(&j);
+    tb_json_array(&j, "bodies");
+    for (int i = 0; i < s->nbodies; i++) {
+      tb_json_object(&j, NULL);
+      tb_json_string(&j, "name", s->bodies[i].name);
+      if (isinf(s->bodies[i].mass)) tb_json_string(&j, "mass", "inf");
+      else tb_json_number(&j, "mass", s->bodies[i].mass);
+      tb_json_close_object(&j);
+    }
+    tb_json_close_array(&j);
+    tb_json_array(&j, "tether");
+    for (int k = 0; k < s->nsegments; k++) {
+      const tb_case_segment *g = &s->segments[k];
+      tb_json_object(&j, NULL);
+      tb_json_string(&j, "name", g->name);
+      tb_json_number(&j, "length", g->length);
+      tb_json_number(&j, "EA", g->EA);
+      tb_json_number(&j, "damping", g->damping);
+      tb_json_number(&j, "mass", g->mass);
+      if (g->mass > 0) {
+        tb_json_number(&j, "beads", g->beads);
+        tb_json_string(&j, "discretisation", g->discretisation == TB_DISCRETISATION_NODE ? "node" : "cell");
+      }
+      tb_json_close_object(&j);
+    }
+    tb_json_close_array(&j);
+    tb_json_object(&j, "initial");
+    tb_json_number(&j, "in_plane", s->initial.theta);
+    tb_json_number(&j, "out_of_plane", s->initial.phi);
+    tb_json_number(&j, "in_plane_rate", s->initial.theta_rate);
+    tb_json_number(&j, "out_of_plane_rate", s->initial.phi_rate);
+    tb_json_number(&j, "stretch", s->initial.stretch);
+    tb_json_string(&j, "ring", ring_name(s->initial.ring));
+    tb_json_array(&j, "legendre");
+    for (int k = 0; k < s->initial.ring_terms; k++) tb_json_number(&j, NULL, s->initial.ring_coeffs[k]);
+    tb_json_close_array(&j);
+    tb_json_close_object(&j);
+    tb_json_object(&j, "run");
+    tb_json_number(&j, "t_end", s->run.t_end);
+    tb_json_number(&j, "dt_out", s->run.dt_out);
+    tb_json_number(&j, "orbits", s->run.orbits);
+    tb_json_number(&j, "period", s->run.period);
+    tb_json_string(&j, "integrator", s->run.integrator);
+    tb_json_number(&j, "rtol", s->run.rtol);
+    tb_json_close_object(&j);
+    tb_json_array(&j, "checks");
+    for (int i = 0; i < s->nchecks; i++) {
+      const tb_check_spec *k = &s->checks[i];
+      tb_json_object(&j, NULL);
+      tb_json_string(&j, "name", k->name);
+      tb_json_string(&j, "measure", tb_measure_name(k->measure));
+      tb_json_string(&j, "column", k->column);
+      tb_json_string(&j, "expected", k->expected);
+      tb_json_number(&j, "tolerance", k->tolerance);
+      tb_json_string(&j, "reason", k->reason);
+      tb_json_close_object(&j);
+    }
+    tb_json_close_array(&j);
+    if (sys) {
+      tb_json_number(&j, "orbit_rate", tb_system_orbit_rate(sys));
+      tb_json_array(&j, "initial_state");
+      for (int i = 0; i < tb_system_body_count(sys); i++) {
+        double p[3], v[3];
+        tb_system_initial_body_state(sys, i, p, v);
+        tb_json_array(&j, NULL);
+        for (int q = 0; q < 3; q++) tb_json_number(&j, NULL, p[q]);
+        for (int q = 0; q < 3; q++) tb_json_number(&j, NULL, v[q]);
+        tb_json_close_array(&j);
+      }
+      tb_json_close_array(&j);
+    }
+    tb_json_close_object(&j);
+    tb_json_end(&j);
+  } else {
+    printf("case %s (%s)\n  %s\n", s->id, s->source, s->description);
+    printf("gravity\n  mu %.17g m^3/s^2\n  Re %.17g m\n  J2 %.17g\n  J3 %.17g\n  J4 %.17g\n", s->gravity.mu,
+           s->gravity.Re, s->gravity.J2, s->gravity.J3, s->gravity.J4);
+    printf("orbit (the CM starts at the ascending node, at perigee)\n  radius %.17g m (altitude %.17g m)\n"
+           "  eccentricity %.17g\n  inclination %.17g rad (%.17g deg)\n  n0 = sqrt(mu/R^3) %.17g rad/s\n",
+           s->radius, s->radius - s->gravity.Re, s->eccentricity, s->inclination, s->inclination * 180 / M_PI, n0);
+    printf("bodies, lower end first\n");
+    for (int i = 0; i < s->nbodies; i++) printf("  %-20s %.17g kg\n", s->bodies[i].name, s->bodies[i].mass);
+    printf("tether segments\n");
+    for (int k = 0; k < s->nsegments; k++) {
+      const tb_case_segment *g = &s->segments[k];
+      printf("  %-20s length %.17g m, EA %.17g N, damping %.17g N s", g->name, g->length, g->EA, g->damping);
+      if (g->mass > 0)
+        printf(", mass %.17g kg in %d %s beads", g->mass, g->beads,
+               g->discretisation == TB_DISCRETISATION_NODE ? "node" : "cell");
+      printf("\n");
+    }
+    printf("initial state (docs/cases.md, 'Initial state')\n  in-plane %.17g rad, out-of-plane %.17g rad\n"
+           "  rates %.17g, %.17g rad/s\n  stretch %.17g m\n",
+           s->initial.theta, s->initial.phi, s->initial.theta_rate, s->initial.phi_rate, s->initial.stretch);
+    if (s->initial.ring != TB_RING_NONE) {
+      printf("  ring %s, Legendre coefficients (m):", ring_name(s->initial.ring));
+      for (int k = 0; k < s->initial.ring_terms; k++) printf(" %.17g", s->initial.ring_coeffs[k]);
+      printf("\n");
+    }
+    printf("run\n  t_end %.17g s", s->run.t_end);
+    if (!isnan(s->run.orbits))
+      printf(" (%g orbits of the Kepler period 2 pi sqrt(a^3/mu) = %.17g s)", s->run.orbits, s->run.period);
+    printf("\n  output every %.17g s: rows at k dt_out, k = 0 .. %.0f\n  suite's simulator: %s, rtol %g\n",
+           s->run.dt_out, floor(s->run.t_end / s->run.dt_out * (1 + 1e-12) + 1e-9), s->run.integrator, s->run.rtol);
+    printf("checks\n");
+    for (int i = 0; i < s->nchecks; i++) {
+      const tb_check_spec *k = &s->checks[i];
+      printf("  %s: %s of %s against %s, tolerance %g\n    (%s)\n", k->name, tb_measure_name(k->measure), k->column,
+             k->expected, k->tolerance, k->reason);
+    }
+    if (sys) {
+      printf("initial state of the suite's simulator (offset from the CM, inertial velocity offset; ORF axes)\n"
+             "  orbit rate of the relative equilibrium n = %.17g rad/s\n", tb_system_orbit_rate(sys));
+      printf("  %-4s %24s %24s %24s %24s %24s %24s\n", "body", "x [m]", "y [m]", "z [m]", "vx [m/s]", "vy [m/s]",
+             "vz [m/s]");
+      for (int i = 0; i < tb_system_body_count(sys); i++) {
+        double p[3], v[3];
+        tb_system_initial_body_state(sys, i, p, v);
+        printf("  %-4d %24.17g %24.17g %24.17g %24.17g %24.17g %24.17g\n", i, p[0], p[1], p[2], v[0], v[1], v[2]);
+      }
+    }
+  }
+  tb_system_free(sys);
+  tb_runner_free(r);
+  tb_case_free(c);
+  return EXIT_PASS;
+}
+
+/* ---- analytic ---- */
+
+static int cmd_analytic(int argc, char **argv, bool json)
+{
+  if (argc < 1) {
+    fprintf(stderr, "tetherbench analytic: give a solution name (see 'tetherbench list')\n");
+    return EXIT_BAD_INPUT;
+  }
+  const tb_solution *s = tb_solution_find(argv[0]);
+  if (!s) {
+    fprintf(stderr, "tetherbench analytic: unknown solution '%s' (see 'tetherbench list')\n", argv[0]);
+    return EXIT_BAD_INPUT;
+  }
+  double keys[TB_SOLUTION_MAX_KEYS];
+  unsigned char given[TB_SOLUTION_MAX_KEYS] = {0};
+  for (int k = 0; k < s->nkeys; k++) keys[k] = s->keys[k].fallback;
+  for (int i = 1; i < argc; i++) {
+    const char *eq = strchr(argv[i], '=');
+    int k = -1;
+    for (int q = 0; eq && q < s->nkeys; q++)
+      if (strlen(s->keys[q].name) == (size_t)(eq - argv[i]) && !strncmp(s->keys[q].name, argv[i], (size_t)(eq - argv[i])))
+        k = q;
+    if (k < 0) {
+      fprintf(stderr, "tetherbench analytic %s: '%s' is not key=value with a key of this solution:\n", s->name, argv[i]);
+      for (int q = 0; q < s->nkeys; q++) fprintf(stderr, "  %-16s %s\n", s->keys[q].name, s->keys[q].help);
+      return EXIT_BAD_INPUT;
+    }
+    if (given[k]) {
+      fprintf(stderr, "tetherbench analytic %s: %s: given twice\n", s->name, s->keys[k].name);
+      return EXIT_BAD_INPUT;
+    }
+    const char *text = eq + 1;
+    bool ok = false;
+    if (s->keys[k].choices) {
+      for (int q = 0; s->keys[k].choices[q]; q++)
+        if (!strcmp(text, s->keys[k].choices[q])) keys[k] = q, ok = true;
+    } else {
+      char *end;
+      keys[k] = strtod(text, &end);
+      ok = *text && !*end && !isnan(keys[k]);
+    }
+    if (!ok) {
+      fprintf(stderr, "tetherbench analytic %s: %s: bad value '%s' (%s)\n", s->name, s->keys[k].name, text,
+              s->keys[k].help);
+      return EXIT_BAD_INPUT;
+    }
+    given[k] = 1;
+  }
+  tb_solution_result r;
+  if (tb_solution_evaluate(s, keys, given, &r)) {
+    fprintf(stderr, "tetherbench analytic %s: %s\n", s->name, r.message);
+    return EXIT_BAD_INPUT;
+  }
+  const int ialt = 2, irad = 3; /* orbit solutions: altitude or radius, as given */
+  const bool orbit = s->nkeys > irad && !strcmp(s->keys[irad].name, "radius");
+  if (json) {
+    tb_json j;
+    tb_json_begin(&j, stdout);
+    tb_json_object(&j, NULL);
+    tb_json_string(&j, "name", s->name);
+    tb_json_object(&j, "params");
+    for (int k = 0; k < s->nkeys; k++) {
+      if (orbit && ((k == irad && !given[irad]) || (k == ialt && given[irad]))) continue;
+      if (s->keys[k].choices) tb_json_string(&j, s->keys[k].name, s->keys[k].choices[(int)keys[k]]);
+      else tb_json_number(&j, s->keys[k].name, keys[k]);
+    }
+    tb_json_close_object(&j);
+    tb_json_object(&j, "results");
+    for (int i = 0; i < r.count; i++) {
+      if (r.outputs[i].n == 1 && s->outputs[i].count == 1) {
+        tb_json_number(&j, r.outputs[i].name, r.outputs[i].v[0]);
+        continue;
+      }
+      tb_json_array(&j, r.outputs[i].name);
+      for (int q = 0; q < r.outputs[i].n; q++) tb_json_number(&j, NULL, r.outputs[i].v[q]);
+      tb_json_close_array(&j);
+    }
+    tb_json_close_object(&j);
+    tb_json_close_object(&j);
+    tb_json_end(&j);
+    return EXIT_PASS;
+  }
+  printf("%s\n", s->name);
+  for (int i = 0; i < r.count; i++)
+    for (int q = 0; q < r.outputs[i].n; q++) {
+      char label[64];
+      if (r.outputs[i].n == 1 && s->outputs[i].count == 1) snprintf(label, sizeof label, "%s", r.outputs[i].name);
+      else snprintf(label, sizeof label, "%s[%d]", r.outputs[i].name, q + 1);
+      printf("  %-20s %.17g %s\n", label, r.outputs[i].v[q], r.outputs[i].unit);
+    }
+  return EXIT_PASS;
+}
+
+/* `analytic bead-model-modes case=CASE [beads=N] [modes=K] [--json]` */
+static int cmd_bead_modes(int argc, char **argv, bool json)
+{
+  const char *case_arg = NULL;
+  long beads = 0, modes = 10;
+  for (int i = 0; i < argc; i++) {
+    char *end;
+    if (!strncmp(argv[i], "case=", 5) && !case_arg) case_arg = argv[i] + 5;
+    else if (!strncmp(argv[i], "beads=", 6) && !beads && (beads = strtol(argv[i] + 6, &end, 10), !*end) && beads >= 1 &&
+             beads <= TB_CASE_MAX_BEADS)
+      ;
+    else if (!strncmp(argv[i], "modes=", 6) && (modes = strtol(argv[i] + 6, &end, 10), !*end) && modes >= 1 &&
+             modes <= 4096)
+      ;
+    else
+      return usage_error("analytic bead-model-modes: '%s' is not case=CASE, beads=N (1..1024) or modes=K (1..4096), "
+                         "each once", argv[i]);
+  }
+  if (!case_arg) return usage_error("%s", "analytic bead-model-modes: give case=CASE (built-in id or YAML file)");
+  tb_case *c = load_case(case_arg, NULL);
+  if (!c) return EXIT_BAD_INPUT;
+  if (beads && tb_case_set_beads(c, (int)beads)) {
+    fprintf(stderr, "tetherbench: %s\n", tb_case_error(c));
+    tb_case_free(c);
+    return EXIT_BAD_INPUT;
+  }
+  const tb_case_spec *s = tb_case_get(c);
+  tb_runner *r = tb_runner_create();
+  double *w = malloc((size_t)modes * sizeof *w);
+  tb_system *sys = NULL;
+  int nm = r && w ? tb_runner_linear_modes(r, c, (int)modes, w) : TB_RUNNER_ENOMEM;
+  if (nm >= 0 && tb_runner_build(r, c, &sys)) nm = TB_RUNNER_ECASE;
+  int status = EXIT_PASS;
+  if (nm < 0) {
+    fprintf(stderr, "%s\n", r ? tb_runner_error(r) : "out of memory");
+    status = EXIT_BAD_INPUT;
+  } else {
+    const double n = tb_system_orbit_rate(sys);
+    int nb = 0;
+    const char *disc = NULL;
+    for (int k = 0; k < s->nsegments; k++)
+      if (s->segments[k].mass > 0) nb = s->segments[k].beads,
+                                   disc = s->segments[k].discretisation == TB_DISCRETISATION_NODE ? "node" : "cell";
+    if (json) {
+      tb_json j;
+      tb_json_begin(&j, stdout);
+      tb_json_object(&j, NULL);
+      tb_json_string(&j, "name", "bead-model-modes");
+      tb_json_object(&j, "params");
+      tb_json_string(&j, "case", s->id);
+      if (nb) tb_json_number(&j, "beads", nb);
+      tb_json_close_object(&j);
+      tb_json_object(&j, "results");
+      tb_json_number(&j, "n", n);
+      tb_json_array(&j, "omega");
+      for (int i = 0; i < nm; i++) tb_json_number(&j, NULL, w[i]);
+      tb_json_close_array(&j);
+      tb_json_close_object(&j);
+      tb_json_close_object(&j);
+      tb_json_end(&j);
+    } else {
+      printf("bead-model-modes of %s%s (orbit rate n = %.17g rad/s)\n", s->id, nb ? "" : " (massless segments)", n);
+      if (nb) printf("  beads %d (%s)\n", nb, disc);
+      for (int i = 0; i < nm; i++)
+        printf("  omega[%d]%*s %.17g rad/s  (%.9g n)\n", i + 1, i + 1 < 10 ? 11 : 10, "", w[i], w[i] / n);
+    }
+  }
+  tb_system_free(sys);
+  free(w);
+  tb_runner_free(r);
+  tb_case_free(c);
+  return status;
+}
+
+/* ---- run ---- */
+
 static int cmd_run(int argc, char **argv)
 {
   run_args a;
-  if (parse_run_args(argc, argv, &a, true)) return EXIT_BAD_INPUT;
+  if (parse_run_args(argc, argv, &a, true, false)) return EXIT_BAD_INPUT;
   if (a.json) return usage_error("run: %s is not an option of run", "--json");
-  tb_case c;
-  char err[768];
-  if (tb_case_load(a.case_arg, &c, err, sizeof err)) {
-    fprintf(stderr, "%s\n", err);
+  tb_case *c = load_case(a.case_arg, &a);
+  if (!c) return EXIT_BAD_INPUT;
+  const tb_case_spec *s = tb_case_get(c);
+  char *path = NULL;
+  if (a.output) {
+    path = strdup(a.output);
+  } else {
+    path = malloc(strlen(s->id) + 5);
+    if (path) sprintf(path, "%s.csv", s->id);
+  }
+  progress_state ps = {s->id, false, 0};
+  tb_runner *r = path ? make_runner(&a, &ps) : NULL;
+  if (!r) {
+    fprintf(stderr, "tetherbench: out of memory\n");
+    free(path);
+    tb_case_free(c);
     return EXIT_BAD_INPUT;
   }
-  apply_overrides(&c, &a);
-  char path[300];
-  if (a.output) snprintf(path, sizeof path, "%s", a.output);
-  else snprintf(path, sizeof path, "%s.csv", c.id);
   tb_run_stats st;
-  int status = simulate(&c, path, &st);
-  if (status == EXIT_PASS)
-    fprintf(stderr, "%s: wrote %s (%ld steps, %.3f CPU s, %s, rtol %g)\n", c.id, path, st.steps, st.cpu_seconds,
-            tb_integrator_name(c.run.integrator), c.run.rtol);
-  return status;
+  const int status = tb_runner_simulate(r, c, path, &st);
+  end_progress(&ps);
+  if (status) print_runner_error(r, status, a.output ? "-o" : NULL);
+  else if (!a.quiet || strcmp(path, "-"))
+    fprintf(stderr, "%s: wrote %s (%ld steps, %.3f CPU s, %s, rtol %g)\n", s->id, path, st.steps, st.cpu_seconds,
+            tb_integrator_name(st.integrator), s->run.rtol);
+  tb_runner_free(r);
+  free(path);
+  tb_case_free(c);
+  return status ? runner_exit(status) : EXIT_PASS;
 }
+
+/* ---- spectrum ---- */
 
 static int cmd_spectrum(int argc, char **argv)
 {
   const char *file = NULL, *column = NULL;
-  int npeaks = 5;
+  int npeaks = 0;
   bool json = false;
   for (int i = 0; i < argc; i++) {
     if (!strcmp(argv[i], "--json")) json = true;
-    else if (!strcmp(argv[i], "--column") && i + 1 < argc) column = argv[++i];
-    else if (!strcmp(argv[i], "--peaks") && i + 1 < argc) {
+    else if (!strcmp(argv[i], "--column") && i + 1 < argc) {
+      if (column) return usage_error("spectrum: %s: given twice", "--column");
+      column = argv[++i];
+    } else if (!strcmp(argv[i], "--peaks") && i + 1 < argc) {
       char *end;
-      long k = strtol(argv[++i], &end, 10);
+      const long k = strtol(argv[++i], &end, 10);
+      if (npeaks) return usage_error("spectrum: %s: given twice", "--peaks");
       if (*end || k < 1 || k > 64) return usage_error("spectrum: --peaks: '%s' is not an integer from 1 to 64", argv[i]);
       npeaks = (int)k;
-    } else if (argv[i][0] == '-') return usage_error("spectrum: unknown option or missing value: %s", argv[i]);
+    } else if (argv[i][0] == '-' && argv[i][1]) return usage_error("spectrum: unknown option or missing value: %s", argv[i]);
     else if (!file) file = argv[i];
     else return usage_error("spectrum: unexpected argument: %s", argv[i]);
   }
+  if (!npeaks) npeaks = 5;
   if (!file || !column) return usage_error("%s", "spectrum: give FILE.csv and --column COL");
-  char err[768];
-  tb_table *t = tb_table_read(file, err, sizeof err);
-  if (!t) {
-    fprintf(stderr, "%s\n", err);
-    return EXIT_BAD_INPUT;
-  }
-  const double *x = tb_table_column(t, column), *tt = tb_table_column(t, "t");
-  const size_t rows = tb_table_rows(t);
-  if (!x) {
-    fprintf(stderr, "%s: %s: no such column\n", file, column);
-    tb_table_free(t);
-    return EXIT_BAD_INPUT;
-  }
+  tb_table *t = tb_table_create();
+  tb_spectrum *sp = tb_spectrum_create();
+  int status = EXIT_BAD_INPUT;
   tb_peak peaks[64];
-  const double dt = rows > 1 ? (tt[rows - 1] - tt[0]) / (double)(rows - 1) : 0;
-  for (size_t i = 0; i < rows; i++)
-    if (fabs(tt[i] - tt[0] - (double)i * dt) > 1e-6 * dt) {
-      fprintf(stderr, "%s: t: not uniformly sampled near t = %.9g\n", file, tt[i]);
-      tb_table_free(t);
-      return EXIT_BAD_INPUT;
-    }
-  int np = tb_spectrum_peaks(x, rows, dt, tt[0], npeaks, peaks, err, sizeof err);
-  tb_table_free(t);
-  if (np < 0) {
-    fprintf(stderr, "%s: %s: %s\n", file, column, err);
-    return EXIT_BAD_INPUT;
+  int np = -1;
+  if (!t || !sp) {
+    fprintf(stderr, "tetherbench: out of memory\n");
+  } else if (tb_table_load(t, file)) {
+    fprintf(stderr, "%s\n", tb_table_error(t));
+  } else {
+    const double *x = tb_table_column(t, column), *tt = tb_table_column(t, "t");
+    const size_t rows = tb_table_rows(t);
+    const double dt = rows > 1 ? (tt[rows - 1] - tt[0]) / (double)(rows - 1) : 0;
+    size_t bad = 0;
+    for (size_t i = 0; x && i < rows && !bad; i++)
+      if (fabs(tt[i] - tt[0] - (double)i * dt) > 1e-6 * dt) bad = i + 1;
+    char pc[256], pf[1024];
+    if (!x) fprintf(stderr, "%s: %s: no such column\n", printable(file, pf, sizeof pf), printable(column, pc, sizeof pc));
+    else if (bad)
+      fprintf(stderr, "%s:%zu: t: not uniformly sampled near t = %.9g s\n", file, tb_table_row_line(t, bad - 1), tt[bad - 1]);
+    else if ((np = tb_spectrum_analyse(sp, x, rows, dt, tt[0], npeaks, peaks)) < 0)
+      fprintf(stderr, "%s: %s: %s\n", file, column, tb_spectrum_error(sp));
+    else status = EXIT_PASS;
   }
+  tb_table_free(t);
+  tb_spectrum_free(sp);
+  if (status) return status;
   if (json) {
     tb_json j;
     tb_json_begin(&j, stdout);
@@ -273,7 +762,9 @@ static int cmd_spectrum(int argc, char **argv)
     tb_json_close_object(&j);
     tb_json_end(&j);
   } else {
-    printf("%s: %d line%s\n  %-24s %-24s %-12s %s\n", column, np, np == 1 ? "" : "s", "omega [rad/s]", "amplitude",
+    char pc[256];
+    printf("%s: %d line%s\n  %-24s %-24s %-12s %s\n", printable(column, pc, sizeof pc), np, np == 1 ? "" : "s",
+           "omega [rad/s]", "amplitude",
            "phase [rad]", "period [s]");
     for (int i = 0; i < np; i++)
       printf("  %-24.17g %-24.17g %-12.8f %.10g\n", peaks[i].omega, peaks[i].amplitude, peaks[i].phase,
@@ -282,113 +773,133 @@ static int cmd_spectrum(int argc, char **argv)
   return EXIT_PASS;
 }
 
-/* One case's check document / table lines. Returns an exit status. */
-static void table_header(void);
+/* ---- checks: check, validate, suite ---- */
 
-static int evaluate_case(tb_case *c, const char *csv_path, const char *table_name, double cpu, tb_json *j,
-                         bool print_table, bool print_header)
+static void table_header(void)
 {
-  char err[768];
-  tb_table *t = tb_table_read(csv_path, err, sizeof err);
-  if (!t) {
-    fprintf(stderr, "%s\n", err);
-    return EXIT_BAD_INPUT;
-  }
-  if (print_header) table_header();
-  tb_check_result r[TB_CASE_MAX_CHECKS];
-  int s = tb_checks_evaluate(c, t, table_name, r, err, sizeof err);
-  tb_table_free(t);
-  if (s) {
-    fprintf(stderr, "%s\n", err);
-    return EXIT_BAD_INPUT;
-  }
-  bool passed = true;
-  for (int i = 0; i < c->nchecks; i++) passed &= r[i].passed;
+  printf("%-30s %-22s %-6s %22s %22s %9s %8s\n", "case", "check", "result", "measured", "expected", "rel.err", "tol");
+}
+
+/* Prints (or writes as JSON) one case's verdict; returns its exit status. */
+static int report(const tb_case_spec *s, const tb_verification *v, double cpu, tb_json *j, bool table)
+{
+  const bool passed = tb_verification_passed(v);
   if (j) {
     tb_json_object(j, NULL);
-    tb_json_string(j, "case", c->id);
+    tb_json_string(j, "case", s->id);
     tb_json_bool(j, "passed", passed);
     tb_json_array(j, "checks");
-    for (int i = 0; i < c->nchecks; i++) {
+    for (int i = 0; i < tb_verification_count(v); i++) {
+      const tb_check_result *r = tb_verification_result(v, i);
       tb_json_object(j, NULL);
-      tb_json_string(j, "name", r[i].name);
-      tb_json_number(j, "measured", r[i].measured);
-      tb_json_number(j, "expected", r[i].expected);
-      tb_json_number(j, "rel_error", r[i].rel_error);
-      tb_json_number(j, "tolerance", r[i].tolerance);
-      tb_json_bool(j, "passed", r[i].passed);
+      tb_json_string(j, "name", r->name);
+      tb_json_number(j, "measured", r->measured);
+      tb_json_number(j, "expected", r->expected);
+      tb_json_number(j, "rel_error", r->rel_error);
+      tb_json_number(j, "tolerance", r->tolerance);
+      tb_json_bool(j, "passed", r->passed);
+      tb_json_bool(j, "applicable", r->applicable);
+      tb_json_string(j, "reason", r->reason);
+      if (!r->passed) tb_json_string(j, "hint", r->hint);
       tb_json_close_object(j);
     }
     tb_json_close_array(j);
     if (!isnan(cpu)) tb_json_number(j, "cpu_seconds", cpu);
     tb_json_close_object(j);
   }
-  if (print_table)
-    for (int i = 0; i < c->nchecks; i++)
-      printf("%-30s %-22s %-6s %22.15g %22.15g %9.2e %8.1e\n", i == 0 ? c->id : "", r[i].name,
-             r[i].passed ? "pass" : "FAIL", r[i].measured, r[i].expected, r[i].rel_error, r[i].tolerance);
+  if (table) {
+    for (int i = 0; i < tb_verification_count(v); i++) {
+      const tb_check_result *r = tb_verification_result(v, i);
+      printf("%-30s %-22s %-6s %22.15g %22.15g %9.2e %8.1e\n", i == 0 ? s->id : "", r->name,
+             !r->applicable ? "n/a" : r->passed ? "pass" : "FAIL", r->measured, r->expected, r->rel_error, r->tolerance);
+    }
+    for (int i = 0; i < tb_verification_count(v); i++) {
+      const tb_check_result *r = tb_verification_result(v, i);
+      if (!r->applicable) printf("  %s: %s\n", r->name, r->hint);
+      if (r->passed) continue;
+      printf("  %s failed: %.3g against a tolerance of %.3g\n    tolerance: %s\n    likely cause: %s\n", r->name,
+             r->rel_error, r->tolerance, r->reason, r->hint);
+    }
+  }
   return passed ? EXIT_PASS : EXIT_CHECK_FAILED;
 }
 
-static void table_header(void)
+/* Verifies case c on table t; bad input is printed and gives 2. */
+static int verify_table(const tb_case *c, const tb_table *t, tb_runner *r, double cpu, tb_json *j, bool table,
+                        bool header)
 {
-  printf("%-30s %-22s %-6s %22s %22s %9s %8s\n", "case", "check", "result", "measured", "expected", "rel.err",
-         "tol");
+  tb_verification *v = tb_verification_create();
+  if (!v) return EXIT_BAD_INPUT;
+  tb_verification_set_linear_modes(v, tb_runner_provide_modes, r);
+  int status;
+  if (tb_verification_run(v, c, t)) {
+    fprintf(stderr, "%s\n", tb_verification_error(v));
+    status = EXIT_BAD_INPUT;
+  } else {
+    if (header) table_header();
+    status = report(tb_case_get(c), v, cpu, j, table);
+  }
+  tb_verification_free(v);
+  return status;
 }
 
-/* A private temporary file for a simulation that only the checks read. */
-static int temp_csv(char *path, size_t n)
+/* Simulates c into a private temporary file and verifies it. */
+static int check_case(const tb_case *c, const run_args *a, tb_json *j, bool table, bool header, double *cpu)
 {
+  const tb_case_spec *s = tb_case_get(c);
+  if (s->nchecks == 0) {
+    fprintf(stderr, "%s:%d: checks: the case has no checks\n", s->source, s->checks_line);
+    return EXIT_BAD_INPUT;
+  }
   const char *dir = getenv("TMPDIR");
-  snprintf(path, n, "%s/tetherbench-XXXXXX", dir && *dir ? dir : "/tmp");
-  int fd = mkstemp(path);
-  if (fd < 0) return -1;
+  char path[4096];
+  snprintf(path, sizeof path, "%s/tetherbench-XXXXXX", dir && *dir ? dir : "/tmp");
+  const int fd = mkstemp(path);
+  if (fd < 0) {
+    fprintf(stderr, "tetherbench: cannot create a temporary file in %s (TMPDIR)\n", dir && *dir ? dir : "/tmp");
+    return EXIT_BAD_INPUT;
+  }
   close(fd);
-  return 0;
-}
-
-static int check_case(tb_case *c, tb_json *j, bool print_table, double *cpu_out)
-{
-  char path[512];
-  if (temp_csv(path, sizeof path)) {
-    fprintf(stderr, "tetherbench: cannot create a temporary file (TMPDIR?)\n");
-    return EXIT_BAD_INPUT;
+  progress_state ps = {s->id, false, 0};
+  tb_runner *r = make_runner(a, &ps);
+  tb_table *t = tb_table_create();
+  int status = EXIT_BAD_INPUT;
+  tb_run_stats st = {0};
+  if (!r || !t) {
+    fprintf(stderr, "tetherbench: out of memory\n");
+  } else {
+    const int rs = tb_runner_simulate(r, c, path, &st);
+    end_progress(&ps);
+    if (rs) {
+      print_runner_error(r, rs, NULL);
+      status = runner_exit(rs);
+    } else if (tb_table_load(t, path)) {
+      fprintf(stderr, "%s\n", tb_table_error(t));
+    } else {
+      status = verify_table(c, t, r, st.cpu_seconds, j, table, header);
+    }
   }
-  if (c->nchecks == 0) {
-    fprintf(stderr, "%s: checks: the case has no checks\n", c->source);
-    remove(path);
-    return EXIT_BAD_INPUT;
-  }
-  tb_run_stats st;
-  int status = simulate(c, path, &st);
-  if (status == EXIT_PASS) {
-    char name[300];
-    snprintf(name, sizeof name, "%s (simulated)", c->id);
-    status = evaluate_case(c, path, name, st.cpu_seconds, j, print_table, false);
-    if (cpu_out) *cpu_out = st.cpu_seconds;
-  }
+  if (cpu) *cpu = st.cpu_seconds;
   remove(path);
+  tb_table_free(t);
+  tb_runner_free(r);
   return status;
 }
 
 static int cmd_check(int argc, char **argv)
 {
   run_args a;
-  if (parse_run_args(argc, argv, &a, false)) return EXIT_BAD_INPUT;
-  tb_case c;
-  char err[768];
-  if (tb_case_load(a.case_arg, &c, err, sizeof err)) {
-    fprintf(stderr, "%s\n", err);
-    return EXIT_BAD_INPUT;
-  }
-  apply_overrides(&c, &a);
+  if (parse_run_args(argc, argv, &a, false, false)) return EXIT_BAD_INPUT;
+  tb_case *c = load_case(a.case_arg, &a);
+  if (!c) return EXIT_BAD_INPUT;
   tb_json j;
   if (a.json) tb_json_begin(&j, stdout);
-  else table_header();
   double cpu = NAN;
-  int status = check_case(&c, a.json ? &j : NULL, !a.json, &cpu);
-  if (a.json) tb_json_end(&j);
-  else if (status != EXIT_BAD_INPUT) printf("%s: %s (%.2f CPU s)\n", c.id, status ? "FAILED" : "passed", cpu);
+  const int status = check_case(c, &a, a.json ? &j : NULL, !a.json, !a.json, &cpu);
+  if (a.json && status != EXIT_BAD_INPUT) tb_json_end(&j);
+  else if (!a.json && status != EXIT_BAD_INPUT)
+    printf("%s: %s (%.2f CPU s)\n", tb_case_get(c)->id, status ? "FAILED" : "passed", cpu);
+  tb_case_free(c);
   return status;
 }
 
@@ -398,274 +909,43 @@ static int cmd_validate(int argc, char **argv)
   const char *case_arg = NULL, *file = NULL;
   for (int i = 0; i < argc; i++) {
     if (!strcmp(argv[i], "--json")) json = true;
-    else if (argv[i][0] == '-') return usage_error("validate: unknown option %s", argv[i]);
+    else if (argv[i][0] == '-' && argv[i][1]) return usage_error("validate: unknown option %s", argv[i]);
     else if (!case_arg) case_arg = argv[i];
     else if (!file) file = argv[i];
     else return usage_error("validate: unexpected argument %s", argv[i]);
   }
   if (!file) return usage_error("%s", "validate: give CASE and FILE.csv");
-  tb_case c;
-  char err[768];
-  if (tb_case_load(case_arg, &c, err, sizeof err)) {
-    fprintf(stderr, "%s\n", err);
-    return EXIT_BAD_INPUT;
-  }
+  tb_case *c = load_case(case_arg, NULL);
+  if (!c) return EXIT_BAD_INPUT;
+  tb_table *t = tb_table_create();
+  tb_runner *r = tb_runner_create();
+  int status = EXIT_BAD_INPUT;
   tb_json j;
-  if (json) tb_json_begin(&j, stdout);
-  int status = evaluate_case(&c, file, file, NAN, json ? &j : NULL, !json, !json);
-  if (json) tb_json_end(&j);
-  else if (status != EXIT_BAD_INPUT) printf("%s on %s: %s\n", c.id, file, status ? "FAILED" : "passed");
+  if (!t || !r) {
+    fprintf(stderr, "tetherbench: out of memory\n");
+  } else if (tb_table_load(t, file)) {
+    fprintf(stderr, "%s\n", tb_table_error(t));
+  } else {
+    if (json) tb_json_begin(&j, stdout);
+    status = verify_table(c, t, r, NAN, json ? &j : NULL, !json, !json);
+    if (json && status != EXIT_BAD_INPUT) tb_json_end(&j);
+    else if (!json && status != EXIT_BAD_INPUT)
+      printf("%s on %s: %s\n", tb_case_get(c)->id, file, status ? "FAILED" : "passed");
+  }
+  tb_table_free(t);
+  tb_runner_free(r);
+  tb_case_free(c);
   return status;
-}
-
-/* `analytic bead-model-modes case=CASE [beads=N] [modes=K] [--json]`: the
- * exact modes of the linearised bead model of a case (tb_system_linear_modes). */
-static int cmd_bead_modes(int argc, char **argv)
-{
-  const char *case_arg = NULL;
-  long beads = 0, modes = 10;
-  bool json = false;
-  for (int i = 0; i < argc; i++) {
-    char *end;
-    if (!strcmp(argv[i], "--json")) json = true;
-    else if (!strncmp(argv[i], "case=", 5)) case_arg = argv[i] + 5;
-    else if (!strncmp(argv[i], "beads=", 6) && (beads = strtol(argv[i] + 6, &end, 10), !*end) && beads >= 1 &&
-             beads <= TB_CASE_MAX_BEADS)
-      ;
-    else if (!strncmp(argv[i], "modes=", 6) && (modes = strtol(argv[i] + 6, &end, 10), !*end) && modes >= 1 &&
-             modes <= 4096)
-      ;
-    else
-      return usage_error("analytic bead-model-modes: '%s' is not case=CASE, beads=N (1..1024) or modes=K (1..4096)",
-                         argv[i]);
-  }
-  if (!case_arg) return usage_error("%s", "analytic bead-model-modes: give case=CASE (built-in id or YAML file)");
-  tb_case c;
-  char err[768];
-  if (tb_case_load(case_arg, &c, err, sizeof err)) {
-    fprintf(stderr, "%s\n", err);
-    return EXIT_BAD_INPUT;
-  }
-  if (beads) tb_case_set_beads(&c, (int)beads);
-  tb_system *sys = tb_case_build(&c, err, sizeof err);
-  if (!sys) {
-    fprintf(stderr, "%s\n", err);
-    return EXIT_BAD_INPUT;
-  }
-  double *w = malloc((size_t)modes * sizeof *w);
-  int nm = w ? tb_system_linear_modes(sys, (int)modes, w) : -1;
-  if (nm < 0) {
-    fprintf(stderr, "%s: %s\n", c.source, w ? tb_system_error(sys) : "out of memory");
-    free(w);
-    tb_system_free(sys);
-    return EXIT_BAD_INPUT;
-  }
-  const tb_case_segment *ms = tb_case_massive_segment(&c);
-  if (json) {
-    tb_json j;
-    tb_json_begin(&j, stdout);
-    tb_json_object(&j, NULL);
-    tb_json_string(&j, "name", "bead-model-modes");
-    tb_json_object(&j, "params");
-    tb_json_string(&j, "case", c.id);
-    if (ms) tb_json_number(&j, "beads", ms->beads);
-    tb_json_close_object(&j);
-    tb_json_object(&j, "results");
-    tb_json_number(&j, "n", tb_system_orbit_rate(sys));
-    tb_json_array(&j, "omega");
-    for (int i = 0; i < nm; i++) tb_json_number(&j, NULL, w[i]);
-    tb_json_close_array(&j);
-    tb_json_close_object(&j);
-    tb_json_close_object(&j);
-    tb_json_end(&j);
-  } else {
-    printf("bead-model-modes of %s%s (orbit rate n = %.15g rad/s)\n", c.id, ms ? "" : " (massless segments)",
-           tb_system_orbit_rate(sys));
-    if (ms) printf("  beads %d (%s)\n", ms->beads, ms->discretisation == TB_DISCRETISATION_NODE ? "node" : "cell");
-    for (int i = 0; i < nm; i++)
-      printf("  omega[%d]%*s %.15g rad/s  (%.6g n)\n", i + 1, i + 1 < 10 ? 11 : 10, "", w[i],
-             w[i] / tb_system_orbit_rate(sys));
-  }
-  free(w);
-  tb_system_free(sys);
-  return EXIT_PASS;
-}
-
-/* ---- converge ---- */
-
-#define MAX_RESOLUTIONS 16
-
-static int parse_beads(const char *text, int *beads, int *count)
-{
-  *count = 0;
-  const char *p = text;
-  while (*p) {
-    char *end;
-    long v = strtol(p, &end, 10);
-    if (end == p || v < 1 || v > TB_CASE_MAX_BEADS || *count == MAX_RESOLUTIONS) return -1;
-    if (*count && v <= beads[*count - 1]) return -1;
-    beads[(*count)++] = (int)v;
-    p = end;
-    if (*p == ',') p++;
-    else if (*p) return -1;
-  }
-  return *count >= 2 ? 0 : -1;
-}
-
-static int cmd_converge(int argc, char **argv)
-{
-  int beads[MAX_RESOLUTIONS], nres = 0;
-  double want_order = NAN, order_tol = 0.25;
-  int k = 0;
-  for (int i = 0; i < argc; i++) {
-    if (!strcmp(argv[i], "--beads") && i + 1 < argc) {
-      if (parse_beads(argv[++i], beads, &nres))
-        return usage_error("converge: --beads: '%s' is not an increasing list such as 4,8,16,32", argv[i]);
-    } else if (!strcmp(argv[i], "--expect-order") && i + 1 < argc) {
-      char *end;
-      want_order = strtod(argv[++i], &end);
-      if (*end == ':') order_tol = strtod(end + 1, &end);
-      if (*end || !(want_order > 0) || !(order_tol > 0))
-        return usage_error("converge: --expect-order: '%s' is not P or P:TOL", argv[i]);
-    } else {
-      argv[k++] = argv[i];
-    }
-  }
-  run_args a;
-  if (parse_run_args(k, argv, &a, false)) return EXIT_BAD_INPUT;
-  if (nres < 2) return usage_error("%s", "converge: give --beads N1,N2,... (at least two, increasing)");
-  tb_case base;
-  char err[768];
-  if (tb_case_load(a.case_arg, &base, err, sizeof err)) {
-    fprintf(stderr, "%s\n", err);
-    return EXIT_BAD_INPUT;
-  }
-  if (!tb_case_massive_segment(&base)) {
-    fprintf(stderr, "%s: tether: converge needs a segment with mass and beads\n", base.source);
-    return EXIT_BAD_INPUT;
-  }
-  apply_overrides(&base, &a);
-  int nmodes = 0, idx[TB_CASE_MAX_CHECKS];
-  for (int i = 0; i < base.nchecks; i++)
-    if (base.checks[i].measure == TB_MEASURE_FREQUENCY) idx[nmodes++] = i;
-  if (!nmodes) {
-    fprintf(stderr, "%s: checks: converge needs frequency checks (one per mode)\n", base.source);
-    return EXIT_BAD_INPUT;
-  }
-  double measured[TB_CASE_MAX_CHECKS][MAX_RESOLUTIONS], expected[TB_CASE_MAX_CHECKS][MAX_RESOLUTIONS];
-  bool held[TB_CASE_MAX_CHECKS][MAX_RESOLUTIONS];
-  bool failed = false;
-  for (int r = 0; r < nres; r++) {
-    tb_case c = base;
-    tb_case_set_beads(&c, beads[r]);
-    char path[512];
-    if (temp_csv(path, sizeof path)) {
-      fprintf(stderr, "tetherbench: cannot create a temporary file (TMPDIR?)\n");
-      return EXIT_BAD_INPUT;
-    }
-    fprintf(stderr, "%s: N = %d ...\n", c.id, beads[r]);
-    tb_run_stats st;
-    int status = simulate(&c, path, &st);
-    tb_table *t = status == EXIT_PASS ? tb_table_read(path, err, sizeof err) : NULL;
-    remove(path);
-    if (!t) {
-      if (status == EXIT_PASS) fprintf(stderr, "%s\n", err);
-      return status == EXIT_PASS ? EXIT_BAD_INPUT : status;
-    }
-    tb_check_result res[TB_CASE_MAX_CHECKS];
-    status = tb_checks_evaluate(&c, t, c.id, res, err, sizeof err);
-    tb_table_free(t);
-    if (status) {
-      fprintf(stderr, "%s\n", err);
-      return EXIT_BAD_INPUT;
-    }
-    for (int m = 0; m < nmodes; m++) {
-      measured[m][r] = res[idx[m]].measured;
-      expected[m][r] = res[idx[m]].expected;
-      held[m][r] = res[idx[m]].passed;
-      if (c.checks[idx[m]].every_n && !res[idx[m]].passed) failed = true;
-    }
-  }
-  tb_json j;
-  if (a.json) {
-    tb_json_begin(&j, stdout);
-    tb_json_object(&j, NULL);
-    tb_json_string(&j, "case", base.id);
-    tb_json_array(&j, "beads");
-    for (int r = 0; r < nres; r++) tb_json_number(&j, NULL, beads[r]);
-    tb_json_close_array(&j);
-    tb_json_array(&j, "modes");
-  }
-  for (int m = 0; m < nmodes; m++) {
-    const tb_check_spec *ck = &base.checks[idx[m]];
-    /* The continuum value does not depend on N; a bead-model reference does,
-     * and then the fit is of the measured values alone. */
-    bool same = true;
-    for (int r = 1; r < nres; r++) same &= expected[m][r] == expected[m][0];
-    double Nd[MAX_RESOLUTIONS];
-    for (int r = 0; r < nres; r++) Nd[r] = beads[r];
-    tb_convergence fit;
-    int fs = tb_convergence_fit(Nd, measured[m], nres, same ? expected[m][0] : NAN, &fit, err, sizeof err);
-    bool order_ok = true;
-    if (fs == 0 && !isnan(want_order) && !ck->every_n)
-      order_ok = fabs(fit.order - want_order) <= order_tol;
-    if (!order_ok) failed = true;
-    if (a.json) {
-      tb_json_object(&j, NULL);
-      tb_json_string(&j, "name", ck->name);
-      tb_json_string(&j, "expected_from", ck->expected);
-      tb_json_array(&j, "per_beads");
-      for (int r = 0; r < nres; r++) {
-        tb_json_object(&j, NULL);
-        tb_json_number(&j, "beads", beads[r]);
-        tb_json_number(&j, "measured", measured[m][r]);
-        tb_json_number(&j, "expected", expected[m][r]);
-        tb_json_number(&j, "error", fabs(measured[m][r] - expected[m][r]) / fabs(expected[m][r]));
-        tb_json_bool(&j, "passed", held[m][r]);
-        tb_json_close_object(&j);
-      }
-      tb_json_close_array(&j);
-      if (fs == 0) {
-        tb_json_number(&j, "order", fit.order);
-        tb_json_number(&j, "order_stderr", fit.order_stderr);
-        tb_json_number(&j, "extrapolated", fit.extrapolated);
-        tb_json_number(&j, "extrapolation_error", fit.extrap_error);
-      }
-      tb_json_bool(&j, "passed", order_ok);
-      tb_json_close_object(&j);
-      continue;
-    }
-    printf("%s: %s (expected: %s)\n", base.id, ck->name, ck->expected);
-    printf("  %6s %24s %24s %10s %s\n", "beads", "measured [rad/s]", "expected [rad/s]", "rel.err", "check");
-    for (int r = 0; r < nres; r++)
-      printf("  %6d %24.16g %24.16g %10.3e %s\n", beads[r], measured[m][r], expected[m][r],
-             fabs(measured[m][r] - expected[m][r]) / fabs(expected[m][r]), held[m][r] ? "pass" : "fail");
-    if (fs == 0 && isnan(fit.order_stderr))
-      printf("  observed order %.3f (two points)%s; Richardson: %.16g +- %.2e\n", fit.order,
-             isnan(want_order) || ck->every_n ? "" : (order_ok ? " (as expected)" : " (NOT as expected)"),
-             fit.extrapolated, fit.extrap_error);
-    else if (fs == 0)
-      printf("  observed order %.3f +- %.3f%s; Richardson: %.16g +- %.2e\n", fit.order, fit.order_stderr,
-             isnan(want_order) || ck->every_n ? "" : (order_ok ? " (as expected)" : " (NOT as expected)"),
-             fit.extrapolated, fit.extrap_error);
-    else
-      printf("  no order fit: %s\n", err);
-  }
-  if (a.json) {
-    tb_json_close_array(&j);
-    tb_json_bool(&j, "passed", !failed);
-    tb_json_close_object(&j);
-    tb_json_end(&j);
-  } else {
-    printf("converge %s: %s\n", base.id, failed ? "FAILED" : "passed");
-  }
-  return failed ? EXIT_CHECK_FAILED : EXIT_PASS;
 }
 
 static int cmd_suite(int argc, char **argv)
 {
-  bool json = argc > 0 && !strcmp(argv[0], "--json");
-  if (argc > (json ? 1 : 0)) return usage_error("suite: unexpected argument %s", argv[json ? 1 : 0]);
+  bool json = false, quiet = false;
+  for (int i = 0; i < argc; i++) {
+    if (!strcmp(argv[i], "--json")) json = true;
+    else if (!strcmp(argv[i], "--quiet")) quiet = true;
+    else return usage_error("suite: unexpected argument %s", argv[i]);
+  }
   tb_json j;
   if (json) {
     tb_json_begin(&j, stdout);
@@ -674,19 +954,14 @@ static int cmd_suite(int argc, char **argv)
   } else {
     table_header();
   }
+  const run_args a = {.rtol = NAN, .t_end = NAN, .dt_out = NAN, .max_output_mb = NAN, .quiet = quiet};
   int worst = EXIT_PASS, passed = 0, failed = 0;
-  clock_t c0 = clock();
-  for (int i = 0; i < tb_builtin_case_count; i++) {
-    tb_case c;
-    char err[768];
-    int s;
-    if (tb_case_load(tb_builtin_cases[i].id, &c, err, sizeof err)) {
-      fprintf(stderr, "%s\n", err);
-      s = EXIT_BAD_INPUT;
-    } else {
-      if (!json && !isatty(STDOUT_FILENO)) fflush(stdout);
-      s = check_case(&c, json ? &j : NULL, !json, NULL);
-    }
+  const clock_t c0 = clock();
+  for (int i = 0; i < tb_case_builtin_count(); i++) {
+    tb_case *c = load_case(tb_case_builtin_id(i), NULL);
+    int s = EXIT_BAD_INPUT;
+    if (c) s = check_case(c, &a, json ? &j : NULL, !json, false, NULL);
+    tb_case_free(c);
     if (s == EXIT_PASS) passed++;
     else failed++;
     if (s > worst) worst = s;
@@ -700,25 +975,188 @@ static int cmd_suite(int argc, char **argv)
   } else {
     printf("\nsuite: %d passed, %d failed (%.1f CPU s)\n", passed, failed, (double)(clock() - c0) / CLOCKS_PER_SEC);
   }
-  /* A failed check outranks nothing: bad input (2) is reported as such. */
+  /* bad input (2) outranks a failed check (1) */
   return worst;
 }
 
+/* ---- converge ---- */
+
+static int parse_beads(const char *text, int *beads, int *count)
+{
+  *count = 0;
+  const char *p = text;
+  while (*p) {
+    char *end;
+    const long v = strtol(p, &end, 10);
+    if (end == p || v < 1 || v > TB_CASE_MAX_BEADS || *count == TB_STUDY_MAX_RESOLUTIONS) return -1;
+    if (*count && v <= beads[*count - 1]) return -1;
+    beads[(*count)++] = (int)v;
+    p = end;
+    if (*p == ',') p++;
+    else if (*p) return -1;
+  }
+  return *count >= 2 ? 0 : -1;
+}
+
+static void study_progress(int index, int count, int beads, void *user)
+{
+  const char *id = user;
+  fprintf(stderr, "%s: N = %d (%d of %d) ...\n", id, beads, index + 1, count);
+}
+
+static int cmd_converge(int argc, char **argv)
+{
+  int beads[TB_STUDY_MAX_RESOLUTIONS], nres = 0;
+  double want_order = NAN, order_tol = 0.25;
+  int k = 0;
+  for (int i = 0; i < argc; i++) {
+    if (!strcmp(argv[i], "--beads") && i + 1 < argc) {
+      if (nres) return usage_error("converge: %s: given twice", "--beads");
+      if (parse_beads(argv[++i], beads, &nres))
+        return usage_error("converge: --beads: '%s' is not an increasing list such as 4,8,16,32", argv[i]);
+    } else if (!strcmp(argv[i], "--expect-order") && i + 1 < argc) {
+      char *end;
+      if (!isnan(want_order)) return usage_error("converge: %s: given twice", "--expect-order");
+      want_order = strtod(argv[++i], &end);
+      if (*end == ':') order_tol = strtod(end + 1, &end);
+      if (*end || !(want_order > 0) || !(order_tol > 0))
+        return usage_error("converge: --expect-order: '%s' is not P or P:TOL", argv[i]);
+    } else {
+      argv[k++] = argv[i];
+    }
+  }
+  run_args a;
+  if (parse_run_args(k, argv, &a, false, false)) return EXIT_BAD_INPUT;
+  if (nres < 2) return usage_error("%s", "converge: give --beads N1,N2,... (at least two, increasing)");
+  tb_case *c = load_case(a.case_arg, &a);
+  if (!c) return EXIT_BAD_INPUT;
+  const tb_case_spec *s = tb_case_get(c);
+  progress_state ps = {s->id, false, 0};
+  tb_runner *r = make_runner(&a, &ps);
+  tb_study *st = tb_study_create();
+  if (!r || !st) {
+    fprintf(stderr, "tetherbench: out of memory\n");
+    tb_runner_free(r);
+    tb_study_free(st);
+    tb_case_free(c);
+    return EXIT_BAD_INPUT;
+  }
+  const int rs = tb_study_run(st, c, beads, nres, want_order, order_tol, tb_runner_provide_record,
+                              tb_runner_provide_modes, r, a.quiet ? NULL : study_progress, (void *)s->id);
+  end_progress(&ps);
+  if (rs) {
+    fprintf(stderr, "%s\n", tb_study_error(st));
+    tb_runner_free(r);
+    tb_study_free(st);
+    tb_case_free(c);
+    return EXIT_BAD_INPUT;
+  }
+  tb_json j;
+  if (a.json) {
+    tb_json_begin(&j, stdout);
+    tb_json_object(&j, NULL);
+    tb_json_string(&j, "case", s->id);
+    tb_json_array(&j, "beads");
+    for (int q = 0; q < nres; q++) tb_json_number(&j, NULL, beads[q]);
+    tb_json_close_array(&j);
+    tb_json_array(&j, "modes");
+  }
+  for (int m = 0; m < tb_study_mode_count(st); m++) {
+    const tb_study_mode *sm = tb_study_mode_at(st, m);
+    const bool expect = !isnan(want_order) && !sm->every_n;
+    if (a.json) {
+      tb_json_object(&j, NULL);
+      tb_json_string(&j, "name", sm->name);
+      tb_json_string(&j, "expected_from", sm->expected_from);
+      tb_json_array(&j, "per_beads");
+      for (int q = 0; q < nres; q++) {
+        tb_json_object(&j, NULL);
+        tb_json_number(&j, "beads", sm->beads[q]);
+        tb_json_number(&j, "measured", sm->measured[q]);
+        tb_json_number(&j, "expected", sm->expected[q]);
+        tb_json_number(&j, "error", fabs(sm->measured[q] - sm->expected[q]) / fabs(sm->expected[q]));
+        tb_json_bool(&j, "passed", sm->passed[q]);
+        tb_json_close_object(&j);
+      }
+      tb_json_close_array(&j);
+      if (sm->fitted) {
+        tb_json_number(&j, "order", sm->fit.order);
+        tb_json_number(&j, "order_stderr", sm->fit.order_stderr);
+        tb_json_number(&j, "extrapolated", sm->fit.extrapolated);
+        tb_json_number(&j, "extrapolation_error", sm->fit.extrap_error);
+      }
+      tb_json_bool(&j, "passed", sm->order_ok);
+      tb_json_close_object(&j);
+      continue;
+    }
+    printf("%s: %s (expected: %s)\n", s->id, sm->name, sm->expected_from);
+    printf("  %6s %24s %24s %10s %s\n", "beads", "measured [rad/s]", "expected [rad/s]", "rel.err", "check");
+    for (int q = 0; q < nres; q++)
+      printf("  %6d %24.16g %24.16g %10.3e %s\n", sm->beads[q], sm->measured[q], sm->expected[q],
+             fabs(sm->measured[q] - sm->expected[q]) / fabs(sm->expected[q]), sm->passed[q] ? "pass" : "fail");
+    const char *verdict = !expect ? "" : sm->order_ok ? " (as expected)" : " (NOT as expected)";
+    if (sm->fitted && isnan(sm->fit.order_stderr))
+      printf("  observed order %.3f (two points)%s; Richardson: %.16g +- %.2e\n", sm->fit.order, verdict,
+             sm->fit.extrapolated, sm->fit.extrap_error);
+    else if (sm->fitted)
+      printf("  observed order %.3f +- %.3f%s; Richardson: %.16g +- %.2e\n", sm->fit.order, sm->fit.order_stderr,
+             verdict, sm->fit.extrapolated, sm->fit.extrap_error);
+    else
+      printf("  no order fit: %s\n", sm->fit.message);
+  }
+  const bool ok = tb_study_passed(st);
+  if (a.json) {
+    tb_json_close_array(&j);
+    tb_json_bool(&j, "passed", ok);
+    tb_json_close_object(&j);
+    tb_json_end(&j);
+  } else {
+    printf("converge %s: %s\n", s->id, ok ? "passed" : "FAILED");
+  }
+  tb_runner_free(r);
+  tb_study_free(st);
+  tb_case_free(c);
+  return ok ? EXIT_PASS : EXIT_CHECK_FAILED;
+}
+
+static int dispatch(int argc, char **argv);
+
+/* Whatever the command printed must have reached standard output: a full
+ * disk or a closed pipe's EIO is bad (lost) output, never a silent 0. */
 int main(int argc, char **argv)
+{
+  int status = dispatch(argc, argv);
+  errno = 0;
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    /* a CSV already reported its own write error ('-o -') */
+    if (status != EXIT_BAD_INPUT)
+      fprintf(stderr, "tetherbench: cannot write to standard output: %s\n", strerror(errno ? errno : EIO));
+    status = EXIT_BAD_INPUT;
+  }
+  return status;
+}
+
+static int dispatch(int argc, char **argv)
 {
   if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
     fputs(usage, argc < 2 ? stderr : stdout);
     return argc < 2 ? EXIT_BAD_INPUT : EXIT_PASS;
   }
   if (!strcmp(argv[1], "--version")) {
-    printf("tetherbench %s\n", TB_VERSION);
+    printf("tetherbench %s\n", tb_version());
     return EXIT_PASS;
   }
   const char *cmd = argv[1];
   argc -= 2;
   argv += 2;
+  /* 'tetherbench COMMAND --help': the one usage text (it covers every command) */
+  for (int i = 0; i < argc; i++)
+    if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+      fputs(usage, stdout);
+      return EXIT_PASS;
+    }
   if (!strcmp(cmd, "list")) return cmd_list(argc, argv);
-  if (!strcmp(cmd, "analytic") && argc > 0 && !strcmp(argv[0], "bead-model-modes")) return cmd_bead_modes(argc - 1, argv + 1);
+  if (!strcmp(cmd, "show")) return cmd_show(argc, argv);
   if (!strcmp(cmd, "analytic")) {
     bool json = false;
     int k = 0;
@@ -726,7 +1164,8 @@ int main(int argc, char **argv)
       if (!strcmp(argv[i], "--json")) json = true;
       else argv[k++] = argv[i];
     }
-    return tb_analytic_command(k, argv, json);
+    if (k > 0 && !strcmp(argv[0], "bead-model-modes")) return cmd_bead_modes(k - 1, argv + 1, json);
+    return cmd_analytic(k, argv, json);
   }
   if (!strcmp(cmd, "run")) return cmd_run(argc, argv);
   if (!strcmp(cmd, "spectrum")) return cmd_spectrum(argc, argv);

@@ -1,6 +1,6 @@
 # Writes OUTPUT: a C file holding each case file in CASES (a ;-list) as a
 # string, so that the built-in cases travel inside the tetherbench binary.
-set(body "/* Generated from the testcases folder by cmake/EmbedCases.cmake. */\n#include \"case.h\"\n\n")
+set(body "/* Generated from the testcases folder by cmake/EmbedCases.cmake. */\n#include \"verify_impl.h\"\n\n")
 set(table "")
 set(i 0)
 foreach(file IN LISTS CASES)

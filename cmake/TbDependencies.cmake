@@ -1,35 +1,44 @@
-# Finds every external library and fails with the Debian package to install.
-# Each dependency becomes an imported target tb::<name>.
-find_package(PkgConfig)
+# Finds every external library through the configuration its Debian package
+# ships (SUNDIALS' CMake package, pkg-config files for the rest) and fails
+# with the name of the Debian package to install.
+find_package(PkgConfig QUIET)
+if(NOT PKG_CONFIG_FOUND)
+  message(FATAL_ERROR "tetherbench needs pkg-config (Debian package 'pkg-config'). Run scripts/install-deps.")
+endif()
 
-function(tb_require_library target header lib package)
-  find_path(${target}_INCLUDE ${header} PATH_SUFFIXES suitesparse)
-  find_library(${target}_LIBRARY ${lib})
-  if(NOT ${target}_INCLUDE OR NOT ${target}_LIBRARY)
+set(TB_SUNDIALS_COMPONENTS cvode arkode nvecserial sunmatrixsparse sunlinsolklu sunnonlinsolfixedpoint)
+find_package(SUNDIALS 6.4 CONFIG QUIET COMPONENTS ${TB_SUNDIALS_COMPONENTS})
+if(NOT SUNDIALS_FOUND)
+  message(FATAL_ERROR
+    "tetherbench needs SUNDIALS >= 6.4 with KLU (CVODE, ARKODE) from the Debian package 'libsundials-dev' "
+    "(and 'libsuitesparse-dev'). Run scripts/install-deps (or: apt-get install libsundials-dev libsuitesparse-dev).")
+endif()
+# ERKStep before 6.7.0 takes any table whose last node is c = 1 for
+# first-same-as-last without checking that its last row of A is b (upstream
+# sundials issue 311), so the Verner 6(5) pair reuses a wrong derivative each
+# step. The simulator then appends a zero stage that breaks the detection.
+if(SUNDIALS_VERSION VERSION_LESS 6.7)
+  set(TB_SUNDIALS_ERK_FSAL_BUG 1)
+else()
+  set(TB_SUNDIALS_ERK_FSAL_BUG 0)
+endif()
+message(STATUS "SUNDIALS ${SUNDIALS_VERSION}: ERK first-same-as-last misdetection workaround "
+               "${TB_SUNDIALS_ERK_FSAL_BUG}")
+
+# tb_pkg(<name> <pkg-config module> <Debian package>): imported target PkgConfig::tb_<name>.
+macro(tb_pkg name module package)
+  pkg_check_modules(tb_${name} QUIET IMPORTED_TARGET ${module})
+  if(NOT tb_${name}_FOUND)
     message(FATAL_ERROR
-      "tetherbench needs ${header} / lib${lib} from the Debian package '${package}'. "
+      "tetherbench needs ${module} from the Debian package '${package}'. "
       "Run scripts/install-deps (or: apt-get install ${package}).")
   endif()
-  add_library(tb::${target} INTERFACE IMPORTED GLOBAL)
-  target_include_directories(tb::${target} INTERFACE ${${target}_INCLUDE})
-  target_link_libraries(tb::${target} INTERFACE ${${target}_LIBRARY})
-endfunction()
+endmacro()
 
-tb_require_library(cvode        cvode/cvode.h             sundials_cvode          libsundials-dev)
-tb_require_library(arkode       arkode/arkode_erkstep.h   sundials_arkode         libsundials-dev)
-tb_require_library(nvecserial   nvector/nvector_serial.h  sundials_nvecserial     libsundials-dev)
-tb_require_library(sunmatsparse sunmatrix/sunmatrix_sparse.h sundials_sunmatrixsparse libsundials-dev)
-tb_require_library(sunlsklu     sunlinsol/sunlinsol_klu.h sundials_sunlinsolklu   libsundials-dev)
-tb_require_library(klu          klu.h                     klu                     libsuitesparse-dev)
-tb_require_library(fftw         fftw3.h                   fftw3                   libfftw3-dev)
-tb_require_library(gsl          gsl/gsl_sf_ellint.h       gsl                     libgsl-dev)
-tb_require_library(gslcblas     gsl/gsl_cblas.h           gslcblas                libgsl-dev)
-tb_require_library(lapacke      lapacke.h                 lapacke                 liblapacke-dev)
-tb_require_library(fyaml        libfyaml.h                fyaml                   libfyaml-dev)
-tb_require_library(criterion    criterion/criterion.h     criterion               libcriterion-dev)
-
-add_library(tb::sundials INTERFACE IMPORTED GLOBAL)
-target_link_libraries(tb::sundials INTERFACE
-  tb::cvode tb::arkode tb::sunlsklu tb::sunmatsparse tb::nvecserial tb::klu m)
-add_library(tb::gslall INTERFACE IMPORTED GLOBAL)
-target_link_libraries(tb::gslall INTERFACE tb::gsl tb::gslcblas m)
+tb_pkg(fftw fftw3 libfftw3-dev)
+tb_pkg(gsl gsl libgsl-dev)
+tb_pkg(lapacke lapacke liblapacke-dev)
+tb_pkg(fyaml libfyaml libfyaml-dev)
+if(BUILD_TESTING)
+  tb_pkg(criterion criterion libcriterion-dev)
+endif()

@@ -1,6 +1,4 @@
-add_library(tb_compare STATIC
-  spectrum.c
-  table.c
-  convergence.c)
-target_include_directories(tb_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tb_compare PRIVATE tb::fftw tb::gslall PUBLIC m)
+tb_library(compare SOURCES spectrum.c table.c convergence.c status.c HEADER tb_compare.h
+  PRIVATE PkgConfig::tb_fftw PkgConfig::tb_gsl)
+# tb_stream.h (internal, header-only): opening files without hanging on FIFOs
+target_include_directories(tb_compare PRIVATE ${PROJECT_SOURCE_DIR}/physics)

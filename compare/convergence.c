@@ -17,35 +17,43 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-static int fail(char *err, size_t errlen, int status, const char *fmt, ...)
+#if defined(__GNUC__)
+#define PRINTF_LIKE(f, a) __attribute__((format(printf, f, a)))
+#else
+#define PRINTF_LIKE(f, a)
+#endif
+
+/* Records why the fit failed in out->message; the results are NAN. */
+PRINTF_LIKE(3, 4)
+static int fail(tb_convergence *out, int status, const char *fmt, ...)
 {
-  if (err && errlen > 0) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-  }
+  out->order = out->order_stderr = out->extrapolated = out->extrap_error = NAN;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(out->message, sizeof out->message, fmt, ap);
+  va_end(ap);
   return status;
 }
 
-int tb_convergence_fit(const double *N, const double *values, int count, double exact,
-                       tb_convergence *out, char *err, size_t errlen)
+int tb_convergence_fit(const double *N, const double *values, int count, double exact, tb_convergence *out)
 {
-  if (!N || !values || !out) return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: NULL argument");
+  if (!out) return TB_COMPARE_EINVAL;
+  out->message[0] = '\0';
+  if (!N || !values) return fail(out, TB_COMPARE_EINVAL, "convergence: NULL argument");
   const int known = isfinite(exact);
   if (!known && !isnan(exact))
-    return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: exact value is infinite (use NAN for unknown)");
+    return fail(out, TB_COMPARE_EINVAL, "convergence: exact value is infinite (use NAN for unknown)");
   const int need = known ? 2 : 3;
   if (count < need)
-    return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: %d points, need at least %d%s", count, need,
+    return fail(out, TB_COMPARE_EINVAL, "convergence: %d points, need at least %d%s", count, need,
                 known ? "" : " when the exact value is unknown");
   for (int i = 0; i < count; i++) {
     if (!(isfinite(N[i]) && N[i] > 0.0))
-      return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: N[%d] = %g, must be finite and > 0", i, N[i]);
+      return fail(out, TB_COMPARE_EINVAL, "convergence: N[%d] = %g, must be finite and > 0", i, N[i]);
     if (!isfinite(values[i]))
-      return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: value at N = %g is not finite", N[i]);
+      return fail(out, TB_COMPARE_EINVAL, "convergence: value at N = %g is not finite", N[i]);
     if (i > 0 && !(N[i] > N[i - 1]))
-      return fail(err, errlen, TB_COMPARE_EINVAL, "convergence: N not increasing (%g after %g)", N[i], N[i - 1]);
+      return fail(out, TB_COMPARE_EINVAL, "convergence: N not increasing (%g after %g)", N[i], N[i - 1]);
   }
 
   const int m = known ? count : count - 1; /* points in the fit */
@@ -53,7 +61,7 @@ int tb_convergence_fit(const double *N, const double *values, int count, double 
   if (!lx || !ly) {
     free(lx);
     free(ly);
-    return fail(err, errlen, TB_COMPARE_ENOMEM, "convergence: out of memory");
+    return fail(out, TB_COMPARE_ENOMEM, "convergence: out of memory");
   }
   int zeros = 0, zero_at = -1;
   for (int i = 0; i < m; i++) {
@@ -75,7 +83,7 @@ int tb_convergence_fit(const double *N, const double *values, int count, double 
     out->extrapolated = vn;
     out->extrap_error = 0.0;
   } else if (zeros > 0) {
-    status = fail(err, errlen, TB_COMPARE_EINVAL,
+    status = fail(out, TB_COMPARE_EINVAL,
                   known ? "convergence: error is zero at N = %g but not everywhere: cannot fit an order"
                         : "convergence: difference is zero at N = %g but not everywhere: cannot fit an order",
                   N[zero_at]);

@@ -44,6 +44,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#if defined(__GNUC__)
+#define PRINTF_LIKE(f, a) __attribute__((format(printf, f, a)))
+#else
+#define PRINTF_LIKE(f, a)
+#endif
+
 /* Hann^p window order: p = 2 gives sidelobes falling as f^-5 and a main lobe
  * of +-3 bins, a good compromise between leakage and resolution. */
 #define WINDOW_ORDER 2
@@ -69,14 +75,25 @@
 #define FIT_MAX_ITER 100
 #define FIT_STEP_TOL 1e-15
 
-static int fail(char *err, size_t errlen, int status, const char *fmt, ...)
+/* The handle: the last call's message (reused by every call; the work
+ * arrays depend on the record length and are allocated per call). */
+struct tb_spectrum {
+  char message[256];
+};
+
+tb_spectrum *tb_spectrum_create(void) { return calloc(1, sizeof(tb_spectrum)); }
+
+void tb_spectrum_free(tb_spectrum *s) { free(s); }
+
+const char *tb_spectrum_error(const tb_spectrum *s) { return s ? s->message : "tb_spectrum_error: NULL handle"; }
+
+PRINTF_LIKE(3, 4)
+static int fail(tb_spectrum *s, int status, const char *fmt, ...)
 {
-  if (err && errlen > 0) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-  }
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(s->message, sizeof s->message, fmt, ap);
+  va_end(ap);
   return status;
 }
 
@@ -325,21 +342,23 @@ static int line_ok(const double *params, size_t lines, size_t skip, double u, si
   return 1;
 }
 
-int tb_spectrum_peaks(const double *x, size_t count, double dt, double t0,
-                      int max_peaks, tb_peak *peaks, char *err, size_t errlen)
+int tb_spectrum_analyse(tb_spectrum *s, const double *x, size_t count, double dt, double t0,
+                        int max_peaks, tb_peak *peaks)
 {
-  if (!x || !peaks) return fail(err, errlen, TB_COMPARE_EINVAL, "spectrum: NULL argument");
+  if (!s) return TB_COMPARE_EINVAL;
+  s->message[0] = '\0';
+  if (!x || !peaks) return fail(s, TB_COMPARE_EINVAL, "spectrum: NULL argument");
   if (count < 16)
-    return fail(err, errlen, TB_COMPARE_EINVAL, "spectrum: %zu samples, need at least 16", count);
+    return fail(s, TB_COMPARE_EINVAL, "spectrum: %zu samples, need at least 16", count);
   if (!(isfinite(dt) && dt > 0.0))
-    return fail(err, errlen, TB_COMPARE_EINVAL, "spectrum: sample interval dt = %g, must be finite and > 0", dt);
+    return fail(s, TB_COMPARE_EINVAL, "spectrum: sample interval dt = %g, must be finite and > 0", dt);
   if (!isfinite(t0))
-    return fail(err, errlen, TB_COMPARE_EINVAL, "spectrum: start time t0 = %g is not finite", t0);
+    return fail(s, TB_COMPARE_EINVAL, "spectrum: start time t0 = %g is not finite", t0);
   if (max_peaks < 1)
-    return fail(err, errlen, TB_COMPARE_EINVAL, "spectrum: max_peaks = %d, must be >= 1", max_peaks);
+    return fail(s, TB_COMPARE_EINVAL, "spectrum: max_peaks = %d, must be >= 1", max_peaks);
   for (size_t i = 0; i < count; i++)
     if (!isfinite(x[i]))
-      return fail(err, errlen, TB_COMPARE_EINVAL, "spectrum: sample %zu is not finite (%g)", i, x[i]);
+      return fail(s, TB_COMPARE_EINVAL, "spectrum: sample %zu is not finite (%g)", i, x[i]);
 
   const size_t n = count;
   const size_t m = smooth_size(PAD_FACTOR * n);
@@ -452,7 +471,7 @@ int tb_spectrum_peaks(const double *x, size_t count, double dt, double t0,
   result = (int)lines;
 
 done:
-  if (result == TB_COMPARE_ENOMEM) fail(err, errlen, result, "spectrum: out of memory");
+  if (result == TB_COMPARE_ENOMEM) fail(s, result, "spectrum: out of memory");
   if (plan) fftw_destroy_plan(plan);
   if (wv) gsl_vector_free(wv);
   fftw_free(fft_out);

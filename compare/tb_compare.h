@@ -1,10 +1,17 @@
 /*
- * tb_compare.h - the comparator: frequency extraction from uniformly sampled
- * records, reading the uniform CSV output format, and convergence-order fits.
+ * tb_compare.h - the comparator: spectral lines of uniformly sampled records,
+ * the uniform CSV format (docs/output-format.md) as a table of columns, and
+ * convergence-order fits.
  *
- * Status codes: TB_COMPARE_OK (0) or negative; functions that can fail on
- * input take a caller buffer `err` (may be NULL) that receives a printable
- * message. No global mutable state.
+ * Conventions, as in every tetherbench library: functions return int status
+ * codes, TB_COMPARE_OK (0) or this library's own negative range (-200 to
+ * -299); tb_compare_strerror() names any of them. Objects are opaque handles
+ * made with _create and released with _free (which accepts NULL); the
+ * message of a handle's last failure is held by the handle (_error). Every
+ * entry point checks its pointers. No global mutable state; distinct handles
+ * may be used from distinct threads, except that FFTW's planner, used by
+ * tb_spectrum_analyse, is global (serialise those calls, or call
+ * fftw_make_planner_thread_safe first).
  */
 #ifndef TB_COMPARE_H
 #define TB_COMPARE_H
@@ -17,12 +24,14 @@ extern "C" {
 
 enum {
   TB_COMPARE_OK = 0,
-  TB_COMPARE_EINVAL = -1,   /* bad argument (too few samples, bad dt, ...) */
-  TB_COMPARE_EIO = -2,      /* file cannot be opened or read */
-  TB_COMPARE_EFORMAT = -3,  /* file is not valid uniform CSV; err says file:line: field: problem */
-  TB_COMPARE_ENOMEM = -4,
-  TB_COMPARE_ENOTFOUND = -5 /* no such column / metadata key */
+  TB_COMPARE_EINVAL = -201,   /* bad argument: too few samples, bad dt, NULL, ... */
+  TB_COMPARE_EIO = -202,      /* the file cannot be opened or read */
+  TB_COMPARE_EFORMAT = -203,  /* not valid uniform CSV; the message says file:line: field: problem */
+  TB_COMPARE_ENOMEM = -204,
+  TB_COMPARE_ENOTFOUND = -205, /* no such column or metadata key */
+  TB_COMPARE_ELIMIT = -206    /* the input exceeds a size limit (tb_table_limits) */
 };
+const char *tb_compare_strerror(int status);
 
 /* ---- Spectrum ---- */
 
@@ -33,15 +42,22 @@ typedef struct {
   double phase;      /* rad, at t = t0 (the first sample), in (-pi, pi] */
 } tb_peak;
 
+typedef struct tb_spectrum tb_spectrum;
+tb_spectrum *tb_spectrum_create(void);
+void tb_spectrum_free(tb_spectrum *s);
+/* "" after a successful tb_spectrum_analyse; never NULL. */
+const char *tb_spectrum_error(const tb_spectrum *s);
+
 /*
  * Finds up to max_peaks spectral lines of a real, uniformly sampled record
- * x[0..count-1] with sample interval dt, strongest first. The mean is removed;
- * the FFT of the windowed record (FFTW) locates each line and a NAFF-style
- * refinement (maximising the windowed projection, then subtracting the line
- * and repeating) fixes frequency, amplitude and phase. Lines closer than about
- * two FFT bins are resolved by the successive subtraction and a final joint
- * least-squares fit of all amplitudes and phases.
- * Returns the number of peaks found (>= 0) or a negative status.
+ * x[0..count-1] with sample interval dt, strongest first, into peaks (caller
+ * owned, max_peaks long). The mean is removed; the FFT of the windowed record
+ * (FFTW) locates each line and a NAFF-style refinement (maximising the
+ * windowed projection, then subtracting the line and repeating) fixes
+ * frequency, amplitude and phase. Lines closer than about two FFT bins are
+ * resolved by the successive subtraction and a final joint least-squares fit
+ * of all amplitudes and phases. Returns the number of lines found (>= 0) or a
+ * negative status.
  *
  * Details (docs/comparator.md): the window is Hann^2; frequency, amplitude and
  * phase of every line come from a weighted nonlinear least-squares fit of the
@@ -53,39 +69,101 @@ typedef struct {
  * Lines not asked for (max_peaks too small) still bias the ones found: ask
  * for every line within ~20 FFT bins that is stronger than the accuracy you
  * need. count >= 16, dt > 0 and finite, t0 finite, every sample finite,
- * max_peaks >= 1, else TB_COMPARE_EINVAL with a message in err.
- * Not thread-safe against other FFTW planner calls (FFTW's planner is global).
+ * max_peaks >= 1, else TB_COMPARE_EINVAL.
  */
-int tb_spectrum_peaks(const double *x, size_t count, double dt, double t0,
-                      int max_peaks, tb_peak *peaks, char *err, size_t errlen);
+int tb_spectrum_analyse(tb_spectrum *s, const double *x, size_t count, double dt, double t0,
+                        int max_peaks, tb_peak *peaks);
 
 /* ---- The uniform CSV format (docs/output-format.md) ---- */
 
 typedef struct tb_table tb_table;
 
-/* Reads a uniform-format CSV file. Returns NULL on failure with a message
- * "file:line: field: problem" in err. The caller owns the table (tb_table_free).
- * The field is a column name, or "tetherbench-csv" (first line), "header",
- * "row" (field count, '#' line among the rows) or "line" (NUL byte); e.g.
+/* Bounds on what a reader accepts, so that a hostile or runaway file (a
+ * device, 1e6 columns, a line without end) fails with TB_COMPARE_ELIMIT
+ * instead of exhausting memory. Zero fields keep the default. Messages:
+ *   run.csv:3: line: longer than 16777216 bytes   (not counting "\n" or "\r\n")
+ *   run.csv:2: header: 1000000 columns, more than the limit of 100000
+ *   run.csv:9: row: 8 rows of 3 columns, more than the limit of 20 cells
+ * tb_table_set_limits: TB_COMPARE_EINVAL (limits unchanged) for
+ * max_line_bytes below 20 (the first line's length) or for a field so large
+ * that sizes computed from it could overflow. Limits stay with the handle. */
+typedef struct {
+  size_t max_line_bytes; /* default 16 MiB */
+  size_t max_columns;    /* default 100000 */
+  size_t max_cells;      /* rows x columns, default 1.5e8 (1.2 GB of doubles) */
+} tb_table_limits;
+
+tb_table *tb_table_create(void);
+void tb_table_free(tb_table *t);
+/* The last failure's message, "file:line: field: problem" for format errors
+ * (the field is a column name, or tetherbench-csv, header, row, line); ""
+ * after success. Text of the file in a message (names, fields, values) is cut
+ * to 60 bytes ("..." appended) and every byte outside printable ASCII is
+ * written as \xHH. Never NULL (a fixed text for a NULL table). */
+const char *tb_table_error(const tb_table *t);
+int tb_table_set_limits(tb_table *t, const tb_table_limits *limits);
+
+/*
+ * Reads a uniform-format CSV file into t (replacing its contents). Messages,
+ * e.g.:
  *   run.csv:7: cm.rx: not a number: 'abc'
  *   run.csv:9: t: not strictly increasing
  *   run.csv:5: row: 12 fields, header has 13
- * A file that cannot be opened gives "file: cannot open: reason". Lines are
- * numbered from 1 and may be of any length. */
-tb_table *tb_table_read(const char *path, char *err, size_t errlen);
-/* The same, with the reason as a status: TB_COMPARE_OK (*table set),
- * TB_COMPARE_EIO, TB_COMPARE_EFORMAT, TB_COMPARE_ENOMEM or TB_COMPARE_EINVAL
- * (NULL argument); *table is NULL on failure. */
-int tb_table_load(const char *path, tb_table **table, char *err, size_t errlen);
-void tb_table_free(tb_table *table);
+ *   run.csv: cannot open: No such file or directory
+ * Statuses: TB_COMPARE_OK, _EIO, _EFORMAT, _ELIMIT, _ENOMEM, _EINVAL.
+ * Lines are numbered from 1. Devices and pipes are read as streams, within
+ * the limits.
+ */
+int tb_table_load(tb_table *t, const char *path);
+/* The same from memory; `name` is the file name used in messages. text is
+ * `length` bytes (no terminator needed) and must not point into t's own
+ * contents, which are replaced (name may: it is copied first). */
+int tb_table_parse(tb_table *t, const char *name, const char *text, size_t length);
 
-size_t tb_table_rows(const tb_table *table);
-size_t tb_table_columns(const tb_table *table);
-const char *tb_table_column_name(const tb_table *table, size_t index);
+/* Building a table from a program's own arrays (then checked like a file):
+ * columns are copied; every column must have the same number of rows; the
+ * first column must be "t". Names follow the header rules of the format. */
+int tb_table_add_column(tb_table *t, const char *name, const double *values, size_t rows);
+int tb_table_set_meta(tb_table *t, const char *key, const char *value);
+/*
+ * Details of the two above. Messages are those of a file without the line,
+ * with the table's name (tb_table_name: "(arrays)" until tb_table_set_name,
+ * or the file of the last load/parse), e.g.
+ *   (arrays): header: first column must be 't', found 'x'
+ *   (arrays): t: not strictly increasing at row 4
+ *   (arrays): cm.rx: not finite at row 3
+ *   (arrays): cm.rx: 9 rows, the table has 10
+ * Rows are counted from 0 (the index into values). The first column must be
+ * "t" with at least one row, finite and strictly increasing; a name must also
+ * be writable as a header: no comma, no line break. Metadata keys: non-empty,
+ * not starting with a space or tab, without ": " or a line break, and not
+ * already present (duplicates are errors, as in files); values without a line
+ * break. Statuses: _EFORMAT, _ELIMIT (max_columns, max_cells), _ENOMEM,
+ * _EINVAL (NULL). A failed call leaves the table as it was. Columns may also
+ * be added to a table that was read (same row count).
+ */
+/* Addition: sets the name messages use (copied). */
+int tb_table_set_name(tb_table *t, const char *name);
+
+/* The name the table's messages use (the path, or tb_table_parse's name). */
+const char *tb_table_name(const tb_table *t);
+size_t tb_table_rows(const tb_table *t);
+size_t tb_table_columns(const tb_table *t);
+const char *tb_table_column_name(const tb_table *t, size_t index);
 /* Column values (rows() long), owned by the table; NULL when no such column. */
-const double *tb_table_column(const tb_table *table, const char *name);
-/* Value of the metadata line "# key: value" (owned by the table); NULL when absent. */
-const char *tb_table_meta(const tb_table *table, const char *key);
+const double *tb_table_column(const tb_table *t, const char *name);
+/* File line of the header, for messages about columns; 0 when built from
+ * arrays. */
+size_t tb_table_header_line(const tb_table *t);
+/* File line of data row `row` (0-based), for messages; 0 when built from
+ * arrays (or no such row). */
+size_t tb_table_row_line(const tb_table *t, size_t row);
+/* Metadata "# key: value": the value (owned by the table) or NULL, and the
+ * line it was on (0 when absent or set with tb_table_set_meta). */
+const char *tb_table_meta(const tb_table *t, const char *key);
+size_t tb_table_meta_line(const tb_table *t, const char *key);
+size_t tb_table_meta_count(const tb_table *t);
+const char *tb_table_meta_key(const tb_table *t, size_t index);
 
 /* ---- Convergence ---- */
 
@@ -94,6 +172,7 @@ typedef struct {
   double order_stderr;  /* standard error of p from the fit */
   double extrapolated;  /* Richardson-extrapolated value from the two finest N */
   double extrap_error;  /* error estimate: |extrapolated - finest| */
+  char message[256];    /* why the fit failed, "" on success */
 } tb_convergence;
 
 /* Fits values[i] measured at resolutions N[i] (increasing): order from the
@@ -108,9 +187,9 @@ typedef struct {
  *   - fitted order <= 0 (not converging): status OK, extrapolated = NAN,
  *     extrap_error = INFINITY.
  * TB_COMPARE_EINVAL also for too few points, N not strictly increasing,
- * N <= 0 or a non-finite N or value. */
-int tb_convergence_fit(const double *N, const double *values, int count, double exact,
-                       tb_convergence *out, char *err, size_t errlen);
+ * N <= 0 or a non-finite N or value; out->message says which (and the four
+ * results are NAN). out NULL: TB_COMPARE_EINVAL, nothing written. */
+int tb_convergence_fit(const double *N, const double *values, int count, double exact, tb_convergence *out);
 
 #ifdef __cplusplus
 }

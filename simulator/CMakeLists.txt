@@ -1,9 +1,8 @@
-add_library(tb_simulator STATIC
-  gravity.c
-  system.c
-  dynamics.c
-  run.c
-  linear_modes.c)
-target_include_directories(tb_simulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(tb_simulator PRIVATE TB_VERSION="${PROJECT_VERSION}")
-target_link_libraries(tb_simulator PRIVATE tb::sundials tb::lapacke tb::gslall PUBLIC m)
+tb_library(simulator
+  SOURCES model.c dynamics.c equilibrium.c system.c output.c run.c linear_modes.c status.c
+  HEADER tb_simulator.h
+  PUBLIC tb_physics
+  PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse
+          SUNDIALS::sunlinsolklu SUNDIALS::sunnonlinsolfixedpoint PkgConfig::tb_lapacke PkgConfig::tb_gsl)
+# 1: append a zero stage to the Verner table (cmake/TbDependencies.cmake)
+target_compile_definitions(tb_simulator PRIVATE TB_SUNDIALS_ERK_FSAL_BUG=${TB_SUNDIALS_ERK_FSAL_BUG})

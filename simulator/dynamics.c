@@ -13,6 +13,9 @@
  * reference_accel below). F are the tether forces. The Jacobian is
  * block-sparse (3x3 blocks): each body couples to its chain neighbours
  * only, so its cost grows linearly with the number of bodies.
+ *
+ * Depends on model.c only; returns status codes and writes no message
+ * (system_impl.h: the layers).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -23,89 +26,51 @@
 static inline int blk_d(int i) { return 2 * i; }
 static inline int blk_v(int i) { return 2 * i + 1; }
 
-tb_turn tb_turn_at(const tb_system *sys, double t)
-{
-  const double n = sys->orbit_rate;
-  return (tb_turn){n, cos(n * t), sin(n * t)};
-}
-
-void tb_reference_point(const tb_system *sys, const tb_turn *q, double R[3], double V[3])
-{
-  const double n = q->n, c = q->c, s = q->s, r = sys->orbit.radius;
-  R[0] = r * c, R[1] = r * s, R[2] = 0;
-  V[0] = -n * r * s, V[1] = n * r * c, V[2] = 0;
-}
-
-void tb_body_offset(const tb_system *sys, const tb_turn *tq, const double *y, int i, double d[3], double v[3])
-{
-  const double n = tq->n, c = tq->c, s = tq->s, x = sys->eq_offset[i];
-  const double *q = y + body_offset(i);
-  d[0] = x * c + q[0], d[1] = x * s + q[1], d[2] = q[2];
-  v[0] = -n * x * s + q[3], v[1] = n * x * c + q[4], v[2] = q[5];
-}
-
-double tb_segment_vectors(const tb_system *sys, const tb_turn *tq, const double *y, int k, double r[3],
-                          double w[3])
-{
-  const tb_segment *sg = &sys->segments[k];
-  const double n = tq->n, c = tq->c, s = tq->s;
-  const double dx = sys->eq_length[k]; /* = eq_offset[upper] - eq_offset[lower], unrounded */
-  const double *qa = y + body_offset(sg->lower), *qb = y + body_offset(sg->upper);
-  const double e[3] = {qb[0] - qa[0], qb[1] - qa[1], qb[2] - qa[2]};
-  r[0] = dx * c + e[0], r[1] = dx * s + e[1], r[2] = e[2];
-  w[0] = -n * dx * s + (qb[3] - qa[3]), w[1] = n * dx * c + (qb[4] - qa[4]), w[2] = qb[5] - qa[5];
-  /* l^2 = dx^2 + 2 dx p + e.e with p = e along the turned segment, so
-   * l - dx = (2 dx p + e.e)/(l + dx); dx - l0 is the equilibrium stretch. */
-  const double p = c * e[0] + s * e[1], ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
-  const double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  return (dx - sg->length) + (2.0 * dx * p + ee) / (l + dx);
-}
-
 /*
  * g(R_ref) + n^2 R_ref, the pull that the circle's own curvature does not
  * balance: zero for the point mass up to n2_excess (the O((L/R)^2) difference
  * of the equilibrium's rate), plus what the zonal terms add away from the
  * start point (with an inclined orbit).
  */
-static void reference_accel(const tb_system *sys, const double R[3], double a[3])
+static void reference_accel(const tb_model *m, const double R[3], double a[3])
 {
   double az[3] = {0, 0, 0};
-  if (tb_gravity_has_zonal(&sys->gravity)) {
-    double full[3], r3 = pow(sys->orbit.radius, 3);
-    tb_gravity_accel(&sys->gravity, R, full);
+  if (tb_gravity_has_zonal(&m->gravity)) {
+    double full[3], r3 = pow(m->radius, 3);
+    tb_gravity_acceleration(&m->gravity, R, full);
     /* full - point mass = the zonal part, exactly as the model sums it. */
-    for (int j = 0; j < 3; j++) az[j] = full[j] + sys->gravity.mu / r3 * R[j];
+    for (int j = 0; j < 3; j++) az[j] = full[j] + m->gravity.mu / r3 * R[j];
   }
   /* g0/R R_ref with g0 = mu/R^2 - node_zonal cancels the point mass exactly. */
-  const double k = sys->n2_excess - sys->node_zonal / sys->orbit.radius;
+  const double k = m->n2_excess - m->node_zonal / m->radius;
   for (int j = 0; j < 3; j++) a[j] = az[j] + k * R[j];
 }
 
-void tb_rhs_eval(const tb_system *sys, double t, const double *y, double *ydot)
+void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
 {
   double R[3], V[3], a0[3];
-  const tb_turn tq = tb_turn_at(sys, t);
-  tb_reference_point(sys, &tq, R, V);
-  reference_accel(sys, R, a0);
+  const tb_turn tq = tb_turn_at(m, t);
+  tb_reference_point(m, &tq, R, V);
+  reference_accel(m, R, a0);
   const double n2 = tq.n * tq.n, c = tq.c, s = tq.s;
-  for (int i = 0; i < sys->nbodies; i++) {
+  for (int i = 0; i < m->nbodies; i++) {
     const double *q = y + body_offset(i);
     double *dq = ydot + body_offset(i), d[3], v[3];
-    tb_body_offset(sys, &tq, y, i, d, v);
+    tb_body_offset(m, &tq, y, i, d, v);
     memcpy(dq, q + 3, 3 * sizeof *dq);
-    tb_gravity_tidal(&sys->gravity, R, d, dq + 3);
-    const double x = sys->eq_offset[i];
+    tb_gravity_tidal(&m->gravity, R, d, dq + 3);
+    const double x = m->eq_offset[i];
     dq[3] += a0[0] + n2 * x * c;
     dq[4] += a0[1] + n2 * x * s;
     dq[5] += a0[2];
   }
-  for (int k = 0; k < sys->nsegments; k++) {
-    const tb_segment *sg = &sys->segments[k];
+  for (int k = 0; k < m->nsegments; k++) {
+    const tb_segment *sg = &m->segments[k];
     double r[3], w[3], u[3], l, T;
-    const double stretch = tb_segment_vectors(sys, &tq, y, k, r, w);
+    const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
     if (!tb_segment_tension_rw(sg, r, w, stretch, u, &l, &T)) continue;
     double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
-    const double fa = T * sys->bodies[sg->lower].inv_mass, fb = T * sys->bodies[sg->upper].inv_mass;
+    const double fa = T * m->bodies[sg->lower].inv_mass, fb = T * m->bodies[sg->upper].inv_mass;
     for (int j = 0; j < 3; j++) {
       aa[j] += fa * u[j];
       ab[j] -= fb * u[j];
@@ -142,6 +107,8 @@ void tb_pattern_free(tb_pattern *p)
   free(p->blocks);
   free(p->colptr);
   free(p->rowind);
+  free(p->body_blocks);
+  free(p->segment_blocks);
   memset(p, 0, sizeof *p);
 }
 
@@ -160,28 +127,26 @@ static int find_block(const tb_pattern *p, int rb, int cb)
   return -1;
 }
 
-int tb_pattern_build(tb_system *sys)
+int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *segments)
 {
-  tb_pattern *p = &sys->pattern;
-  const int nb = sys->nbodies, n = state_size(sys);
+  const int n = 6 * nb;
   /* Diagonal blocks are kept (zero where the physics has none) so that
    * I - gamma J never needs new entries. */
   bool ok = true;
   for (int i = 0; ok && i < nb; i++)
     ok = add_block(p, blk_d(i), blk_d(i)) >= 0 && add_block(p, blk_d(i), blk_v(i)) >= 0 &&
          add_block(p, blk_v(i), blk_d(i)) >= 0 && add_block(p, blk_v(i), blk_v(i)) >= 0;
-  for (int k = 0; ok && k < sys->nsegments; k++) {
-    int a = sys->segments[k].lower, b = sys->segments[k].upper;
+  for (int k = 0; ok && k < nsegments; k++) {
+    int a = segments[k].lower, b = segments[k].upper;
     ok = add_block(p, blk_v(a), blk_d(b)) >= 0 && add_block(p, blk_v(b), blk_d(a)) >= 0 &&
          add_block(p, blk_v(a), blk_v(b)) >= 0 && add_block(p, blk_v(b), blk_v(a)) >= 0;
   }
-  sys->body_blocks = malloc((size_t)nb * sizeof *sys->body_blocks);
-  sys->segment_blocks = malloc((size_t)(sys->nsegments ? sys->nsegments : 1) * sizeof *sys->segment_blocks);
+  p->body_blocks = malloc((size_t)nb * sizeof *p->body_blocks);
+  p->segment_blocks = malloc((size_t)(nsegments ? nsegments : 1) * sizeof *p->segment_blocks);
   p->colptr = malloc((size_t)(n + 1) * sizeof *p->colptr);
   p->nnz = 9 * p->nblocks;
   p->rowind = malloc((size_t)p->nnz * sizeof *p->rowind);
-  if (!ok || !sys->body_blocks || !sys->segment_blocks || !p->colptr || !p->rowind)
-    return tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
+  if (!ok || !p->body_blocks || !p->segment_blocks || !p->colptr || !p->rowind) return TB_SIM_ENOMEM;
 
   qsort(p->blocks, (size_t)p->nblocks, sizeof *p->blocks, cmp_block);
   int offset = 0;
@@ -203,12 +168,12 @@ int tb_pattern_build(tb_system *sys)
   p->colptr[n] = offset;
 
   for (int i = 0; i < nb; i++)
-    sys->body_blocks[i] = (tb_body_blocks){
+    p->body_blocks[i] = (tb_body_blocks){
       .dd = find_block(p, blk_d(i), blk_d(i)), .dv = find_block(p, blk_d(i), blk_v(i)),
       .vd = find_block(p, blk_v(i), blk_d(i)), .vv = find_block(p, blk_v(i), blk_v(i))};
-  for (int k = 0; k < sys->nsegments; k++) {
-    int a = sys->segments[k].lower, b = sys->segments[k].upper;
-    sys->segment_blocks[k] = (tb_segment_blocks){
+  for (int k = 0; k < nsegments; k++) {
+    int a = segments[k].lower, b = segments[k].upper;
+    p->segment_blocks[k] = (tb_segment_blocks){
       .va_db = find_block(p, blk_v(a), blk_d(b)), .vb_da = find_block(p, blk_v(b), blk_d(a)),
       .va_vb = find_block(p, blk_v(a), blk_v(b)), .vb_va = find_block(p, blk_v(b), blk_v(a))};
   }
@@ -226,25 +191,25 @@ static void put(const tb_pattern *p, double *values, int block, const double M[9
 
 static const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
 
-void tb_jacobian_fill(const tb_system *sys, double t, const double *y, double *values)
+void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *values)
 {
-  const tb_pattern *p = &sys->pattern;
+  const tb_pattern *p = &m->pattern;
   memset(values, 0, (size_t)p->nnz * sizeof *values);
   double R[3], V[3];
-  const tb_turn tq = tb_turn_at(sys, t);
-  tb_reference_point(sys, &tq, R, V);
-  for (int i = 0; i < sys->nbodies; i++) {
+  const tb_turn tq = tb_turn_at(m, t);
+  tb_reference_point(m, &tq, R, V);
+  for (int i = 0; i < m->nbodies; i++) {
     double d[3], v[3], G[9];
-    tb_body_offset(sys, &tq, y, i, d, v);
+    tb_body_offset(m, &tq, y, i, d, v);
     double r[3] = {R[0] + d[0], R[1] + d[1], R[2] + d[2]};
-    tb_gravity_gradient(&sys->gravity, r, G);
-    put(p, values, sys->body_blocks[i].dv, identity, 1.0);
-    put(p, values, sys->body_blocks[i].vd, G, 1.0);
+    tb_gravity_gradient(&m->gravity, r, G);
+    put(p, values, p->body_blocks[i].dv, identity, 1.0);
+    put(p, values, p->body_blocks[i].vd, G, 1.0);
   }
-  for (int k = 0; k < sys->nsegments; k++) {
-    const tb_segment *s = &sys->segments[k];
+  for (int k = 0; k < m->nsegments; k++) {
+    const tb_segment *s = &m->segments[k];
     double r[3], w[3], u[3], l, T;
-    const double stretch = tb_segment_vectors(sys, &tq, y, k, r, w);
+    const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
     if (!tb_segment_tension_rw(s, r, w, stretch, u, &l, &T)) continue;
     /*
      * Force on the lower body T u, with r = d_b - d_a, w = v_b - v_a:
@@ -261,39 +226,15 @@ void tb_jacobian_fill(const tb_system *sys, double t, const double *y, double *v
         Kr[3 * a + b] = u[a] * dTdr[b] + T / l * ((a == b) - u[a] * u[b]);
         Kw[3 * a + b] = cl * u[a] * u[b];
       }
-    const double ia = sys->bodies[s->lower].inv_mass, ib = sys->bodies[s->upper].inv_mass;
-    const tb_segment_blocks *sb = &sys->segment_blocks[k];
-    put(p, values, sys->body_blocks[s->lower].vd, Kr, -ia);
+    const double ia = m->bodies[s->lower].inv_mass, ib = m->bodies[s->upper].inv_mass;
+    const tb_segment_blocks *sb = &p->segment_blocks[k];
+    put(p, values, p->body_blocks[s->lower].vd, Kr, -ia);
     put(p, values, sb->va_db, Kr, ia);
-    put(p, values, sys->body_blocks[s->upper].vd, Kr, -ib);
+    put(p, values, p->body_blocks[s->upper].vd, Kr, -ib);
     put(p, values, sb->vb_da, Kr, ib);
-    put(p, values, sys->body_blocks[s->lower].vv, Kw, -ia);
+    put(p, values, p->body_blocks[s->lower].vv, Kw, -ia);
     put(p, values, sb->va_vb, Kw, ia);
-    put(p, values, sys->body_blocks[s->upper].vv, Kw, -ib);
+    put(p, values, p->body_blocks[s->upper].vv, Kw, -ib);
     put(p, values, sb->vb_va, Kw, ib);
   }
-}
-
-int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot)
-{
-  int status = tb_system_prepare(sys);
-  if (status != TB_SIM_OK) return status;
-  tb_rhs_eval(sys, t, y, ydot);
-  return TB_SIM_OK;
-}
-
-int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *J)
-{
-  int status = tb_system_prepare(sys);
-  if (status != TB_SIM_OK) return status;
-  const tb_pattern *p = &sys->pattern;
-  const int n = state_size(sys);
-  double *values = malloc((size_t)p->nnz * sizeof *values);
-  if (!values) return tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
-  tb_jacobian_fill(sys, t, y, values);
-  memset(J, 0, (size_t)n * (size_t)n * sizeof *J);
-  for (int c = 0; c < n; c++)
-    for (int q = p->colptr[c]; q < p->colptr[c + 1]; q++) J[(size_t)p->rowind[q] * n + c] += values[q];
-  free(values);
-  return TB_SIM_OK;
 }

@@ -67,20 +67,20 @@ static int cmp_double(const void *a, const void *b)
   return (x > y) - (x < y);
 }
 
-/* Whether the equilibrium that tb_system_prepare solves is a true relative
+/* Whether the equilibrium that tb_equilibrium_solve finds is a true relative
  * equilibrium of the model; 0 if so, else the failure status. */
 static int check_equilibrium_exists(tb_system *sys)
 {
-  const tb_gravity_model *g = &sys->gravity;
+  const tb_gravity *g = &sys->gravity;
   if (sys->orbit.eccentricity != 0)
-    return tb_fail(sys, TB_SIM_EEQUILIBRIUM,
+    return tb_fail(sys, TB_SIM_EEQUILIBRIUM, -1, -1,
                    "linear modes: the orbit is eccentric (e = %g): no relative equilibrium to linearise about",
                    sys->orbit.eccentricity);
   if (g->J3 != 0)
-    return tb_fail(sys, TB_SIM_EEQUILIBRIUM,
+    return tb_fail(sys, TB_SIM_EEQUILIBRIUM, -1, -1,
                    "linear modes: J3 pushes the orbit out of its plane: no relative equilibrium to linearise about");
   if ((g->J2 != 0 || g->J4 != 0) && fabs(sin(sys->orbit.inclination)) > 1e-12)
-    return tb_fail(sys, TB_SIM_EEQUILIBRIUM,
+    return tb_fail(sys, TB_SIM_EEQUILIBRIUM, -1, -1,
                    "linear modes: zonal gravity in an inclined orbit (%g rad): no relative equilibrium to linearise about",
                    sys->orbit.inclination);
   return TB_SIM_OK;
@@ -95,12 +95,14 @@ static void add_block(double *A, int N, int nq, int rb, int cb, const double B[9
       A[(size_t)(3 * cb + b) * (size_t)N + (size_t)(nq + 3 * rb + a)] += scale * B[3 * a + b];
 }
 
-/* The modes of a prepared system whose eq_length is that of the vertical at
- * rest. Returns the count written or a negative status. */
-static int modes_prepared(tb_system *sys, int max_modes, double *omega)
+/* The modes of a prepared system about the vertical at rest, whose rate is n
+ * and whose stretched segment lengths are eq_length. Returns the count
+ * written or a negative status. */
+static int modes_prepared(tb_system *sys, double n, const double *eq_length, int max_modes, double *omega)
 {
   const int nb = sys->nbodies;
-  const double n = sys->orbit_rate, n2 = n * n, R = sys->orbit.radius;
+  const double n2 = n * n, R = sys->orbit.radius;
+  const tb_gravity *gravity = &sys->model.gravity; /* the computation frame's pole */
 
   int status = TB_SIM_ENOMEM;
   double *x = malloc((size_t)nb * sizeof *x), *fnet = malloc((size_t)nb * sizeof *fnet);
@@ -113,15 +115,15 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
   double *A = NULL, *wr = NULL, *wi = NULL, *V = NULL;
   if (!x || !fnet || !tension || !Gb || !Kb || !beta || !mu || !fi || !below) goto nomem;
 
-  /* Equilibrium positions along the vertical, as tb_system_prepare has them
-   * before tilting: body 0 at 0, the CM (or the infinite mass) shifted to 0. */
+  /* Equilibrium positions along the vertical, as tb_equilibrium_solve lays
+   * them out: body 0 at 0, the CM (or the infinite mass) shifted to 0. */
   x[0] = 0.0;
   below[0] = -1;
   for (int i = 1; i < nb; i++) {
     int k = 0;
     while (sys->segments[k].upper != i) k++; /* prepare checked there is one */
     below[i] = k;
-    x[i] = x[i - 1] + sys->eq_length[k];
+    x[i] = x[i - 1] + eq_length[k];
   }
   int nf = 0, inf_body = -1;
   for (int i = 0; i < nb; i++) {
@@ -141,7 +143,7 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
   for (int i = 0; i < nb; i++) x[i] -= c;
 
   /* Tensions from the balance of forces, summed from the end without an
-   * infinite mass, as tb_system_prepare solves them: T = EA (l - l0)/l0 from
+   * infinite mass, as tb_equilibrium_solve sums them: T = EA (l - l0)/l0 from
    * the stored length loses eps l/(l - l0) (5e-6 at a strain of 4e-11, which
    * a stiff, short segment reaches), and the lateral modes scale with T. The
    * net outward specific force on body i besides tension is
@@ -152,7 +154,7 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
   for (int i = 0; i < nb; i++) {
     const double d[3] = {x[i], 0.0, 0.0};
     double a[3];
-    tb_gravity_tidal(&sys->gravity, Rv, d, a);
+    tb_gravity_tidal(gravity, Rv, d, a);
     fnet[i] = a[0];
     tmean += (inf_body >= 0 ? (i == inf_body) : sys->bodies[i].mass) * a[0] / W;
   }
@@ -168,7 +170,7 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
   /* Per-body gravity gradients and per-segment stiffness, in units of n^2. */
   for (int i = 0; i < nb; i++) {
     const double r[3] = {R + x[i], 0.0, 0.0};
-    tb_gravity_gradient(&sys->gravity, r, Gb + 9 * i);
+    tb_gravity_gradient(gravity, r, Gb + 9 * i);
     for (int q = 0; q < 9; q++) Gb[9 * i + q] /= n2;
   }
   for (int i = 1; i < nb; i++) {
@@ -176,7 +178,7 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
     const double da[3] = {x[i - 1], 0, 0}, db[3] = {x[i], 0, 0}, zero[3] = {0, 0, 0};
     double u[3], l, T;
     if (!tb_segment_tension(s, da, zero, db, zero, u, &l, &T)) {
-      status = tb_fail(sys, TB_SIM_EEQUILIBRIUM, "linear modes: segment %s is slack at equilibrium", s->name);
+      status = tb_fail(sys, TB_SIM_EEQUILIBRIUM, -1, below[i], "linear modes: segment %s is slack at equilibrium", s->name);
       goto done;
     }
     segment_stiffness(s, u, l, tension[below[i]], Kb + 9 * i);
@@ -281,7 +283,7 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
 
   const lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', N, A, N, wr, wi, NULL, 1, NULL, 1);
   if (info != 0) {
-    status = tb_fail(sys, TB_SIM_EEQUILIBRIUM, "linear modes: dgeev failed (info %d)", (int)info);
+    status = tb_fail(sys, TB_SIM_EEQUILIBRIUM, -1, -1, "linear modes: dgeev failed (info %d)", (int)info);
     goto done;
   }
   double scale = 1.0;
@@ -290,7 +292,7 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
   int count = 0;
   for (int r = 0; r < N; r++) {
     if (wr[r] > floor_ && wr[r] > OSC_RATIO * fabs(wi[r])) {
-      status = tb_fail(sys, TB_SIM_EEQUILIBRIUM,
+      status = tb_fail(sys, TB_SIM_EEQUILIBRIUM, -1, -1,
                        "linear modes: the equilibrium is unstable (growth rate %.6g 1/s, frequency %.6g rad/s)",
                        wr[r] * n, fabs(wi[r]) * n);
       goto done;
@@ -304,7 +306,7 @@ static int modes_prepared(tb_system *sys, int max_modes, double *omega)
   goto done;
 
 nomem:
-  status = tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
+  status = tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
 done:
   free(x);
   free(fnet);
@@ -325,31 +327,32 @@ done:
 int tb_system_linear_modes(tb_system *sys, int max_modes, double *omega)
 {
   if (!sys) return TB_SIM_EINVAL;
-  if (max_modes < 0) return tb_fail(sys, TB_SIM_EINVAL, "linear modes: max_modes must be >= 0");
-  if (max_modes > 0 && !omega) return tb_fail(sys, TB_SIM_EINVAL, "linear modes: omega is NULL");
+  tb_clear_error(sys);
+  if (max_modes < 0) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "linear modes: max_modes must be >= 0");
+  if (max_modes > 0 && !omega) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "linear modes: omega is NULL");
   int status = tb_system_prepare(sys);
   if (status != TB_SIM_OK) return status;
   status = check_equilibrium_exists(sys);
   if (status != TB_SIM_OK) return status;
   if (max_modes == 0) return 0;
 
-  /* The stretch that prepare solved is that of the tilted start; the modes
-   * need the vertical at rest. Solve that one, then put the system back as it
-   * was (prepared with its own attitude, which succeeded above). */
-  const tb_attitude saved = sys->attitude;
-  const bool tilted = saved.theta != 0 || saved.phi != 0 || saved.theta_rate != 0 || saved.phi_rate != 0;
-  if (tilted) {
-    const tb_attitude rest = {0};
-    status = tb_system_set_attitude(sys, &rest);
-    if (status == TB_SIM_OK) status = tb_system_prepare(sys);
+  /* The stretch that prepare solved is that of the system's own (tilted)
+   * start; the modes need the vertical at rest. It is solved here into
+   * local arrays: the system itself is left as it is. */
+  const int nb = sys->nbodies, ns = sys->nsegments;
+  double *lengths = malloc((size_t)ns * sizeof *lengths), *offsets = malloc((size_t)nb * sizeof *offsets);
+  if (!lengths || !offsets) {
+    free(lengths);
+    free(offsets);
+    return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
   }
-  if (status == TB_SIM_OK) status = modes_prepared(sys, max_modes, omega);
-  if (tilted) {
-    char error[sizeof sys->error];
-    memcpy(error, sys->error, sizeof error);
-    const int restored = tb_system_set_attitude(sys, &saved) == TB_SIM_OK ? tb_system_prepare(sys) : TB_SIM_EINVAL;
-    if (restored != TB_SIM_OK && status >= 0) return restored;
-    memcpy(sys->error, error, sizeof error);
-  }
+  const tb_attitude rest = {0};
+  tb_equilibrium eq;
+  status = tb_equilibrium_solve(nb, sys->bodies, ns, sys->segments, &sys->model.gravity, &sys->orbit, &rest, lengths,
+                                offsets, &eq);
+  if (status != TB_SIM_OK) status = tb_fail_equilibrium(sys, status, &eq, "linear modes: at rest: ");
+  else status = modes_prepared(sys, sqrt(eq.n2), lengths, max_modes, omega);
+  free(lengths);
+  free(offsets);
   return status;
 }

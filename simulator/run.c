@@ -1,11 +1,15 @@
-/* Integration with SUNDIALS and the uniform CSV output. */
+/*
+ * run.c - the integration with SUNDIALS (CVODE BDF + KLU, CVODE Adams,
+ * ARKODE ERK, ARKODE ESDIRK + KLU), progress reports, and the failures translated into messages
+ * a user can act on. SUNDIALS never prints: its error handler only records.
+ */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#include <unistd.h>
 
+#include <arkode/arkode_arkstep.h>
 #include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -16,15 +20,108 @@
 
 #include "system_impl.h"
 
-#ifndef TB_VERSION
-#define TB_VERSION "unknown"
-#endif
+/* Progress inside an output interval: clock() is read every this many RHS
+ * evaluations, and the callback is called once this much CPU time has
+ * passed since its last call. */
+#define PROGRESS_EVALS 64
+#define PROGRESS_CPU_SECONDS 0.2
+
+/* What the callbacks share during a run. */
+typedef struct {
+  const tb_model *model;
+  int n;                    /* state size */
+  tb_integrator integrator;
+  void *mem;                /* the CVODE, ERKStep or ARKStep memory */
+  tb_progress_fn progress;
+  void *user;
+  double t_end;             /* the last output time */
+  clock_t c0, last_report;
+  long rhs_count;
+  double t_reported;        /* the largest t reported so far */
+  bool stopped;             /* the callback asked to stop */
+  bool nonfinite;           /* the last RHS evaluation met a non-finite state or derivative */
+  double nonfinite_t;       /* at this time */
+  char sundials_message[256]; /* SUNDIALS' last error or warning text */
+  double rhs_s, jac_s, factor_s, solve_s; /* time spent in each part (tb_run_stats) */
+} tb_run_ctx;
+
+/* Wall-clock seconds: the monotonic clock reads in tens of nanoseconds (the
+ * process CPU clock needs a system call), so timing every evaluation and
+ * solve costs well under 1 % of them. */
+static double now_seconds(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* ---- progress ---- */
+
+static long steps_taken(const tb_run_ctx *c)
+{
+  long steps = 0;
+  if (!c->mem) return 0;
+  if (c->integrator == TB_INTEGRATOR_ERK) ERKStepGetNumSteps(c->mem, &steps);
+  else if (c->integrator == TB_INTEGRATOR_DIRK) ARKStepGetNumSteps(c->mem, &steps);
+  else CVodeGetNumSteps(c->mem, &steps);
+  return steps;
+}
+
+/* Calls the progress callback; false when it asks to stop. */
+static bool report(tb_run_ctx *c, double t)
+{
+  c->last_report = clock();
+  if (t < c->t_reported) t = c->t_reported; /* never backwards */
+  c->t_reported = t;
+  const tb_progress p = {t, c->t_end, steps_taken(c), (double)(c->last_report - c->c0) / CLOCKS_PER_SEC};
+  if (c->progress(&p, c->user) != 0) c->stopped = true;
+  return !c->stopped;
+}
+
+/* The integrator's time: its last accepted step (not a trial stage). */
+static double current_time(const tb_run_ctx *c)
+{
+  double t = c->t_reported;
+  if (c->integrator == TB_INTEGRATOR_ERK) ERKStepGetCurrentTime(c->mem, &t);
+  else if (c->integrator == TB_INTEGRATOR_DIRK) ARKStepGetCurrentTime(c->mem, &t);
+  else CVodeGetCurrentTime(c->mem, &t);
+  return t;
+}
 
 /* ---- SUNDIALS callbacks ---- */
 
+static bool all_finite(const double *v, int n)
+{
+  for (int i = 0; i < n; i++)
+    if (!isfinite(v[i])) return false;
+  return true;
+}
+
+/* 0: done; 1: recoverable (a non-finite state: SUNDIALS retries with a
+ * smaller step, then fails); -1: stop (the progress callback asked). */
 static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
-  tb_rhs_eval(user, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  tb_run_ctx *c = user;
+  /* Once asked to stop, every evaluation fails: an integrator that takes a
+   * failed evaluation for a convergence failure (CVODE's fixed-point solver
+   * does) and retries with a smaller step still stops. */
+  if (c->stopped) return -1;
+  const double *yv = N_VGetArrayPointer(y);
+  double *f = N_VGetArrayPointer(ydot);
+  const double t0 = now_seconds();
+  c->nonfinite = !all_finite(yv, c->n);
+  if (!c->nonfinite) {
+    tb_rhs_eval(c->model, t, yv, f);
+    c->nonfinite = !all_finite(f, c->n);
+  }
+  c->rhs_s += now_seconds() - t0;
+  if (c->nonfinite) {
+    c->nonfinite_t = t;
+    return 1;
+  }
+  if (c->progress && ++c->rhs_count % PROGRESS_EVALS == 0 && c->mem &&
+      (double)(clock() - c->last_report) >= PROGRESS_CPU_SECONDS * CLOCKS_PER_SEC && !report(c, current_time(c)))
+    return -1;
   return 0;
 }
 
@@ -32,156 +129,95 @@ static int jac_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *use
                   N_Vector t2, N_Vector t3)
 {
   (void)fy, (void)t1, (void)t2, (void)t3;
-  const tb_system *sys = user;
-  const tb_pattern *p = &sys->pattern;
+  tb_run_ctx *c = user;
+  const double t0 = now_seconds();
+  const tb_pattern *p = &c->model->pattern;
   /* CVODE may hand back a matrix it has modified; restore the fixed pattern. */
   sunindextype *cp = SUNSparseMatrix_IndexPointers(J), *ri = SUNSparseMatrix_IndexValues(J);
-  const int n = state_size(sys);
-  for (int c = 0; c <= n; c++) cp[c] = p->colptr[c];
+  for (int col = 0; col <= c->n; col++) cp[col] = p->colptr[col];
   for (int q = 0; q < p->nnz; q++) ri[q] = p->rowind[q];
-  tb_jacobian_fill(sys, t, N_VGetArrayPointer(y), SUNSparseMatrix_Data(J));
+  tb_jacobian_fill(c->model, t, N_VGetArrayPointer(y), SUNSparseMatrix_Data(J));
+  c->jac_s += now_seconds() - t0;
   return 0;
 }
 
-/* ---- output ---- */
+/* SUNDIALS' errors and warnings: kept for the message, never printed. */
+static void err_cb(int code, const char *module, const char *function, char *msg, void *user)
+{
+  (void)code;
+  tb_run_ctx *c = user;
+  snprintf(c->sundials_message, sizeof c->sundials_message, "%s: %s: %s", module ? module : "?",
+           function ? function : "?", msg ? msg : "");
+}
 
+/* ---- KLU, timed ---- */
+
+/* A linear solver that hands every call to KLU and adds the time of its
+ * factorisations and solves to the run's split. */
 typedef struct {
-  FILE *f;
-  char *tmp_path;
-  const char *path;
-} tb_output;
+  SUNLinearSolver klu;
+  tb_run_ctx *c;
+} timed_klu;
 
-static int output_open(tb_system *sys, tb_output *out, const char *path)
+static timed_klu *tk(SUNLinearSolver S) { return S->content; }
+static SUNLinearSolver_Type tk_type(SUNLinearSolver S) { return SUNLinSolGetType(tk(S)->klu); }
+static SUNLinearSolver_ID tk_id(SUNLinearSolver S) { return SUNLinSolGetID(tk(S)->klu); }
+static int tk_initialize(SUNLinearSolver S) { return SUNLinSolInitialize(tk(S)->klu); }
+static sunindextype tk_lastflag(SUNLinearSolver S) { return SUNLinSolLastFlag(tk(S)->klu); }
+static int tk_space(SUNLinearSolver S, long *rw, long *iw) { return SUNLinSolSpace(tk(S)->klu, rw, iw); }
+
+static int tk_setup(SUNLinearSolver S, SUNMatrix A)
 {
-  out->path = path;
-  size_t n = strlen(path) + 16;
-  out->tmp_path = malloc(n);
-  if (!out->tmp_path) return tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
-  snprintf(out->tmp_path, n, "%s.tmpXXXXXX", path);
-  int fd = mkstemp(out->tmp_path);
-  if (fd < 0 || !(out->f = fdopen(fd, "w"))) {
-    if (fd >= 0) close(fd);
-    free(out->tmp_path);
-    out->tmp_path = NULL;
-    return tb_fail(sys, TB_SIM_EIO, "%s: cannot create the output file", path);
-  }
-  return TB_SIM_OK;
+  const double t0 = now_seconds();
+  const int r = SUNLinSolSetup(tk(S)->klu, A);
+  tk(S)->c->factor_s += now_seconds() - t0;
+  return r;
 }
 
-static int output_close(tb_system *sys, tb_output *out, bool keep)
+static int tk_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
 {
-  int status = TB_SIM_OK;
-  if (!out->f) return status;
-  bool ok = fflush(out->f) == 0 && !ferror(out->f) && fsync(fileno(out->f)) == 0;
-  ok = fclose(out->f) == 0 && ok;
-  out->f = NULL;
-  if (keep && ok && rename(out->tmp_path, out->path) == 0) {
-    /* written */
-  } else {
-    remove(out->tmp_path);
-    if (keep) status = tb_fail(sys, TB_SIM_EIO, "%s: cannot write the output file", out->path);
-  }
-  free(out->tmp_path);
-  out->tmp_path = NULL;
-  return status;
+  const double t0 = now_seconds();
+  const int r = SUNLinSolSolve(tk(S)->klu, A, x, b, tol);
+  tk(S)->c->solve_s += now_seconds() - t0;
+  return r;
 }
 
-static void write_header(const tb_system *sys, FILE *f)
+static int tk_free(SUNLinearSolver S)
 {
-  const tb_gravity_model *g = &sys->gravity;
-  fprintf(f, "# tetherbench-csv: 1\n# case: %s\n# generator: tetherbench %s\n", sys->id, TB_VERSION);
-  fprintf(f, "# mu: %.17g\n# Re: %.17g\n# J2: %.17g\n# J3: %.17g\n# J4: %.17g\n", g->mu, g->Re, g->J2,
-          g->J3, g->J4);
-  fprintf(f, "# orbit_rate: %.17g\n", sys->orbit_rate);
-  for (int i = 0; i < sys->nbodies; i++)
-    fprintf(f, "# body.%s.mass: %.17g\n", sys->bodies[i].name, sys->bodies[i].mass);
-  fputs("t,cm.rx,cm.ry,cm.rz,cm.vx,cm.vy,cm.vz", f);
-  static const char *q[6] = {"x", "y", "z", "vx", "vy", "vz"};
-  for (int i = 0; i < sys->nbodies; i++)
-    for (int j = 0; j < 6; j++) fprintf(f, ",%s.%s", sys->bodies[i].name, q[j]);
-  for (int k = 0; k < sys->nsegments; k++)
-    fprintf(f, ",%s.tension,%s.length", sys->segments[k].name, sys->segments[k].name);
-  fputs(",line.theta,line.phi\n", f);
+  if (!S) return 0;
+  if (S->content) {
+    SUNLinSolFree(tk(S)->klu);
+    free(S->content);
+    S->content = NULL;
+  }
+  SUNLinSolFreeEmpty(S);
+  return 0;
 }
 
-static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-static void cross3(const double *a, const double *b, double *c)
+static SUNLinearSolver timed_klu_create(N_Vector y, SUNMatrix A, SUNContext ctx, tb_run_ctx *c)
 {
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
+  SUNLinearSolver klu = SUNLinSol_KLU(y, A, ctx);
+  SUNLinearSolver S = klu ? SUNLinSolNewEmpty(ctx) : NULL;
+  timed_klu *content = S ? malloc(sizeof *content) : NULL;
+  if (!content) {
+    if (S) SUNLinSolFreeEmpty(S);
+    if (klu) SUNLinSolFree(klu);
+    return NULL;
+  }
+  *content = (timed_klu){klu, c};
+  S->content = content;
+  S->ops->gettype = tk_type;
+  S->ops->getid = tk_id;
+  S->ops->initialize = tk_initialize;
+  S->ops->setup = tk_setup;
+  S->ops->solve = tk_solve;
+  S->ops->lastflag = tk_lastflag;
+  S->ops->space = tk_space;
+  S->ops->free = tk_free;
+  return S;
 }
 
-static void normalise(double *a)
-{
-  double n = sqrt(dot3(a, a));
-  for (int j = 0; j < 3; j++) a[j] /= n;
-}
-
-/* One output row: the CM from the offsets (no large numbers are subtracted),
- * then everything relative to it on the orbital-frame axes. */
-static void write_row(const tb_system *sys, FILE *f, double t, const double *y)
-{
-  double dcm[3] = {0}, vcm[3] = {0}, W = 0, R[3], V[3];
-  bool any_inf = false;
-  const tb_turn tq = tb_turn_at(sys, t);
-  tb_reference_point(sys, &tq, R, V);
-  for (int i = 0; i < sys->nbodies; i++) any_inf |= sys->bodies[i].inv_mass == 0;
-  for (int i = 0; i < sys->nbodies; i++) {
-    double w = any_inf ? (sys->bodies[i].inv_mass == 0) : sys->bodies[i].mass, d[3], v[3];
-    tb_body_offset(sys, &tq, y, i, d, v);
-    for (int j = 0; j < 3; j++) {
-      dcm[j] += w * d[j];
-      vcm[j] += w * v[j];
-    }
-    W += w;
-  }
-  double Rcm[3], Vcm[3];
-  for (int j = 0; j < 3; j++) {
-    dcm[j] /= W;
-    vcm[j] /= W;
-    Rcm[j] = R[j] + dcm[j];
-    Vcm[j] = V[j] + vcm[j];
-  }
-  double ex[3] = {Rcm[0], Rcm[1], Rcm[2]}, ez[3], ey[3];
-  normalise(ex);
-  cross3(Rcm, Vcm, ez);
-  normalise(ez);
-  cross3(ez, ex, ey);
-  /* The CM on the planet's inertial axes: rotate the orbit frame of the
-   * computation back by the inclination about the node line (x). */
-  const double ci = cos(sys->orbit.inclination), si = sin(sys->orbit.inclination);
-  const double Ri[3] = {Rcm[0], ci * Rcm[1] - si * Rcm[2], si * Rcm[1] + ci * Rcm[2]};
-  const double Vi[3] = {Vcm[0], ci * Vcm[1] - si * Vcm[2], si * Vcm[1] + ci * Vcm[2]};
-  fprintf(f, "%.17g", t);
-  for (int j = 0; j < 3; j++) fprintf(f, ",%.17g", Ri[j]);
-  for (int j = 0; j < 3; j++) fprintf(f, ",%.17g", Vi[j]);
-  double first[3] = {0}, last[3] = {0};
-  for (int i = 0; i < sys->nbodies; i++) {
-    double d[3], v[3], rho[3], nu[3];
-    tb_body_offset(sys, &tq, y, i, d, v);
-    for (int j = 0; j < 3; j++) {
-      rho[j] = d[j] - dcm[j];
-      nu[j] = v[j] - vcm[j];
-    }
-    double p[3] = {dot3(rho, ex), dot3(rho, ey), dot3(rho, ez)};
-    fprintf(f, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", p[0], p[1], p[2], dot3(nu, ex), dot3(nu, ey),
-            dot3(nu, ez));
-    if (i == 0) memcpy(first, p, sizeof p);
-    if (i == sys->nbodies - 1) memcpy(last, p, sizeof p);
-  }
-  for (int k = 0; k < sys->nsegments; k++) {
-    double r[3], w[3], u[3], l, T;
-    const double stretch = tb_segment_vectors(sys, &tq, y, k, r, w);
-    tb_segment_tension_rw(&sys->segments[k], r, w, stretch, u, &l, &T);
-    fprintf(f, ",%.17g,%.17g", T, l);
-  }
-  double line[3] = {last[0] - first[0], last[1] - first[1], last[2] - first[2]};
-  fprintf(f, ",%.17g,%.17g\n", atan2(line[1], line[0]), asin(line[2] / sqrt(dot3(line, line))));
-}
-
-/* ---- the run ---- */
+/* ---- the solver ---- */
 
 typedef struct {
   SUNContext ctx;
@@ -189,13 +225,14 @@ typedef struct {
   SUNMatrix A;
   SUNLinearSolver LS;
   SUNNonlinearSolver NLS;
-  void *cvode, *erk;
+  void *cvode, *erk, *ark;
 } tb_solver;
 
 static void solver_free(tb_solver *s)
 {
   if (s->cvode) CVodeFree(&s->cvode);
   if (s->erk) ERKStepFree(&s->erk);
+  if (s->ark) ARKStepFree(&s->ark);
   if (s->LS) SUNLinSolFree(s->LS);
   if (s->NLS) SUNNonlinSolFree(s->NLS);
   if (s->A) SUNMatDestroy(s->A);
@@ -212,9 +249,9 @@ static void fill_atol(const tb_system *sys, double rtol, double *atol)
   /* Never below 64 ulps of the longest segment: tensions are formed from
    * segment vectors, and asking for less makes the steps chase round-off. */
   double longest = 0;
-  for (int k = 0; k < sys->nsegments; k++) longest = fmax(longest, sys->eq_length[k]);
+  for (int k = 0; k < sys->nsegments; k++) longest = fmax(longest, sys->model.eq_length[k]);
   const double L = fmax(rtol * sys->atol_length, 64 * DBL_EPSILON * longest) / rtol;
-  const double vL = sys->frame_rate * L;
+  const double vL = sys->model.frame_rate * L;
   for (int i = 0; i < sys->nbodies; i++)
     for (int j = 0; j < 3; j++) {
       atol[body_offset(i) + j] = rtol * L;
@@ -222,117 +259,343 @@ static void fill_atol(const tb_system *sys, double rtol, double *atol)
     }
 }
 
-static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s)
+/* The Verner 6(5) pair (8 stages; its last node is c = 1 but its last row of
+ * A is not b, so it is not first-same-as-last). SUNDIALS before 6.7.0 decides
+ * FSAL from c alone (upstream issue 311) and then starts each step from the
+ * last stage's derivative instead of f(y_n): errors ~100 times the
+ * tolerance. There a ninth stage with c = 0, a zero row of A and zero
+ * weights breaks the detection, at one more evaluation per step (9, not 8). */
+static int set_erk_table(const tb_system *sys, void *erk)
+{
+  if (!TB_SUNDIALS_ERK_FSAL_BUG || sys->erk_table_as_shipped) return ERKStepSetTableNum(erk, ARKODE_VERNER_8_5_6);
+  const ARKodeButcherTable v = ARKodeButcherTable_LoadERK(ARKODE_VERNER_8_5_6);
+  if (!v) return -1;
+  const int s = v->stages;
+  ARKodeButcherTable t = ARKodeButcherTable_Alloc(s + 1, SUNTRUE);
+  if (!t) {
+    ARKodeButcherTable_Free(v);
+    return -1;
+  }
+  t->q = v->q;
+  t->p = v->p;
+  for (int i = 0; i < s; i++) {
+    for (int j = 0; j < s; j++) t->A[i][j] = v->A[i][j];
+    t->c[i] = v->c[i];
+    t->b[i] = v->b[i];
+    t->d[i] = v->d[i];
+  }
+  /* Alloc zeroes the extra row, node and weights. */
+  const int flag = ERKStepSetTable(erk, t); /* copies the table */
+  ARKodeButcherTable_Free(t);
+  ARKodeButcherTable_Free(v);
+  return flag;
+}
+
+static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, tb_run_ctx *c)
 {
   const int n = state_size(sys);
-  if (SUNContext_Create(NULL, &s->ctx)) return tb_fail(sys, TB_SIM_ENOMEM, "SUNDIALS context");
+  if (SUNContext_Create(NULL, &s->ctx)) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "SUNDIALS context: out of memory");
   s->y = N_VNew_Serial(n, s->ctx);
   s->atol = N_VNew_Serial(n, s->ctx);
-  if (!s->y || !s->atol) return tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
+  if (!s->y || !s->atol) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
   memcpy(N_VGetArrayPointer(s->y), sys->y0, (size_t)n * sizeof(double));
   fill_atol(sys, o->rtol, N_VGetArrayPointer(s->atol));
   int flag;
   if (o->integrator == TB_INTEGRATOR_ERK) {
     s->erk = ERKStepCreate(rhs_cb, 0.0, s->y, s->ctx);
-    if (!s->erk) return tb_fail(sys, TB_SIM_ENOMEM, "ERKStepCreate failed");
-    flag = ERKStepSetUserData(s->erk, sys);
+    if (!s->erk) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "ERKStepCreate failed (out of memory)");
+    flag = ERKStepSetErrHandlerFn(s->erk, err_cb, c);
+    flag |= ERKStepSetUserData(s->erk, c);
     flag |= ERKStepSVtolerances(s->erk, o->rtol, s->atol);
-    flag |= ERKStepSetTableNum(s->erk, ARKODE_VERNER_8_5_6);
+    flag |= set_erk_table(sys, s->erk);
     flag |= ERKStepSetMaxNumSteps(s->erk, -1);
-    if (flag) return tb_fail(sys, TB_SIM_EINTEGRATE, "ARKODE set-up failed");
+    if (flag) return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "ARKODE set-up failed: %s", c->sundials_message);
+    c->mem = s->erk;
+    return TB_SIM_OK;
+  }
+  if (o->integrator == TB_INTEGRATOR_DIRK) {
+    /* ARK5(4)8L[2]SA's implicit table: ESDIRK, order 5, A- and L-stable,
+     * stiffly accurate; Newton iterations with the analytic Jacobian. */
+    s->ark = ARKStepCreate(NULL, rhs_cb, 0.0, s->y, s->ctx);
+    if (!s->ark) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "ARKStepCreate failed (out of memory)");
+    s->A = SUNSparseMatrix(n, n, sys->model.pattern.nnz, CSC_MAT, s->ctx);
+    if (!s->A) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+    s->LS = timed_klu_create(s->y, s->A, s->ctx, c);
+    if (!s->LS) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "SUNLinSol_KLU failed (out of memory)");
+    flag = ARKStepSetErrHandlerFn(s->ark, err_cb, c);
+    flag |= ARKStepSetUserData(s->ark, c);
+    flag |= ARKStepSVtolerances(s->ark, o->rtol, s->atol);
+    flag |= ARKStepSetTableNum(s->ark, ARKODE_ARK548L2SA_DIRK_8_4_5, ARKODE_ERK_NONE);
+    flag |= ARKStepSetMaxNumSteps(s->ark, -1);
+    flag |= ARKStepSetLinearSolver(s->ark, s->LS, s->A);
+    flag |= ARKStepSetJacFn(s->ark, jac_cb);
+    /* Stage equations solved to 0.003 of the error weights, not ARKODE's
+     * 0.1: the embedded error estimate differences the stage values, so a
+     * looser Newton residual enters it as noise and holds the steps small
+     * (the 100-bead chain of bench/work_precision.py at rtol 1e-7: 4980
+     * steps an orbit at 0.1, 931 at 0.003, 3.3 times less CPU). The
+     * variable-order interpolant predicts each stage closer to its
+     * solution, so Newton needs fewer iterations for that accuracy. */
+    flag |= ARKStepSetNonlinConvCoef(s->ark, 0.003);
+    flag |= ARKStepSetPredictorMethod(s->ark, 2);
+    if (flag) return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "ARKODE set-up failed: %s", c->sundials_message);
+    c->mem = s->ark;
     return TB_SIM_OK;
   }
   s->cvode = CVodeCreate(o->integrator == TB_INTEGRATOR_BDF ? CV_BDF : CV_ADAMS, s->ctx);
-  if (!s->cvode) return tb_fail(sys, TB_SIM_ENOMEM, "CVodeCreate failed");
-  flag = CVodeInit(s->cvode, rhs_cb, 0.0, s->y);
-  flag |= CVodeSetUserData(s->cvode, sys);
+  if (!s->cvode) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "CVodeCreate failed (out of memory)");
+  flag = CVodeSetErrHandlerFn(s->cvode, err_cb, c);
+  flag |= CVodeInit(s->cvode, rhs_cb, 0.0, s->y);
+  flag |= CVodeSetUserData(s->cvode, c);
   flag |= CVodeSVtolerances(s->cvode, o->rtol, s->atol);
   flag |= CVodeSetMaxNumSteps(s->cvode, -1);
-  if (flag) return tb_fail(sys, TB_SIM_EINTEGRATE, "CVODE set-up failed");
+  if (o->max_order > 0) flag |= CVodeSetMaxOrd(s->cvode, o->max_order);
+  if (flag) return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "CVODE set-up failed: %s", c->sundials_message);
   if (o->integrator == TB_INTEGRATOR_BDF) {
-    s->A = SUNSparseMatrix(n, n, sys->pattern.nnz, CSC_MAT, s->ctx);
-    if (!s->A) return tb_fail(sys, TB_SIM_ENOMEM, "out of memory");
-    s->LS = SUNLinSol_KLU(s->y, s->A, s->ctx);
-    if (!s->LS) return tb_fail(sys, TB_SIM_ENOMEM, "SUNLinSol_KLU failed");
+    s->A = SUNSparseMatrix(n, n, sys->model.pattern.nnz, CSC_MAT, s->ctx);
+    if (!s->A) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+    s->LS = timed_klu_create(s->y, s->A, s->ctx, c);
+    if (!s->LS) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "SUNLinSol_KLU failed (out of memory)");
     flag = CVodeSetLinearSolver(s->cvode, s->LS, s->A);
     flag |= CVodeSetJacFn(s->cvode, jac_cb);
   } else {
     /* Adams on a non-stiff problem: fixed-point iteration, no Jacobian. */
     s->NLS = SUNNonlinSol_FixedPoint(s->y, 0, s->ctx);
-    if (!s->NLS) return tb_fail(sys, TB_SIM_ENOMEM, "SUNNonlinSol_FixedPoint failed");
+    if (!s->NLS) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "SUNNonlinSol_FixedPoint failed (out of memory)");
     flag = CVodeSetNonlinearSolver(s->cvode, s->NLS);
   }
-  if (flag) return tb_fail(sys, TB_SIM_EINTEGRATE, "CVODE linear/nonlinear solver set-up failed");
+  if (flag)
+    return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "CVODE linear/nonlinear solver set-up failed: %s", c->sundials_message);
+  c->mem = s->cvode;
   return TB_SIM_OK;
 }
 
-static int advance(tb_system *sys, const tb_run_options *o, tb_solver *s, double tout)
+/* ---- failures ---- */
+
+/* CVODE's and ARKODE's return flags share their values for what is used here. */
+static const char *flag_name(tb_integrator integ, int flag)
 {
-  double t;
+  const bool ark = integ == TB_INTEGRATOR_ERK || integ == TB_INTEGRATOR_DIRK;
+  switch (flag) {
+  case CV_TOO_MUCH_WORK: return ark ? "ARK_TOO_MUCH_WORK" : "CV_TOO_MUCH_WORK";
+  case CV_TOO_MUCH_ACC: return ark ? "ARK_TOO_MUCH_ACC" : "CV_TOO_MUCH_ACC";
+  case CV_ERR_FAILURE: return ark ? "ARK_ERR_FAILURE" : "CV_ERR_FAILURE";
+  case CV_CONV_FAILURE: return ark ? "ARK_CONV_FAILURE" : "CV_CONV_FAILURE";
+  case CV_LINIT_FAIL: return ark ? "ARK_LINIT_FAIL" : "CV_LINIT_FAIL";
+  case CV_LSETUP_FAIL: return ark ? "ARK_LSETUP_FAIL" : "CV_LSETUP_FAIL";
+  case CV_LSOLVE_FAIL: return ark ? "ARK_LSOLVE_FAIL" : "CV_LSOLVE_FAIL";
+  case CV_RHSFUNC_FAIL: return ark ? "ARK_RHSFUNC_FAIL" : "CV_RHSFUNC_FAIL";
+  case CV_FIRST_RHSFUNC_ERR: return ark ? "ARK_FIRST_RHSFUNC_ERR" : "CV_FIRST_RHSFUNC_ERR";
+  case CV_REPTD_RHSFUNC_ERR: return ark ? "ARK_REPTD_RHSFUNC_ERR" : "CV_REPTD_RHSFUNC_ERR";
+  case CV_UNREC_RHSFUNC_ERR: return ark ? "ARK_UNREC_RHSFUNC_ERR" : "CV_UNREC_RHSFUNC_ERR";
+  case CV_MEM_FAIL: return ark ? "ARK_MEM_FAIL" : "CV_MEM_FAIL";
+  case CV_ILL_INPUT: return ark ? "ARK_ILL_INPUT" : "CV_ILL_INPUT";
+  case CV_TOO_CLOSE: return ark ? "ARK_TOO_CLOSE" : "CV_TOO_CLOSE";
+  case CV_VECTOROP_ERR: return ark ? "ARK_VECTOROP_ERR" : "CV_VECTOROP_ERR";
+  }
+  if (!ark && flag == CV_NLS_FAIL) return "CV_NLS_FAIL";
+  return NULL;
+}
+
+/* The failure of an integration step at time t as a message: what failed,
+ * the flag, and what to try. */
+static int integration_failed(tb_system *sys, const tb_run_options *o, const tb_run_ctx *c, int flag, double t)
+{
+  const char *integ = tb_integrator_name(o->integrator);
+  if (c->stopped)
+    return tb_fail(sys, TB_SIM_ESTOPPED, -1, -1, "run stopped by the progress callback at t = %.6g s", c->t_reported);
+  const char *name = flag_name(o->integrator, flag);
+  char unknown[32];
+  if (!name) {
+    snprintf(unknown, sizeof unknown, "SUNDIALS flag %d", flag);
+    name = unknown;
+  }
+  const double rtol = o->rtol;
+  if (c->nonfinite) {
+    /* The last evaluation met NaN or infinity: that is the cause, whichever
+     * flag the integrator gave up with (a failed fixed-point iteration, the
+     * repeated recoverable RHS error, ...). */
+    if (c->nonfinite_t == 0.0)
+      return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1,
+                     "%s failed at t = %.6g s: the initial state or its derivative is not finite (NaN or infinity) "
+                     "(%s): check the initial conditions",
+                     integ, t, name);
+    return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1,
+                   "%s failed at t = %.6g s: the state became non-finite (NaN or infinity) near t = %.6g s and "
+                   "smaller steps did not help (%s): the motion diverged; check the initial conditions, masses "
+                   "and stiffness, or try a tighter rtol",
+                   integ, t, c->nonfinite_t, name);
+  }
+  switch (flag) {
+  case CV_TOO_MUCH_ACC:
+    return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1,
+                   "%s failed at t = %.6g s: more accuracy was requested than double precision can give (%s): "
+                   "rtol %g is below the round-off of the state; use a larger rtol (1e-14 or above)",
+                   integ, t, name, rtol);
+  case CV_ERR_FAILURE:
+    return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1,
+                   "%s failed at t = %.6g s: the error test failed repeatedly with the step at its minimum (%s): "
+                   "the solution changes faster than rtol %g allows; %s",
+                   integ, t, name, rtol,
+                   o->integrator == TB_INTEGRATOR_BDF ? "try a looser rtol or another integrator"
+                                                      : "try a looser rtol, or bdf for a stiff or damped tether");
+  case CV_CONV_FAILURE:
+  case CV_NLS_FAIL:
+    if (o->integrator == TB_INTEGRATOR_ADAMS)
+      return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1,
+                     "%s failed at t = %.6g s: the fixed-point iteration did not converge, even with the step at its "
+                     "minimum (%s): the tether is too stiff for adams; use bdf",
+                     integ, t, name);
+    return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1,
+                   "%s failed at t = %.6g s: the Newton iteration did not converge, even with the step at its minimum "
+                   "(%s): the tether forces change too abruptly (segments going slack and taut?); try a looser rtol, "
+                   "damping, or another integrator",
+                   integ, t, name);
+  case CV_LSETUP_FAIL:
+  case CV_LSOLVE_FAIL:
+    return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1,
+                   "%s failed at t = %.6g s: the sparse linear solver (KLU) could not %s the Newton system (%s): the "
+                   "Jacobian is singular or not finite (a diverging state, or stiffness beyond double precision?); "
+                   "check the masses and EA, or try adams or erk",
+                   integ, t, flag == CV_LSETUP_FAIL ? "factor" : "solve", name);
+  case CV_TOO_MUCH_WORK:
+    return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1,
+                   "%s failed at t = %.6g s: too many steps before the next output time (%s): use a smaller dt_out "
+                   "or a looser rtol",
+                   integ, t, name);
+  default:
+    break;
+  }
+  return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "%s failed at t = %.6g s (%s)%s%s", integ, t, name,
+                 c->sundials_message[0] ? ": " : "", c->sundials_message);
+}
+
+static int advance(tb_system *sys, const tb_run_options *o, tb_solver *s, const tb_run_ctx *c, double tout)
+{
+  double t = tout;
   int flag;
   if (o->integrator == TB_INTEGRATOR_ERK) {
     /* Stop exactly at each output time: no interpolation error in the output. */
     ERKStepSetStopTime(s->erk, tout);
     flag = ERKStepEvolve(s->erk, tout, s->y, &t, ARK_NORMAL);
+  } else if (o->integrator == TB_INTEGRATOR_DIRK) {
+    ARKStepSetStopTime(s->ark, tout);
+    flag = ARKStepEvolve(s->ark, tout, s->y, &t, ARK_NORMAL);
   } else {
     flag = CVode(s->cvode, tout, s->y, &t, CV_NORMAL);
   }
-  if (flag < 0)
-    return tb_fail(sys, TB_SIM_EINTEGRATE, "%s failed at t = %.6g s (SUNDIALS flag %d)",
-                   tb_integrator_name(o->integrator), t, flag);
-  return TB_SIM_OK;
+  return flag < 0 ? integration_failed(sys, o, c, flag, t) : TB_SIM_OK;
 }
 
 static void collect_stats(const tb_run_options *o, const tb_solver *s, tb_run_stats *st)
 {
   long v = 0;
   if (o->integrator == TB_INTEGRATOR_ERK) {
+    if (!s->erk) return;
     ERKStepGetNumSteps(s->erk, &st->steps);
     ERKStepGetNumRhsEvals(s->erk, &st->rhs_evals);
     st->jac_evals = 0;
+    st->last_order = 6;
     return;
   }
+  if (o->integrator == TB_INTEGRATOR_DIRK) {
+    long fe = 0;
+    if (!s->ark) return;
+    ARKStepGetNumSteps(s->ark, &st->steps);
+    ARKStepGetNumRhsEvals(s->ark, &fe, &st->rhs_evals);
+    if (ARKStepGetNumJacEvals(s->ark, &v) == 0) st->jac_evals = v;
+    st->last_order = 5;
+    return;
+  }
+  if (!s->cvode) return;
   CVodeGetNumSteps(s->cvode, &st->steps);
   CVodeGetNumRhsEvals(s->cvode, &st->rhs_evals);
+  CVodeGetLastOrder(s->cvode, &st->last_order);
   st->jac_evals = 0;
   if (o->integrator == TB_INTEGRATOR_BDF && CVodeGetNumJacEvals(s->cvode, &v) == 0) st->jac_evals = v;
 }
 
-int tb_system_run(tb_system *sys, const tb_run_options *o, const char *csv_path, tb_progress_fn progress,
+int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv_path, tb_progress_fn progress,
                   void *user, tb_run_stats *stats)
 {
-  if (!(o->rtol > 0 && o->rtol < 1)) return tb_fail(sys, TB_SIM_EINVAL, "rtol must be in (0, 1)");
-  if (!(o->t_end > 0) || !isfinite(o->t_end)) return tb_fail(sys, TB_SIM_EINVAL, "t_end must be positive");
-  if (!(o->dt_out > 0) || !(o->dt_out <= o->t_end))
-    return tb_fail(sys, TB_SIM_EINVAL, "dt_out must be positive and at most t_end");
-  if (tb_integrator_name(o->integrator)[0] == 'u') return tb_fail(sys, TB_SIM_EINVAL, "unknown integrator");
-  int status = tb_system_prepare(sys);
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  if (stats) memset(stats, 0, sizeof *stats);
+  int status = tb_check_run_options(sys, options);
   if (status != TB_SIM_OK) return status;
+  if (!csv_path) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "csv_path missing (NULL)");
+  status = tb_system_prepare(sys);
+  if (status != TB_SIM_OK) return status;
+  tb_run_options resolved = *options;
+  if (resolved.integrator == TB_INTEGRATOR_AUTO) resolved.integrator = tb_system_choose_integrator(sys, resolved.rtol, resolved.dt_out);
+  const tb_run_options *o = &resolved;
+  if (stats) stats->integrator = o->integrator;
 
-  tb_output out = {0};
+  const long rows = tb_output_last_row(o);
+  tb_output out;
   tb_solver s = {0};
-  if ((status = output_open(sys, &out, csv_path)) != TB_SIM_OK) return status;
-  clock_t c0 = clock();
-  status = solver_create(sys, o, &s);
-  if (status == TB_SIM_OK) {
-    write_header(sys, out.f);
-    write_row(sys, out.f, 0.0, sys->y0);
-    /* Output times k dt_out; rounding of t_end / dt_out tolerated to 1e-9. */
-    const long rows = (long)floor(o->t_end / o->dt_out * (1 + 1e-12) + 1e-9);
-    for (long k = 1; k <= rows && status == TB_SIM_OK; k++) {
-      const double tout = (double)k * o->dt_out;
-      status = advance(sys, o, &s, tout);
-      if (status == TB_SIM_OK) write_row(sys, out.f, tout, N_VGetArrayPointer(s.y));
-      if (status == TB_SIM_OK && progress && progress(tout, rows * o->dt_out, user))
-        status = tb_fail(sys, TB_SIM_EINTEGRATE, "stopped at t = %.6g s", tout);
-    }
+  if ((status = tb_output_open(sys, &out, csv_path)) != TB_SIM_OK) return status;
+  tb_run_ctx c = {.model = &sys->model,
+                  .n = state_size(sys),
+                  .integrator = o->integrator,
+                  .progress = progress,
+                  .user = user,
+                  .t_end = (double)rows * o->dt_out};
+  c.c0 = c.last_report = clock();
+  status = solver_create(sys, o, &s, &c);
+  if (status == TB_SIM_OK) status = tb_output_header(sys, &out);
+  if (status == TB_SIM_OK) status = tb_output_row(sys, &out, 0.0, sys->y0);
+  for (long k = 1; k <= rows && status == TB_SIM_OK; k++) {
+    const double tout = (double)k * o->dt_out;
+    status = advance(sys, o, &s, &c, tout);
+    if (status == TB_SIM_OK) status = tb_output_row(sys, &out, tout, N_VGetArrayPointer(s.y));
+    if (status == TB_SIM_OK && progress && !report(&c, tout))
+      status = tb_fail(sys, TB_SIM_ESTOPPED, -1, -1, "run stopped by the progress callback at t = %.6g s", tout);
   }
   if (stats) {
-    memset(stats, 0, sizeof *stats);
-    stats->cpu_seconds = (double)(clock() - c0) / CLOCKS_PER_SEC;
-    if (status == TB_SIM_OK) collect_stats(o, &s, stats);
+    stats->cpu_seconds = (double)(clock() - c.c0) / CLOCKS_PER_SEC;
+    stats->rhs_seconds = c.rhs_s;
+    stats->jacobian_seconds = c.jac_s;
+    stats->factor_seconds = c.factor_s;
+    stats->solve_seconds = c.solve_s;
+    collect_stats(o, &s, stats);
   }
   solver_free(&s);
-  int close_status = output_close(sys, &out, status == TB_SIM_OK);
+  const int close_status = tb_output_close(sys, &out, status == TB_SIM_OK);
   return status != TB_SIM_OK ? status : close_status;
+}
+
+/* ---- the automatic choice ---- */
+
+/* An upper estimate of the chain's fastest mode (rad/s): each segment as a
+ * spring between its two bodies, doubled for the neighbours' share
+ * (Gershgorin's bound on the stiffness over the mass). */
+static double fastest_mode(const tb_system *sys)
+{
+  double w2 = 0;
+  for (int k = 0; k < sys->nsegments; k++) {
+    const tb_segment *g = &sys->segments[k];
+    const double m0 = sys->bodies[g->lower].mass, m1 = sys->bodies[g->lower + 1].mass;
+    const double inv = (isfinite(m0) ? 1 / m0 : 0) + (isfinite(m1) ? 1 / m1 : 0);
+    w2 = fmax(w2, 2 * g->EA / g->length * inv);
+  }
+  return sqrt(w2);
+}
+
+/* The rule (docs/simulator.md, "Choosing the integrator"), from the
+ * built-in cases and the TSS-like chain of bench/work_precision.py: a chain
+ * of beads on undamped segments whose fastest mode is far quicker than the
+ * output (more than 100 radians of it between rows: it is not the motion of
+ * interest) is stiff with undamped modes on the imaginary axis, where BDF of
+ * order 3 to 5 is not stable; the A-stable ESDIRK then takes the steps the
+ * slow motion needs, down to rtol 1e-10. Everything else (two bodies,
+ * damped segments, modes resolved by the output, tighter rtol) is cheapest
+ * or as cheap with BDF. */
+tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt_out)
+{
+  if (!sys || tb_system_prepare(sys) != TB_SIM_OK) return TB_INTEGRATOR_BDF;
+  bool damped = false;
+  for (int k = 0; k < sys->nsegments; k++) damped |= sys->segments[k].damping > 0;
+  const bool stiff = fastest_mode(sys) * dt_out > 100;
+  return sys->nbodies > 3 && !damped && stiff && rtol >= 1e-10 ? TB_INTEGRATOR_DIRK : TB_INTEGRATOR_BDF;
 }

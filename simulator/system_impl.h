@@ -1,11 +1,47 @@
-/* Internal: the tb_system structure shared by the simulator's sources. */
+/*
+ * system_impl.h - internal: the structures shared by the simulator's
+ * sources and the functions each layer offers the ones above it.
+ *
+ * Layers, each calling only the layers listed before it (no cycles):
+ *
+ *   status.c        tb_sim_strerror; depends on nothing.
+ *   model.c         the prepared model's geometry (tb_model): the reference
+ *                   configuration's turn, the reference point, body offsets,
+ *                   segment vectors, their stretch and tension. Pure
+ *                   functions of a tb_model and the state; physics only.
+ *   dynamics.c      the state equations, the Jacobian's block pattern and
+ *                   its values (model.c). Status codes, never messages.
+ *   equilibrium.c   the relative equilibrium as a pure function of the
+ *                   bodies, segments, gravity, orbit and attitude, written
+ *                   into the caller's arrays; it says which segment would be
+ *                   compressed (physics only).
+ *   system.c        the handle: builder, setters, validation, messages,
+ *                   prepare (the initial state), the internal entry points
+ *                   (equilibrium.c, dynamics.c).
+ *   output.c        the CSV: metadata, rows, atomic files; the initial body
+ *                   state and the output size (model.c, system.c).
+ *   run.c           the SUNDIALS integration and progress (dynamics.c,
+ *                   output.c, system.c).
+ *   linear_modes.c  the linearised model's modes (equilibrium.c, model.c,
+ *                   system.c).
+ *
+ * The tb_system structure is data every layer above model.c may read; only
+ * system.c (the builder and prepare) writes the builder's fields and the
+ * prepared model, and every layer writes messages only through tb_fail.
+ * The functions declared here are hidden: not part of the shared library's
+ * interface (tests reach the state equations through
+ * tb_simulator_internal.h).
+ */
 #ifndef TB_SYSTEM_IMPL_H
 #define TB_SYSTEM_IMPL_H
 
 #include <stdbool.h>
+#include <stdio.h>
 
-#include "gravity.h"
+#include "tb_physics.h"
 #include "tb_simulator.h"
+
+#define TB_HIDDEN __attribute__((visibility("hidden")))
 
 typedef struct {
   char *name;
@@ -21,20 +57,14 @@ typedef struct {
   double damping;         /* N s */
 } tb_segment;
 
+/* ---- dynamics.c: the Jacobian's block pattern ---- */
+
 /* One 3x3 block of the sparse Jacobian: entry (r, c) of the block lives at
  * data[base + c * stride + r] of the CSC arrays. */
 typedef struct {
   int row_block, col_block;
   int base, stride;
 } tb_block;
-
-typedef struct {
-  int nblocks, cap;
-  tb_block *blocks;
-  int nnz;
-  int *colptr;   /* state_size + 1 */
-  int *rowind;   /* nnz */
-} tb_pattern;
 
 /* Block ids the Jacobian fill writes, per body and per segment. */
 typedef struct {
@@ -44,15 +74,47 @@ typedef struct {
   int va_db, vb_da, va_vb, vb_va;
 } tb_segment_blocks;
 
+typedef struct {
+  int nblocks, cap;
+  tb_block *blocks;
+  int nnz;
+  int *colptr;   /* state_size + 1 */
+  int *rowind;   /* nnz */
+  tb_body_blocks *body_blocks;       /* per body */
+  tb_segment_blocks *segment_blocks; /* per segment */
+} tb_pattern;
+
+/* ---- the prepared model (filled by tb_system_prepare) ---- */
+
+typedef struct {
+  int nbodies, nsegments;
+  const tb_body *bodies;       /* the system's own arrays */
+  const tb_segment *segments;
+  tb_gravity gravity;      /* the pole tilted by the inclination (computation frame) */
+  double radius;           /* radius of the reference circle, m */
+  double inclination;      /* rad, to turn the output back to the planet's axes */
+  double orbit_rate;       /* n of the relative equilibrium */
+  double frame_rate;       /* rate of the orbital frame at the start */
+  double n2_excess;        /* n^2 - g0/R: the equilibrium rate's departure from the point's own */
+  double node_zonal;       /* radial zonal acceleration at the start point, m/s^2 */
+  double *eq_length;       /* per segment: stretched length at equilibrium, m */
+  double *eq_offset;       /* per body: equilibrium offset from the CM along x, m */
+  tb_pattern pattern;
+} tb_model;
+
 struct tb_system {
   char id[128];
-  char error[512];
-  tb_gravity_model gravity;
+  char *error;             /* the last failure's message (owned), or NULL */
+  const char *error_fixed; /* used instead when no message could be allocated */
+  int error_body, error_segment;
+  tb_gravity gravity;      /* as set (pole ignored) */
   tb_orbit orbit;
   tb_attitude attitude;
   tb_ring_direction ring_direction;
   int ring_terms;
   double ring[TB_RING_MAX_TERMS];
+  bool named_temporary;    /* output through mkstemp even where O_TMPFILE works (tests) */
+  bool erk_table_as_shipped; /* erk without the FSAL workaround (tests) */
 
   int nbodies, cap_bodies;
   tb_body *bodies;
@@ -61,63 +123,116 @@ struct tb_system {
 
   /* Filled by tb_system_prepare. */
   bool prepared;
-  double orbit_rate;       /* n of the relative equilibrium */
-  double frame_rate;       /* rate of the orbital frame at the start */
+  tb_model model;
   double length_scale;     /* stretched end-to-end length, for tolerances */
-  double *eq_length;       /* per segment */
-  double *y0;              /* initial state */
-  double *eq_offset;       /* per body: equilibrium offset from the CM along x, m */
-  double n2_excess;        /* n^2 - g0/R: the equilibrium rate's departure from the point's own */
-  double node_zonal;       /* radial zonal acceleration at the start point, m/s^2 */
   double atol_length;      /* absolute tolerance scale of the offsets, m (before rtol) */
-  tb_pattern pattern;
-  tb_body_blocks *body_blocks;
-  tb_segment_blocks *segment_blocks;
+  double *y0;              /* initial state */
 };
 
-int tb_fail(tb_system *sys, int status, const char *fmt, ...)
-  __attribute__((format(printf, 3, 4)));
+/* ---- system.c ---- */
+
+/* Records a failure: its message and the body and segment it is about (or
+ * -1); returns status. */
+TB_HIDDEN int tb_fail(tb_system *sys, int status, int body, int segment, const char *fmt, ...)
+  __attribute__((format(printf, 5, 6)));
+/* Clears the last failure (each entry point starts with it). */
+TB_HIDDEN void tb_clear_error(tb_system *sys);
+/* The message of a failed equilibrium solve, as prepare writes it. */
+struct tb_equilibrium_result;
+TB_HIDDEN int tb_fail_equilibrium(tb_system *sys, int status, const struct tb_equilibrium_result *eq, const char *prefix);
+/* Checks run options; TB_SIM_EINVAL with the message otherwise. */
+TB_HIDDEN int tb_check_run_options(tb_system *sys, const tb_run_options *options);
+/* Output rows of a run: t = k dt_out, k = 0 .. tb_output_last_row(options). */
+TB_HIDDEN long tb_output_last_row(const tb_run_options *options);
 
 /* The state: per body its departure delta from the reference configuration
  * and the rate of that departure (6 numbers a body). */
 static inline int state_size(const tb_system *sys) { return 6 * sys->nbodies; }
 static inline int body_offset(int i) { return 6 * i; }
 
+/* ---- model.c ---- */
+
 /* The turn of the reference configuration at time t, nt, as its cosine and
  * sine: formed once per evaluation, not once per body. */
 typedef struct {
   double n, c, s;
 } tb_turn;
-tb_turn tb_turn_at(const tb_system *sys, double t);
+TB_HIDDEN tb_turn tb_turn_at(const tb_model *m, double t);
 
 /* The reference circle: R_ref = radius (cos nt, sin nt, 0) and its velocity. */
-void tb_reference_point(const tb_system *sys, const tb_turn *q, double R[3], double V[3]);
+TB_HIDDEN void tb_reference_point(const tb_model *m, const tb_turn *q, double R[3], double V[3]);
 /* Body i's offset d from R_ref and its velocity offset v at (t, y). */
-void tb_body_offset(const tb_system *sys, const tb_turn *q, const double *y, int i, double d[3], double v[3]);
+TB_HIDDEN void tb_body_offset(const tb_model *m, const tb_turn *q, const double *y, int i, double d[3], double v[3]);
 
 /* Tension of a segment from the relative positions and velocities of its
  * ends: unit vector u (lower to upper), length l, tension T >= 0, and whether
  * it is taut (T > 0). */
-bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
+TB_HIDDEN bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
                         const double *db, const double *vb, double u[3], double *l,
                         double *T);
 
 /* The same from the segment's vector r (lower to upper end), its rate w and
  * its stretch l - l0 (given separately: see tb_segment_vectors). */
-bool tb_segment_tension_rw(const tb_segment *s, const double r[3], const double w[3], double stretch,
+TB_HIDDEN bool tb_segment_tension_rw(const tb_segment *s, const double r[3], const double w[3], double stretch,
                            double u[3], double *l, double *T);
 /* Segment k's vector and rate at (t, y), formed as the turned equilibrium
  * segment plus the difference of the ends' departures, and its stretch
  * l - l0 formed from the small quantities alone (no 100 m lengths are
  * subtracted): the tension keeps the precision of the stretch. Returns it. */
-double tb_segment_vectors(const tb_system *sys, const tb_turn *q, const double *y, int k, double r[3],
+TB_HIDDEN double tb_segment_vectors(const tb_model *m, const tb_turn *q, const double *y, int k, double r[3],
                           double w[3]);
 
-/* Builds the Jacobian's block pattern (dynamics.c). */
-int tb_pattern_build(tb_system *sys);
-void tb_pattern_free(tb_pattern *p);
+/* ---- dynamics.c ---- */
+
+/* Builds the Jacobian's block pattern of a chain; TB_SIM_OK or
+ * TB_SIM_ENOMEM (p is then to be freed). */
+TB_HIDDEN int tb_pattern_build(tb_pattern *p, int nbodies, int nsegments, const tb_segment *segments);
+TB_HIDDEN void tb_pattern_free(tb_pattern *p);
 /* Fills CSC values (pattern.nnz long) of df/dy at (t, y). */
-void tb_jacobian_fill(const tb_system *sys, double t, const double *y, double *values);
-void tb_rhs_eval(const tb_system *sys, double t, const double *y, double *ydot);
+TB_HIDDEN void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *values);
+TB_HIDDEN void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot);
+
+/* ---- equilibrium.c ---- */
+
+typedef struct tb_equilibrium_result {
+  double n2;        /* n^2 of the equilibrium's circular orbit, 1/s^2 */
+  double n2_excess; /* n^2 - g0/R, formed without cancellation */
+  int compressed;   /* the segment that would be compressed, or -1 */
+  double scale;     /* the attitude's tension factor (<= 0: the tilted line is pushed together) */
+} tb_equilibrium;
+
+/*
+ * The relative equilibrium of a chain (nbodies >= 2; segment k below body
+ * i >= 1 for exactly one k; at most one infinite mass, at an end) on the
+ * local vertical at the orbit's radius, its stretch that of the attitude's
+ * tilted line: writes lengths (per segment, stretched) and offsets (per
+ * body, from the CM or the infinite mass, along the vertical). gravity's
+ * pole is that of the computation frame. Returns TB_SIM_OK,
+ * TB_SIM_EEQUILIBRIUM (out->compressed says which segment, or -1 when the
+ * iteration did not converge), TB_SIM_EINVAL (the chain is not as above),
+ * TB_SIM_ENOMEM. Writes no message.
+ */
+TB_HIDDEN int tb_equilibrium_solve(int nbodies, const tb_body *bodies, int nsegments, const tb_segment *segments,
+                         const tb_gravity *gravity, const tb_orbit *orbit, const tb_attitude *attitude,
+                         double *lengths, double *offsets, tb_equilibrium *out);
+
+/* ---- output.c ---- */
+
+typedef struct {
+  FILE *f;
+  const char *path;  /* the caller's */
+  char *tmp_path;    /* the named temporary file (mkstemp fallback, or the link), or NULL */
+  bool to_stdout;
+  bool unnamed;      /* O_TMPFILE: nothing to remove on failure */
+  double *row;       /* one row's values */
+} tb_output;
+
+/* Opens the output: refuses an existing path that is not a regular file,
+ * creates the unnamed (or, as a fallback, named) temporary file. */
+TB_HIDDEN int tb_output_open(tb_system *sys, tb_output *out, const char *path);
+TB_HIDDEN int tb_output_header(tb_system *sys, tb_output *out);
+TB_HIDDEN int tb_output_row(tb_system *sys, tb_output *out, double t, const double *y);
+/* Completes the file and puts it in place (keep), or discards it. */
+TB_HIDDEN int tb_output_close(tb_system *sys, tb_output *out, bool keep);
 
 #endif

@@ -7,14 +7,17 @@
  * from the relative equilibrium along the local vertical (stretch solved),
  * tilted by the given libration angles and rates, and integrated with
  * SUNDIALS: CVODE BDF with an analytic sparse Jacobian solved by KLU, CVODE
- * Adams, or ARKODE explicit Runge-Kutta (Verner 8(6)).
+ * Adams, or ARKODE explicit Runge-Kutta.
  *
  * Positions are integrated as departures from the reference configuration
  * turning on the equilibrium's circular orbit, never as raw inertial
  * positions (docs/simulator.md).
  *
- * Conventions: SI units, angles in radians. Every int-returning call returns
- * TB_SIM_OK (0) or a negative status; tb_system_error() then holds a message.
+ * Conventions, as in every tetherbench library: int status codes, TB_SIM_OK
+ * (0) or this library's range -300 to -399 (tb_sim_strerror names them);
+ * after a failure tb_system_error() holds a message and
+ * tb_system_error_body()/_segment() say which body or segment it is about.
+ * Every entry point checks its pointers (NULL system: TB_SIM_EINVAL).
  * Ownership: the system copies every string it is given; the caller owns the
  * tb_system and frees it with tb_system_free(). No global state: systems are
  * independent and may be used from different threads.
@@ -22,7 +25,7 @@
 #ifndef TB_SIMULATOR_H
 #define TB_SIMULATOR_H
 
-#include <stdio.h>
+#include "tb_physics.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -30,20 +33,17 @@ extern "C" {
 
 enum {
   TB_SIM_OK = 0,
-  TB_SIM_EINVAL = -1,     /* bad argument; message names it */
-  TB_SIM_ENOMEM = -2,
-  TB_SIM_EINTEGRATE = -3, /* the integrator failed (message from SUNDIALS) */
-  TB_SIM_EIO = -4,        /* output file could not be written */
-  TB_SIM_EEQUILIBRIUM = -5 /* no relative equilibrium found (tether too soft?) */
+  TB_SIM_EINVAL = -301,      /* bad argument; the message names it */
+  TB_SIM_ENOMEM = -302,
+  TB_SIM_EINTEGRATE = -303,  /* the integrator failed; the message says where and why */
+  TB_SIM_EIO = -304,         /* the output file could not be written (the OS reason is in the message) */
+  TB_SIM_EEQUILIBRIUM = -305, /* no relative equilibrium: a segment would be compressed, the chain
+                                 reaches into the planet, or the stretch does not converge */
+  TB_SIM_ESTOPPED = -306     /* the progress callback asked to stop */
 };
+const char *tb_sim_strerror(int status);
 
 typedef struct tb_system tb_system;
-
-typedef struct {
-  double mu;      /* m^3/s^2 */
-  double Re;      /* reference radius of the zonal terms, m */
-  double J2, J3, J4;
-} tb_gravity;
 
 typedef struct {
   double radius;        /* initial radius of the CM (perigee when eccentric), m */
@@ -61,46 +61,81 @@ typedef struct {
 typedef enum {
   TB_INTEGRATOR_BDF = 0,   /* CVODE BDF + Newton + KLU: stiff tethers */
   TB_INTEGRATOR_ADAMS = 1, /* CVODE Adams-Moulton + fixed point: smooth, non-stiff */
-  TB_INTEGRATOR_ERK = 2    /* ARKODE ERK, Verner 8(6): non-stiff, high order */
+  TB_INTEGRATOR_ERK = 2,   /* ARKODE ERK, Verner 6(5): non-stiff, high order */
+  TB_INTEGRATOR_DIRK = 3,  /* ARKODE ESDIRK ARK5(4)8L[2]SA + Newton + KLU: A-stable, order 5 */
+  TB_INTEGRATOR_AUTO = 4   /* one of the above, chosen by tb_system_choose_integrator */
 } tb_integrator;
+#define TB_INTEGRATOR_NAMES "bdf, adams, erk, dirk, auto"
 
 typedef struct {
   tb_integrator integrator;
   double rtol;    /* relative tolerance; absolute ones scale with the tether length */
   double t_end;   /* s */
-  double dt_out;  /* output interval, s */
+  double dt_out;  /* output interval, s: rows at k dt_out, k = 0 .. floor(t_end / dt_out) */
+  int max_order;  /* bdf (1..5) and adams (1..12): the largest order; 0: the method's own */
 } tb_run_options;
 
 typedef struct {
+  tb_integrator integrator; /* the one that ran (auto resolved) */
   double cpu_seconds;   /* process CPU time spent integrating */
   long steps;
   long rhs_evals;
   long jac_evals;
+  int last_order;       /* the method's order at the last step (bdf, adams: variable) */
+  /* Where the time went (wall-clock seconds, monotonic clock): evaluating
+   * the state equations, filling the Jacobian, and KLU's factorisations
+   * (symbolic once, then numeric refactorisations) and solves; the rest of
+   * cpu_seconds is the integrator's own work (vector operations, norms,
+   * step control) and the output. */
+  double rhs_seconds, jacobian_seconds, factor_seconds, solve_seconds;
 } tb_run_stats;
 
-/* Called after each output row with the current and final time; return
- * non-zero to stop the run early (it then fails with TB_SIM_EINTEGRATE). */
-typedef int (*tb_progress_fn)(double t, double t_end, void *user);
+/* What a progress callback is told: the simulated time reached, the final
+ * time (that of the last output row: t_end rounded down to a multiple of
+ * dt_out), the steps taken and the CPU seconds spent so far. t never
+ * decreases from one call to the next. */
+typedef struct {
+  double t, t_end;
+  long steps;
+  double cpu_seconds;
+} tb_progress;
+
+/* Called after each output row past t = 0, and during long intervals between
+ * rows about every 0.2 s of CPU time (the integrator's time, checked every
+ * 64 evaluations of the state equations); return non-zero to stop the run
+ * (it then fails with TB_SIM_ESTOPPED, leaving no output file). The
+ * callback must not call into the system being run. */
+typedef int (*tb_progress_fn)(const tb_progress *progress, void *user);
 
 tb_system *tb_system_create(void);
 void tb_system_free(tb_system *sys);
+/* The last failure's message ("" after success; never NULL). */
 const char *tb_system_error(const tb_system *sys);
+/* Index of the body / segment the last failure is about, or -1. For a
+ * rejected tb_system_add_body / _add_segment, the index it would have had. */
+int tb_system_error_body(const tb_system *sys);
+int tb_system_error_segment(const tb_system *sys);
 
-/* Case id written to the output's metadata. */
+/* Case id written to the output's metadata: letters, digits, '_', '-', '.',
+ * not starting with '.', at most 127 characters. */
 int tb_system_set_id(tb_system *sys, const char *id);
+/* The gravity field; its pole is ignored (the planet's axis is +z of the
+ * inertial frame; the orbit's inclination places it in the computation). */
 int tb_system_set_gravity(tb_system *sys, const tb_gravity *gravity);
 int tb_system_set_orbit(tb_system *sys, const tb_orbit *orbit);
 int tb_system_set_attitude(tb_system *sys, const tb_attitude *attitude);
 
-/* Adds a point mass (kg; INFINITY allowed: it then moves with gravity alone).
- * Bodies are listed from the lower end of the chain to the upper end.
- * Returns the body's index (>= 0) or a negative status. */
+/* Adds a point mass (kg; INFINITY allowed for one end body: it then moves
+ * with gravity alone). Bodies are listed from the lower end of the chain to
+ * the upper end. Names: letters, digits, '_', '-', '.', not "t", "cm" or
+ * "line" (the output's own column prefixes), unique. Returns the body's
+ * index (>= 0) or a negative status. */
 int tb_system_add_body(tb_system *sys, const char *name, double mass);
 
 /* Adds a tether segment between consecutive bodies `lower` and `lower + 1`:
  * unstretched length (m), axial stiffness EA (N), Kelvin-Voigt coefficient
  * (N s: tension = EA strain + damping * strain rate, never negative).
- * Returns the segment's index or a negative status. */
+ * Names as for bodies. Returns the segment's index or a negative status. */
 int tb_system_add_segment(tb_system *sys, const char *name, int lower, double length,
                           double EA, double damping);
 
@@ -116,29 +151,38 @@ int tb_system_body_count(const tb_system *sys);
 int tb_system_segment_count(const tb_system *sys);
 
 /* Solves the relative equilibrium and the initial state; called by
- * tb_system_run, callable before it to read the quantities below. */
+ * tb_system_run, callable before it to read the quantities below.
+ * TB_SIM_EEQUILIBRIUM when a body would start inside the planet. */
 int tb_system_prepare(tb_system *sys);
-/* Angular rate of the equilibrium configuration's circular orbit (rad/s). */
+/* Angular rate of the equilibrium configuration's circular orbit (rad/s),
+ * NAN before a successful prepare. */
 double tb_system_orbit_rate(const tb_system *sys);
-/* Stretched length of segment k at equilibrium (m). */
+/* Stretched length of segment k at equilibrium (m), NAN if unknown. */
 double tb_system_equilibrium_length(const tb_system *sys, int segment);
+/* Body i's initial state as the output's first row has it: offset from the
+ * CM and inertial velocity offset, on the orbital frame's axes (m, m/s). */
+int tb_system_initial_body_state(tb_system *sys, int body, double offset[3], double velocity[3]);
+
+/* Rows and bytes the run's CSV will have, before running it (prepares the
+ * system; rows or bytes may be NULL). *rows = floor(t_end / dt_out (1 +
+ * 1e-12) + 1e-9) + 1, as the run writes them. *bytes is an upper bound: the
+ * metadata and header lines exactly, plus 25 bytes per value (the longest
+ * %.17g number and its separator); files typically come to 60% to 80% of
+ * it (zeros and round numbers are short). */
+int tb_system_output_size(tb_system *sys, const tb_run_options *options, long *rows, double *bytes);
 
 /* Integrates and writes the uniform CSV (docs/output-format.md) to csv_path,
- * atomically (a temporary file renamed into place). stats and progress may
- * be NULL. */
+ * atomically: an unnamed temporary file in the same directory, linked into
+ * place only when complete, so that a failed or killed run leaves an
+ * existing file untouched and no temporary file behind (where the file
+ * system has no unnamed files, a named one, mode 0600, removed on failure).
+ * csv_path "-" writes to standard output (not atomic). An existing csv_path
+ * that is not a regular file (a device, FIFO, symbolic link or directory)
+ * is refused with TB_SIM_EIO before anything runs; I/O messages give the
+ * path and the system's reason. stats (filled also after a failure, for the
+ * part that ran) and progress may be NULL. */
 int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv_path,
                   tb_progress_fn progress, void *user, tb_run_stats *stats);
-
-/* Right-hand side and sparse Jacobian of the state equations, exposed for
- * the unit tests that check the Jacobian against finite differences.
- * The state has 6 entries per body: its departure from the reference
- * configuration and that departure's rate, on the axes of the initial orbit
- * plane (x to the ascending node, z along the orbit normal). */
-int tb_system_state_size(const tb_system *sys);
-int tb_system_initial_state(tb_system *sys, double *y);
-int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot);
-/* Dense copy of the analytic Jacobian (n*n, row-major) at (t, y). */
-int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *J);
 
 /* Exact modes of the linearised model: the relative equilibrium (all bodies
  * on the local vertical, one orbit rate n) linearised in the frame turning at
@@ -148,16 +192,16 @@ int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *
  * frequencies omega > 0 (rad/s), ascending, of the oscillatory modes
  * (complex-conjugate pairs, one omega per pair; zero and real roots are
  * skipped); returns their count or a negative status. Infinite-mass bodies
- * are held on their circular orbit (their coordinates are not modes). */
+ * are held on their circular orbit (their coordinates are not modes). The
+ * system's attitude does not matter (the vertical at rest is linearised). */
 int tb_system_linear_modes(tb_system *sys, int max_modes, double *omega);
 
-/* Gravity potential per unit mass (a = -grad U) and acceleration at r, for
- * checks that evaluate energies from a simulator's output. */
-double tb_gravity_potential_at(const tb_gravity *gravity, const double r[3]);
-void tb_gravity_acceleration_at(const tb_gravity *gravity, const double r[3], double a[3]);
-
 const char *tb_integrator_name(tb_integrator integrator);
-/* Parses "bdf", "adams" or "erk"; returns the value or -1. */
+/* What TB_INTEGRATOR_AUTO runs for this system at rtol with rows every
+ * dt_out seconds (prepares the system; TB_INTEGRATOR_BDF if it cannot be
+ * prepared). The rule: docs/simulator.md, "Choosing the integrator". */
+tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt_out);
+/* Parses one of TB_INTEGRATOR_NAMES; returns the value or -1. */
 int tb_integrator_parse(const char *name);
 
 #ifdef __cplusplus

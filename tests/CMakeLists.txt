@@ -1,17 +1,26 @@
 # Unit tests (label "unit") use Criterion, one executable per component,
-# each registered with ctest. Benchmark and convergence checks run the CLI.
+# each registered with ctest; the command's own tests run the CLI (tests/cli).
+# Benchmark cases (label "benchmark") and convergence studies (labels
+# "convergence", "convergence-long") run the tetherbench command.
 function(tb_unit_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE tb::criterion)
-  # --jobs 1: deterministic output; --full-stats prints "Synthesis" per assert.
+  target_link_libraries(${name} PRIVATE PkgConfig::tb_criterion m)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests) # tb_test.h
+  # --jobs 1: deterministic output.
   add_test(NAME ${name} COMMAND ${name} --jobs 1)
-  set_tests_properties(${name} PROPERTIES LABELS unit)
+  # Show the measured errors (cr_log_info) in `ctest -V` output.
+  set_tests_properties(${name} PROPERTIES LABELS unit ENVIRONMENT "CRITERION_VERBOSITY_LEVEL=1")
 endfunction()
 
-add_subdirectory(analytic)
-add_subdirectory(compare)
-add_subdirectory(simulator)
-add_subdirectory(cli)
+foreach(dir IN LISTS TB_ALL_COMPONENTS ITEMS cli install docs fuzz)
+  if((NOT TB_ONLY OR dir IN_LIST TB_ONLY) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(TB_ONLY)
+  return() # the command-level tests below need every component
+endif()
 
 # Each built-in case is a ctest test: simulate, compare, pass/fail (label
 # "benchmark"). Issue-specific studies get their own labels.

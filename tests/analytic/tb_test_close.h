@@ -5,13 +5,7 @@
 #include <criterion/criterion.h>
 #include <math.h>
 
-/* |actual - expected| <= tol * |expected|; NaN never passes. */
-#define assert_rel(actual, expected, tol)                                                          \
-  do {                                                                                             \
-    double a_ = (actual), e_ = (expected), t_ = (tol);                                             \
-    cr_assert(fabs(a_ - e_) <= t_ * fabs(e_), "%s = %.17g, expected %.17g (rel %.3g > %.3g)",      \
-              #actual, a_, e_, fabs(a_ - e_) / fabs(e_), t_);                                      \
-  } while (0)
+#include "tb_test.h" /* assert_rel, assert_le, assert_ge */
 
 /* |actual - expected| <= tol; NaN never passes. */
 #define assert_abs(actual, expected, tol)                                                          \

@@ -24,10 +24,10 @@ Test(orbit, rate_and_small_amplitude_frequencies) {
 
 Test(libration_period, zero_amplitude_is_small_amplitude_period) {
   double n = 1.1e-3, T;
-  assert_status(tb_libration_period(n, 0.0, 0, &T), TB_ANALYTIC_OK);
+  assert_status(tb_libration_period(n, 0.0, TB_PLANE_IN, &T), TB_ANALYTIC_OK);
   /* K(0) = pi/2 to GSL's double precision, then two divisions */
   assert_rel(T, 2.0 * M_PI / (sqrt(3.0) * n), 4 * DBL_EPSILON);
-  assert_status(tb_libration_period(n, 0.0, 1, &T), TB_ANALYTIC_OK);
+  assert_status(tb_libration_period(n, 0.0, TB_PLANE_OUT, &T), TB_ANALYTIC_OK);
   assert_rel(T, 2.0 * M_PI / (2.0 * n), 4 * DBL_EPSILON); /* as above */
 }
 
@@ -38,8 +38,8 @@ Test(libration_period, known_elliptic_integrals) {
   double n = 1.1e-3;
   for (size_t i = 0; i < sizeof known / sizeof known[0]; i++) {
     double T_in, T_out;
-    assert_status(tb_libration_period(n, known[i].deg * M_PI / 180.0, 0, &T_in), TB_ANALYTIC_OK);
-    assert_status(tb_libration_period(n, known[i].deg * M_PI / 180.0, 1, &T_out), TB_ANALYTIC_OK);
+    assert_status(tb_libration_period(n, known[i].deg * M_PI / 180.0, TB_PLANE_IN, &T_in), TB_ANALYTIC_OK);
+    assert_status(tb_libration_period(n, known[i].deg * M_PI / 180.0, TB_PLANE_OUT, &T_out), TB_ANALYTIC_OK);
     /* reference K printed to 16 digits; GSL's K and sin(theta0) each add ~1 ulp */
     assert_rel(T_in * sqrt(3.0) * n / 4.0, known[i].K, 1e-14);
     assert_rel(T_out * 2.0 * n / 4.0, known[i].K, 1e-14); /* as above */
@@ -53,7 +53,7 @@ Test(libration_period, small_amplitude_series) {
   const double amplitudes[] = {0.1, 0.2, 0.4, 0.8};
   for (size_t i = 0; i < sizeof amplitudes / sizeof amplitudes[0]; i++) {
     double k = sin(amplitudes[i]), k2 = k * k, T;
-    assert_status(tb_libration_period(n, amplitudes[i], 0, &T), TB_ANALYTIC_OK);
+    assert_status(tb_libration_period(n, amplitudes[i], TB_PLANE_IN, &T), TB_ANALYTIC_OK);
     double tail = T / T0 - (1.0 + k2 / 4.0 + 9.0 * k2 * k2 / 64.0);
     double lower = c3 * k2 * k2 * k2, upper = lower / (1.0 - k2);
     /* 1e-15: rounding of T/T0 and of the series, far below c3 k^6 >= 1e-7 */
@@ -69,7 +69,7 @@ Test(libration_period, near_the_separatrix) {
   const double gaps[] = {1e-6, 1e-4, 1e-3};
   for (size_t i = 0; i < sizeof gaps / sizeof gaps[0]; i++) {
     double T, kc = cos(M_PI / 2.0 - gaps[i]), L = log(4.0 / kc);
-    assert_status(tb_libration_period(n, M_PI / 2.0 - gaps[i], 0, &T), TB_ANALYTIC_OK);
+    assert_status(tb_libration_period(n, M_PI / 2.0 - gaps[i], TB_PLANE_IN, &T), TB_ANALYTIC_OK);
     /* remainder (9/64) k'^4 ln(4/k') / K <= 2e-13 at k' = 1e-3, plus roundings */
     assert_rel(T / T0 * (M_PI / 2.0), L + kc * kc / 4.0 * (L - 1.0), 1e-12);
   }
@@ -78,8 +78,8 @@ Test(libration_period, near_the_separatrix) {
 Test(libration_period, continuous_where_the_evaluation_switches) {
   /* The library evaluates K differently on either side of cos(theta0) = 1e-2. */
   double n = 1.1e-3, edge = acos(1e-2), below, above;
-  assert_status(tb_libration_period(n, edge - 1e-13, 0, &below), TB_ANALYTIC_OK);
-  assert_status(tb_libration_period(n, edge + 1e-13, 0, &above), TB_ANALYTIC_OK);
+  assert_status(tb_libration_period(n, edge - 1e-13, TB_PLANE_IN, &below), TB_ANALYTIC_OK);
+  assert_status(tb_libration_period(n, edge + 1e-13, TB_PLANE_IN, &above), TB_ANALYTIC_OK);
   /* dK/dtheta0 ~ 1/k' = 100 over 2e-13, relative to K ~ 5.3, plus the
    * cancellation in 1 - k^2 (~eps/k'^2 ~ 2e-12 of k'^2, ~2e-13 of K) */
   assert_rel(above, below, 1e-11);
@@ -88,12 +88,12 @@ Test(libration_period, continuous_where_the_evaluation_switches) {
 
 Test(libration_period, rejects_invalid_arguments) {
   double T = 0.0;
-  assert_status(tb_libration_period(1e-3, M_PI / 2.0, 0, &T), TB_ANALYTIC_EDOMAIN);
-  assert_status(tb_libration_period(1e-3, -0.1, 0, &T), TB_ANALYTIC_EDOMAIN);
-  assert_status(tb_libration_period(1e-3, NAN, 0, &T), TB_ANALYTIC_EDOMAIN);
-  assert_status(tb_libration_period(0.0, 0.1, 0, &T), TB_ANALYTIC_EDOMAIN);
-  assert_status(tb_libration_period(NAN, 0.1, 1, &T), TB_ANALYTIC_EDOMAIN);
-  assert_status(tb_libration_period(1e-3, 0.1, 0, NULL), TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_libration_period(1e-3, M_PI / 2.0, TB_PLANE_IN, &T), TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_libration_period(1e-3, -0.1, TB_PLANE_IN, &T), TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_libration_period(1e-3, NAN, TB_PLANE_IN, &T), TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_libration_period(0.0, 0.1, TB_PLANE_IN, &T), TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_libration_period(NAN, 0.1, TB_PLANE_OUT, &T), TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_libration_period(1e-3, 0.1, TB_PLANE_IN, NULL), TB_ANALYTIC_EDOMAIN);
   cr_assert_eq(T, 0.0, "output untouched on error");
 }
 
@@ -193,8 +193,32 @@ Test(j2_libration, optional_outputs_and_invalid_arguments) {
                 TB_ANALYTIC_EDOMAIN);
   assert_status(tb_j2_libration(TB_EARTH_MU, R, TB_EARTH_J2, -1.0, NULL, NULL, NULL),
                 TB_ANALYTIC_EDOMAIN);
-  /* J2 so negative that 1 + 1.5 eps < 0: no circular orbit */
+  /* J2 so negative that 1 + 1.5 eps < 0: no circular orbit (and R = Re: on the surface) */
   assert_status(tb_j2_libration(TB_EARTH_MU, R, -10.0, R, NULL, NULL, NULL), TB_ANALYTIC_EDOMAIN);
+  /* An orbit inside the planet. */
+  assert_status(tb_j2_libration(TB_EARTH_MU, 0.9 * TB_EARTH_RADIUS, TB_EARTH_J2, TB_EARTH_RADIUS, NULL, NULL, NULL),
+                TB_ANALYTIC_EDOMAIN);
+}
+
+/* The expansion is first order in eps = J2 (Re/R)^2: refused beyond
+ * TB_J2_EPS_MAX (0.02), where the dropped eps^2 terms exceed 4e-4. The
+ * edge is sharp: eps just inside is accepted, just outside refused, and a
+ * J2 of 1e10 (a typo, or an exponent lost) never yields a number. */
+Test(j2_libration, refuses_eps_beyond_first_order) {
+  const double R = test_radius(), q = (TB_EARTH_RADIUS / R) * (TB_EARTH_RADIUS / R);
+  double win;
+  assert_status(tb_j2_libration(TB_EARTH_MU, R, 0.999 * TB_J2_EPS_MAX / q, TB_EARTH_RADIUS, NULL, &win, NULL),
+                TB_ANALYTIC_OK);
+  assert_status(tb_j2_libration(TB_EARTH_MU, R, -0.999 * TB_J2_EPS_MAX / q, TB_EARTH_RADIUS, NULL, &win, NULL),
+                TB_ANALYTIC_OK);
+  assert_status(tb_j2_libration(TB_EARTH_MU, R, 1.001 * TB_J2_EPS_MAX / q, TB_EARTH_RADIUS, NULL, &win, NULL),
+                TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_j2_libration(TB_EARTH_MU, R, 1e10, TB_EARTH_RADIUS, NULL, &win, NULL), TB_ANALYTIC_EDOMAIN);
+  tb_dumbbell d = {TB_EARTH_MU, R, 1e10, TB_EARTH_RADIUS, 1000, 1000, 6.69e6, 1000};
+  tb_dumbbell_modes m;
+  assert_status(tb_dumbbell_solve(&d, &m), TB_ANALYTIC_EDOMAIN);
+  d.J2 = TB_EARTH_J2;
+  assert_status(tb_dumbbell_solve(&d, &m), TB_ANALYTIC_OK);
 }
 
 Test(status, messages) {

@@ -237,7 +237,7 @@ static void chain_eigenvalues(int N, double k, double m, int ends, double *lambd
 
 Test(chain, closed_forms_match_the_stiffness_matrix) {
   const int sizes[] = {1, 2, 3, 7, 20, 50};
-  const int ends[] = {TB_ENDS_FIXED_FIXED, TB_ENDS_FREE_FREE};
+  const tb_chain_ends ends[] = {TB_ENDS_FIXED_FIXED, TB_ENDS_FREE_FREE};
   double k = 37.0, m = 2.5, omega[50], lambda[50];
   for (size_t e = 0; e < 2; e++) {
     for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
@@ -264,6 +264,6 @@ Test(chain, rejects_invalid_arguments) {
   assert_status(tb_chain_modes(0, 1.0, 1.0, TB_ENDS_FIXED_FIXED, omega), TB_ANALYTIC_EDOMAIN);
   assert_status(tb_chain_modes(2, 0.0, 1.0, TB_ENDS_FIXED_FIXED, omega), TB_ANALYTIC_EDOMAIN);
   assert_status(tb_chain_modes(2, 1.0, NAN, TB_ENDS_FREE_FREE, omega), TB_ANALYTIC_EDOMAIN);
-  assert_status(tb_chain_modes(2, 1.0, 1.0, 7, omega), TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_chain_modes(2, 1.0, 1.0, (tb_chain_ends)7, omega), TB_ANALYTIC_EDOMAIN);
   assert_status(tb_chain_modes(2, 1.0, 1.0, TB_ENDS_FREE_FREE, NULL), TB_ANALYTIC_EDOMAIN);
 }

@@ -1,33 +1,63 @@
-# Unit tests of the CLI: the case parser and builder (case.h) and the checks
-# (checks.h), linking tb_cli (everything of the CLI but main).
-tb_unit_test(test_cli test_case.c test_checks.c)
-target_link_libraries(test_cli PRIVATE tb_cli tb_analytic tb_compare m)
-target_compile_definitions(test_cli PRIVATE TB_CLI_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-
 # The tetherbench command itself: exit status and the exact text it prints,
 # run by RunCli.cmake (see its header for the keywords). Tests that write
 # files get a fresh directory under the build tree; the bad-input ones run in
 # data/ so that messages name the files as given on the command line.
-# Arguments are separated by "|". Each test takes well under a second.
+# Arguments are separated by "|". Each test takes well under a second except
+# the few that simulate a whole case (at most a few seconds).
+#
+# Records for validate are the suite's own (PRE: run the case) edited by
+# data/csv-edit.awk (SETUP), so that each differs from a correct record in
+# one way only.
+#
+# Values travel as CMake list elements: none may hold ';' (write
+# $<SEMICOLON> in expected text) or an unbalanced '[' (CMake does not split a
+# list inside square brackets; match it with '.' in a regex), and an empty
+# argument is dropped (pass it through WRAP "sh|-c|...").
 set(cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(cli_keys STDERR STDOUT STDERR_REGEX STDOUT_REGEX PRE JSON_EQ JSON_LENGTH FILE FILE_REGEX NO_FILE SETUP UNCHANGED
+    POST_CHECK TIMEOUT STDOUT_FILE WRAP)
 function(tb_cli_test name)
-  cmake_parse_arguments(T "IN_DATA" "RC;STDERR;STDOUT;STDERR_REGEX;STDOUT_REGEX;ARGS;PRE;JSON_EQ;JSON_LENGTH;FILE;FILE_REGEX;NO_FILE" "" ${ARGN})
+  cmake_parse_arguments(T "IN_DATA;PTY;UNPRIVILEGED" "RC;ARGS;${cli_keys}" "" ${ARGN})
+  if(T_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "tb_cli_test(${name}): unknown arguments ${T_UNPARSED_ARGUMENTS}")
+  endif()
   if(T_IN_DATA)
     set(where -DCWD=${cli_data})
+    if(T_SETUP OR T_PRE)
+      message(FATAL_ERROR "tb_cli_test(${name}): IN_DATA runs in the source tree: no PRE or SETUP")
+    endif()
   else()
     set(where -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/work/${name})
   endif()
-  set(defs)
-  foreach(key STDERR STDOUT STDERR_REGEX STDOUT_REGEX PRE JSON_EQ JSON_LENGTH FILE FILE_REGEX NO_FILE)
+  set(defs -DDATA=${cli_data})
+  foreach(key IN LISTS cli_keys)
     if(DEFINED T_${key})
       list(APPEND defs "-D${key}=${T_${key}}")
     endif()
   endforeach()
+  if(T_PTY)
+    list(APPEND defs -DPTY=ON -DSCRIPT=${TB_SCRIPT})
+  endif()
+  if(T_UNPRIVILEGED)
+    list(APPEND defs -DUNPRIVILEGED=ON)
+  endif()
   add_test(NAME cli_${name}
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:tetherbench> ${where} "-DARGS=${T_ARGS}" -DRC=${T_RC} ${defs}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/RunCli.cmake)
-  set_tests_properties(cli_${name} PROPERTIES LABELS unit TIMEOUT 20)
+  set_tests_properties(cli_${name} PROPERTIES LABELS unit TIMEOUT 20 SKIP_REGULAR_EXPRESSION "SKIPPED: ")
 endfunction()
+find_program(TB_SCRIPT script DOC "script(1) from util-linux: a pseudo-terminal for the progress tests")
+find_program(TB_PRLIMIT prlimit DOC "prlimit(1) from util-linux: memory limits for the large-input tests")
+# A memory cap for inputs that must fail without reading themselves into
+# memory (not under ASan, which reserves terabytes of address space).
+if(TB_PRLIMIT AND NOT TB_SANITIZE)
+  set(cli_small_memory WRAP "${TB_PRLIMIT}|--as=268435456|--")
+else()
+  set(cli_small_memory)
+endif()
+# A correct record of libration-in-1km (10 orbits, 0.3 s) to edit.
+set(full_1km PRE "run|libration-in-1km|-o|full.csv")
+set(edit "awk -f \"$DATA/csv-edit.awk\"")
 
 set(see_help "\\n(see 'tetherbench --help')")
 
@@ -35,6 +65,7 @@ set(see_help "\\n(see 'tetherbench --help')")
 tb_cli_test(help ARGS "--help" RC 0 STDERR EMPTY
   STDOUT_REGEX "^usage: tetherbench COMMAND \\[ARGS\\]\n.*exit status: 0 passed, 1 a check failed, 2 bad usage or bad input\\.\n")
 tb_cli_test(no_arguments ARGS "" RC 2 STDOUT EMPTY STDERR_REGEX "^usage: tetherbench COMMAND")
+tb_cli_test(command_help ARGS "check|--help" RC 0 STDERR EMPTY STDOUT_REGEX "^usage: tetherbench COMMAND")
 tb_cli_test(version ARGS "--version" RC 0 STDOUT "tetherbench ${PROJECT_VERSION}" STDERR EMPTY)
 tb_cli_test(unknown_command ARGS "bogus" RC 2 STDOUT EMPTY STDERR "tetherbench: unknown command 'bogus'${see_help}")
 tb_cli_test(unknown_option ARGS "run|libration-in-1km|--bogus" RC 2 STDOUT EMPTY
@@ -44,7 +75,17 @@ tb_cli_test(missing_option_value ARGS "run|libration-in-1km|--t-end" RC 2
 tb_cli_test(bad_option_value ARGS "check|libration-in-1km|--rtol|abc" RC 2
   STDERR "tetherbench: --rtol: 'abc' is not a positive number")
 tb_cli_test(bad_integrator ARGS "run|libration-in-1km|--integrator|rk4" RC 2
-  STDERR "tetherbench: --integrator: 'rk4' is not one of bdf, adams, erk")
+  STDERR "tetherbench: --integrator: 'rk4' is not one of bdf, adams, erk, dirk, auto")
+tb_cli_test(max_order_not_an_order ARGS "run|libration-in-1km|--max-order|2.5" RC 2
+  STDERR "tetherbench: --max-order: '2.5' is not an order (1 to 5 for bdf, 1 to 12 for adams)")
+tb_cli_test(max_order_too_high ARGS "run|libration-in-1km|--max-order|6|-o|-" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: max order 6: bdf takes 1 to 5")
+tb_cli_test(max_order_of_erk ARGS "check|libration-in-1km|--integrator|erk|--max-order|3" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: max order 3: only bdf and adams take a max order")
+tb_cli_test(max_order_of_auto ARGS "check|libration-in-1km|--integrator|auto|--max-order|2" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: max order 2: auto chooses the method and its order (give bdf or adams)")
+tb_cli_test(auto_says_what_ran ARGS "run|libration-out-tss|--integrator|auto|-o|out.csv|--t-end|200" RC 0
+  STDERR_REGEX "^libration-out-tss: wrote out\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, bdf, rtol 1e-10\\)\n$")
 tb_cli_test(run_without_case ARGS "run" RC 2
   STDERR "tetherbench: give a CASE (built-in id or YAML file$<SEMICOLON> see 'tetherbench list')")
 tb_cli_test(run_json_refused ARGS "run|libration-in-1km|--json" RC 2
@@ -59,8 +100,13 @@ tb_cli_test(analytic_unknown ARGS "analytic|bogus" RC 2 STDOUT EMPTY
 # ---- information ----
 file(GLOB builtin_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/testcases/*.yaml)
 list(LENGTH builtin_cases ncases)
+# Every built-in case on a line of its own with its description: none
+# "(invalid: ...)".
+string(REPEAT "  [a-z0-9-]+ +[^ (\n][^\n]*\n" ${ncases} case_lines)
 tb_cli_test(list ARGS "list" RC 0 STDERR EMPTY
-  STDOUT_REGEX "^built-in cases:\n.*\n  libration-in-1km +[a-z]+[^\n]*\n.*\n\nanalytic solutions [^\n]+\n  libration +[a-z]")
+  STDOUT_REGEX "^built-in cases \\(tetherbench show ID prints one in full\\):\n${case_lines}\nanalytic solutions [^\n]+\n  libration +[a-z]")
+tb_cli_test(list_has_1km ARGS "list" RC 0 STDERR EMPTY
+  STDOUT_REGEX "\n  libration-in-1km +in-plane libration, 1 km elastic tether[^\n]*\n")
 tb_cli_test(list_json ARGS "list|--json" RC 0 STDERR EMPTY
   JSON_LENGTH "cases=${ncases}" JSON_EQ "analytic.0.name=libration"
   STDOUT_REGEX "{\"id\":\"libration-in-1km\",\"description\":\"[^\"]+\"}")
@@ -70,16 +116,16 @@ tb_cli_test(analytic_libration_json ARGS "analytic|libration|--json" RC 0 STDERR
 
 # ---- bad case files: exit 2 and "file:line: field: problem" ----
 tb_cli_test(case_unknown_key IN_DATA ARGS "run|bad-typo.yaml" RC 2 STDOUT EMPTY
-  STDERR "bad-typo.yaml:4: orbit.altitudee: unknown key")
+  STDERR "bad-typo.yaml:5: orbit.altitudee: unknown key")
 tb_cli_test(case_not_a_number IN_DATA ARGS "check|bad-mass.yaml" RC 2
-  STDERR "bad-mass.yaml:7: bodies[1].mass: not a number: 'heavy'")
-# The YAML error is on line 7 (libfyaml's error lines are 1-based).
+  STDERR "bad-mass.yaml:8: bodies[1].mass: not a number: 'heavy'")
+# The YAML error is on line 8 (libfyaml's error lines are 1-based).
 tb_cli_test(case_yaml_syntax IN_DATA ARGS "validate|bad-syntax.yaml|none.csv" RC 2
-  STDERR "bad-syntax.yaml:7: yaml: missing comma in flow mapping")
+  STDERR "bad-syntax.yaml:8: yaml: missing comma in flow mapping")
 tb_cli_test(case_missing IN_DATA ARGS "run|no-such-case.yaml" RC 2
   STDERR "no-such-case.yaml: no built-in case of that id and no such file (see 'tetherbench list')")
 tb_cli_test(case_without_checks IN_DATA ARGS "check|no-checks.yaml" RC 2
-  STDERR "no-checks.yaml: checks: the case has no checks")
+  STDERR "no-checks.yaml:1: checks: the case has no checks")
 
 # ---- runs ----
 tb_cli_test(run_short ARGS "run|libration-in-1km|--t-end|2000|-o|out.csv" RC 0 STDOUT EMPTY
@@ -88,29 +134,279 @@ tb_cli_test(run_short ARGS "run|libration-in-1km|--t-end|2000|-o|out.csv" RC 0 S
 tb_cli_test(run_options ARGS "run|libration-in-1km|--t-end|100|--dt-out|5|--integrator|erk|--rtol|1e-9|-o|o.csv" RC 0
   STDERR_REGEX "^libration-in-1km: wrote o\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, erk, rtol 1e-09\\)\n$"
   FILE o.csv FILE_REGEX "\n100,[^\n]*\n$")
-tb_cli_test(run_bad_run_options ARGS "run|libration-in-1km|--t-end|5|-o|x.csv" RC 2
-  STDERR "testcases/libration-in-1km.yaml: dt_out must be positive and at most t_end" NO_FILE x.csv)
-# An output file that cannot be created is bad input (2), not a failed check.
-tb_cli_test(run_unwritable_output ARGS "run|libration-in-1km|--t-end|100|-o|no-dir/x.csv" RC 2
-  STDERR "testcases/libration-in-1km.yaml: no-dir/x.csv: cannot create the output file")
+# --t-end 5 with the case's dt_out of 20 s: the option given is to blame.
+tb_cli_test(run_bad_run_options ARGS "run|libration-in-1km|--t-end|5|-o|x.csv" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --t-end: the case's dt_out: 20 s is longer than the run (t_end 5 s)" NO_FILE x.csv)
+# An output file that cannot be created is bad input (2), not a failed check,
+# with the OS's reason; the case file is not at fault.
+tb_cli_test(run_unwritable_output ARGS "run|libration-in-1km|--t-end|100|-o|no-dir/x.csv" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: -o: no-dir/x.csv: cannot create the output file in no-dir: No such file or directory")
 
 # ---- validate: the same checks on a file ----
-tb_cli_test(validate_pass PRE "run|libration-in-1km|--t-end|2000|-o|1km.csv" ARGS "validate|libration-in-1km|1km.csv"
+# validate needs the case's whole run (t_end 10 orbits): the full case.
+tb_cli_test(validate_pass PRE "run|libration-in-1km|-o|1km.csv" ARGS "validate|libration-in-1km|1km.csv"
   RC 0 STDERR EMPTY
   STDOUT_REGEX "\nlibration-in-1km +omega_libration +pass .*\nlibration-in-1km on 1km\\.csv: passed\n$")
-# libration-in-tss (20 km) librates 3e-3 slower than the 1 km system
-# (finite-length term delta L/R): checked against the 1 km case's frequency
-# and 1e-7 tolerance it must fail.
-tb_cli_test(validate_fail PRE "run|libration-in-tss|--t-end|2000|-o|tss.csv" ARGS "validate|libration-in-1km|tss.csv"
-  RC 1 STDERR EMPTY
-  STDOUT_REGEX "\nlibration-in-1km +omega_libration +FAIL .*\nlibration-in-1km on tss\\.csv: FAILED\n$")
-tb_cli_test(validate_json PRE "run|libration-in-1km|--t-end|2000|-o|1km.csv" ARGS "validate|libration-in-1km|1km.csv|--json"
+# A record of the right case and length that is simply inaccurate: erk at
+# rtol 1e-4 is 6e-4 off the libration frequency, the tolerance 1e-7. (A
+# record of another case, as this test once used, is now refused: see
+# validate_wrong_case.) The failure says why the tolerance is what it is and
+# what usually causes such a failure.
+tb_cli_test(validate_fail PRE "run|libration-in-1km|--integrator|erk|--rtol|1e-4|-o|loose.csv"
+  ARGS "validate|libration-in-1km|loose.csv" RC 1 STDERR EMPTY
+  STDOUT_REGEX "\nlibration-in-1km +omega_libration +FAIL [^\n]*\n  omega_libration failed: [0-9.e-]+ against a tolerance of 1e-07\n    tolerance: the solution neglects [^\n]+\n    likely cause: [^\n]+\nlibration-in-1km on loose\\.csv: FAILED\n$")
+tb_cli_test(validate_json PRE "run|libration-in-1km|-o|1km.csv" ARGS "validate|libration-in-1km|1km.csv|--json"
   RC 0 STDERR EMPTY JSON_EQ "case=libration-in-1km|passed=ON|checks.0.name=omega_libration|checks.0.passed=ON")
 tb_cli_test(validate_bad_csv IN_DATA ARGS "validate|libration-in-1km|bad-number.csv" RC 2
   STDERR "bad-number.csv:5: cm.ry: not a number: 'abc'")
-tb_cli_test(validate_missing_column IN_DATA ARGS "validate|libration-in-1km|no-theta.csv" RC 2
-  STDERR "no-theta.csv: line.theta: column missing (needed by check 'omega_libration')")
+tb_cli_test(validate_missing_column ${full_1km} SETUP "${edit} -v op=drop-column -v name=line.theta full.csv > no-theta.csv"
+  ARGS "validate|libration-in-1km|no-theta.csv" RC 2 STDOUT EMPTY
+  STDERR_REGEX "^no-theta\\.csv:[0-9]+: line\\.theta: column missing from the header \\(needed by check 'omega_libration'\\)\n$")
 tb_cli_test(validate_missing_file ARGS "validate|libration-in-1km|nofile.csv" RC 2
   STDERR "nofile.csv: cannot open: No such file or directory")
 tb_cli_test(spectrum PRE "run|libration-in-1km|--t-end|2000|-o|1km.csv" ARGS "spectrum|1km.csv|--column|line.theta|--peaks|1|--json"
   RC 0 STDERR EMPTY JSON_EQ "column=line.theta" JSON_LENGTH "peaks=1")
+
+# ---- output paths: never replace anything but a regular file ----
+# As root, rename() would replace /dev/null itself: refused, still a device.
+tb_cli_test(run_output_dev_null ARGS "run|libration-in-1km|--t-end|100|-o|/dev/null" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: -o: /dev/null: exists and is a character device, not a regular file: refusing to replace it"
+  POST_CHECK "test -c /dev/null")
+tb_cli_test(run_output_fifo SETUP "mkfifo fifo" ARGS "run|libration-in-1km|--t-end|100|-o|fifo" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: -o: fifo: exists and is a FIFO, not a regular file: refusing to replace it"
+  POST_CHECK "test -p fifo" TIMEOUT 10)
+tb_cli_test(run_output_symlink SETUP "echo old > target.csv && ln -s target.csv link.csv"
+  ARGS "run|libration-in-1km|--t-end|100|-o|link.csv" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: -o: link.csv: exists and is a symbolic link, not a regular file: refusing to replace it"
+  UNCHANGED link.csv POST_CHECK "test -L link.csv && test \"$(readlink link.csv)\" = target.csv")
+tb_cli_test(run_output_directory SETUP "mkdir out.csv" ARGS "run|libration-in-1km|--t-end|100|-o|out.csv" RC 2
+  STDOUT EMPTY STDERR "tetherbench: -o: out.csv: exists and is a directory, not a regular file: refusing to replace it"
+  POST_CHECK "test -d out.csv && test -z \"$(ls -A out.csv)\"")
+# The default output ID.csv is no option: the message names the path alone.
+tb_cli_test(run_default_output_directory SETUP "mkdir libration-in-1km.csv" ARGS "run|libration-in-1km|--t-end|100"
+  RC 2 STDOUT EMPTY
+  STDERR "tetherbench: libration-in-1km.csv: exists and is a directory, not a regular file: refusing to replace it")
+# (An empty argument cannot travel in a CMake list: sh passes it.)
+tb_cli_test(run_output_empty WRAP "sh|-c|exec \"$0\" run libration-in-1km --t-end 100 -o ''" ARGS "" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: -o: the path is empty")
+tb_cli_test(run_output_under_file SETUP "echo x > file" ARGS "run|libration-in-1km|--t-end|100|-o|file/x.csv" RC 2
+  STDOUT EMPTY STDERR "tetherbench: -o: file/x.csv: cannot check the output path: Not a directory" UNCHANGED file)
+# A directory the user cannot write to (as root: run as nobody; skipped
+# where that cannot be done): the OS's reason (O_TMPFILE or mkstemp).
+tb_cli_test(run_output_unwritable_directory UNPRIVILEGED SETUP "mkdir ro && chmod 555 ro"
+  ARGS "run|libration-in-1km|--t-end|100|-o|ro/x.csv" RC 2 STDOUT EMPTY
+  STDERR_REGEX "^tetherbench: -o: ro/x\\.csv: cannot create [^\n]*: Permission denied\n$"
+  POST_CHECK "test -z \"$(ls -A ro)\"")
+# 361 characters (./ 177 times): longer than any fixed buffer of 256 or 360.
+string(REPEAT "./" 177 dots)
+tb_cli_test(run_output_long_path ARGS "run|libration-in-1km|--t-end|100|-o|${dots}out.csv" RC 0 STDOUT EMPTY
+  STDERR_REGEX "^libration-in-1km: wrote (\\./)+out\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, bdf, rtol 1e-12\\)\n$"
+  FILE out.csv FILE_REGEX "^# tetherbench-csv: 1\n# case: libration-in-1km\n.*\n100,[^\n]*\n$")
+# Beyond PATH_MAX: the OS's reason survives the message's length.
+string(REPEAT "./" 2100 dots)
+tb_cli_test(run_output_path_too_long ARGS "run|libration-in-1km|--t-end|100|-o|${dots}out.csv" RC 2 STDOUT EMPTY
+  STDERR_REGEX "^tetherbench: -o: (\\./)+out\\.csv: cannot check the output path: File name too long\n$")
+tb_cli_test(run_output_stdout ARGS "run|libration-in-1km|--t-end|100|-o|-" RC 0
+  STDERR_REGEX "^libration-in-1km: wrote - \\([0-9]+ steps, [0-9.]+ CPU s, bdf, rtol 1e-12\\)\n$"
+  STDOUT_REGEX "^# tetherbench-csv: 1\n# case: libration-in-1km\n(# [^\n]+\n)+t,cm\\.rx,[^\n]*\n0,[^\n]*\n(.*\n)?100,[^\n]*\n$")
+# Output that cannot be written is never exit 0.
+tb_cli_test(run_output_stdout_full ARGS "run|libration-in-1km|--t-end|100|-o|-" STDOUT_FILE /dev/full RC 2
+  STDERR "tetherbench: -o: -: cannot write to standard output: No space left on device")
+tb_cli_test(list_stdout_full ARGS "list" STDOUT_FILE /dev/full RC 2
+  STDERR "tetherbench: cannot write to standard output: No space left on device")
+# A failed run leaves an existing output file exactly as it was.
+tb_cli_test(run_failed_keeps_file PRE "run|libration-in-1km|--t-end|100|-o|out.csv"
+  ARGS "run|libration-in-1km|--t-end|5|-o|out.csv" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --t-end: the case's dt_out: 20 s is longer than the run (t_end 5 s)"
+  UNCHANGED out.csv FILE out.csv FILE_REGEX "\n100,[^\n]*\n$")
+tb_cli_test(run_bad_case_keeps_file PRE "run|libration-in-1km|--t-end|100|-o|out.csv"
+  SETUP "cp \"$DATA/compressed.yaml\" ."
+  ARGS "run|compressed.yaml|-o|out.csv" RC 2 STDOUT EMPTY
+  STDERR "compressed.yaml:14: tether[1]: equilibrium: at the initial attitude the gravity gradient pushes the line together (a line at rest more than 54.7 deg from the vertical, or rates too low to hold it): segment s2 would be compressed"
+  UNCHANGED out.csv FILE out.csv FILE_REGEX "^# tetherbench-csv: 1\n# case: libration-in-1km\n.*\n100,[^\n]*\n$")
+tb_cli_test(run_limit_keeps_file PRE "run|libration-in-1km|--t-end|100|-o|out.csv"
+  ARGS "run|libration-in-1km|--max-output-mb|0.001|-o|out.csv" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --max-output-mb: the output would be 1.56 MB (2716 rows every 20 s over 54311.8 s): above the limit of 0.001 MB"
+  UNCHANGED out.csv)
+
+# ---- options: each once, in range, named in the message ----
+foreach(opt IN ITEMS "--rtol|1e-8|--rtol|1e-9" "-o|a.csv|-o|b.csv" "--integrator|bdf|--integrator|erk"
+                     "--t-end|100|--t-end|200" "--dt-out|5|--dt-out|10" "--max-output-mb|5|--max-output-mb|6")
+  string(REGEX MATCH "^[^|]+" o "${opt}")
+  string(REGEX REPLACE "^-+" "" n "${o}")
+  string(REPLACE "-" "_" n "${n}")
+  tb_cli_test(run_twice_${n} ARGS "run|libration-in-1km|${opt}" RC 2 STDOUT EMPTY
+    STDERR "tetherbench: ${o}: given twice" NO_FILE a.csv)
+endforeach()
+tb_cli_test(check_twice_rtol ARGS "check|libration-in-1km|--rtol|1e-8|--rtol|1e-9" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --rtol: given twice")
+tb_cli_test(run_rtol_too_large ARGS "run|libration-in-1km|--rtol|1" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --rtol: 1 is outside [1e-15, 0.01] (below: beyond double precision)"
+  NO_FILE libration-in-1km.csv)
+tb_cli_test(run_dt_out_too_many_rows ARGS "run|libration-in-1km|--dt-out|1e-6" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --dt-out: 1e-06 s gives 5.43e+10 output rows over 54311.8 s: at most 1e+07"
+  NO_FILE libration-in-1km.csv)
+# Only --t-end given: the case's dt_out of 0.01 s then gives too many rows.
+tb_cli_test(run_t_end_too_many_rows ARGS "run|modes-longitudinal-fixed|--t-end|1e6" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --t-end: the case's dt_out: 0.01 s gives 1e+08 output rows over 1e+06 s: at most 1e+07")
+tb_cli_test(run_t_end_too_many_orbits ARGS "run|libration-in-1km|--t-end|1e12" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --t-end: 1e+12 s is 1.84122e+08 orbits of 5431.18 s: at most 10000")
+tb_cli_test(run_dt_out_longer_than_run ARGS "run|libration-in-1km|--t-end|10|--dt-out|20" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --dt-out: 20 s is longer than the run (t_end 10 s)")
+tb_cli_test(run_max_output ARGS "run|libration-in-1km|--max-output-mb|0.001" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --max-output-mb: the output would be 1.56 MB (2716 rows every 20 s over 54311.8 s): above the limit of 0.001 MB"
+  NO_FILE libration-in-1km.csv)
+# The default limit is --help's 1024 MB.
+tb_cli_test(run_default_output_limit ARGS "run|libration-in-1km|--t-end|1e6|--dt-out|0.1" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --max-output-mb: the output would be 5.75e+03 MB (10000001 rows every 0.1 s over 1e+06 s): above the limit of 1024 MB")
+tb_cli_test(run_max_output_zero ARGS "run|libration-in-1km|--max-output-mb|0" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --max-output-mb: '0' is not a positive number")
+tb_cli_test(check_max_output ARGS "check|libration-in-1km|--max-output-mb|0.001" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --max-output-mb: the output would be 1.56 MB (2716 rows every 20 s over 54311.8 s): above the limit of 0.001 MB")
+
+# ---- analytic: keys once, in the solution's domain ----
+tb_cli_test(analytic_out_of_domain ARGS "analytic|j2-libration|J2=1e10" RC 2 STDOUT EMPTY
+  STDERR "tetherbench analytic j2-libration: J2: eps = J2 (Re/R)^2 = 9.12e+09 is beyond the solution's first order (|eps| <= 0.02$<SEMICOLON> Earth: 1e-3)")
+tb_cli_test(analytic_key_twice ARGS "analytic|libration|plane=out|plane=in" RC 2 STDOUT EMPTY
+  STDERR "tetherbench analytic libration: plane: given twice")
+tb_cli_test(analytic_altitude_and_radius ARGS "analytic|elastic-dumbbell|altitude=1|radius=7e6" RC 2 STDOUT EMPTY
+  STDERR "tetherbench analytic elastic-dumbbell: give altitude or radius, not both")
+tb_cli_test(analytic_bead_modes_without_case ARGS "analytic|bead-model-modes" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: analytic bead-model-modes: give case=CASE (built-in id or YAML file)${see_help}")
+tb_cli_test(analytic_bead_modes_case_twice ARGS "analytic|bead-model-modes|case=libration-in-1km|case=x" RC 2
+  STDOUT EMPTY
+  STDERR "tetherbench: analytic bead-model-modes: 'case=x' is not case=CASE, beads=N (1..1024) or modes=K (1..4096), each once${see_help}")
+
+# ---- case files: file:line: field: what is wrong, exit 2 ----
+tb_cli_test(case_id_dotdot IN_DATA ARGS "run|id-dotdot.yaml" RC 2 STDOUT EMPTY
+  STDERR "id-dotdot.yaml:2: id: '../x': use letters, digits, '_', '-' and '.' (not first), at most 127")
+tb_cli_test(case_id_newline IN_DATA ARGS "run|id-newline.yaml" RC 2 STDOUT EMPTY
+  STDERR "id-newline.yaml:2: id: 'a\\x0ab': use letters, digits, '_', '-' and '.' (not first), at most 127")
+tb_cli_test(case_body_cm IN_DATA ARGS "show|body-cm.yaml" RC 2 STDOUT EMPTY
+  STDERR "body-cm.yaml:7: bodies[0].name: 'cm' is reserved for the record's own columns")
+tb_cli_test(case_two_infinite IN_DATA ARGS "run|two-infinite.yaml" RC 2 STDOUT EMPTY
+  STDERR "two-infinite.yaml:8: bodies[1].mass: bodies[0] is infinite already: at most one infinite mass")
+tb_cli_test(case_infinite_middle IN_DATA ARGS "run|infinite-middle.yaml" RC 2 STDOUT EMPTY
+  STDERR "infinite-middle.yaml:8: bodies[1].mass: only an end body may have infinite mass")
+# Refused by the simulator when it builds the system: the message names the
+# segment's line in the case file, for every command that builds it.
+foreach(a IN ITEMS "run|compressed.yaml" "show|compressed.yaml|--initial-state"
+                   "analytic|bead-model-modes|case=compressed.yaml")
+  string(REGEX MATCH "^[a-z]+" cmd "${a}")
+  tb_cli_test(case_compressed_${cmd} IN_DATA ARGS "${a}" RC 2 STDOUT EMPTY
+    STDERR "compressed.yaml:14: tether[1]: equilibrium: at the initial attitude the gravity gradient pushes the line together (a line at rest more than 54.7 deg from the vertical, or rates too low to hold it): segment s2 would be compressed")
+endforeach()
+tb_cli_test(case_dt_out_long IN_DATA ARGS "run|dt-out-long.yaml" RC 2 STDOUT EMPTY
+  STDERR "dt-out-long.yaml:13: run.dt_out: 200 s is longer than the run (t_end 100 s)")
+tb_cli_test(case_inside_planet IN_DATA ARGS "run|inside-planet.yaml" RC 2 STDOUT EMPTY
+  STDERR "inside-planet.yaml:5: orbit: the tether's lower end would start 3.97512 m below the surface (the CM at 1 m above it, the lower end 4.97512 m below the CM)")
+tb_cli_test(case_two_documents IN_DATA ARGS "run|two-documents.yaml" RC 2 STDOUT EMPTY
+  STDERR "two-documents.yaml:14: yaml: a second YAML document: a case file holds one")
+tb_cli_test(case_directive IN_DATA ARGS "run|directive.yaml" RC 2 STDOUT EMPTY
+  STDERR "directive.yaml:1: yaml: directives ('%' lines) are not supported in case files")
+tb_cli_test(case_non_utf8 IN_DATA ARGS "run|non-utf8.yaml" RC 2 STDOUT EMPTY
+  STDERR "non-utf8.yaml:3: file: byte 0xe9 is not UTF-8 text")
+tb_cli_test(case_yaml11_number IN_DATA ARGS "run|yaml11-number.yaml" RC 2 STDOUT EMPTY
+  STDERR "yaml11-number.yaml:7: bodies[0].mass: '1e5': write it as 1.0e+5 (YAML 1.1 readers such as PyYAML read '1e5' as text)")
+# measure: max-deviation on column: state used to crash check and validate.
+foreach(cmd IN ITEMS check validate)
+  set(a "${cmd}|state-column.yaml")
+  if(cmd STREQUAL "validate")
+    set(a "${a}|bad-number.csv")
+  endif()
+  tb_cli_test(case_state_column_${cmd} IN_DATA ARGS "${a}" RC 2 STDOUT EMPTY
+    STDERR "state-column.yaml:18: checks[0].column: max-deviation reads one column of the record (e.g. line.theta), not the state")
+  string(REPLACE "state-column" "unknown-column" a "${a}")
+  tb_cli_test(case_unknown_column_${cmd} IN_DATA ARGS "${a}" RC 2 STDOUT EMPTY
+    STDERR "unknown-column.yaml:17: checks[0].column: 'tether.theta' is not a column of this case's record (line.theta, line.phi, cm.rx.., BODY.x.., SEGMENT.length, SEGMENT.tension)")
+endforeach()
+tb_cli_test(case_dev_zero ARGS "show|/dev/zero" RC 2 STDOUT EMPTY TIMEOUT 5 ${cli_small_memory}
+  STDERR "/dev/zero:1: file: larger than 1048576 bytes (a case file is a page of YAML)")
+tb_cli_test(case_directory SETUP "mkdir case.yaml" ARGS "run|case.yaml" RC 2 STDOUT EMPTY TIMEOUT 5
+  STDERR "case.yaml:1: file: cannot be read: Is a directory")
+tb_cli_test(check_file_pass IN_DATA ARGS "check|valid-dumbbell.yaml" RC 0 STDERR EMPTY
+  STDOUT_REGEX "\nunit-dumbbell +omega_libration +pass [^\n]*\nunit-dumbbell: passed \\([0-9.]+ CPU s\\)\n$")
+
+# ---- records for validate: refused (2, no table) or a failed check (1) ----
+tb_cli_test(validate_wrong_case ${full_1km} SETUP "${edit} -v op=set-meta -v name=case -v value=libration-in-tss full.csv > r.csv"
+  ARGS "validate|libration-in-1km|r.csv" RC 2 STDOUT EMPTY
+  STDERR "r.csv:2: case: the file is for case 'libration-in-tss', not 'libration-in-1km'")
+tb_cli_test(validate_no_case ${full_1km} SETUP "${edit} -v op=drop-meta -v name=case full.csv > r.csv"
+  ARGS "validate|libration-in-1km|r.csv" RC 2 STDOUT EMPTY
+  STDERR "r.csv:1: case: the metadata line '# case: libration-in-1km' is missing (docs/output-format.md)")
+tb_cli_test(validate_short PRE "run|libration-in-1km|--t-end|2000|-o|short.csv" ARGS "validate|libration-in-1km|short.csv"
+  RC 2 STDOUT EMPTY
+  STDERR "short.csv:113: t: the record ends at 2000 s$<SEMICOLON> the case runs to 54311.7713 s (10 orbits of 5431.177129 s): its last sample must be at or after t_end - dt_out = 54291.7713 s")
+tb_cli_test(validate_short_json PRE "run|libration-in-1km|--t-end|2000|-o|short.csv"
+  ARGS "validate|libration-in-1km|short.csv|--json" RC 2 STDOUT EMPTY
+  STDERR_REGEX "^short\\.csv:113: t: the record ends at 2000 s")
+tb_cli_test(validate_late_start ${full_1km} SETUP "${edit} -v op=shift-t -v value=5 full.csv > r.csv"
+  ARGS "validate|libration-in-1km|r.csv" RC 2 STDOUT EMPTY
+  STDERR "r.csv:13: t: the record starts at 5 s$<SEMICOLON> the case starts at t = 0")
+tb_cli_test(validate_non_uniform ${full_1km} SETUP "${edit} -v op=shift-row-t -v row=100 -v value=3 full.csv > r.csv"
+  ARGS "validate|libration-in-1km|r.csv" RC 2 STDOUT EMPTY
+  STDERR "r.csv:112: t: not uniformly sampled near t = 1983 s (the spectral checks need a fixed interval)")
+tb_cli_test(validate_dev_zero ARGS "validate|libration-in-1km|/dev/zero" RC 2 STDOUT EMPTY TIMEOUT 5 ${cli_small_memory}
+  STDERR "/dev/zero:1: line: contains a NUL byte")
+tb_cli_test(validate_directory SETUP "mkdir r.csv" ARGS "validate|libration-in-1km|r.csv" RC 2 STDOUT EMPTY TIMEOUT 5
+  STDERR "r.csv:1: read error: Is a directory")
+tb_cli_test(validate_million_columns SETUP "${edit} -v op=wide -v name=libration-in-1km -v value=1000000 /dev/null > r.csv"
+  ARGS "validate|libration-in-1km|r.csv" RC 2 STDOUT EMPTY TIMEOUT 10 ${cli_small_memory}
+  STDERR "r.csv:3: header: 1000001 columns, more than the limit of 100000")
+# A column name with an escape sequence (ESC c resets a terminal): shown
+# escaped, never the raw byte. (No '[' here: CMake does not split a list
+# inside unbalanced square brackets.)
+tb_cli_test(validate_escape_in_column ${full_1km}
+  SETUP "${edit} -v op=rename-column -v name=cm.vx -v 'value=cm\\033cx' full.csv | ${edit} -v op=set-field -v 'name=cm\\033cx' -v row=4 -v value=abc > r.csv"
+  ARGS "validate|libration-in-1km|r.csv" RC 2 STDOUT EMPTY
+  STDERR "r.csv:16: cm\\x1bcx: not a number: 'abc'")
+tb_cli_test(validate_escape_in_case ${full_1km}
+  SETUP "${edit} -v op=set-meta -v name=case -v 'value=x\\033c\\007y' full.csv > r.csv"
+  ARGS "validate|libration-in-1km|r.csv" RC 2 STDOUT EMPTY
+  STDERR "r.csv:2: case: the file is for case 'x\\x1bc\\x07y', not 'libration-in-1km'")
+# Metadata that contradicts the case: the physics of another situation, a
+# failed check (1) naming the key, not bad input.
+tb_cli_test(validate_metadata_mass ${full_1km}
+  SETUP "${edit} -v op=set-meta -v name=body.subsatellite.mass -v value=501 full.csv > r.csv"
+  ARGS "validate|libration-in-1km|r.csv" RC 1 STDERR EMPTY
+  STDOUT_REGEX "\n +metadata +FAIL +501 +500 [^\n]*\n(.*\n)?  metadata failed: 0.002 against a tolerance of 1e-12\n    tolerance: the file's metadata must describe the case's physical situation \\(docs/output-format\\.md\\)\n    likely cause: line 11: body\\.subsatellite\\.mass is 501 in the file, 500 in the case\nlibration-in-1km on r\\.csv: FAILED\n$")
+tb_cli_test(validate_metadata_j2 PRE "run|planar-equatorial-j2j4|-o|full.csv"
+  SETUP "${edit} -v op=set-meta -v name=J2 -v value=0.0010826 full.csv > r.csv"
+  ARGS "validate|planar-equatorial-j2j4|r.csv|--json" RC 1 STDERR EMPTY
+  JSON_EQ "passed=OFF|checks.0.passed=ON|checks.1.name=metadata|checks.1.passed=OFF|checks.1.hint=line 6: J2 is 0.0010826 in the file, 0.00108262668 in the case")
+# CM velocity zero with every body 1 km out of plane: the orbital frame is
+# undefined, so no plane can be measured; it must not pass.
+tb_cli_test(validate_cm_velocity_zero PRE "run|planar-equatorial-j2j4|-o|full.csv"
+  SETUP "${edit} -v op=set-column -v 'name=^cm[.]v' -v value=0 full.csv | ${edit} -v op=set-column -v 'name=[.]z$' -v value=1000 > r.csv"
+  ARGS "validate|planar-equatorial-j2j4|r.csv" RC 2 STDOUT EMPTY
+  STDERR "r.csv:16: cm.vx: the CM's velocity is zero or along its position: the orbital frame is undefined")
+# The same bodies out of plane with the true CM velocity: measured, failed.
+tb_cli_test(validate_out_of_plane PRE "run|planar-equatorial-j2j4|-o|full.csv"
+  SETUP "${edit} -v op=set-column -v 'name=[.]z$' -v value=1000 full.csv > r.csv"
+  ARGS "validate|planar-equatorial-j2j4|r.csv" RC 1 STDERR EMPTY
+  STDOUT_REGEX "\nplanar-equatorial-j2j4 +max_out_of_plane +FAIL [^\n]*\n  max_out_of_plane failed: [^\n]+\n    tolerance: [^\n]+\n    likely cause: [^\n]+\nplanar-equatorial-j2j4 on r\\.csv: FAILED\n$")
+
+# ---- show ----
+tb_cli_test(show ARGS "show|libration-in-1km" RC 0 STDERR EMPTY
+  STDOUT_REGEX "^case libration-in-1km \\(testcases/libration-in-1km\\.yaml\\)\n.*\n  mu 398600441800000 m\\^3/s\\^2\n.*\nrun\n  t_end 54311\\.771291472069 s \\(10 orbits of the Kepler period [^\n]*\n  output every 20 s: rows at k dt_out, k = 0 \\.\\. 2715\n")
+tb_cli_test(show_json ARGS "show|libration-in-1km|--json" RC 0 STDERR EMPTY
+  JSON_EQ "id=libration-in-1km|gravity.mu=398600441800000|gravity.Re=6378137|run.t_end=54311.771291472069|run.dt_out=20|run.orbits=10|bodies.1.mass=500|checks.0.name=omega_libration"
+  JSON_LENGTH "bodies=2|tether=1|checks=1")
+tb_cli_test(show_options_json ARGS "show|libration-in-1km|--t-end|2000|--json" RC 0 STDERR EMPTY
+  JSON_EQ "run.t_end=2000|run.dt_out=20")
+tb_cli_test(show_initial_state ARGS "show|libration-in-1km|--initial-state" RC 0 STDERR EMPTY
+  STDOUT_REGEX "\ninitial state of the suite's simulator [^\n]*\n  orbit rate of the relative equilibrium n = 0\\.00115687357[0-9]* rad/s\n  body +x \\[m\\] [^\n]*\n  0 +-4\\.97562118[0-9]* [^\n]*\n  1 +995\\.124236[0-9]* [^\n]*\n$")
+tb_cli_test(show_initial_state_json ARGS "show|libration-in-1km|--initial-state|--json" RC 0 STDERR EMPTY
+  JSON_LENGTH "initial_state=2|initial_state.0=6")
+
+# ---- progress: on a terminal only, and not with --quiet ----
+# planar-equatorial-j2j4 takes 1.5 CPU s; the line is redrawn every 0.2 s.
+if(TB_SCRIPT)
+  string(ASCII 27 esc)
+  tb_cli_test(progress_on_terminal PTY ARGS "run|planar-equatorial-j2j4|-o|p.csv" RC 0
+    STDOUT_REGEX "\r${esc}.Kplanar-equatorial-j2j4: +[0-9.]+%  t = [0-9.]+ of [0-9.]+ s, [0-9]+ steps, [0-9.]+ CPU s, ~[0-9]+ s left.*\r${esc}.Kplanar-equatorial-j2j4: wrote p\\.csv \\([0-9]+ steps"
+    FILE p.csv)
+  tb_cli_test(progress_quiet PTY ARGS "run|planar-equatorial-j2j4|--quiet|-o|p.csv" RC 0
+    STDOUT_REGEX "^planar-equatorial-j2j4: wrote p\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, bdf, rtol 1e-10\\)\r?\n$"
+    FILE p.csv)
+endif()

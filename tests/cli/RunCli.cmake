@@ -19,7 +19,23 @@
 #   FILE          a file the run must leave, relative to the working directory
 #   FILE_REGEX    regular expression FILE's contents must match
 #   NO_FILE       a file the run must not leave
-cmake_minimum_required(VERSION 3.25)
+#   SETUP         shell command (sh -c) run in the working directory after PRE
+#                 and before the run; DATA is the test data directory
+#                 (tests/cli/data) in its environment. No ';' (CMake's list
+#                 separator): chain with && or newlines.
+#   UNCHANGED     a file the run must leave byte-identical (SHA-256 taken
+#                 after SETUP; a symbolic link: its target)
+#   POST_CHECK    shell command (sh -c) that must exit 0 after the run
+#                 (e.g. 'test -c /dev/null', 'test -p fifo')
+#   TIMEOUT       seconds the run may take (a prompt failure); default none
+#   STDOUT_FILE   stdout goes to this file (e.g. /dev/full), not checked
+#   WRAP          command prefix, "|"-separated (e.g. prlimit|--as=N|--)
+#   PTY, SCRIPT   run under script(1) (SCRIPT: its path) on a pseudo-terminal:
+#                 stdout is what the terminal showed, stderr included
+#   UNPRIVILEGED  run as nobody (setpriv) when running as root, so that file
+#                 permissions apply; skipped ("SKIPPED:") where that cannot be
+#                 done (no setpriv, or nobody cannot run the executable)
+#   DATA          the test data directory
 
 function(fail what)
   message(FATAL_ERROR "tetherbench ${ARGS_TEXT}: ${what}")
@@ -62,9 +78,67 @@ if(PRE)
   endif()
 endif()
 
+if(SETUP)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env "DATA=${DATA}" sh -c "${SETUP}" WORKING_DIRECTORY "${dir}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "SETUP '${SETUP}' exited ${rc}:\n${o}${e}")
+  endif()
+endif()
+if(UNCHANGED)
+  if(NOT EXISTS "${dir}/${UNCHANGED}")
+    message(FATAL_ERROR "UNCHANGED: ${UNCHANGED} does not exist before the run")
+  endif()
+  file(SHA256 "${dir}/${UNCHANGED}" unchanged_before)
+endif()
+
 split(args "${ARGS}")
-execute_process(COMMAND "${EXE}" ${args} WORKING_DIRECTORY "${dir}" RESULT_VARIABLE rc
-                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(command "${EXE}" ${args})
+if(WRAP)
+  split(wrap "${WRAP}")
+  set(command ${wrap} ${command})
+endif()
+if(UNPRIVILEGED)
+  execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(uid STREQUAL "0")
+    find_program(setpriv setpriv)
+    set(as_nobody "${setpriv}" --reuid=65534 --regid=65534 --clear-groups --)
+    if(setpriv)
+      execute_process(COMMAND ${as_nobody} "${EXE}" --version WORKING_DIRECTORY "${dir}" RESULT_VARIABLE urc
+                      OUTPUT_QUIET ERROR_QUIET)
+    endif()
+    if(NOT setpriv OR NOT urc EQUAL 0)
+      message("SKIPPED: running as root, and nobody (via setpriv) cannot run ${EXE} here")
+      return()
+    endif()
+    set(command ${as_nobody} ${command})
+  endif()
+endif()
+if(PTY)
+  # script(1) takes one shell command line: quote each argument.
+  set(line "")
+  foreach(a IN LISTS command)
+    string(APPEND line " '${a}'")
+  endforeach()
+  set(command "${SCRIPT}" -qfec "${line}" /dev/null)
+endif()
+set(extra)
+if(TIMEOUT)
+  list(APPEND extra TIMEOUT ${TIMEOUT})
+endif()
+if(STDOUT_FILE)
+  list(APPEND extra OUTPUT_FILE "${STDOUT_FILE}")
+else()
+  list(APPEND extra OUTPUT_VARIABLE out)
+endif()
+execute_process(COMMAND ${command} WORKING_DIRECTORY "${dir}" RESULT_VARIABLE rc ERROR_VARIABLE err ${extra})
+if(PTY AND NOT "${rc}" STREQUAL "${RC}" AND out MATCHES "pseudo-terminal")
+  message("SKIPPED: script(1) cannot open a pseudo-terminal here: ${out}")
+  return()
+endif()
+if(TIMEOUT AND rc MATCHES "timeout")
+  fail("did not finish within ${TIMEOUT} s (a prompt failure was expected)")
+endif()
 
 if(NOT "${rc}" STREQUAL "${RC}")
   fail("exit status ${rc}, expected ${RC}\n--- stderr:\n${err}--- stdout:\n${out}")
@@ -140,6 +214,22 @@ if(FILE)
 endif()
 if(NO_FILE AND EXISTS "${dir}/${NO_FILE}")
   fail("${NO_FILE} must not exist")
+endif()
+if(UNCHANGED)
+  if(NOT EXISTS "${dir}/${UNCHANGED}")
+    fail("${UNCHANGED} was removed")
+  endif()
+  file(SHA256 "${dir}/${UNCHANGED}" unchanged_after)
+  if(NOT unchanged_after STREQUAL unchanged_before)
+    fail("${UNCHANGED} was changed")
+  endif()
+endif()
+if(POST_CHECK)
+  execute_process(COMMAND sh -c "${POST_CHECK}" WORKING_DIRECTORY "${dir}" RESULT_VARIABLE prc
+                  OUTPUT_VARIABLE o ERROR_VARIABLE e)
+  if(NOT prc EQUAL 0)
+    fail("POST_CHECK '${POST_CHECK}' exited ${prc}:\n${o}${e}")
+  endif()
 endif()
 if(NOT CWD)
   # nothing but the expected files: no temporary left behind

@@ -6,12 +6,7 @@
 #include <criterion/logging.h>
 #include <math.h>
 
-/* value <= bound; NaN never passes. The name says what is bounded. */
-#define assert_le(what, value, bound)                                                   \
-  do {                                                                                  \
-    const double v_ = (value), b_ = (bound);                                            \
-    cr_assert(v_ <= b_, "%s = %.3e exceeds %.3e", (what), v_, b_);                     \
-  } while (0)
+#include "tb_test.h" /* assert_le, assert_ge, assert_rel */
 
 /* Relative error |a - e| / |e|. */
 static inline double rel_err(double a, double e) { return fabs(a - e) / fabs(e); }

@@ -5,9 +5,20 @@
 #include "compare_test.h"
 #include "tb_compare.h"
 
+#include <stdio.h>
 #include <string.h>
 
 static const double NGEO[5] = {8, 16, 32, 64, 128};
+
+/* tb_convergence_fit, whose message must be "" after success (a stale text
+ * is put there first). */
+static int fit(const double *N, const double *v, int count, double exact, tb_convergence *c)
+{
+  snprintf(c->message, sizeof c->message, "stale");
+  const int status = tb_convergence_fit(N, v, count, exact, c);
+  if (status == TB_COMPARE_OK) cr_assert_str_eq(c->message, "", "message after success");
+  return status;
+}
 
 /* v = 1 + 3 N^-2 + 0.5 N^-3: order 2 with a higher-order contamination */
 static void synthetic(double *v)
@@ -43,8 +54,8 @@ Test(convergence, exact_known)
   double v[5];
   synthetic(v);
   tb_convergence c;
-  char err[256] = "";
-  cr_assert_eq(tb_convergence_fit(NGEO, v, 5, 1.0, &c, err, sizeof err), TB_COMPARE_OK, "%s", err);
+  cr_assert_eq(tb_convergence_fit(NGEO, v, 5, 1.0, &c), TB_COMPARE_OK, "%s", c.message);
+  cr_assert_str_eq(c.message, "");
   double lx[5], ly[5], slope, se;
   for (int i = 0; i < 5; i++) {
     lx[i] = log(NGEO[i]);
@@ -77,8 +88,8 @@ Test(convergence, exact_unknown)
   double v[5];
   synthetic(v);
   tb_convergence c;
-  char err[256] = "";
-  cr_assert_eq(tb_convergence_fit(NGEO, v, 5, NAN, &c, err, sizeof err), TB_COMPARE_OK, "%s", err);
+  cr_assert_eq(tb_convergence_fit(NGEO, v, 5, NAN, &c), TB_COMPARE_OK, "%s", c.message);
+  cr_assert_str_eq(c.message, "");
   double lx[4], ly[4], slope, se;
   for (int i = 0; i < 4; i++) {
     lx[i] = log(NGEO[i]);
@@ -109,7 +120,7 @@ Test(convergence, pure_power_law_is_exact)
   const double exacts[2] = {2.0, NAN};
   for (int k = 0; k < 2; k++) {
     tb_convergence c;
-    cr_assert_eq(tb_convergence_fit(N, v, 4, exacts[k], &c, NULL, 0), TB_COMPARE_OK);
+    cr_assert_eq(fit(N, v, 4, exacts[k], &c), TB_COMPARE_OK);
     cr_log_info("pure N^-3 (%s): order - 3 = %.2e, stderr %.2e, extrapolated - 2 = %.2e", k ? "unknown" : "exact",
                 c.order - 3.0, c.order_stderr, c.extrapolated - 2.0);
     /* logs of values ~1e-6 computed from values ~2: ~1e-10 relative round-off in e */
@@ -128,12 +139,12 @@ Test(convergence, two_points_and_three_points)
   for (int i = 0; i < 3; i++) v[i] = 7.0 - 2.0 * pow(N[i], -1.5);
   tb_convergence c;
   /* exact known: two points are enough; no residual, so no standard error */
-  cr_assert_eq(tb_convergence_fit(N, v, 2, 7.0, &c, NULL, 0), TB_COMPARE_OK);
+  cr_assert_eq(fit(N, v, 2, 7.0, &c), TB_COMPARE_OK);
   cr_assert(fabs(c.order - 1.5) < 1e-10); /* exact power law: round-off only */
   cr_assert(isnan(c.order_stderr), "stderr %g, expected NAN", c.order_stderr);
   cr_assert(fabs(c.extrapolated - 7.0) < 1e-13); /* exact power law: round-off only */
   /* unknown: three points give two differences, again no residual */
-  cr_assert_eq(tb_convergence_fit(N, v, 3, NAN, &c, NULL, 0), TB_COMPARE_OK);
+  cr_assert_eq(fit(N, v, 3, NAN, &c), TB_COMPARE_OK);
   cr_assert(fabs(c.order - 1.5) < 1e-10); /* geometric N: exact */
   cr_assert(isnan(c.order_stderr));
   cr_assert(fabs(c.extrapolated - 7.0) < 1e-13);
@@ -146,7 +157,7 @@ Test(convergence, all_errors_zero)
   const double exacts[2] = {0.25, NAN};
   for (int k = 0; k < 2; k++) {
     tb_convergence c;
-    cr_assert_eq(tb_convergence_fit(N, v, 3, exacts[k], &c, NULL, 0), TB_COMPARE_OK);
+    cr_assert_eq(fit(N, v, 3, exacts[k], &c), TB_COMPARE_OK);
     cr_assert(isinf(c.order) && c.order > 0);
     cr_assert_eq(c.order_stderr, 0.0);
     cr_assert_eq(c.extrapolated, 0.25);
@@ -158,7 +169,7 @@ Test(convergence, not_converging)
 {
   const double N[4] = {4, 8, 16, 32}, v[4] = {1, 2, 4, 8}; /* grows like N */
   tb_convergence c;
-  cr_assert_eq(tb_convergence_fit(N, v, 4, 0.0, &c, NULL, 0), TB_COMPARE_OK);
+  cr_assert_eq(fit(N, v, 4, 0.0, &c), TB_COMPARE_OK);
   cr_assert(fabs(c.order + 1.0) < 1e-12, "order %g", c.order); /* e = N/4 exactly: slope +1 */
   cr_assert(isnan(c.extrapolated));
   cr_assert(isinf(c.extrap_error));
@@ -167,11 +178,11 @@ Test(convergence, not_converging)
 static void expect_einval(const double *N, const double *v, int count, double exact, const char *needle)
 {
   tb_convergence c;
-  char err[256] = "";
-  const int s = tb_convergence_fit(N, v, count, exact, &c, err, sizeof err);
-  cr_assert_eq(s, TB_COMPARE_EINVAL, "status %d (%s)", s, err);
-  cr_assert(strstr(err, needle), "message '%s' lacks '%s'", err, needle);
-  cr_assert_eq(tb_convergence_fit(N, v, count, exact, &c, NULL, 0), TB_COMPARE_EINVAL); /* NULL err allowed */
+  const int s = tb_convergence_fit(N, v, count, exact, &c);
+  cr_assert_eq(s, TB_COMPARE_EINVAL, "status %d (%s)", s, c.message);
+  cr_assert(strstr(c.message, needle), "message '%s' lacks '%s'", c.message, needle);
+  /* no result to misuse */
+  cr_assert(isnan(c.order) && isnan(c.order_stderr) && isnan(c.extrapolated) && isnan(c.extrap_error));
 }
 
 Test(convergence, bad_input)
@@ -188,10 +199,33 @@ Test(convergence, bad_input)
   const double vnan[3] = {1.1, NAN, 1.0};
   expect_einval(N, vnan, 3, 1.0, "value at N = 8 is not finite");
   expect_einval(N, v, 4, INFINITY, "exact value is infinite");
-  expect_einval(NULL, v, 4, 1.0, "NULL");
+  expect_einval(NULL, v, 4, 1.0, "convergence: NULL argument");
+  expect_einval(N, NULL, 4, 1.0, "convergence: NULL argument");
   /* one error exactly zero among non-zero ones: log 0 */
   const double vz[3] = {1.1, 1.0, 1.01};
   expect_einval(N, vz, 3, 1.0, "error is zero at N = 8 but not everywhere");
   const double vd[4] = {1.1, 1.0, 1.0, 1.01};
   expect_einval(N, vd, 4, NAN, "difference is zero at N = 8 but not everywhere");
+}
+
+Test(convergence, null_out)
+{
+  const double N[3] = {4, 8, 16}, v[3] = {1.1, 1.01, 1.001};
+  cr_assert_eq(tb_convergence_fit(N, v, 3, 1.0, NULL), TB_COMPARE_EINVAL);
+}
+
+Test(convergence, exact_messages)
+{
+  /* the whole text of some messages (bad_input checks parts of all) */
+  const double N[3] = {4, 8, 16}, v[3] = {1.1, 1.01, 1.001};
+  tb_convergence c;
+  cr_assert_eq(tb_convergence_fit(N, v, 2, NAN, &c), TB_COMPARE_EINVAL);
+  cr_assert_str_eq(c.message, "convergence: 2 points, need at least 3 when the exact value is unknown");
+  cr_assert_eq(tb_convergence_fit(N, v, 1, 1.0, &c), TB_COMPARE_EINVAL);
+  cr_assert_str_eq(c.message, "convergence: 1 points, need at least 2");
+  const double vz[3] = {1.1, 1.0, 1.01};
+  cr_assert_eq(tb_convergence_fit(N, vz, 3, 1.0, &c), TB_COMPARE_EINVAL);
+  cr_assert_str_eq(c.message, "convergence: error is zero at N = 8 but not everywhere: cannot fit an order");
+  cr_assert_eq(tb_convergence_fit(N, v, 3, 1.0, &c), TB_COMPARE_OK);
+  cr_assert_str_eq(c.message, "", "cleared by the next success");
 }

@@ -1,5 +1,5 @@
 /*
- * test_spectrum.c - tb_spectrum_peaks on synthetic records with known lines.
+ * test_spectrum.c - tb_spectrum_analyse on synthetic records with known lines.
  *
  * Every case logs the achieved errors (cr_log_info) so they can be quoted;
  * the asserted bounds are the suite's requirements unless said otherwise.
@@ -40,6 +40,18 @@ static double omega_for(double cycles, size_t n, double dt) { return 2.0 * M_PI 
 static const double DT = 0.37;    /* arbitrary, not a power of two */
 static const double T0 = 1234.5;  /* phases refer to t0: a non-zero t0 tests that */
 
+/* tb_spectrum_analyse with a fresh handle, whose message must be "" after
+ * success. */
+static int analyse(const double *x, size_t n, double dt, double t0, int max_peaks, tb_peak *peaks)
+{
+  tb_spectrum *s = tb_spectrum_create();
+  cr_assert_not_null(s);
+  const int found = tb_spectrum_analyse(s, x, n, dt, t0, max_peaks, peaks);
+  if (found >= 0) cr_assert_str_eq(tb_spectrum_error(s), "", "message after success");
+  tb_spectrum_free(s);
+  return found;
+}
+
 /* ---- one tone ---- */
 
 Test(spectrum, one_tone_15_cycles)
@@ -48,6 +60,8 @@ Test(spectrum, one_tone_15_cycles)
   const double phases[] = {-3.0, -1.2, 0.0, 0.4, 1.9, M_PI};
   const double cycles[] = {15.0, 15.37};
   double worst_f = 0.0, worst_a = 0.0, worst_p = 0.0;
+  tb_spectrum *s = tb_spectrum_create(); /* one handle for every record */
+  cr_assert_not_null(s);
   for (size_t a = 0; a < sizeof sizes / sizeof *sizes; a++)
     for (size_t b = 0; b < sizeof phases / sizeof *phases; b++)
       for (size_t c = 0; c < 2; c++) {
@@ -55,16 +69,17 @@ Test(spectrum, one_tone_15_cycles)
         const line l = {omega_for(cycles[c], n, DT), 1.7, phases[b]};
         double *x = make_signal(n, DT, &l, 1, 0.0, 0.0, NULL);
         tb_peak p[4];
-        char err[256];
         /* ask for 4: a clean tone must stop at 1 (the 1e-9 amplitude floor) */
-        const int found = tb_spectrum_peaks(x, n, DT, T0, 4, p, err, sizeof err);
-        cr_assert_eq(found, 1, "n=%zu phase=%g: found %d (%s)", n, l.phase, found, found < 0 ? err : "");
+        const int found = tb_spectrum_analyse(s, x, n, DT, T0, 4, p);
+        cr_assert_eq(found, 1, "n=%zu phase=%g: found %d (%s)", n, l.phase, found, tb_spectrum_error(s));
+        cr_assert_str_eq(tb_spectrum_error(s), "");
         worst_f = fmax(worst_f, rel_err(p[0].omega, l.omega));
         worst_a = fmax(worst_a, rel_err(p[0].amplitude, l.amplitude));
         worst_p = fmax(worst_p, phase_err(p[0].phase, l.phase));
         cr_assert(p[0].phase > -M_PI && p[0].phase <= M_PI, "phase %g outside (-pi, pi]", p[0].phase);
         free(x);
       }
+  tb_spectrum_free(s);
   cr_log_info("one tone, 15 cycles, n 1000-4000, 12 phases: max rel freq err %.2e, rel amp err %.2e, "
               "phase err %.2e rad",
               worst_f, worst_a, worst_p);
@@ -89,7 +104,7 @@ Test(spectrum, one_tone_few_cycles)
     const line l = {omega_for(cycles[c], n, DT), 1.0, 0.7};
     double *x = make_signal(n, DT, &l, 1, 0.5, 0.0, NULL);
     tb_peak p[2];
-    const int found = tb_spectrum_peaks(x, n, DT, T0, 2, p, NULL, 0);
+    const int found = analyse(x, n, DT, T0, 2, p);
     cr_assert_eq(found, 1, "%g cycles: found %d", cycles[c], found);
     const double ef = rel_err(p[0].omega, l.omega), ea = rel_err(p[0].amplitude, 1.0),
                  ep = phase_err(p[0].phase, l.phase);
@@ -110,7 +125,7 @@ Test(spectrum, one_tone_plus_offset)
     const line l = {omega_for(15.2, n, DT), 1.0, -0.8};
     double *x = make_signal(n, DT, &l, 1, offsets[k], 0.0, NULL);
     tb_peak p[3];
-    const int found = tb_spectrum_peaks(x, n, DT, T0, 3, p, NULL, 0);
+    const int found = analyse(x, n, DT, T0, 3, p);
     cr_assert_eq(found, 1, "offset %g: found %d", offsets[k], found);
     const double ef = rel_err(p[0].omega, l.omega), ea = rel_err(p[0].amplitude, 1.0),
                  ep = phase_err(p[0].phase, l.phase);
@@ -131,7 +146,7 @@ Test(spectrum, near_nyquist)
   const line l = {0.45 * 2.0 * M_PI / DT, 2.0, 1.0};
   double *x = make_signal(n, DT, &l, 1, 0.0, 0.0, NULL);
   tb_peak p[2];
-  cr_assert_eq(tb_spectrum_peaks(x, n, DT, T0, 2, p, NULL, 0), 1);
+  cr_assert_eq(analyse(x, n, DT, T0, 2, p), 1);
   const double ef = rel_err(p[0].omega, l.omega), ea = rel_err(p[0].amplitude, 2.0),
                ep = phase_err(p[0].phase, l.phase);
   cr_log_info("one tone at 0.45 fs: rel freq err %.2e, amp %.2e, phase %.2e", ef, ea, ep);
@@ -150,7 +165,7 @@ Test(spectrum, two_tones_weak_second)
   const line l[2] = {{w1, 1.0, 0.3}, {2.3 * w1, 1e-3, 1.1}};
   double *x = make_signal(n, DT, l, 2, 0.1, 0.0, NULL);
   tb_peak p[4];
-  const int found = tb_spectrum_peaks(x, n, DT, T0, 4, p, NULL, 0);
+  const int found = analyse(x, n, DT, T0, 4, p);
   cr_assert_eq(found, 2, "found %d lines", found);
   double ef[2], ea[2], ep[2];
   for (int k = 0; k < 2; k++) {
@@ -183,7 +198,7 @@ static void close_pair(double sep, double sigma, double *ef, double *ea, double 
   gsl_rng_set(rng, 12345);
   double *x = make_signal(n, DT, l, 2, 0.0, sigma, rng);
   tb_peak p[4];
-  const int found = tb_spectrum_peaks(x, n, DT, T0, 4, p, NULL, 0);
+  const int found = analyse(x, n, DT, T0, 4, p);
   cr_assert_eq(found, 2, "separation %g bins: found %d lines", sep, found);
   *ef = *ea = *ep = 0.0;
   for (int k = 0; k < 2; k++) {
@@ -233,7 +248,7 @@ Test(spectrum, closer_than_half_a_bin_is_one_line)
   const line l[2] = {{omega_for(15.0, n, DT), 1.0, 0.3}, {omega_for(15.45, n, DT), 0.6, 1.1}};
   double *x = make_signal(n, DT, l, 2, 0.0, 0.0, NULL);
   tb_peak p[4];
-  const int found = tb_spectrum_peaks(x, n, DT, T0, 4, p, NULL, 0);
+  const int found = analyse(x, n, DT, T0, 4, p);
   cr_assert_eq(found, 1, "0.45 bin: found %d lines", found);
   const double ef = rel_err(p[0].omega, l[0].omega);
   cr_log_info("two tones 0.45 bin apart: one line found, rel freq err vs the stronger %.2e", ef);
@@ -263,7 +278,7 @@ Test(spectrum, strongest_first_and_max_peaks)
                      {omega_for(110.0, n, DT), 0.5, 2.0}};
   double *x = make_signal(n, DT, l, 3, 0.0, 0.0, NULL);
   tb_peak p[3];
-  int found = tb_spectrum_peaks(x, n, DT, T0, 3, p, NULL, 0);
+  int found = analyse(x, n, DT, T0, 3, p);
   cr_assert_eq(found, 3);
   /* strongest first: 1.0 at 50 cycles, 0.5 at 110, 0.2 at 20 */
   const int order[3] = {1, 2, 0};
@@ -274,7 +289,7 @@ Test(spectrum, strongest_first_and_max_peaks)
   }
   /* max_peaks = 2 stops at two; the third (0.2, 30+ bins away) then leaks in
    * through the window sidelobes (~f^-5): measured 5e-10 */
-  found = tb_spectrum_peaks(x, n, DT, T0, 2, p, NULL, 0);
+  found = analyse(x, n, DT, T0, 2, p);
   cr_assert_eq(found, 2);
   const double e0 = rel_err(p[0].omega, l[1].omega), e1 = rel_err(p[1].omega, l[2].omega);
   cr_log_info("three tones, max_peaks 2: rel freq err %.2e, %.2e", e0, e1);
@@ -330,7 +345,7 @@ static noise_stats monte_carlo(size_t n, double cycles, double offset, double si
   for (int k = 0; k < trials; k++) {
     double *x = make_signal(n, DT, &l, 1, offset, sigma, rng);
     tb_peak p[3];
-    const int found = tb_spectrum_peaks(x, n, DT, T0, 3, p, NULL, 0);
+    const int found = analyse(x, n, DT, T0, 3, p);
     cr_assert_eq(found, 1, "trial %d: found %d lines in a one-tone record", k, found);
     const double df = (p[0].omega - l.omega) * DT, da = p[0].amplitude - l.amplitude;
     sum_f2 += df * df;
@@ -395,11 +410,11 @@ Test(spectrum, no_lines)
   cr_assert_not_null(x);
   tb_peak p[2];
   for (size_t i = 0; i < n; i++) x[i] = 2.5;
-  cr_assert_eq(tb_spectrum_peaks(x, n, DT, T0, 2, p, NULL, 0), 0, "constant record has no line");
+  cr_assert_eq(analyse(x, n, DT, T0, 2, p), 0, "constant record has no line");
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 7);
   for (size_t i = 0; i < n; i++) x[i] = gsl_ran_gaussian(rng, 1.0);
-  const int found = tb_spectrum_peaks(x, n, DT, T0, 2, p, NULL, 0);
+  const int found = analyse(x, n, DT, T0, 2, p);
   cr_assert_eq(found, 0, "white noise: found %d lines (false-alarm probability 1e-6)", found);
   gsl_rng_free(rng);
   free(x);
@@ -410,12 +425,20 @@ Test(spectrum, no_lines)
 static void expect_einval(const double *x, size_t n, double dt, double t0, int maxp, const char *needle)
 {
   tb_peak p[2];
-  char err[256] = "";
-  const int status = tb_spectrum_peaks(x, n, dt, t0, maxp, p, err, sizeof err);
+  tb_spectrum *s = tb_spectrum_create();
+  cr_assert_not_null(s);
+  const int status = tb_spectrum_analyse(s, x, n, dt, t0, maxp, p);
   cr_assert_eq(status, TB_COMPARE_EINVAL, "status %d, expected TB_COMPARE_EINVAL", status);
+  const char *err = tb_spectrum_error(s);
   cr_assert(strstr(err, needle) != NULL, "message '%s' lacks '%s'", err, needle);
-  /* NULL err is allowed */
-  cr_assert_eq(tb_spectrum_peaks(x, n, dt, t0, maxp, p, NULL, 0), TB_COMPARE_EINVAL);
+  /* the message stays until the next call, which clears it on success */
+  cr_assert_eq(tb_spectrum_analyse(s, x, n, dt, t0, maxp, p), TB_COMPARE_EINVAL);
+  cr_assert(strstr(tb_spectrum_error(s), needle) != NULL);
+  double ok[64];
+  for (int i = 0; i < 64; i++) ok[i] = sin(0.7 * i);
+  cr_assert_eq(tb_spectrum_analyse(s, ok, 64, 1.0, 0.0, 1, p), 1);
+  cr_assert_str_eq(tb_spectrum_error(s), "");
+  tb_spectrum_free(s);
 }
 
 Test(spectrum, bad_input)
@@ -428,7 +451,7 @@ Test(spectrum, bad_input)
   expect_einval(x, 64, NAN, 0.0, 1, "dt = nan");
   expect_einval(x, 64, 1.0, INFINITY, 1, "t0 = inf");
   expect_einval(x, 64, 1.0, 0.0, 0, "max_peaks = 0");
-  expect_einval(NULL, 64, 1.0, 0.0, 1, "NULL");
+  expect_einval(NULL, 64, 1.0, 0.0, 1, "spectrum: NULL argument");
   x[17] = NAN;
   expect_einval(x, 64, 1.0, 0.0, 1, "sample 17 is not finite");
   x[17] = INFINITY;
@@ -437,10 +460,26 @@ Test(spectrum, bad_input)
   /* 16 samples is the minimum accepted; the model is exact, so 1.8 cycles in
    * 16 samples still give the line to round-off (1e-10: the requirement) */
   tb_peak p[1];
-  cr_assert_eq(tb_spectrum_peaks(x, 16, 1.0, 0.0, 1, p, NULL, 0), 1);
+  cr_assert_eq(analyse(x, 16, 1.0, 0.0, 1, p), 1);
   cr_log_info("16 samples, 1.8 cycles: rel freq err %.2e, amp err %.2e, phase err %.2e", rel_err(p[0].omega, 0.7),
               rel_err(p[0].amplitude, 1.0), phase_err(p[0].phase, -M_PI / 2));
   assert_le("16 samples: frequency rel error", rel_err(p[0].omega, 0.7), 1e-10);
   assert_le("16 samples: amplitude rel error", rel_err(p[0].amplitude, 1.0), 1e-8); /* requirement */
   assert_le("16 samples: phase error", phase_err(p[0].phase, -M_PI / 2), 1e-8);    /* sin = cos(. - pi/2) */
+}
+
+Test(spectrum, null_arguments)
+{
+  tb_spectrum_free(NULL); /* must not crash */
+  cr_assert_not_null(tb_spectrum_error(NULL));
+  double x[64];
+  for (int i = 0; i < 64; i++) x[i] = sin(0.7 * i);
+  tb_peak p[1];
+  cr_assert_eq(tb_spectrum_analyse(NULL, x, 64, 1.0, 0.0, 1, p), TB_COMPARE_EINVAL);
+  tb_spectrum *s = tb_spectrum_create();
+  cr_assert_not_null(s);
+  cr_assert_str_eq(tb_spectrum_error(s), "", "a new handle has no message");
+  cr_assert_eq(tb_spectrum_analyse(s, x, 64, 1.0, 0.0, 1, NULL), TB_COMPARE_EINVAL);
+  cr_assert_str_eq(tb_spectrum_error(s), "spectrum: NULL argument");
+  tb_spectrum_free(s);
 }

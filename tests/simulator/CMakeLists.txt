@@ -1,9 +1,13 @@
-# Unit tests of the simulator: gravity (internal gravity.h), the analytic
-# Jacobian against differences, the builder and the relative equilibrium,
-# runs and their output.
-tb_unit_test(test_simulator test_gravity.c test_jacobian.c test_system.c test_run.c test_linear_modes.c)
-target_link_libraries(test_simulator PRIVATE tb_simulator tb_analytic tb_compare tb::gslall m)
-# gravity.h is internal to the simulator.
+# Unit tests of the simulator: the analytic Jacobian against differences, the
+# builder, its errors and the relative equilibrium, runs and their output
+# (read back with the comparator), the linearised model's modes against the
+# analytic library. (Gravity itself is tested with the physics library.)
+if(NOT TARGET tb_compare OR NOT TARGET tb_analytic)
+  message(WARNING "test_simulator is not built: it needs the compare and analytic components "
+                  "(e.g. -DTB_ONLY=\"physics;analytic;compare;simulator\")")
+  return()
+endif()
+tb_unit_test(test_simulator test_jacobian.c test_system.c test_run.c test_linear_modes.c)
+target_link_libraries(test_simulator PRIVATE tb_simulator tb_compare tb_analytic PkgConfig::tb_gsl m)
+# tb_simulator_internal.h (the state equations, for the Jacobian tests) is not installed.
 target_include_directories(test_simulator PRIVATE ${PROJECT_SOURCE_DIR}/simulator)
-# Show the measured errors (cr_log_info) in `ctest -V` output.
-set_tests_properties(test_simulator PROPERTIES ENVIRONMENT "CRITERION_VERBOSITY_LEVEL=1")

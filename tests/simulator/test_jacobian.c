@@ -11,7 +11,7 @@ static tb_system *three_body_system(double m0)
 {
   tb_system *sys = tb_system_create();
   cr_assert_not_null(sys);
-  const tb_gravity g = {T_MU, T_RE, T_J2, T_J3, T_J4};
+  const tb_gravity g = {T_MU, T_RE, T_J2, T_J3, T_J4, {0, 0, 0}};
   const tb_orbit o = {T_R300, 0.0, 51.6 * M_PI / 180};
   const tb_attitude at = {.theta = 0.3, .phi = -0.2, .theta_rate = 2e-4, .phi_rate = -1.5e-4};
   assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
@@ -240,7 +240,7 @@ Test(jacobian, two_bodies_point_mass_equatorial)
   tb_system *sys = tb_system_create();
   cr_assert_eq(tb_system_add_body(sys, "a", 1000.0), 0);
   cr_assert_eq(tb_system_add_body(sys, "b", 250.0), 1);
-  cr_assert_eq(tb_system_add_segment(sys, "t", 0, 2000.0, 3e5, 1e4), 0);
+  cr_assert_eq(tb_system_add_segment(sys, "tether", 0, 2000.0, 3e5, 1e4), 0);
   const int n = tb_system_state_size(sys);
   double y[18], J[18 * 18];
   const double e[3] = {1, 0, 0};

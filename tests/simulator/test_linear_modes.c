@@ -74,7 +74,7 @@ Test(linear_modes, elastic_dumbbell)
 Test(linear_modes, elastic_dumbbell_equatorial_j2)
 {
   tb_system *sys = tss_1km();
-  const tb_gravity g = {T_MU, T_RE, T_J2, 0.0, 0.0};
+  const tb_gravity g = {T_MU, T_RE, T_J2, 0.0, 0.0, {0, 0, 0}};
   assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
   double w[MAXM];
   const int count = tb_system_linear_modes(sys, MAXM, w);
@@ -253,7 +253,8 @@ Test(linear_modes, cell_centred_chain)
 
 /* The modes are those of the vertical at rest, whatever the start: a tilted,
  * spinning, stretched attitude gives the same spectrum bit for bit, and the
- * system is left prepared with its own attitude (its tilted stretch). */
+ * system is left prepared with its own attitude (its tilted stretch): the
+ * vertical at rest is solved into the function's own arrays. */
 Test(linear_modes, independent_of_the_initial_attitude)
 {
   tb_system *rest = tss_1km(), *tilted = tss_1km();
@@ -267,7 +268,7 @@ Test(linear_modes, independent_of_the_initial_attitude)
   cr_assert_eq(c1, 5, "count %d (%s)", c1, tb_system_error(tilted));
   for (int j = 0; j < 5; j++) cr_assert_eq(w0[j], w1[j], "mode %d: %.17g vs %.17g", j, w0[j], w1[j]);
   /* the same fixed point, so the same bits */
-  cr_assert_eq(tb_system_equilibrium_length(tilted, 0), l_tilted, "the tilted stretch is restored");
+  cr_assert_eq(tb_system_equilibrium_length(tilted, 0), l_tilted, "the tilted stretch is kept");
   cr_assert_neq(l_tilted, tb_system_equilibrium_length(rest, 0), "the tilt changes the stretch");
   tb_system_free(rest);
   tb_system_free(tilted);
@@ -316,8 +317,20 @@ Test(linear_modes, errors)
   /* too soft: K = k / (m_r n^2) = 2 < 3 (m_r = 5 kg, n^2 = 1.34e-6 s^-2), the
    * tidal stretching wins: prepare's error comes through */
   cr_assert_eq(tb_system_add_segment(sys, "s", 0, 100.0, 2.0 * 5.0 * 1.34e-6 * 100.0, 0.0), 0);
-  assert_error(sys, tb_system_linear_modes(sys, MAXM, w), TB_SIM_EEQUILIBRIUM,
-               "equilibrium: segment s would be compressed on the vertical");
+  assert_error_at(sys, tb_system_linear_modes(sys, MAXM, w), TB_SIM_EEQUILIBRIUM,
+                  "equilibrium: segment s would be compressed on the vertical", -1, 0);
+  /* Tilted 60 deg the along-line pull is a quarter of the vertical's
+   * (3 n^2 cos^2 theta): K = 2 / 0.25 = 8 > 3 holds the tilted start, but the
+   * vertical at rest, which the modes linearise, has no equilibrium. The
+   * system stays prepared with its own start. */
+  const tb_attitude tilt = {.theta = M_PI / 3};
+  assert_sim(sys, tb_system_set_attitude(sys, &tilt), TB_SIM_OK);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  const double n = tb_system_orbit_rate(sys), l = tb_system_equilibrium_length(sys, 0);
+  assert_error_at(sys, tb_system_linear_modes(sys, MAXM, w), TB_SIM_EEQUILIBRIUM,
+                  "linear modes: at rest: equilibrium: segment s would be compressed on the vertical", -1, 0);
+  cr_assert_eq(tb_system_orbit_rate(sys), n, "the system is left as it was");
+  cr_assert_eq(tb_system_equilibrium_length(sys, 0), l);
   tb_system_free(sys);
 
   sys = tss_1km();
@@ -333,11 +346,11 @@ Test(linear_modes, errors)
   assert_sim(sys, tb_system_set_orbit(sys, &inclined), TB_SIM_OK);
   /* spherical gravity: any inclination is the same problem */
   cr_assert_eq(tb_system_linear_modes(sys, MAXM, w), 5, "%s", tb_system_error(sys));
-  const tb_gravity j2 = {T_MU, T_RE, T_J2, 0.0, 0.0};
+  const tb_gravity j2 = {T_MU, T_RE, T_J2, 0.0, 0.0, {0, 0, 0}};
   assert_sim(sys, tb_system_set_gravity(sys, &j2), TB_SIM_OK);
   assert_error(sys, tb_system_linear_modes(sys, MAXM, w), TB_SIM_EEQUILIBRIUM,
                "linear modes: zonal gravity in an inclined orbit (0.5 rad): no relative equilibrium to linearise about");
-  const tb_gravity j3 = {T_MU, T_RE, 0.0, T_J3, 0.0};
+  const tb_gravity j3 = {T_MU, T_RE, 0.0, T_J3, 0.0, {0, 0, 0}};
   const tb_orbit equatorial = {T_R300, 0.0, 0.0};
   assert_sim(sys, tb_system_set_orbit(sys, &equatorial), TB_SIM_OK);
   assert_sim(sys, tb_system_set_gravity(sys, &j3), TB_SIM_OK);

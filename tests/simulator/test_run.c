@@ -1,16 +1,17 @@
 /*
- * test_run.c - tb_system_run: the uniform CSV it writes, determinism, atomic
- * output and its failures, option checks, the three integrators holding the
+ * test_run.c - tb_system_run: the uniform CSV it writes and its metadata,
+ * the output size, determinism, the atomic output and the paths it refuses,
+ * standard output, option checks, progress reports and stopping, the
+ * integrators' failures as messages, the three integrators holding the
  * relative equilibrium, and the planar invariance of an equatorial orbit in
  * even zonal gravity.
  */
 #include "sim_test.h"
 
-#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
-#include <unistd.h>
-
-#include "tb_compare.h"
+#include <sys/wait.h>
 
 /* 1 km dumbbell of the built-in cases: 1e5 kg and 500 kg, EA 2e4 N
  * (stretch 0.1 m, longitudinal period ~30 s), 300 km, 28.5 deg. */
@@ -26,113 +27,223 @@ static tb_system *dumbbell_1km(void)
   return sys;
 }
 
-static char *slurp(const char *path, size_t *len)
+/* Three bodies, two heavily damped segments, J2+J3+J4, inclined, tilted with
+ * rates: a run with every ingredient, and one that is stiff for the
+ * explicit integrators. */
+static tb_system *three_bodies(void)
 {
-  FILE *f = fopen(path, "rb");
-  cr_assert_not_null(f, "cannot open %s", path);
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *buf = malloc((size_t)n + 1);
-  cr_assert_eq(fread(buf, 1, (size_t)n, f), (size_t)n);
-  buf[n] = 0;
-  fclose(f);
-  *len = (size_t)n;
-  return buf;
+  tb_system *sys = tb_system_create();
+  const tb_gravity g = {T_MU, T_RE, T_J2, T_J3, T_J4, {0, 0, 0}};
+  const tb_orbit o = {T_R300, 0.0, 0.9};
+  const tb_attitude at = {.theta = 0.3, .phi = -0.2, .theta_rate = 2e-4, .phi_rate = -1.5e-4};
+  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "lower", 80.0), 0);
+  cr_assert_eq(tb_system_add_body(sys, "middle", 60.0), 1);
+  cr_assert_eq(tb_system_add_body(sys, "upper", 100.0), 2);
+  cr_assert_eq(tb_system_add_segment(sys, "seg1", 0, 400.0, 1e5, 2e5), 0);
+  cr_assert_eq(tb_system_add_segment(sys, "seg2", 1, 600.0, 2e5, 5e5), 1);
+  return sys;
 }
 
-/* Number of entries in dir other than . and .. */
-static int dir_entries(const char *dir, char *first, size_t n)
+static void write_file(const char *path, const char *text)
 {
-  DIR *d = opendir(dir);
-  cr_assert_not_null(d, "opendir(%s)", dir);
-  int count = 0;
-  struct dirent *e;
-  while ((e = readdir(d)))
-    if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
-      if (count == 0 && first) snprintf(first, n, "%s", e->d_name);
-      count++;
-    }
-  closedir(d);
-  return count;
+  FILE *f = fopen(path, "w");
+  cr_assert_not_null(f, "cannot create %s", path);
+  cr_assert_eq(fputs(text, f) >= 0, true);
+  cr_assert_eq(fclose(f), 0);
 }
+
+/* dir/name into out, which must hold it. */
+static void join_path(char *out, size_t n, const char *dir, const char *name)
+{
+  const int len = snprintf(out, n, "%s/%s", dir, name);
+  cr_assert(len > 0 && (size_t)len < n, "path too long");
+}
+
+static bool same_file(const char *a, const char *b)
+{
+  size_t la, lb;
+  char *ta = slurp(a, &la), *tb = slurp(b, &lb);
+  const bool same = la == lb && !memcmp(ta, tb, la);
+  free(ta);
+  free(tb);
+  return same;
+}
+
+/* ---- progress ---- */
 
 typedef struct {
   int calls;
-  double last_t, t_end;
-  int stop_after;
-  int ordered;
+  int inner;            /* calls at a time that is not an output time */
+  double last_t, t_end, last_cpu, dt_out;
+  long last_steps;
+  int stop_after;       /* stop at this call (0: never) */
+  bool ordered;         /* t strictly increasing, steps and CPU time not decreasing; steps strictly
+                           increasing up to a report from inside an interval (0.2 s of CPU apart) */
 } progress_log;
 
-static int progress(double t, double t_end, void *user)
+static int progress(const tb_progress *p, void *user)
 {
-  progress_log *p = user;
-  p->calls++;
-  if (t <= p->last_t) p->ordered = 0;
-  p->last_t = t;
-  p->t_end = t_end;
-  return p->stop_after && p->calls >= p->stop_after;
+  progress_log *log = user;
+  log->calls++;
+  const double k = p->t / log->dt_out;
+  const bool inner = k != floor(k);
+  if (!(p->t > log->last_t) || !(p->steps >= log->last_steps) || !(p->cpu_seconds >= log->last_cpu) ||
+      (inner && !(p->steps > log->last_steps)))
+    log->ordered = false;
+  if (inner) log->inner++;
+  log->last_t = p->t;
+  log->last_steps = p->steps;
+  log->last_cpu = p->cpu_seconds;
+  log->t_end = p->t_end;
+  return log->stop_after && log->calls >= log->stop_after;
 }
+
+static progress_log new_log(double dt_out, int stop_after)
+{
+  return (progress_log){.last_t = -1, .last_steps = -1, .dt_out = dt_out, .stop_after = stop_after, .ordered = true};
+}
+
+/* ---- the CSV ---- */
 
 Test(run, writes_uniform_csv)
 {
   scratch_dir s;
   scratch_make(&s);
-  char path[600];
+  char path[PATH_MAX];
   scratch_path(&s, "out.csv", path, sizeof path);
   tb_system *sys = dumbbell_1km();
-  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 600.0, 10.0};
-  progress_log p = {0, -1, 0, 0, 1};
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 600.0, 10.0, 0};
+  progress_log p = new_log(10.0, 0);
   tb_run_stats st;
   assert_sim(sys, tb_system_run(sys, &o, path, progress, &p, &st), TB_SIM_OK);
-  /* one progress call per output row after the first, in order, ending at t_end */
+  cr_assert_str_eq(tb_system_error(sys), "", "no message after success");
+  /* one progress call per output row after the first, in order, ending at
+   * t_end (the run takes 10 steps: none within an interval) */
   cr_assert_eq(p.calls, 60);
+  cr_assert_eq(p.inner, 0);
   cr_assert(p.ordered);
   cr_assert_eq(p.last_t, 600.0);
   cr_assert_eq(p.t_end, 600.0);
   cr_assert_gt(st.steps, 0);
+  cr_assert_eq(p.last_steps, st.steps, "the last report has every step");
   cr_assert_geq(st.rhs_evals, st.steps);
   cr_assert_gt(st.jac_evals, 0, "BDF uses the analytic Jacobian");
   cr_assert_geq(st.cpu_seconds, 0.0);
 
   size_t len;
   char *text = slurp(path, &len);
-  const char *first = "# tetherbench-csv: 1\n";
-  cr_assert(!strncmp(text, first, strlen(first)), "first line: '%.40s'", text);
+  const char *first = "# tetherbench-csv: 1\n# case: unit-dumbbell\n# generator: tetherbench " TB_VERSION_STRING "\n";
+  cr_assert(!strncmp(text, first, strlen(first)), "first lines: '%.80s'", text);
   /* 61 data rows (t = 0, 10, ..., 600) after the metadata and header lines */
   int lines = 0, meta = 0;
   for (const char *c = text; *c; c++)
     if (*c == '\n') lines++;
   for (const char *c = text; c && *c == '#'; c = strchr(c, '\n') ? strchr(c, '\n') + 1 : NULL) meta++;
+  /* tetherbench-csv, case, generator, mu, Re, J2, J3, J4, orbit_rate, 2 masses */
+  cr_assert_eq(meta, 11, "%d metadata lines", meta);
   cr_assert_eq(lines, meta + 1 + 61, "%d lines, %d metadata lines", lines, meta);
   free(text);
 
-  char err[512];
-  tb_table *t = tb_table_read(path, err, sizeof err);
-  cr_assert_not_null(t, "%s", err);
+  tb_table *t = load_table(path);
   cr_assert_eq(tb_table_rows(t), 61);
   /* t, cm r/v (6), 6 per body, tension+length per segment, line angles */
   cr_assert_eq(tb_table_columns(t), 1 + 6 + 12 + 2 + 2);
   const char *names[] = {"t", "cm.rx", "cm.vz", "orbiter.x", "orbiter.vz", "sub.z", "tether.tension", "tether.length",
                          "line.theta", "line.phi"};
-  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
-    cr_assert_not_null(tb_table_column(t, names[i]), "column %s", names[i]);
-  const double *tt = tb_table_column(t, "t");
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) column(t, names[i]);
+  const double *tt = column(t, "t");
   for (int k = 0; k <= 60; k++) cr_assert_eq(tt[k], 10.0 * k, "t[%d] = %.17g", k, tt[k]);
   cr_assert_str_eq(tb_table_meta(t, "case"), "unit-dumbbell");
-  /* the orbit rate is written with 17 digits: it reads back exactly */
+  cr_assert_str_eq(tb_table_meta(t, "generator"), "tetherbench " TB_VERSION_STRING);
+  /* numbers are written with 17 digits: they read back exactly */
   cr_assert_eq(strtod(tb_table_meta(t, "orbit_rate"), NULL), tb_system_orbit_rate(sys));
   cr_assert_eq(strtod(tb_table_meta(t, "body.sub.mass"), NULL), 500.0);
+  cr_assert_eq(strtod(tb_table_meta(t, "body.orbiter.mass"), NULL), 1e5);
   cr_assert_eq(strtod(tb_table_meta(t, "mu"), NULL), T_MU);
+  cr_assert_eq(strtod(tb_table_meta(t, "Re"), NULL), T_RE);
+  cr_assert_eq(strtod(tb_table_meta(t, "J2"), NULL), 0.0, "the default gravity is a point mass");
+  cr_assert_eq(strtod(tb_table_meta(t, "J3"), NULL), 0.0);
+  cr_assert_eq(strtod(tb_table_meta(t, "J4"), NULL), 0.0);
   /* first row: the equilibrium itself; tension EA (l - l0)/l0 with the
    * length recomputed from the offsets (ulp of 1 km = 1.1e-13 m over the
    * 0.1 m stretch: 1e-12) */
   const double l = tb_system_equilibrium_length(sys, 0);
-  assert_rel(tb_table_column(t, "tether.length")[0], l, 4 * DBL_EPSILON);
-  assert_rel(tb_table_column(t, "tether.tension")[0], 2e4 * (l - 1000.0) / 1000.0, 1e-11);
+  assert_rel(column(t, "tether.length")[0], l, 4 * DBL_EPSILON);
+  assert_rel(column(t, "tether.tension")[0], 2e4 * (l - 1000.0) / 1000.0, 1e-11);
   /* on the vertical: theta, phi zero to rounding of 1 km-sized offsets */
-  cr_assert(fabs(tb_table_column(t, "line.theta")[0]) <= 1e-15, "theta(0) = %g", tb_table_column(t, "line.theta")[0]);
+  cr_assert(fabs(column(t, "line.theta")[0]) <= 1e-15, "theta(0) = %g", column(t, "line.theta")[0]);
   tb_table_free(t);
+  tb_system_free(sys);
+  unlink(path);
+  rmdir(s.dir);
+}
+
+Test(run, zonal_metadata)
+{
+  /* J2, J3, J4 as set, 17 digits; the case id as set */
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "out.csv", path, sizeof path);
+  tb_system *sys = three_bodies();
+  assert_sim(sys, tb_system_set_id(sys, "zonal.case_2-b"), TB_SIM_OK);
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-8, 20.0, 10.0, 0};
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
+  tb_table *t = load_table(path);
+  cr_assert_str_eq(tb_table_meta(t, "case"), "zonal.case_2-b");
+  cr_assert_eq(strtod(tb_table_meta(t, "J2"), NULL), T_J2);
+  cr_assert_eq(strtod(tb_table_meta(t, "J3"), NULL), T_J3);
+  cr_assert_eq(strtod(tb_table_meta(t, "J4"), NULL), T_J4);
+  cr_assert_eq(strtod(tb_table_meta(t, "body.middle.mass"), NULL), 60.0);
+  cr_assert_eq(strtod(tb_table_meta(t, "orbit_rate"), NULL), tb_system_orbit_rate(sys));
+  tb_table_free(t);
+  tb_system_free(sys);
+  unlink(path);
+  rmdir(s.dir);
+}
+
+Test(run, output_size)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "out.csv", path, sizeof path);
+  tb_system *sys = three_bodies();
+  /* rows at k dt_out up to t_end: 0, 7, ..., 98 (t_end / dt_out = 14.28) */
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-8, 100.0, 7.0, 0};
+  long rows = 0;
+  double bytes = 0;
+  assert_sim(sys, tb_system_output_size(sys, &o, &rows, &bytes), TB_SIM_OK);
+  cr_assert_eq(rows, 15);
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
+  tb_table *t = load_table(path);
+  cr_assert_eq((long)tb_table_rows(t), rows);
+  cr_assert_eq(column(t, "t")[14], 98.0);
+  tb_table_free(t);
+  size_t len;
+  free(slurp(path, &len));
+  /* the estimate is an upper bound (25 bytes a value: the longest %.17g
+   * number and its separator), within 25% of the file for this system (no
+   * column of zeros: most values take 19 to 23 characters) */
+  cr_log_info("output size: %zu bytes, estimate %.0f", len, bytes);
+  assert_le("file size", (double)len, bytes);
+  assert_ge("file size / estimate", (double)len / bytes, 0.75);
+  /* t_end a multiple of dt_out that rounding puts just below: 0.3 / 0.1 =
+   * 2.9999999999999996, still 4 rows (0, 0.1, 0.2, 0.3) */
+  const tb_run_options tenth = {TB_INTEGRATOR_BDF, 1e-8, 0.3, 0.1, 0};
+  assert_sim(sys, tb_system_output_size(sys, &tenth, &rows, NULL), TB_SIM_OK);
+  cr_assert_eq(rows, 4);
+  assert_sim(sys, tb_system_run(sys, &tenth, path, NULL, NULL, NULL), TB_SIM_OK);
+  t = load_table(path);
+  cr_assert_eq(tb_table_rows(t), 4);
+  tb_table_free(t);
+  /* and its option checks are the run's */
+  const tb_run_options bad = {TB_INTEGRATOR_BDF, 1e-8, 10.0, 20.0, 0};
+  assert_error(sys, tb_system_output_size(sys, &bad, &rows, &bytes), TB_SIM_EINVAL,
+               "dt_out must be positive and at most t_end");
   tb_system_free(sys);
   unlink(path);
   rmdir(s.dir);
@@ -142,67 +253,235 @@ Test(run, deterministic_bytes)
 {
   scratch_dir s;
   scratch_make(&s);
-  char a[600], b[600];
+  char a[PATH_MAX], b[PATH_MAX];
   scratch_path(&s, "a.csv", a, sizeof a);
   scratch_path(&s, "b.csv", b, sizeof b);
-  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 600.0, 10.0};
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 600.0, 10.0, 0};
   tb_system *s1 = dumbbell_1km();
   assert_sim(s1, tb_system_run(s1, &o, a, NULL, NULL, NULL), TB_SIM_OK);
   /* the same system run again, and a freshly built one */
   assert_sim(s1, tb_system_run(s1, &o, b, NULL, NULL, NULL), TB_SIM_OK);
-  size_t la, lb;
-  char *ta = slurp(a, &la), *tb = slurp(b, &lb);
-  cr_assert_eq(la, lb);
-  cr_assert(!memcmp(ta, tb, la), "second run of the same system differs");
-  free(tb);
+  cr_assert(same_file(a, b), "second run of the same system differs");
   tb_system *s2 = dumbbell_1km();
   assert_sim(s2, tb_system_run(s2, &o, b, NULL, NULL, NULL), TB_SIM_OK);
-  tb = slurp(b, &lb);
-  cr_assert_eq(la, lb);
-  cr_assert(!memcmp(ta, tb, la), "a second system differs");
-  free(ta), free(tb);
+  cr_assert(same_file(a, b), "a second system differs");
   tb_system_free(s1);
   tb_system_free(s2);
   cr_assert_eq(dir_entries(s.dir, NULL, 0), 2, "only a.csv and b.csv");
   unlink(a), unlink(b), rmdir(s.dir);
 }
 
+/* tb_system_linear_modes leaves the system as it was: a tilted, prepared
+ * system's run after its modes is the run of a fresh system, bit for bit. */
+Test(run, linear_modes_leave_the_run_unchanged)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char a[PATH_MAX], b[PATH_MAX];
+  scratch_path(&s, "fresh.csv", a, sizeof a);
+  scratch_path(&s, "after-modes.csv", b, sizeof b);
+  const tb_attitude at = {0.2, -0.1, 1e-4, 2e-4, 0.05};
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 300.0, 5.0, 0};
+  tb_system *fresh = dumbbell_1km(), *used = dumbbell_1km();
+  const tb_orbit equatorial = {T_R300, 0, 0};
+  assert_sim(fresh, tb_system_set_orbit(fresh, &equatorial), TB_SIM_OK);
+  assert_sim(used, tb_system_set_orbit(used, &equatorial), TB_SIM_OK);
+  assert_sim(fresh, tb_system_set_attitude(fresh, &at), TB_SIM_OK);
+  assert_sim(used, tb_system_set_attitude(used, &at), TB_SIM_OK);
+  assert_sim(used, tb_system_prepare(used), TB_SIM_OK);
+  const double l = tb_system_equilibrium_length(used, 0), n = tb_system_orbit_rate(used);
+  double w[16];
+  const int count = tb_system_linear_modes(used, 16, w);
+  cr_assert_eq(count, 5, "count %d (%s)", count, tb_system_error(used));
+  /* still prepared with its own (tilted) stretch and rate, bit for bit */
+  cr_assert_eq(tb_system_equilibrium_length(used, 0), l);
+  cr_assert_eq(tb_system_orbit_rate(used), n);
+  assert_sim(fresh, tb_system_run(fresh, &o, a, NULL, NULL, NULL), TB_SIM_OK);
+  assert_sim(used, tb_system_run(used, &o, b, NULL, NULL, NULL), TB_SIM_OK);
+  cr_assert(same_file(a, b), "the run after tb_system_linear_modes differs from a fresh system's");
+  tb_system_free(fresh);
+  tb_system_free(used);
+  unlink(a), unlink(b), rmdir(s.dir);
+}
+
+/* ---- the output file ---- */
+
 Test(run, missing_directory_fails_with_eio)
 {
   scratch_dir s;
   scratch_make(&s);
-  char path[700];
-  snprintf(path, sizeof path, "%s/no-such-dir/out.csv", s.dir);
+  char dir[PATH_MAX], path[PATH_MAX];
+  scratch_path(&s, "no-such-dir", dir, sizeof dir);
+  scratch_path(&s, "no-such-dir/out.csv", path, sizeof path);
   tb_system *sys = dumbbell_1km();
-  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 600.0, 10.0};
-  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_EIO);
-  char expected[800];
-  snprintf(expected, sizeof expected, "%s: cannot create the output file", path);
-  cr_assert_str_eq(tb_system_error(sys), expected);
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 600.0, 10.0, 0};
+  char expected[3 * PATH_MAX];
+  snprintf(expected, sizeof expected, "%s: cannot create the output file in %s: No such file or directory", path, dir);
+  assert_error_at(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_EIO, expected, -1, -1);
   cr_assert_eq(dir_entries(s.dir, NULL, 0), 0, "nothing may be left behind");
+  /* a file where a directory should be */
+  char file[PATH_MAX], below[PATH_MAX];
+  scratch_path(&s, "plain", file, sizeof file);
+  scratch_path(&s, "plain/out.csv", below, sizeof below);
+  write_file(file, "x\n");
+  snprintf(expected, sizeof expected, "%s: cannot check the output path: Not a directory", below);
+  assert_error(sys, tb_system_run(sys, &o, below, NULL, NULL, NULL), TB_SIM_EIO, expected);
   tb_system_free(sys);
+  unlink(file);
   rmdir(s.dir);
 }
 
-Test(run, unrenamable_target_fails_with_eio_and_no_temporary)
+/* An existing path that is not a regular file is refused before running and
+ * left as it was: a directory, /dev/null (as root, rename() replaced it by a
+ * regular file), a FIFO (opening it would block), a symbolic link (to a
+ * regular file, or dangling). */
+Test(run, refuses_targets_that_are_not_regular_files)
 {
-  /* The output path is an existing directory: the temporary file is
-   * written, the rename fails, and the temporary must be removed. */
   scratch_dir s;
   scratch_make(&s);
-  char path[600];
-  scratch_path(&s, "target", path, sizeof path);
-  cr_assert_eq(mkdir(path, 0700), 0);
+  char dir[PATH_MAX], fifo[PATH_MAX], target[PATH_MAX], link_[PATH_MAX], dangling[PATH_MAX];
+  scratch_path(&s, "dir", dir, sizeof dir);
+  scratch_path(&s, "fifo", fifo, sizeof fifo);
+  scratch_path(&s, "target.csv", target, sizeof target);
+  scratch_path(&s, "link.csv", link_, sizeof link_);
+  scratch_path(&s, "dangling.csv", dangling, sizeof dangling);
+  cr_assert_eq(mkdir(dir, 0700), 0);
+  cr_assert_eq(mkfifo(fifo, 0600), 0);
+  write_file(target, "old contents\n");
+  cr_assert_eq(symlink(target, link_), 0);
+  cr_assert_eq(symlink("nowhere.csv", dangling), 0);
+  struct {
+    const char *path, *kind;
+    mode_t type;
+  } cases[] = {
+    {dir, "a directory", S_IFDIR},
+    {"/dev/null", "a character device", S_IFCHR},
+    {fifo, "a FIFO", S_IFIFO},
+    {link_, "a symbolic link", S_IFLNK},
+    {dangling, "a symbolic link", S_IFLNK},
+  };
   tb_system *sys = dumbbell_1km();
-  const tb_run_options o = {TB_INTEGRATOR_ERK, 1e-8, 100.0, 10.0};
-  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_EIO);
-  char expected[700], first[256] = "";
-  snprintf(expected, sizeof expected, "%s: cannot write the output file", path);
-  cr_assert_str_eq(tb_system_error(sys), expected);
-  cr_assert_eq(dir_entries(s.dir, first, sizeof first), 1, "only the directory may remain (found %s...)", first);
-  cr_assert_str_eq(first, "target");
+  const tb_run_options o = {TB_INTEGRATOR_ERK, 1e-8, 100.0, 10.0, 0};
+  progress_log p = new_log(10.0, 0);
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    char expected[2 * PATH_MAX];
+    snprintf(expected, sizeof expected, "%s: exists and is %s, not a regular file: refusing to replace it",
+             cases[i].path, cases[i].kind);
+    assert_error(sys, tb_system_run(sys, &o, cases[i].path, progress, &p, NULL), TB_SIM_EIO, expected);
+    struct stat st;
+    cr_assert_eq(lstat(cases[i].path, &st), 0, "%s is gone", cases[i].path);
+    cr_assert_eq(st.st_mode & S_IFMT, cases[i].type, "%s changed its type", cases[i].path);
+  }
+  cr_assert_eq(p.calls, 0, "refused before running");
+  /* left as they were: the link's target, the empty directory, nothing else */
+  char buf[64];
+  ssize_t n = readlink(link_, buf, sizeof buf - 1);
+  cr_assert_eq(n, (ssize_t)strlen(target));
+  buf[n] = 0;
+  cr_assert_str_eq(buf, target);
+  size_t len;
+  char *text = slurp(target, &len);
+  cr_assert_str_eq(text, "old contents\n");
+  free(text);
+  cr_assert_eq(dir_entries(dir, NULL, 0), 0);
+  cr_assert_eq(dir_entries(s.dir, NULL, 0), 5, "no temporary file beside them");
   tb_system_free(sys);
-  rmdir(path);
+  unlink(dangling), unlink(link_), unlink(target), unlink(fifo), rmdir(dir), rmdir(s.dir);
+}
+
+/* A failed run (stopped, or the integrator giving up) leaves an existing
+ * output file byte for byte as it was, and no temporary file; through the
+ * unnamed O_TMPFILE file, and through the named fallback. */
+static void failed_runs_leave_the_existing_file(bool named)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "out.csv", path, sizeof path);
+  const char *old = "# tetherbench-csv: 1\nt,x\n0,1\n";
+  write_file(path, old);
+  tb_system *sys = dumbbell_1km();
+  assert_sim(sys, tb_system_set_named_temporary(sys, named), TB_SIM_OK);
+  const tb_run_options o = {TB_INTEGRATOR_ADAMS, 1e-9, 600.0, 10.0, 0};
+  progress_log p = new_log(10.0, 3);
+  assert_error(sys, tb_system_run(sys, &o, path, progress, &p, NULL), TB_SIM_ESTOPPED,
+               "run stopped by the progress callback at t = 30 s");
+  size_t len;
+  char *text = slurp(path, &len);
+  cr_assert_str_eq(text, old, "the stopped run changed the file");
+  free(text);
+  char first[256] = "";
+  cr_assert_eq(dir_entries(s.dir, first, sizeof first), 1, "a temporary file was left (%s...)", first);
+  /* the integrator fails: a non-finite start */
+  double y[12];
+  assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+  y[7] = NAN;
+  assert_sim(sys, tb_system_set_initial_state(sys, y), TB_SIM_OK);
+  cr_assert_eq(tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_EINTEGRATE, "%s", tb_system_error(sys));
+  text = slurp(path, &len);
+  cr_assert_str_eq(text, old, "the failed run changed the file");
+  free(text);
+  cr_assert_eq(dir_entries(s.dir, first, sizeof first), 1, "a temporary file was left (%s...)", first);
+  /* and a successful run replaces it, keeping no temporary file either; its
+   * mode is that of a new file (0666 less the umask), or mkstemp's 0600 */
+  tb_system_free(sys);
+  sys = dumbbell_1km();
+  assert_sim(sys, tb_system_set_named_temporary(sys, named), TB_SIM_OK);
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
+  tb_table *t = load_table(path);
+  cr_assert_eq(tb_table_rows(t), 61);
+  tb_table_free(t);
+  cr_assert_eq(dir_entries(s.dir, first, sizeof first), 1, "a temporary file was left (%s...)", first);
+  const mode_t mask = umask(0);
+  umask(mask);
+  struct stat st;
+  cr_assert_eq(stat(path, &st), 0);
+  cr_assert_eq(st.st_mode & 0777, named ? 0600 : 0666 & ~mask, "mode %o", (unsigned)(st.st_mode & 0777));
+  tb_system_free(sys);
+  unlink(path);
+  rmdir(s.dir);
+}
+
+Test(run, failed_runs_leave_the_existing_file) { failed_runs_leave_the_existing_file(false); }
+Test(run, failed_runs_leave_the_existing_file_named_temporary) { failed_runs_leave_the_existing_file(true); }
+
+/* Killed in the middle of a run (SIGKILL from its own progress callback, in
+ * a child process): the unnamed temporary file vanishes with the process,
+ * the existing output stays as it was. */
+static int kill_self(const tb_progress *p, void *user)
+{
+  (void)p, (void)user;
+  raise(SIGKILL);
+  return 0;
+}
+
+Test(run, killed_run_leaves_nothing)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "out.csv", path, sizeof path);
+  const char *old = "# tetherbench-csv: 1\nt,x\n0,1\n";
+  write_file(path, old);
+  fflush(NULL);
+  const pid_t child = fork();
+  cr_assert_geq(child, 0);
+  if (child == 0) {
+    tb_system *sys = dumbbell_1km();
+    const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 600.0, 10.0, 0};
+    tb_system_run(sys, &o, path, kill_self, NULL, NULL);
+    _exit(0); /* not reached: the first row's report kills the process */
+  }
+  int wstatus;
+  cr_assert_eq(waitpid(child, &wstatus, 0), child);
+  cr_assert(WIFSIGNALED(wstatus) && WTERMSIG(wstatus) == SIGKILL, "the child was not killed (status %d)", wstatus);
+  size_t len;
+  char *text = slurp(path, &len);
+  cr_assert_str_eq(text, old, "the killed run changed the file");
+  free(text);
+  char first[256] = "";
+  cr_assert_eq(dir_entries(s.dir, first, sizeof first), 1, "a temporary file was left (%s...)", first);
+  unlink(path);
   rmdir(s.dir);
 }
 
@@ -210,49 +489,357 @@ Test(run, stopped_run_leaves_nothing)
 {
   scratch_dir s;
   scratch_make(&s);
-  char path[600];
+  char path[PATH_MAX];
   scratch_path(&s, "out.csv", path, sizeof path);
   tb_system *sys = dumbbell_1km();
-  const tb_run_options o = {TB_INTEGRATOR_ADAMS, 1e-9, 600.0, 10.0};
-  progress_log p = {0, -1, 0, 3, 1};
-  assert_sim(sys, tb_system_run(sys, &o, path, progress, &p, NULL), TB_SIM_EINTEGRATE);
-  cr_assert_str_eq(tb_system_error(sys), "stopped at t = 30 s");
+  const tb_run_options o = {TB_INTEGRATOR_ADAMS, 1e-9, 600.0, 10.0, 0};
+  progress_log p = new_log(10.0, 3);
+  tb_run_stats st;
+  assert_error_at(sys, tb_system_run(sys, &o, path, progress, &p, &st), TB_SIM_ESTOPPED,
+                  "run stopped by the progress callback at t = 30 s", -1, -1);
   cr_assert_eq(p.calls, 3);
+  cr_assert_gt(st.steps, 0, "the statistics of the part that ran");
   cr_assert_eq(dir_entries(s.dir, NULL, 0), 0, "no output and no temporary file");
   tb_system_free(sys);
   rmdir(s.dir);
+}
+
+/* No fixed path buffers: a 400-character path (a caller's 300-byte buffer
+ * once cut a 361-character one) is written, and named in full in messages. */
+Test(run, long_path)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX], dirs[3][PATH_MAX];
+  /* three nested directories of 100-character names, then the file name
+   * that brings the total to 400 characters */
+  char name[101];
+  memset(name, 'd', 100);
+  name[100] = 0;
+  join_path(dirs[0], sizeof dirs[0], s.dir, name);
+  join_path(dirs[1], sizeof dirs[1], dirs[0], name);
+  join_path(dirs[2], sizeof dirs[2], dirs[1], name);
+  for (int i = 0; i < 3; i++) cr_assert_eq(mkdir(dirs[i], 0700), 0, "mkdir %s", dirs[i]);
+  const size_t base = strlen(dirs[2]) + 1;
+  cr_assert_lt(base + 8, 400, "scratch directory too long for the test");
+  char file[PATH_MAX];
+  memset(file, 'f', 400 - base - 4);
+  strcpy(file + 400 - base - 4, ".csv");
+  join_path(path, sizeof path, dirs[2], file);
+  cr_assert_eq(strlen(path), 400);
+  tb_system *sys = dumbbell_1km();
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 100.0, 10.0, 0};
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
+  tb_table *t = load_table(path);
+  cr_assert_eq(tb_table_rows(t), 11);
+  tb_table_free(t);
+  cr_assert_eq(dir_entries(dirs[2], NULL, 0), 1, "only the output");
+  /* a refusal names the whole path */
+  cr_assert_eq(unlink(path), 0);
+  cr_assert_eq(mkdir(path, 0700), 0);
+  char expected[2 * PATH_MAX];
+  snprintf(expected, sizeof expected, "%s: exists and is a directory, not a regular file: refusing to replace it", path);
+  assert_error(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_EIO, expected);
+  tb_system_free(sys);
+  rmdir(path);
+  for (int i = 2; i >= 0; i--) rmdir(dirs[i]);
+  rmdir(s.dir);
+}
+
+/* csv_path "-": the same bytes on standard output. */
+Test(run, standard_output)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char file[PATH_MAX], captured[PATH_MAX];
+  scratch_path(&s, "file.csv", file, sizeof file);
+  scratch_path(&s, "stdout.csv", captured, sizeof captured);
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 100.0, 10.0, 0};
+  tb_system *sys = dumbbell_1km();
+  assert_sim(sys, tb_system_run(sys, &o, file, NULL, NULL, NULL), TB_SIM_OK);
+  /* standard output redirected to a file for the run (this test's own
+   * process: Criterion runs each test in one) */
+  fflush(stdout);
+  const int saved = dup(STDOUT_FILENO);
+  cr_assert_geq(saved, 0);
+  const int fd = open(captured, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  cr_assert_geq(fd, 0);
+  cr_assert_eq(dup2(fd, STDOUT_FILENO), STDOUT_FILENO);
+  close(fd);
+  const int status = tb_system_run(sys, &o, "-", NULL, NULL, NULL);
+  fflush(stdout);
+  cr_assert_eq(dup2(saved, STDOUT_FILENO), STDOUT_FILENO);
+  close(saved);
+  cr_assert_eq(status, TB_SIM_OK, "%s", tb_system_error(sys));
+  cr_assert(same_file(file, captured), "standard output differs from the file");
+  cr_assert_eq(dir_entries(s.dir, NULL, 0), 2, "no file named '-'");
+  tb_system_free(sys);
+  unlink(file), unlink(captured), rmdir(s.dir);
 }
 
 Test(run, bad_options)
 {
   scratch_dir s;
   scratch_make(&s);
-  char path[600];
+  char path[PATH_MAX];
   scratch_path(&s, "out.csv", path, sizeof path);
   tb_system *sys = dumbbell_1km();
   struct {
     tb_run_options o;
     const char *message;
   } bad[] = {
-    {{TB_INTEGRATOR_BDF, 0.0, 600.0, 10.0}, "rtol must be in (0, 1)"},
-    {{TB_INTEGRATOR_BDF, 1.0, 600.0, 10.0}, "rtol must be in (0, 1)"},
-    {{TB_INTEGRATOR_BDF, NAN, 600.0, 10.0}, "rtol must be in (0, 1)"},
-    {{TB_INTEGRATOR_BDF, 1e-8, 0.0, 10.0}, "t_end must be positive"},
-    {{TB_INTEGRATOR_BDF, 1e-8, INFINITY, 10.0}, "t_end must be positive"},
-    {{TB_INTEGRATOR_BDF, 1e-8, 600.0, 601.0}, "dt_out must be positive and at most t_end"},
-    {{TB_INTEGRATOR_BDF, 1e-8, 600.0, 0.0}, "dt_out must be positive and at most t_end"},
-    {{TB_INTEGRATOR_BDF, 1e-8, 600.0, -10.0}, "dt_out must be positive and at most t_end"},
-    {{(tb_integrator)5, 1e-8, 600.0, 10.0}, "unknown integrator"},
+    {{TB_INTEGRATOR_BDF, 0.0, 600.0, 10.0, 0}, "rtol must be in (0, 1)"},
+    {{TB_INTEGRATOR_BDF, 1.0, 600.0, 10.0, 0}, "rtol must be in (0, 1)"},
+    {{TB_INTEGRATOR_BDF, NAN, 600.0, 10.0, 0}, "rtol must be in (0, 1)"},
+    {{TB_INTEGRATOR_BDF, 1e-8, 0.0, 10.0, 0}, "t_end must be positive"},
+    {{TB_INTEGRATOR_BDF, 1e-8, INFINITY, 10.0, 0}, "t_end must be positive"},
+    {{TB_INTEGRATOR_BDF, 1e-8, 600.0, 601.0, 0}, "dt_out must be positive and at most t_end"},
+    {{TB_INTEGRATOR_BDF, 1e-8, 600.0, 0.0, 0}, "dt_out must be positive and at most t_end"},
+    {{TB_INTEGRATOR_BDF, 1e-8, 600.0, -10.0, 0}, "dt_out must be positive and at most t_end"},
+    {{(tb_integrator)5, 1e-8, 600.0, 10.0, 0}, "unknown integrator"},
   };
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     const int st = tb_system_run(sys, &bad[i].o, path, NULL, NULL, NULL);
     cr_assert_eq(st, TB_SIM_EINVAL, "case %zu: status %d", i, st);
     cr_assert_str_eq(tb_system_error(sys), bad[i].message, "case %zu", i);
   }
+  assert_error(sys, tb_system_run(sys, &bad[0].o, "", NULL, NULL, NULL), TB_SIM_EINVAL, "rtol must be in (0, 1)");
+  const tb_run_options good = {TB_INTEGRATOR_BDF, 1e-8, 600.0, 10.0, 0};
+  assert_error(sys, tb_system_run(sys, &good, "", NULL, NULL, NULL), TB_SIM_EINVAL, "csv_path is empty");
   cr_assert_eq(dir_entries(s.dir, NULL, 0), 0, "bad options must not create files");
   tb_system_free(sys);
   rmdir(s.dir);
 }
+
+/* ---- progress during long output intervals ---- */
+
+/* One output interval, the whole run, long enough for >0.5 s of CPU:
+ * reports come from inside the integration, about every 0.2 s, with the
+ * integrator's time and steps increasing. */
+Test(run, progress_inside_one_long_interval)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "out.csv", path, sizeof path);
+  tb_system *sys = three_bodies();
+  const double t_end = 8000.0;
+  const tb_run_options o = {TB_INTEGRATOR_ADAMS, 1e-11, t_end, t_end, 0};
+  progress_log p = new_log(t_end, 0);
+  tb_run_stats st;
+  assert_sim(sys, tb_system_run(sys, &o, path, progress, &p, &st), TB_SIM_OK);
+  cr_log_info("long interval: %.2f s of CPU, %d reports (%d inside), %ld steps", st.cpu_seconds, p.calls, p.inner,
+              st.steps);
+  /* the premise: a long run */
+  assert_ge("CPU seconds", st.cpu_seconds, 0.5);
+  /* at least one report per 0.2 s of CPU but the last partial one, after
+   * the first 64 evaluations; and the final row's */
+  cr_assert_geq(p.inner, 2, "%d reports inside the interval in %.2f s", p.inner, st.cpu_seconds);
+  cr_assert_geq(p.inner, (int)(st.cpu_seconds / 0.2) - 1, "%d reports inside the interval in %.2f s", p.inner,
+                st.cpu_seconds);
+  cr_assert_eq(p.calls, p.inner + 1);
+  cr_assert(p.ordered, "t and steps must increase");
+  cr_assert_eq(p.last_t, t_end);
+  cr_assert_eq(p.t_end, t_end);
+  cr_assert_eq(p.last_steps, st.steps);
+  tb_table *t = load_table(path);
+  cr_assert_eq(tb_table_rows(t), 2);
+  tb_table_free(t);
+  tb_system_free(sys);
+  unlink(path);
+  rmdir(s.dir);
+}
+
+/* Stopping from a report inside an interval: ADAMS (whose fixed-point
+ * solver takes a failed evaluation for a convergence failure and retries)
+ * and ERK both stop at once, leaving no file. */
+static void stop_inside(tb_integrator integ, double rtol)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "out.csv", path, sizeof path);
+  tb_system *sys = three_bodies();
+  const double t_end = 8000.0;
+  const tb_run_options o = {integ, rtol, t_end, t_end, 0};
+  progress_log p = new_log(t_end, 2);
+  const int status = tb_system_run(sys, &o, path, progress, &p, NULL);
+  cr_assert_eq(status, TB_SIM_ESTOPPED, "status %d (%s)", status, tb_system_error(sys));
+  cr_assert_eq(p.calls, 2, "%d calls: the run went on after the callback asked to stop", p.calls);
+  cr_assert_eq(p.inner, 2, "both reports from inside the interval");
+  cr_assert(p.ordered);
+  char expected[128];
+  snprintf(expected, sizeof expected, "run stopped by the progress callback at t = %.6g s", p.last_t);
+  cr_assert_str_eq(tb_system_error(sys), expected);
+  cr_assert_lt(p.last_t, t_end);
+  cr_assert_eq(dir_entries(s.dir, NULL, 0), 0, "no output and no temporary file");
+  tb_system_free(sys);
+  rmdir(s.dir);
+}
+
+Test(run, progress_stops_adams_inside_an_interval) { stop_inside(TB_INTEGRATOR_ADAMS, 1e-11); }
+/* (rtol 1e-9: at 1e-11 ERK fails on this stiff system, see error_test_failures) */
+Test(run, progress_stops_erk_inside_an_interval) { stop_inside(TB_INTEGRATOR_ERK, 1e-9); }
+
+Test(run, no_progress_callback)
+{
+  /* The same long interval without a callback (a NULL one is never called:
+   * the run would crash), and the reports change nothing: the file is the
+   * one written with them, byte for byte. */
+  scratch_dir s;
+  scratch_make(&s);
+  char a[PATH_MAX], b[PATH_MAX];
+  scratch_path(&s, "quiet.csv", a, sizeof a);
+  scratch_path(&s, "reported.csv", b, sizeof b);
+  tb_system *sys = three_bodies();
+  const tb_run_options o = {TB_INTEGRATOR_ADAMS, 1e-11, 8000.0, 8000.0, 0};
+  assert_sim(sys, tb_system_run(sys, &o, a, NULL, (void *)sys, NULL), TB_SIM_OK);
+  tb_table *t = load_table(a);
+  cr_assert_eq(tb_table_rows(t), 2);
+  tb_table_free(t);
+  progress_log p = new_log(8000.0, 0);
+  assert_sim(sys, tb_system_run(sys, &o, b, progress, &p, NULL), TB_SIM_OK);
+  cr_assert_geq(p.inner, 1, "the second run must report from inside the interval");
+  cr_assert(same_file(a, b), "progress reports changed the output");
+  tb_system_free(sys);
+  unlink(a), unlink(b), rmdir(s.dir);
+}
+
+/* ---- integrator failures ---- */
+
+/* A run with standard error redirected to a file: its status, and whether
+ * anything was written there (SUNDIALS' own handler would print). */
+static int run_quietly(tb_system *sys, const tb_run_options *o, const char *path, const char *err_path, bool *quiet)
+{
+  fflush(stderr);
+  const int saved = dup(STDERR_FILENO);
+  cr_assert_geq(saved, 0);
+  const int fd = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  cr_assert_geq(fd, 0);
+  cr_assert_eq(dup2(fd, STDERR_FILENO), STDERR_FILENO);
+  close(fd);
+  const int status = tb_system_run(sys, o, path, NULL, NULL, NULL);
+  fflush(stderr);
+  cr_assert_eq(dup2(saved, STDERR_FILENO), STDERR_FILENO);
+  close(saved);
+  size_t len;
+  char *text = slurp(err_path, &len);
+  if (len) cr_log_error("standard error: %s", text);
+  free(text);
+  unlink(err_path);
+  *quiet = len == 0;
+  return status;
+}
+
+/* rtol 1e-17 with the 190 m/s velocity departure of an e = 0.1 orbit: below
+ * what double precision resolves, for every integrator. */
+Test(run, too_much_accuracy)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "out.csv", path, sizeof path);
+  const char *expected[3] = {
+    "bdf failed at t = 0 s: more accuracy was requested than double precision can give (CV_TOO_MUCH_ACC): rtol 1e-17 "
+    "is below the round-off of the state; use a larger rtol (1e-14 or above)",
+    "adams failed at t = 0 s: more accuracy was requested than double precision can give (CV_TOO_MUCH_ACC): rtol "
+    "1e-17 is below the round-off of the state; use a larger rtol (1e-14 or above)",
+    "erk failed at t = 0 s: more accuracy was requested than double precision can give (ARK_TOO_MUCH_ACC): rtol 1e-17 "
+    "is below the round-off of the state; use a larger rtol (1e-14 or above)"};
+  for (int integ = 0; integ < 3; integ++) {
+    tb_system *sys = tb_system_create();
+    const tb_orbit o = {T_RE + 500e3, 0.1, 0.3};
+    assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+    tb_system_add_body(sys, "a", 100.0);
+    tb_system_add_body(sys, "b", 100.0);
+    tb_system_add_segment(sys, "s", 0, 1000.0, 1e5, 0.0);
+    const tb_run_options ro = {(tb_integrator)integ, 1e-17, 100.0, 10.0, 0};
+    char err_path[PATH_MAX];
+    scratch_path(&s, "stderr.txt", err_path, sizeof err_path);
+    bool quiet;
+    assert_error_at(sys, run_quietly(sys, &ro, path, err_path, &quiet), TB_SIM_EINTEGRATE, expected[integ], -1, -1);
+    cr_assert(quiet, "SUNDIALS wrote to standard error");
+    cr_assert_eq(dir_entries(s.dir, NULL, 0), 0, "no output");
+    tb_system_free(sys);
+  }
+  rmdir(s.dir);
+}
+
+/* A non-finite start (through the test-only tb_system_set_initial_state):
+ * the RHS refuses it as a recoverable error and the message says so; a huge
+ * velocity overflows the state after the first trial steps. SUNDIALS itself
+ * prints nothing (its error handler is the simulator's). */
+Test(run, non_finite_state)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "out.csv", path, sizeof path);
+  const char *nan_start[3] = {
+    "bdf failed at t = 0 s: the initial state or its derivative is not finite (NaN or infinity) "
+    "(CV_FIRST_RHSFUNC_ERR): check the initial conditions",
+    "adams failed at t = 0 s: the initial state or its derivative is not finite (NaN or infinity) "
+    "(CV_FIRST_RHSFUNC_ERR): check the initial conditions",
+    "erk failed at t = 0 s: the initial state or its derivative is not finite (NaN or infinity) "
+    "(ARK_RHSFUNC_FAIL): check the initial conditions"};
+  const char *diverging = "the state became non-finite (NaN or infinity) near t = ";
+  for (int integ = 0; integ < 3; integ++) {
+    tb_system *sys = three_bodies();
+    const tb_run_options o = {(tb_integrator)integ, 1e-8, 100.0, 10.0, 0};
+    double y[18];
+    assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+    y[4] = NAN;
+    assert_sim(sys, tb_system_set_initial_state(sys, y), TB_SIM_OK);
+    char err_path[PATH_MAX];
+    scratch_path(&s, "stderr.txt", err_path, sizeof err_path);
+    bool quiet;
+    assert_error_at(sys, run_quietly(sys, &o, path, err_path, &quiet), TB_SIM_EINTEGRATE, nan_start[integ], -1, -1);
+    cr_assert(quiet, "SUNDIALS wrote to standard error");
+    y[4] = 1e200;
+    assert_sim(sys, tb_system_set_initial_state(sys, y), TB_SIM_OK);
+    cr_assert_eq(run_quietly(sys, &o, path, err_path, &quiet), TB_SIM_EINTEGRATE, "%s", tb_system_error(sys));
+    cr_assert(quiet, "SUNDIALS wrote to standard error");
+    const char *msg = tb_system_error(sys);
+    cr_log_info("%s", msg);
+    cr_assert(!strncmp(msg, tb_integrator_name((tb_integrator)integ), strlen(tb_integrator_name((tb_integrator)integ))),
+              "%s", msg);
+    cr_assert_not_null(strstr(msg, diverging), "%s", msg);
+    cr_assert_not_null(strstr(msg, "smaller steps did not help ("), "%s", msg);
+    cr_assert_not_null(strstr(msg, "): the motion diverged; check the initial conditions, masses and stiffness, or try "
+                                   "a tighter rtol"),
+                       "%s", msg);
+    cr_assert_eq(dir_entries(s.dir, NULL, 0), 0, "no output");
+    tb_system_free(sys);
+  }
+  rmdir(s.dir);
+}
+
+/* The error test failing at the minimum step: an absurd stiffness (EA 1e250 N
+ * on 1 kg) defeats BDF's step-size control. (erk, whose Verner table is
+ * sound since the first-same-as-last workaround, shrinks its steps to the
+ * stability limit instead of failing: no such failure is known for it.) */
+Test(run, error_test_failures)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "out.csv", path, sizeof path);
+  tb_system *sys = tb_system_create();
+  tb_system_add_body(sys, "a", 1.0);
+  tb_system_add_body(sys, "b", 1.0);
+  tb_system_add_segment(sys, "s", 0, 1.0, 1e250, 0.0);
+  const tb_attitude at = {.stretch = 1e-3};
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  const tb_run_options b = {TB_INTEGRATOR_BDF, 1e-8, 1.0, 1.0, 0};
+  assert_error(sys, tb_system_run(sys, &b, path, NULL, NULL, NULL), TB_SIM_EINTEGRATE,
+               "bdf failed at t = 0 s: the error test failed repeatedly with the step at its minimum (CV_ERR_FAILURE): "
+               "the solution changes faster than rtol 1e-08 allows; try a looser rtol or another integrator");
+  cr_assert_eq(dir_entries(s.dir, NULL, 0), 0, "no output");
+  tb_system_free(sys);
+  rmdir(s.dir);
+}
+
+/* ---- the integrators ---- */
 
 /* Every integrator holds the relative equilibrium: started exactly there,
  * the tension stays at its quasi-static value, disturbed only by the
@@ -261,17 +848,15 @@ static void hold_equilibrium(tb_integrator integ)
 {
   scratch_dir s;
   scratch_make(&s);
-  char path[600];
+  char path[PATH_MAX];
   scratch_path(&s, "out.csv", path, sizeof path);
   tb_system *sys = dumbbell_1km();
-  const tb_run_options o = {integ, 1e-12, 1000.0, 10.0};
+  const tb_run_options o = {integ, 1e-12, 1000.0, 10.0, 0};
   assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
-  char err[512];
-  tb_table *t = tb_table_read(path, err, sizeof err);
-  cr_assert_not_null(t, "%s", err);
+  tb_table *t = load_table(path);
   cr_assert_eq(tb_table_rows(t), 101);
   const double l = tb_system_equilibrium_length(sys, 0), T0 = 2e4 * (l - 1000.0) / 1000.0;
-  const double *T = tb_table_column(t, "tether.tension"), *theta = tb_table_column(t, "line.theta");
+  const double *T = column(t, "tether.tension"), *theta = column(t, "line.theta");
   double worst = 0, wtheta = 0;
   for (size_t k = 0; k < tb_table_rows(t); k++) {
     worst = fmax(worst, fabs(T[k] - T0) / T0);
@@ -298,6 +883,7 @@ static void hold_equilibrium(tb_integrator integ)
 Test(run, bdf_holds_equilibrium) { hold_equilibrium(TB_INTEGRATOR_BDF); }
 Test(run, adams_holds_equilibrium) { hold_equilibrium(TB_INTEGRATOR_ADAMS); }
 Test(run, erk_holds_equilibrium) { hold_equilibrium(TB_INTEGRATOR_ERK); }
+Test(run, dirk_holds_equilibrium) { hold_equilibrium(TB_INTEGRATOR_DIRK); }
 
 /* Equatorial orbit, in-plane tilt and rate only: with even zonal terms the
  * motion stays in the equatorial plane. */
@@ -305,7 +891,7 @@ static double max_out_of_plane(const tb_gravity *g, double *L_out)
 {
   scratch_dir s;
   scratch_make(&s);
-  char path[600];
+  char path[PATH_MAX];
   scratch_path(&s, "out.csv", path, sizeof path);
   tb_system *sys = tb_system_create();
   const tb_orbit o = {T_R300, 0, 0};
@@ -318,23 +904,19 @@ static double max_out_of_plane(const tb_gravity *g, double *L_out)
   tb_system_add_body(sys, "upper", 800.0);
   tb_system_add_segment(sys, "s1", 0, 500.0, 1e5, 50.0);
   tb_system_add_segment(sys, "s2", 1, 500.0, 1e5, 50.0);
-  const tb_run_options opt = {TB_INTEGRATOR_BDF, 1e-10, 2000.0, 20.0};
+  const tb_run_options opt = {TB_INTEGRATOR_BDF, 1e-10, 2000.0, 20.0, 0};
   assert_sim(sys, tb_system_run(sys, &opt, path, NULL, NULL, NULL), TB_SIM_OK);
-  char err[512];
-  tb_table *t = tb_table_read(path, err, sizeof err);
-  cr_assert_not_null(t, "%s", err);
+  tb_table *t = load_table(path);
   cr_assert_eq(tb_table_rows(t), 101);
   const char *cols[] = {"lower.z", "mid.z", "upper.z", "lower.vz", "mid.vz", "upper.vz"};
   double worst = 0;
   *L_out = tb_system_equilibrium_length(sys, 0) + tb_system_equilibrium_length(sys, 1);
   for (size_t c = 0; c < 3; c++) {
-    const double *z = tb_table_column(t, cols[c]), *vz = tb_table_column(t, cols[c + 3]);
-    cr_assert_not_null(z);
-    cr_assert_not_null(vz);
+    const double *z = column(t, cols[c]), *vz = column(t, cols[c + 3]);
     for (size_t k = 0; k < tb_table_rows(t); k++) worst = fmax(worst, fmax(fabs(z[k]), fabs(vz[k]) / 1e-3));
   }
   /* the in-plane motion is really there (theta moved) */
-  const double *theta = tb_table_column(t, "line.theta");
+  const double *theta = column(t, "line.theta");
   cr_assert_gt(fabs(theta[tb_table_rows(t) - 1] - theta[0]), 1e-3, "the line must librate");
   tb_table_free(t);
   tb_system_free(sys);
@@ -345,7 +927,7 @@ static double max_out_of_plane(const tb_gravity *g, double *L_out)
 
 Test(run, equatorial_even_zonal_stays_planar)
 {
-  const tb_gravity g = {T_MU, T_RE, T_J2, 0, T_J4};
+  const tb_gravity g = {T_MU, T_RE, T_J2, 0, T_J4, {0, 0, 0}};
   double L;
   const double z = max_out_of_plane(&g, &L);
   cr_log_info("J2+J4: max |z| (and |vz| / 1e-3 s^-1) = %.3e m", z);
@@ -361,9 +943,176 @@ Test(run, equatorial_j3_breaks_planarity)
    * difference across the tether drives out-of-plane libration. A planarity
    * check must see that: ~1e-8 m/s^2 differential pull over 2000 s gives
    * millimetres; bound well below that, 1e-9 L = 1 um. */
-  const tb_gravity g = {T_MU, T_RE, T_J2, T_J3, T_J4};
+  const tb_gravity g = {T_MU, T_RE, T_J2, T_J3, T_J4, {0, 0, 0}};
   double L;
   const double z = max_out_of_plane(&g, &L);
   cr_log_info("J2+J3+J4: max |z| (and |vz| / 1e-3 s^-1) = %.3e m", z);
   assert_ge("max |z| / L with J3", z / L, 1e-9);
+}
+
+/* ---- erk's accuracy on a ringing chain ---- */
+
+/* The TSS-like chain of bench/bench_beads.c with 8 node beads, one orbit: 1e5 kg and
+ * 500 kg at the ends of a 20 km, 146 kg tether, EA 6e4 N, tilted 5 deg in
+ * the plane and ringing longitudinally (0.5 m), so every mode is excited. */
+static tb_system *ringing_chain(void)
+{
+  enum { beads = 8 };
+  const double L = 20e3, mt = 146.0, EA = 6e4;
+  tb_system *sys = tb_system_create();
+  const tb_orbit o = {T_R300, 0, 28.5 * M_PI / 180};
+  const tb_attitude at = {.theta = 5 * M_PI / 180};
+  const double ring[] = {0.0, 0.5};
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_ring(sys, TB_RING_LONGITUDINAL, 2, ring), TB_SIM_OK);
+  for (int i = 0; i <= beads; i++) {
+    char name[16];
+    snprintf(name, sizeof name, "b%d", i);
+    const double m = (i == 0 ? 1e5 : i == beads ? 500.0 : 0.0) + mt / beads * (i == 0 || i == beads ? 0.5 : 1.0);
+    cr_assert_eq(tb_system_add_body(sys, name, m), i);
+  }
+  for (int k = 0; k < beads; k++) {
+    char name[16];
+    snprintf(name, sizeof name, "s%d", k);
+    cr_assert_eq(tb_system_add_segment(sys, name, k, L / beads, EA, 0.0), k);
+  }
+  return sys;
+}
+
+/* The largest distance between the two records' bodies, over all rows, / L. */
+static double largest_body_difference(const char *a, const char *b, double L)
+{
+  tb_table *ta = load_table(a), *tb = load_table(b);
+  cr_assert_eq(tb_table_rows(ta), tb_table_rows(tb));
+  double worst = 0;
+  for (int i = 0; i <= 8; i++) {
+    const double *p[3], *q[3];
+    for (int j = 0; j < 3; j++) {
+      char col[16];
+      snprintf(col, sizeof col, "b%d.%c", i, "xyz"[j]);
+      p[j] = tb_table_column(ta, col), q[j] = tb_table_column(tb, col);
+      cr_assert(p[j] && q[j], "column %s", col);
+    }
+    for (size_t r = 0; r < tb_table_rows(ta); r++) {
+      const double u[3] = {p[0][r], p[1][r], p[2][r]}, v[3] = {q[0][r], q[1][r], q[2][r]};
+      worst = fmax(worst, diff3(u, v) / L);
+    }
+  }
+  tb_table_free(ta);
+  tb_table_free(tb);
+  return worst;
+}
+
+/* Every integrator's global error stays within 10 rtol of a tight BDF
+ * reference on the ringing chain (positions over the tether length; the
+ * absolute tolerances are rtol on that scale). Where the installed SUNDIALS
+ * misdetects the Verner pair as first-same-as-last (< 6.7), erk with the
+ * table as shipped must miss it: the workaround is what makes erk sound. */
+Test(run, every_integrator_meets_its_tolerance_on_a_ringing_chain)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char ref[PATH_MAX], run_path[PATH_MAX];
+  scratch_path(&s, "ref.csv", ref, sizeof ref);
+  scratch_path(&s, "run.csv", run_path, sizeof run_path);
+  tb_system *sys = ringing_chain();
+  const double t_end = 5400.0, dt = 20.0;
+  const tb_run_options tight = {TB_INTEGRATOR_BDF, 1e-12, t_end, dt, 0};
+  assert_sim(sys, tb_system_run(sys, &tight, ref, NULL, NULL, NULL), TB_SIM_OK);
+  const struct {
+    tb_integrator integrator;
+    int max_order;
+  } methods[] = {{TB_INTEGRATOR_BDF, 0}, {TB_INTEGRATOR_ERK, 0}, {TB_INTEGRATOR_DIRK, 0}};
+  const double rtols[] = {1e-6, 1e-8};
+  for (size_t m = 0; m < sizeof methods / sizeof *methods; m++)
+    for (int q = 0; q < 2; q++) {
+      const tb_run_options o = {methods[m].integrator, rtols[q], t_end, dt, methods[m].max_order};
+      tb_run_stats st;
+      assert_sim(sys, tb_system_run(sys, &o, run_path, NULL, NULL, &st), TB_SIM_OK);
+      const double e = largest_body_difference(ref, run_path, 20e3);
+      cr_log_info("%s (max order %d) rtol %.0e: error %.3e of L, %ld steps, last order %d",
+                  tb_integrator_name(o.integrator), o.max_order, rtols[q], e, st.steps, st.last_order);
+      assert_le("error / L", e, 10 * rtols[q]);
+      if (o.integrator == TB_INTEGRATOR_ERK && tb_system_erk_workaround_compiled()) {
+        assert_sim(sys, tb_system_set_erk_table_as_shipped(sys, 1), TB_SIM_OK);
+        assert_sim(sys, tb_system_run(sys, &o, run_path, NULL, NULL, NULL), TB_SIM_OK);
+        const double bad = largest_body_difference(ref, run_path, 20e3);
+        cr_log_info("erk rtol %.0e, table as shipped: error %.3e of L", rtols[q], bad);
+        assert_ge("shipped table's error / L", bad, 10 * rtols[q]);
+        assert_sim(sys, tb_system_set_erk_table_as_shipped(sys, 0), TB_SIM_OK);
+      }
+    }
+  tb_system_free(sys);
+  unlink(ref);
+  unlink(run_path);
+  rmdir(s.dir);
+}
+
+/* max_order reaches CVODE: BDF limited to order 2 ends the run at order <= 2
+ * (it is A-stable, so it takes far fewer steps on the chain's undamped
+ * modes, at a global error of about 24 rtol here: docs/simulator.md). */
+Test(run, max_order_limits_the_bdf_order)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "run.csv", path, sizeof path);
+  tb_system *sys = ringing_chain();
+  tb_run_stats full, two;
+  const tb_run_options o5 = {TB_INTEGRATOR_BDF, 1e-6, 1200.0, 20.0, 0}, o2 = {TB_INTEGRATOR_BDF, 1e-6, 1200.0, 20.0, 2};
+  assert_sim(sys, tb_system_run(sys, &o5, path, NULL, NULL, &full), TB_SIM_OK);
+  assert_sim(sys, tb_system_run(sys, &o2, path, NULL, NULL, &two), TB_SIM_OK);
+  cr_log_info("bdf: %ld steps, last order %d; max order 2: %ld steps, last order %d", full.steps, full.last_order,
+              two.steps, two.last_order);
+  cr_assert_geq(full.last_order, 3, "unlimited BDF runs at order %d on this smooth problem", full.last_order);
+  cr_assert_leq(two.last_order, 2);
+  cr_assert_lt(two.steps, full.steps, "order 2 is A-stable: fewer steps on the undamped chain");
+  tb_system_free(sys);
+  unlink(path);
+  rmdir(s.dir);
+}
+
+/* What max_order each integrator takes, and what auto resolves to. */
+Test(run, max_order_and_auto)
+{
+  tb_system *sys = dumbbell_1km();
+  const struct {
+    tb_run_options o;
+    const char *message;
+  } bad[] = {
+    {{TB_INTEGRATOR_BDF, 1e-8, 100.0, 10.0, 6}, "max_order: 6: bdf takes 1 to 5 (0: 5)"},
+    {{TB_INTEGRATOR_ADAMS, 1e-8, 100.0, 10.0, 13}, "max_order: 13: adams takes 1 to 12 (0: 12)"},
+    {{TB_INTEGRATOR_BDF, 1e-8, 100.0, 10.0, -1}, "max_order: -1: bdf takes 1 to 5 (0: 5)"},
+    {{TB_INTEGRATOR_ERK, 1e-8, 100.0, 10.0, 2}, "max_order: erk has a fixed order (only bdf and adams take one)"},
+    {{TB_INTEGRATOR_DIRK, 1e-8, 100.0, 10.0, 2}, "max_order: dirk has a fixed order (only bdf and adams take one)"},
+    {{TB_INTEGRATOR_AUTO, 1e-8, 100.0, 10.0, 2},
+     "max_order: auto chooses the method and its order (give bdf or adams with a max order)"},
+  };
+  for (size_t i = 0; i < sizeof bad / sizeof *bad; i++)
+    assert_error(sys, tb_system_run(sys, &bad[i].o, "/nonexistent/x.csv", NULL, NULL, NULL), TB_SIM_EINVAL,
+                 bad[i].message);
+  /* two bodies, massless segment: bdf; an undamped bead chain with rows far
+   * apart on its fastest mode (about 2.5 rad/s here): dirk, but bdf at rtol
+   * below 1e-10 or with rows that resolve the fast modes */
+  cr_assert_eq(tb_system_choose_integrator(sys, 1e-8, 100.0), TB_INTEGRATOR_BDF);
+  tb_system *chain = ringing_chain();
+  cr_assert_eq(tb_system_choose_integrator(chain, 1e-8, 100.0), TB_INTEGRATOR_DIRK);
+  cr_assert_eq(tb_system_choose_integrator(chain, 1e-11, 100.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(chain, 1e-8, 1.0), TB_INTEGRATOR_BDF);
+  /* and a run with auto says which one ran */
+  char path[] = "/tmp/tb_auto_XXXXXX";
+  const int fd = mkstemp(path);
+  cr_assert_geq(fd, 0);
+  close(fd);
+  const tb_run_options a = {TB_INTEGRATOR_AUTO, 1e-6, 200.0, 100.0, 0};
+  tb_run_stats st;
+  assert_sim(chain, tb_system_run(chain, &a, path, NULL, NULL, &st), TB_SIM_OK);
+  cr_assert_eq(st.integrator, TB_INTEGRATOR_DIRK);
+  unlink(path);
+  cr_assert_eq(tb_integrator_parse("auto"), TB_INTEGRATOR_AUTO);
+  cr_assert_eq(tb_integrator_parse("dirk"), TB_INTEGRATOR_DIRK);
+  cr_assert_str_eq(tb_integrator_name(TB_INTEGRATOR_DIRK), "dirk");
+  tb_system_free(chain);
+  tb_system_free(sys);
 }

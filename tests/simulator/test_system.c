@@ -1,55 +1,213 @@
 /*
- * test_system.c - the system builder: its errors, the relative equilibrium
- * (stretched lengths and orbit rate) against the exact balance of forces and
- * against the analytic library's first-order solution.
+ * test_system.c - the system builder: its errors (messages, the body or
+ * segment they are about, NULL arguments, status names), names and ids, the
+ * relative equilibrium (stretched lengths and orbit rate) against the exact
+ * balance of forces and against the analytic library's first-order
+ * solution, and the initial state (bodies outside the planet, the first
+ * output row).
  */
 #include "sim_test.h"
 
-#include <unistd.h>
-
 #include "tb_analytic.h"
-#include "tb_compare.h"
 
 /* ---- API errors ---- */
+
+Test(system_api, status_names)
+{
+  const struct {
+    int status;
+    const char *text;
+  } names[] = {
+    {TB_SIM_OK, "success"},
+    {TB_SIM_EINVAL, "invalid argument"},
+    {TB_SIM_ENOMEM, "out of memory"},
+    {TB_SIM_EINTEGRATE, "the integration failed"},
+    {TB_SIM_EIO, "the output file could not be written"},
+    {TB_SIM_EEQUILIBRIUM, "no relative equilibrium to start from"},
+    {TB_SIM_ESTOPPED, "stopped by the progress callback"},
+  };
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+    cr_assert_str_eq(tb_sim_strerror(names[i].status), names[i].text, "status %d", names[i].status);
+  /* the range is -301 .. -306 */
+  cr_assert_eq(TB_SIM_EINVAL, -301);
+  cr_assert_eq(TB_SIM_ESTOPPED, -306);
+  const int others[] = {1, -1, -5, -300, -307, -399, -201, INT_MIN};
+  for (size_t i = 0; i < sizeof others / sizeof others[0]; i++)
+    cr_assert_str_eq(tb_sim_strerror(others[i]), "not a status of the tetherbench simulator", "status %d", others[i]);
+}
+
+Test(system_api, null_arguments)
+{
+  double y[12], w[4], off[3], vel[3], bytes;
+  long rows;
+  const tb_gravity g = {T_MU, T_RE, 0, 0, 0, {0, 0, 0}};
+  const tb_orbit o = {T_R300, 0, 0};
+  const tb_attitude a = {0};
+  const tb_run_options opt = {TB_INTEGRATOR_BDF, 1e-8, 10.0, 1.0, 0};
+  /* a NULL system: TB_SIM_EINVAL (NAN, -1) everywhere, and a static message */
+  cr_assert_str_eq(tb_system_error(NULL), "no system (NULL tb_system)");
+  cr_assert_eq(tb_system_error_body(NULL), -1);
+  cr_assert_eq(tb_system_error_segment(NULL), -1);
+  cr_assert_eq(tb_system_set_id(NULL, "x"), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_set_gravity(NULL, &g), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_set_orbit(NULL, &o), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_set_attitude(NULL, &a), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_add_body(NULL, "a", 1.0), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_add_segment(NULL, "s", 0, 1.0, 1.0, 0.0), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_set_ring(NULL, TB_RING_IN_PLANE, 1, w), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_body_count(NULL), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_segment_count(NULL), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_prepare(NULL), TB_SIM_EINVAL);
+  cr_assert(isnan(tb_system_orbit_rate(NULL)));
+  cr_assert(isnan(tb_system_equilibrium_length(NULL, 0)));
+  cr_assert_eq(tb_system_initial_body_state(NULL, 0, off, vel), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_output_size(NULL, &opt, &rows, &bytes), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_run(NULL, &opt, "x.csv", NULL, NULL, NULL), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_linear_modes(NULL, 4, w), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_state_size(NULL), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_initial_state(NULL, y), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_set_initial_state(NULL, y), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_rhs(NULL, 0.0, y, y), TB_SIM_EINVAL);
+  cr_assert_eq(tb_system_jacobian_dense(NULL, 0.0, y, y), TB_SIM_EINVAL);
+  tb_system_free(NULL); /* accepted */
+  cr_assert_eq(tb_integrator_parse(NULL), -1);
+
+  /* NULL pointer arguments of a real system: TB_SIM_EINVAL with a message */
+  tb_system *sys = tb_system_create();
+  cr_assert_not_null(sys);
+  assert_error(sys, tb_system_set_id(sys, NULL), TB_SIM_EINVAL, "id: missing (NULL)");
+  assert_error(sys, tb_system_set_gravity(sys, NULL), TB_SIM_EINVAL, "gravity: missing (NULL)");
+  assert_error(sys, tb_system_set_orbit(sys, NULL), TB_SIM_EINVAL, "orbit: missing (NULL)");
+  assert_error(sys, tb_system_set_attitude(sys, NULL), TB_SIM_EINVAL, "initial: missing (NULL attitude)");
+  assert_error(sys, tb_system_set_ring(sys, TB_RING_IN_PLANE, 2, NULL), TB_SIM_EINVAL, "ring: coefficients missing (NULL)");
+  assert_sim(sys, tb_system_set_ring(sys, TB_RING_IN_PLANE, 0, NULL), TB_SIM_OK); /* no terms: no array needed */
+  cr_assert_eq(tb_system_add_body(sys, "a", 100.0), 0);
+  cr_assert_eq(tb_system_add_body(sys, "b", 100.0), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "s", 0, 100.0, 1e5, 0.0), 0);
+  assert_error(sys, tb_system_run(sys, NULL, "x.csv", NULL, NULL, NULL), TB_SIM_EINVAL, "run options missing (NULL)");
+  assert_error(sys, tb_system_run(sys, &opt, NULL, NULL, NULL, NULL), TB_SIM_EINVAL, "csv_path missing (NULL)");
+  assert_error(sys, tb_system_output_size(sys, NULL, &rows, &bytes), TB_SIM_EINVAL, "run options missing (NULL)");
+  assert_error(sys, tb_system_initial_body_state(sys, 0, NULL, vel), TB_SIM_EINVAL,
+               "initial body state: offset or velocity is NULL");
+  assert_error(sys, tb_system_initial_body_state(sys, 0, off, NULL), TB_SIM_EINVAL,
+               "initial body state: offset or velocity is NULL");
+  assert_error(sys, tb_system_initial_state(sys, NULL), TB_SIM_EINVAL, "initial state: y is NULL");
+  assert_error(sys, tb_system_set_initial_state(sys, NULL), TB_SIM_EINVAL, "initial state: y is NULL");
+  assert_error(sys, tb_system_rhs(sys, 0.0, NULL, y), TB_SIM_EINVAL, "rhs: y or ydot is NULL");
+  assert_error(sys, tb_system_rhs(sys, 0.0, y, NULL), TB_SIM_EINVAL, "rhs: y or ydot is NULL");
+  assert_error(sys, tb_system_jacobian_dense(sys, 0.0, NULL, y), TB_SIM_EINVAL, "jacobian: y or J is NULL");
+  /* rows and bytes may each be NULL */
+  assert_sim(sys, tb_system_output_size(sys, &opt, NULL, NULL), TB_SIM_OK);
+  tb_system_free(sys);
+}
+
+Test(system_api, message_cleared_by_success)
+{
+  tb_system *sys = tb_system_create();
+  cr_assert_str_eq(tb_system_error(sys), "", "a new system has no message");
+  cr_assert_eq(tb_system_error_body(sys), -1);
+  cr_assert_eq(tb_system_error_segment(sys), -1);
+  assert_error_at(sys, tb_system_add_body(sys, "x", -1.0), TB_SIM_EINVAL, "x: mass must be positive", 0, -1);
+  cr_assert_eq(tb_system_add_body(sys, "x", 1.0), 0);
+  cr_assert_str_eq(tb_system_error(sys), "", "success clears the message");
+  cr_assert_eq(tb_system_error_body(sys), -1, "and the body");
+  cr_assert_eq(tb_system_error_segment(sys), -1);
+  /* messages are per handle */
+  tb_system *other = tb_system_create();
+  assert_error(other, tb_system_prepare(other), TB_SIM_EINVAL, "the system needs at least two bodies");
+  cr_assert_str_eq(tb_system_error(sys), "", "another system's failure is not this one's");
+  tb_system_free(other);
+  tb_system_free(sys);
+}
 
 Test(system_api, duplicate_names)
 {
   tb_system *sys = tb_system_create();
   cr_assert_eq(tb_system_add_body(sys, "a", 10.0), 0);
-  assert_error(sys, tb_system_add_body(sys, "a", 20.0), TB_SIM_EINVAL, "a: duplicate body name");
+  /* the index is the one the rejected body would have had */
+  assert_error_at(sys, tb_system_add_body(sys, "a", 20.0), TB_SIM_EINVAL, "a: duplicate body name (body 0 has it)", 1,
+                  -1);
   cr_assert_eq(tb_system_body_count(sys), 1, "a rejected body must not be added");
   cr_assert_eq(tb_system_add_body(sys, "b", 20.0), 1);
   cr_assert_eq(tb_system_add_body(sys, "c", 20.0), 2);
   cr_assert_eq(tb_system_add_segment(sys, "s", 0, 100.0, 1e4, 0.0), 0);
-  assert_error(sys, tb_system_add_segment(sys, "s", 1, 100.0, 1e4, 0.0), TB_SIM_EINVAL, "s: duplicate segment name");
+  assert_error_at(sys, tb_system_add_segment(sys, "s", 1, 100.0, 1e4, 0.0), TB_SIM_EINVAL,
+                  "s: duplicate segment name (segment 0 has it)", -1, 1);
   cr_assert_eq(tb_system_segment_count(sys), 1);
+  /* a segment may share a body's name: their columns differ (a.x, a.tension) */
+  cr_assert_eq(tb_system_add_segment(sys, "a", 1, 100.0, 1e4, 0.0), 1);
   tb_system_free(sys);
 }
 
 Test(system_api, bad_masses)
 {
   tb_system *sys = tb_system_create();
-  assert_error(sys, tb_system_add_body(sys, "zero", 0.0), TB_SIM_EINVAL, "zero: mass must be positive");
-  assert_error(sys, tb_system_add_body(sys, "neg", -5.0), TB_SIM_EINVAL, "neg: mass must be positive");
-  assert_error(sys, tb_system_add_body(sys, "nan", NAN), TB_SIM_EINVAL, "nan: mass must be positive");
-  assert_error(sys, tb_system_add_body(sys, "-inf", -INFINITY), TB_SIM_EINVAL, "-inf: mass must be positive");
+  assert_error_at(sys, tb_system_add_body(sys, "zero", 0.0), TB_SIM_EINVAL, "zero: mass must be positive", 0, -1);
+  assert_error_at(sys, tb_system_add_body(sys, "neg", -5.0), TB_SIM_EINVAL, "neg: mass must be positive", 0, -1);
+  assert_error_at(sys, tb_system_add_body(sys, "nan", NAN), TB_SIM_EINVAL, "nan: mass must be positive", 0, -1);
+  assert_error_at(sys, tb_system_add_body(sys, "-inf", -INFINITY), TB_SIM_EINVAL, "-inf: mass must be positive", 0, -1);
   cr_assert_eq(tb_system_body_count(sys), 0);
   cr_assert_eq(tb_system_add_body(sys, "inf", INFINITY), 0, "an infinite mass is allowed");
+  assert_error_at(sys, tb_system_add_body(sys, "neg", -5.0), TB_SIM_EINVAL, "neg: mass must be positive", 1, -1);
   tb_system_free(sys);
 }
 
 Test(system_api, bad_names)
 {
   tb_system *sys = tb_system_create();
-  const char *msg = "body: name must be letters, digits, '_', '-' or '.'";
-  assert_error(sys, tb_system_add_body(sys, "", 1.0), TB_SIM_EINVAL, msg);
-  assert_error(sys, tb_system_add_body(sys, "two words", 1.0), TB_SIM_EINVAL, msg);
-  assert_error(sys, tb_system_add_body(sys, "a,b", 1.0), TB_SIM_EINVAL, msg); /* would break the CSV header */
-  assert_error(sys, tb_system_add_body(sys, NULL, 1.0), TB_SIM_EINVAL, msg);
-  cr_assert_eq(tb_system_add_body(sys, "Ok_1-2.x", 1.0), 0);
-  cr_assert_eq(tb_system_add_body(sys, "b", 1.0), 1);
-  assert_error(sys, tb_system_add_segment(sys, "t t", 0, 1.0, 1.0, 0.0), TB_SIM_EINVAL,
-               "segment: name must be letters, digits, '_', '-' or '.'");
+  const char *msg = "body 0: name must be letters, digits, '_', '-' or '.', not starting with '.'";
+  /* empty, spaces, a comma (would break the CSV header), a newline (would
+   * inject a line), a slash, a leading dot, non-ASCII, NULL */
+  const char *bad[] = {"", "two words", "a,b", "a\nb", "a/b", ".hidden", ".", "..", "\xc3\xa9", "tab\t", NULL};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+    assert_error_at(sys, tb_system_add_body(sys, bad[i], 1.0), TB_SIM_EINVAL, msg, 0, -1);
+  /* the output's own column prefixes: a body "cm" wrote cm.vx twice */
+  assert_error_at(sys, tb_system_add_body(sys, "t", 1.0), TB_SIM_EINVAL,
+                  "body 0: name 't' is reserved (the output's columns t, cm.*, line.*)", 0, -1);
+  assert_error_at(sys, tb_system_add_body(sys, "cm", 1.0), TB_SIM_EINVAL,
+                  "body 0: name 'cm' is reserved (the output's columns t, cm.*, line.*)", 0, -1);
+  assert_error_at(sys, tb_system_add_body(sys, "line", 1.0), TB_SIM_EINVAL,
+                  "body 0: name 'line' is reserved (the output's columns t, cm.*, line.*)", 0, -1);
+  cr_assert_eq(tb_system_body_count(sys), 0);
+  /* case matters, and only the whole name is reserved */
+  const char *good[] = {"Ok_1-2.x", "T", "CM", "cm2", "lines", "tether.b1", "a.", "0"};
+  for (size_t i = 0; i < sizeof good / sizeof good[0]; i++)
+    cr_assert_eq(tb_system_add_body(sys, good[i], 1.0), (int)i, "%s: %s", good[i], tb_system_error(sys));
+  const char *smsg = "segment 0: name must be letters, digits, '_', '-' or '.', not starting with '.'";
+  assert_error_at(sys, tb_system_add_segment(sys, "t t", 0, 1.0, 1.0, 0.0), TB_SIM_EINVAL, smsg, -1, 0);
+  assert_error_at(sys, tb_system_add_segment(sys, ".s", 0, 1.0, 1.0, 0.0), TB_SIM_EINVAL, smsg, -1, 0);
+  assert_error_at(sys, tb_system_add_segment(sys, NULL, 0, 1.0, 1.0, 0.0), TB_SIM_EINVAL, smsg, -1, 0);
+  assert_error_at(sys, tb_system_add_segment(sys, "line", 0, 1.0, 1.0, 0.0), TB_SIM_EINVAL,
+                  "segment 0: name 'line' is reserved (the output's columns t, cm.*, line.*)", -1, 0);
+  assert_error_at(sys, tb_system_add_segment(sys, "cm", 0, 1.0, 1.0, 0.0), TB_SIM_EINVAL,
+                  "segment 0: name 'cm' is reserved (the output's columns t, cm.*, line.*)", -1, 0);
+  assert_error_at(sys, tb_system_add_segment(sys, "t", 0, 1.0, 1.0, 0.0), TB_SIM_EINVAL,
+                  "segment 0: name 't' is reserved (the output's columns t, cm.*, line.*)", -1, 0);
+  cr_assert_eq(tb_system_add_segment(sys, "s.1", 0, 1.0, 1.0, 0.0), 0);
+  assert_error_at(sys, tb_system_add_segment(sys, "cm", 1, 1.0, 1.0, 0.0), TB_SIM_EINVAL,
+                  "segment 1: name 'cm' is reserved (the output's columns t, cm.*, line.*)", -1, 1);
+  tb_system_free(sys);
+}
+
+Test(system_api, ids)
+{
+  tb_system *sys = tb_system_create();
+  const char *msg = "id: must be letters, digits, '_', '-' or '.', not starting with '.'";
+  /* "../x" wrote outside the directory of a runner that names files by id;
+   * a newline injected a metadata line */
+  const char *bad[] = {"../x", "a/b", "a\nb", "a\n# mu: 1", ".x", "..", "", "a b", "x;y", "a:b"};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+    assert_error_at(sys, tb_system_set_id(sys, bad[i]), TB_SIM_EINVAL, msg, -1, -1);
+  char id[200];
+  memset(id, 'x', sizeof id - 1);
+  id[sizeof id - 1] = 0;
+  assert_error(sys, tb_system_set_id(sys, id), TB_SIM_EINVAL, "id: longer than 127 characters");
+  id[128] = 0;
+  assert_error(sys, tb_system_set_id(sys, id), TB_SIM_EINVAL, "id: longer than 127 characters");
+  id[127] = 0;
+  assert_sim(sys, tb_system_set_id(sys, id), TB_SIM_OK); /* 127 characters: the limit */
+  assert_sim(sys, tb_system_set_id(sys, "libration-in-1km.v2_b"), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_id(sys, "a."), TB_SIM_OK);
   tb_system_free(sys);
 }
 
@@ -60,15 +218,17 @@ Test(system_api, segment_needs_consecutive_existing_bodies)
   tb_system_add_body(sys, "b", 1.0);
   tb_system_add_body(sys, "c", 1.0);
   /* a segment joins `lower` and `lower + 1`: lower = 2 would need body 3 */
-  assert_error(sys, tb_system_add_segment(sys, "s", 2, 100.0, 1e4, 0.0), TB_SIM_EINVAL, "s: needs bodies 2 and 3 to exist");
-  assert_error(sys, tb_system_add_segment(sys, "s", -1, 100.0, 1e4, 0.0), TB_SIM_EINVAL, "s: needs bodies -1 and 0 to exist");
+  assert_error_at(sys, tb_system_add_segment(sys, "s", 2, 100.0, 1e4, 0.0), TB_SIM_EINVAL,
+                  "s: needs bodies 2 and 3 to exist", -1, 0);
+  assert_error_at(sys, tb_system_add_segment(sys, "s", -1, 100.0, 1e4, 0.0), TB_SIM_EINVAL,
+                  "s: needs bodies -1 and 0 to exist", -1, 0);
   cr_assert_eq(tb_system_add_segment(sys, "s1", 0, 100.0, 1e4, 0.0), 0);
   /* two segments on the same pair */
-  assert_error(sys, tb_system_add_segment(sys, "s2", 0, 100.0, 1e4, 0.0), TB_SIM_EINVAL,
-               "s2: bodies a and b are already joined");
+  assert_error_at(sys, tb_system_add_segment(sys, "s2", 0, 100.0, 1e4, 0.0), TB_SIM_EINVAL,
+                  "s2: bodies a and b are already joined (by segment s1)", -1, 1);
   /* a pair without a segment: prepare refuses the chain */
-  assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL,
-               "every pair of consecutive bodies needs one segment (3 bodies, 1 segments)");
+  assert_error_at(sys, tb_system_prepare(sys), TB_SIM_EINVAL,
+                  "every pair of consecutive bodies needs one segment (3 bodies, 1 segments)", -1, -1);
   cr_assert(isnan(tb_system_orbit_rate(sys)), "no orbit rate before a successful prepare");
   cr_assert_eq(tb_system_add_segment(sys, "s2", 1, 100.0, 1e4, 0.0), 1);
   assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
@@ -80,12 +240,15 @@ Test(system_api, bad_segment_parameters)
   tb_system *sys = tb_system_create();
   tb_system_add_body(sys, "a", 1.0);
   tb_system_add_body(sys, "b", 1.0);
-  assert_error(sys, tb_system_add_segment(sys, "s", 0, 0.0, 1e4, 0.0), TB_SIM_EINVAL, "s: length must be positive");
-  assert_error(sys, tb_system_add_segment(sys, "s", 0, INFINITY, 1e4, 0.0), TB_SIM_EINVAL, "s: length must be positive");
-  assert_error(sys, tb_system_add_segment(sys, "s", 0, 10.0, -1.0, 0.0), TB_SIM_EINVAL, "s: EA must be positive and finite");
-  assert_error(sys, tb_system_add_segment(sys, "s", 0, 10.0, INFINITY, 0.0), TB_SIM_EINVAL, "s: EA must be positive and finite");
-  assert_error(sys, tb_system_add_segment(sys, "s", 0, 10.0, 1e4, -1.0), TB_SIM_EINVAL, "s: damping must be >= 0");
-  assert_error(sys, tb_system_add_segment(sys, "s", 0, 10.0, 1e4, NAN), TB_SIM_EINVAL, "s: damping must be >= 0");
+  assert_error_at(sys, tb_system_add_segment(sys, "s", 0, 0.0, 1e4, 0.0), TB_SIM_EINVAL, "s: length must be positive", -1, 0);
+  assert_error_at(sys, tb_system_add_segment(sys, "s", 0, INFINITY, 1e4, 0.0), TB_SIM_EINVAL, "s: length must be positive",
+                  -1, 0);
+  assert_error_at(sys, tb_system_add_segment(sys, "s", 0, 10.0, -1.0, 0.0), TB_SIM_EINVAL,
+                  "s: EA must be positive and finite", -1, 0);
+  assert_error_at(sys, tb_system_add_segment(sys, "s", 0, 10.0, INFINITY, 0.0), TB_SIM_EINVAL,
+                  "s: EA must be positive and finite", -1, 0);
+  assert_error_at(sys, tb_system_add_segment(sys, "s", 0, 10.0, 1e4, -1.0), TB_SIM_EINVAL, "s: damping must be >= 0", -1, 0);
+  assert_error_at(sys, tb_system_add_segment(sys, "s", 0, 10.0, 1e4, NAN), TB_SIM_EINVAL, "s: damping must be >= 0", -1, 0);
   cr_assert_eq(tb_system_segment_count(sys), 0);
   tb_system_free(sys);
 }
@@ -96,7 +259,9 @@ Test(system_api, infinite_masses)
   tb_system_add_body(sys, "a", INFINITY);
   tb_system_add_body(sys, "b", INFINITY);
   tb_system_add_segment(sys, "s", 0, 100.0, 1e4, 0.0);
-  assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "at most one body may have infinite mass");
+  /* about the second one */
+  assert_error_at(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "at most one body may have infinite mass (a and b have)", 1,
+                  -1);
   tb_system_free(sys);
 
   sys = tb_system_create();
@@ -104,26 +269,27 @@ Test(system_api, infinite_masses)
   tb_system_add_body(sys, "mid", INFINITY);
   tb_system_add_body(sys, "c", 10.0);
   tb_system_add_segment(sys, "s", 0, 100.0, 1e4, 0.0);
-  tb_system_add_segment(sys, "t", 1, 100.0, 1e4, 0.0);
-  assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "mid: only an end body may have infinite mass");
+  tb_system_add_segment(sys, "t2", 1, 100.0, 1e4, 0.0);
+  assert_error_at(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "mid: only an end body may have infinite mass", 1, -1);
   /* the failed prepare leaves nothing half-built */
   cr_assert(isnan(tb_system_orbit_rate(sys)));
   cr_assert(isnan(tb_system_equilibrium_length(sys, 0)));
   double y[24];
-  assert_error(sys, tb_system_initial_state(sys, y), TB_SIM_EINVAL, "mid: only an end body may have infinite mass");
+  assert_error_at(sys, tb_system_initial_state(sys, y), TB_SIM_EINVAL, "mid: only an end body may have infinite mass", 1,
+                  -1);
   tb_system_free(sys);
 }
 
 Test(system_api, too_few_bodies)
 {
   tb_system *sys = tb_system_create();
-  assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "the system needs at least two bodies");
+  assert_error_at(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "the system needs at least two bodies", -1, -1);
   tb_system_add_body(sys, "a", 1.0);
-  assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "the system needs at least two bodies");
+  assert_error_at(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "the system needs at least two bodies", -1, -1);
   tb_system_free(sys);
 }
 
-Test(system_api, bad_orbit_gravity_attitude)
+Test(system_api, bad_orbit_gravity_attitude_ring)
 {
   tb_system *sys = tb_system_create();
   tb_orbit o = {T_RE - 1.0, 0, 0};
@@ -135,11 +301,11 @@ Test(system_api, bad_orbit_gravity_attitude)
   assert_error(sys, tb_system_set_orbit(sys, &o), TB_SIM_EINVAL, "orbit: eccentricity must be in [0, 1)");
   o = (tb_orbit){T_R300, 0, NAN};
   assert_error(sys, tb_system_set_orbit(sys, &o), TB_SIM_EINVAL, "orbit: inclination must be finite");
-  tb_gravity g = {0, T_RE, 0, 0, 0};
+  tb_gravity g = {0, T_RE, 0, 0, 0, {0, 0, 0}};
   assert_error(sys, tb_system_set_gravity(sys, &g), TB_SIM_EINVAL, "gravity: mu must be positive");
-  g = (tb_gravity){T_MU, -1, 0, 0, 0};
+  g = (tb_gravity){T_MU, -1, 0, 0, 0, {0, 0, 0}};
   assert_error(sys, tb_system_set_gravity(sys, &g), TB_SIM_EINVAL, "gravity: Re must be positive");
-  g = (tb_gravity){T_MU, T_RE, NAN, 0, 0};
+  g = (tb_gravity){T_MU, T_RE, NAN, 0, 0, {0, 0, 0}};
   assert_error(sys, tb_system_set_gravity(sys, &g), TB_SIM_EINVAL, "gravity: J2, J3, J4 must be finite");
   tb_attitude a = {.phi = M_PI / 2};
   assert_error(sys, tb_system_set_attitude(sys, &a), TB_SIM_EINVAL, "initial: |phi| must be below 90 deg");
@@ -147,14 +313,18 @@ Test(system_api, bad_orbit_gravity_attitude)
   assert_error(sys, tb_system_set_attitude(sys, &a), TB_SIM_EINVAL, "initial: angles, rates and stretch must be finite");
   a = (tb_attitude){.stretch = NAN};
   assert_error(sys, tb_system_set_attitude(sys, &a), TB_SIM_EINVAL, "initial: angles, rates and stretch must be finite");
-  char longid[200];
-  memset(longid, 'x', sizeof longid - 1);
-  longid[sizeof longid - 1] = 0;
-  assert_error(sys, tb_system_set_id(sys, longid), TB_SIM_EINVAL, "id: missing or too long");
-  assert_sim(sys, tb_system_set_id(sys, "ok"), TB_SIM_OK);
+  const double c[2] = {1.0, NAN};
+  assert_error(sys, tb_system_set_ring(sys, (tb_ring_direction)3, 1, c), TB_SIM_EINVAL, "ring: unknown direction");
+  assert_error(sys, tb_system_set_ring(sys, TB_RING_IN_PLANE, TB_RING_MAX_TERMS + 1, c), TB_SIM_EINVAL,
+               "ring: 0 to 16 Legendre terms");
+  assert_error(sys, tb_system_set_ring(sys, TB_RING_IN_PLANE, -1, c), TB_SIM_EINVAL, "ring: 0 to 16 Legendre terms");
+  assert_error(sys, tb_system_set_ring(sys, TB_RING_IN_PLANE, 2, c), TB_SIM_EINVAL, "ring: coefficients must be finite");
+  assert_sim(sys, tb_system_set_ring(sys, TB_RING_IN_PLANE, 1, c), TB_SIM_OK);
   tb_system_free(sys);
 }
 
+/* A soft or spun-backwards tether: no equilibrium, and the message and
+ * tb_system_error_segment name the segment that would be compressed. */
 Test(system_api, no_equilibrium)
 {
   /* A tether far too soft for the tidal pull: K = EA/(l0 m_r n^2) = 0.75 < 3. */
@@ -166,6 +336,7 @@ Test(system_api, no_equilibrium)
   cr_assert_eq(s, TB_SIM_EEQUILIBRIUM, "prepare returned %d (%s)", s, tb_system_error(sys));
   cr_assert_gt(strlen(tb_system_error(sys)), 0);
   cr_assert(!strncmp(tb_system_error(sys), "equilibrium: ", 13), "message '%s'", tb_system_error(sys));
+  cr_assert(isnan(tb_system_orbit_rate(sys)), "nothing half-built");
   tb_system_free(sys);
 
   /* Spun backwards at -n while tilted 60 deg: the along-line force is
@@ -173,10 +344,91 @@ Test(system_api, no_equilibrium)
   sys = tb_system_create();
   tb_system_add_body(sys, "a", 1000.0);
   tb_system_add_body(sys, "b", 1000.0);
-  tb_system_add_segment(sys, "t", 0, 1000.0, 1e6, 0.0);
+  tb_system_add_segment(sys, "tt", 0, 1000.0, 1e6, 0.0);
+  const tb_attitude back = {.theta = M_PI / 3, .theta_rate = -tb_orbit_rate(T_MU, T_R300)};
+  assert_sim(sys, tb_system_set_attitude(sys, &back), TB_SIM_OK);
+  assert_error_at(sys, tb_system_prepare(sys), TB_SIM_EEQUILIBRIUM,
+                  "equilibrium: at the initial attitude the gravity gradient pushes the line together (a line at "
+                  "rest more than 54.7 deg from the vertical, or rates too low to hold it): segment tt would be "
+                  "compressed", -1, 0);
+  tb_system_free(sys);
+
+  /* The same with three bodies: the tensions are summed from the top, so
+   * the segment below the top body, here segment 1, is the one named. */
+  sys = tb_system_create();
+  tb_system_add_body(sys, "a", 1000.0);
+  tb_system_add_body(sys, "b", 1000.0);
+  tb_system_add_body(sys, "c", 1000.0);
+  cr_assert_eq(tb_system_add_segment(sys, "low", 0, 1000.0, 1e6, 0.0), 0);
+  cr_assert_eq(tb_system_add_segment(sys, "high", 1, 1000.0, 1e6, 0.0), 1);
   const tb_attitude at = {.theta = M_PI / 3, .theta_rate = -tb_orbit_rate(T_MU, T_R300)};
   assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
-  assert_error(sys, tb_system_prepare(sys), TB_SIM_EEQUILIBRIUM, "equilibrium: segment t would be compressed on the vertical");
+  assert_error_at(sys, tb_system_prepare(sys), TB_SIM_EEQUILIBRIUM,
+                  "equilibrium: at the initial attitude the gravity gradient pushes the line together (a line at "
+                  "rest more than 54.7 deg from the vertical, or rates too low to hold it): segment high would be "
+                  "compressed", -1, 1);
+  tb_system_free(sys);
+}
+
+/* Every body must start outside the planet (|r| > Re): at 1 m altitude the
+ * lower half of a 1 km tether is underground. */
+Test(system_api, body_inside_the_planet)
+{
+  tb_system *sys = tb_system_create();
+  const tb_orbit o = {T_RE + 1.0, 0, 0};
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK); /* the CM itself is above the surface */
+  tb_system_add_body(sys, "lower", 1000.0);
+  tb_system_add_body(sys, "upper", 1000.0);
+  tb_system_add_segment(sys, "tether", 0, 1000.0, 1e6, 0.0);
+  cr_assert_eq(tb_system_prepare(sys), TB_SIM_EEQUILIBRIUM, "%s", tb_system_error(sys));
+  cr_assert_eq(tb_system_error_body(sys), 0, "about body %d", tb_system_error_body(sys));
+  cr_assert_eq(tb_system_error_segment(sys), -1);
+  /* "lower: starts inside the planet: radius R m, Re 6378137 m (D m below
+   * the surface)", R = Re + 1 - l/2 for equal masses */
+  const char *msg = tb_system_error(sys), *prefix = "lower: starts inside the planet: radius ";
+  cr_assert(!strncmp(msg, prefix, strlen(prefix)), "message '%s'", msg);
+  char *end;
+  const double radius = strtod(msg + strlen(prefix), &end);
+  cr_assert(!strncmp(end, " m, Re 6378137 m (", 18), "message '%s'", msg);
+  const double below = strtod(end + 18, &end);
+  cr_assert_str_eq(end, " m below the surface)", "message '%s'", msg);
+  /* l/2 = 500 m plus half the stretch T l0 / EA, T = 3 n^2 m x = 2.3 N at
+   * x = 500 m: 1.2 mm; the message rounds the radius to 10 digits and the
+   * depth to 6, 1e-3 m each: 3e-3 m bounds the sum */
+  cr_assert(fabs(radius - (T_RE + 1.0 - 500.0)) <= 3e-3, "radius %.10g", radius);
+  cr_assert(fabs(below - 499.0) <= 3e-3, "depth %.6g", below);
+  cr_assert(isnan(tb_system_orbit_rate(sys)), "nothing half-built");
+  /* the run refuses it the same way, before creating anything */
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "out.csv", path, sizeof path);
+  const tb_run_options opt = {TB_INTEGRATOR_BDF, 1e-8, 10.0, 1.0, 0};
+  cr_assert_eq(tb_system_run(sys, &opt, path, NULL, NULL, NULL), TB_SIM_EEQUILIBRIUM);
+  cr_assert_eq(tb_system_error_body(sys), 0);
+  cr_assert_eq(dir_entries(s.dir, NULL, 0), 0, "no file for a refused system");
+  rmdir(s.dir);
+  tb_system_free(sys);
+
+  /* Upside down (theta = pi) at 100 m: the last body is the low one, and
+   * the index says so; the middle one, at 100 m, is fine. */
+  sys = tb_system_create();
+  const tb_orbit o100 = {T_RE + 100.0, 0, 0};
+  const tb_attitude flip = {.theta = M_PI};
+  tb_system_set_orbit(sys, &o100);
+  tb_system_set_attitude(sys, &flip);
+  tb_system_add_body(sys, "a", 100.0);
+  tb_system_add_body(sys, "b", 100.0);
+  tb_system_add_body(sys, "c", 100.0);
+  tb_system_add_segment(sys, "s1", 0, 500.0, 1e6, 0.0);
+  tb_system_add_segment(sys, "s2", 1, 500.0, 1e6, 0.0);
+  cr_assert_eq(tb_system_prepare(sys), TB_SIM_EEQUILIBRIUM, "%s", tb_system_error(sys));
+  cr_assert_eq(tb_system_error_body(sys), 2, "about body %d (%s)", tb_system_error_body(sys), tb_system_error(sys));
+  cr_assert(!strncmp(tb_system_error(sys), "c: starts inside the planet: radius ", 36), "%s", tb_system_error(sys));
+  /* at 600 m the same chain clears the surface by ~100 m */
+  const tb_orbit o600 = {T_RE + 600.0, 0, 0};
+  assert_sim(sys, tb_system_set_orbit(sys, &o600), TB_SIM_OK);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
   tb_system_free(sys);
 }
 
@@ -355,25 +607,18 @@ static tb_table *first_rows(tb_system *sys)
 {
   scratch_dir s;
   scratch_make(&s);
-  char path[600];
+  char path[PATH_MAX];
   scratch_path(&s, "start.csv", path, sizeof path);
-  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 1.0, 1.0};
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 1.0, 1.0, 0};
   assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
-  char err[512];
-  tb_table *t = tb_table_read(path, err, sizeof err);
-  cr_assert_not_null(t, "%s", err);
+  tb_table *t = load_table(path);
   cr_assert_eq(tb_table_rows(t), 2);
   unlink(path);
   rmdir(s.dir);
   return t;
 }
 
-static double col0(const tb_table *t, const char *name)
-{
-  const double *c = tb_table_column(t, name);
-  cr_assert_not_null(c, "column %s", name);
-  return c[0];
-}
+static double col0(const tb_table *t, const char *name) { return column(t, name)[0]; }
 
 Test(equilibrium, tilted_start_scales_stretch)
 {
@@ -424,7 +669,7 @@ Test(equilibrium, initial_state_is_circular_orbit)
   tb_system *sys = dumbbell(d, inc);
   const double n = tb_system_orbit_rate(sys), V = n * T_R300, l = tb_system_equilibrium_length(sys, 0);
   tb_table *t = first_rows(sys);
-  cr_assert_eq(tb_table_column(t, "t")[0], 0.0);
+  cr_assert_eq(column(t, "t")[0], 0.0);
   /* CM from the mass-weighted offsets: rounding of 20 km offsets, 4 ulp of l */
   cr_assert(fabs(col0(t, "cm.rx") - T_R300) <= 4 * DBL_EPSILON * l, "cm.rx = %.17g", col0(t, "cm.rx"));
   cr_assert(fabs(col0(t, "cm.ry")) <= 4 * DBL_EPSILON * l && fabs(col0(t, "cm.rz")) <= 4 * DBL_EPSILON * l);
@@ -483,5 +728,49 @@ Test(equilibrium, ringing_stretch_start)
   tb_system_add_body(sys, "b", 100.0);
   tb_system_add_segment(sys, "s1", 0, 1000.0, 1e5, 0.0);
   assert_error(sys, tb_system_prepare(sys), TB_SIM_EINVAL, "initial: stretch would fold the tether");
+  tb_system_free(sys);
+}
+
+/* tb_system_initial_body_state is the first output row's B.x .. B.vz, bit
+ * for bit (the CSV's 17 digits read back exactly), for a start with every
+ * ingredient: inclined orbit, zonal gravity, tilt and rates, stretch, ring. */
+Test(equilibrium, initial_body_state_is_first_row)
+{
+  tb_system *sys = tb_system_create();
+  const tb_gravity g = {T_MU, T_RE, T_J2, T_J3, T_J4, {0, 0, 0}};
+  const tb_orbit o = {T_R300, 0.01, 0.7};
+  const tb_attitude at = {.theta = 0.3, .phi = -0.1, .theta_rate = 1e-4, .phi_rate = -2e-4, .stretch = 0.2};
+  const double ring[3] = {0.0, 0.4, -0.1};
+  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_ring(sys, TB_RING_IN_PLANE, 3, ring), TB_SIM_OK);
+  const char *names[] = {"bottom", "b1", "b2", "top"};
+  for (int i = 0; i < 4; i++) cr_assert_eq(tb_system_add_body(sys, names[i], 50.0 + 30 * i), i);
+  for (int k = 0; k < 3; k++) {
+    char name[8];
+    snprintf(name, sizeof name, "s%d", k);
+    cr_assert_eq(tb_system_add_segment(sys, name, k, 300.0, 5e5, 10.0), k);
+  }
+  double offset[4][3], velocity[4][3];
+  for (int i = 0; i < 4; i++) assert_sim(sys, tb_system_initial_body_state(sys, i, offset[i], velocity[i]), TB_SIM_OK);
+  tb_table *t = first_rows(sys);
+  static const char *q[6] = {"x", "y", "z", "vx", "vy", "vz"};
+  for (int i = 0; i < 4; i++)
+    for (int j = 0; j < 6; j++) {
+      char col[32];
+      snprintf(col, sizeof col, "%s.%s", names[i], q[j]);
+      const double expected = j < 3 ? offset[i][j] : velocity[i][j - 3];
+      cr_assert_eq(col0(t, col), expected, "%s: CSV %.17g, initial body state %.17g", col, col0(t, col), expected);
+    }
+  /* the state is really moving and tilted: not a trivial comparison */
+  cr_assert_gt(fabs(offset[3][1]), 10.0);
+  cr_assert_gt(fabs(velocity[3][2]), 1e-3);
+  tb_table_free(t);
+  /* a body that does not exist */
+  assert_error_at(sys, tb_system_initial_body_state(sys, 4, offset[0], velocity[0]), TB_SIM_EINVAL,
+                  "initial body state: no body 4 (4 bodies)", 4, -1);
+  assert_error_at(sys, tb_system_initial_body_state(sys, -1, offset[0], velocity[0]), TB_SIM_EINVAL,
+                  "initial body state: no body -1 (4 bodies)", -1, -1);
   tb_system_free(sys);
 }

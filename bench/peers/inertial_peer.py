@@ -1,0 +1,937 @@
+#!/usr/bin/python3
+"""inertial-peer: an independent tether simulator for tetherbench's cases.
+
+Written from tetherbench's documentation (docs/output-format.md, docs/cases.md,
+docs/user-guide.md, docs/analytic/) and the peer specification alone, as an
+outside engineer would write one: it does not share code or formulation with
+the suite's own simulator.
+
+Formulation: inertial Cartesian positions and velocities of every body and
+bead (planet-centred inertial frame, 6 numbers per body), point masses joined
+by tension-only Kelvin-Voigt segments, zonal gravity J2..J4, integrated with
+scipy.integrate.solve_ivp.  Output: tetherbench's uniform CSV.
+
+    /usr/bin/python3 bench/peers/inertial_peer.py CASE.yaml -o OUT.csv \
+        [--rtol 1e-12] [--atol-pos M] [--atol-vel MPS] \
+        [--method DOP853|Radau|LSODA] [--t-end S] [--dt-out S] \
+        [--initial-from CSV] [--beads N]
+    /usr/bin/python3 bench/peers/inertial_peer.py --self-test
+
+Needs numpy, scipy, PyYAML; numba is optional (compiled right-hand side).
+"""
+
+import argparse
+import math
+import os
+import sys
+import tempfile
+import time
+
+import numpy as np
+import yaml
+from numpy.polynomial import legendre as npleg
+from scipy.integrate import solve_ivp, DOP853, Radau, LSODA
+
+try:
+    import numba
+    HAVE_NUMBA = os.environ.get("PEER_NO_NUMBA", "") == ""
+except ImportError:  # numba is optional
+    numba = None
+    HAVE_NUMBA = False
+
+GENERATOR = "inertial-peer 1"
+EARTH = {"mu": 3.986004418e14, "Re": 6378137.0,
+         "J2": 1.08262668e-3, "J3": -2.53265649e-6, "J4": -1.61962159e-6}
+
+
+class CaseError(Exception):
+    pass
+
+
+# --------------------------------------------------------------------------
+# Case file
+# --------------------------------------------------------------------------
+
+def num(value, what):
+    """A YAML scalar as a float.  PyYAML (YAML 1.1) reads '300e3' or '1e5' as
+    strings (its float pattern needs a dot and a signed exponent), so strings
+    are converted here; '.inf' is already a float."""
+    if isinstance(value, bool) or value is None:
+        raise CaseError(f"{what}: not a number: {value!r}")
+    if isinstance(value, (int, float)):
+        return float(value)
+    if isinstance(value, str):
+        s = value.strip().lower()
+        if s in (".inf", "+.inf"):
+            return math.inf
+        try:
+            return float(s)
+        except ValueError:
+            pass
+    raise CaseError(f"{what}: not a number: {value!r}")
+
+
+def pick(d, keys, what, default=None, conv=None):
+    """The value of the first of `keys` present in d (at most one allowed)."""
+    found = [k for k in keys if k in d and d[k] is not None]
+    if len(found) > 1:
+        raise CaseError(f"{what}: give one of {', '.join(found)}")
+    if not found:
+        return default
+    k = found[0]
+    v = num(d[k], f"{what}.{k}")
+    return conv(k, v) if conv else v
+
+
+class Case:
+    """The physical situation of a case file, plus the chain of point masses
+    and pieces it turns into."""
+
+    def __init__(self, path, beads_override=None):
+        with open(path) as f:
+            doc = yaml.safe_load(f)
+        if not isinstance(doc, dict):
+            raise CaseError(f"{path}: not a YAML mapping")
+        self.id = str(doc.get("id") or os.path.splitext(os.path.basename(path))[0])
+
+        # gravity
+        g = doc.get("gravity") or {}
+        self.mu = num(g.get("mu", EARTH["mu"]), "gravity.mu")
+        self.Re = num(g.get("Re", EARTH["Re"]), "gravity.Re")
+        J = {"J2": 0.0, "J3": 0.0, "J4": 0.0}
+        for name in g.get("zonal") or []:
+            name = str(name)
+            if name not in J:
+                raise CaseError(f"gravity.zonal: unknown term {name!r} (J2, J3, J4)")
+            J[name] = EARTH[name]
+        for name in J:
+            if name in g:
+                J[name] = num(g[name], f"gravity.{name}")
+        self.J2, self.J3, self.J4 = J["J2"], J["J3"], J["J4"]
+
+        # orbit
+        o = doc.get("orbit") or {}
+        alt = pick(o, ["altitude"], "orbit")
+        rad = pick(o, ["radius"], "orbit")
+        if (alt is None) == (rad is None):
+            raise CaseError("orbit: give one of altitude, radius")
+        self.R = rad if rad is not None else self.Re + alt
+        self.ecc = pick(o, ["eccentricity"], "orbit", 0.0)
+        self.incl = pick(o, ["inclination_deg", "inclination"], "orbit", 0.0,
+                         lambda k, v: math.radians(v) if k.endswith("_deg") else v)
+
+        # initial attitude
+        ini = doc.get("initial") or {}
+        deg = lambda k, v: math.radians(v) if k.endswith("_deg") else v
+        self.n0 = math.sqrt(self.mu / self.R**3)
+        rate = lambda k, v: v * self.n0 if k.endswith("_n") else v
+        self.theta = pick(ini, ["in_plane_deg", "in_plane"], "initial", 0.0, deg)
+        self.phi = pick(ini, ["out_of_plane_deg", "out_of_plane"], "initial", 0.0, deg)
+        self.thetadot = pick(ini, ["in_plane_rate", "in_plane_rate_n"], "initial", 0.0, rate)
+        self.phidot = pick(ini, ["out_of_plane_rate", "out_of_plane_rate_n"], "initial", 0.0, rate)
+        self.stretch = num(ini.get("stretch", 0.0), "initial.stretch")
+        ring = ini.get("ring")
+        self.ring_dir, self.ring_c = None, []
+        if ring:
+            self.ring_dir = str(ring.get("direction", "longitudinal"))
+            if self.ring_dir not in ("longitudinal", "in-plane", "out-of-plane"):
+                raise CaseError(f"initial.ring.direction: {self.ring_dir!r}")
+            self.ring_c = [num(c, "initial.ring.legendre") for c in ring.get("legendre") or []]
+
+        # run
+        run = doc.get("run") or {}
+        a = self.R / (1.0 - self.ecc)
+        self.period = 2.0 * math.pi * math.sqrt(a**3 / self.mu)
+        orbits = pick(run, ["orbits"], "run")
+        t_end = pick(run, ["t_end"], "run")
+        if orbits is not None and t_end is not None:
+            raise CaseError("run: give one of orbits, t_end")
+        self.t_end = t_end if t_end is not None else (orbits if orbits is not None else 1.0) * self.period
+        self.dt_out = pick(run, ["dt_out"], "run", 10.0)
+        self.case_rtol = pick(run, ["rtol"], "run", 1e-10)
+
+        self._build_chain(doc.get("bodies") or [], doc.get("tether") or [], beads_override)
+
+    def _build_chain(self, bodies, tether, beads_override):
+        names, masses = [], []
+        pieces = []  # (name, l0, EA, c)
+        if not bodies:
+            if len(tether) != 1 or tether[0].get("mass") is None:
+                raise CaseError("bodies: []: needs exactly one massive tether segment (a free tether)")
+        elif len(tether) != len(bodies) - 1:
+            raise CaseError(f"tether: {len(bodies)} bodies need {len(bodies) - 1} segments, got {len(tether)}")
+        for b in bodies:
+            names.append(str(b["name"]))
+            masses.append(num(b["mass"], f"bodies.{b['name']}.mass"))
+        ninf = sum(1 for m in masses if math.isinf(m))
+        if ninf > 1 or (ninf == 1 and not (math.isinf(masses[0]) or math.isinf(masses[-1]))):
+            raise CaseError("bodies: at most one infinite mass, at an end of the chain")
+        if any(m <= 0 or math.isnan(m) for m in masses):
+            raise CaseError("bodies: masses must be positive")
+
+        def segment(s):
+            name = str(s["name"])
+            L = num(s["length"], f"tether.{name}.length")
+            EA = num(s["EA"], f"tether.{name}.EA")
+            c = num(s.get("damping", 0.0), f"tether.{name}.damping")
+            mt = num(s["mass"], f"tether.{name}.mass") if s.get("mass") is not None else 0.0
+            N = None
+            disc = str(s.get("discretisation", "node"))
+            if mt > 0:
+                if beads_override is not None:
+                    N = int(beads_override)
+                elif s.get("beads") is not None:
+                    N = int(num(s["beads"], f"tether.{name}.beads"))
+                else:
+                    raise CaseError(f"tether.{name}: a massive segment needs beads")
+                if disc not in ("node", "cell"):
+                    raise CaseError(f"tether.{name}.discretisation: node or cell, not {disc!r}")
+                if N < 1:
+                    raise CaseError(f"tether.{name}.beads: at least 1")
+            return name, L, EA, c, mt, N, disc
+
+        if not bodies:  # free tether
+            name, L, EA, c, mt, N, disc = segment(tether[0])
+            if N < 2:
+                raise CaseError(f"tether.{name}.beads: a free tether needs at least 2")
+            if disc == "node":
+                mp = mt / (N - 1)
+                bm = [mp / 2] + [mp] * (N - 2) + [mp / 2]
+                pl = [L / (N - 1)] * (N - 1)
+            else:
+                bm = [mt / N] * N
+                pl = [L / N] * (N - 1)
+            names = [f"{name}.b{k + 1}" for k in range(N)]
+            masses = bm
+            pieces = [(f"{name}.s{k + 1}", pl[k], EA, c) for k in range(N - 1)]
+        else:
+            out_n, out_m = [names[0]], [masses[0]]
+            for k, s in enumerate(tether):
+                name, L, EA, c, mt, N, disc = segment(s)
+                if N is None:
+                    pieces.append((name, L, EA, c))
+                else:
+                    if disc == "node":
+                        bm = [mt / (N + 1)] * N
+                        pl = [L / (N + 1)] * (N + 1)
+                        out_m[-1] += mt / (2 * (N + 1))
+                        lump_upper = mt / (2 * (N + 1))
+                    else:
+                        bm = [mt / N] * N
+                        pl = [L / (2 * N)] + [L / N] * (N - 1) + [L / (2 * N)]
+                        lump_upper = 0.0
+                    for j in range(N):
+                        out_n.append(f"{name}.b{j + 1}")
+                        out_m.append(bm[j])
+                    pieces.extend((f"{name}.s{j + 1}", pl[j], EA, c) for j in range(N + 1))
+                out_n.append(names[k + 1])
+                out_m.append(masses[k + 1] + (lump_upper if N is not None else 0.0))
+            names, masses = out_n, out_m
+
+        self.names = names
+        self.mass = np.array(masses, dtype=float)
+        self.inf = np.isinf(self.mass)
+        self.iinf = int(np.flatnonzero(self.inf)[0]) if self.inf.any() else None
+        self.piece_names = [p[0] for p in pieces]
+        self.l0 = np.array([p[1] for p in pieces], dtype=float)
+        self.EA = np.array([p[2] for p in pieces], dtype=float)
+        self.damp = np.array([p[3] for p in pieces], dtype=float)
+        if len(names) < 2:
+            raise CaseError("the chain needs at least two bodies")
+        if len(set(names)) != len(names) or len(set(self.piece_names)) != len(self.piece_names):
+            raise CaseError("body, bead or segment names are not unique")
+        # inverse masses for the tether forces; an infinite body feels gravity only
+        self.invm = np.where(self.inf, 0.0, 1.0 / np.where(self.inf, 1.0, self.mass))
+
+    def ref_mean(self, q):
+        """Mass-weighted mean over the finite bodies, or the infinite body's value."""
+        if self.iinf is not None:
+            return q[self.iinf]
+        w = self.mass
+        return np.tensordot(w, q, axes=(0, 0)) / w.sum()
+
+
+# --------------------------------------------------------------------------
+# Gravity: U = -mu/r [1 - sum_n J_n (Re/r)^n P_n(z/r)], n = 2, 3, 4
+# --------------------------------------------------------------------------
+
+def zonal_potential(r, mu, Re, J2, J3, J4):
+    """The zonal part of U: mu/r sum_n J_n (Re/r)^n P_n(sin(latitude))."""
+    r = np.asarray(r, dtype=float)
+    rr = np.sqrt(np.sum(r * r, axis=-1))
+    s = r[..., 2] / rr
+    q = Re / rr
+    P2 = 0.5 * (3 * s * s - 1)
+    P3 = 0.5 * (5 * s**3 - 3 * s)
+    P4 = 0.125 * (35 * s**4 - 30 * s * s + 3)
+    return mu / rr * (J2 * q**2 * P2 + J3 * q**3 * P3 + J4 * q**4 * P4)
+
+
+def potential(r, mu, Re, J2, J3, J4):
+    rr = np.sqrt(np.sum(np.asarray(r, dtype=float)**2, axis=-1))
+    return -mu / rr + zonal_potential(r, mu, Re, J2, J3, J4)
+
+
+def accel_np(r, mu, Re, J2, J3, J4):
+    """-grad U, closed form: with r^ = r/|r|, s = z/r, q_n = mu J_n Re^n / r^(n+2),
+    a = (-mu/r^2 + sum q_n [(n+1) P_n + s P_n']) r^ - (sum q_n P_n') z^."""
+    r = np.asarray(r, dtype=float)
+    r2 = np.sum(r * r, axis=-1)
+    rr = np.sqrt(r2)
+    s = r[..., 2] / rr
+    s2 = s * s
+    k = Re / rr
+    q2 = mu * J2 * k**2 / r2
+    q3 = mu * J3 * k**3 / r2
+    q4 = mu * J4 * k**4 / r2
+    P2, dP2 = 0.5 * (3 * s2 - 1), 3 * s
+    P3, dP3 = 0.5 * (5 * s2 - 3) * s, 0.5 * (15 * s2 - 3)
+    P4, dP4 = 0.125 * ((35 * s2 - 30) * s2 + 3), 0.5 * (35 * s2 - 15) * s
+    arad = (-mu / r2 + q2 * (3 * P2 + s * dP2) + q3 * (4 * P3 + s * dP3)
+            + q4 * (5 * P4 + s * dP4))
+    az = -(q2 * dP2 + q3 * dP3 + q4 * dP4)
+    a = (arad / rr)[..., None] * r
+    a[..., 2] += az
+    return a
+
+
+def _zonal_accel(x, yy, z, mu, Re, J2, J3, J4):
+    """The zonal part of -grad U at (x, y, z): (ax, ay, az)."""
+    r2 = x * x + yy * yy + z * z
+    rr = math.sqrt(r2)
+    s = z / rr
+    s2 = s * s
+    k = Re / rr
+    k2 = k * k
+    q2 = mu * J2 * k2 / r2
+    q3 = mu * J3 * k2 * k / r2
+    q4 = mu * J4 * k2 * k2 / r2
+    P2 = 0.5 * (3 * s2 - 1)
+    dP2 = 3 * s
+    P3 = 0.5 * (5 * s2 - 3) * s
+    dP3 = 0.5 * (15 * s2 - 3)
+    P4 = 0.125 * ((35 * s2 - 30) * s2 + 3)
+    dP4 = 0.5 * (35 * s2 - 15) * s
+    arad = (q2 * (3 * P2 + s * dP2) + q3 * (4 * P3 + s * dP3) + q4 * (5 * P4 + s * dP4)) / rr
+    az = -(q2 * dP2 + q3 * dP3 + q4 * dP4)
+    return arad * x, arad * yy, arad * z + az
+
+
+def _add_tensions(y, dy, base, invm, l0, EA, damp):
+    """Add each taut segment's tension to the accelerations of the bodies it
+    joins. Body i's position is y[base+6i : base+6i+3], its velocity the next
+    three; segment k joins bodies k and k+1 (tension-only, Kelvin-Voigt)."""
+    for kk in range(invm.shape[0] - 1):
+        i = base + 6 * kk
+        j = i + 6
+        dx = y[j] - y[i]
+        dyy = y[j + 1] - y[i + 1]
+        dz = y[j + 2] - y[i + 2]
+        l = math.sqrt(dx * dx + dyy * dyy + dz * dz)
+        L0 = l0[kk]
+        if l > L0:
+            ux, uy, uz = dx / l, dyy / l, dz / l
+            rate = (ux * (y[j + 3] - y[i + 3]) + uy * (y[j + 4] - y[i + 4])
+                    + uz * (y[j + 5] - y[i + 5])) / L0
+            T = EA[kk] * (l - L0) / L0 + damp[kk] * rate
+            if T > 0:
+                fi = T * invm[kk]
+                fj = T * invm[kk + 1]
+                dy[i + 3] += fi * ux
+                dy[i + 4] += fi * uy
+                dy[i + 5] += fi * uz
+                dy[j + 3] -= fj * ux
+                dy[j + 4] -= fj * uy
+                dy[j + 5] -= fj * uz
+
+
+def _rhs_loops(y, dy, invm, l0, EA, damp, mu, Re, J2, J3, J4):
+    """Right-hand side, explicit loops (compiled by numba when available).
+    State layout: body i at y[6i:6i+3] (position), y[6i+3:6i+6] (velocity);
+    piece k joins bodies k and k+1."""
+    nb = invm.shape[0]
+    for i in range(nb):
+        b = 6 * i
+        x, yy, z = y[b], y[b + 1], y[b + 2]
+        r2 = x * x + yy * yy + z * z
+        g = -mu / (r2 * math.sqrt(r2))
+        zx, zy, zz = _zonal_accel(x, yy, z, mu, Re, J2, J3, J4)
+        dy[b] = y[b + 3]
+        dy[b + 1] = y[b + 4]
+        dy[b + 2] = y[b + 5]
+        dy[b + 3] = g * x + zx
+        dy[b + 4] = g * yy + zy
+        dy[b + 5] = g * z + zz
+    _add_tensions(y, dy, 0, invm, l0, EA, damp)
+    return dy
+
+
+def _rhs_numpy(y, invm, l0, EA, damp, mu, Re, J2, J3, J4):
+    """The same right-hand side, vectorised with numpy (no numba)."""
+    st = y.reshape(-1, 6)
+    r, v = st[:, :3], st[:, 3:]
+    acc = accel_np(r, mu, Re, J2, J3, J4)
+    d = r[1:] - r[:-1]
+    l = np.sqrt(np.sum(d * d, axis=1))
+    u = d / l[:, None]
+    rate = np.sum(u * (v[1:] - v[:-1]), axis=1) / l0
+    T = EA * (l - l0) / l0 + damp * rate
+    T = np.where((l > l0) & (T > 0), T, 0.0)
+    F = T[:, None] * u
+    acc[:-1] += F * invm[:-1, None]
+    acc[1:] -= F * invm[1:, None]
+    return np.concatenate((v, acc), axis=1).ravel()
+
+
+def _rhs_rel_loops(y, dy, mass, invm, iinf, l0, EA, damp, mu, Re, J2, J3, J4):
+    """Right-hand side of the relative formulation: y[0:6] the CM's inertial
+    position and velocity (or the infinite body's), then per body its offset
+    from it and that offset's rate. The tidal difference g(R + d) - g(R) is
+    formed Encke's way for the point mass (no 9 m/s^2 terms cancel) and by
+    direct differencing for the zonal terms (~1e-3 of it)."""
+    nb = invm.shape[0]
+    Rx, Ry, Rz = y[0], y[1], y[2]
+    R2 = Rx * Rx + Ry * Ry + Rz * Rz
+    Rn = math.sqrt(R2)
+    R3 = R2 * Rn
+    zx0, zy0, zz0 = _zonal_accel(Rx, Ry, Rz, mu, Re, J2, J3, J4)
+    # the CM's own gravity
+    dy[0], dy[1], dy[2] = y[3], y[4], y[5]
+    dy[3] = -mu * Rx / R3 + zx0
+    dy[4] = -mu * Ry / R3 + zy0
+    dy[5] = -mu * Rz / R3 + zz0
+    Fx = Fy = Fz = 0.0
+    M = 0.0
+    for i in range(nb):
+        b = 6 + 6 * i
+        dx, dyy, dz = y[b], y[b + 1], y[b + 2]
+        rx, ry, rz = Rx + dx, Ry + dyy, Rz + dz
+        r2 = rx * rx + ry * ry + rz * rz
+        rn = math.sqrt(r2)
+        Rd = Rx * dx + Ry * dyy + Rz * dz
+        dd = dx * dx + dyy * dyy + dz * dz
+        dR2 = -(2.0 * Rd + dd)
+        dR3 = dR2 * (R2 + Rn * rn + r2) / (Rn + rn)
+        r3 = r2 * rn
+        zx1, zy1, zz1 = _zonal_accel(rx, ry, rz, mu, Re, J2, J3, J4)
+        ax = -mu * (dx / r3 + Rx * dR3 / (R3 * r3)) + zx1 - zx0
+        ay = -mu * (dyy / r3 + Ry * dR3 / (R3 * r3)) + zy1 - zy0
+        az = -mu * (dz / r3 + Rz * dR3 / (R3 * r3)) + zz1 - zz0
+        dy[b], dy[b + 1], dy[b + 2] = y[b + 3], y[b + 4], y[b + 5]
+        dy[b + 3], dy[b + 4], dy[b + 5] = ax, ay, az
+        if iinf < 0:
+            Fx += mass[i] * ax
+            Fy += mass[i] * ay
+            Fz += mass[i] * az
+            M += mass[i]
+    if iinf < 0:
+        # the tidal force moves the CM; the offsets feel it less
+        for i in range(nb):
+            b = 6 + 6 * i
+            dy[b + 3] -= Fx / M
+            dy[b + 4] -= Fy / M
+            dy[b + 5] -= Fz / M
+        dy[3] += Fx / M
+        dy[4] += Fy / M
+        dy[5] += Fz / M
+    else:
+        # the reference is the infinite body: it stays at offset zero
+        b = 6 + 6 * iinf
+        for q in range(6):
+            dy[b + q] = 0.0
+    _add_tensions(y, dy, 6, invm, l0, EA, damp)
+    return dy
+
+
+_rhs_jit = numba.njit(cache=False, fastmath=False)(_rhs_loops) if HAVE_NUMBA else None
+_rhs_rel_jit = None
+if HAVE_NUMBA:
+    _zonal_accel = numba.njit(cache=False, fastmath=False)(_zonal_accel)
+    _add_tensions = numba.njit(cache=False, fastmath=False)(_add_tensions)
+    _rhs_rel_jit = numba.njit(cache=False, fastmath=False)(_rhs_rel_loops)
+
+
+def make_rhs(case, y0, use_numba=HAVE_NUMBA):
+    args = (case.invm, case.l0, case.EA, case.damp, case.mu, case.Re, case.J2, case.J3, case.J4)
+    counter = {"n": 0}
+    if use_numba:
+        def fun(t, y):
+            counter["n"] += 1
+            return _rhs_jit(y, np.empty_like(y), *args)
+        fun(0.0, y0)  # compile now, not inside the timed run
+        counter["n"] = 0
+    else:
+        def fun(t, y):
+            counter["n"] += 1
+            return _rhs_numpy(y, *args)
+    return fun, counter
+
+
+def tensions(case, r, v):
+    """Tension and stretched length of every piece; r, v: (..., nb, 3)."""
+    d = r[..., 1:, :] - r[..., :-1, :]
+    l = np.sqrt(np.sum(d * d, axis=-1))
+    u = d / l[..., None]
+    rate = np.sum(u * (v[..., 1:, :] - v[..., :-1, :]), axis=-1) / case.l0
+    T = case.EA * (l - case.l0) / case.l0 + case.damp * rate
+    return np.where((l > case.l0) & (T > 0), T, 0.0), l
+
+
+# --------------------------------------------------------------------------
+# Initial state
+# --------------------------------------------------------------------------
+
+def initial_state(case, verbose=False, relative=False):
+    """Positions and velocities (nb, 3) on inertial axes at t = 0, from the
+    case physics: the quasi-static stretched chain on the attitude of the case,
+    see bench/peers/README.md."""
+    mu, Re, J = case.mu, case.Re, (case.J2, case.J3, case.J4)
+    R = case.R
+    gX = lambda rad: accel_np(np.stack([rad, np.zeros_like(rad), np.zeros_like(rad)], axis=-1), mu, Re, *J)[..., 0]
+    gR = float(gX(np.array(R)))
+    th, ph, thd, phd = case.theta, case.phi, case.thetadot, case.phidot
+    m = case.mass
+    fin = ~case.inf
+    nb = len(m)
+
+    def positions(lengths):
+        p = np.concatenate(([0.0], np.cumsum(lengths)))
+        return p - case.ref_mean(p)
+
+    l = case.l0.copy()
+    T = None
+    for it in range(200):
+        x = positions(l)
+        t = gX(R + x) - gR
+        tm = case.ref_mean(t)
+        n2 = (-gR - tm) / R
+        f = t + n2 * x - tm
+        mf = np.where(fin, np.where(fin, m, 0.0) * f, 0.0)
+        if case.iinf is not None and case.iinf == nb - 1:
+            T = -np.cumsum(mf)[:-1]              # from the lower end, sign flipped
+        else:
+            T = np.cumsum(mf[::-1])[::-1][1:]    # segment below body i: sum over j >= i
+        w2 = n2 * (1.0 + case.ecc)
+        kappa = (phd**2 + math.cos(ph)**2 * (thd + math.sqrt(w2))**2
+                 + n2 * (3 * math.cos(ph)**2 * math.cos(th)**2 - 1))
+        s = kappa / (w2 + 2 * n2)
+        lnew = case.l0 * (1.0 + s * T / case.EA)
+        change = np.max(np.abs(lnew - l) / lnew)
+        l = lnew
+        if change < 4e-16:
+            break
+    else:
+        raise CaseError(f"initial state: the length iteration did not converge (last change {change:.3g})")
+    x = positions(l)
+    n2 = (-gR - case.ref_mean(gX(R + x) - gR)) / R
+    n = math.sqrt(n2)
+    if np.any(s * T <= 0):
+        raise CaseError("initial state: a segment is not in tension at the start "
+                        f"(tensions {s * T}); the attitude cannot be held")
+    if verbose:
+        print(f"initial state: {it + 1} iterations, n = {n!r}, s = {s!r}", file=sys.stderr)
+
+    # stretch
+    x = x * (1.0 + case.stretch / (x[-1] - x[0]))
+    e = np.array([math.cos(ph) * math.cos(th), math.cos(ph) * math.sin(th), math.sin(ph)])
+    a_in = np.array([-math.sin(th), math.cos(th), 0.0])
+    d = x[:, None] * e
+    if case.ring_dir is not None and case.ring_c:
+        sh = np.clip(2 * (x - x[0]) / (x[-1] - x[0]) - 1, -1.0, 1.0)
+        u = npleg.legval(sh, np.array(case.ring_c))
+        if case.ring_dir == "longitudinal":
+            d = d + u[:, None] * e
+        else:
+            a = a_in if case.ring_dir == "in-plane" else np.cross(e, a_in)
+            xb = x.copy()
+            xn = x.copy()
+            for i in range(1, nb):
+                dx, du = xb[i] - xb[i - 1], u[i] - u[i - 1]
+                xn[i] = xn[i - 1] + math.sqrt(dx * dx - du * du)
+            xn = xn - case.ref_mean(xn - xb)
+            x = xn
+            d = x[:, None] * e + u[:, None] * a
+
+    # velocities in the computation frame (X node, Y along-track, Z normal)
+    w = n * math.sqrt(1.0 + case.ecc)
+    V = w * R
+    edot = (thd * math.cos(ph) * a_in
+            + phd * np.array([-math.sin(ph) * math.cos(th), -math.sin(ph) * math.sin(th), math.cos(ph)]))
+    zxd = np.stack([-d[:, 1], d[:, 0], np.zeros(nb)], axis=1)
+    vel = np.array([0.0, V, 0.0]) + x[:, None] * edot + w * zxd
+    pos = np.array([R, 0.0, 0.0]) + d
+    ci, si = math.cos(case.incl), math.sin(case.incl)
+    rot = np.array([[1.0, 0.0, 0.0], [0.0, ci, -si], [0.0, si, ci]])
+    if relative:
+        # the same state as offsets from the CM, formed before R and V are
+        # added (no rounding of 7e6 m coordinates): for --initial-only
+        dv = x[:, None] * edot + w * zxd
+        rel_r = d - case.ref_mean(d)
+        rel_v = dv - case.ref_mean(dv)
+        rc = np.array([R, 0.0, 0.0]) + case.ref_mean(d)
+        vc = np.array([0.0, V, 0.0]) + case.ref_mean(dv)
+        return pos @ rot.T, vel @ rot.T, (rc @ rot.T, vc @ rot.T, rel_r @ rot.T, rel_v @ rot.T)
+    return pos @ rot.T, vel @ rot.T
+
+
+def cm_state(case, r, v):
+    if case.iinf is not None:
+        return r[..., case.iinf, :], v[..., case.iinf, :]
+    w = case.mass / case.mass.sum()
+    return np.einsum("i,...ij->...j", w, r), np.einsum("i,...ij->...j", w, v)
+
+
+def orf_axes(rc, vc):
+    """Rows of (..., 3, 3): ORF x, y, z axes on inertial axes."""
+    x = rc / np.linalg.norm(rc, axis=-1, keepdims=True)
+    h = np.cross(rc, vc)
+    z = h / np.linalg.norm(h, axis=-1, keepdims=True)
+    y = np.cross(z, x)
+    return np.stack([x, y, z], axis=-2)
+
+
+def state_from_csv(case, path):
+    """Inertial body states from the t = 0 row of a uniform CSV."""
+    header, row = None, None
+    with open(path) as f:
+        for line in f:
+            line = line.rstrip("\r\n")
+            if not line.strip() or line.startswith("#"):
+                continue
+            if header is None:
+                header = line.split(",")
+                continue
+            row = [float(v) for v in line.split(",")]
+            break
+    if header is None or row is None:
+        raise CaseError(f"{path}: no header or no data row")
+    col = dict(zip(header, row))
+    if col.get("t", None) != 0.0:
+        raise CaseError(f"{path}: the first row is not t = 0")
+    try:
+        rc = np.array([col["cm.rx"], col["cm.ry"], col["cm.rz"]])
+        vc = np.array([col["cm.vx"], col["cm.vy"], col["cm.vz"]])
+        off = np.array([[col[f"{b}.{c}"] for c in ("x", "y", "z")] for b in case.names])
+        voff = np.array([[col[f"{b}.{c}"] for c in ("vx", "vy", "vz")] for b in case.names])
+    except KeyError as exc:
+        raise CaseError(f"{path}: missing column {exc.args[0]}")
+    Q = orf_axes(rc, vc)  # rows: axes; inertial = offset @ Q
+    return rc + off @ Q, vc + voff @ Q
+
+
+# --------------------------------------------------------------------------
+# Output
+# --------------------------------------------------------------------------
+
+def g17(x):
+    return "%.17g" % x
+
+
+def write_csv(case, path, t, r, v, rel=None):
+    """Uniform CSV (docs/output-format.md), written atomically.  r, v: (nt,
+    nb, 3) inertial; or rel = (rc, vc, dr, dv): the CM state (nt, 3) and the
+    bodies' inertial offsets from it (nt, nb, 3)."""
+    if rel is None:
+        rc, vc = cm_state(case, r, v)
+        dr, dv = r - rc[:, None, :], v - vc[:, None, :]
+    else:
+        rc, vc, dr, dv = rel
+    Q = orf_axes(rc, vc)                           # (nt, 3, 3)
+    off = np.einsum("tab,tib->tia", Q, dr)
+    voff = np.einsum("tab,tib->tia", Q, dv)
+    T, l = tensions(case, dr, dv)
+    line = off[:, -1, :] - off[:, 0, :]
+    theta = np.arctan2(line[:, 1], line[:, 0])
+    phi = np.arcsin(line[:, 2] / np.linalg.norm(line, axis=1))
+    cols = ["t", "cm.rx", "cm.ry", "cm.rz", "cm.vx", "cm.vy", "cm.vz"]
+    blocks = [t[:, None], rc, vc]
+    for i, b in enumerate(case.names):
+        cols += [f"{b}.{c}" for c in ("x", "y", "z", "vx", "vy", "vz")]
+        blocks += [off[:, i, :], voff[:, i, :]]
+    for k, s in enumerate(case.piece_names):
+        cols += [f"{s}.tension", f"{s}.length"]
+        blocks += [T[:, k:k + 1], l[:, k:k + 1]]
+    cols += ["line.theta", "line.phi"]
+    blocks += [theta[:, None], phi[:, None]]
+    data = np.concatenate(blocks, axis=1)
+    if not np.all(np.isfinite(data)):
+        raise CaseError("non-finite values in the result")
+    head = ["# tetherbench-csv: 1", f"# case: {case.id}", f"# generator: {GENERATOR}",
+            f"# mu: {g17(case.mu)}", f"# Re: {g17(case.Re)}", f"# J2: {g17(case.J2)}",
+            f"# J3: {g17(case.J3)}", f"# J4: {g17(case.J4)}"]
+    head += [f"# body.{b}.mass: {'inf' if math.isinf(mb) else g17(mb)}"
+             for b, mb in zip(case.names, case.mass)]
+    head.append(",".join(cols))
+    d = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".peer-", suffix=".tmp", dir=d)
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write("\n".join(head) + "\n")
+            for rowv in data:
+                f.write(",".join(map(g17, rowv.tolist())) + "\n")
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+# --------------------------------------------------------------------------
+# Integration
+# --------------------------------------------------------------------------
+
+def counting(cls, counter):
+    class Counting(cls):
+        def _step_impl(self):
+            ok, msg = super()._step_impl()
+            if ok:
+                counter["steps"] += 1
+            return ok, msg
+    Counting.__name__ = cls.__name__
+    return Counting
+
+
+def simulate_relative(case, out, rtol, method, t_end, dt_out, initial_from, use_numba, atol_offset=None):
+    """The relative formulation: the CM (inertial) and every body's offset
+    from it, so that the tether's geometry never rests on differences of
+    6.7e6 m coordinates (docs/cases.md, 'Fair to a correct simulator')."""
+    cpu0 = time.process_time()
+    K = int(math.floor(t_end / dt_out * (1 + 1e-12) + 1e-9))
+    t_eval = np.arange(K + 1) * dt_out
+    if initial_from:
+        r0, v0 = state_from_csv(case, initial_from)
+        rc, vc = cm_state(case, r0, v0)
+        dr, dv = r0 - rc, v0 - vc
+    else:
+        _, _, (rc, vc, dr, dv) = initial_state(case, relative=True)
+    nb = len(case.names)
+    y0 = np.concatenate((rc, vc, np.concatenate((dr, dv), axis=1).ravel()))
+    # offsets: rtol of the tether's size unless given (--atol-pos), rates that over 1/n
+    ao = rtol * max(np.max(np.abs(dr)), 1.0) if atol_offset is None else atol_offset
+    atol = np.concatenate(([rtol * np.linalg.norm(rc)] * 3, [rtol * np.linalg.norm(vc)] * 3,
+                           np.tile([ao] * 3 + [ao * 1.2e-3] * 3, nb)))
+    iinf = -1 if case.iinf is None else int(case.iinf)
+    mass = np.where(case.inf, 0.0, case.mass)
+    args = (mass, case.invm, iinf, case.l0, case.EA, case.damp, case.mu, case.Re, case.J2, case.J3, case.J4)
+    counter = {"n": 0, "steps": 0}
+    kernel = _rhs_rel_jit if (use_numba and _rhs_rel_jit is not None) else _rhs_rel_loops
+
+    def fun(t, y):
+        counter["n"] += 1
+        return kernel(y, np.empty_like(y), *args)
+    fun(0.0, y0)
+    counter["n"] = 0
+    classes = {"DOP853": DOP853, "Radau": Radau, "LSODA": LSODA}
+    cpu1 = time.process_time()
+    sol = solve_ivp(fun, (0.0, max(t_end, float(t_eval[-1]))), y0, method=counting(classes[method], counter),
+                    t_eval=t_eval, dense_output=False, rtol=rtol, atol=atol)
+    cpu2 = time.process_time()
+    if sol.status != 0 or sol.y.shape[1] != len(t_eval):
+        raise CaseError(f"integration failed: {sol.message}")
+    Y = sol.y.T
+    rc, vc = Y[:, 0:3], Y[:, 3:6]
+    B = Y[:, 6:].reshape(len(t_eval), nb, 6)
+    dr, dv = B[:, :, :3], B[:, :, 3:]
+    if iinf < 0:
+        # recentre on the bodies' own mass centre (the integration keeps it to rounding)
+        w = case.mass / case.mass.sum()
+        cr = np.einsum("i,tij->tj", w, dr)
+        cv = np.einsum("i,tij->tj", w, dv)
+        rc, vc, dr, dv = rc + cr, vc + cv, dr - cr[:, None, :], dv - cv[:, None, :]
+    write_csv(case, out, sol.t, None, None, (rc, vc, dr, dv))
+    cpu3 = time.process_time()
+    print(f"inertial-peer (relative formulation): {case.id}: {method} rtol {rtol:g}: rhs evaluations "
+          f"{sol.nfev}, steps {counter['steps']}; cpu {cpu2 - cpu1:.2f} s integrating, {cpu3 - cpu0:.2f} s total",
+          file=sys.stderr)
+    return cpu2 - cpu1, cpu3 - cpu0
+
+
+def simulate(case, out, rtol, atol_pos=None, atol_vel=None, method="DOP853",
+             t_end=None, dt_out=None, initial_from=None, use_numba=HAVE_NUMBA,
+             initial_only=False, formulation="inertial"):
+    cpu0 = time.process_time()
+    if initial_only:
+        # the t = 0 row alone, offsets formed without the rounding of the
+        # inertial coordinates (for cross-checks of the initial state)
+        _, _, (rc, vc, dr, dv) = initial_state(case, relative=True)
+        write_csv(case, out, np.zeros(1), None, None, (rc[None], vc[None], dr[None], dv[None]))
+        return 0.0, time.process_time() - cpu0
+    t_end = case.t_end if t_end is None else t_end
+    dt_out = case.dt_out if dt_out is None else dt_out
+    if formulation == "relative":
+        return simulate_relative(case, out, rtol, method, t_end, dt_out, initial_from, use_numba, atol_pos)
+    K = int(math.floor(t_end / dt_out * (1 + 1e-12) + 1e-9))
+    t_eval = np.arange(K + 1) * dt_out
+    if initial_from:
+        r0, v0 = state_from_csv(case, initial_from)
+    else:
+        r0, v0 = initial_state(case)
+    y0 = np.concatenate((r0, v0), axis=1).ravel()
+    nb = len(case.names)
+    # default absolute tolerances: rtol times the position scale (the CM's
+    # orbit radius) and rtol times the orbital speed
+    rc0, vc0 = cm_state(case, r0, v0)
+    atol_pos = rtol * np.linalg.norm(rc0) if atol_pos is None else atol_pos
+    atol_vel = rtol * np.linalg.norm(vc0) if atol_vel is None else atol_vel
+    atol = np.tile([atol_pos] * 3 + [atol_vel] * 3, nb)
+    fun, counter = make_rhs(case, y0, use_numba)
+    counter["steps"] = 0
+    classes = {"DOP853": DOP853, "Radau": Radau, "LSODA": LSODA}
+    if method not in classes:
+        raise CaseError(f"--method: one of {', '.join(classes)}")
+    extra = {}
+    if method == "Radau":
+        # body i's acceleration depends on bodies i-1, i, i+1 only
+        blk = np.zeros((nb, nb), dtype=bool)
+        for i in range(nb):
+            blk[i, max(0, i - 1):i + 2] = True
+        extra["jac_sparsity"] = np.kron(blk, np.ones((6, 6), dtype=bool))
+    elif method == "LSODA":
+        extra["lband"], extra["uband"] = 11, 11
+    cpu1 = time.process_time()
+    sol = solve_ivp(fun, (0.0, max(t_end, float(t_eval[-1]))), y0,
+                    method=counting(classes[method], counter), t_eval=t_eval,
+                    dense_output=False, rtol=rtol, atol=atol, **extra)
+    cpu2 = time.process_time()
+    if sol.status != 0 or sol.y.shape[1] != len(t_eval):
+        raise CaseError(f"integration failed: {sol.message}")
+    Y = sol.y.T.reshape(len(t_eval), nb, 6)
+    write_csv(case, out, sol.t, Y[:, :, :3], Y[:, :, 3:])
+    cpu3 = time.process_time()
+    print(f"inertial-peer: {case.id}: {method} rtol {rtol:g} atol {atol_pos:.3g} m, "
+          f"{atol_vel:.3g} m/s, {'numba' if use_numba else 'numpy'} rhs: "
+          f"rhs evaluations {sol.nfev}, steps {counter['steps']}, "
+          f"jacobians {sol.njev}, LU {sol.nlu}; cpu {cpu2 - cpu1:.2f} s integrating, "
+          f"{cpu3 - cpu0:.2f} s total", file=sys.stderr)
+    return cpu2 - cpu1, cpu3 - cpu0
+
+
+# --------------------------------------------------------------------------
+# Self-test
+# --------------------------------------------------------------------------
+
+def self_test():
+    ok = True
+    rng = np.random.default_rng(1)
+    mu, Re = EARTH["mu"], EARTH["Re"]
+    J = (EARTH["J2"], EARTH["J3"], EARTH["J4"])
+    # each zonal term against a numerical gradient of its own potential
+    # (4th-order central differences, h = 2 km: truncation ~(h/r)^4 ~ 1e-14)
+    worst0 = 0.0
+    for _ in range(100):
+        r = rng.normal(size=3)
+        r = r / np.linalg.norm(r) * rng.uniform(6.6e6, 8e6)
+        a0 = accel_np(r, mu, Re, 0, 0, 0)
+        worst0 = max(worst0, np.max(np.abs(a0 + mu * r / np.linalg.norm(r)**3)) / np.linalg.norm(a0))
+    print(f"self-test: point-mass term vs -mu r/r^3: worst relative {worst0:.2e}")
+    ok &= worst0 < 1e-15
+    for n, Jn in ((2, J[0]), (3, J[1]), (4, J[2])):
+        Js = [0.0, 0.0, 0.0]
+        Js[n - 2] = Jn
+        worst = 0.0
+        for _ in range(100):
+            r = rng.normal(size=3)
+            r = r / np.linalg.norm(r) * rng.uniform(6.6e6, 8e6)
+            U = lambda p: zonal_potential(p, mu, Re, *Js)
+            h = 2000.0
+            g = np.array([-(8 * (U(r + h * e) - U(r - h * e)) - (U(r + 2 * h * e) - U(r - 2 * h * e))) / (12 * h)
+                          for e in np.eye(3)])
+            a = accel_np(r, mu, Re, *Js) - accel_np(r, mu, Re, 0, 0, 0)
+            worst = max(worst, np.max(np.abs(a - g)) / np.linalg.norm(a))
+        print(f"self-test: J{n} acceleration vs numerical gradient of U: worst relative {worst:.2e}")
+        ok &= worst < 1e-9
+
+    # a chain with beads, damping, zonal terms: loop kernel (numba or not) vs numpy
+    case = _test_case()
+    r0, v0 = initial_state(case)
+    y = np.concatenate((r0, v0), axis=1).ravel()
+    y = y + rng.normal(size=y.size) * 1e-3
+    args = (case.invm, case.l0, case.EA, case.damp, case.mu, case.Re, case.J2, case.J3, case.J4)
+    a1 = _rhs_numpy(y, *args)
+    a2 = _rhs_loops(y, np.empty_like(y), *args)
+    d = np.max(np.abs(a1 - a2) / (np.abs(a1) + 1e-30))
+    print(f"self-test: loop vs numpy right-hand side: worst relative {d:.2e}")
+    ok &= d < 1e-12
+    if HAVE_NUMBA:
+        a3 = _rhs_jit(y, np.empty_like(y), *args)
+        d = np.max(np.abs(a3 - a2) / (np.abs(a2) + 1e-30))
+        print(f"self-test: numba vs loop right-hand side: worst relative {d:.2e}")
+        ok &= d < 1e-12
+
+    # relative equilibrium: spherical gravity, on the vertical at rest, every
+    # body's acceleration is the centripetal -n^2 r of the common rotation
+    case = _test_case(J2=0.0, J4=0.0, theta=0.0)
+    r0, v0 = initial_state(case)
+    acc = _rhs_numpy(np.concatenate((r0, v0), axis=1).ravel(), *(
+        case.invm, case.l0, case.EA, case.damp, case.mu, case.Re, 0.0, 0.0, 0.0)).reshape(-1, 6)[:, 3:]
+    rc, vc = cm_state(case, r0, v0)
+    n2 = (np.linalg.norm(vc) / np.linalg.norm(rc))**2
+    res = np.max(np.abs(acc + n2 * r0))
+    # floor: positions ~R carry rounding eps R, so tether forces carry EA/l0 eps R
+    floor = np.finfo(float).eps * np.linalg.norm(rc) * np.max(case.EA / case.l0 * case.invm[1:])
+    print(f"self-test: vertical equilibrium residual {res:.2e} m/s^2 "
+          f"({res / floor:.2f} x the rounding floor eps R EA/(l0 m))")
+    ok &= res < 4 * floor
+    print("self-test:", "passed" if ok else "FAILED")
+    return 0 if ok else 1
+
+
+def _test_case(J2=EARTH["J2"], J4=EARTH["J4"], theta=0.1):
+    text = f"""
+id: self-test
+gravity: {{mu: {EARTH['mu']!r}, Re: {EARTH['Re']!r}, J2: {J2!r}, J4: {J4!r}}}
+orbit: {{altitude: 300.0e+3, inclination_deg: 40}}
+bodies: [{{name: a, mass: 1000.0}}, {{name: b, mass: 50.0}}, {{name: c, mass: 300.0}}]
+tether:
+  - {{name: s1, length: 3000.0, EA: 5.0e+4, damping: 10.0, mass: 20.0, beads: 4, discretisation: cell}}
+  - {{name: s2, length: 2000.0, EA: 5.0e+4, damping: 0.0, mass: 10.0, beads: 3, discretisation: node}}
+initial: {{in_plane: {theta!r}}}
+run: {{orbits: 1, dt_out: 10.0}}
+"""
+    path = os.path.join(tempfile.gettempdir(), f"peer-self-test-{os.getpid()}.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    try:
+        return Case(path)
+    finally:
+        os.unlink(path)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("case", nargs="?", help="case file (YAML)")
+    ap.add_argument("-o", "--output", help="output CSV (default ID.csv)")
+    ap.add_argument("--rtol", type=float, default=1e-12)
+    ap.add_argument("--atol-pos", type=float, help="m (default rtol * orbit radius)")
+    ap.add_argument("--atol-vel", type=float, help="m/s (default rtol * orbital speed)")
+    ap.add_argument("--method", default="DOP853", choices=["DOP853", "Radau", "LSODA"])
+    ap.add_argument("--t-end", type=float)
+    ap.add_argument("--dt-out", type=float)
+    ap.add_argument("--initial-from", metavar="CSV")
+    ap.add_argument("--beads", type=int, help="bead count of every massive segment")
+    ap.add_argument("--no-numba", action="store_true", help="numpy right-hand side")
+    ap.add_argument("--initial-only", action="store_true",
+                    help="write the t = 0 row only, offsets formed before the orbit radius is added")
+    ap.add_argument("--formulation", default="inertial", choices=["inertial", "relative"],
+                    help="inertial body states (default), or the CM and every body's offset from it")
+    ap.add_argument("--self-test", action="store_true")
+    a = ap.parse_args(argv)
+    if a.self_test:
+        return self_test()
+    if not a.case:
+        ap.error("a case file is required")
+    try:
+        case = Case(a.case, a.beads)
+        out = a.output or f"{case.id}.csv"
+        simulate(case, out, a.rtol, a.atol_pos, a.atol_vel, a.method, a.t_end, a.dt_out,
+                 a.initial_from, HAVE_NUMBA and not a.no_numba, a.initial_only, a.formulation)
+    except (CaseError, OSError, KeyError, yaml.YAMLError) as exc:
+        print(f"inertial-peer: {a.case}: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

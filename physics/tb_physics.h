@@ -1,0 +1,64 @@
+/*
+ * tb_physics.h - the physics shared by the simulator and the checks: the
+ * Earth constants of the suite and a planet's gravity (point mass plus the
+ * zonal terms J2, J3, J4).
+ *
+ * Pure functions of their arguments: no state, no allocation, no errors
+ * (callers validate their inputs: mu > 0, Re > 0, finite J_n, r != 0).
+ * Thread-safe. SI units. Evaluated without the cancellations that cost a
+ * tether simulation its precision (docs/simulator.md, "Equations and
+ * precision"): tidal differences g(R + d) - g(R) and U(R + d) - U(R) are
+ * formed from d, never as the difference of two 9 m/s^2 or 6e7 J/kg values.
+ */
+#ifndef TB_PHYSICS_H
+#define TB_PHYSICS_H
+
+#include "tb_version.h" /* TB_VERSION_*, tb_version() */
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Earth, as every built-in case states it (docs/cases.md). */
+#define TB_EARTH_MU       3.986004418e14   /* m^3/s^2 */
+#define TB_EARTH_RADIUS   6378137.0        /* m, equatorial; reference radius of the zonal terms */
+#define TB_EARTH_J2       1.08262668e-3
+#define TB_EARTH_J3      -2.53265649e-6
+#define TB_EARTH_J4      -1.61962159e-6
+#define TB_EARTH_ROTATION 7.2921150e-5     /* rad/s */
+
+/*
+ * A planet's field: U(r) = -mu/r [1 - sum_n J_n (Re/r)^n P_n(sin lat)],
+ * n = 2, 3, 4, latitude from the equator normal to `pole`. pole is the unit
+ * vector of the planet's axis on the axes of r; all zeros means +z.
+ */
+typedef struct {
+  double mu;        /* m^3/s^2 */
+  double Re;        /* reference radius of the zonal terms, m */
+  double J2, J3, J4;
+  double pole[3];
+} tb_gravity;
+
+/* Whether any zonal term is non-zero. */
+int tb_gravity_has_zonal(const tb_gravity *g);
+
+/* Potential per unit mass U(r), J/kg (a = -grad U). */
+double tb_gravity_potential(const tb_gravity *g, const double r[3]);
+
+/* Acceleration a(r) = -grad U, m/s^2. */
+void tb_gravity_acceleration(const tb_gravity *g, const double r[3], double a[3]);
+
+/* Tidal acceleration a(R + d) - a(R), m/s^2. */
+void tb_gravity_tidal(const tb_gravity *g, const double R[3], const double d[3], double a[3]);
+
+/* Tidal potential U(R + d) - U(R) - grad U(R).d, J/kg: the part of the
+ * potential of a body at offset d from R that is second order in d. */
+double tb_gravity_tidal_potential(const tb_gravity *g, const double R[3], const double d[3]);
+
+/* Gradient of the acceleration, G[3 i + j] = d a_i / d r_j, 1/s^2. */
+void tb_gravity_gradient(const tb_gravity *g, const double r[3], double G[9]);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,357 @@
+/*
+ * runner.c - a case (tetherbench::verify) as a system of the suite's
+ * simulator (tetherbench::simulator), run, linearised, and handed back to
+ * the engine.
+ */
+#include "tb_runner.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define DEFAULT_OUTPUT_LIMIT (1024.0 * 1024.0 * 1024.0)
+
+/* Where each of the simulator's bodies and segments comes from in the case,
+ * so that its messages can name the case file's line. */
+typedef struct {
+  int body_of[TB_CASE_MAX_BODIES * (TB_CASE_MAX_BEADS + 2)];
+  int segment_of[TB_CASE_MAX_BODIES * (TB_CASE_MAX_BEADS + 2)];
+} origin_map;
+
+struct tb_runner {
+  /* room for a case source and two output paths of up to PATH_MAX each
+   * (a rename's message), so that the OS reason at the end survives */
+  char error[3 * 4096 + 512];
+  tb_progress_fn progress;
+  void *progress_user;
+  double output_limit;
+  int max_order;           /* tb_run_options.max_order for every run; 0: the method's own */
+  origin_map *origin;
+};
+
+__attribute__((format(printf, 3, 4))) static int rfail(tb_runner *r, int status, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(r->error, sizeof r->error, fmt, ap);
+  va_end(ap);
+  return status;
+}
+
+const char *tb_runner_strerror(int status)
+{
+  switch (status) {
+  case TB_RUNNER_OK: return "success";
+  case TB_RUNNER_EINVAL: return "invalid argument";
+  case TB_RUNNER_ECASE: return "the case cannot be simulated as written";
+  case TB_RUNNER_ESIM: return "the simulation failed";
+  case TB_RUNNER_EIO: return "the output cannot be written";
+  case TB_RUNNER_ELIMIT: return "the output would exceed the size limit";
+  case TB_RUNNER_ESTOPPED: return "the run was stopped";
+  case TB_RUNNER_ENOMEM: return "out of memory";
+  default: return "not a status of the tetherbench runner";
+  }
+}
+
+tb_runner *tb_runner_create(void)
+{
+  tb_runner *r = calloc(1, sizeof *r);
+  if (!r) return NULL;
+  r->origin = malloc(sizeof *r->origin);
+  if (!r->origin) {
+    free(r);
+    return NULL;
+  }
+  r->output_limit = DEFAULT_OUTPUT_LIMIT;
+  return r;
+}
+
+void tb_runner_free(tb_runner *r)
+{
+  if (!r) return;
+  free(r->origin);
+  free(r);
+}
+
+const char *tb_runner_error(const tb_runner *r) { return r ? r->error : "no runner (NULL)"; }
+
+int tb_runner_set_progress(tb_runner *r, tb_progress_fn fn, void *user)
+{
+  if (!r) return TB_RUNNER_EINVAL;
+  r->progress = fn;
+  r->progress_user = user;
+  return TB_RUNNER_OK;
+}
+
+int tb_runner_set_output_limit(tb_runner *r, double bytes)
+{
+  if (!r) return TB_RUNNER_EINVAL;
+  if (!(bytes >= 0)) return rfail(r, TB_RUNNER_EINVAL, "output limit: %g bytes is not >= 0", bytes);
+  r->output_limit = bytes;
+  return TB_RUNNER_OK;
+}
+
+int tb_runner_set_max_order(tb_runner *r, int max_order)
+{
+  if (!r) return TB_RUNNER_EINVAL;
+  if (max_order < 0 || max_order > 12)
+    return rfail(r, TB_RUNNER_EINVAL, "max order: %d is not in 0 .. 12", max_order);
+  r->max_order = max_order;
+  return TB_RUNNER_OK;
+}
+
+/* ---- the case as a system ---- */
+
+/* Lumped mass of case body i: node-based segments put half a piece's mass
+ * into each end body. */
+static double lumped_mass(const tb_case_spec *c, int i)
+{
+  double m = c->bodies[i].mass;
+  for (int k = i - 1; k <= i; k++)
+    if (k >= 0 && k < c->nsegments && c->segments[k].mass > 0 &&
+        c->segments[k].discretisation == TB_DISCRETISATION_NODE)
+      m += 0.5 * c->segments[k].mass / (c->segments[k].beads + 1);
+  return m;
+}
+
+/*
+ * A massive segment of N beads (docs/cases.md, "Modal frequencies of massive
+ * tethers"). Between end bodies: node-based, N beads at the interior nodes of
+ * N + 1 equal pieces (end half-masses lumped into the bodies); cell-centred,
+ * N equal beads at the centres of N cells, half cells to the bodies. Free
+ * ends (no bodies): node-based, N beads at the nodes of N - 1 pieces with
+ * half-mass end beads; cell-centred, N equal beads, N - 1 pieces. Adds the
+ * beads and the pieces between them after body `prev` (-1: none); returns
+ * the last bead, or a negative status.
+ */
+static int add_beads(tb_runner *r, tb_system *sys, const tb_case_spec *c, int k, int prev, bool free_ends, int *piece)
+{
+  const tb_case_segment *s = &c->segments[k];
+  const int N = s->beads;
+  const bool node = s->discretisation == TB_DISCRETISATION_NODE;
+  char name[2 * TB_NAME_MAX + 16];
+  for (int b = 1; b <= N; b++) {
+    double m, len;
+    if (free_ends) {
+      m = node ? s->mass / (N - 1) * ((b == 1 || b == N) ? 0.5 : 1.0) : s->mass / N;
+      len = node ? s->length / (N - 1) : s->length / N;
+    } else {
+      m = node ? s->mass / (N + 1) : s->mass / N;
+      len = node ? s->length / (N + 1) : (b == 1 ? 0.5 : 1.0) * s->length / N;
+    }
+    snprintf(name, sizeof name, "%s.b%d", s->name, b);
+    r->origin->body_of[tb_system_body_count(sys)] = -1 - k; /* a bead of segment k (set first: a refusal names it) */
+    const int idx = tb_system_add_body(sys, name, m);
+    if (idx < 0) return idx;
+    if (prev >= 0) {
+      snprintf(name, sizeof name, "%s.s%d", s->name, ++*piece);
+      r->origin->segment_of[tb_system_segment_count(sys)] = k;
+      const int st = tb_system_add_segment(sys, name, prev, len, s->EA, s->damping);
+      if (st < 0) return st;
+    }
+    prev = idx;
+  }
+  return prev;
+}
+
+/* The simulator's message, placed at the case line it is about. */
+static int sim_fail(tb_runner *r, const tb_case_spec *c, tb_system *sys, int status)
+{
+  const int max = TB_CASE_MAX_BODIES * (TB_CASE_MAX_BEADS + 2);
+  int b = tb_system_error_body(sys), s = tb_system_error_segment(sys);
+  if (b >= max || b > tb_system_body_count(sys)) b = -1;
+  if (s >= max || s > tb_system_segment_count(sys)) s = -1;
+  int line = 1;
+  char field[64] = "case";
+  if (b >= 0) {
+    const int o = r->origin->body_of[b];
+    if (o >= 0) line = c->bodies[o].line, snprintf(field, sizeof field, "bodies[%d]", o);
+    else line = c->segments[-1 - o].line, snprintf(field, sizeof field, "tether[%d]", -1 - o);
+  } else if (s >= 0) {
+    const int o = r->origin->segment_of[s];
+    line = c->segments[o].line;
+    snprintf(field, sizeof field, "tether[%d]", o);
+  } else if (status == TB_SIM_EEQUILIBRIUM || status == TB_SIM_EINVAL) {
+    line = c->initial_line > 1 ? c->initial_line : c->orbit_line;
+    snprintf(field, sizeof field, "%s", c->initial_line > 1 ? "initial" : "orbit");
+  }
+  const int rs = status == TB_SIM_ENOMEM ? TB_RUNNER_ENOMEM : TB_RUNNER_ECASE;
+  return rfail(r, rs, "%s:%d: %s: %s", c->source, line, field, tb_system_error(sys));
+}
+
+static int integrator_of(tb_runner *r, const tb_case_spec *c, tb_integrator *out)
+{
+  const int i = tb_integrator_parse(c->run.integrator);
+  if (i < 0) {
+    if (c->integrator_line > 0)
+      return rfail(r, TB_RUNNER_ECASE, "%s:%d: run.integrator: '%s' is not one of %s", c->source,
+                   c->integrator_line, c->run.integrator, TB_INTEGRATOR_NAMES);
+    return rfail(r, TB_RUNNER_EINVAL, "integrator: '%s' is not one of %s", c->run.integrator, TB_INTEGRATOR_NAMES);
+  }
+  *out = (tb_integrator)i;
+  return 0;
+}
+
+int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
+{
+  if (!r) return TB_RUNNER_EINVAL;
+  if (out) *out = NULL;
+  const tb_case_spec *c = tb_case_get(cs);
+  if (!c || !out) return rfail(r, TB_RUNNER_EINVAL, "tb_runner_build: no case or no output pointer");
+  tb_system *sys = tb_system_create();
+  if (!sys) return rfail(r, TB_RUNNER_ENOMEM, "%s: out of memory", c->source);
+  const tb_orbit orbit = {c->radius, c->eccentricity, c->inclination};
+  const tb_attitude a = {c->initial.theta, c->initial.phi, c->initial.theta_rate, c->initial.phi_rate,
+                         c->initial.stretch};
+  int status = tb_system_set_id(sys, c->id);
+  if (!status) status = tb_system_set_gravity(sys, &c->gravity);
+  if (!status) status = tb_system_set_orbit(sys, &orbit);
+  if (!status) status = tb_system_set_attitude(sys, &a);
+  if (!status && c->initial.ring != TB_RING_NONE) {
+    static const tb_ring_direction dir[] = {TB_RING_LONGITUDINAL, TB_RING_LONGITUDINAL, TB_RING_IN_PLANE,
+                                            TB_RING_OUT_OF_PLANE};
+    status = tb_system_set_ring(sys, dir[c->initial.ring], c->initial.ring_terms, c->initial.ring_coeffs);
+  }
+  int piece = 0;
+  if (!status && c->nbodies == 0) {
+    const int last = add_beads(r, sys, c, 0, -1, true, &piece);
+    if (last < 0) status = last;
+  }
+  /* The chain in order: body, the beads of the segment above it, body, ... */
+  int prev = -1;
+  for (int i = 0; !status && i < c->nbodies; i++) {
+    const int kb = i - 1;
+    const tb_case_segment *below = i > 0 ? &c->segments[kb] : NULL;
+    piece = 0;
+    if (below && below->mass > 0) {
+      prev = add_beads(r, sys, c, kb, prev, false, &piece);
+      if (prev < 0) {
+        status = prev;
+        break;
+      }
+    }
+    r->origin->body_of[tb_system_body_count(sys)] = i;
+    const int idx = tb_system_add_body(sys, c->bodies[i].name, lumped_mass(c, i));
+    if (idx < 0) {
+      status = idx;
+      break;
+    }
+    if (below) {
+      char name[2 * TB_NAME_MAX + 16];
+      double len = below->length;
+      if (below->mass > 0) {
+        const bool node = below->discretisation == TB_DISCRETISATION_NODE;
+        len = node ? below->length / (below->beads + 1) : 0.5 * below->length / below->beads;
+        snprintf(name, sizeof name, "%s.s%d", below->name, piece + 1);
+      } else {
+        snprintf(name, sizeof name, "%s", below->name);
+      }
+      r->origin->segment_of[tb_system_segment_count(sys)] = kb;
+      const int st = tb_system_add_segment(sys, name, prev, len, below->EA, below->damping);
+      if (st < 0) status = st;
+    }
+    prev = idx;
+  }
+  if (!status) status = tb_system_prepare(sys);
+  if (status) {
+    const int rs = sim_fail(r, c, sys, status);
+    tb_system_free(sys);
+    return rs;
+  }
+  *out = sys;
+  return TB_RUNNER_OK;
+}
+
+int tb_runner_simulate(tb_runner *r, const tb_case *cs, const char *csv_path, tb_run_stats *stats)
+{
+  if (!r) return TB_RUNNER_EINVAL;
+  const tb_case_spec *c = tb_case_get(cs);
+  if (!c || !csv_path) return rfail(r, TB_RUNNER_EINVAL, "tb_runner_simulate: no case or no output path");
+  /* not a case problem: the simulator's EINVAL would be placed on a case line */
+  if (!*csv_path) return rfail(r, TB_RUNNER_EIO, "the output path is empty");
+  tb_run_options o = {TB_INTEGRATOR_BDF, c->run.rtol, c->run.t_end, c->run.dt_out, r->max_order};
+  int status = integrator_of(r, c, &o.integrator);
+  if (status) return status;
+  /* the runner's setting, not the case's: said before anything is built */
+  const int top = o.integrator == TB_INTEGRATOR_BDF ? 5 : o.integrator == TB_INTEGRATOR_ADAMS ? 12 : 0;
+  if (o.max_order > top)
+    return rfail(r, TB_RUNNER_EINVAL, "max order %d: %s", o.max_order,
+                 top ? (o.integrator == TB_INTEGRATOR_BDF ? "bdf takes 1 to 5" : "adams takes 1 to 12")
+                     : o.integrator == TB_INTEGRATOR_AUTO ? "auto chooses the method and its order (give bdf or adams)"
+                                                          : "only bdf and adams take a max order");
+  tb_system *sys;
+  if ((status = tb_runner_build(r, cs, &sys))) return status;
+  long rows;
+  double bytes;
+  if (tb_system_output_size(sys, &o, &rows, &bytes) == TB_SIM_OK && r->output_limit > 0 && bytes > r->output_limit) {
+    tb_system_free(sys);
+    /* about the run's settings and the limit, not a line of the case file */
+    return rfail(r, TB_RUNNER_ELIMIT, "the output would be %.3g MB (%ld rows every %g s over %g s): above the limit of %.4g MB",
+                 bytes / 1e6, rows, o.dt_out, o.t_end, r->output_limit / 1e6);
+  }
+  const int s = tb_system_run(sys, &o, csv_path, r->progress, r->progress_user, stats);
+  if (s != TB_SIM_OK) {
+    status = s == TB_SIM_EIO       ? TB_RUNNER_EIO
+             : s == TB_SIM_ESTOPPED ? TB_RUNNER_ESTOPPED
+             : s == TB_SIM_ENOMEM   ? TB_RUNNER_ENOMEM
+             : s == TB_SIM_EINTEGRATE ? TB_RUNNER_ESIM
+                                      : TB_RUNNER_ECASE;
+    if (status == TB_RUNNER_ECASE) sim_fail(r, c, sys, s);
+    /* the output file's own problem: its message names the path, the case file is not at fault */
+    else if (status == TB_RUNNER_EIO) rfail(r, status, "%s", tb_system_error(sys));
+    else rfail(r, status, "%s: %s", c->source, tb_system_error(sys));
+  }
+  tb_system_free(sys);
+  return status;
+}
+
+int tb_runner_linear_modes(tb_runner *r, const tb_case *cs, int max_modes, double *omega)
+{
+  if (!r) return TB_RUNNER_EINVAL;
+  const tb_case_spec *c = tb_case_get(cs);
+  if (!c || (max_modes > 0 && !omega)) return rfail(r, TB_RUNNER_EINVAL, "tb_runner_linear_modes: bad arguments");
+  tb_system *sys;
+  int status = tb_runner_build(r, cs, &sys);
+  if (status) return status;
+  const int n = tb_system_linear_modes(sys, max_modes, omega);
+  if (n < 0) status = rfail(r, n == TB_SIM_ENOMEM ? TB_RUNNER_ENOMEM : TB_RUNNER_ECASE, "%s: %s", c->source,
+                            tb_system_error(sys));
+  tb_system_free(sys);
+  return n < 0 ? status : n;
+}
+
+int tb_runner_provide_modes(const tb_case *c, int max_modes, double *omega, void *runner, char *message, size_t length)
+{
+  tb_runner *r = runner;
+  const int n = tb_runner_linear_modes(r, c, max_modes, omega);
+  if (n < 0 && message && length) snprintf(message, length, "%s", tb_runner_error(r));
+  return n;
+}
+
+int tb_runner_provide_record(const tb_case *c, tb_table *out, void *runner, char *message, size_t length)
+{
+  tb_runner *r = runner;
+  const char *dir = getenv("TMPDIR");
+  char path[4096];
+  snprintf(path, sizeof path, "%s/tetherbench-XXXXXX", dir && *dir ? dir : "/tmp");
+  const int fd = mkstemp(path);
+  if (fd < 0) {
+    if (message && length) snprintf(message, length, "%s: cannot create a temporary file: %s", path, strerror(errno));
+    return TB_RUNNER_EIO;
+  }
+  close(fd);
+  int status = tb_runner_simulate(r, c, path, NULL);
+  if (status) {
+    if (message && length) snprintf(message, length, "%s", tb_runner_error(r));
+  } else if (tb_table_load(out, path) != TB_COMPARE_OK) {
+    if (message && length) snprintf(message, length, "%s", tb_table_error(out));
+    status = TB_RUNNER_EIO;
+  }
+  remove(path);
+  return status;
+}

@@ -1,0 +1,68 @@
+/*
+ * tb_runner.h - the suite's own simulator as the verification engine's
+ * provider: builds a tetherbench::simulator system from a case
+ * (tetherbench::verify), runs it into the uniform CSV, and supplies the
+ * linearised bead model's modes and simulated records to checks and
+ * convergence studies.
+ *
+ * Conventions, as in every tetherbench library: int status codes,
+ * TB_RUNNER_OK (0) or this library's range -500 to -599 (tb_runner_strerror);
+ * an opaque handle whose last failure's message tb_runner_error() holds;
+ * messages about what a case file says are "file:line: field: problem";
+ * NULL checks at every entry point. A runner may be used by one thread at a
+ * time; distinct runners are independent.
+ */
+#ifndef TB_RUNNER_H
+#define TB_RUNNER_H
+
+#include "tb_simulator.h"
+#include "tb_verify.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum {
+  TB_RUNNER_OK = 0,
+  TB_RUNNER_EINVAL = -501,   /* bad argument */
+  TB_RUNNER_ECASE = -502,    /* the case cannot be simulated as written (file:line: field: problem) */
+  TB_RUNNER_ESIM = -503,     /* the simulation failed (the integrator's reason) */
+  TB_RUNNER_EIO = -504,      /* the output cannot be written (the OS reason) */
+  TB_RUNNER_ELIMIT = -505,   /* the output would exceed the size limit */
+  TB_RUNNER_ESTOPPED = -506, /* the progress callback stopped the run */
+  TB_RUNNER_ENOMEM = -507
+};
+const char *tb_runner_strerror(int status);
+
+typedef struct tb_runner tb_runner;
+tb_runner *tb_runner_create(void);
+void tb_runner_free(tb_runner *r);
+const char *tb_runner_error(const tb_runner *r);
+
+/* Progress of simulations (tb_simulator.h); NULL: none. */
+int tb_runner_set_progress(tb_runner *r, tb_progress_fn fn, void *user);
+/* Largest output file a simulation may write, bytes (default 1 GiB, the
+ * estimate is checked before running); 0: no limit. */
+int tb_runner_set_output_limit(tb_runner *r, double bytes);
+/* The largest order of bdf and adams for every run (tb_run_options.max_order;
+ * default 0: the method's own, 5 and 12). */
+int tb_runner_set_max_order(tb_runner *r, int max_order);
+
+/* The case's system, prepared (caller frees it with tb_system_free). */
+int tb_runner_build(tb_runner *r, const tb_case *c, tb_system **system);
+/* Simulates the case with its run section into csv_path (atomically; "-" is
+ * standard output). stats may be NULL. */
+int tb_runner_simulate(tb_runner *r, const tb_case *c, const char *csv_path, tb_run_stats *stats);
+/* The oscillatory modes of the case's linearised bead model (rad/s,
+ * ascending): the count written, or a negative status. */
+int tb_runner_linear_modes(tb_runner *r, const tb_case *c, int max_modes, double *omega);
+
+/* The provider callbacks of tb_verify.h, user = a tb_runner. */
+int tb_runner_provide_modes(const tb_case *c, int max_modes, double *omega, void *runner, char *message,
+                            size_t length);
+int tb_runner_provide_record(const tb_case *c, tb_table *out, void *runner, char *message, size_t length);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,372 @@
+/*
+ * output.c - the uniform CSV (docs/output-format.md): metadata, header and
+ * rows from the prepared model, and the atomic output file.
+ *
+ * The file is written through an unnamed O_TMPFILE file in the target's
+ * directory, fsync'd, linked under a temporary name and renamed into place:
+ * a run killed at any point before that leaves nothing behind, a failed one
+ * leaves an existing file untouched. Where the file system has no O_TMPFILE
+ * a named mkstemp file is renamed instead (and removed on failure).
+ */
+#define _GNU_SOURCE /* O_TMPFILE */
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "system_impl.h"
+
+/* ---- rows ---- */
+
+/* Values per row: t, the CM's position and velocity, 6 per body, tension and
+ * length per segment, the line's two angles. */
+static int row_columns(const tb_model *m) { return 1 + 6 + 6 * m->nbodies + 2 * m->nsegments + 2; }
+
+static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+static void cross3(const double *a, const double *b, double *c)
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static void normalise(double *a)
+{
+  double n = sqrt(dot3(a, a));
+  for (int j = 0; j < 3; j++) a[j] /= n;
+}
+
+/* One output row's values, in column order: the CM from the offsets (no
+ * large numbers are subtracted), then everything relative to it on the
+ * orbital-frame axes. The first row and tb_system_initial_body_state both
+ * come from here. */
+static void row_values(const tb_model *m, double t, const double *y, double *row)
+{
+  double dcm[3] = {0}, vcm[3] = {0}, W = 0, R[3], V[3];
+  bool any_inf = false;
+  const tb_turn tq = tb_turn_at(m, t);
+  tb_reference_point(m, &tq, R, V);
+  for (int i = 0; i < m->nbodies; i++) any_inf |= m->bodies[i].inv_mass == 0;
+  for (int i = 0; i < m->nbodies; i++) {
+    double w = any_inf ? (m->bodies[i].inv_mass == 0) : m->bodies[i].mass, d[3], v[3];
+    tb_body_offset(m, &tq, y, i, d, v);
+    for (int j = 0; j < 3; j++) {
+      dcm[j] += w * d[j];
+      vcm[j] += w * v[j];
+    }
+    W += w;
+  }
+  double Rcm[3], Vcm[3];
+  for (int j = 0; j < 3; j++) {
+    dcm[j] /= W;
+    vcm[j] /= W;
+    Rcm[j] = R[j] + dcm[j];
+    Vcm[j] = V[j] + vcm[j];
+  }
+  double ex[3] = {Rcm[0], Rcm[1], Rcm[2]}, ez[3], ey[3];
+  normalise(ex);
+  cross3(Rcm, Vcm, ez);
+  normalise(ez);
+  cross3(ez, ex, ey);
+  /* The CM on the planet's inertial axes: rotate the orbit frame of the
+   * computation back by the inclination about the node line (x). */
+  const double ci = cos(m->inclination), si = sin(m->inclination);
+  int c = 0;
+  row[c++] = t;
+  row[c++] = Rcm[0];
+  row[c++] = ci * Rcm[1] - si * Rcm[2];
+  row[c++] = si * Rcm[1] + ci * Rcm[2];
+  row[c++] = Vcm[0];
+  row[c++] = ci * Vcm[1] - si * Vcm[2];
+  row[c++] = si * Vcm[1] + ci * Vcm[2];
+  double first[3] = {0}, last[3] = {0};
+  for (int i = 0; i < m->nbodies; i++) {
+    double d[3], v[3], rho[3], nu[3];
+    tb_body_offset(m, &tq, y, i, d, v);
+    for (int j = 0; j < 3; j++) {
+      rho[j] = d[j] - dcm[j];
+      nu[j] = v[j] - vcm[j];
+    }
+    const double p[3] = {dot3(rho, ex), dot3(rho, ey), dot3(rho, ez)};
+    row[c++] = p[0], row[c++] = p[1], row[c++] = p[2];
+    row[c++] = dot3(nu, ex), row[c++] = dot3(nu, ey), row[c++] = dot3(nu, ez);
+    if (i == 0) memcpy(first, p, sizeof p);
+    if (i == m->nbodies - 1) memcpy(last, p, sizeof p);
+  }
+  for (int k = 0; k < m->nsegments; k++) {
+    double r[3], w[3], u[3], l, T;
+    const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
+    tb_segment_tension_rw(&m->segments[k], r, w, stretch, u, &l, &T);
+    row[c++] = T;
+    row[c++] = l;
+  }
+  const double line[3] = {last[0] - first[0], last[1] - first[1], last[2] - first[2]};
+  row[c++] = atan2(line[1], line[0]);
+  row[c++] = asin(line[2] / sqrt(dot3(line, line)));
+}
+
+static void write_header(const tb_system *sys, FILE *f)
+{
+  const tb_gravity *g = &sys->gravity;
+  fprintf(f, "# tetherbench-csv: 1\n# case: %s\n# generator: tetherbench %s\n", sys->id, TB_VERSION_STRING);
+  fprintf(f, "# mu: %.17g\n# Re: %.17g\n# J2: %.17g\n# J3: %.17g\n# J4: %.17g\n", g->mu, g->Re, g->J2, g->J3, g->J4);
+  fprintf(f, "# orbit_rate: %.17g\n", sys->model.orbit_rate);
+  for (int i = 0; i < sys->nbodies; i++) fprintf(f, "# body.%s.mass: %.17g\n", sys->bodies[i].name, sys->bodies[i].mass);
+  fputs("t,cm.rx,cm.ry,cm.rz,cm.vx,cm.vy,cm.vz", f);
+  static const char *q[6] = {"x", "y", "z", "vx", "vy", "vz"};
+  for (int i = 0; i < sys->nbodies; i++)
+    for (int j = 0; j < 6; j++) fprintf(f, ",%s.%s", sys->bodies[i].name, q[j]);
+  for (int k = 0; k < sys->nsegments; k++) fprintf(f, ",%s.tension,%s.length", sys->segments[k].name, sys->segments[k].name);
+  fputs(",line.theta,line.phi\n", f);
+}
+
+/* ---- the file ---- */
+
+static char *copy_n(const char *s, size_t n)
+{
+  char *c = malloc(n + 1);
+  if (c) {
+    memcpy(c, s, n);
+    c[n] = 0;
+  }
+  return c;
+}
+
+/* The directory part of path ("." for a bare name). */
+static char *dir_of(const char *path)
+{
+  const char *slash = strrchr(path, '/');
+  if (!slash) return copy_n(".", 1);
+  return copy_n(path, slash == path ? 1 : (size_t)(slash - path));
+}
+
+/* A temporary name beside path: path + suffix, the file name part cut to 200
+ * characters so that it stays within NAME_MAX. */
+static char *temp_name(const char *path, const char *suffix)
+{
+  const char *slash = strrchr(path, '/');
+  const size_t dir_len = slash ? (size_t)(slash - path) + 1 : 0, base_len = strlen(path) - dir_len;
+  const size_t keep = dir_len + (base_len > 200 ? 200 : base_len);
+  char *name = malloc(keep + strlen(suffix) + 1);
+  if (name) {
+    memcpy(name, path, keep);
+    strcpy(name + keep, suffix);
+  }
+  return name;
+}
+
+static const char *file_kind(mode_t mode)
+{
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISLNK(mode)) return "a symbolic link";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+/* An existing path must be a regular file (never a device, FIFO, symbolic
+ * link or directory: as root, rename() would replace /dev/null). */
+static int check_target(tb_system *sys, const char *path)
+{
+  struct stat st;
+  if (lstat(path, &st) == 0) {
+    if (!S_ISREG(st.st_mode))
+      return tb_fail(sys, TB_SIM_EIO, -1, -1, "%s: exists and is %s, not a regular file: refusing to replace it", path,
+                     file_kind(st.st_mode));
+    return TB_SIM_OK;
+  }
+  if (errno == ENOENT) return TB_SIM_OK;
+  return tb_fail(sys, TB_SIM_EIO, -1, -1, "%s: cannot check the output path: %s", path, strerror(errno));
+}
+
+int tb_output_open(tb_system *sys, tb_output *out, const char *path)
+{
+  memset(out, 0, sizeof *out);
+  out->path = path;
+  if (!strcmp(path, "-")) {
+    out->f = stdout;
+    out->to_stdout = true;
+    return TB_SIM_OK;
+  }
+  if (!*path) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "csv_path is empty");
+  int status = check_target(sys, path);
+  if (status != TB_SIM_OK) return status;
+  char *dir = dir_of(path);
+  if (!dir) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+  int fd = -1;
+  errno = EOPNOTSUPP; /* as if unsupported, when told to use a named file */
+  if (!sys->named_temporary) fd = open(dir, O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  if (fd >= 0) {
+    out->unnamed = true;
+  } else if (errno == EOPNOTSUPP || errno == EISDIR || errno == EINVAL) {
+    /* No O_TMPFILE here: a named temporary file (mode 0600), removed on failure. */
+    out->tmp_path = temp_name(path, ".tmpXXXXXX");
+    if (!out->tmp_path) {
+      free(dir);
+      return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+    }
+    fd = mkstemp(out->tmp_path);
+    if (fd < 0) {
+      status = tb_fail(sys, TB_SIM_EIO, -1, -1, "%s: cannot create a temporary file %s: %s", path, out->tmp_path,
+                       strerror(errno));
+      free(out->tmp_path);
+      out->tmp_path = NULL;
+      free(dir);
+      return status;
+    }
+  } else {
+    status = tb_fail(sys, TB_SIM_EIO, -1, -1, "%s: cannot create the output file in %s: %s", path, dir, strerror(errno));
+    free(dir);
+    return status;
+  }
+  free(dir);
+  out->f = fdopen(fd, "w");
+  if (!out->f) {
+    status = tb_fail(sys, TB_SIM_EIO, -1, -1, "%s: cannot open the output stream: %s", path, strerror(errno));
+    close(fd);
+    if (out->tmp_path) unlink(out->tmp_path);
+    free(out->tmp_path);
+    out->tmp_path = NULL;
+    return status;
+  }
+  return TB_SIM_OK;
+}
+
+static int write_failed(tb_system *sys, const tb_output *out, int err)
+{
+  if (out->to_stdout) return tb_fail(sys, TB_SIM_EIO, -1, -1, "-: cannot write to standard output: %s", strerror(err));
+  return tb_fail(sys, TB_SIM_EIO, -1, -1, "%s: cannot write the output file: %s", out->path, strerror(err));
+}
+
+int tb_output_header(tb_system *sys, tb_output *out)
+{
+  errno = 0;
+  write_header(sys, out->f);
+  return ferror(out->f) ? write_failed(sys, out, errno ? errno : EIO) : TB_SIM_OK;
+}
+
+int tb_output_row(tb_system *sys, tb_output *out, double t, const double *y)
+{
+  const int n = row_columns(&sys->model);
+  if (!out->row && !(out->row = malloc((size_t)n * sizeof *out->row)))
+    return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+  double *row = out->row;
+  row_values(&sys->model, t, y, row);
+  errno = 0;
+  fprintf(out->f, "%.17g", row[0]);
+  for (int c = 1; c < n; c++) fprintf(out->f, ",%.17g", row[c]);
+  fputc('\n', out->f);
+  return ferror(out->f) ? write_failed(sys, out, errno ? errno : EIO) : TB_SIM_OK;
+}
+
+/* Puts the complete temporary file in place. */
+static int commit(tb_system *sys, tb_output *out)
+{
+  const int fd = fileno(out->f);
+  if (fsync(fd) != 0) return write_failed(sys, out, errno);
+  /* The path may have been replaced by something else since the start. */
+  int status = check_target(sys, out->path);
+  if (status != TB_SIM_OK) return status;
+  if (out->unnamed) {
+    /* Give the unnamed file a temporary name, then rename it into place
+     * (linkat cannot replace an existing file). */
+    char proc[64];
+    snprintf(proc, sizeof proc, "/proc/self/fd/%d", fd);
+    for (int attempt = 0; !out->tmp_path; attempt++) {
+      char suffix[64];
+      snprintf(suffix, sizeof suffix, ".tmp%ld-%d-%d", (long)getpid(), fd, attempt);
+      char *name = temp_name(out->path, suffix);
+      if (!name) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+      if (linkat(AT_FDCWD, proc, AT_FDCWD, name, AT_SYMLINK_FOLLOW) == 0) {
+        out->tmp_path = name;
+        break;
+      }
+      const int err = errno;
+      status = tb_fail(sys, TB_SIM_EIO, -1, -1, "%s: cannot link the output file as %s: %s", out->path, name, strerror(err));
+      free(name);
+      if (err != EEXIST || attempt >= 100) return status;
+    }
+  }
+  if (rename(out->tmp_path, out->path) != 0)
+    return tb_fail(sys, TB_SIM_EIO, -1, -1, "%s: cannot rename %s into place: %s", out->path, out->tmp_path,
+                   strerror(errno));
+  free(out->tmp_path); /* renamed: nothing to remove any more */
+  out->tmp_path = NULL;
+  return TB_SIM_OK;
+}
+
+int tb_output_close(tb_system *sys, tb_output *out, bool keep)
+{
+  free(out->row);
+  out->row = NULL;
+  if (!out->f) return TB_SIM_OK;
+  int status = TB_SIM_OK;
+  if (out->to_stdout) {
+    if (fflush(stdout) != 0 && keep) status = write_failed(sys, out, errno);
+    out->f = NULL;
+    return status;
+  }
+  if (keep) {
+    if (fflush(out->f) != 0 || ferror(out->f)) status = write_failed(sys, out, errno ? errno : EIO);
+    else status = commit(sys, out);
+  }
+  if (fclose(out->f) != 0 && keep && status == TB_SIM_OK) status = write_failed(sys, out, errno);
+  out->f = NULL;
+  /* Not renamed into place: the named temporary file goes (the unnamed one
+   * vanished with its descriptor). */
+  if (out->tmp_path) unlink(out->tmp_path);
+  free(out->tmp_path);
+  out->tmp_path = NULL;
+  return status;
+}
+
+/* ---- public: what the output will hold ---- */
+
+int tb_system_initial_body_state(tb_system *sys, int body, double offset[3], double velocity[3])
+{
+  if (!sys) return TB_SIM_EINVAL;
+  int status = tb_system_prepare(sys);
+  if (status != TB_SIM_OK) return status;
+  if (body < 0 || body >= sys->nbodies)
+    return tb_fail(sys, TB_SIM_EINVAL, body, -1, "initial body state: no body %d (%d bodies)", body, sys->nbodies);
+  if (!offset || !velocity) return tb_fail(sys, TB_SIM_EINVAL, body, -1, "initial body state: offset or velocity is NULL");
+  double *row = malloc((size_t)row_columns(&sys->model) * sizeof *row);
+  if (!row) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+  row_values(&sys->model, 0.0, sys->y0, row);
+  memcpy(offset, row + 7 + 6 * body, 3 * sizeof *offset);
+  memcpy(velocity, row + 10 + 6 * body, 3 * sizeof *velocity);
+  free(row);
+  return TB_SIM_OK;
+}
+
+/* The longest %.17g number ("-1.2345678901234567e-308") and its separator. */
+#define MAX_VALUE_BYTES 25
+
+int tb_system_output_size(tb_system *sys, const tb_run_options *options, long *rows, double *bytes)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  int status = tb_check_run_options(sys, options);
+  if (status == TB_SIM_OK) status = tb_system_prepare(sys);
+  if (status != TB_SIM_OK) return status;
+  const long count = tb_output_last_row(options) + 1;
+  char *text = NULL;
+  size_t length = 0;
+  FILE *f = open_memstream(&text, &length);
+  if (!f) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+  write_header(sys, f);
+  const bool ok = fclose(f) == 0;
+  free(text);
+  if (!ok) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+  if (rows) *rows = count;
+  if (bytes) *bytes = (double)length + (double)count * row_columns(&sys->model) * MAX_VALUE_BYTES;
+  return TB_SIM_OK;
+}

@@ -1,0 +1,36 @@
+/*
+ * tb_simulator_internal.h - entry points for the simulator's own unit tests
+ * (not installed, not part of the API): the state equations and their
+ * Jacobian, checked there against finite differences.
+ *
+ * The state has 6 entries per body: its departure from the reference
+ * configuration and that departure's rate, on the axes of the initial orbit
+ * plane (x to the ascending node, z along the orbit normal).
+ */
+#ifndef TB_SIMULATOR_INTERNAL_H
+#define TB_SIMULATOR_INTERNAL_H
+
+#include "tb_simulator.h"
+
+int tb_system_state_size(const tb_system *sys);
+int tb_system_initial_state(tb_system *sys, double *y);
+/* Replaces the prepared initial state (tb_system_prepare's y0) by y, for
+ * tests that start a run from a state the builder cannot make (a non-finite
+ * one, to see the integrator's failure). The absolute tolerances stay those
+ * of the prepared start; any change to the system discards the replacement. */
+int tb_system_set_initial_state(tb_system *sys, const double *y);
+/* Makes the system's runs write through a named (mkstemp) temporary file,
+ * the fallback for file systems without O_TMPFILE, so that tests exercise
+ * it too (on: non-zero). */
+int tb_system_set_named_temporary(tb_system *sys, int on);
+/* Makes the system's erk runs use SUNDIALS' Verner 6(5) table as shipped,
+ * without the zero stage appended where SUNDIALS < 6.7 misdetects it as
+ * first-same-as-last (on: non-zero), so that a test can show the workaround
+ * is needed. tb_system_erk_workaround_compiled: 1 where it is built in. */
+int tb_system_set_erk_table_as_shipped(tb_system *sys, int on);
+int tb_system_erk_workaround_compiled(void);
+int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot);
+/* Dense copy of the analytic Jacobian (n*n, row-major) at (t, y). */
+int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *J);
+
+#endif

@@ -1,0 +1,648 @@
+/*
+ * test_measures.c - every measure on synthetic records of known answer, each
+ * with its negative control: the smallest error the measure exists to catch
+ * must make the check fail, and the unperturbed record must pass.
+ *
+ * Records are built from arrays (tb_table_add_column) for small cases written
+ * here, so each test is the whole specification of what it checks.
+ *
+ * The state measures use an exact solution of the model: two bodies on
+ * circular Kepler orbits of radii R -+ 500 m in one plane, joined by a
+ * segment far longer than their distance (always slack: no tension, no
+ * elastic energy). Energy, angular momentum and the Jacobi integral are
+ * constant; the record is generated in long double so that what is measured
+ * is the engine's evaluation, not the generator's rounding.
+ */
+#include <criterion/criterion.h>
+#include <criterion/logging.h>
+
+#include "tb_test.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tb_verify.h"
+
+#define MU 3.986004418e14
+#define RE 6378137.0
+#define R0 (RE + 300.0e3)
+
+static tb_case *parse(const char *text)
+{
+  tb_case *c = tb_case_create();
+  cr_assert_not_null(c);
+  cr_assert_eq(tb_case_parse(c, "m.yaml", text, strlen(text)), TB_VERIFY_OK, "%s", tb_case_error(c));
+  return c;
+}
+
+/* Runs the case's checks on t; returns the verification (caller frees). */
+static tb_verification *run(const tb_case *c, const tb_table *t)
+{
+  tb_verification *v = tb_verification_create();
+  cr_assert_not_null(v);
+  const int s = tb_verification_run(v, c, t);
+  cr_assert_eq(s, TB_VERIFY_OK, "verification: %s", tb_verification_error(v));
+  return v;
+}
+
+static const tb_check_result *result(const tb_verification *v, const char *name)
+{
+  for (int i = 0; i < tb_verification_count(v); i++)
+    if (!strcmp(tb_verification_result(v, i)->name, name)) return tb_verification_result(v, i);
+  cr_assert_fail("no result %s", name);
+  return NULL;
+}
+
+/* ---- the two-body Kepler record ---- */
+
+typedef long double ld;
+
+typedef struct {
+  double inclination;  /* rad */
+  double eps;          /* velocity offsets scaled by 1 + eps t/t_end (the negative control) */
+  double plane_offset; /* bodies moved this many metres along the orbit normal, growing with t */
+  double t_end, dt;
+} kepler_opts;
+
+/* Columns t, cm.*, a.*, b.*, s.length, s.tension, line.theta, line.phi for
+ * two 1000 kg bodies on circular orbits of radii R0 -/+ 500 m. */
+static tb_table *kepler_record(const kepler_opts *o)
+{
+  const size_t rows = (size_t)floor(o->t_end / o->dt + 1e-9) + 1;
+  const char *names[] = {"t",   "cm.rx", "cm.ry", "cm.rz", "cm.vx", "cm.vy", "cm.vz", "a.x",       "a.y",
+                         "a.z", "a.vx",  "a.vy",  "a.vz",  "b.x",   "b.y",   "b.z",   "b.vx",      "b.vy",
+                         "b.vz", "s.tension", "s.length", "line.theta", "line.phi"};
+  enum { NC = sizeof names / sizeof names[0] };
+  double *col[NC];
+  for (int j = 0; j < NC; j++) col[j] = calloc(rows, sizeof(double));
+  const ld Rk[2] = {(ld)R0 - 500, (ld)R0 + 500};
+  const ld ci = cosl(o->inclination), si = sinl(o->inclination);
+  for (size_t k = 0; k < rows; k++) {
+    const ld t = (ld)k * o->dt;
+    ld r[2][3], v[2][3];
+    for (int b = 0; b < 2; b++) {
+      const ld n = sqrtl((ld)MU / (Rk[b] * Rk[b] * Rk[b])), c = cosl(n * t), s = sinl(n * t);
+      /* in the orbit plane, then tilted about x by the inclination */
+      const ld p[3] = {Rk[b] * c, Rk[b] * s, 0}, q[3] = {-Rk[b] * n * s, Rk[b] * n * c, 0};
+      r[b][0] = p[0], r[b][1] = ci * p[1] - si * p[2], r[b][2] = si * p[1] + ci * p[2];
+      v[b][0] = q[0], v[b][1] = ci * q[1] - si * q[2], v[b][2] = si * q[1] + ci * q[2];
+    }
+    ld R[3], V[3], ex[3], ey[3], ez[3];
+    for (int j = 0; j < 3; j++) R[j] = 0.5L * (r[0][j] + r[1][j]), V[j] = 0.5L * (v[0][j] + v[1][j]);
+    const ld rn = sqrtl(R[0] * R[0] + R[1] * R[1] + R[2] * R[2]);
+    for (int j = 0; j < 3; j++) ex[j] = R[j] / rn;
+    ez[0] = R[1] * V[2] - R[2] * V[1], ez[1] = R[2] * V[0] - R[0] * V[2], ez[2] = R[0] * V[1] - R[1] * V[0];
+    const ld h = sqrtl(ez[0] * ez[0] + ez[1] * ez[1] + ez[2] * ez[2]);
+    for (int j = 0; j < 3; j++) ez[j] /= h;
+    ey[0] = ez[1] * ex[2] - ez[2] * ex[1], ey[1] = ez[2] * ex[0] - ez[0] * ex[2], ey[2] = ez[0] * ex[1] - ez[1] * ex[0];
+    col[0][k] = (double)t;
+    for (int j = 0; j < 3; j++) col[1 + j][k] = (double)R[j], col[4 + j][k] = (double)V[j];
+    double off[2][3];
+    for (int b = 0; b < 2; b++) {
+      ld d[3], w[3];
+      for (int j = 0; j < 3; j++) d[j] = r[b][j] - R[j], w[j] = v[b][j] - V[j];
+      const ld e[3][3] = {{ex[0], ex[1], ex[2]}, {ey[0], ey[1], ey[2]}, {ez[0], ez[1], ez[2]}};
+      for (int a = 0; a < 3; a++) {
+        off[b][a] = (double)(d[0] * e[a][0] + d[1] * e[a][1] + d[2] * e[a][2]);
+        col[7 + 6 * b + a][k] = off[b][a];
+        col[10 + 6 * b + a][k] =
+          (double)((w[0] * e[a][0] + w[1] * e[a][1] + w[2] * e[a][2]) * (1 + (ld)o->eps * t / (ld)o->t_end));
+      }
+      col[7 + 6 * b + 2][k] += o->plane_offset * (double)(t / (ld)o->t_end);
+    }
+    ld l = 0;
+    for (int j = 0; j < 3; j++) l += (r[1][j] - r[0][j]) * (r[1][j] - r[0][j]);
+    col[19][k] = 0;
+    col[20][k] = (double)sqrtl(l);
+    const double line[3] = {off[1][0] - off[0][0], off[1][1] - off[0][1], off[1][2] - off[0][2]};
+    col[21][k] = atan2(line[1], line[0]);
+    col[22][k] = asin(line[2] / sqrt(line[0] * line[0] + line[1] * line[1] + line[2] * line[2]));
+  }
+  tb_table *t = tb_table_create();
+  cr_assert_not_null(t);
+  for (int j = 0; j < NC; j++) {
+    cr_assert_eq(tb_table_add_column(t, names[j], col[j], rows), TB_COMPARE_OK, "%s", tb_table_error(t));
+    free(col[j]);
+  }
+  cr_assert_eq(tb_table_set_meta(t, "case", "kepler"), TB_COMPARE_OK);
+  return t;
+}
+
+/* The case the Kepler record is a run of; `checks` is appended. */
+static tb_case *kepler_case(double inclination_deg, double t_end, const char *checks)
+{
+  char text[4096];
+  snprintf(text, sizeof text,
+           "id: kepler\n"
+           "gravity: {mu: 3.986004418e+14, Re: 6378137.0}\n"
+           "orbit: {radius: %.17g, inclination_deg: %.1f}\n"
+           "bodies: [{name: a, mass: 1000}, {name: b, mass: 1000}]\n"
+           "tether: [{name: s, length: 1.0e+5, EA: 6.0e+4}]\n"
+           "run: {t_end: %.1f, dt_out: 20}\n"
+           "checks:\n%s",
+           R0, inclination_deg, t_end, checks);
+  return parse(text);
+}
+
+static const char state_checks[] =
+  "  - {name: energy, measure: energy-drift, column: state, expected: zero, tolerance: 1.0e-9, reason: r}\n"
+  "  - {name: momentum, measure: axial-momentum-drift, column: state, expected: zero, tolerance: 1.0e-9, reason: r}\n"
+  "  - {name: jacobi, measure: jacobi-drift, column: state, expected: zero, tolerance: 1.0e-9, reason: r}\n"
+  "  - {name: rise, measure: energy-increase, column: state, expected: zero, tolerance: 1.0e-9, reason: r}\n"
+  "  - {name: plane, measure: max-out-of-plane, column: state, expected: zero, tolerance: 1.0e-9, reason: r}\n";
+
+#define ORBIT 5431.0 /* a little under one orbit, s */
+
+Test(state_measures, an_exact_solution_conserves_everything)
+{
+  /* inclined: the invariants are about the orbit normal, the checker's axes
+   * must not matter; equatorial: the same about the pole */
+  const double inclinations[] = {51.6, 0.0};
+  for (int q = 0; q < 2; q++) {
+    tb_case *c = kepler_case(inclinations[q], ORBIT, state_checks);
+    const kepler_opts o = {inclinations[q] * M_PI / 180, 0, 0, ORBIT, 20};
+    tb_table *t = kepler_record(&o);
+    tb_verification *v = run(c, t);
+    const char *names[] = {"energy", "momentum", "jacobi", "rise", "plane"};
+    for (int i = 0; i < 5; i++) {
+      const tb_check_result *r = result(v, names[i]);
+      cr_log_info("inclination %.1f deg, %s: %.3e", inclinations[q], names[i], r->measured);
+      /* Floors, each from what the record holds: the energy and momentum
+       * balances integrate the tidal work on the CM (power ~0.1 W, 6th-order
+       * local quadrature at 20 s: (h w)^6 ~ 1e-11 of it) and read 17-digit
+       * offsets (1e-16 relative); the Jacobi integral needs no quadrature
+       * and its CM part is stationary (1e-14); the plane offset is the
+       * 6.7e6 m coordinates' rounding, 1e-9 m, over L0 = 1 km (1e-12). */
+      const double floor_ = i == 2 ? 1e-13 : i == 4 ? 1e-11 : 5e-11;
+      assert_le(names[i], r->measured, floor_);
+      cr_assert(r->passed, "%s passes", names[i]);
+    }
+    cr_assert(tb_verification_passed(v));
+    tb_verification_free(v);
+    tb_table_free(t);
+    tb_case_free(c);
+  }
+}
+
+/* The relative dynamics wrong by 1e-6: every body's velocity offset from the
+ * CM grows to (1 + 1e-6) over the record. */
+Test(state_measures, a_1e6_error_of_the_relative_velocities_fails)
+{
+  tb_case *c = kepler_case(51.6, ORBIT, state_checks);
+  const kepler_opts o = {51.6 * M_PI / 180, 1e-6, 0, ORBIT, 20};
+  tb_table *t = kepler_record(&o);
+  tb_verification *v = run(c, t);
+  /* Energy and the Jacobi integral see it at first order: e m nu.w over
+   * n^2 I0, with nu ~ 0.58 m/s (rotation with the frame) and the bodies'
+   * drift w ~ 0.9 m/s in the rotating frame: ~1e-6. The increase check
+   * measures from the lowest energy so far, so it sees the whole rise, not
+   * one row's share of it (e/270 rows, which a row-to-row rise would give). */
+  const char *first_order[] = {"energy", "jacobi"};
+  for (int i = 0; i < 2; i++) {
+    const tb_check_result *r = result(v, first_order[i]);
+    cr_log_info("eps 1e-6, %s: %.3e", first_order[i], r->measured);
+    assert_ge(first_order[i], r->measured, 1e-7);
+    cr_assert(!r->passed, "%s fails", first_order[i]);
+  }
+  /* A uniform scaling of the offsets is a torque-free change? No: nu x rho
+   * grows by e, so Hz of the pair grows by e n I0 / (n I0) = e. */
+  const tb_check_result *m = result(v, "momentum");
+  cr_log_info("eps 1e-6, momentum: %.3e", m->measured);
+  assert_ge("momentum", m->measured, 5e-7);
+  cr_assert(!m->passed);
+  const tb_check_result *rise = result(v, "rise");
+  cr_log_info("eps 1e-6, rise: %.3e", rise->measured);
+  assert_ge("rise", rise->measured, 1e-5); /* the whole energy error, 8.9e-5, to an order */
+  cr_assert(!rise->passed);
+  /* and the plane is untouched: the control is specific */
+  cr_assert(result(v, "plane")->passed);
+  tb_verification_free(v);
+  tb_table_free(t);
+  tb_case_free(c);
+}
+
+Test(state_measures, a_drift_out_of_the_plane_fails)
+{
+  tb_case *c = kepler_case(51.6, ORBIT, state_checks);
+  /* 1e-5 m over L0 = 1000 m is 1e-8 L0: ten times the tolerance */
+  const kepler_opts o = {51.6 * M_PI / 180, 0, 1e-5, ORBIT, 20};
+  tb_table *t = kepler_record(&o);
+  tb_verification *v = run(c, t);
+  const tb_check_result *r = result(v, "plane");
+  cr_log_info("plane offset 1e-5 m: %.3e L0", r->measured);
+  cr_assert(fabs(r->measured - 1e-8) <= 1e-10, "measured %.6e, the offset is 1e-8 L0 (to the 1e-10 floor)", r->measured);
+  cr_assert(!r->passed);
+  tb_verification_free(v);
+  tb_table_free(t);
+  tb_case_free(c);
+}
+
+/* A case whose mu is 1e-6 larger than the record's: the energy evaluated
+ * with the case's potential drifts as the bodies separate (the tidal
+ * potential and the tidal work scale with mu). The Jacobi integral does not
+ * see it here: each body keeps its own radius on a circular orbit, so the
+ * potential the case adds, -1e-6 mu/r_i, is constant. */
+Test(state_measures, a_record_made_with_another_mu_fails_the_energy_check)
+{
+  tb_case *c = kepler_case(51.6, ORBIT, state_checks);
+  tb_gravity g = tb_case_get(c)->gravity;
+  g.mu *= 1 + 1e-6;
+  cr_assert_eq(tb_case_set_gravity(c, &g), TB_VERIFY_OK);
+  const kepler_opts o = {51.6 * M_PI / 180, 0, 0, ORBIT, 20};
+  tb_table *t = kepler_record(&o);
+  tb_verification *v = run(c, t);
+  const tb_check_result *r = result(v, "energy");
+  cr_log_info("mu 1e-6 off: energy %.3e, jacobi %.3e", r->measured, result(v, "jacobi")->measured);
+  assert_ge("energy drift", r->measured, 1e-6);
+  cr_assert(!r->passed);
+  tb_verification_free(v);
+  tb_table_free(t);
+  tb_case_free(c);
+}
+
+/* NaN never passes: a record whose CM velocity is zero has no orbital frame
+ * (it used to give NaN axes and a measured 0). */
+Test(state_measures, a_record_without_an_orbital_frame_is_refused)
+{
+  tb_case *c = kepler_case(0.0, ORBIT, state_checks);
+  const kepler_opts o = {0, 0, 0, ORBIT, 20};
+  tb_table *good = kepler_record(&o);
+  tb_table *t = tb_table_create();
+  const size_t rows = tb_table_rows(good);
+  double *zero = calloc(rows, sizeof *zero);
+  for (size_t j = 0; j < tb_table_columns(good); j++) {
+    const char *name = tb_table_column_name(good, j);
+    const bool v = !strcmp(name, "cm.vx") || !strcmp(name, "cm.vy") || !strcmp(name, "cm.vz");
+    tb_table_add_column(t, name, v ? zero : tb_table_column(good, name), rows);
+  }
+  tb_table_set_meta(t, "case", "kepler");
+  tb_verification *ver = tb_verification_create();
+  cr_assert_eq(tb_verification_run(ver, c, t), TB_VERIFY_ERECORD);
+  cr_assert_str_eq(tb_verification_error(ver),
+                   "(arrays): cm.vx: the CM's velocity is zero or along its position: the orbital frame is undefined");
+  free(zero);
+  tb_verification_free(ver);
+  tb_table_free(t);
+  tb_table_free(good);
+  tb_case_free(c);
+}
+
+/* ---- spectral measures on synthetic lines ---- */
+
+/* A case with one check on a 1 km dumbbell of two 1000 kg masses (or, for
+ * the damped line, the soft damped tether of dissipation-monotone). */
+static tb_case *line_case_on(const char *check, double t_end, double dt, const char *bodies, const char *tether)
+{
+  char text[2048];
+  snprintf(text, sizeof text,
+           "id: lines\n"
+           "gravity: {mu: 3.986004418e+14, Re: 6378137.0}\n"
+           "orbit: {radius: %.17g}\n"
+           "bodies: %s\n"
+           "tether: %s\n"
+           "run: {t_end: %.1f, dt_out: %.1f}\n"
+           "checks:\n  - %s\n",
+           R0, bodies, tether, t_end, dt, check);
+  return parse(text);
+}
+
+static tb_case *line_case(const char *check, double t_end, double dt)
+{
+  return line_case_on(check, t_end, dt, "[{name: lower, mass: 1000}, {name: upper, mass: 1000}]",
+                      "[{name: tether, length: 1000, EA: 6.69e+6}]");
+}
+
+static tb_table *line_record(double t_end, double dt, double (*x)(double t, const void *p), const void *p,
+                             const char *column)
+{
+  const size_t rows = (size_t)floor(t_end / dt + 1e-9) + 1;
+  double *t = malloc(rows * sizeof *t), *y = malloc(rows * sizeof *y);
+  for (size_t k = 0; k < rows; k++) t[k] = (double)k * dt, y[k] = x(t[k], p);
+  tb_table *tab = tb_table_create();
+  cr_assert_eq(tb_table_add_column(tab, "t", t, rows), TB_COMPARE_OK);
+  cr_assert_eq(tb_table_add_column(tab, column, y, rows), TB_COMPARE_OK, "%s", tb_table_error(tab));
+  tb_table_set_meta(tab, "case", "lines");
+  free(t);
+  free(y);
+  return tab;
+}
+
+typedef struct {
+  double A, w, phase, decay, mean;
+} tone;
+
+static double tone_at(double t, const void *p)
+{
+  const tone *q = p;
+  return q->mean + q->A * exp(-q->decay * t) * cos(q->w * t + q->phase);
+}
+
+/* The engine's own expected value of a check (what the unperturbed record reproduces). */
+static double expected_of(const tb_case *c, const char *column, double t_end, double dt)
+{
+  /* any line: the expected value does not depend on the record */
+  const tone probe = {1e-4, 2e-3, 0, 0, 0};
+  tb_table *t = line_record(t_end, dt, tone_at, &probe, column);
+  tb_verification *v = tb_verification_create();
+  tb_verification_run(v, c, t);
+  const double e = tb_verification_count(v) ? tb_verification_result(v, 0)->expected : NAN;
+  tb_verification_free(v);
+  tb_table_free(t);
+  return e;
+}
+
+Test(spectral_measures, frequency_of_a_tone_and_its_control)
+{
+  const double T = 10 * ORBIT, dt = 20;
+  tb_case *c = line_case("{name: f, measure: frequency, column: line.theta, expected: elastic-dumbbell.omega_libration, "
+                         "tolerance: 1.0e-8, reason: r}",
+                         T, dt);
+  tb_table *probe = line_record(T, dt, tone_at, &(tone){1e-4, 2e-3, 0.3, 0, 0}, "line.theta");
+  tb_verification *v = run(c, probe);
+  const double w = tb_verification_result(v, 0)->expected;
+  tb_verification_free(v);
+  tb_table_free(probe);
+  /* exactly the predicted frequency: passes, measured to ~1e-13 (10 cycles of noise-free data) */
+  tone q = {1e-4, w, 0.3, 0, 0};
+  tb_table *t = line_record(T, dt, tone_at, &q, "line.theta");
+  v = run(c, t);
+  const tb_check_result *r = result(v, "f");
+  cr_log_info("frequency: rel. error %.3e", r->rel_error);
+  assert_le("rel. error", r->rel_error, 1e-11);
+  cr_assert(r->passed);
+  tb_verification_free(v);
+  tb_table_free(t);
+  /* 2e-8 off, twice the tolerance: fails, and the error is what it was made */
+  q.w = w * (1 + 2e-8);
+  t = line_record(T, dt, tone_at, &q, "line.theta");
+  v = run(c, t);
+  r = result(v, "f");
+  cr_assert(fabs(r->rel_error - 2e-8) <= 1e-11, "rel. error %.6e, made 2e-8", r->rel_error);
+  cr_assert(!r->passed);
+  cr_assert(strstr(r->hint, "restoring forces") != NULL, "the failure says what to look at: %s", r->hint);
+  tb_verification_free(v);
+  tb_table_free(t);
+  tb_case_free(c);
+}
+
+Test(spectral_measures, amplitude_and_its_control)
+{
+  const double T = 10 * ORBIT, dt = 20;
+  /* eccentric-pitch: amplitude e at the mean motion */
+  char text[2048];
+  snprintf(text, sizeof text,
+           "id: lines\n"
+           "gravity: {mu: 3.986004418e+14, Re: 6378137.0}\n"
+           "orbit: {radius: %.17g, eccentricity: 0.001}\n"
+           "bodies: [{name: lower, mass: 1000}, {name: upper, mass: 1000}]\n"
+           "tether: [{name: tether, length: 1000, EA: 6.69e+6}]\n"
+           "run: {t_end: %.1f, dt_out: %.1f}\n"
+           "checks:\n  - {name: a, measure: amplitude, column: line.theta, expected: eccentric-pitch.amplitude, "
+           "tolerance: 1.0e-6, reason: r}\n",
+           R0, T, dt);
+  tb_case *c = parse(text);
+  const double n = sqrt(MU / pow(R0 / 0.999, 3));
+  tone q = {0.001, n, 0.0, 0, 0};
+  tb_table *t = line_record(T, dt, tone_at, &q, "line.theta");
+  tb_verification *v = run(c, t);
+  const tb_check_result *r = result(v, "a");
+  cr_assert_eq(r->expected, 0.001);
+  assert_le("rel. error", r->rel_error, 1e-11);
+  cr_assert(r->passed);
+  tb_verification_free(v);
+  tb_table_free(t);
+  q.A = 0.001 * (1 + 3e-6);
+  t = line_record(T, dt, tone_at, &q, "line.theta");
+  v = run(c, t);
+  r = result(v, "a");
+  cr_assert(fabs(r->rel_error - 3e-6) <= 1e-11, "rel. error %.6e, made 3e-6", r->rel_error);
+  cr_assert(!r->passed);
+  tb_verification_free(v);
+  tb_table_free(t);
+  tb_case_free(c);
+}
+
+Test(spectral_measures, decay_rate_and_its_control)
+{
+  const double T = 4 * ORBIT, dt = 10;
+  tb_case *c = line_case_on("{name: d, measure: decay-rate, column: tether.length, expected: "
+                            "damped-dumbbell.decay_longitudinal, tolerance: 1.0e-6, reason: r}",
+                            T, dt, "[{name: lower, mass: 500}, {name: upper, mass: 500}]",
+                            "[{name: tether, length: 20.0e+3, EA: 669, damping: 2000}]");
+  /* the expected rate and frequency, from the engine's own evaluation */
+  tb_table *probe = line_record(T, dt, tone_at, &(tone){1, 0.01, 0, 1e-4, 1000}, "tether.length");
+  tb_verification *v = tb_verification_create();
+  cr_assert_eq(tb_verification_run(v, c, probe), TB_VERIFY_OK, "%s", tb_verification_error(v));
+  const double s = tb_verification_result(v, 0)->expected;
+  tb_verification_free(v);
+  tb_table_free(probe);
+  double keys[TB_SOLUTION_MAX_KEYS];
+  unsigned char given[TB_SOLUTION_MAX_KEYS];
+  const tb_solution *sol = tb_solution_find("damped-dumbbell");
+  cr_assert_eq(tb_solution_keys_of_case(sol, c, keys, NULL, 0), TB_VERIFY_OK);
+  for (int k = 0; k < sol->nkeys; k++) given[k] = !isnan(keys[k]);
+  tb_solution_result sr;
+  cr_assert_eq(tb_solution_evaluate(sol, keys, given, &sr), TB_VERIFY_OK);
+  cr_assert_eq(sr.outputs[0].v[0], s, "the check's expected value is the solution's");
+  const double w = sr.outputs[1].v[0];
+  /* a clean decaying line: the two halves give exactly s */
+  tone q = {100, w, 0.2, s, 20600};
+  tb_table *t = line_record(T, dt, tone_at, &q, "tether.length");
+  v = run(c, t);
+  const tb_check_result *r = result(v, "d");
+  cr_log_info("decay: rel. error %.3e", r->rel_error);
+  /* a constant-amplitude line fitted to a decaying one, in each half: the
+   * biases cancel in the ratio to ~1e-9 (mean 2e4, 54 samples a cycle) */
+  assert_le("rel. error", r->rel_error, 1e-8);
+  cr_assert(r->passed);
+  tb_verification_free(v);
+  tb_table_free(t);
+  /* decaying 5e-6 faster: fails */
+  q.decay = s * (1 + 5e-6);
+  t = line_record(T, dt, tone_at, &q, "tether.length");
+  v = run(c, t);
+  r = result(v, "d");
+  cr_assert(fabs(r->rel_error - 5e-6) <= 1e-8, "rel. error %.6e, made 5e-6", r->rel_error);
+  cr_assert(!r->passed);
+  tb_verification_free(v);
+  tb_table_free(t);
+  tb_case_free(c);
+}
+
+/* max-deviation against the libration-coupling series */
+static double coupling_at(double t, const void *p)
+{
+  const double *scale = p;
+  const double n = sqrt(MU / (R0 * R0 * R0)), phi0 = 0.01;
+  return *scale * (2 * phi0 * phi0 / 13) * (sin(4 * n * t) - 4 / sqrt(3.0) * sin(sqrt(3.0) * n * t));
+}
+
+Test(series_measures, max_deviation_and_its_control)
+{
+  const double T = 5 * ORBIT, dt = 10;
+  char text[2048];
+  snprintf(text, sizeof text,
+           "id: lines\n"
+           "gravity: {mu: 3.986004418e+14, Re: 6378137.0}\n"
+           "orbit: {radius: %.17g}\n"
+           "bodies: [{name: lower, mass: 1000}, {name: upper, mass: 1000}]\n"
+           "tether: [{name: tether, length: 1000, EA: 6.69e+6}]\n"
+           "initial: {out_of_plane: 0.01}\n"
+           "run: {t_end: %.1f, dt_out: %.1f}\n"
+           "checks:\n  - {name: dev, measure: max-deviation, column: line.theta, expected: libration-coupling.theta, "
+           "tolerance: 1.0e-6, reason: r}\n",
+           R0, T, dt);
+  tb_case *c = parse(text);
+  double scale = 1;
+  tb_table *t = line_record(T, dt, coupling_at, &scale, "line.theta");
+  tb_verification *v = run(c, t);
+  const tb_check_result *r = result(v, "dev");
+  /* the same formula: rounding only */
+  assert_le("deviation", r->measured, 1e-14);
+  cr_assert(r->passed);
+  tb_verification_free(v);
+  tb_table_free(t);
+  scale = 1 + 2e-6;
+  t = line_record(T, dt, coupling_at, &scale, "line.theta");
+  v = run(c, t);
+  r = result(v, "dev");
+  cr_assert(fabs(r->measured - 2e-6) <= 1e-12, "deviation %.6e, made 2e-6", r->measured);
+  cr_assert(!r->passed);
+  tb_verification_free(v);
+  tb_table_free(t);
+  tb_case_free(c);
+}
+
+/* ---- what validate requires of a record ---- */
+
+static tb_table *short_copy(const tb_table *src, size_t rows, const char *case_id, double t_shift)
+{
+  tb_table *t = tb_table_create();
+  double *buf = malloc(rows * sizeof *buf);
+  for (size_t j = 0; j < tb_table_columns(src); j++) {
+    const char *name = tb_table_column_name(src, j);
+    memcpy(buf, tb_table_column(src, name), rows * sizeof *buf);
+    if (j == 0)
+      for (size_t k = 0; k < rows; k++) buf[k] += t_shift;
+    tb_table_add_column(t, name, buf, rows);
+  }
+  free(buf);
+  if (case_id) tb_table_set_meta(t, "case", case_id);
+  return t;
+}
+
+Test(record_rules, case_id_run_length_and_start)
+{
+  const double T = 54320, dt = 20; /* a multiple of 40 s, for the coarse record below */
+  tb_case *c = line_case("{name: f, measure: frequency, column: line.theta, expected: elastic-dumbbell.omega_libration, "
+                         "tolerance: 1.0e-6, reason: r}",
+                         T, dt);
+  const double w = expected_of(c, "line.theta", T, dt);
+  const tone q = {1e-4, w, 0.3, 0, 0};
+  tb_table *full = line_record(T, dt, tone_at, &q, "line.theta");
+  tb_verification *v = tb_verification_create();
+  /* the whole record passes */
+  cr_assert_eq(tb_verification_run(v, c, full), TB_VERIFY_OK, "%s", tb_verification_error(v));
+  cr_assert(tb_verification_passed(v));
+  /* a record for another case */
+  tb_table *other = short_copy(full, tb_table_rows(full), "libration-in-tss", 0);
+  cr_assert_eq(tb_verification_run(v, c, other), TB_VERIFY_ERECORD);
+  cr_assert_str_eq(tb_verification_error(v), "(arrays): case: the file is for case 'libration-in-tss', not 'lines'");
+  /* no case at all */
+  tb_table *anon = short_copy(full, tb_table_rows(full), NULL, 0);
+  cr_assert_eq(tb_verification_run(v, c, anon), TB_VERIFY_ERECORD);
+  cr_assert_str_eq(tb_verification_error(v),
+                   "(arrays): case: the metadata line '# case: lines' is missing (docs/output-format.md)");
+  /* 2000 s of a 54310 s case: refused, saying how long it must be */
+  tb_table *brief = short_copy(full, 101, "lines", 0);
+  cr_assert_eq(tb_verification_run(v, c, brief), TB_VERIFY_ERECORD);
+  cr_assert_str_eq(tb_verification_error(v),
+                   "(arrays): t: the record ends at 2000 s; the case runs to 54320 s: its last sample must be at or "
+                   "after t_end - dt_out = 54300 s");
+  /* starting at 5 s */
+  tb_table *late = short_copy(full, tb_table_rows(full), "lines", 5);
+  cr_assert_eq(tb_verification_run(v, c, late), TB_VERIFY_ERECORD);
+  cr_assert_str_eq(tb_verification_error(v), "(arrays): t: the record starts at 5 s; the case starts at t = 0");
+  /* longer than the run: the rows after t_end are not used (same verdict, same number) */
+  tb_table *longer = line_record(2 * T, dt, tone_at, &q, "line.theta");
+  cr_assert_eq(tb_verification_run(v, c, longer), TB_VERIFY_OK);
+  tb_verification *v2 = tb_verification_create();
+  cr_assert_eq(tb_verification_run(v2, c, full), TB_VERIFY_OK);
+  cr_assert_eq(tb_verification_result(v, 0)->measured, tb_verification_result(v2, 0)->measured);
+  /* sampled coarser than the case asks */
+  tb_table *coarse = line_record(T, 2 * dt, tone_at, &q, "line.theta");
+  cr_assert_eq(tb_verification_run(v, c, coarse), TB_VERIFY_ERECORD);
+  cr_assert_str_eq(tb_verification_error(v), "(arrays): t: sampled every 40 s; the case's checks need 20 s or finer");
+  tb_verification_free(v);
+  tb_verification_free(v2);
+  tb_table_free(full);
+  tb_table_free(other);
+  tb_table_free(anon);
+  tb_table_free(brief);
+  tb_table_free(late);
+  tb_table_free(longer);
+  tb_table_free(coarse);
+  tb_case_free(c);
+}
+
+Test(record_rules, metadata_that_contradicts_the_case_fails)
+{
+  const double T = 10 * ORBIT, dt = 20;
+  tb_case *c = line_case("{name: f, measure: frequency, column: line.theta, expected: elastic-dumbbell.omega_libration, "
+                         "tolerance: 1.0e-6, reason: r}",
+                         T, dt);
+  const tone q = {1e-4, expected_of(c, "line.theta", T, dt), 0.3, 0, 0};
+  tb_table *t = line_record(T, dt, tone_at, &q, "line.theta");
+  /* agreeing metadata, written as the suite's simulator writes it */
+  tb_table_set_meta(t, "mu", "398600441800000");
+  tb_table_set_meta(t, "J2", "0");
+  tb_table_set_meta(t, "body.lower.mass", "1000");
+  tb_verification *v = run(c, t);
+  cr_assert(tb_verification_passed(v));
+  cr_assert_eq(tb_verification_count(v), 1, "no metadata check when it agrees");
+  tb_verification_free(v);
+  tb_table_free(t);
+  /* J2 rounded to 6 digits in a spherical case, and a wrong mass */
+  t = line_record(T, dt, tone_at, &q, "line.theta");
+  tb_table_set_meta(t, "J2", "0.00108263");
+  tb_table_set_meta(t, "body.upper.mass", "1000.5");
+  v = run(c, t);
+  cr_assert(!tb_verification_passed(v), "the file simulated another situation");
+  const tb_check_result *m = result(v, "metadata");
+  cr_assert(!m->passed);
+  cr_assert_str_eq(m->hint, "J2 is 0.00108263 in the file, 0 in the case; body.upper.mass is 1000.5 in the file, 1000 in "
+                            "the case");
+  cr_assert(result(v, "f")->passed, "the other checks still run");
+  tb_verification_free(v);
+  tb_table_free(t);
+  tb_case_free(c);
+}
+
+/* A runaway simulation (huge values) fails; it is never passed by a
+ * maximum that overflows or a ratio that becomes NaN. */
+Test(record_rules, a_runaway_record_fails)
+{
+  const double T = 10 * ORBIT, dt = 20;
+  char text[2048];
+  snprintf(text, sizeof text,
+           "id: lines\n"
+           "gravity: {mu: 3.986004418e+14, Re: 6378137.0}\n"
+           "orbit: {radius: %.17g}\n"
+           "bodies: [{name: lower, mass: 1000}, {name: upper, mass: 1000}]\n"
+           "tether: [{name: tether, length: 1000, EA: 6.69e+6}]\n"
+           "initial: {out_of_plane: 0.01}\n"
+           "run: {t_end: %.1f, dt_out: %.1f}\n"
+           "checks:\n  - {name: dev, measure: max-deviation, column: line.theta, expected: libration-coupling.theta, "
+           "tolerance: 1.0e+3, reason: r}\n",
+           R0, T, dt);
+  tb_case *c = parse(text);
+  double scale = 1e300;
+  tb_table *t = line_record(T, dt, coupling_at, &scale, "line.theta");
+  tb_verification *v = run(c, t);
+  const tb_check_result *r = result(v, "dev");
+  cr_assert(!r->passed, "measured %g against a tolerance of 1e3", r->measured);
+  tb_verification_free(v);
+  tb_table_free(t);
+  tb_case_free(c);
+}

@@ -1,0 +1,1123 @@
+/*
+ * case.c - case files: YAML (libfyaml) to tb_case_spec, with
+ * "file:line: field: problem" messages for every defect.
+ *
+ * Before libfyaml sees the text it is pre-scanned (size, UTF-8, control
+ * bytes, directives): fuzzing found libfyaml 0.7.12 hanging for ever on a
+ * directive line followed by a stray byte ("%\xDD"), so what a case file may
+ * contain is narrowed to what one needs (docs/cases.md, "File rules").
+ */
+#include "verify_impl.h"
+#include "tb_stream.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <unistd.h>
+#include <libfyaml.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+/* Sanity bounds that keep a case physical and a run finite; each message says which. */
+#define MAX_ORBITS 10000.0  /* run length */
+#define MAX_ROWS 1.0e7      /* output rows, t_end / dt_out */
+#define MIN_RTOL 1e-15      /* below: beyond double precision */
+#define MAX_RTOL 1e-2
+#define MAX_ZONAL 0.1       /* |J_n|: Earth's J2 is 1.1e-3, Jupiter's 1.5e-2 */
+
+typedef struct {
+  const char *source;
+  tb_case *c;
+  int value_line; /* line of the last value read, for range errors */
+} parse_ctx;
+
+/* ---- messages ---- */
+
+int tb_case_fail(tb_case *c, int status, const char *fmt, ...)
+{
+  char raw[sizeof c->error];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(raw, sizeof raw, fmt, ap);
+  va_end(ap);
+  tb_sanitize(c->error, sizeof c->error, raw);
+  return status;
+}
+
+__attribute__((format(printf, 4, 5))) static int fail(parse_ctx *p, int line, const char *field, const char *fmt,
+                                                      ...)
+{
+  char msg[600];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  return tb_case_fail(p->c, TB_VERIFY_ECASE, "%s:%d: %s: %s", p->source, line, field, msg);
+}
+
+/* ---- the pre-scan ---- */
+
+/* Length of the UTF-8 sequence at s (at most n bytes), 0 when invalid. */
+static size_t utf8_length(const unsigned char *s, size_t n)
+{
+  size_t len;
+  unsigned cp;
+  if (s[0] < 0x80) return 1;
+  if ((s[0] & 0xe0) == 0xc0) len = 2, cp = s[0] & 0x1f;
+  else if ((s[0] & 0xf0) == 0xe0) len = 3, cp = s[0] & 0x0f;
+  else if ((s[0] & 0xf8) == 0xf0) len = 4, cp = s[0] & 0x07;
+  else return 0;
+  if (len > n) return 0;
+  for (size_t i = 1; i < len; i++) {
+    if ((s[i] & 0xc0) != 0x80) return 0;
+    cp = (cp << 6) | (s[i] & 0x3f);
+  }
+  /* overlong forms, surrogates and beyond U+10FFFF */
+  if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && (cp < 0x10000 || cp > 0x10ffff)) ||
+      (cp >= 0xd800 && cp <= 0xdfff))
+    return 0;
+  return len;
+}
+
+static int prescan(parse_ctx *p, const char *text, size_t len)
+{
+  if (len > TB_CASE_MAX_BYTES)
+    return fail(p, 1, "file", "larger than %d bytes (a case file is a page of YAML)", TB_CASE_MAX_BYTES);
+  const unsigned char *s = (const unsigned char *)text;
+  int line = 1;
+  bool line_start = true;
+  /* a byte order mark is not content: a directive may follow it */
+  const size_t bom = len >= 3 && s[0] == 0xef && s[1] == 0xbb && s[2] == 0xbf ? 3 : 0;
+  for (size_t i = bom; i < len;) {
+    const unsigned char b = s[i];
+    if (line_start && b == '%')
+      return fail(p, line, "yaml", "directives ('%%' lines) are not supported in case files");
+    line_start = false;
+    /* YAML breaks lines at LF, CR LF and a lone CR: count them as libfyaml
+     * does, and a directive after a lone CR is at the start of a line too. */
+    if (b == '\n' || (b == '\r' && (i + 1 == len || s[i + 1] != '\n'))) {
+      line++;
+      line_start = true;
+      i++;
+      continue;
+    }
+    if (b == 0) return fail(p, line, "file", "contains a NUL byte (not a text file)");
+    if ((b < 0x20 && b != '\t' && b != '\r') || b == 0x7f)
+      return fail(p, line, "file", "contains the control byte 0x%02x", b);
+    const size_t n = utf8_length(s + i, len - i);
+    if (!n) return fail(p, line, "file", "byte 0x%02x is not UTF-8 text", b);
+    i += n;
+  }
+  return 0;
+}
+
+/* ---- YAML helpers ---- */
+
+static int node_line(struct fy_node *n, int fallback)
+{
+  if (n && fy_node_get_type(n) == FYNT_SCALAR) {
+    const struct fy_mark *m = fy_token_start_mark(fy_node_get_scalar_token(n));
+    if (m) return m->line + 1;
+  }
+  return fallback;
+}
+
+/* The line a list item starts on: a scalar's own, a mapping's or list's
+ * first entry's (libfyaml 0.7 keeps marks on tokens, not on collections). */
+static int item_line(struct fy_node *n, int fallback)
+{
+  if (!n) return fallback;
+  if (fy_node_get_type(n) == FYNT_SCALAR) return node_line(n, fallback);
+  void *it = NULL;
+  if (fy_node_get_type(n) == FYNT_MAPPING) {
+    struct fy_node_pair *pair = fy_node_mapping_iterate(n, &it);
+    return pair ? item_line(fy_node_pair_key(pair), fallback) : fallback;
+  }
+  return item_line(fy_node_sequence_iterate(n, &it), fallback);
+}
+
+/* A mapping and the line of its own key. */
+typedef struct {
+  struct fy_node *map;
+  int line;
+} map_ref;
+
+static void field_name(char *out, size_t n, const char *where, const char *key)
+{
+  snprintf(out, n, "%s%s%s", where, *where ? "." : "", key);
+}
+
+/* Every key of m must be one of allowed: a typo is reported, never ignored. */
+static int check_keys(parse_ctx *p, map_ref m, const char *where, const char *const *allowed)
+{
+  void *it = NULL;
+  struct fy_node_pair *pair;
+  while ((pair = fy_node_mapping_iterate(m.map, &it))) {
+    struct fy_node *k = fy_node_pair_key(pair);
+    size_t len = 0;
+    const char *key = fy_node_get_type(k) == FYNT_SCALAR ? fy_node_get_scalar(k, &len) : NULL;
+    bool ok = false;
+    for (int i = 0; key && allowed[i]; i++) ok |= strlen(allowed[i]) == len && !strncmp(allowed[i], key, len);
+    if (!ok) {
+      char field[200];
+      snprintf(field, sizeof field, "%s%s%.*s", where, *where ? "." : "", key ? (int)(len > 60 ? 60 : len) : 1,
+               key ? key : "?");
+      return fail(p, node_line(k, m.line), field, "unknown key");
+    }
+    /* A key given twice is ambiguous (YAML says so; some readers keep the last). */
+    void *it2 = NULL;
+    struct fy_node_pair *other;
+    while ((other = fy_node_mapping_iterate(m.map, &it2)) && other != pair) {
+      size_t l2;
+      const char *k2 = fy_node_get_scalar(fy_node_pair_key(other), &l2);
+      if (k2 && l2 == len && !strncmp(k2, key, len)) {
+        char field[200];
+        snprintf(field, sizeof field, "%s%s%.*s", where, *where ? "." : "", (int)(len > 60 ? 60 : len), key);
+        return fail(p, node_line(k, m.line), field, "given twice");
+      }
+    }
+  }
+  return 0;
+}
+
+static struct fy_node *lookup(map_ref m, const char *key, int *line)
+{
+  void *it = NULL;
+  struct fy_node_pair *pair;
+  while ((pair = fy_node_mapping_iterate(m.map, &it))) {
+    size_t len;
+    const char *k = fy_node_get_scalar(fy_node_pair_key(pair), &len);
+    if (k && strlen(key) == len && !strncmp(k, key, len)) {
+      *line = node_line(fy_node_pair_key(pair), m.line);
+      return fy_node_pair_value(pair);
+    }
+  }
+  *line = m.line;
+  return NULL;
+}
+
+static int get_map(parse_ctx *p, map_ref parent, const char *where, const char *key, bool required, map_ref *out)
+{
+  int line;
+  struct fy_node *n = lookup(parent, key, &line);
+  char field[160];
+  field_name(field, sizeof field, where, key);
+  out->map = NULL;
+  out->line = line;
+  if (!n) return required ? fail(p, parent.line, field, "missing") : 0;
+  if (fy_node_get_type(n) != FYNT_MAPPING) return fail(p, line, field, "must be a mapping of key: value");
+  out->map = n;
+  return 0;
+}
+
+/*
+ * A number as YAML 1.1 and 1.2 readers both read it: an integer without
+ * leading zeros (1.1 reads 010 as octal), or a decimal with a point and, if
+ * an exponent is given, a signed one (1.1 reads 1e5 and 6.0e4 as text), or
+ * .inf. Returns 0 when s is such a number; else -1, with the portable
+ * spelling of the same value in suggest when there is one.
+ */
+static int portable_number(const char *s, char *suggest, size_t n)
+{
+  *suggest = 0;
+  const char *q = s, *sign = "";
+  if (*q == '+' || *q == '-') sign = *q == '-' ? "-" : "+", q++;
+  if (!strcmp(q, ".inf") || !strcmp(q, ".Inf") || !strcmp(q, ".INF")) return 0;
+  if (!strcasecmp(q, "inf") || !strcasecmp(q, "infinity")) {
+    snprintf(suggest, n, "as %s.inf (YAML's infinity)", sign);
+    return -1;
+  }
+  const char *ip = q;
+  while (*q >= '0' && *q <= '9') q++;
+  const int ni = (int)(q - ip);
+  const char *fp = q;
+  int nf = 0;
+  const bool point = *q == '.';
+  if (point) {
+    fp = ++q;
+    while (*q >= '0' && *q <= '9') q++;
+    nf = (int)(q - fp);
+  }
+  if (!ni && !nf) return -1;
+  const char *es = "", *ep = q;
+  int ne = 0;
+  const bool exponent = *q == 'e' || *q == 'E';
+  if (exponent) {
+    q++;
+    if (*q == '+' || *q == '-') es = *q == '-' ? "-" : "+", q++;
+    ep = q;
+    while (*q >= '0' && *q <= '9') q++;
+    ne = (int)(q - ep);
+    if (!ne) return -1;
+  }
+  if (*q) return -1;
+  if (*sign && !ni) {
+    /* YAML 1.1 reads a signed number with no digit before its point (-.5) as text */
+    snprintf(suggest, n, "as %s0.%.*s%s%s%.*s (YAML 1.1 readers such as PyYAML read '%s' as text)", sign, nf, fp,
+             exponent ? "e" : "", exponent ? (*es ? es : "+") : "", ne, ep, s);
+    return -1;
+  }
+  if (!point && !exponent) {
+    if (ni == 1 || ip[0] != '0') return 0;
+    snprintf(suggest, n, "without leading zeros (YAML 1.1 reads them as octal)");
+    return -1;
+  }
+  if (!exponent || (point && *es)) return 0;
+  snprintf(suggest, n, "as %s%.*s.%.*se%s%.*s (YAML 1.1 readers such as PyYAML read '%s' as text)", sign,
+           ni ? ni : 1, ni ? ip : "0", nf ? nf : 1, nf ? fp : "0", *es ? es : "+", ne, ep, s);
+  return -1;
+}
+
+/* The number a scalar node holds, written portably (above): 0, or -1 with the message. */
+static int scalar_number(parse_ctx *p, struct fy_node *n, int line, const char *field, double *value)
+{
+  size_t len;
+  const char *s = n && fy_node_get_type(n) == FYNT_SCALAR ? fy_node_get_scalar(n, &len) : NULL;
+  if (!s || len == 0) return fail(p, line, field, "must be a number");
+  if (len > 63) return fail(p, line, field, "must be a number (of at most 63 characters)");
+  char buf[64];
+  memcpy(buf, s, len);
+  buf[len] = 0;
+  if (fy_node_get_style(n) == FYNS_ALIAS) return fail(p, line, field, "aliases (*%s) are not supported in case files", buf);
+  char *end, suggest[160] = "";
+  errno = 0;
+  const char *inf = buf[0] == '+' || buf[0] == '-' ? buf + 1 : buf;
+  double v = (!strcmp(inf, ".inf") || !strcmp(inf, ".Inf") || !strcmp(inf, ".INF"))
+               ? (end = buf + len, buf[0] == '-' ? -INFINITY : INFINITY)
+               : strtod(buf, &end);
+  if (*end || errno == ERANGE || isnan(v) || memchr(buf, 0, len))
+    return fail(p, line, field, "not a number: '%.*s'", (int)len, buf);
+  /* YAML reads a quoted or tagged scalar as whatever its quotes or tag say */
+  if (fy_node_get_style(n) != FYNS_PLAIN)
+    return fail(p, line, field, "'%s' is quoted: write the number without quotes (YAML reads quoted numbers as text)",
+                buf);
+  size_t tlen;
+  if (fy_node_get_tag(n, &tlen)) return fail(p, line, field, "'%s' has a tag: write the number without one", buf);
+  if (portable_number(buf, suggest, sizeof suggest))
+    return fail(p, line, field, "'%s': write it %s", buf, *suggest ? suggest : "as a plain decimal number");
+  *value = v;
+  return 0;
+}
+
+/* 1 when found, 0 when absent (and not required), -1 on error. */
+static int get_number(parse_ctx *p, map_ref m, const char *where, const char *key, bool required, double *value)
+{
+  int line;
+  struct fy_node *n = lookup(m, key, &line);
+  char field[160];
+  field_name(field, sizeof field, where, key);
+  if (!n) return required ? fail(p, m.line, field, "missing") : 0;
+  line = node_line(n, line);
+  p->value_line = line;
+  return scalar_number(p, n, line, field, value) ? -1 : 1;
+}
+
+static int get_string(parse_ctx *p, map_ref m, const char *where, const char *key, bool required, char *out,
+                      size_t outlen, int *line_out)
+{
+  int line;
+  struct fy_node *n = lookup(m, key, &line);
+  char field[160];
+  field_name(field, sizeof field, where, key);
+  if (!n) {
+    if (line_out) *line_out = line;
+    return required ? fail(p, m.line, field, "missing") : 0;
+  }
+  line = node_line(n, line);
+  if (line_out) *line_out = line;
+  size_t len;
+  const char *s = fy_node_get_type(n) == FYNT_SCALAR ? fy_node_get_scalar(n, &len) : NULL;
+  if (!s) return fail(p, line, field, "must be text");
+  if (fy_node_get_style(n) == FYNS_ALIAS)
+    return fail(p, line, field, "aliases (*%.*s) are not supported in case files", (int)(len > 60 ? 60 : len), s);
+  if (len >= outlen) return fail(p, line, field, "longer than %zu characters", outlen - 1);
+  if (memchr(s, '\0', len)) return fail(p, line, field, "contains a NUL character");
+  memcpy(out, s, len);
+  out[len] = 0;
+  return 1;
+}
+
+static int need_positive(parse_ctx *p, int line, const char *field, double v, bool allow_inf)
+{
+  if (!(v > 0) || (!allow_inf && isinf(v)))
+    return fail(p, line, field, "must be positive%s", allow_inf ? "" : " and finite");
+  return 0;
+}
+
+/* Names: letters, digits, '_', '-', '.', not starting with '.'. */
+static bool valid_name(const char *s)
+{
+  if (!*s || *s == '.') return false;
+  for (; *s; s++) {
+    const char ch = *s;
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
+          ch == '-' || ch == '.'))
+      return false;
+  }
+  return true;
+}
+
+/* Body and segment names become column prefixes: these are the record's own. */
+static bool reserved_name(const char *s) { return !strcmp(s, "t") || !strcmp(s, "cm") || !strcmp(s, "line"); }
+
+static int check_name(parse_ctx *p, int line, const char *field, const char *name)
+{
+  if (!valid_name(name))
+    return fail(p, line, field, "'%s': use letters, digits, '_', '-' and '.' (not first)", name);
+  if (reserved_name(name)) return fail(p, line, field, "'%s' is reserved for the record's own columns", name);
+  return 0;
+}
+
+/* ---- sections ---- */
+
+static int parse_gravity(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  map_ref m;
+  static const char *const keys[] = {"mu", "Re", "J2", "J3", "J4", NULL};
+  memset(&c->gravity, 0, sizeof c->gravity);
+  if (get_map(p, root, "", "gravity", true, &m) || check_keys(p, m, "gravity", keys)) return -1;
+  c->gravity_line = m.line;
+  if (get_number(p, m, "gravity", "mu", true, &c->gravity.mu) < 0 ||
+      need_positive(p, p->value_line, "gravity.mu", c->gravity.mu, false) ||
+      get_number(p, m, "gravity", "Re", true, &c->gravity.Re) < 0 ||
+      need_positive(p, p->value_line, "gravity.Re", c->gravity.Re, false))
+    return -1;
+  static const char *const zonal[3] = {"J2", "J3", "J4"};
+  double *J[3] = {&c->gravity.J2, &c->gravity.J3, &c->gravity.J4};
+  for (int k = 0; k < 3; k++) {
+    const int h = get_number(p, m, "gravity", zonal[k], false, J[k]);
+    if (h < 0) return -1;
+    if (h && !(fabs(*J[k]) <= MAX_ZONAL)) {
+      char f[32];
+      snprintf(f, sizeof f, "gravity.%s", zonal[k]);
+      return fail(p, p->value_line, f, "%g is not a planet's zonal coefficient (|J| <= %g)", *J[k], MAX_ZONAL);
+    }
+  }
+  return 0;
+}
+
+static int parse_orbit(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  map_ref m;
+  static const char *const keys[] = {"altitude", "radius", "eccentricity", "inclination_deg", "inclination", NULL};
+  if (get_map(p, root, "", "orbit", true, &m) || check_keys(p, m, "orbit", keys)) return -1;
+  c->orbit_line = m.line;
+  double alt = NAN, radius = NAN, deg = NAN;
+  const int ha = get_number(p, m, "orbit", "altitude", false, &alt);
+  const int aline = p->value_line;
+  const int hr = get_number(p, m, "orbit", "radius", false, &radius);
+  if (ha < 0 || hr < 0) return -1;
+  if (ha) p->value_line = aline;
+  if (ha + hr != 1) return fail(p, m.line, "orbit", "give exactly one of altitude and radius");
+  c->radius = ha ? c->gravity.Re + alt : radius;
+  if (!(c->radius > c->gravity.Re) || isinf(c->radius))
+    return fail(p, p->value_line, ha ? "orbit.altitude" : "orbit.radius", "the orbit must lie above the surface (Re)");
+  const int rline = p->value_line;
+  c->eccentricity = 0;
+  if (get_number(p, m, "orbit", "eccentricity", false, &c->eccentricity) < 0) return -1;
+  if (!(c->eccentricity >= 0 && c->eccentricity < 1))
+    return fail(p, p->value_line, "orbit.eccentricity", "must be in [0, 1)");
+  const int hd = get_number(p, m, "orbit", "inclination_deg", false, &deg);
+  const int hi = get_number(p, m, "orbit", "inclination", false, &c->inclination);
+  if (hd < 0 || hi < 0) return -1;
+  if (hd && hi) return fail(p, m.line, "orbit", "give inclination_deg or inclination, not both");
+  if (hd) c->inclination = deg * M_PI / 180.0;
+  if (!(fabs(c->inclination) <= M_PI)) return fail(p, p->value_line, "orbit.inclination", "must be within +-180 deg");
+  p->value_line = rline;
+  return 0;
+}
+
+static int parse_bodies(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  int line;
+  struct fy_node *seq = lookup(root, "bodies", &line);
+  c->bodies_line = line;
+  if (!seq) return fail(p, root.line, "bodies", "missing");
+  if (fy_node_get_type(seq) != FYNT_SEQUENCE) return fail(p, line, "bodies", "must be a list, lower end first");
+  static const char *const keys[] = {"name", "mass", NULL};
+  void *it = NULL;
+  struct fy_node *item;
+  c->nbodies = 0;
+  int infinite = -1;
+  int mass_line[TB_CASE_MAX_BODIES];
+  while ((item = fy_node_sequence_iterate(seq, &it))) {
+    const int iline = item_line(item, line);
+    if (c->nbodies == TB_CASE_MAX_BODIES) return fail(p, iline, "bodies", "more than %d bodies", TB_CASE_MAX_BODIES);
+    char where[32];
+    snprintf(where, sizeof where, "bodies[%d]", c->nbodies);
+    if (fy_node_get_type(item) != FYNT_MAPPING) return fail(p, iline, where, "must be a mapping {name, mass}");
+    map_ref m = {item, iline};
+    tb_case_body *b = &c->bodies[c->nbodies];
+    int nline;
+    char f[48];
+    if (check_keys(p, m, where, keys) || get_string(p, m, where, "name", true, b->name, sizeof b->name, &nline) < 0)
+      return -1;
+    snprintf(f, sizeof f, "%s.name", where);
+    if (check_name(p, nline, f, b->name)) return -1;
+    for (int i = 0; i < c->nbodies; i++)
+      if (!strcmp(c->bodies[i].name, b->name)) return fail(p, nline, f, "'%s' is the name of bodies[%d] too", b->name, i);
+    m.line = b->line = nline;
+    snprintf(f, sizeof f, "%s.mass", where);
+    if (get_number(p, m, where, "mass", true, &b->mass) < 0 || need_positive(p, p->value_line, f, b->mass, true))
+      return -1;
+    mass_line[c->nbodies] = p->value_line;
+    if (isinf(b->mass)) {
+      if (infinite >= 0)
+        return fail(p, p->value_line, f, "bodies[%d] is infinite already: at most one infinite mass", infinite);
+      infinite = c->nbodies;
+    }
+    c->nbodies++;
+  }
+  if (c->nbodies == 1) return fail(p, line, "bodies", "give none (a free tether) or at least two");
+  if (infinite > 0 && infinite < c->nbodies - 1) {
+    char f[48];
+    snprintf(f, sizeof f, "bodies[%d].mass", infinite);
+    return fail(p, mass_line[infinite], f, "only an end body may have infinite mass");
+  }
+  return 0;
+}
+
+static int parse_tether(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  int line;
+  struct fy_node *seq = lookup(root, "tether", &line);
+  c->tether_line = line;
+  if (!seq) return fail(p, root.line, "tether", "missing");
+  if (fy_node_get_type(seq) != FYNT_SEQUENCE)
+    return fail(p, line, "tether", "must be a list of segments, one per pair of consecutive bodies");
+  static const char *const keys[] = {"name", "length", "EA", "damping", "mass", "beads", "discretisation", NULL};
+  const int wanted = c->nbodies ? c->nbodies - 1 : 1;
+  void *it = NULL;
+  struct fy_node *item;
+  c->nsegments = 0;
+  while ((item = fy_node_sequence_iterate(seq, &it))) {
+    char where[32], f[64];
+    const int iline = item_line(item, line);
+    snprintf(where, sizeof where, "tether[%d]", c->nsegments);
+    if (c->nsegments == wanted)
+      return fail(p, iline, where, c->nbodies ? "one segment more than pairs of bodies"
+                                              : "a free tether (no bodies) is one segment");
+    if (fy_node_get_type(item) != FYNT_MAPPING) return fail(p, iline, where, "must be a mapping {name, length, EA}");
+    map_ref m = {item, iline};
+    tb_case_segment *s = &c->segments[c->nsegments];
+    int nline, dline;
+    if (check_keys(p, m, where, keys) || get_string(p, m, where, "name", true, s->name, sizeof s->name, &nline) < 0)
+      return -1;
+    snprintf(f, sizeof f, "%s.name", where);
+    if (check_name(p, nline, f, s->name)) return -1;
+    for (int k = 0; k < c->nsegments; k++)
+      if (!strcmp(c->segments[k].name, s->name))
+        return fail(p, nline, f, "'%s' is the name of tether[%d] too", s->name, k);
+    m.line = s->line = nline;
+    s->damping = 0;
+    s->mass = 0;
+    double beads = 0;
+    char disc[16] = "node";
+    snprintf(f, sizeof f, "%s.length", where);
+    if (get_number(p, m, where, "length", true, &s->length) < 0 || need_positive(p, p->value_line, f, s->length, false))
+      return -1;
+    snprintf(f, sizeof f, "%s.EA", where);
+    if (get_number(p, m, where, "EA", true, &s->EA) < 0 || need_positive(p, p->value_line, f, s->EA, false)) return -1;
+    snprintf(f, sizeof f, "%s.damping", where);
+    if (get_number(p, m, where, "damping", false, &s->damping) < 0) return -1;
+    if (!(s->damping >= 0) || isinf(s->damping)) return fail(p, p->value_line, f, "must be >= 0 and finite");
+    snprintf(f, sizeof f, "%s.mass", where);
+    if (get_number(p, m, where, "mass", false, &s->mass) < 0) return -1;
+    if (!(s->mass >= 0) || isinf(s->mass)) return fail(p, p->value_line, f, "must be >= 0 and finite");
+    snprintf(f, sizeof f, "%s.beads", where);
+    const int hb = get_number(p, m, where, "beads", false, &beads);
+    if (hb < 0) return -1;
+    if (s->mass > 0 && !(beads >= 1 && beads <= TB_CASE_MAX_BEADS && beads == floor(beads)))
+      return fail(p, hb ? p->value_line : nline, f, "a tether with mass needs beads: an integer from 1 to %d",
+                  TB_CASE_MAX_BEADS);
+    if (s->mass == 0 && hb) return fail(p, p->value_line, f, "beads need a tether mass");
+    s->beads = (int)beads;
+    if (get_string(p, m, where, "discretisation", false, disc, sizeof disc, &dline) < 0) return -1;
+    snprintf(f, sizeof f, "%s.discretisation", where);
+    if (!strcmp(disc, "node")) s->discretisation = TB_DISCRETISATION_NODE;
+    else if (!strcmp(disc, "cell")) s->discretisation = TB_DISCRETISATION_CELL;
+    else return fail(p, dline, f, "'%s' is not node or cell", disc);
+    c->nsegments++;
+  }
+  if (c->nsegments != wanted)
+    return fail(p, line, "tether", "%d segments for %d bodies: give one per pair of consecutive bodies", c->nsegments,
+                c->nbodies);
+  if (c->nbodies == 0 && !(c->segments[0].mass > 0 && c->segments[0].beads >= 2))
+    return fail(p, line, "tether", "a free tether (no bodies) needs a mass and at least 2 beads");
+  return 0;
+}
+
+static int parse_ring(parse_ctx *p, map_ref initial, tb_case_spec *c)
+{
+  map_ref m;
+  static const char *const keys[] = {"direction", "legendre", NULL};
+  c->initial.ring = TB_RING_NONE;
+  c->initial.ring_terms = 0;
+  if (get_map(p, initial, "initial", "ring", false, &m)) return -1;
+  if (!m.map) return 0;
+  char dir[32];
+  int dline, line;
+  if (check_keys(p, m, "initial.ring", keys) ||
+      get_string(p, m, "initial.ring", "direction", true, dir, sizeof dir, &dline) < 0)
+    return -1;
+  if (!strcmp(dir, "longitudinal")) c->initial.ring = TB_RING_ALONG;
+  else if (!strcmp(dir, "in-plane")) c->initial.ring = TB_RING_ACROSS;
+  else if (!strcmp(dir, "out-of-plane")) c->initial.ring = TB_RING_NORMAL;
+  else return fail(p, dline, "initial.ring.direction", "'%s' is not longitudinal, in-plane or out-of-plane", dir);
+  struct fy_node *seq = lookup(m, "legendre", &line);
+  if (!seq || fy_node_get_type(seq) != FYNT_SEQUENCE)
+    return fail(p, line, "initial.ring.legendre", "give the Legendre coefficients (m) as a list");
+  void *it = NULL;
+  struct fy_node *item;
+  while ((item = fy_node_sequence_iterate(seq, &it))) {
+    const int il = item_line(item, line);
+    if (c->initial.ring_terms == TB_CASE_MAX_RING)
+      return fail(p, il, "initial.ring.legendre", "more than %d terms", TB_CASE_MAX_RING);
+    char f[48];
+    snprintf(f, sizeof f, "initial.ring.legendre[%d]", c->initial.ring_terms);
+    double v;
+    if (scalar_number(p, item, il, f, &v)) return -1;
+    if (!isfinite(v)) return fail(p, il, f, "must be finite (m)");
+    c->initial.ring_coeffs[c->initial.ring_terms++] = v;
+  }
+  return 0;
+}
+
+/* An angle given in degrees (key_deg) or radians (key), default 0. */
+static int get_angle(parse_ctx *p, map_ref m, const char *where, const char *key, double *rad)
+{
+  char kdeg[48];
+  snprintf(kdeg, sizeof kdeg, "%s_deg", key);
+  double deg;
+  const int hd = get_number(p, m, where, kdeg, false, &deg);
+  const int hr = get_number(p, m, where, key, false, rad);
+  if (hd < 0 || hr < 0) return -1;
+  if (hd && hr) return fail(p, m.line, where, "give %s or %s, not both", kdeg, key);
+  if (hd) *rad = deg * M_PI / 180.0;
+  if (!isfinite(*rad)) return fail(p, p->value_line, where, "%s must be finite", key);
+  return 0;
+}
+
+/* A rate in rad/s (key) or in units of n0 = sqrt(mu/R^3) (key_n). */
+static int get_rate(parse_ctx *p, map_ref m, const char *where, const char *key, double n0, double *rate)
+{
+  char kn[48];
+  snprintf(kn, sizeof kn, "%s_n", key);
+  double rn;
+  const int hn = get_number(p, m, where, kn, false, &rn);
+  const int hr = get_number(p, m, where, key, false, rate);
+  if (hn < 0 || hr < 0) return -1;
+  if (hn && hr) return fail(p, m.line, where, "give %s or %s, not both", kn, key);
+  if (hn) *rate = rn * n0;
+  if (!isfinite(*rate)) return fail(p, p->value_line, where, "%s must be finite", key);
+  return 0;
+}
+
+static int parse_initial(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  map_ref m;
+  static const char *const keys[] = {"in_plane_deg", "in_plane", "out_of_plane_deg", "out_of_plane",
+                                     "in_plane_rate", "in_plane_rate_n", "out_of_plane_rate",
+                                     "out_of_plane_rate_n", "stretch", "ring", NULL};
+  memset(&c->initial, 0, sizeof c->initial);
+  if (get_map(p, root, "", "initial", false, &m)) return -1;
+  c->initial_line = m.line;
+  if (!m.map) return 0;
+  const double n0 = sqrt(c->gravity.mu / (c->radius * c->radius * c->radius));
+  if (check_keys(p, m, "initial", keys) || get_angle(p, m, "initial", "in_plane", &c->initial.theta) ||
+      get_angle(p, m, "initial", "out_of_plane", &c->initial.phi) ||
+      get_rate(p, m, "initial", "in_plane_rate", n0, &c->initial.theta_rate) ||
+      get_rate(p, m, "initial", "out_of_plane_rate", n0, &c->initial.phi_rate) ||
+      get_number(p, m, "initial", "stretch", false, &c->initial.stretch) < 0 || parse_ring(p, m, c))
+    return -1;
+  if (fabs(c->initial.phi) >= M_PI / 2) {
+    int l1, l2;
+    struct fy_node *a = lookup(m, "out_of_plane_deg", &l1), *b = lookup(m, "out_of_plane", &l2);
+    return fail(p, node_line(a ? a : b, a ? l1 : l2), "initial.out_of_plane", "must be below 90 deg");
+  }
+  return 0;
+}
+
+/* Kepler period of the CM's orbit: the unit of `orbits`. */
+static double orbit_period(const tb_case_spec *c)
+{
+  const double a = c->radius / (1.0 - c->eccentricity);
+  return 2.0 * M_PI * sqrt(a * a * a / c->gravity.mu);
+}
+
+/* The run section's values against each other and the bounds; `who` names
+ * them in messages (the file's fields, or the command's options). */
+static int check_run(tb_case *cs, const char *where_rtol, const char *where_t_end, const char *where_dt_out)
+{
+  tb_case_spec *c = &cs->spec;
+  if (!(c->run.rtol >= MIN_RTOL && c->run.rtol <= MAX_RTOL))
+    return tb_case_fail(cs, TB_VERIFY_ECASE, "%s: %g is outside [%g, %g] (below: beyond double precision)", where_rtol,
+                        c->run.rtol, MIN_RTOL, MAX_RTOL);
+  if (!(c->run.t_end > 0) || !isfinite(c->run.t_end))
+    return tb_case_fail(cs, TB_VERIFY_ECASE, "%s: must be positive and finite", where_t_end);
+  if (c->run.t_end > MAX_ORBITS * c->run.period)
+    return tb_case_fail(cs, TB_VERIFY_ECASE, "%s: %g s is %.6g orbits of %.6g s: at most %g", where_t_end,
+                        c->run.t_end, c->run.t_end / c->run.period, c->run.period, MAX_ORBITS);
+  if (!(c->run.dt_out > 0) || !isfinite(c->run.dt_out))
+    return tb_case_fail(cs, TB_VERIFY_ECASE, "%s: must be positive and finite", where_dt_out);
+  if (c->run.dt_out > c->run.t_end)
+    return tb_case_fail(cs, TB_VERIFY_ECASE, "%s: %g s is longer than the run (t_end %g s)", where_dt_out,
+                        c->run.dt_out, c->run.t_end);
+  if (c->run.t_end / c->run.dt_out > MAX_ROWS)
+    return tb_case_fail(cs, TB_VERIFY_ECASE, "%s: %g s gives %.3g output rows over %g s: at most %g", where_dt_out,
+                        c->run.dt_out, c->run.t_end / c->run.dt_out, c->run.t_end, MAX_ROWS);
+  return 0;
+}
+
+static int parse_run(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  map_ref m;
+  static const char *const keys[] = {"orbits", "t_end", "dt_out", "integrator", "rtol", NULL};
+  if (get_map(p, root, "", "run", true, &m) || check_keys(p, m, "run", keys)) return -1;
+  c->run_line = m.line;
+  c->run.rtol = 1e-10;
+  c->run.orbits = c->run.t_end = NAN;
+  c->run.period = orbit_period(c);
+  snprintf(c->run.integrator, sizeof c->run.integrator, "bdf");
+  const int ho = get_number(p, m, "run", "orbits", false, &c->run.orbits);
+  if (ho > 0 && need_positive(p, p->value_line, "run.orbits", c->run.orbits, false)) return -1;
+  const int oline = p->value_line;
+  const int ht = get_number(p, m, "run", "t_end", false, &c->run.t_end);
+  if (ho < 0 || ht < 0) return -1;
+  if (ho + ht != 1) return fail(p, m.line, "run", "give exactly one of orbits and t_end");
+  const int tline = ho ? oline : p->value_line;
+  if (ho) c->run.t_end = c->run.orbits * c->run.period;
+  if (get_number(p, m, "run", "dt_out", true, &c->run.dt_out) < 0) return -1;
+  const int dline = p->value_line;
+  const int hr = get_number(p, m, "run", "rtol", false, &c->run.rtol);
+  if (hr < 0) return -1;
+  c->rtol_line = hr ? p->value_line : m.line;
+  if (get_string(p, m, "run", "integrator", false, c->run.integrator, sizeof c->run.integrator, &c->integrator_line) <
+      0)
+    return -1;
+  /* the simulator's own name for it, but a name (it reaches messages and command lines) */
+  if (!valid_name(c->run.integrator))
+    return fail(p, c->integrator_line, "run.integrator", "'%s' is not an integrator's name", c->run.integrator);
+  char wr[300], wt[300], wd[300];
+  snprintf(wr, sizeof wr, "%s:%d: run.rtol", p->source, c->rtol_line);
+  snprintf(wt, sizeof wt, "%s:%d: run.%s", p->source, tline, ho ? "orbits" : "t_end");
+  snprintf(wd, sizeof wd, "%s:%d: run.dt_out", p->source, dline);
+  return check_run(p->c, wr, wt, wd) ? -1 : 0;
+}
+
+/* A check's negative control: {kind: K, size: X}, the kind one the
+ * measure can see. */
+static int parse_control(parse_ctx *p, map_ref check, const char *where, tb_check_spec *k)
+{
+  map_ref m;
+  char w[48], f[64];
+  snprintf(w, sizeof w, "%s.control", where);
+  k->control_kind[0] = 0;
+  k->control_size = 0;
+  if (get_map(p, check, where, "control", false, &m)) return -1;
+  if (!m.map) return 0;
+  static const char *const keys[] = {"kind", "size", NULL};
+  int kline;
+  if (check_keys(p, m, w, keys) ||
+      get_string(p, m, w, "kind", true, k->control_kind, sizeof k->control_kind, &kline) < 0 ||
+      get_number(p, m, w, "size", true, &k->control_size) < 0)
+    return -1;
+  snprintf(f, sizeof f, "%s.size", w);
+  if (need_positive(p, p->value_line, f, k->control_size, false)) return -1;
+  snprintf(f, sizeof f, "%s.kind", w);
+  const char *why = tb_control_applies(k->control_kind, k->measure);
+  if (!why) return 0;
+  bool known = false; /* a kind some measure sees */
+  for (int i = 0; i < TB_MEASURE_COUNT; i++) known |= !tb_control_applies(k->control_kind, (tb_measure)i);
+  if (known)
+    return fail(p, kline, f, "'%s': %s cannot see this kind of error", k->control_kind, tb_measure_name(k->measure));
+  return fail(p, kline, f, "'%s': %s", k->control_kind, why);
+}
+
+static int parse_checks(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  int line;
+  c->nchecks = 0;
+  struct fy_node *seq = lookup(root, "checks", &line);
+  c->checks_line = line;
+  if (!seq) return 0;
+  if (fy_node_get_type(seq) != FYNT_SEQUENCE) return fail(p, line, "checks", "must be a list");
+  static const char *const keys[] = {"name",   "measure", "column",  "expected", "tolerance",
+                                     "reason", "every_n", "control", NULL};
+  void *it = NULL;
+  struct fy_node *item;
+  while ((item = fy_node_sequence_iterate(seq, &it))) {
+    char where[32], f[64];
+    const int iline = item_line(item, line);
+    snprintf(where, sizeof where, "checks[%d]", c->nchecks);
+    if (c->nchecks == TB_CASE_MAX_CHECKS) return fail(p, iline, "checks", "more than %d checks", TB_CASE_MAX_CHECKS);
+    if (fy_node_get_type(item) != FYNT_MAPPING) return fail(p, iline, where, "must be a mapping");
+    map_ref m = {item, iline};
+    tb_check_spec *k = &c->checks[c->nchecks];
+    char measure[32];
+    int nline, mline, cline, xline, eline;
+    if (check_keys(p, m, where, keys) || get_string(p, m, where, "name", true, k->name, sizeof k->name, &nline) < 0)
+      return -1;
+    snprintf(f, sizeof f, "%s.name", where);
+    if (!valid_name(k->name))
+      return fail(p, nline, f, "'%s': use letters, digits, '_', '-' and '.' (not first)", k->name);
+    for (int i = 0; i < c->nchecks; i++)
+      if (!strcmp(c->checks[i].name, k->name)) return fail(p, nline, f, "'%s' is the name of checks[%d] too", k->name, i);
+    m.line = k->line = nline;
+    if (get_string(p, m, where, "measure", true, measure, sizeof measure, &mline) < 0 ||
+        get_string(p, m, where, "column", true, k->column, sizeof k->column, &cline) < 0 ||
+        get_string(p, m, where, "expected", true, k->expected, sizeof k->expected, &xline) < 0 ||
+        get_number(p, m, where, "tolerance", true, &k->tolerance) < 0)
+      return -1;
+    snprintf(f, sizeof f, "%s.tolerance", where);
+    if (!(k->tolerance > 0) || isinf(k->tolerance)) return fail(p, p->value_line, f, "must be positive and finite");
+    if (get_string(p, m, where, "reason", true, k->reason, sizeof k->reason, NULL) < 0) return -1;
+    char every[8] = "false";
+    if (get_string(p, m, where, "every_n", false, every, sizeof every, &eline) < 0) return -1;
+    snprintf(f, sizeof f, "%s.every_n", where);
+    if (strcmp(every, "true") && strcmp(every, "false")) return fail(p, eline, f, "must be true or false");
+    k->every_n = !strcmp(every, "true");
+    snprintf(f, sizeof f, "%s.measure", where);
+    int mi = tb_measure_parse(measure);
+    if (mi < 0) {
+      char list[256] = "";
+      for (int i = 0; i < TB_MEASURE_COUNT; i++) {
+        strncat(list, i ? ", " : "", sizeof list - strlen(list) - 1);
+        strncat(list, tb_measure_name((tb_measure)i), sizeof list - strlen(list) - 1);
+      }
+      return fail(p, mline, f, "'%s' is not one of %s", measure, list);
+    }
+    k->measure = (tb_measure)mi;
+    if (parse_control(p, m, where, k)) return -1;
+    /* The vocabulary decides what this measure can read and compare. */
+    char why[300];
+    int wline = 0;
+    const char *wfield = NULL;
+    if (tb_check_validate(c, k, why, sizeof why, &wfield)) {
+      wline = !strcmp(wfield, "column") ? cline : !strcmp(wfield, "expected") ? xline : mline;
+      snprintf(f, sizeof f, "%s.%s", where, wfield);
+      return fail(p, wline, f, "%s", why);
+    }
+    c->nchecks++;
+  }
+  return 0;
+}
+
+/* How far below the CM the lower end of the (vertical) chain starts, at
+ * unstretched lengths. */
+static double lower_end_depth(const tb_case_spec *c)
+{
+  double s[TB_CASE_MAX_BODIES + 1], W = 0, cm = 0;
+  if (c->nbodies == 0) {
+    cm = 0.5 * c->segments[0].length;
+  } else {
+    s[0] = 0;
+    for (int i = 1; i < c->nbodies; i++) s[i] = s[i - 1] + c->segments[i - 1].length;
+    bool inf = false;
+    for (int i = 0; i < c->nbodies; i++) inf |= isinf(c->bodies[i].mass);
+    for (int i = 0; i < c->nbodies; i++) {
+      double w = inf ? (isinf(c->bodies[i].mass) ? 1.0 : 0.0) : c->bodies[i].mass;
+      for (int k = i - 1; !inf && k <= i; k++)
+        if (k >= 0 && k < c->nsegments) w += 0.5 * c->segments[k].mass;
+      cm += w * s[i];
+      W += w;
+    }
+    cm /= W;
+  }
+  return cm;
+}
+
+/* Whether the lowest body of the chain is above the surface: the tether
+ * must not start inside the planet. */
+static int check_above_surface(parse_ctx *p, const tb_case_spec *c)
+{
+  const double cm = lower_end_depth(c);
+  if (!(c->radius - cm > c->gravity.Re))
+    return fail(p, c->orbit_line, "orbit", "the tether's lower end would start %.6g m below the surface (the CM at "
+                "%.6g m above it, the lower end %.6g m below the CM)",
+                c->gravity.Re - (c->radius - cm), c->radius - c->gravity.Re, cm);
+  return 0;
+}
+
+/* Whether name could be that of a bead (SEG.bK) or piece (SEG.sK) of segment seg. */
+static bool generated_name(const char *name, const char *seg)
+{
+  const size_t n = strlen(seg);
+  return !strncmp(name, seg, n) && name[n] == '.' && (name[n + 1] == 'b' || name[n + 1] == 's');
+}
+
+/* Bead and piece names of massive segments must not collide with the names
+ * of bodies or of other segments (their columns would be ambiguous). */
+static int check_generated_names(parse_ctx *p, const tb_case_spec *c)
+{
+  for (int k = 0; k < c->nsegments; k++) {
+    const tb_case_segment *s = &c->segments[k];
+    if (!(s->mass > 0)) continue;
+    char f[48];
+    for (int i = 0; i < c->nbodies; i++)
+      if (generated_name(c->bodies[i].name, s->name)) {
+        snprintf(f, sizeof f, "bodies[%d].name", i);
+        return fail(p, c->bodies[i].line, f, "'%s' could be the name of a bead or piece of tether '%s'",
+                    c->bodies[i].name, s->name);
+      }
+    for (int j = 0; j < c->nsegments; j++)
+      if (j != k && generated_name(c->segments[j].name, s->name)) {
+        snprintf(f, sizeof f, "tether[%d].name", j);
+        return fail(p, c->segments[j].line, f, "'%s' could be the name of a piece of tether '%s'",
+                    c->segments[j].name, s->name);
+      }
+  }
+  return 0;
+}
+
+static int check_id(parse_ctx *p, int line, const char *id)
+{
+  if (!valid_name(id) || strlen(id) > 127)
+    return fail(p, line, "id", "'%s': use letters, digits, '_', '-' and '.' (not first), at most 127", id);
+  return 0;
+}
+
+static int first_error(parse_ctx *p, struct fy_diag *diag)
+{
+  void *it = NULL;
+  struct fy_diag_error *e = fy_diag_errors_iterate(diag, &it);
+  if (e) return fail(p, e->line > 0 ? e->line : 1, "yaml", "%s", e->msg); /* libfyaml's lines are 1-based here */
+  return fail(p, 1, "yaml", "not a valid YAML document");
+}
+
+/* Line of the document marker ("---" or "...", then a blank or the line's
+ * end) that ends the first document: the first one after some content.
+ * Lines end at LF, CR LF or CR, as in the pre-scan. */
+static int document_marker_line(const char *text, size_t len)
+{
+  int line = 1;
+  bool content = false;
+  for (size_t i = 0; i < len;) {
+    const size_t rest = len - i;
+    const bool marker = rest >= 3 && (!strncmp(text + i, "---", 3) || !strncmp(text + i, "...", 3)) &&
+                        (rest == 3 || strchr(" \t\r\n", text[i + 3]));
+    if (marker && content) return line;
+    if (!marker && text[i] != '#' && text[i] != '\n' && text[i] != ' ' && text[i] != '\r') content = true;
+    while (i < len && text[i] != '\n' && text[i] != '\r') i++;
+    if (i < len && text[i] == '\r' && i + 1 < len && text[i + 1] == '\n') i++;
+    i++;
+    line++;
+  }
+  return 1;
+}
+
+static int parse_document(parse_ctx *p, struct fy_document *doc, tb_case_spec *c)
+{
+  struct fy_node *root = fy_document_root(doc);
+  map_ref r = {root, 1};
+  static const char *const keys[] = {"id", "description", "gravity", "orbit", "bodies", "tether",
+                                     "initial", "run", "checks", NULL};
+  int idline;
+  if (!root || fy_node_get_type(root) != FYNT_MAPPING)
+    return fail(p, 1, "case", "the document must be a mapping (id:, gravity:, orbit:, bodies:, ...)");
+  if (check_keys(p, r, "", keys) || get_string(p, r, "", "id", true, c->id, sizeof c->id, &idline) < 0 ||
+      check_id(p, idline, c->id) ||
+      get_string(p, r, "", "description", false, c->description, sizeof c->description, NULL) < 0 ||
+      parse_gravity(p, r, c) || parse_orbit(p, r, c) || parse_bodies(p, r, c) || parse_tether(p, r, c) ||
+      parse_initial(p, r, c) || parse_run(p, r, c) || check_generated_names(p, c) || check_above_surface(p, c) ||
+      parse_checks(p, r, c))
+    return -1;
+  return 0;
+}
+
+int tb_case_parse(tb_case *cs, const char *source, const char *text, size_t len)
+{
+  if (!cs) return TB_VERIFY_EINVAL;
+  cs->loaded = false;
+  if (!source || (!text && len)) return tb_case_fail(cs, TB_VERIFY_EINVAL, "tb_case_parse: NULL argument");
+  tb_case_spec *c = &cs->spec;
+  memset(c, 0, sizeof *c);
+  snprintf(c->source, sizeof c->source, "%s", source);
+  parse_ctx p = {c->source, cs, 1};
+  if (prescan(&p, text ? text : "", len)) return TB_VERIFY_ECASE;
+  struct fy_diag_cfg dcfg;
+  fy_diag_cfg_default(&dcfg);
+  dcfg.fp = NULL;
+  dcfg.output_fn = NULL;
+  struct fy_diag *diag = fy_diag_create(&dcfg);
+  if (!diag) return tb_case_fail(cs, TB_VERIFY_ENOMEM, "%s: cannot create the YAML parser", c->source);
+  fy_diag_set_collect_errors(diag, true);
+  /* Duplicate keys are let through to check_keys, whose message names the field. */
+  struct fy_parse_cfg cfg = {.flags = FYPCF_QUIET | FYPCF_COLLECT_DIAG | FYPCF_ALLOW_DUPLICATE_KEYS, .diag = diag};
+  struct fy_parser *fyp = fy_parser_create(&cfg);
+  int status = TB_VERIFY_ECASE;
+  if (!fyp) {
+    fy_diag_destroy(diag);
+    return tb_case_fail(cs, TB_VERIFY_ENOMEM, "%s: cannot create the YAML parser", c->source);
+  }
+  if (fy_parser_set_string(fyp, len ? text : "", len)) {
+    first_error(&p, diag);
+  } else {
+    struct fy_document *doc = fy_parse_load_document(fyp);
+    if (!doc) {
+      first_error(&p, diag);
+    } else {
+      struct fy_document *second = fy_parse_load_document(fyp);
+      if (second) {
+        fail(&p, document_marker_line(text, len), "yaml", "a second YAML document: a case file holds one");
+        fy_parse_document_destroy(fyp, second);
+      } else if (fy_diag_got_error(diag)) {
+        first_error(&p, diag);
+      } else if (!parse_document(&p, doc, c)) {
+        status = TB_VERIFY_OK;
+      }
+      fy_parse_document_destroy(fyp, doc);
+    }
+  }
+  fy_parser_destroy(fyp);
+  fy_diag_destroy(diag);
+  if (status == TB_VERIFY_OK) {
+    cs->loaded = true;
+    cs->error[0] = 0;
+  }
+  return status;
+}
+
+/* Reads a file of at most TB_CASE_MAX_BYTES (a device such as /dev/zero is
+ * stopped there, not read without end). */
+static int read_file(tb_case *cs, FILE *f, const char *path, char **text, size_t *len)
+{
+  char *buf = malloc(TB_CASE_MAX_BYTES + 1);
+  if (!buf) {
+    fclose(f);
+    return tb_case_fail(cs, TB_VERIFY_ENOMEM, "%s: out of memory", path);
+  }
+  size_t n = fread(buf, 1, TB_CASE_MAX_BYTES + 1, f);
+  const bool bad = ferror(f);
+  const int err = errno;
+  fclose(f);
+  if (bad) {
+    free(buf);
+    return tb_case_fail(cs, TB_VERIFY_EIO, "%s:1: file: cannot be read: %s", path, strerror(err));
+  }
+  if (n > TB_CASE_MAX_BYTES) {
+    free(buf);
+    return tb_case_fail(cs, TB_VERIFY_ECASE, "%s:1: file: larger than %d bytes (a case file is a page of YAML)", path,
+                        TB_CASE_MAX_BYTES);
+  }
+  *text = buf;
+  *len = n;
+  return 0;
+}
+
+int tb_case_load(tb_case *cs, const char *id_or_path)
+{
+  if (!cs) return TB_VERIFY_EINVAL;
+  cs->loaded = false; /* whatever it held is replaced, or nothing is held */
+  if (!id_or_path) return tb_case_fail(cs, TB_VERIFY_EINVAL, "tb_case_load: NULL argument");
+  for (int i = 0; i < tb_case_builtin_count(); i++)
+    if (!strcmp(tb_case_builtin_id(i), id_or_path)) {
+      char source[160];
+      snprintf(source, sizeof source, "testcases/%s.yaml", id_or_path);
+      const char *text = tb_case_builtin_text(i);
+      return tb_case_parse(cs, source, text, strlen(text));
+    }
+  FILE *f = tb_stream_open(id_or_path); /* never hangs on a FIFO without a writer */
+  if (!f) {
+    const int e = errno;
+    if (e == ENOENT)
+      return tb_case_fail(cs, TB_VERIFY_EIO, "%s: no built-in case of that id and no such file (see 'tetherbench list')",
+                          id_or_path);
+    return tb_case_fail(cs, TB_VERIFY_EIO, "%s: cannot open: %s", id_or_path, strerror(e));
+  }
+  char *text = NULL;
+  size_t len = 0;
+  int status = read_file(cs, f, id_or_path, &text, &len);
+  if (status) return status;
+  status = tb_case_parse(cs, id_or_path, text, len);
+  free(text);
+  return status;
+}
+
+tb_case *tb_case_create(void) { return calloc(1, sizeof(tb_case)); }
+
+void tb_case_free(tb_case *c) { free(c); }
+
+const char *tb_case_error(const tb_case *c) { return c ? c->error : "no case (NULL)"; }
+
+const tb_case_spec *tb_case_get(const tb_case *c) { return c && c->loaded ? &c->spec : NULL; }
+
+int tb_case_copy(tb_case *dst, const tb_case *src)
+{
+  if (!dst) return TB_VERIFY_EINVAL;
+  if (!src) return tb_case_fail(dst, TB_VERIFY_EINVAL, "tb_case_copy: NULL argument");
+  *dst = *src;
+  return TB_VERIFY_OK;
+}
+
+int tb_case_set_beads(tb_case *c, int beads)
+{
+  if (!c) return TB_VERIFY_EINVAL;
+  if (!c->loaded) return tb_case_fail(c, TB_VERIFY_EINVAL, "no case loaded");
+  if (beads < 1 || beads > TB_CASE_MAX_BEADS)
+    return tb_case_fail(c, TB_VERIFY_EINVAL, "beads: %d is not from 1 to %d", beads, TB_CASE_MAX_BEADS);
+  bool any = false;
+  for (int k = 0; k < c->spec.nsegments; k++) any |= c->spec.segments[k].mass > 0;
+  if (!any) return tb_case_fail(c, TB_VERIFY_EINVAL, "beads: %s has no segment with mass", c->spec.id);
+  if (c->spec.nbodies == 0 && beads < 2) return tb_case_fail(c, TB_VERIFY_EINVAL, "beads: a free tether needs at least 2");
+  tb_case_spec saved = c->spec;
+  for (int k = 0; k < c->spec.nsegments; k++)
+    if (c->spec.segments[k].mass > 0) c->spec.segments[k].beads = beads;
+  /* the checks must still apply: a bead or piece column may be gone */
+  for (int i = 0; i < c->spec.nchecks; i++) {
+    char why[300];
+    const char *field = NULL;
+    if (tb_check_validate(&c->spec, &c->spec.checks[i], why, sizeof why, &field)) {
+      c->spec = saved;
+      return tb_case_fail(c, TB_VERIFY_EINVAL, "beads: with %d, checks[%d].%s: %s", beads, i, field, why);
+    }
+  }
+  return TB_VERIFY_OK;
+}
+
+int tb_case_set_run(tb_case *c, const char *integrator, double rtol, double t_end, double dt_out)
+{
+  if (!c) return TB_VERIFY_EINVAL;
+  if (!c->loaded) return tb_case_fail(c, TB_VERIFY_EINVAL, "no case loaded");
+  tb_case_spec saved = c->spec;
+  if (integrator) {
+    if (strlen(integrator) >= sizeof c->spec.run.integrator || !valid_name(integrator))
+      return tb_case_fail(c, TB_VERIFY_EINVAL, "integrator: '%s' is not an integrator's name", integrator);
+    snprintf(c->spec.run.integrator, sizeof c->spec.run.integrator, "%s", integrator);
+    c->spec.integrator_line = 0;
+  }
+  if (!isnan(rtol)) c->spec.run.rtol = rtol;
+  if (!isnan(t_end)) {
+    c->spec.run.t_end = t_end;
+    c->spec.run.orbits = NAN;
+  }
+  if (!isnan(dt_out)) c->spec.run.dt_out = dt_out;
+  if (check_run(c, "rtol", "t_end", "dt_out")) {
+    c->spec = saved;
+    return TB_VERIFY_EINVAL;
+  }
+  return TB_VERIFY_OK;
+}
+
+int tb_case_set_gravity(tb_case *c, const tb_gravity *g)
+{
+  if (!c) return TB_VERIFY_EINVAL;
+  if (!g) return tb_case_fail(c, TB_VERIFY_EINVAL, "tb_case_set_gravity: NULL argument");
+  if (!c->loaded) return tb_case_fail(c, TB_VERIFY_EINVAL, "no case loaded");
+  if (!(g->mu > 0) || !isfinite(g->mu) || !(g->Re > 0) || !isfinite(g->Re) || !(fabs(g->J2) <= MAX_ZONAL) ||
+      !(fabs(g->J3) <= MAX_ZONAL) || !(fabs(g->J4) <= MAX_ZONAL))
+    return tb_case_fail(c, TB_VERIFY_EINVAL, "gravity: mu and Re must be positive and finite, |J_n| <= %g", MAX_ZONAL);
+  /* the orbit and the chain stay above the surface, as the file's must */
+  const double depth = lower_end_depth(&c->spec);
+  if (!(c->spec.radius - depth > g->Re))
+    return tb_case_fail(c, TB_VERIFY_EINVAL, "gravity: with Re = %.9g m the tether's lower end would start %.6g m below "
+                        "the surface", g->Re, g->Re - (c->spec.radius - depth));
+  c->spec.gravity = *g;
+  memset(c->spec.gravity.pole, 0, sizeof c->spec.gravity.pole);
+  c->spec.run.period = orbit_period(&c->spec);
+  return TB_VERIFY_OK;
+}

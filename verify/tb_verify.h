@@ -1,0 +1,333 @@
+/*
+ * tb_verify.h - the verification engine: case files (the physical situation
+ * a simulator must reproduce, with the checks of its result), the check
+ * vocabulary (analytic solutions and measures), the checks themselves on a
+ * uniform-format record (what `tetherbench validate` runs on any
+ * simulator's file), and convergence studies.
+ *
+ * The engine does not need the suite's simulator: the physics its checks use
+ * comes from tetherbench::physics and ::analytic, records are
+ * tetherbench::compare tables, and what only a simulator can provide (a
+ * simulated record for a convergence study, the modes of the linearised
+ * bead model) reaches it through the callbacks below; tetherbench::runner
+ * supplies them for the suite's own simulator.
+ *
+ * Conventions, as in every tetherbench library: int status codes, TB_VERIFY_OK
+ * (0) or this library's range -400 to -499 (tb_verify_strerror); opaque
+ * handles with _create/_free (free accepts NULL); the message of a handle's
+ * last failure is held by the handle (_error); every entry point checks its
+ * pointers. Messages about case files have the form
+ * "file:line: field: problem", about records "file:line: column: problem".
+ * No global mutable state; distinct handles may be used from distinct
+ * threads (spectral checks call FFTW's planner: see tb_compare.h).
+ */
+#ifndef TB_VERIFY_H
+#define TB_VERIFY_H
+
+#include <stddef.h>
+
+#include "tb_compare.h"
+#include "tb_physics.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum {
+  TB_VERIFY_OK = 0,
+  TB_VERIFY_EINVAL = -401,   /* bad argument (NULL, out of range, ...) */
+  TB_VERIFY_ECASE = -402,    /* the case file is malformed or inconsistent: file:line: field: problem */
+  TB_VERIFY_ERECORD = -403,  /* the record cannot be checked: wrong case, missing column, too short, ... */
+  TB_VERIFY_ENOMEM = -404,
+  TB_VERIFY_EPROVIDER = -405, /* a simulator callback is missing or failed */
+  TB_VERIFY_EIO = -406       /* a case file cannot be read */
+};
+const char *tb_verify_strerror(int status);
+
+/* ---- Cases ---- */
+
+#define TB_NAME_MAX 64          /* body, segment and check names, with the terminating NUL */
+#define TB_CASE_MAX_BODIES 16
+#define TB_CASE_MAX_CHECKS 8
+#define TB_CASE_MAX_BEADS 1024  /* beads of one massive segment */
+#define TB_CASE_MAX_RING 16     /* Legendre terms of a ringing start */
+#define TB_CASE_MAX_BYTES (1 << 20) /* a case file is at most 1 MiB */
+
+typedef enum {
+  TB_MEASURE_FREQUENCY,        /* a spectral line's frequency */
+  TB_MEASURE_AMPLITUDE,        /* a spectral line's amplitude */
+  TB_MEASURE_MAX_DEVIATION,    /* max |column - expected(t)| over the record, / max |expected| */
+  TB_MEASURE_MAX_OUT_OF_PLANE, /* max distance of any body from the invariant plane, / L0 */
+  TB_MEASURE_ENERGY_DRIFT,     /* max |E - E0| / (n^2 I0), orbit integration error removed */
+  TB_MEASURE_AXIAL_MOMENTUM_DRIFT, /* max |Hz - Hz0| / (n I0), the same way */
+  TB_MEASURE_JACOBI_DRIFT,     /* max |J - J0| / (n^2 I0), J = E - n z.H */
+  TB_MEASURE_ENERGY_INCREASE,  /* max (E[k] - min E[j<k]) / (n^2 I0), or 0 */
+  TB_MEASURE_DECAY_RATE        /* decay rate of a column's line, from its two halves */
+} tb_measure;
+#define TB_MEASURE_COUNT 9
+/* The measure's name in case files ("frequency", "max-out-of-plane", ...). */
+const char *tb_measure_name(tb_measure measure);
+
+typedef enum { TB_DISCRETISATION_NODE = 0, TB_DISCRETISATION_CELL = 1 } tb_discretisation;
+typedef enum { TB_RING_NONE = 0, TB_RING_ALONG = 1, TB_RING_ACROSS = 2, TB_RING_NORMAL = 3 } tb_ring;
+
+typedef struct {
+  char name[TB_NAME_MAX];
+  double mass;                 /* kg; INFINITY: an end body that only gravity moves */
+  int line;                    /* of its entry in the case file */
+} tb_case_body;
+
+typedef struct {
+  char name[TB_NAME_MAX];
+  double length, EA, damping;  /* unstretched m, N, Kelvin-Voigt N s */
+  double mass;                 /* tether mass, kg; 0: massless */
+  int beads;                   /* beads the mass is split into (mass > 0) */
+  tb_discretisation discretisation;
+  int line;
+} tb_case_segment;
+
+typedef struct {
+  char name[TB_NAME_MAX];
+  tb_measure measure;
+  char column[2 * TB_NAME_MAX];   /* a record column, or "state" */
+  char expected[2 * TB_NAME_MAX]; /* "SOLUTION.OUTPUT", "SOLUTION.OUTPUT[k]", "bead-model:..." or "zero" */
+  double tolerance;
+  char reason[512];               /* why this tolerance */
+  int every_n;                    /* converge: must hold at every bead count */
+  /* Its negative control: the smallest error of this kind the check exists
+   * to catch (docs/cases.md, "Checks"): a record perturbed so
+   * must fail it. kind "" when none is given. */
+  char control_kind[24];          /* frequency, amplitude, velocity-drift, plane-offset, decay, mu */
+  double control_size;
+  int line;
+} tb_check_spec;
+
+/* Everything a case says, resolved: units are SI, angles radians, rates
+ * rad/s, the run length in seconds (docs/cases.md says how each is derived). */
+typedef struct {
+  char source[256];            /* file name used in messages */
+  char id[128];
+  char description[512];
+  tb_gravity gravity;          /* pole +z: the inertial frame's axis */
+  double radius;               /* the CM's initial radius (perigee), m */
+  double eccentricity;
+  double inclination;          /* rad; the CM starts at the ascending node */
+  int nbodies;                 /* 0: a free tether (one massive segment) */
+  tb_case_body bodies[TB_CASE_MAX_BODIES];
+  int nsegments;
+  tb_case_segment segments[TB_CASE_MAX_BODIES];
+  struct {
+    double theta, phi;           /* in-plane and out-of-plane tilt, rad */
+    double theta_rate, phi_rate; /* rad/s, in the orbital frame */
+    double stretch;              /* m */
+    tb_ring ring;
+    int ring_terms;
+    double ring_coeffs[TB_CASE_MAX_RING]; /* m */
+  } initial;
+  struct {
+    char integrator[16];       /* the suite's simulator's integrator (its name is its business) */
+    double rtol;
+    double t_end;              /* s */
+    double dt_out;             /* s */
+    double orbits;             /* as given, or NAN when t_end was */
+    double period;             /* Kepler period of the CM's orbit, 2 pi sqrt(a^3/mu), s */
+  } run;
+  int nchecks;
+  tb_check_spec checks[TB_CASE_MAX_CHECKS];
+  /* Lines of the sections, for messages. */
+  int gravity_line, orbit_line, bodies_line, tether_line, initial_line, run_line, checks_line;
+  int integrator_line, rtol_line;
+} tb_case_spec;
+
+typedef struct tb_case tb_case;
+tb_case *tb_case_create(void);
+void tb_case_free(tb_case *c);
+const char *tb_case_error(const tb_case *c);
+
+/* Loads a built-in case by id, or a YAML case file by path. Case files are
+ * at most TB_CASE_MAX_BYTES, UTF-8 text, one YAML document, no directives;
+ * numbers are written so that YAML 1.1 and 1.2 readers both read them as
+ * numbers (docs/cases.md). Failures: TB_VERIFY_ECASE or TB_VERIFY_EIO with
+ * "file:line: field: problem". */
+int tb_case_load(tb_case *c, const char *id_or_path);
+/* The same from memory; `source` names it in messages. */
+int tb_case_parse(tb_case *c, const char *source, const char *text, size_t length);
+int tb_case_copy(tb_case *dst, const tb_case *src);
+/* The case's contents (owned by c; valid until c changes); NULL before a
+ * successful load. */
+const tb_case_spec *tb_case_get(const tb_case *c);
+
+/* Overrides for a run of the case: the bead count of every massive segment
+ * (1 .. TB_CASE_MAX_BEADS), and the run section (integrator NULL, rtol,
+ * t_end, dt_out NAN: keep). Checked as the file's values are; messages name
+ * the option, not the file. */
+int tb_case_set_beads(tb_case *c, int beads);
+int tb_case_set_run(tb_case *c, const char *integrator, double rtol, double t_end, double dt_out);
+/* The gravity field (mu, Re > 0; |J_n| <= 0.1; the pole is +z): a what-if
+ * of the same case, e.g. for measuring what a check detects. */
+int tb_case_set_gravity(tb_case *c, const tb_gravity *gravity);
+
+/* The built-in cases (testcases/, compiled in), in `suite` order. */
+int tb_case_builtin_count(void);
+const char *tb_case_builtin_id(int index);
+const char *tb_case_builtin_text(int index);
+
+/* ---- The check vocabulary: analytic solutions ---- */
+
+#define TB_SOLUTION_MAX_KEYS 12
+#define TB_SOLUTION_MAX_OUTPUTS 8
+#define TB_SOLUTION_MAX_VALUES 64
+
+/* What an output is, which decides the measures that may use it. */
+typedef enum {
+  TB_OUTPUT_FREQUENCY,  /* rad/s */
+  TB_OUTPUT_ANGLE,      /* rad (an amplitude) */
+  TB_OUTPUT_SERIES,     /* a function of the key t (max-deviation) */
+  TB_OUTPUT_RATE,       /* 1/s (decay-rate) */
+  TB_OUTPUT_LENGTH,     /* m (max-out-of-plane's plane offset) */
+  TB_OUTPUT_OTHER       /* informative only */
+} tb_output_kind;
+
+typedef struct {
+  const char *name;
+  double fallback;             /* default value; NAN: none */
+  const char *help;
+  const char *const *choices;  /* NULL: a number; else the value is the index of a choice */
+} tb_solution_key;
+
+typedef struct {
+  const char *name;
+  const char *unit;
+  tb_output_kind kind;
+  int count;                   /* 1, or the key named "modes"/"beads" sets it (0 here) */
+} tb_solution_output;
+
+typedef struct {
+  const char *name;
+  const char *summary;
+  const char *doc;             /* its page, docs/analytic/NAME.md */
+  int nkeys;
+  tb_solution_key keys[TB_SOLUTION_MAX_KEYS];
+  int noutputs;
+  tb_solution_output outputs[TB_SOLUTION_MAX_OUTPUTS];
+} tb_solution;
+
+typedef struct {
+  int count;
+  struct {
+    const char *name, *unit;
+    int n;                       /* values held (1 for scalars) */
+    double v[TB_SOLUTION_MAX_VALUES];
+  } outputs[TB_SOLUTION_MAX_OUTPUTS];
+  char message[256];             /* why the evaluation failed, "" otherwise */
+} tb_solution_result;
+
+int tb_solution_count(void);
+const tb_solution *tb_solution_at(int index);
+const tb_solution *tb_solution_find(const char *name);
+/* Evaluates s at keys[] (in s->keys order; given[k] == 0: the fallback).
+ * TB_VERIFY_EINVAL with out->message when a key is missing or outside the
+ * solution's domain. */
+int tb_solution_evaluate(const tb_solution *s, const double *keys, const unsigned char *given,
+                         tb_solution_result *out);
+/* The keys s takes from a case (what a check's expected value is evaluated
+ * at; NAN for keys the case does not set, whose fallback applies);
+ * TB_VERIFY_ECASE with a message when s does not apply to the case. */
+int tb_solution_keys_of_case(const tb_solution *s, const tb_case *c, double *keys, char *message, size_t length);
+
+/* ---- Providers: what only a simulator can give ---- */
+
+/* The oscillatory modes of the linearised model of case c (rad/s,
+ * ascending, at most max_modes): returns the count or a negative status
+ * with a message. */
+typedef int (*tb_linear_modes_fn)(const tb_case *c, int max_modes, double *omega, void *user, char *message,
+                                  size_t length);
+/* Simulates case c (with its run section) into the table out (empty on
+ * entry): 0 or a negative status with a message. */
+typedef int (*tb_simulate_fn)(const tb_case *c, tb_table *out, void *user, char *message, size_t length);
+
+/* ---- Checks on a record: validate ---- */
+
+typedef struct {
+  char name[TB_NAME_MAX];
+  tb_measure measure;
+  double measured, expected;
+  double rel_error;            /* the compared quantity: |measured - expected| / |expected|, or the measure itself */
+  double tolerance;
+  int passed;
+  int applicable;              /* 0: the check does not apply to this record (a bead-model check on a record
+                                  of another discretisation): reported, not counted */
+  const char *reason;          /* the case's reason for the tolerance */
+  char hint[384];              /* for a failure: what usually causes it ("" when passed) */
+} tb_check_result;
+
+typedef struct tb_verification tb_verification;
+tb_verification *tb_verification_create(void);
+void tb_verification_free(tb_verification *v);
+const char *tb_verification_error(const tb_verification *v);
+/* The linearised-model provider for "bead-model:" expectations (checks that
+ * need it fail with TB_VERIFY_EPROVIDER when none is set). */
+int tb_verification_set_linear_modes(tb_verification *v, tb_linear_modes_fn fn, void *user);
+
+/*
+ * Runs every check of case c on the record t (a uniform-format table, the
+ * suite's own output or any simulator's). First the record is matched to the
+ * case (docs/output-format.md, "What validate requires"): its `# case:` must
+ * be the case's id; metadata it carries (mu, Re, J2, J3, J4, body masses) must
+ * agree with the case, or a failed check "metadata" says what disagrees; it
+ * must start at t = 0 and reach the case's run length (rows after t_end are
+ * not used); spectral checks need uniform sampling no coarser than the
+ * case's dt_out. Returns TB_VERIFY_OK when the checks ran (whether or not
+ * they passed: tb_verification_passed) or a negative status when the record
+ * cannot be checked (TB_VERIFY_ERECORD, with "file:line: column: problem").
+ * A check whose measured value is not finite fails; it never passes.
+ */
+int tb_verification_run(tb_verification *v, const tb_case *c, const tb_table *t);
+int tb_verification_count(const tb_verification *v);
+const tb_check_result *tb_verification_result(const tb_verification *v, int index);
+int tb_verification_passed(const tb_verification *v);
+
+/* ---- Convergence studies ---- */
+
+#define TB_STUDY_MAX_RESOLUTIONS 16
+
+typedef struct tb_study tb_study;
+tb_study *tb_study_create(void);
+void tb_study_free(tb_study *s);
+const char *tb_study_error(const tb_study *s);
+/* Called before each resolution's simulation with its index and bead count. */
+typedef void (*tb_study_progress_fn)(int index, int count, int beads, void *user);
+
+/*
+ * Bead-count convergence of the frequency checks of case c (which needs a
+ * massive segment): simulates c at each beads[i] (increasing) with simulate,
+ * runs its checks (linear_modes for "bead-model:" ones, may be NULL
+ * otherwise), and fits the observed order of each frequency check: against
+ * its expected value when that does not depend on N (a continuum solution),
+ * else from successive differences. expect_order NAN: no order expected;
+ * else each fitted order must be within order_tolerance of it, except for
+ * checks marked every_n (their order is fitted and reported; they must pass
+ * at every N instead). progress may be NULL.
+ */
+int tb_study_run(tb_study *s, const tb_case *c, const int *beads, int count, double expect_order,
+                 double order_tolerance, tb_simulate_fn simulate, tb_linear_modes_fn linear_modes, void *user,
+                 tb_study_progress_fn progress, void *progress_user);
+int tb_study_passed(const tb_study *s);
+int tb_study_mode_count(const tb_study *s);  /* frequency checks studied */
+typedef struct {
+  const char *name, *expected_from;
+  int count;
+  int beads[TB_STUDY_MAX_RESOLUTIONS];
+  double measured[TB_STUDY_MAX_RESOLUTIONS], expected[TB_STUDY_MAX_RESOLUTIONS];
+  int passed[TB_STUDY_MAX_RESOLUTIONS];
+  int fitted;                  /* whether an order was fitted */
+  tb_convergence fit;
+  int order_ok;                /* within the expected order, or none expected */
+  int every_n;
+} tb_study_mode;
+const tb_study_mode *tb_study_mode_at(const tb_study *s, int index);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,468 @@
+/*
+ * verification.c - a case's checks on a record: what `tetherbench validate`
+ * runs on any simulator's file and `check` on the suite's own.
+ */
+#include "verify_impl.h"
+#include "record.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Metadata is compared with the case to this relative precision: the file
+ * should carry the case's constants as written (17 digits round-trip them). */
+#define META_TOLERANCE 1e-12
+/* Spectral lines weaker than this fraction of the strongest are not matched
+ * to a predicted frequency (docs/cases.md, "Checks"). */
+#define LINE_FLOOR 1e-6
+#define MAX_PEAKS 8
+#define MAX_MODES 4096
+
+struct tb_verification {
+  char error[1024];
+  tb_linear_modes_fn linear_modes;
+  void *linear_modes_user;
+  int count;
+  tb_check_result results[TB_CASE_MAX_CHECKS + 1];
+  bool passed;
+  /* the linearised model's modes, computed once per run when needed */
+  double *modes;
+  int nmodes;
+};
+
+__attribute__((format(printf, 3, 4))) static int vfail(tb_verification *v, int status, const char *fmt, ...)
+{
+  char raw[sizeof v->error];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(raw, sizeof raw, fmt, ap);
+  va_end(ap);
+  tb_sanitize(v->error, sizeof v->error, raw);
+  return status;
+}
+
+tb_verification *tb_verification_create(void) { return calloc(1, sizeof(tb_verification)); }
+
+void tb_verification_free(tb_verification *v)
+{
+  if (!v) return;
+  free(v->modes);
+  free(v);
+}
+
+const char *tb_verification_error(const tb_verification *v) { return v ? v->error : "no verification (NULL)"; }
+
+int tb_verification_set_linear_modes(tb_verification *v, tb_linear_modes_fn fn, void *user)
+{
+  if (!v) return TB_VERIFY_EINVAL;
+  v->linear_modes = fn;
+  v->linear_modes_user = user;
+  return TB_VERIFY_OK;
+}
+
+int tb_verification_count(const tb_verification *v) { return v ? v->count : 0; }
+
+const tb_check_result *tb_verification_result(const tb_verification *v, int i)
+{
+  return v && i >= 0 && i < v->count ? &v->results[i] : NULL;
+}
+
+int tb_verification_passed(const tb_verification *v) { return v && v->count > 0 && v->passed; }
+
+/* ---- the record against the case ---- */
+
+/* Where a metadata key is (or would be: line 1 of a file). */
+static const char *meta_at(const tb_table *t, const char *key, char *buf, size_t n)
+{
+  const size_t l = tb_table_meta_line(t, key);
+  return tb_record_at(t, l ? l : tb_table_row_line(t, 0) ? 1 : 0, buf, n);
+}
+
+static const char *row_at(const tb_table *t, size_t row, char *buf, size_t n)
+{
+  return tb_record_at(t, tb_table_row_line(t, row), buf, n);
+}
+
+static int match_case(tb_verification *v, const tb_case_spec *c, const tb_table *t)
+{
+  const char *id = tb_table_meta(t, "case");
+  char at[600];
+  if (!id)
+    return vfail(v, TB_VERIFY_ERECORD, "%s: case: the metadata line '# case: %s' is missing (docs/output-format.md)",
+                 meta_at(t, "case", at, sizeof at), c->id);
+  if (strcmp(id, c->id) != 0)
+    return vfail(v, TB_VERIFY_ERECORD, "%s: case: the file is for case '%s', not '%s'", meta_at(t, "case", at, sizeof at),
+                 id, c->id);
+  return 0;
+}
+
+/* Rows used: those at t <= t_end; the record must start at 0 and reach the
+ * case's run length (its last sample at or after t_end - dt_out). */
+static int match_time(tb_verification *v, const tb_case_spec *c, const tb_table *t, size_t *rows)
+{
+  const double *tt = tb_table_column(t, "t");
+  const size_t n = tb_table_rows(t);
+  const double dt = c->run.dt_out, t_end = c->run.t_end;
+  if (!tt || n == 0) return vfail(v, TB_VERIFY_ERECORD, "%s: t: no rows", tb_table_name(t));
+  char at[600];
+  if (fabs(tt[0]) > 1e-9 * dt)
+    return vfail(v, TB_VERIFY_ERECORD, "%s: t: the record starts at %.9g s; the case starts at t = 0",
+                 row_at(t, 0, at, sizeof at), tt[0]);
+  size_t k = 0;
+  while (k < n && tt[k] <= t_end * (1 + 1e-12) + 1e-9 * dt) k++;
+  const double need = t_end - dt * (1 + 1e-9);
+  if (tt[k - 1] < need) {
+    char unit[96];
+    if (!isnan(c->run.orbits)) snprintf(unit, sizeof unit, " (%g orbits of %.6f s)", c->run.orbits, c->run.period);
+    else unit[0] = 0;
+    return vfail(v, TB_VERIFY_ERECORD,
+                 "%s: t: the record ends at %.9g s; the case runs to %.9g s%s: its last sample must be at or "
+                 "after t_end - dt_out = %.9g s",
+                 row_at(t, k - 1, at, sizeof at), tt[k - 1], t_end, unit, t_end - dt);
+  }
+  *rows = k;
+  return 0;
+}
+
+/* Metadata that contradicts the case: a failed check "metadata" naming every
+ * disagreement (the file simulated another physical situation). */
+static void match_metadata(tb_verification *v, const tb_case_spec *c, const tb_table *t)
+{
+  struct {
+    const char *key;
+    double value;
+  } want[TB_CASE_MAX_BODIES + 5];
+  int n = 0;
+  want[n].key = "mu", want[n++].value = c->gravity.mu;
+  want[n].key = "Re", want[n++].value = c->gravity.Re;
+  want[n].key = "J2", want[n++].value = c->gravity.J2;
+  want[n].key = "J3", want[n++].value = c->gravity.J3;
+  want[n].key = "J4", want[n++].value = c->gravity.J4;
+  char keys[TB_CASE_MAX_BODIES][TB_NAME_MAX + 16];
+  for (int i = 0; i < c->nbodies; i++) {
+    /* a body next to a massive segment carries part of its mass in a bead model */
+    bool lumped = false;
+    for (int k = i - 1; k <= i; k++) lumped |= k >= 0 && k < c->nsegments && c->segments[k].mass > 0;
+    if (lumped) continue;
+    snprintf(keys[i], sizeof keys[i], "body.%s.mass", c->bodies[i].name);
+    want[n].key = keys[i], want[n++].value = c->bodies[i].mass;
+  }
+  tb_check_result *r = &v->results[v->count];
+  memset(r, 0, sizeof *r);
+  snprintf(r->name, sizeof r->name, "metadata");
+  r->reason = "the file's metadata must describe the case's physical situation (docs/output-format.md)";
+  r->tolerance = META_TOLERANCE;
+  r->passed = 1;
+  r->applicable = 1;
+  size_t used = 0;
+  for (int k = 0; k < n; k++) {
+    const char *text = tb_table_meta(t, want[k].key);
+    if (!text) continue;
+    char *end;
+    const double got = strtod(text, &end);
+    const double w = want[k].value;
+    const double err = isinf(w) ? (got == w ? 0 : INFINITY) : w != 0 ? fabs(got - w) / fabs(w) : fabs(got);
+    if (*end == 0 && err <= META_TOLERANCE) continue;
+    if (r->passed) {
+      r->measured = got;
+      r->expected = w;
+      r->rel_error = *end ? INFINITY : err;
+      r->passed = 0;
+    }
+    char safe[64], line[32] = "";
+    tb_sanitize(safe, sizeof safe, text);
+    if (tb_table_meta_line(t, want[k].key)) snprintf(line, sizeof line, "line %zu: ", tb_table_meta_line(t, want[k].key));
+    used += (size_t)snprintf(r->hint + used, used < sizeof r->hint ? sizeof r->hint - used : 0,
+                             "%s%s%s is %s in the file, %.17g in the case", used ? "; " : "", line, want[k].key, safe, w);
+    if (used >= sizeof r->hint) used = sizeof r->hint - 1;
+  }
+  if (!r->passed) v->count++;
+}
+
+/* ---- spectral lines ---- */
+
+static int uniform_dt(tb_verification *v, const tb_case_spec *c, const tb_table *t, size_t rows, double *dt)
+{
+  const double *tt = tb_table_column(t, "t");
+  if (rows < 16)
+    return vfail(v, TB_VERIFY_ERECORD, "%s: t: %zu rows are too few for a spectrum (at least 16)", tb_table_name(t), rows);
+  *dt = (tt[rows - 1] - tt[0]) / (double)(rows - 1);
+  for (size_t i = 0; i < rows; i++)
+    if (fabs(tt[i] - tt[0] - (double)i * *dt) > 1e-6 * *dt)
+    {
+      char at[600];
+      return vfail(v, TB_VERIFY_ERECORD, "%s: t: not uniformly sampled near t = %.9g s (the spectral checks need a "
+                   "fixed interval)", row_at(t, i, at, sizeof at), tt[i]);
+    }
+  if (*dt > c->run.dt_out * (1 + 1e-9))
+    return vfail(v, TB_VERIFY_ERECORD, "%s: t: sampled every %.9g s; the case's checks need %.9g s or finer",
+                 tb_table_name(t), *dt, c->run.dt_out);
+  return 0;
+}
+
+/* The line of x nearest omega_hint among those at least LINE_FLOOR of the strongest. */
+static int nearest_line(tb_verification *v, const tb_table *t, const double *x, size_t rows, double dt, double t0,
+                        double omega_hint, const char *column, tb_peak *line)
+{
+  tb_peak peaks[MAX_PEAKS];
+  tb_spectrum *s = tb_spectrum_create();
+  if (!s) return vfail(v, TB_VERIFY_ENOMEM, "out of memory");
+  const int np = tb_spectrum_analyse(s, x, rows, dt, t0, MAX_PEAKS, peaks);
+  if (np < 0) {
+    const int st = vfail(v, TB_VERIFY_ERECORD, "%s: %s: %s", tb_table_name(t), column, tb_spectrum_error(s));
+    tb_spectrum_free(s);
+    return st;
+  }
+  tb_spectrum_free(s);
+  if (np == 0) return vfail(v, TB_VERIFY_ERECORD, "%s: %s: no spectral line found (is the column constant?)", tb_table_name(t), column);
+  int best = 0;
+  for (int i = 1; i < np; i++)
+    if (peaks[i].amplitude >= LINE_FLOOR * peaks[0].amplitude &&
+        fabs(peaks[i].omega - omega_hint) < fabs(peaks[best].omega - omega_hint))
+      best = i;
+  *line = peaks[best];
+  return 0;
+}
+
+/* ---- expected values ---- */
+
+/* The frequency at which a solution's line is looked for: the output itself
+ * for frequencies; for an amplitude or a decay rate, the solution's matching
+ * frequency output ("omega", or omega_X for decay_X). */
+static int line_frequency(const tb_expectation *x, const tb_case *c, double *omega, char *why, size_t whylen)
+{
+  if (x->kind == TB_OUTPUT_FREQUENCY) return tb_expectation_value(x, c, 0, omega, why, whylen);
+  const char *name = x->solution->outputs[x->output].name;
+  char want[96];
+  if (!strncmp(name, "decay_", 6)) snprintf(want, sizeof want, "omega_%s", name + 6);
+  else snprintf(want, sizeof want, "omega");
+  tb_expectation f = *x;
+  f.output = -1;
+  for (int i = 0; i < x->solution->noutputs; i++)
+    if (!strcmp(x->solution->outputs[i].name, want)) f.output = i;
+  if (f.output < 0) {
+    snprintf(why, whylen, "%s has no %s to find the line at", x->solution->name, want);
+    return -1;
+  }
+  f.kind = TB_OUTPUT_FREQUENCY;
+  return tb_expectation_value(&f, c, 0, omega, why, whylen);
+}
+
+static int bead_model_value(tb_verification *v, const tb_case *c, const tb_expectation *x, double *value)
+{
+  char why[512];
+  tb_expectation inner = *x;
+  inner.bead_model = false;
+  double target;
+  if (tb_expectation_value(&inner, c, 0, &target, why, sizeof why))
+    return vfail(v, TB_VERIFY_ECASE, "%s: expected: %s", tb_case_get(c)->source, why);
+  if (!v->linear_modes)
+    return vfail(v, TB_VERIFY_EPROVIDER,
+                 "%s: expected: bead-model: needs the linearised bead model, which this program does not provide "
+                 "(tetherbench::runner does)", tb_case_get(c)->source);
+  if (!v->modes) {
+    v->modes = malloc(MAX_MODES * sizeof *v->modes);
+    if (!v->modes) return vfail(v, TB_VERIFY_ENOMEM, "out of memory");
+    char msg[512] = "";
+    const int nm = v->linear_modes(c, MAX_MODES, v->modes, v->linear_modes_user, msg, sizeof msg);
+    if (nm <= 0) {
+      free(v->modes);
+      v->modes = NULL;
+      return vfail(v, TB_VERIFY_EPROVIDER, "%s: expected: bead-model: %s", tb_case_get(c)->source,
+                   nm == 0 ? "the linearised model has no oscillatory mode" : msg);
+    }
+    v->nmodes = nm;
+  }
+  /* the linearised model's mode nearest the continuum one: the "precise
+   * numerical" reference for this N */
+  int best = 0;
+  for (int i = 1; i < v->nmodes; i++)
+    if (fabs(v->modes[i] - target) < fabs(v->modes[best] - target)) best = i;
+  *value = v->modes[best];
+  return 0;
+}
+
+/* Whether the record is of the case's own bead model: the beads of every
+ * massive segment are there (SEG.b1 .. SEG.bN, no SEG.bN+1) and, where the
+ * file gives bead masses, they are the case's. A simulator with another
+ * discretisation (more beads, finite elements, a continuum) is checked
+ * against the continuum, not against this N's linearised model. */
+static bool same_discretisation(const tb_case_spec *c, const tb_table *t)
+{
+  for (int k = 0; k < c->nsegments; k++) {
+    const tb_case_segment *s = &c->segments[k];
+    if (!(s->mass > 0)) continue;
+    char name[3 * TB_NAME_MAX];
+    snprintf(name, sizeof name, "%s.b%d.x", s->name, s->beads);
+    if (!tb_table_column(t, name)) return false;
+    snprintf(name, sizeof name, "%s.b%d.x", s->name, s->beads + 1);
+    if (tb_table_column(t, name)) return false;
+    const int N = s->beads;
+    const bool node = s->discretisation == TB_DISCRETISATION_NODE;
+    const double m1 = c->nbodies == 0 ? (node ? 0.5 * s->mass / (N - 1) : s->mass / N) : (node ? s->mass / (N + 1) : s->mass / N);
+    snprintf(name, sizeof name, "body.%s.b1.mass", s->name);
+    const char *text = tb_table_meta(t, name);
+    if (text && !(fabs(strtod(text, NULL) - m1) <= 1e-12 * m1)) return false;
+  }
+  return true;
+}
+
+/* A diagnosis for a failed frequency check: the value a simulator missing a
+ * known physical term would produce. */
+static void diagnose(const tb_case_spec *c, const tb_expectation *x, double measured, double expected, char *out,
+                     size_t n)
+{
+  if (x->zero || x->bead_model || x->kind != TB_OUTPUT_FREQUENCY) return;
+  const char *sol = x->solution->name, *o = x->solution->outputs[x->output].name;
+  const double n0 = sqrt(c->gravity.mu / (c->radius * c->radius * c->radius));
+  double rigid = NAN;
+  const char *what = NULL;
+  if (!strcmp(sol, "elastic-dumbbell") && !strcmp(o, "omega_libration"))
+    rigid = sqrt(3.0) * n0, what = "the rigid small-amplitude value sqrt(3) n: the finite-length (octupole) term "
+                                   "delta L/R, or the elastic stretch, is missing";
+  else if (!strcmp(sol, "elastic-dumbbell") && !strcmp(o, "omega_out"))
+    rigid = 2.0 * n0, what = "the rigid small-amplitude value 2 n: the finite-length (octupole) term delta L/R is missing";
+  else if (!strcmp(sol, "j2-libration") && !strcmp(o, "omega_in"))
+    rigid = sqrt(3.0) * n0, what = "sqrt(3) sqrt(mu/R^3), the value without J2: is J2 in the simulated field?";
+  else if (!strcmp(sol, "j2-libration") && !strcmp(o, "omega_out"))
+    rigid = 2.0 * n0, what = "2 sqrt(mu/R^3), the value without J2: is J2 in the simulated field?";
+  if (what && fabs(measured - rigid) < 0.1 * fabs(expected - rigid))
+    snprintf(out, n, "the measured frequency is within %.2g of %s; ", fabs(measured - rigid) / rigid, what);
+}
+
+/* ---- one check ---- */
+
+static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const tb_check_spec *k, tb_check_result *r)
+{
+  const tb_case_spec *c = rec->spec;
+  const tb_table *t = rec->table;
+  const size_t rows = rec->rows;
+  const double *tt = tb_table_column(t, "t");
+  char why[512] = "";
+  memset(r, 0, sizeof *r);
+  snprintf(r->name, sizeof r->name, "%s", k->name);
+  r->measure = k->measure;
+  r->tolerance = k->tolerance;
+  r->reason = k->reason;
+  tb_expectation x;
+  if (tb_expectation_parse(k->expected, &x, why, sizeof why))
+    return vfail(v, TB_VERIFY_ECASE, "%s:%d: expected: %s", c->source, k->line, why);
+  const double *col = NULL;
+  if (!tb_measure_reads_state(k->measure) && !(col = tb_table_column(t, k->column))) {
+    char at[600];
+    return vfail(v, TB_VERIFY_ERECORD, "%s: %s: column missing from the header (needed by check '%s')",
+                 tb_record_at(t, tb_table_header_line(t), at, sizeof at), k->column, k->name);
+  }
+  double expected = 0;
+  r->applicable = 1;
+  if (x.bead_model && !same_discretisation(c, t)) {
+    r->applicable = 0;
+    r->passed = 1;
+    r->measured = r->expected = r->rel_error = NAN;
+    snprintf(r->hint, sizeof r->hint, "not applicable: the record is not of the case's bead model (another bead "
+             "count or bead masses); it is checked against the continuum instead");
+    return 0;
+  }
+  if (x.bead_model) {
+    const int s = bead_model_value(v, cs, &x, &expected);
+    if (s) return s;
+  } else if (x.kind != TB_OUTPUT_SERIES && tb_expectation_value(&x, cs, 0, &expected, why, sizeof why)) {
+    return vfail(v, TB_VERIFY_ECASE, "%s:%d: expected: %s", c->source, k->line, why);
+  }
+  switch (k->measure) {
+  case TB_MEASURE_MAX_DEVIATION: {
+    double dev = 0, amp = 0;
+    for (size_t i = 0; i < rows; i++) {
+      double e;
+      if (tb_expectation_value(&x, cs, tt[i], &e, why, sizeof why))
+        return vfail(v, TB_VERIFY_ECASE, "%s:%d: expected: %s", c->source, k->line, why);
+      const double d = fabs(col[i] - e);
+      dev = isnan(d) || isnan(dev) ? NAN : fmax(dev, d);
+      amp = fmax(amp, fabs(e));
+    }
+    r->measured = amp > 0 ? dev / amp : dev;
+    r->expected = 0;
+    break;
+  }
+  case TB_MEASURE_FREQUENCY:
+  case TB_MEASURE_AMPLITUDE:
+  case TB_MEASURE_DECAY_RATE: {
+    double dt = 0, omega;
+    if (x.bead_model) omega = expected;
+    else if (line_frequency(&x, cs, &omega, why, sizeof why))
+      return vfail(v, TB_VERIFY_ECASE, "%s:%d: expected: %s", c->source, k->line, why);
+    int s = uniform_dt(v, c, t, rows, &dt);
+    if (s) return s;
+    tb_peak a, b;
+    if (k->measure != TB_MEASURE_DECAY_RATE) {
+      if ((s = nearest_line(v, t, col, rows, dt, tt[0], omega, k->column, &a))) return s;
+      r->measured = k->measure == TB_MEASURE_FREQUENCY ? a.omega : a.amplitude;
+    } else {
+      /* The same window on each half sees A(t) = A0 exp(-s t) scaled by the
+       * same factor, so the ratio of the two amplitudes is exp(-s T/2). */
+      const size_t half = rows / 2;
+      if ((s = nearest_line(v, t, col, half, dt, tt[0], omega, k->column, &a)) ||
+          (s = nearest_line(v, t, col + half, half, dt, tt[half], omega, k->column, &b)))
+        return s;
+      r->measured = log(a.amplitude / b.amplitude) / (tt[half] - tt[0]);
+    }
+    r->expected = expected;
+    break;
+  }
+  case TB_MEASURE_MAX_OUT_OF_PLANE: {
+    if (tb_record_state_columns(rec, false)) return vfail(v, TB_VERIFY_ERECORD, "%s", rec->why);
+    double L0;
+    r->measured = tb_record_max_out_of_plane(rec, &L0);
+    r->expected = expected / L0; /* a plane offset in metres, on the measure's L0 scale */
+    break;
+  }
+  default:
+    if (tb_record_state_columns(rec, true) || tb_record_drift(rec, k->measure, &r->measured))
+      return vfail(v, TB_VERIFY_ERECORD, "%s", rec->why);
+    r->expected = 0;
+    break;
+  }
+  /* Invariants expect zero: the measure is already relative to its scale. */
+  r->rel_error = r->expected != 0 ? fabs(r->measured - r->expected) / fabs(r->expected) : fabs(r->measured);
+  r->passed = isfinite(r->rel_error) && r->rel_error <= r->tolerance;
+  if (!r->passed) {
+    char diag[256] = "";
+    diagnose(c, &x, r->measured, r->expected, diag, sizeof diag);
+    if (!isfinite(r->rel_error))
+      snprintf(r->hint, sizeof r->hint, "the measured value is not finite: a NaN or infinity in the record, or a "
+               "quantity the record leaves undefined; it never passes");
+    else
+      snprintf(r->hint, sizeof r->hint, "%s%s", diag, tb_measure_hint(k->measure));
+  }
+  return 0;
+}
+
+int tb_verification_run(tb_verification *v, const tb_case *cs, const tb_table *t)
+{
+  if (!v) return TB_VERIFY_EINVAL;
+  v->count = 0;
+  v->passed = false;
+  v->error[0] = 0;
+  free(v->modes);
+  v->modes = NULL;
+  const tb_case_spec *c = tb_case_get(cs);
+  if (!c || !t) return vfail(v, TB_VERIFY_EINVAL, "tb_verification_run: no case or no record");
+  if (c->nchecks == 0) return vfail(v, TB_VERIFY_ECASE, "%s:%d: checks: the case has no checks", c->source, c->checks_line);
+  size_t rows = 0;
+  int s;
+  if ((s = match_case(v, c, t)) || (s = match_time(v, c, t, &rows))) return s;
+  tb_record rec = {.spec = c, .table = t, .rows = rows};
+  for (int i = 0; i < c->nchecks; i++)
+    if ((s = evaluate(v, cs, &rec, &c->checks[i], &v->results[v->count]))) {
+      v->count = 0;
+      return s;
+    } else {
+      v->count++;
+    }
+  match_metadata(v, c, t);
+  v->passed = true;
+  for (int i = 0; i < v->count; i++) v->passed &= v->results[i].passed != 0;
+  return TB_VERIFY_OK;
+}

@@ -1,0 +1,56 @@
+/* Internal to the verification engine: the case handle and what the
+ * engine's sources share. */
+#ifndef TB_VERIFY_IMPL_H
+#define TB_VERIFY_IMPL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "tb_verify.h"
+
+struct tb_case {
+  tb_case_spec spec;
+  bool loaded;
+  char error[1024];
+};
+
+/* Copies text into out, every byte that is not printable ASCII written as
+ * \xHH: messages quote files, and a file's escape sequences must not reach
+ * a terminal. */
+void tb_sanitize(char *out, size_t n, const char *text);
+__attribute__((format(printf, 3, 4))) int tb_case_fail(tb_case *c, int status, const char *fmt, ...);
+
+/* The built-in cases (generated from testcases/ by cmake/EmbedCases.cmake). */
+typedef struct {
+  const char *id;
+  const char *text;
+} tb_builtin_case;
+extern const tb_builtin_case tb_builtin_cases[];
+extern const int tb_builtin_case_count;
+
+/* ---- vocabulary.c ---- */
+
+int tb_measure_parse(const char *name);
+const char *tb_measure_hint(tb_measure m);
+bool tb_measure_reads_state(tb_measure m);
+
+/* A parsed `expected`: "zero", or an output (and entry) of a solution,
+ * possibly through the linearised bead model. */
+typedef struct {
+  bool zero, bead_model;
+  const tb_solution *solution;
+  int output;          /* index into solution->outputs */
+  int index;           /* 1-based entry of a list output */
+  tb_output_kind kind;
+} tb_expectation;
+int tb_expectation_parse(const char *text, tb_expectation *x, char *why, size_t whylen);
+/* The closed-form value for case c at time t (series); bead-model: is the
+ * caller's (it needs a provider). */
+int tb_expectation_value(const tb_expectation *x, const tb_case *c, double t, double *value, char *why, size_t whylen);
+/* NULL when a control of this kind can be seen by the measure, else why not. */
+const char *tb_control_applies(const char *kind, tb_measure m);
+/* Whether check k can be evaluated for case c; else why, and which field
+ * ("column", "expected", "measure") is at fault. */
+int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, size_t whylen, const char **field);
+
+#endif
