@@ -4,4 +4,6 @@
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
           -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/RunInstall.cmake)
-set_tests_properties(install_consumer PROPERTIES LABELS unit TIMEOUT 300)
+# packaging, not the code under test: outside the sanitizer run (-L unit), whose
+# instrumented libraries an uninstrumented consumer cannot load
+set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 300)
