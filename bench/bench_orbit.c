@@ -27,7 +27,7 @@ int main(int argc, char **argv)
     return 2;
   }
   const double period = tb_case_get(c)->run.period;
-  for (int integ = 0; integ <= TB_INTEGRATOR_ERK; integ++)
+  for (int integ = 0; integ <= TB_INTEGRATOR_DIRK; integ++)
     for (size_t k = 0; k < sizeof rtols / sizeof rtols[0]; k++) {
       const char *name = tb_integrator_name((tb_integrator)integ);
       if (tb_case_set_run(c, name, rtols[k], orbits * period, 100)) {

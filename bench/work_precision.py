@@ -29,6 +29,7 @@ Needs the bench dependencies (scripts/install-bench-deps) for the peers; with
 """
 
 import argparse
+import html
 import math
 import os
 import re
@@ -169,7 +170,7 @@ def svg_plot(series, path):
             methods.append(m)
     for i, (n, m, p) in enumerate(series):
         col = colours[methods.index(m) % len(colours)]
-        q = sorted(p, key=lambda t: t[1])
+        q = list(p)  # in rtol order: the method's path from loose to tight
         line = " ".join(f"{X(c):.1f},{Y(e):.1f}" for e, c in q if e > 0 and c > 0)
         s.append(f'<polyline points="{line}" fill="none" stroke="{col}" stroke-width="1.6" '
                  f'stroke-dasharray="{dashes.get(n, "")}"/>')
@@ -179,7 +180,7 @@ def svg_plot(series, path):
     ly = mt + 10
     for j, m in enumerate(methods):
         s.append(f'<line x1="{W - mr + 20}" y1="{ly}" x2="{W - mr + 50}" y2="{ly}" stroke="{colours[j % len(colours)]}" '
-                 f'stroke-width="2"/><text x="{W - mr + 56}" y="{ly + 4}">{m}</text>')
+                 f'stroke-width="2"/><text x="{W - mr + 56}" y="{ly + 4}">{html.escape(m)}</text>')
         ly += 18
     for n, d in dashes.items():
         s.append(f'<line x1="{W - mr + 20}" y1="{ly}" x2="{W - mr + 50}" y2="{ly}" stroke="black" '
@@ -201,6 +202,8 @@ def main():
     ap.add_argument("--tetherbench", default=os.path.join(HERE, "..", "build", "cli", "tetherbench"))
     ap.add_argument("--dir", default="bench-out")
     ap.add_argument("--no-peers", action="store_true")
+    ap.add_argument("--skip", action="append", default=[], metavar="TEXT",
+                    help="leave out the methods whose name contains TEXT (e.g. Radau: minutes a run at N = 100)")
     ap.add_argument("--quick", action="store_true", help="N = 10 only, one repeat, rtols 1e-6 .. 1e-10")
     a = ap.parse_args()
     if a.quick:
@@ -208,7 +211,7 @@ def main():
     beads = [int(x) for x in a.beads.split(",")]
     rtols = [float(x) for x in a.rtols.split(",")]
     os.makedirs(a.dir, exist_ok=True)
-    methods = OURS + ([] if a.no_peers else PEERS)
+    methods = [m for m in OURS + ([] if a.no_peers else PEERS) if not any(t in m[0] for t in a.skip)]
     series = []
     table = {}
     with open(os.path.join(a.dir, "points.csv.tmp"), "w") as pts_file:
