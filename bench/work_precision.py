@@ -132,8 +132,6 @@ def cpu_at(points, target):
                 return c0
             w = (math.log(target) - math.log(e0)) / (math.log(e1) - math.log(e0))
             return math.exp(math.log(c0) + w * (math.log(c1) - math.log(c0)))
-    if f and f[0][0] <= target and len(f) == 1:
-        return f[0][1]
     if f and f[-1][0] <= target:
         return f[-1][1]  # every point is more accurate: the cheapest bounds it
     return None

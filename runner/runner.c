@@ -278,12 +278,14 @@ int tb_runner_simulate(tb_runner *r, const tb_case *cs, const char *csv_path, tb
   int status = integrator_of(r, c, &o.integrator);
   if (status) return status;
   /* the runner's setting, not the case's: said before anything is built */
-  const int top = o.integrator == TB_INTEGRATOR_BDF ? 5 : o.integrator == TB_INTEGRATOR_ADAMS ? 12 : 0;
+  const int top = tb_integrator_max_order(o.integrator);
+  if (o.max_order > top && top)
+    return rfail(r, TB_RUNNER_EINVAL, "max order %d: %s takes 1 to %d", o.max_order, tb_integrator_name(o.integrator),
+                 top);
   if (o.max_order > top)
     return rfail(r, TB_RUNNER_EINVAL, "max order %d: %s", o.max_order,
-                 top ? (o.integrator == TB_INTEGRATOR_BDF ? "bdf takes 1 to 5" : "adams takes 1 to 12")
-                     : o.integrator == TB_INTEGRATOR_AUTO ? "auto chooses the method and its order (give bdf or adams)"
-                                                          : "only bdf and adams take a max order");
+                 o.integrator == TB_INTEGRATOR_AUTO ? "auto chooses the method and its order (give bdf or adams)"
+                                                    : "only bdf and adams take a max order");
   tb_system *sys;
   if ((status = tb_runner_build(r, cs, &sys))) return status;
   long rows;

@@ -481,7 +481,7 @@ int tb_check_run_options(tb_system *sys, const tb_run_options *o)
   if (!(o->dt_out > 0) || !(o->dt_out <= o->t_end))
     return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "dt_out must be positive and at most t_end");
   if (tb_integrator_name(o->integrator)[0] == 'u') return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "unknown integrator");
-  const int top = o->integrator == TB_INTEGRATOR_BDF ? 5 : o->integrator == TB_INTEGRATOR_ADAMS ? 12 : 0;
+  const int top = tb_integrator_max_order(o->integrator);
   if (o->max_order != 0 && !(o->max_order >= 1 && o->max_order <= top)) {
     if (o->integrator == TB_INTEGRATOR_AUTO)
       return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "max_order: auto chooses the method and its order (give bdf or "
@@ -581,6 +581,11 @@ const char *tb_integrator_name(tb_integrator integrator)
   case TB_INTEGRATOR_AUTO: return "auto";
   }
   return "unknown";
+}
+
+int tb_integrator_max_order(tb_integrator integrator)
+{
+  return integrator == TB_INTEGRATOR_BDF ? 5 : integrator == TB_INTEGRATOR_ADAMS ? 12 : 0;
 }
 
 int tb_integrator_parse(const char *name)

@@ -201,6 +201,9 @@ const char *tb_integrator_name(tb_integrator integrator);
  * dt_out seconds (prepares the system; TB_INTEGRATOR_BDF if it cannot be
  * prepared). The rule: docs/simulator.md, "Choosing the integrator". */
 tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt_out);
+/* The largest order tb_run_options.max_order may give the integrator: 5 for
+ * bdf, 12 for adams, 0 for those of fixed order (erk, dirk) and auto. */
+int tb_integrator_max_order(tb_integrator integrator);
 /* Parses one of TB_INTEGRATOR_NAMES; returns the value or -1. */
 int tb_integrator_parse(const char *name);
 

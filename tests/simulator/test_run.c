@@ -955,9 +955,11 @@ Test(run, equatorial_j3_breaks_planarity)
 /* The TSS-like chain of bench/bench_beads.c with 8 node beads, one orbit: 1e5 kg and
  * 500 kg at the ends of a 20 km, 146 kg tether, EA 6e4 N, tilted 5 deg in
  * the plane and ringing longitudinally (0.5 m), so every mode is excited. */
+enum { RING_BEADS = 8 };
+
 static tb_system *ringing_chain(void)
 {
-  enum { beads = 8 };
+  const int beads = RING_BEADS;
   const double L = 20e3, mt = 146.0, EA = 6e4;
   tb_system *sys = tb_system_create();
   const tb_orbit o = {T_R300, 0, 28.5 * M_PI / 180};
@@ -986,7 +988,7 @@ static double largest_body_difference(const char *a, const char *b, double L)
   tb_table *ta = load_table(a), *tb = load_table(b);
   cr_assert_eq(tb_table_rows(ta), tb_table_rows(tb));
   double worst = 0;
-  for (int i = 0; i <= 8; i++) {
+  for (int i = 0; i <= RING_BEADS; i++) {
     const double *p[3], *q[3];
     for (int j = 0; j < 3; j++) {
       char col[16];
