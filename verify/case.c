@@ -106,6 +106,11 @@ static int prescan(parse_ctx *p, const char *text, size_t len)
       continue;
     }
     if (b == 0) return fail(p, line, "file", "contains a NUL byte (not a text file)");
+    /* Two '' escapes in a row inside a single-quoted scalar make libfyaml
+     * 0.7 (Debian 12) leak its text iterator (upstream libfyaml issue 233,
+     * fixed after 0.9); no case needs them. */
+    if (b == '\'' && len - i >= 4 && !memcmp(s + i, "''''", 4))
+      return fail(p, line, "yaml", "four single quotes in a row: write a quote inside double quotes (\"it's\")");
     if ((b < 0x20 && b != '\t' && b != '\r') || b == 0x7f)
       return fail(p, line, "file", "contains the control byte 0x%02x", b);
     const size_t n = utf8_length(s + i, len - i);

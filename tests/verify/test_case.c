@@ -860,6 +860,24 @@ Test(case_rules, text_only)
   tb_case_free(cs);
 }
 
+/* libfyaml 0.7 leaks on two '' escapes in a row (upstream issue 233, found
+ * by fuzz_case): they are refused before libfyaml reads them; one escape
+ * still parses. */
+Test(case_rules, no_run_of_quote_escapes)
+{
+  static const char message[] =
+      "t.yaml:3: yaml: four single quotes in a row: write a quote inside double quotes (\"it's\")";
+  char text[1024];
+  size_t n = (size_t)snprintf(text, sizeof text, "id: t\n" EARTH "description: 'it''''s'\n%s", strstr(minimal, "orbit:"));
+  assert_parse_error_n(text, n, message);
+  n = (size_t)snprintf(text, sizeof text, "id: t\n" EARTH "'''''''''''': 1\n%s", strstr(minimal, "orbit:"));
+  assert_parse_error_n(text, n, message);
+  snprintf(text, sizeof text, "id: t\n" EARTH "description: 'it''s'\n%s", strstr(minimal, "orbit:"));
+  tb_case *cs = parse_ok(text);
+  cr_assert_str_eq(tb_case_get(cs)->description, "it's");
+  tb_case_free(cs);
+}
+
 Test(case_rules, at_most_one_mebibyte)
 {
   /* the minimal case padded with comments to exactly 1 MiB parses; a byte
