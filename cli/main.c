@@ -685,9 +685,12 @@ static int cmd_run(int argc, char **argv)
   const int status = tb_runner_simulate(r, c, path, &st);
   end_progress(&ps);
   if (status) print_runner_error(r, status, a.output ? "-o" : NULL);
-  else if (!a.quiet || strcmp(path, "-"))
-    fprintf(stderr, "%s: wrote %s (%ld steps, %.3f CPU s, %s, rtol %g)\n", s->id, path, st.steps, st.cpu_seconds,
-            tb_integrator_name(st.integrator), s->run.rtol);
+  else if (!a.quiet || strcmp(path, "-")) {
+    char slack[64] = "";
+    if (st.slack_transitions) snprintf(slack, sizeof slack, ", %ld slack/taut transitions", st.slack_transitions);
+    fprintf(stderr, "%s: wrote %s (%ld steps, %.3f CPU s, %s, rtol %g%s)\n", s->id, path, st.steps, st.cpu_seconds,
+            tb_integrator_name(st.integrator), s->run.rtol, slack);
+  }
   tb_runner_free(r);
   free(path);
   tb_case_free(c);

@@ -207,7 +207,7 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
   if (!sys) return rfail(r, TB_RUNNER_ENOMEM, "%s: out of memory", c->source);
   const tb_orbit orbit = {c->radius, c->eccentricity, c->inclination};
   const tb_attitude a = {c->initial.theta, c->initial.phi, c->initial.theta_rate, c->initial.phi_rate,
-                         c->initial.stretch};
+                         c->initial.stretch, c->initial.unstretched};
   int status = tb_system_set_id(sys, c->id);
   if (!status) status = tb_system_set_gravity(sys, &c->gravity);
   if (!status) status = tb_system_set_orbit(sys, &orbit);

@@ -238,3 +238,24 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
     put(p, values, sb->vb_va, Kw, ib);
   }
 }
+
+/* A strain of 1e-13 is 2e-9 m on 20 km: far below any physical slack. */
+#define SLACK_STRAIN_OFFSET 1e-13
+
+void tb_slack_functions(const tb_model *m, double t, const double *y, double *g)
+{
+  const tb_turn tq = tb_turn_at(m, t);
+  for (int k = 0; k < m->nsegments; k++) {
+    const tb_segment *s = &m->segments[k];
+    double r[3], w[3];
+    const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
+    const double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    /* The strain is offset by SLACK_STRAIN_OFFSET: an unstretched start
+     * holds it at exactly 0 for microseconds, a zero that root finding
+     * cannot bracket (CVODE fails with "root found at and very near t"). */
+    const double elastic = s->EA * (stretch / s->length + SLACK_STRAIN_OFFSET);
+    const double viscous = s->damping * (r[0] * w[0] + r[1] * w[1] + r[2] * w[2]) / (l * s->length);
+    /* continuous, and positive where tb_segment_tension_rw pulls */
+    g[k] = fmin(elastic, elastic + viscous);
+  }
+}

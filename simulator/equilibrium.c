@@ -16,8 +16,9 @@
  * its mass average (this is n^2 R - g(R) exactly, formed without cancelling
  * two 9 m/s^2 terms). Tensions follow from the free end, lengths from the
  * tensions; the fixed point converges at a rate ~ 3 n^2 m / k per pass.
- * The stretch is that of the tilted attitude (see kappa below); the chain
- * is then laid along the tilted line by tb_system_prepare.
+ * The stretch is that of the tilted attitude (see kappa below), or none for
+ * an unstretched start; the chain is then laid along the tilted line by
+ * tb_system_prepare.
  */
 int tb_equilibrium_solve(int nb, const tb_body *bodies, int ns, const tb_segment *segments,
                          const tb_gravity *gravity, const tb_orbit *orbit, const tb_attitude *at,
@@ -90,6 +91,11 @@ int tb_equilibrium_solve(int nb, const tb_body *bodies, int ns, const tb_segment
                          n2 * (3.0 * cp * cp * ct * ct - 1.0);
     const double scale = kappa / (w * w + 2.0 * n2);
     out->scale = scale;
+    /* An unstretched start keeps l0: the pass above gave n^2 for it. */
+    if (at->unstretched) {
+      status = TB_SIM_OK;
+      break;
+    }
     double change = 0.0;
     /* Tensions summed from the end that has no infinite mass. */
     bool from_top = !(ninf && inf_body == nb - 1);

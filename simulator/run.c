@@ -18,6 +18,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include "fast_ops.h"
 #include "system_impl.h"
 
 /* Progress inside an output interval: clock() is read every this many RHS
@@ -43,6 +44,7 @@ typedef struct {
   double nonfinite_t;       /* at this time */
   char sundials_message[256]; /* SUNDIALS' last error or warning text */
   double rhs_s, jac_s, factor_s, solve_s; /* time spent in each part (tb_run_stats) */
+  long transitions;         /* slack/taut transitions located */
 } tb_run_ctx;
 
 /* Wall-clock seconds: the monotonic clock reads in tens of nanoseconds (the
@@ -138,6 +140,15 @@ static int jac_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *use
   for (int q = 0; q < p->nnz; q++) ri[q] = p->rowind[q];
   tb_jacobian_fill(c->model, t, N_VGetArrayPointer(y), SUNSparseMatrix_Data(J));
   c->jac_s += now_seconds() - t0;
+  return 0;
+}
+
+/* Root functions: one per segment, changing sign where it goes slack or
+ * taut again. */
+static int slack_cb(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
+{
+  const tb_run_ctx *c = user;
+  tb_slack_functions(c->model, t, N_VGetArrayPointer(y), g);
   return 0;
 }
 
@@ -291,6 +302,10 @@ static int set_erk_table(const tb_system *sys, void *erk)
   return flag;
 }
 
+/* CVODE reports slack/taut transitions (root finding on
+ * tb_slack_functions) unless a test turned it off; see advance(). */
+static bool slack_roots(const tb_system *sys) { return sys->nsegments > 0 && !sys->no_slack_roots; }
+
 static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, tb_run_ctx *c)
 {
   const int n = state_size(sys);
@@ -298,6 +313,8 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
   s->y = N_VNew_Serial(n, s->ctx);
   s->atol = N_VNew_Serial(n, s->ctx);
   if (!s->y || !s->atol) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+  tb_fast_nvector_ops(s->y); /* SUNDIALS clones its work vectors from y */
+  tb_fast_nvector_ops(s->atol);
   memcpy(N_VGetArrayPointer(s->y), sys->y0, (size_t)n * sizeof(double));
   fill_atol(sys, o->rtol, N_VGetArrayPointer(s->atol));
   int flag;
@@ -320,6 +337,7 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
     if (!s->ark) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "ARKStepCreate failed (out of memory)");
     s->A = SUNSparseMatrix(n, n, sys->model.pattern.nnz, CSC_MAT, s->ctx);
     if (!s->A) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+    tb_fast_sparse_ops(s->A);
     s->LS = timed_klu_create(s->y, s->A, s->ctx, c);
     if (!s->LS) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "SUNLinSol_KLU failed (out of memory)");
     flag = ARKStepSetErrHandlerFn(s->ark, err_cb, c);
@@ -354,6 +372,7 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
   if (o->integrator == TB_INTEGRATOR_BDF) {
     s->A = SUNSparseMatrix(n, n, sys->model.pattern.nnz, CSC_MAT, s->ctx);
     if (!s->A) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+    tb_fast_sparse_ops(s->A);
     s->LS = timed_klu_create(s->y, s->A, s->ctx, c);
     if (!s->LS) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "SUNLinSol_KLU failed (out of memory)");
     flag = CVodeSetLinearSolver(s->cvode, s->LS, s->A);
@@ -366,6 +385,8 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
   }
   if (flag)
     return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "CVODE linear/nonlinear solver set-up failed: %s", c->sundials_message);
+  if (slack_roots(sys) && CVodeRootInit(s->cvode, sys->nsegments, slack_cb))
+    return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "CVODE root finding set-up failed: %s", c->sundials_message);
   c->mem = s->cvode;
   return TB_SIM_OK;
 }
@@ -470,7 +491,16 @@ static int integration_failed(tb_system *sys, const tb_run_options *o, const tb_
                  c->sundials_message[0] ? ": " : "", c->sundials_message);
 }
 
-static int advance(tb_system *sys, const tb_run_options *o, tb_solver *s, const tb_run_ctx *c, double tout)
+/* Integrates to tout. CVODE's root finding reports each slack/taut
+ * transition (a kink: the tension's derivative jumps) and the integration
+ * goes on: the error test already shortens the steps over a kink. A
+ * restart at each transition, from the interpolated state or with the step
+ * redone to it, was measured less accurate at the same rtol and the same
+ * cost (run::slack_phases_converge_in_rtol, docs/simulator.md). The
+ * one-step methods do not report them: ARKODE 6.4's root finding, restarted
+ * where g is exactly zero (every piece of an unstretched start), reports
+ * the same root at each step of ~2e-11 s. */
+static int advance(tb_system *sys, const tb_run_options *o, tb_solver *s, tb_run_ctx *c, double tout)
 {
   double t = tout;
   int flag;
@@ -482,7 +512,10 @@ static int advance(tb_system *sys, const tb_run_options *o, tb_solver *s, const 
     ARKStepSetStopTime(s->ark, tout);
     flag = ARKStepEvolve(s->ark, tout, s->y, &t, ARK_NORMAL);
   } else {
-    flag = CVode(s->cvode, tout, s->y, &t, CV_NORMAL);
+    do {
+      flag = CVode(s->cvode, tout, s->y, &t, CV_NORMAL);
+      if (flag == CV_ROOT_RETURN) c->transitions++;
+    } while (flag == CV_ROOT_RETURN && t < tout);
   }
   return flag < 0 ? integration_failed(sys, o, c, flag, t) : TB_SIM_OK;
 }
@@ -558,6 +591,7 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
     stats->jacobian_seconds = c.jac_s;
     stats->factor_seconds = c.factor_s;
     stats->solve_seconds = c.solve_s;
+    stats->slack_transitions = c.transitions;
     collect_stats(o, &s, stats);
   }
   solver_free(&s);

@@ -541,6 +541,14 @@ int tb_system_set_erk_table_as_shipped(tb_system *sys, int on)
 
 int tb_system_erk_workaround_compiled(void) { return TB_SUNDIALS_ERK_FSAL_BUG; }
 
+int tb_system_set_slack_roots_off(tb_system *sys, int on)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  sys->no_slack_roots = on != 0;
+  return TB_SIM_OK;
+}
+
 int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot)
 {
   if (!sys) return TB_SIM_EINVAL;

@@ -115,6 +115,7 @@ struct tb_system {
   double ring[TB_RING_MAX_TERMS];
   bool named_temporary;    /* output through mkstemp even where O_TMPFILE works (tests) */
   bool erk_table_as_shipped; /* erk without the FSAL workaround (tests) */
+  bool no_slack_roots;       /* runs step over slack/taut transitions (tests) */
 
   int nbodies, cap_bodies;
   tb_body *bodies;
@@ -191,6 +192,11 @@ TB_HIDDEN void tb_pattern_free(tb_pattern *p);
 /* Fills CSC values (pattern.nnz long) of df/dy at (t, y). */
 TB_HIDDEN void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *values);
 TB_HIDDEN void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot);
+/* g[k] (N) for each segment: positive while segment k pulls, negative while
+ * it is slack (its strain below -1e-13, or its Kelvin-Voigt tension below
+ * zero); continuous, so that CVODE's root finding reports every slack/taut
+ * transition. */
+TB_HIDDEN void tb_slack_functions(const tb_model *m, double t, const double *y, double *g);
 
 /* ---- equilibrium.c ---- */
 

@@ -56,6 +56,8 @@ typedef struct {
   double theta_rate, phi_rate;  /* their rates in the orbital frame, rad/s */
   double stretch;               /* extra end-to-end length, m, shared by the segments in
                                    proportion to their length: rings the longitudinal mode */
+  int unstretched;              /* non-zero: every segment at its unstretched length (zero
+                                   tension at t = 0) instead of the quasi-static stretch */
 } tb_attitude;
 
 typedef enum {
@@ -88,6 +90,10 @@ typedef struct {
    * cpu_seconds is the integrator's own work (vector operations, norms,
    * step control) and the output. */
   double rhs_seconds, jacobian_seconds, factor_seconds, solve_seconds;
+  /* Slack/taut transitions (a segment's tension reaching or leaving zero)
+   * found by CVODE's root finding: bdf and adams; 0 for erk and dirk
+   * (docs/simulator.md, "Slack and taut again"). */
+  long slack_transitions;
 } tb_run_stats;
 
 /* What a progress callback is told: the simulated time reached, the final

@@ -29,6 +29,10 @@ int tb_system_set_named_temporary(tb_system *sys, int on);
  * is needed. tb_system_erk_workaround_compiled: 1 where it is built in. */
 int tb_system_set_erk_table_as_shipped(tb_system *sys, int on);
 int tb_system_erk_workaround_compiled(void);
+/* Makes the system's runs step over slack/taut transitions instead of
+ * locating them and restarting there (on: non-zero), so that a test and
+ * bench/ can show what locating them is worth. */
+int tb_system_set_slack_roots_off(tb_system *sys, int on);
 int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot);
 /* Dense copy of the analytic Jacobian (n*n, row-major) at (t, y). */
 int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *J);

@@ -627,7 +627,7 @@ static int parse_initial(parse_ctx *p, map_ref root, tb_case_spec *c)
   map_ref m;
   static const char *const keys[] = {"in_plane_deg", "in_plane", "out_of_plane_deg", "out_of_plane",
                                      "in_plane_rate", "in_plane_rate_n", "out_of_plane_rate",
-                                     "out_of_plane_rate_n", "stretch", "ring", NULL};
+                                     "out_of_plane_rate_n", "stretch", "ring", "unstretched", NULL};
   memset(&c->initial, 0, sizeof c->initial);
   if (get_map(p, root, "", "initial", false, &m)) return -1;
   c->initial_line = m.line;
@@ -639,6 +639,13 @@ static int parse_initial(parse_ctx *p, map_ref root, tb_case_spec *c)
       get_rate(p, m, "initial", "out_of_plane_rate", n0, &c->initial.phi_rate) ||
       get_number(p, m, "initial", "stretch", false, &c->initial.stretch) < 0 || parse_ring(p, m, c))
     return -1;
+  char flag[8] = "false";
+  int fline = m.line;
+  if (get_string(p, m, "initial", "unstretched", false, flag, sizeof flag, &fline) < 0) return -1;
+  if (strcmp(flag, "true") && strcmp(flag, "false")) return fail(p, fline, "initial.unstretched", "must be true or false");
+  c->initial.unstretched = !strcmp(flag, "true");
+  if (c->initial.unstretched && c->initial.stretch != 0)
+    return fail(p, fline, "initial.unstretched", "give either unstretched or stretch, not both");
   if (fabs(c->initial.phi) >= M_PI / 2) {
     int l1, l2;
     struct fy_node *a = lookup(m, "out_of_plane_deg", &l1), *b = lookup(m, "out_of_plane", &l2);

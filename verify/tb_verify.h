@@ -120,6 +120,7 @@ typedef struct {
     double theta, phi;           /* in-plane and out-of-plane tilt, rad */
     double theta_rate, phi_rate; /* rad/s, in the orbital frame */
     double stretch;              /* m */
+    int unstretched;             /* every segment at its unstretched length: zero tension at t = 0 */
     tb_ring ring;
     int ring_terms;
     double ring_coeffs[TB_CASE_MAX_RING]; /* m */

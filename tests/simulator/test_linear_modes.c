@@ -258,7 +258,7 @@ Test(linear_modes, cell_centred_chain)
 Test(linear_modes, independent_of_the_initial_attitude)
 {
   tb_system *rest = tss_1km(), *tilted = tss_1km();
-  const tb_attitude at = {0.2, -0.1, 1e-4, 2e-4, 3.0};
+  const tb_attitude at = {0.2, -0.1, 1e-4, 2e-4, 3.0, 0};
   assert_sim(tilted, tb_system_set_attitude(tilted, &at), TB_SIM_OK);
   assert_sim(tilted, tb_system_prepare(tilted), TB_SIM_OK);
   const double l_tilted = tb_system_equilibrium_length(tilted, 0);

@@ -280,7 +280,7 @@ Test(run, linear_modes_leave_the_run_unchanged)
   char a[PATH_MAX], b[PATH_MAX];
   scratch_path(&s, "fresh.csv", a, sizeof a);
   scratch_path(&s, "after-modes.csv", b, sizeof b);
-  const tb_attitude at = {0.2, -0.1, 1e-4, 2e-4, 0.05};
+  const tb_attitude at = {0.2, -0.1, 1e-4, 2e-4, 0.05, 0};
   const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 300.0, 5.0, 0};
   tb_system *fresh = dumbbell_1km(), *used = dumbbell_1km();
   const tb_orbit equatorial = {T_R300, 0, 0};
@@ -1117,4 +1117,89 @@ Test(run, max_order_and_auto)
   cr_assert_str_eq(tb_integrator_name(TB_INTEGRATOR_DIRK), "dirk");
   tb_system_free(chain);
   tb_system_free(sys);
+}
+
+/* ---- slack phases ---- */
+
+/* 1000 kg and 100 kg on 1 km, EA 1e4 N (static stretch 3.65 cm, bobbing
+ * period 19 s), 5 deg in plane, started 3.65 cm slack (stretch -7.3 cm from
+ * the static length): every bobbing cycle has a slack phase, ~180 slack/taut
+ * transitions in 2000 s. */
+static tb_system *slack_dumbbell(void)
+{
+  tb_system *sys = tb_system_create();
+  const tb_orbit o = {T_R300, 0, 28.5 * M_PI / 180};
+  const tb_attitude at = {.theta = 5 * M_PI / 180, .stretch = -0.073};
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "a", 1000.0), 0);
+  cr_assert_eq(tb_system_add_body(sys, "b", 100.0), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "tether", 0, 1000.0, 1e4, 0.0), 0);
+  return sys;
+}
+
+/* The largest distance of the lighter body between two records, / L. */
+static double body_b_difference(const char *pa, const char *pb, double L)
+{
+  tb_table *ta = load_table(pa), *tb = load_table(pb);
+  cr_assert_eq(tb_table_rows(ta), tb_table_rows(tb));
+  const double *p[3], *q[3];
+  for (int j = 0; j < 3; j++) {
+    const char col[] = {'b', '.', "xyz"[j], 0};
+    p[j] = tb_table_column(ta, col), q[j] = tb_table_column(tb, col);
+    cr_assert(p[j] && q[j], "column %s", col);
+  }
+  double worst = 0;
+  for (size_t r = 0; r < tb_table_rows(ta); r++) {
+    const double u[3] = {p[0][r], p[1][r], p[2][r]}, v[3] = {q[0][r], q[1][r], q[2][r]};
+    worst = fmax(worst, diff3(u, v) / L);
+  }
+  tb_table_free(ta);
+  tb_table_free(tb);
+  return worst;
+}
+
+/* Through repeated slack phases the BDF run converges in rtol with no
+ * stall: the error falls at order >= 0.5 per factor 100 of rtol (measured
+ * 0.55 and 0.72: each kink costs BDF its order locally), and the same
+ * transitions are reported from rtol 1e-9 on. Reporting them (CVODE's root
+ * finding) leaves the record unchanged to the bit. */
+Test(run, slack_phases_converge_in_rtol)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char ref[PATH_MAX], run_path[PATH_MAX], off_path[PATH_MAX];
+  scratch_path(&s, "ref.csv", ref, sizeof ref);
+  scratch_path(&s, "run.csv", run_path, sizeof run_path);
+  scratch_path(&s, "off.csv", off_path, sizeof off_path);
+  tb_system *sys = slack_dumbbell();
+  const double t_end = 2000.0, dt = 1.0;
+  const tb_run_options tight = {TB_INTEGRATOR_BDF, 1e-13, t_end, dt, 0};
+  tb_run_stats st;
+  assert_sim(sys, tb_system_run(sys, &tight, ref, NULL, NULL, &st), TB_SIM_OK);
+  const long transitions = st.slack_transitions;
+  cr_log_info("reference rtol 1e-13: %ld steps, %ld transitions", st.steps, transitions);
+  /* 2000 s of a 19 s cycle with a slack phase in each: two transitions a cycle */
+  assert_ge("transitions", (double)transitions, 150);
+  const double rtols[] = {1e-7, 1e-9, 1e-11};
+  double err[3];
+  for (int q = 0; q < 3; q++) {
+    const tb_run_options o = {TB_INTEGRATOR_BDF, rtols[q], t_end, dt, 0};
+    assert_sim(sys, tb_system_run(sys, &o, run_path, NULL, NULL, &st), TB_SIM_OK);
+    err[q] = body_b_difference(ref, run_path, 1000.0);
+    cr_log_info("rtol %.0e: error %.3e of L, %ld steps, %ld transitions", rtols[q], err[q], st.steps,
+                st.slack_transitions);
+    if (q > 0) cr_assert_eq(st.slack_transitions, transitions, "rtol %g: %ld transitions", rtols[q], st.slack_transitions);
+    assert_sim(sys, tb_system_set_slack_roots_off(sys, 1), TB_SIM_OK);
+    assert_sim(sys, tb_system_run(sys, &o, off_path, NULL, NULL, &st), TB_SIM_OK);
+    assert_sim(sys, tb_system_set_slack_roots_off(sys, 0), TB_SIM_OK);
+    cr_assert_eq(st.slack_transitions, 0);
+    cr_assert(same_file(run_path, off_path), "rtol %g: reporting the transitions changed the record", rtols[q]);
+  }
+  for (int q = 0; q + 1 < 3; q++) assert_ge("error ratio per 100x rtol", err[q] / err[q + 1], 10.0);
+  tb_system_free(sys);
+  unlink(ref);
+  unlink(run_path);
+  unlink(off_path);
+  rmdir(s.dir);
 }
