@@ -1203,3 +1203,41 @@ Test(run, slack_phases_converge_in_rtol)
   unlink(off_path);
   rmdir(s.dir);
 }
+
+/* An unstretched start keeps every segment at its unstretched length: the
+ * record's first tension is 0 to rounding, and the gravity gradient then pulls
+ * the tether taut (its length rises above l0). The quasi-static start of the
+ * same system is stretched (the control: the flag must matter). */
+Test(run, unstretched_start_has_zero_tension)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "u.csv", path, sizeof path);
+  tb_system *sys = dumbbell_1km();
+  const tb_attitude stretched = {.phi = 30 * M_PI / 180}, unstretched = {.phi = 30 * M_PI / 180, .unstretched = 1};
+  assert_sim(sys, tb_system_set_attitude(sys, &stretched), TB_SIM_OK);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  /* 3 n^2 L m_red (4 cos^2 phi - 1)/3 / EA l0: ~0.02 m at 30 deg */
+  assert_ge("quasi-static stretch, m", tb_system_equilibrium_length(sys, 0) - 1000.0, 0.01);
+  assert_sim(sys, tb_system_set_attitude(sys, &unstretched), TB_SIM_OK);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  cr_assert_eq(tb_system_equilibrium_length(sys, 0), 1000.0);
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 60.0, 1.0, 0};
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
+  tb_table *t = load_table(path);
+  const double *T = tb_table_column(t, "tether.tension"), *l = tb_table_column(t, "tether.length");
+  cr_assert(T && l);
+  /* the record forms the length from the bodies' offsets: one ulp of 1 km
+   * (1.1e-13 m) is 2.3e-12 N of tension here */
+  assert_le("initial tension, N", T[0], 1e-11);
+  assert_le("initial length - l0, m", fabs(l[0] - 1000.0), 1e-12);
+  double lmax = 0;
+  for (size_t r = 0; r < tb_table_rows(t); r++) lmax = fmax(lmax, l[r]);
+  /* the bobbing from zero tension reaches about twice the static stretch */
+  assert_ge("largest stretch, m", lmax - 1000.0, 0.02);
+  tb_table_free(t);
+  tb_system_free(sys);
+  unlink(path);
+  rmdir(s.dir);
+}

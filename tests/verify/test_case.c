@@ -1894,3 +1894,21 @@ Test(case_builtin, every_case_loads)
     tb_case_free(c);
   }
 }
+
+/* initial.unstretched: a boolean, and not together with a stretch (both set
+ * the segments' initial lengths). */
+Test(case_rules, unstretched)
+{
+  char text[1024];
+  snprintf(text, sizeof text, "%sinitial:\n  unstretched: true\n", minimal);
+  tb_case *cs = parse_ok(text);
+  cr_assert_eq(tb_case_get(cs)->initial.unstretched, 1);
+  tb_case_free(cs);
+  cs = parse_ok(minimal);
+  cr_assert_eq(tb_case_get(cs)->initial.unstretched, 0);
+  tb_case_free(cs);
+  snprintf(text, sizeof text, "%sinitial:\n  unstretched: yes\n", minimal);
+  expect_parse_errorf(text, "t.yaml:14: initial.unstretched: must be true or false");
+  snprintf(text, sizeof text, "%sinitial:\n  stretch: 0.1\n  unstretched: true\n", minimal);
+  expect_parse_errorf(text, "t.yaml:15: initial.unstretched: give either unstretched or stretch, not both");
+}
