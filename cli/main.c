@@ -26,6 +26,8 @@ static const char usage[] =
   "commands:\n"
   "  list [--json]                          built-in cases and analytic solutions\n"
   "  show CASE [--initial-state] [--json]   everything a case specifies, resolved, in full precision\n"
+  "  database [NAME] [--json]               the data base of standard orbits and systems, with\n"
+  "                                         derived quantities (orbit rate, tension, frequencies)\n"
   "  analytic NAME [key=value ...] [--json] evaluate a closed-form solution\n"
   "  analytic bead-model-modes case=CASE [beads=N] [modes=K] [--json]\n"
   "                                         exact modes of the linearised bead model\n"
@@ -37,6 +39,9 @@ static const char usage[] =
   "  suite [--json] [--quiet]               check every built-in case, print a table\n"
   "  converge CASE --beads N1,N2,... [--expect-order P[:TOL]] [run options] [--json]\n"
   "                                         bead-count convergence of CASE's frequency checks\n"
+  "  reference CASE -o FILE.csv [--against REF.csv] [run options]\n"
+  "                                         regenerate CASE's reference output with its error\n"
+  "                                         estimates; --against: agree with REF within them\n"
   "\n"
   "CASE is a built-in case id (see 'list') or the path of a YAML case file.\n"
   "run options (override the case's run: section):\n"
@@ -323,6 +328,29 @@ static const char *ring_name(tb_ring r)
   return r == TB_RING_ALONG ? "longitudinal" : r == TB_RING_ACROSS ? "in-plane" : r == TB_RING_NORMAL ? "out-of-plane" : "none";
 }
 
+/* " (data base NAME)" after a value the case took from the data base. */
+static const char *from_db(const tb_case_spec *s, unsigned bit)
+{
+  static char buf[TB_NAME_MAX + 32];
+  const bool orbit = bit <= TB_FROM_DATABASE_INCLINATION;
+  if (!(s->from_database & bit)) return "";
+  snprintf(buf, sizeof buf, "  (data base %s)", orbit ? s->orbit_name : s->system);
+  return buf;
+}
+
+static const struct {
+  unsigned bit;
+  const char *name;
+} db_fields[] = {
+  {TB_FROM_DATABASE_MU, "gravity.mu"},     {TB_FROM_DATABASE_RE, "gravity.Re"},
+  {TB_FROM_DATABASE_J2, "gravity.J2"},     {TB_FROM_DATABASE_J3, "gravity.J3"},
+  {TB_FROM_DATABASE_J4, "gravity.J4"},     {TB_FROM_DATABASE_RADIUS, "orbit.radius"},
+  {TB_FROM_DATABASE_ECCENTRICITY, "orbit.eccentricity"}, {TB_FROM_DATABASE_INCLINATION, "orbit.inclination"},
+  {TB_FROM_DATABASE_BODIES, "bodies"},     {TB_FROM_DATABASE_LENGTH, "tether.length"},
+  {TB_FROM_DATABASE_EA, "tether.EA"},      {TB_FROM_DATABASE_DAMPING, "tether.damping"},
+  {TB_FROM_DATABASE_MASS, "tether.mass"},
+};
+
 static int cmd_show(int argc, char **argv)
 {
   run_args a;
@@ -349,6 +377,16 @@ static int cmd_show(int argc, char **argv)
     tb_json_object(&j, NULL);
     tb_json_string(&j, "id", s->id);
     tb_json_string(&j, "description", s->description);
+    if (s->from_database) {
+      tb_json_object(&j, "database");
+      if (s->orbit_name[0]) tb_json_string(&j, "orbit", s->orbit_name);
+      if (s->system[0]) tb_json_string(&j, "system", s->system);
+      tb_json_array(&j, "fields");
+      for (size_t q = 0; q < sizeof db_fields / sizeof db_fields[0]; q++)
+        if (s->from_database & db_fields[q].bit) tb_json_string(&j, NULL, db_fields[q].name);
+      tb_json_close_array(&j);
+      tb_json_close_object(&j);
+    }
     tb_json_object(&j, "gravity");
     tb_json_number(&j, "mu", s->gravity.mu);
     tb_json_number(&j, "Re", s->gravity.Re);
@@ -393,10 +431,24 @@ static int cmd_show(int argc, char **argv)
     tb_json_number(&j, "in_plane_rate", s->initial.theta_rate);
     tb_json_number(&j, "out_of_plane_rate", s->initial.phi_rate);
     tb_json_number(&j, "stretch", s->initial.stretch);
-    tb_json_string(&j, "ring", ring_name(s->initial.ring));
-    tb_json_array(&j, "legendre");
-    for (int k = 0; k < s->initial.ring_terms; k++) tb_json_number(&j, NULL, s->initial.ring_coeffs[k]);
+    tb_json_array(&j, "rings");
+    for (int q = 0; q < s->initial.nrings; q++) {
+      tb_json_object(&j, NULL);
+      tb_json_string(&j, "direction", ring_name(s->initial.rings[q].direction));
+      tb_json_array(&j, "legendre");
+      for (int k = 0; k < s->initial.rings[q].terms; k++) tb_json_number(&j, NULL, s->initial.rings[q].coeffs[k]);
+      tb_json_close_array(&j);
+      tb_json_close_object(&j);
+    }
     tb_json_close_array(&j);
+    if (s->initial.impulse_body >= 0) {
+      tb_json_object(&j, "impulse");
+      tb_json_string(&j, "body", s->bodies[s->initial.impulse_body].name);
+      tb_json_array(&j, "dv");
+      for (int k = 0; k < 3; k++) tb_json_number(&j, NULL, s->initial.impulse[k]);
+      tb_json_close_array(&j);
+      tb_json_close_object(&j);
+    }
     tb_json_close_object(&j);
     tb_json_object(&j, "run");
     tb_json_number(&j, "t_end", s->run.t_end);
@@ -436,13 +488,26 @@ static int cmd_show(int argc, char **argv)
     tb_json_end(&j);
   } else {
     printf("case %s (%s)\n  %s\n", s->id, s->source, s->description);
-    printf("gravity\n  mu %.17g m^3/s^2\n  Re %.17g m\n  J2 %.17g\n  J3 %.17g\n  J4 %.17g\n", s->gravity.mu,
-           s->gravity.Re, s->gravity.J2, s->gravity.J3, s->gravity.J4);
-    printf("orbit (the CM starts at the ascending node, at perigee)\n  radius %.17g m (altitude %.17g m)\n"
-           "  eccentricity %.17g\n  inclination %.17g rad (%.17g deg)\n  n0 = sqrt(mu/R^3) %.17g rad/s\n",
-           s->radius, s->radius - s->gravity.Re, s->eccentricity, s->inclination, s->inclination * 180 / M_PI, n0);
+    if (s->from_database) {
+      printf("data base (tetherbench database NAME):");
+      if (s->orbit_name[0]) printf(" orbit %s (gravity and orbit)", s->orbit_name);
+      if (s->system[0]) printf("%s system %s (bodies and tether)", s->orbit_name[0] ? "," : "", s->system);
+      printf("; the values it gave are marked, the others are the case's\n");
+    }
+    printf("gravity\n  mu %.17g m^3/s^2%s\n", s->gravity.mu, from_db(s, TB_FROM_DATABASE_MU));
+    printf("  Re %.17g m%s\n", s->gravity.Re, from_db(s, TB_FROM_DATABASE_RE));
+    printf("  J2 %.17g%s\n", s->gravity.J2, from_db(s, TB_FROM_DATABASE_J2));
+    printf("  J3 %.17g%s\n", s->gravity.J3, from_db(s, TB_FROM_DATABASE_J3));
+    printf("  J4 %.17g%s\n", s->gravity.J4, from_db(s, TB_FROM_DATABASE_J4));
+    printf("orbit (the CM starts at the ascending node, at perigee)\n  radius %.17g m (altitude %.17g m)%s\n",
+           s->radius, s->radius - s->gravity.Re, from_db(s, TB_FROM_DATABASE_RADIUS));
+    printf("  eccentricity %.17g%s\n", s->eccentricity, from_db(s, TB_FROM_DATABASE_ECCENTRICITY));
+    printf("  inclination %.17g rad (%.17g deg)%s\n", s->inclination, s->inclination * 180 / M_PI,
+           from_db(s, TB_FROM_DATABASE_INCLINATION));
+    printf("  n0 = sqrt(mu/R^3) %.17g rad/s\n", n0);
     printf("bodies, lower end first\n");
-    for (int i = 0; i < s->nbodies; i++) printf("  %-20s %.17g kg\n", s->bodies[i].name, s->bodies[i].mass);
+    for (int i = 0; i < s->nbodies; i++)
+      printf("  %-20s %.17g kg%s\n", s->bodies[i].name, s->bodies[i].mass, from_db(s, TB_FROM_DATABASE_BODIES));
     printf("tether segments\n");
     for (int k = 0; k < s->nsegments; k++) {
       const tb_case_segment *g = &s->segments[k];
@@ -450,16 +515,34 @@ static int cmd_show(int argc, char **argv)
       if (g->mass > 0)
         printf(", mass %.17g kg in %d %s beads", g->mass, g->beads,
                g->discretisation == TB_DISCRETISATION_NODE ? "node" : "cell");
+      if (s->system[0]) {
+        printf("  (data base %s:", s->system);
+        const char *sep = " ";
+        static const struct {
+          unsigned bit;
+          const char *what;
+        } t[] = {{TB_FROM_DATABASE_LENGTH, "name, length"},
+                 {TB_FROM_DATABASE_EA, "EA"},
+                 {TB_FROM_DATABASE_DAMPING, "damping"},
+                 {TB_FROM_DATABASE_MASS, "mass"}};
+        for (size_t q = 0; q < sizeof t / sizeof t[0]; q++)
+          if (s->from_database & t[q].bit) printf("%s%s", sep, t[q].what), sep = ", ";
+        printf(")");
+      }
       printf("\n");
     }
     printf("initial state (docs/cases.md, 'Initial state')\n  in-plane %.17g rad, out-of-plane %.17g rad\n"
            "  rates %.17g, %.17g rad/s\n  stretch %.17g m\n",
            s->initial.theta, s->initial.phi, s->initial.theta_rate, s->initial.phi_rate, s->initial.stretch);
-    if (s->initial.ring != TB_RING_NONE) {
-      printf("  ring %s, Legendre coefficients (m):", ring_name(s->initial.ring));
-      for (int k = 0; k < s->initial.ring_terms; k++) printf(" %.17g", s->initial.ring_coeffs[k]);
+    for (int q = 0; q < s->initial.nrings; q++) {
+      printf("  ring %s, Legendre coefficients (m):", ring_name(s->initial.rings[q].direction));
+      for (int k = 0; k < s->initial.rings[q].terms; k++) printf(" %.17g", s->initial.rings[q].coeffs[k]);
       printf("\n");
     }
+    if (s->initial.impulse_body >= 0)
+      printf("  impulse on %s at t = 0: dv %.17g, %.17g, %.17g m/s (radial, along-track, orbit normal)\n",
+             s->bodies[s->initial.impulse_body].name, s->initial.impulse[0], s->initial.impulse[1],
+             s->initial.impulse[2]);
     printf("run\n  t_end %.17g s", s->run.t_end);
     if (!isnan(s->run.orbits))
       printf(" (%g orbits of the Kepler period 2 pi sqrt(a^3/mu) = %.17g s)", s->run.orbits, s->run.period);
@@ -486,6 +569,204 @@ static int cmd_show(int argc, char **argv)
   tb_system_free(sys);
   tb_runner_free(r);
   tb_case_free(c);
+  return EXIT_PASS;
+}
+
+/* ---- database ---- */
+
+static void json_orbit(tb_json *j, const tb_database_orbit *o)
+{
+  tb_json_object(j, NULL);
+  tb_json_string(j, "name", o->name);
+  tb_json_string(j, "description", o->description);
+  tb_json_string(j, "source", o->source);
+  tb_json_number(j, "line", o->line);
+  tb_json_object(j, "gravity");
+  tb_json_number(j, "mu", o->gravity.mu);
+  tb_json_number(j, "Re", o->gravity.Re);
+  tb_json_number(j, "J2", o->gravity.J2);
+  tb_json_number(j, "J3", o->gravity.J3);
+  tb_json_number(j, "J4", o->gravity.J4);
+  tb_json_close_object(j);
+  tb_json_number(j, "altitude", o->altitude);
+  tb_json_number(j, "radius", o->radius);
+  tb_json_number(j, "eccentricity", o->eccentricity);
+  tb_json_number(j, "inclination", o->inclination);
+  const double a = o->radius / (1 - o->eccentricity);
+  tb_json_object(j, "derived");
+  tb_json_number(j, "n", sqrt(o->gravity.mu / (o->radius * o->radius * o->radius)));
+  tb_json_number(j, "period", 2 * M_PI * sqrt(a * a * a / o->gravity.mu));
+  tb_json_close_object(j);
+  tb_json_close_object(j);
+}
+
+static void print_orbit(const tb_database_orbit *o)
+{
+  const double a = o->radius / (1 - o->eccentricity), n = sqrt(o->gravity.mu / (o->radius * o->radius * o->radius));
+  printf("orbit %s (testcases/database.yaml:%d)\n  %s\n  source: %s\n", o->name, o->line, o->description, o->source);
+  printf("  gravity: mu %.17g m^3/s^2, Re %.17g m, J2 %.17g, J3 %.17g, J4 %.17g\n", o->gravity.mu, o->gravity.Re,
+         o->gravity.J2, o->gravity.J3, o->gravity.J4);
+  printf("  radius %.17g m (altitude %.17g m), eccentricity %.17g, inclination %.17g rad (%.17g deg)\n", o->radius,
+         o->radius - o->gravity.Re, o->eccentricity, o->inclination, o->inclination * 180 / M_PI);
+  printf("  derived:\n    %-44s %.17g rad/s\n    %-44s %.17g s\n", "orbit rate n = sqrt(mu/R^3)", n,
+         "Kepler period 2 pi sqrt(a^3/mu)", 2 * M_PI * sqrt(a * a * a / o->gravity.mu));
+}
+
+static void json_system(tb_json *j, const tb_database_system *s, const tb_database_derived *d)
+{
+  tb_json_object(j, NULL);
+  tb_json_string(j, "name", s->name);
+  tb_json_string(j, "description", s->description);
+  tb_json_string(j, "source", s->source);
+  tb_json_number(j, "line", s->line);
+  tb_json_string(j, "orbit", s->orbit);
+  tb_json_array(j, "bodies");
+  for (int i = 0; i < s->nbodies; i++) {
+    tb_json_object(j, NULL);
+    tb_json_string(j, "name", s->bodies[i].name);
+    tb_json_number(j, "mass", s->bodies[i].mass);
+    tb_json_close_object(j);
+  }
+  tb_json_close_array(j);
+  tb_json_object(j, "tether");
+  tb_json_string(j, "name", s->tether.name);
+  tb_json_number(j, "length", s->tether.length);
+  tb_json_number(j, "diameter", s->diameter);
+  tb_json_number(j, "EA", s->tether.EA);
+  tb_json_number(j, "mass", s->tether.mass);
+  tb_json_number(j, "damping", s->tether.damping);
+  tb_json_close_object(j);
+  tb_json_object(j, "derived");
+  const struct {
+    const char *name;
+    double v;
+  } f[] = {{"n", d->n},
+           {"period", d->period},
+           {"reduced_mass", d->reduced_mass},
+           {"area", d->area},
+           {"linear_density", d->linear_density},
+           {"material_density", d->material_density},
+           {"modulus", d->modulus},
+           {"tension", d->tension},
+           {"stretch", d->stretch},
+           {"strain", d->strain},
+           {"EA_over_tension", s->tether.EA / d->tension},
+           {"tension_massive", d->tension_massive},
+           {"tension_upper", d->tension_upper},
+           {"tension_lower", d->tension_lower},
+           {"stretch_massive", d->stretch_massive},
+           {"K", d->K},
+           {"stretched_length", d->stretched_length},
+           {"omega_in", d->omega_in},
+           {"omega_out", d->omega_out},
+           {"omega_libration", d->omega_libration},
+           {"omega_out_finite", d->omega_out_finite},
+           {"omega_bobbing", d->omega_bobbing},
+           {"bobbing_period", d->bobbing_period},
+           {"omega_longitudinal", d->omega_longitudinal},
+           {"omega_longitudinal_massive", d->omega_longitudinal_massive}};
+  for (size_t k = 0; k < sizeof f / sizeof f[0]; k++) tb_json_number(j, f[k].name, f[k].v);
+  tb_json_close_object(j);
+  tb_json_close_object(j);
+}
+
+static void print_system(const tb_database_system *s, const tb_database_derived *d)
+{
+  printf("system %s (testcases/database.yaml:%d)\n  %s\n  source: %s\n", s->name, s->line, s->description, s->source);
+  printf("  bodies, lower end first\n");
+  for (int i = 0; i < s->nbodies; i++) printf("    %-20s %.17g kg\n", s->bodies[i].name, s->bodies[i].mass);
+  printf("  tether %s: length %.17g m, diameter %.17g m, EA %.17g N, mass %.17g kg, damping %.17g N s\n",
+         s->tether.name, s->tether.length, s->diameter, s->tether.EA, s->tether.mass, s->tether.damping);
+  printf("  derived, on orbit %s (spherical gravity, the tether on the local vertical):\n", s->orbit);
+#define ROW(label, fmt, ...) printf("    %-44s " fmt "\n", label, __VA_ARGS__)
+  ROW("orbit rate n = sqrt(mu/R^3)", "%.17g rad/s", d->n);
+  ROW("Kepler period 2 pi sqrt(a^3/mu)", "%.17g s", d->period);
+  ROW("reduced mass m_r = m1 m2/(m1 + m2)", "%.17g kg", d->reduced_mass);
+  ROW("cross-section pi d^2/4", "%.17g m^2", d->area);
+  ROW("linear density m_t/L", "%.17g kg/m", d->linear_density);
+  ROW("material density m_t/(L pi d^2/4)", "%.17g kg/m^3", d->material_density);
+  ROW("effective modulus EA/(pi d^2/4)", "%.17g Pa", d->modulus);
+  ROW("tension, massless dumbbell 3 n^2 L m_r", "%.17g N", d->tension);
+  ROW("stretch T L/EA (strain T/EA)", "%.17g m (%.17g)", d->stretch, d->strain);
+  ROW("EA / tension", "%.17g", s->tether.EA / d->tension);
+  ROW("tension with the tether's mass, at the CM", "%.17g N", d->tension_massive);
+  ROW("  at the upper, lower end body", "%.17g N, %.17g N", d->tension_upper, d->tension_lower);
+  ROW("stretch with the tether's mass", "%.17g m", d->stretch_massive);
+  ROW("elastic-dumbbell K = EA/(L m_r n^2)", "%.17g", d->K);
+  ROW("elastic-dumbbell stretched_length", "%.17g m", d->stretched_length);
+  ROW("libration, rigid: in plane sqrt(3) n", "%.17g rad/s", d->omega_in);
+  ROW("libration, rigid: out of plane 2 n", "%.17g rad/s", d->omega_out);
+  ROW("elastic-dumbbell omega_libration", "%.17g rad/s", d->omega_libration);
+  ROW("elastic-dumbbell omega_out", "%.17g rad/s", d->omega_out_finite);
+  ROW("bobbing sqrt(EA/(L m_r))", "%.17g rad/s (period %.17g s)", d->omega_bobbing, d->bobbing_period);
+  ROW("elastic-dumbbell omega_longitudinal", "%.17g rad/s", d->omega_longitudinal);
+  if (s->tether.mass > 0) ROW("longitudinal-modes omega[1] (tether's mass)", "%.17g rad/s", d->omega_longitudinal_massive);
+#undef ROW
+}
+
+static int cmd_database(int argc, char **argv)
+{
+  bool json = false;
+  const char *name = NULL;
+  for (int i = 0; i < argc; i++) {
+    if (!strcmp(argv[i], "--json")) json = true;
+    else if (argv[i][0] == '-' && argv[i][1]) return usage_error("database: unknown option %s", argv[i]);
+    else if (!name) name = argv[i];
+    else return usage_error("database: unexpected argument %s", argv[i]);
+  }
+  tb_database *db = tb_database_create();
+  if (!db || tb_database_load(db)) {
+    fprintf(stderr, "%s\n", db ? tb_database_error(db) : "tetherbench: out of memory");
+    tb_database_free(db);
+    return EXIT_BAD_INPUT;
+  }
+  if (name && !tb_database_find_orbit(db, name) && !tb_database_find_system(db, name)) {
+    char known[512], pn[256];
+    tb_database_names(db, known, sizeof known);
+    fprintf(stderr, "tetherbench database: '%s' is not in the data base (known: %s)\n", printable(name, pn, sizeof pn),
+            known);
+    tb_database_free(db);
+    return EXIT_BAD_INPUT;
+  }
+  /* every system's derived quantities first: a failure prints nothing else */
+  tb_database_derived d[TB_DATABASE_MAX_ENTRIES];
+  for (int i = 0; i < tb_database_system_count(db); i++)
+    if (tb_database_derive(db, tb_database_system_at(db, i)->name, NULL, &d[i])) {
+      fprintf(stderr, "testcases/database.yaml: %s\n", tb_database_error(db));
+      tb_database_free(db);
+      return EXIT_BAD_INPUT;
+    }
+  tb_json j;
+  if (json) {
+    tb_json_begin(&j, stdout);
+    tb_json_object(&j, NULL);
+    tb_json_array(&j, "orbits");
+  }
+  bool first = true;
+  for (int i = 0; i < tb_database_orbit_count(db); i++) {
+    const tb_database_orbit *o = tb_database_orbit_at(db, i);
+    if (name && strcmp(name, o->name)) continue;
+    if (json) json_orbit(&j, o);
+    else printf("%s", first ? "" : "\n"), print_orbit(o);
+    first = false;
+  }
+  if (json) {
+    tb_json_close_array(&j);
+    tb_json_array(&j, "systems");
+  }
+  for (int i = 0; i < tb_database_system_count(db); i++) {
+    const tb_database_system *s = tb_database_system_at(db, i);
+    if (name && strcmp(name, s->name)) continue;
+    if (json) json_system(&j, s, &d[i]);
+    else printf("%s", first ? "" : "\n"), print_system(s, &d[i]);
+    first = false;
+  }
+  if (json) {
+    tb_json_close_array(&j);
+    tb_json_close_object(&j);
+    tb_json_end(&j);
+  }
+  tb_database_free(db);
   return EXIT_PASS;
 }
 
@@ -728,9 +1009,13 @@ static int cmd_spectrum(int argc, char **argv)
   int np = -1;
   if (!t || !sp) {
     fprintf(stderr, "tetherbench: out of memory\n");
-  } else if (tb_table_load(t, file)) {
+  } else if (tb_table_set_accept_plain(t, 1) || tb_table_load(t, file)) {
     fprintf(stderr, "%s\n", tb_table_error(t));
   } else {
+    char pf0[1024];
+    if (tb_table_is_plain(t))
+      fprintf(stderr, "%s: a plain CSV (no '# tetherbench-csv: 1' line): read by its header row, no metadata\n",
+              printable(file, pf0, sizeof pf0));
     const double *x = tb_table_column(t, column), *tt = tb_table_column(t, "t");
     const size_t rows = tb_table_rows(t);
     const double dt = rows > 1 ? (tt[rows - 1] - tt[0]) / (double)(rows - 1) : 0;
@@ -887,6 +1172,69 @@ static int check_case(const tb_case *c, const run_args *a, tb_json *j, bool tabl
   tb_table_free(t);
   tb_runner_free(r);
   return status;
+}
+
+/* reference CASE -o FILE [--against FILE] [run options] */
+static int cmd_reference(int argc, char **argv)
+{
+  const char *against = NULL;
+  char **rest = malloc((size_t)(argc + 1) * sizeof *rest);
+  if (!rest) return fprintf(stderr, "tetherbench: out of memory\n"), EXIT_BAD_INPUT;
+  int n = 0;
+  for (int i = 0; i < argc; i++) {
+    if (!strcmp(argv[i], "--against") && i + 1 < argc && !against) against = argv[++i];
+    else rest[n++] = argv[i];
+  }
+  rest[n] = NULL;
+  run_args a;
+  int code = parse_run_args(n, rest, &a, true, false) ? EXIT_BAD_INPUT : EXIT_PASS;
+  if (!code && a.json) code = usage_error("reference: %s is not an option of reference", "--json");
+  if (!code && (!a.output || !strcmp(a.output, "-")))
+    code = usage_error("reference: %s", "-o FILE is required (e.g. -o reference/ID/reference.csv)");
+  tb_case *c = code ? NULL : load_case(a.case_arg, &a);
+  if (!code && !c) code = EXIT_BAD_INPUT;
+  free(rest);
+  if (code) return code;
+  const tb_case_spec *s = tb_case_get(c);
+  progress_state ps = {s->id, false, 0};
+  tb_runner *r = make_runner(&a, &ps);
+  if (!r) {
+    tb_case_free(c);
+    return fprintf(stderr, "tetherbench: out of memory\n"), EXIT_BAD_INPUT;
+  }
+  double err[TB_CASE_MAX_CHECKS];
+  const int ncol = tb_runner_reference(r, c, a.output, err, TB_CASE_MAX_CHECKS);
+  end_progress(&ps);
+  code = EXIT_PASS;
+  if (ncol < 0) {
+    print_runner_error(r, ncol, "-o");
+    code = runner_exit(ncol);
+  } else {
+    fprintf(stderr, "%s: wrote %s (%s, rtol %g; error estimates from a run at 10 rtol)\n", s->id, a.output,
+            s->run.integrator, s->run.rtol);
+    for (int k = 0, j = 0; k < s->nchecks && j < ncol; k++) {
+      bool first = !strcmp(s->checks[k].expected, "reference");
+      for (int i = 0; i < k && first; i++)
+        first = strcmp(s->checks[i].expected, "reference") || strcmp(s->checks[i].column, s->checks[k].column);
+      if (first) printf("  %-24s error estimate %.3g\n", s->checks[k].column, err[j++]);
+    }
+  }
+  if (!code && against) {
+    tb_table *x = tb_table_create(), *y = tb_table_create();
+    char report[2048];
+    int agree = -1;
+    if (!x || !y) fprintf(stderr, "tetherbench: out of memory\n");
+    else if (tb_table_load(x, against)) fprintf(stderr, "%s\n", tb_table_error(x));
+    else if (tb_table_load(y, a.output)) fprintf(stderr, "%s\n", tb_table_error(y));
+    else if ((agree = tb_reference_agree(x, y, report, sizeof report)) < 0) fprintf(stderr, "%s: %s\n", against, report);
+    else printf("against %s:\n%s", against, report);
+    code = agree < 0 ? EXIT_BAD_INPUT : agree ? EXIT_PASS : EXIT_CHECK_FAILED;
+    tb_table_free(x);
+    tb_table_free(y);
+  }
+  tb_runner_free(r);
+  tb_case_free(c);
+  return code;
 }
 
 static int cmd_check(int argc, char **argv)
@@ -1160,6 +1508,7 @@ static int dispatch(int argc, char **argv)
     }
   if (!strcmp(cmd, "list")) return cmd_list(argc, argv);
   if (!strcmp(cmd, "show")) return cmd_show(argc, argv);
+  if (!strcmp(cmd, "database")) return cmd_database(argc, argv);
   if (!strcmp(cmd, "analytic")) {
     bool json = false;
     int k = 0;
@@ -1173,6 +1522,7 @@ static int dispatch(int argc, char **argv)
   if (!strcmp(cmd, "run")) return cmd_run(argc, argv);
   if (!strcmp(cmd, "spectrum")) return cmd_spectrum(argc, argv);
   if (!strcmp(cmd, "check")) return cmd_check(argc, argv);
+  if (!strcmp(cmd, "reference")) return cmd_reference(argc, argv);
   if (!strcmp(cmd, "validate")) return cmd_validate(argc, argv);
   if (!strcmp(cmd, "suite")) return cmd_suite(argc, argv);
   if (!strcmp(cmd, "converge")) return cmd_converge(argc, argv);

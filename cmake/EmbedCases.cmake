@@ -1,5 +1,7 @@
 # Writes OUTPUT: a C file holding each case file in CASES (a ;-list) as a
-# string, so that the built-in cases travel inside the tetherbench binary.
+# string, so that the built-in cases travel inside the tetherbench binary,
+# and the data base file DATABASE (testcases/database.yaml, not a case) as
+# tb_builtin_database.
 set(body "/* Generated from the testcases folder by cmake/EmbedCases.cmake. */\n#include \"verify_impl.h\"\n\n")
 set(table "")
 set(i 0)
@@ -13,6 +15,13 @@ foreach(file IN LISTS CASES)
 endforeach()
 string(APPEND body "\nconst tb_builtin_case tb_builtin_cases[] = {\n${table}};\n")
 string(APPEND body "const int tb_builtin_case_count = ${i};\n")
+if(DATABASE)
+  file(READ "${DATABASE}" hex HEX)
+  string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," bytes "${hex}")
+  string(APPEND body "\nconst char tb_builtin_database[] = {${bytes}0x00};\n")
+else()
+  string(APPEND body "\nconst char tb_builtin_database[] = \"\";\n")
+endif()
 file(WRITE "${OUTPUT}.new" "${body}")
 file(COPY_FILE "${OUTPUT}.new" "${OUTPUT}" ONLY_IF_DIFFERENT)
 file(REMOVE "${OUTPUT}.new")

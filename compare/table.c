@@ -33,6 +33,7 @@
 #include <unistd.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -91,6 +92,8 @@ struct tb_table {
   size_t msgcap;
   const char *msg_static; /* used instead of msg when formatting it ran out of memory */
   tb_table_limits limits; /* effective (no zero fields) */
+  bool accept_plain; /* tb_table_set_accept_plain */
+  bool plain;        /* the last read file had no magic line */
 };
 
 /* ---- messages ---- */
@@ -272,6 +275,15 @@ const char *tb_table_error(const tb_table *t)
   if (t->msg_static) return t->msg_static;
   return t->msg ? t->msg : "";
 }
+
+int tb_table_set_accept_plain(tb_table *t, int on)
+{
+  if (!t) return TB_COMPARE_EINVAL;
+  t->accept_plain = on != 0;
+  return TB_COMPARE_OK;
+}
+
+int tb_table_is_plain(const tb_table *t) { return t && t->plain; }
 
 int tb_table_set_limits(tb_table *t, const tb_table_limits *limits)
 {
@@ -699,6 +711,7 @@ static int parse_row(reader *r, char *line)
 static int read_table(reader *r)
 {
   int status = TB_COMPARE_OK;
+  r->t->plain = false;
   int have_header = 0;
   size_t header_line = 0;
   while (status == TB_COMPARE_OK) {
@@ -721,10 +734,13 @@ static int read_table(reader *r)
                              quote(q, value));
         else
           status = add_meta(r, key, value);
-      } else {
-        status = read_fail(r, TB_COMPARE_EFORMAT, MAGIC_KEY, "first line must be '" MAGIC_LINE "'");
+        continue;
       }
-      continue;
+      if (!r->t->accept_plain) {
+        status = read_fail(r, TB_COMPARE_EFORMAT, MAGIC_KEY, "first line must be '" MAGIC_LINE "'");
+        continue;
+      }
+      r->t->plain = true; /* a plain CSV: this line is its header (or a comment before it) */
     }
     if (is_blank(buf)) continue;
     if (!have_header) {

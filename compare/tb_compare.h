@@ -102,6 +102,12 @@ void tb_table_free(tb_table *t);
  * written as \xHH. Never NULL (a fixed text for a NULL table). */
 const char *tb_table_error(const tb_table *t);
 int tb_table_set_limits(tb_table *t, const tb_table_limits *limits);
+/* Whether the readers also take a plain CSV: no "# tetherbench-csv: 1"
+ * line, the first line the header (or a '#' comment before it), no
+ * metadata. Off by default: validate needs the format's metadata. After a
+ * read, tb_table_is_plain says whether the file was plain (1) or not (0). */
+int tb_table_set_accept_plain(tb_table *t, int on);
+int tb_table_is_plain(const tb_table *t);
 
 /*
  * Reads a uniform-format CSV file into t (replacing its contents). Messages,

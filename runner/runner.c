@@ -212,18 +212,20 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
   if (!status) status = tb_system_set_gravity(sys, &c->gravity);
   if (!status) status = tb_system_set_orbit(sys, &orbit);
   if (!status) status = tb_system_set_attitude(sys, &a);
-  if (!status && c->initial.ring != TB_RING_NONE) {
+  for (int k = 0; !status && k < c->initial.nrings; k++) {
     static const tb_ring_direction dir[] = {TB_RING_LONGITUDINAL, TB_RING_LONGITUDINAL, TB_RING_IN_PLANE,
                                             TB_RING_OUT_OF_PLANE};
-    status = tb_system_set_ring(sys, dir[c->initial.ring], c->initial.ring_terms, c->initial.ring_coeffs);
+    status = tb_system_set_ring(sys, dir[c->initial.rings[k].direction], c->initial.rings[k].terms,
+                                c->initial.rings[k].coeffs);
   }
+
   int piece = 0;
   if (!status && c->nbodies == 0) {
     const int last = add_beads(r, sys, c, 0, -1, true, &piece);
     if (last < 0) status = last;
   }
   /* The chain in order: body, the beads of the segment above it, body, ... */
-  int prev = -1;
+  int prev = -1, impulse_index = -1;
   for (int i = 0; !status && i < c->nbodies; i++) {
     const int kb = i - 1;
     const tb_case_segment *below = i > 0 ? &c->segments[kb] : NULL;
@@ -255,8 +257,10 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
       const int st = tb_system_add_segment(sys, name, prev, len, below->EA, below->damping);
       if (st < 0) status = st;
     }
+    if (i == c->initial.impulse_body) impulse_index = idx;
     prev = idx;
   }
+  if (!status && impulse_index >= 0) status = tb_system_set_impulse(sys, impulse_index, c->initial.impulse);
   if (!status) status = tb_system_prepare(sys);
   if (status) {
     const int rs = sim_fail(r, c, sys, status);
@@ -356,4 +360,113 @@ int tb_runner_provide_record(const tb_case *c, tb_table *out, void *runner, char
   }
   remove(path);
   return status;
+}
+
+/* ---- reference outputs ---- */
+
+/* A temporary file for a run (its path into path). */
+static int temp_csv(tb_runner *r, char *path, size_t n)
+{
+  const char *dir = getenv("TMPDIR");
+  snprintf(path, n, "%s/tetherbench-XXXXXX", dir && *dir ? dir : "/tmp");
+  const int fd = mkstemp(path);
+  if (fd < 0) return rfail(r, TB_RUNNER_EIO, "%s: cannot create a temporary file: %s", path, strerror(errno));
+  close(fd);
+  return TB_RUNNER_OK;
+}
+
+/* Largest |a - b| over rows / largest |a|. */
+static double relative_difference(const double *a, const double *b, size_t rows)
+{
+  double d = 0, m = 0;
+  for (size_t i = 0; i < rows; i++) {
+    d = fmax(d, fabs(a[i] - b[i]));
+    m = fmax(m, fabs(a[i]));
+  }
+  return m > 0 ? d / m : d;
+}
+
+static int write_reference(tb_runner *r, const tb_case_spec *s, const tb_table *fine, const char *const *columns,
+                           int ncolumns, const double *errors, double coarse_rtol, const char *path)
+{
+  char tmp[4096 + 16];
+  snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
+  const int fd = mkstemp(tmp);
+  if (fd < 0) return rfail(r, TB_RUNNER_EIO, "%s: cannot create: %s", tmp, strerror(errno));
+  FILE *f = fdopen(fd, "w");
+  if (!f) {
+    close(fd);
+    remove(tmp);
+    return rfail(r, TB_RUNNER_EIO, "%s: %s", tmp, strerror(errno));
+  }
+  fprintf(f, "# tetherbench-csv: 1\n# case: %s\n# generator: tetherbench %s\n", s->id, TB_VERSION_STRING);
+  fprintf(f, "# reference.integrator: %s\n# reference.rtol: %.17g\n# reference.compared_rtol: %.17g\n",
+          s->run.integrator, s->run.rtol, coarse_rtol);
+  fprintf(f, "# regenerate: tetherbench reference %s -o reference/%s/reference.csv\n", s->id, s->id);
+  for (int k = 0; k < ncolumns; k++)
+    fprintf(f, "# error_estimate.%s: %.3g\n", columns[k], errors[k]);
+  fputs("t", f);
+  for (int k = 0; k < ncolumns; k++) fprintf(f, ",%s", columns[k]);
+  fputc('\n', f);
+  const double *t = tb_table_column(fine, "t");
+  for (size_t i = 0; i < tb_table_rows(fine); i++) {
+    fprintf(f, "%.17g", t[i]);
+    for (int k = 0; k < ncolumns; k++) fprintf(f, ",%.17g", tb_table_column(fine, columns[k])[i]);
+    fputc('\n', f);
+  }
+  const bool ok = !ferror(f) && fflush(f) == 0 && fsync(fileno(f)) == 0;
+  if (fclose(f) != 0 || !ok || rename(tmp, path) != 0) {
+    const int e = errno;
+    remove(tmp);
+    return rfail(r, TB_RUNNER_EIO, "%s: cannot write: %s", path, strerror(e));
+  }
+  return TB_RUNNER_OK;
+}
+
+int tb_runner_reference(tb_runner *r, tb_case *c, const char *path, double *errors, int max_columns)
+{
+  if (!r) return TB_RUNNER_EINVAL;
+  const tb_case_spec *s = tb_case_get(c);
+  if (!s || !path) return rfail(r, TB_RUNNER_EINVAL, "tb_runner_reference: no case or no path");
+  const char *columns[TB_CASE_MAX_CHECKS];
+  int ncolumns = 0;
+  for (int k = 0; k < s->nchecks; k++) {
+    if (strcmp(s->checks[k].expected, "reference")) continue;
+    bool seen = false;
+    for (int j = 0; j < ncolumns; j++) seen |= !strcmp(columns[j], s->checks[k].column);
+    if (!seen) columns[ncolumns++] = s->checks[k].column;
+  }
+  if (!ncolumns) return rfail(r, TB_RUNNER_EINVAL, "%s: no check compares with the reference (expected: reference)", s->source);
+  char fine_path[4096], coarse_path[4096];
+  int status = temp_csv(r, fine_path, sizeof fine_path);
+  if (status) return status;
+  if ((status = temp_csv(r, coarse_path, sizeof coarse_path))) {
+    remove(fine_path);
+    return status;
+  }
+  const double rtol = s->run.rtol, coarse_rtol = fmin(10 * rtol, 1e-2);
+  tb_table *fine = tb_table_create(), *coarse = tb_table_create();
+  if (!fine || !coarse) status = rfail(r, TB_RUNNER_ENOMEM, "out of memory");
+  if (!status) status = tb_runner_simulate(r, c, fine_path, NULL);
+  if (!status && tb_case_set_run(c, NULL, coarse_rtol, NAN, NAN))
+    status = rfail(r, TB_RUNNER_EINVAL, "%s", tb_case_error(c));
+  if (!status) status = tb_runner_simulate(r, c, coarse_path, NULL);
+  tb_case_set_run(c, NULL, rtol, NAN, NAN); /* as it was */
+  if (!status && (tb_table_load(fine, fine_path) || tb_table_load(coarse, coarse_path)))
+    status = rfail(r, TB_RUNNER_EIO, "%s%s", tb_table_error(fine), tb_table_error(coarse));
+  double err[TB_CASE_MAX_CHECKS];
+  for (int k = 0; k < ncolumns && !status; k++) {
+    const double *a = tb_table_column(fine, columns[k]), *b = tb_table_column(coarse, columns[k]);
+    if (!a || !b || tb_table_rows(fine) != tb_table_rows(coarse))
+      status = rfail(r, TB_RUNNER_EINVAL, "%s: the record has no column %s", s->source, columns[k]);
+    else
+      err[k] = relative_difference(a, b, tb_table_rows(fine));
+  }
+  if (!status) status = write_reference(r, s, fine, columns, ncolumns, err, coarse_rtol, path);
+  for (int k = 0; k < ncolumns && k < max_columns && errors && !status; k++) errors[k] = err[k];
+  tb_table_free(fine);
+  tb_table_free(coarse);
+  remove(fine_path);
+  remove(coarse_path);
+  return status ? status : ncolumns;
 }

@@ -57,6 +57,16 @@ int tb_runner_simulate(tb_runner *r, const tb_case *c, const char *csv_path, tb_
  * ascending): the count written, or a negative status. */
 int tb_runner_linear_modes(tb_runner *r, const tb_case *c, int max_modes, double *omega);
 
+/* Regenerates case c's reference output (reference/README.md): simulates
+ * it with its run section, and again at 10 times its rtol; writes path
+ * atomically in the uniform format with t and the column of every check
+ * whose expected is "reference", every row of the run, and each column's
+ * error estimate |run - run at 10 rtol| / max |run| (the "error_estimate.COL"
+ * metadata). c's run section is as it was on return. Fills errors[0 ..
+ * max_columns - 1] (may be NULL) with those estimates, in the order of the
+ * checks; returns the number of columns or a negative status. */
+int tb_runner_reference(tb_runner *r, tb_case *c, const char *path, double *errors, int max_columns);
+
 /* The provider callbacks of tb_verify.h, user = a tb_runner. */
 int tb_runner_provide_modes(const tb_case *c, int max_modes, double *omega, void *runner, char *message,
                             size_t length);

@@ -152,6 +152,7 @@ void tb_system_free(tb_system *sys)
   for (int i = 0; i < sys->nsegments; i++) free(sys->segments[i].name);
   free(sys->bodies);
   free(sys->segments);
+  free(sys->impulse);
   free(sys->error);
   free(sys);
 }
@@ -225,9 +226,26 @@ int tb_system_set_ring(tb_system *sys, tb_ring_direction direction, int count, c
   for (int k = 0; k < count; k++)
     if (!isfinite(coeffs[k])) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "ring: coefficients must be finite");
   unprepare(sys);
-  sys->ring_direction = direction;
-  sys->ring_terms = count;
-  for (int k = 0; k < count; k++) sys->ring[k] = coeffs[k];
+  sys->ring_terms[direction] = count;
+  for (int k = 0; k < count; k++) sys->ring[direction][k] = coeffs[k];
+  return TB_SIM_OK;
+}
+
+int tb_system_set_impulse(tb_system *sys, int body, const double dv[3])
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  if (body < 0 || body >= sys->nbodies) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "impulse: no body %d", body);
+  if (!dv || !isfinite(dv[0]) || !isfinite(dv[1]) || !isfinite(dv[2]))
+    return tb_fail(sys, TB_SIM_EINVAL, body, -1, "impulse: the velocity increment must be 3 finite numbers");
+  if (sys->bodies[body].inv_mass == 0)
+    return tb_fail(sys, TB_SIM_EINVAL, body, -1, "impulse: %s has infinite mass", sys->bodies[body].name);
+  if (!sys->impulse) {
+    sys->impulse = calloc((size_t)sys->cap_bodies * 3, sizeof *sys->impulse);
+    if (!sys->impulse) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+  }
+  unprepare(sys);
+  for (int j = 0; j < 3; j++) sys->impulse[3 * body + j] = dv[j];
   return TB_SIM_OK;
 }
 
@@ -244,6 +262,12 @@ int tb_system_add_body(tb_system *sys, const char *name, double mass)
     tb_body *b = realloc(sys->bodies, (size_t)cap * sizeof *b);
     if (!b) return tb_fail(sys, TB_SIM_ENOMEM, index, -1, "out of memory");
     sys->bodies = b;
+    if (sys->impulse) {
+      double *imp = realloc(sys->impulse, (size_t)cap * 3 * sizeof *imp);
+      if (!imp) return tb_fail(sys, TB_SIM_ENOMEM, index, -1, "out of memory");
+      memset(imp + 3 * sys->cap_bodies, 0, (size_t)(cap - sys->cap_bodies) * 3 * sizeof *imp);
+      sys->impulse = imp;
+    }
     sys->cap_bodies = cap;
   }
   char *copy = copy_string(name);
@@ -385,18 +409,19 @@ int tb_system_prepare(tb_system *sys)
    * every segment's length: the along-line positions close up by
    * l - sqrt(l^2 - du^2), so that the tensions, and the longitudinal modes,
    * are not disturbed at second order. */
-  double *u = calloc((size_t)nb, sizeof *u);
+  double *u = calloc((size_t)nb * 3, sizeof *u); /* u[3 i + direction] */
   if (!u) return prepare_failed(sys, x, NULL, tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory"));
-  for (int i = 0; sys->ring_terms > 0 && i < nb; i++) {
+  for (int i = 0; i < nb; i++) {
     const double sh = fmin(1.0, fmax(-1.0, 2.0 * (x[i] - x[0]) / (x[nb - 1] - x[0]) - 1.0));
-    for (int k = 0; k < sys->ring_terms; k++) u[i] += sys->ring[k] * gsl_sf_legendre_Pl(k, sh);
+    for (int dir = 0; dir < 3; dir++)
+      for (int k = 0; k < sys->ring_terms[dir]; k++) u[3 * i + dir] += sys->ring[dir][k] * gsl_sf_legendre_Pl(k, sh);
   }
-  if (sys->ring_terms > 0 && sys->ring_direction != TB_RING_LONGITUDINAL) {
+  if (sys->ring_terms[TB_RING_IN_PLANE] > 0 || sys->ring_terms[TB_RING_OUT_OF_PLANE] > 0) {
     double shift = 0, W = 0, prev = x[0];
     for (int i = 1; i < nb; i++) {
-      const double dx = x[i] - prev, du = u[i] - u[i - 1];
+      const double dx = x[i] - prev, da = u[3 * i + 1] - u[3 * i - 2], db = u[3 * i + 2] - u[3 * i - 1];
       prev = x[i];
-      x[i] = x[i - 1] + sqrt(dx * dx - du * du);
+      x[i] = x[i - 1] + sqrt(dx * dx - da * da - db * db);
     }
     for (int i = 0; i < nb; i++) {
       const double w = sys->bodies[i].inv_mass == 0 ? 1e300 : sys->bodies[i].mass;
@@ -431,15 +456,12 @@ int tb_system_prepare(tb_system *sys)
     double *q = sys->y0 + body_offset(i);
     double d[3], v[3];
     for (int j = 0; j < 3; j++) d[j] = x[i] * e[j];
-    if (sys->ring_terms > 0) {
+    {
       /* Directions: along the line, across it in the plane, normal to both. */
       const double across[3] = {-st, ct, 0};
       const double normal[3] = {e[1] * across[2] - e[2] * across[1], e[2] * across[0] - e[0] * across[2],
                                 e[0] * across[1] - e[1] * across[0]};
-      const double *dir = sys->ring_direction == TB_RING_LONGITUDINAL ? e
-                          : sys->ring_direction == TB_RING_IN_PLANE   ? across
-                                                                      : normal;
-      for (int j = 0; j < 3; j++) d[j] += u[i] * dir[j];
+      for (int j = 0; j < 3; j++) d[j] += u[3 * i] * e[j] + u[3 * i + 1] * across[j] + u[3 * i + 2] * normal[j];
     }
     const double w = m->frame_rate;
     const double wxd[3] = {-w * d[1], w * d[0], 0};
@@ -447,6 +469,9 @@ int tb_system_prepare(tb_system *sys)
     const double c = m->eq_offset[i];
     q[0] = d[0] - c, q[1] = d[1], q[2] = d[2];
     q[3] = v[0], q[4] = v[1] - n * c, q[5] = v[2];
+    /* an impulse: the orbital frame's axes at t = 0 are the computation's */
+    if (sys->impulse)
+      for (int j = 0; j < 3; j++) q[3 + j] += sys->impulse[3 * i + j];
     dmax = fmax(dmax, fmax(fabs(q[0]), fmax(fabs(q[1]), fabs(q[2]))));
   }
   /* Offsets are integrated to rtol of the initial departure, or of 1e-6 of

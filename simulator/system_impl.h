@@ -110,9 +110,9 @@ struct tb_system {
   tb_gravity gravity;      /* as set (pole ignored) */
   tb_orbit orbit;
   tb_attitude attitude;
-  tb_ring_direction ring_direction;
-  int ring_terms;
-  double ring[TB_RING_MAX_TERMS];
+  int ring_terms[3];        /* per tb_ring_direction */
+  double ring[3][TB_RING_MAX_TERMS];
+  double *impulse;          /* 3 per body: velocity increments at t = 0 (ORF axes), or NULL */
   bool named_temporary;    /* output through mkstemp even where O_TMPFILE works (tests) */
   bool erk_table_as_shipped; /* erk without the FSAL workaround (tests) */
   bool no_slack_roots;       /* runs step over slack/taut transitions (tests) */

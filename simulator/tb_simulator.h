@@ -145,13 +145,22 @@ int tb_system_add_body(tb_system *sys, const char *name, double mass);
 int tb_system_add_segment(tb_system *sys, const char *name, int lower, double length,
                           double EA, double damping);
 
-/* A ringing start: every body displaced from the (tilted) equilibrium line
- * by u(s) = sum_k coeffs[k] P_k(2 s/L - 1) metres, s its arc position from
- * the lower end over the end-to-end length L, P_k the Legendre polynomials;
- * along the line, across it in the orbit plane, or normal to the plane. */
+/* A ringing (or bowed) start: every body displaced from the (tilted)
+ * equilibrium line by u(s) = sum_k coeffs[k] P_k(2 s/L - 1) metres, s its
+ * arc position from the lower end over the end-to-end length L, P_k the
+ * Legendre polynomials; along the line, across it in the orbit plane, or
+ * normal to the plane. One shape per direction: a call replaces that
+ * direction's (count 0 removes it) and keeps the others, so a tether can be
+ * bowed in and out of plane at once. */
 typedef enum { TB_RING_LONGITUDINAL = 0, TB_RING_IN_PLANE = 1, TB_RING_OUT_OF_PLANE = 2 } tb_ring_direction;
 #define TB_RING_MAX_TERMS 16
 int tb_system_set_ring(tb_system *sys, tb_ring_direction direction, int count, const double *coeffs);
+
+/* An impulse at t = 0: body's velocity increased by dv (m/s, on the
+ * orbital frame's axes: radial, along-track, orbit normal) after the
+ * initial state is built. A later call for the same body replaces it;
+ * adding bodies keeps it. */
+int tb_system_set_impulse(tb_system *sys, int body, const double dv[3]);
 
 int tb_system_body_count(const tb_system *sys);
 int tb_system_segment_count(const tb_system *sys);

@@ -5,21 +5,13 @@ description: "Working Group case 1: a TSS-1-like system released 30 deg out of p
 # libration (period T/2), its coupling into in-plane libration (the Coriolis
 # force of the out-of-plane swing), and longitudinal bobbing (81 s) that
 # starts from zero tension and returns to it near the extreme angles.
-# Orbiter 1.0e+5 kg below, subsatellite 500 kg above, 20 km tether 2.54 mm
-# in diameter with EA = 6.0e+4 N, undamped; 300 km circular orbit at
-# 28.5 deg with J2, as the other TSS-like cases.
-gravity:
-  mu: 3.986004418e+14   # m^3/s^2, Earth
-  Re: 6378137.0         # m, Earth's equatorial radius (reference radius of the zonal terms)
-  J2: 1.08262668e-3
-orbit:
-  altitude: 300.0e+3
-  inclination_deg: 28.5
-bodies:
-  - {name: orbiter, mass: 1.0e+5}
-  - {name: subsatellite, mass: 500}
-tether:
-  - {name: tether, length: 20.0e+3, EA: 6.0e+4}
+# The Working Group's system and orbit, from the data base
+# (testcases/database.yaml, `tetherbench database tss1`): orbiter 1.0e+5 kg
+# below, subsatellite 500 kg above, 20 km tether 2.54 mm in diameter with
+# EA = 6.0e+4 N, undamped, massless here (no tether_overrides); 300 km
+# circular orbit at 28.5 deg with J2.
+system: tss1
+orbit: tss1-orbit
 initial:
   out_of_plane_deg: 30
   unstretched: true     # the tether at its unstretched length: zero tension at t = 0
@@ -43,3 +35,17 @@ checks:
     tolerance: 1.0e-8
     reason: "zonal gravity exerts no torque about the axis; correct simulators reach 1.4e-10 (this suite), 2.9e-10 (inertial DOP853) and 1.3e-10 (relative DOP853); a 1.0e-6 error of the relative velocities gives 1e-6"
     control: {kind: velocity-drift, size: 1.0e-6}
+  - name: theta_history
+    measure: max-deviation
+    column: line.theta
+    expected: reference
+    tolerance: 1.7e-8
+    reason: "the reference's error estimate is 6.1e-9 (reference/wg1-out-of-plane); correct simulators reach 3.0e-9 (inertial DOP853, rtol 1.0e-12) and 1.0e-9 (relative DOP853): allowance 1.0e-8; a frequency error of 1e-9 shifts the 20 libration cycles by 1.3e-7"
+    control: {kind: amplitude, size: 1.0e-7}
+  - name: phi_history
+    measure: max-deviation
+    column: line.phi
+    expected: reference
+    tolerance: 1.2e-8
+    reason: "the reference's error estimate is 9.9e-10 (reference/wg1-out-of-plane); correct simulators reach 7.6e-10 (inertial DOP853, rtol 1.0e-12) and 3.4e-10 (relative DOP853): allowance 1.0e-8"
+    control: {kind: amplitude, size: 1.0e-7}

@@ -25,6 +25,7 @@ endif()
 # Each built-in case is a ctest test: simulate, compare, pass/fail (label
 # "benchmark"). Issue-specific studies get their own labels.
 file(GLOB case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/testcases/*.yaml)
+list(REMOVE_ITEM case_files ${PROJECT_SOURCE_DIR}/testcases/database.yaml) # the data base, not a case
 foreach(file IN LISTS case_files)
   get_filename_component(id ${file} NAME_WE)
   add_test(NAME check_${id} COMMAND tetherbench check ${id})
@@ -47,6 +48,23 @@ endfunction()
 tb_convergence_test(converge_longitudinal_fixed modes-longitudinal-fixed 8,16,32 --expect-order 2:0.25)
 tb_convergence_test(converge_longitudinal_two_masses modes-longitudinal-two-masses 8,16,32 --expect-order 2:0.25)
 tb_convergence_test(converge_lateral_cell modes-lateral-free 4,8)
+# Reference outputs (reference/README.md), regenerated and compared with the
+# file here within the two error estimates: at 10 times the reference's
+# rtol (label "convergence", half a second) and in full (label "reference").
+add_test(NAME reference_wg1_cheap
+         COMMAND tetherbench reference wg1-out-of-plane --rtol 1e-12 -o ${CMAKE_CURRENT_BINARY_DIR}/wg1-cheap.csv
+                 --against ${PROJECT_SOURCE_DIR}/reference/wg1-out-of-plane/reference.csv)
+set_tests_properties(reference_wg1_cheap PROPERTIES LABELS convergence)
+add_test(NAME reference_wg1_regenerates
+         COMMAND tetherbench reference wg1-out-of-plane -o ${CMAKE_CURRENT_BINARY_DIR}/wg1-reference.csv
+                 --against ${PROJECT_SOURCE_DIR}/reference/wg1-out-of-plane/reference.csv)
+set_tests_properties(reference_wg1_regenerates PROPERTIES LABELS reference)
+# A record sampled between the reference's rows (every 2.5 s) passes too:
+# the interpolation errs by 6.4e-10 of the 1.7e-8 tolerance.
+add_test(NAME reference_wg1_off_rows
+         COMMAND sh -c "\"$1\" run wg1-out-of-plane --dt-out 2.5 --quiet -o \"$2\" && \"$1\" validate wg1-out-of-plane \"$2\""
+                 sh $<TARGET_FILE:tetherbench> ${CMAKE_CURRENT_BINARY_DIR}/wg1-2.5s.csv)
+set_tests_properties(reference_wg1_off_rows PROPERTIES LABELS benchmark)
 if(TB_LONG_TESTS)
   tb_convergence_test(converge_longitudinal_fixed_long modes-longitudinal-fixed 8,16,32,64,128 --expect-order 2:0.25)
   tb_convergence_test(converge_longitudinal_two_masses_long modes-longitudinal-two-masses 8,16,32,64,128 --expect-order 2:0.25)

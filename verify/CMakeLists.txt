@@ -1,17 +1,33 @@
-# The built-in cases travel inside the library, in the order `suite` runs them.
+# The built-in cases travel inside the library, in the order `suite` runs them,
+# and so does the data base of standard orbits and systems they may refer to
+# (testcases/database.yaml: not a case, so not in the case list).
+set(database_file ${PROJECT_SOURCE_DIR}/testcases/database.yaml)
 file(GLOB case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/testcases/*.yaml)
+list(REMOVE_ITEM case_files ${database_file})
 list(SORT case_files)
 set(builtin_c ${CMAKE_CURRENT_BINARY_DIR}/builtin_cases.c)
 add_custom_command(
   OUTPUT ${builtin_c}
-  COMMAND ${CMAKE_COMMAND} "-DCASES=${case_files}" -DOUTPUT=${builtin_c}
+  COMMAND ${CMAKE_COMMAND} "-DCASES=${case_files}" -DDATABASE=${database_file} -DOUTPUT=${builtin_c}
           -P ${PROJECT_SOURCE_DIR}/cmake/EmbedCases.cmake
-  DEPENDS ${case_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedCases.cmake
+  DEPENDS ${case_files} ${database_file} ${PROJECT_SOURCE_DIR}/cmake/EmbedCases.cmake
   COMMENT "Embedding the built-in cases"
   VERBATIM)
 
+# The reference outputs of the cases with no closed form, by case id.
+file(GLOB reference_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reference/*/reference.csv)
+list(SORT reference_files)
+set(references_c ${CMAKE_CURRENT_BINARY_DIR}/builtin_references.c)
+add_custom_command(
+  OUTPUT ${references_c}
+  COMMAND ${CMAKE_COMMAND} "-DREFERENCES=${reference_files}" -DOUTPUT=${references_c}
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedReferences.cmake
+  DEPENDS ${reference_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedReferences.cmake
+  COMMENT "Embedding the reference outputs"
+  VERBATIM)
+
 tb_library(verify
-  SOURCES case.c vocabulary.c state.c verification.c study.c status.c ${builtin_c}
+  SOURCES case.c database.c vocabulary.c state.c verification.c study.c status.c ${builtin_c} ${references_c}
   HEADER tb_verify.h
   PUBLIC tb_physics tb_compare
   PRIVATE tb_analytic PkgConfig::tb_fyaml PkgConfig::tb_gsl)

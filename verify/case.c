@@ -31,8 +31,12 @@
 
 typedef struct {
   const char *source;
-  tb_case *c;
+  tb_case *c;     /* where messages go; NULL: into error (the data base) */
   int value_line; /* line of the last value read, for range errors */
+  char *error;    /* the data base's message buffer (c NULL) */
+  size_t error_size;
+  const char *prefix; /* prepended to fields: the data base entry being read ("orbits[0].") */
+  bool in_database;   /* reading the data base: no references to it */
 } parse_ctx;
 
 /* ---- messages ---- */
@@ -56,7 +60,12 @@ __attribute__((format(printf, 4, 5))) static int fail(parse_ctx *p, int line, co
   va_start(ap, fmt);
   vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
-  return tb_case_fail(p->c, TB_VERIFY_ECASE, "%s:%d: %s: %s", p->source, line, field, msg);
+  const char *prefix = p->prefix ? p->prefix : "";
+  if (p->c) return tb_case_fail(p->c, TB_VERIFY_ECASE, "%s:%d: %s%s: %s", p->source, line, prefix, field, msg);
+  char raw[1024];
+  snprintf(raw, sizeof raw, "%s:%d: %s%s: %s", p->source, line, prefix, field, msg);
+  tb_sanitize(p->error, p->error_size, raw);
+  return TB_VERIFY_ECASE;
 }
 
 /* ---- the pre-scan ---- */
@@ -379,11 +388,21 @@ static int check_name(parse_ctx *p, int line, const char *field, const char *nam
 
 /* ---- sections ---- */
 
+/* The data base's part (below): `orbit: NAME` and `system: NAME`. */
+static bool orbit_is_reference(parse_ctx *p, map_ref root);
+static int parse_orbit_reference(parse_ctx *p, map_ref root, tb_case_spec *c);
+static int parse_system_reference(parse_ctx *p, map_ref root, tb_case_spec *c);
+static int refuse_overrides(parse_ctx *p, map_ref root, const char *key, const char *needs);
+
 static int parse_gravity(parse_ctx *p, map_ref root, tb_case_spec *c)
 {
   map_ref m;
   static const char *const keys[] = {"mu", "Re", "J2", "J3", "J4", NULL};
   memset(&c->gravity, 0, sizeof c->gravity);
+  int oline;
+  struct fy_node *on = lookup(root, "orbit", &oline);
+  /* the data base's orbit gives it (or orbit: is neither a name nor a mapping: that is said first) */
+  if (orbit_is_reference(p, root) || (on && fy_node_get_type(on) == FYNT_SEQUENCE)) return 0;
   if (get_map(p, root, "", "gravity", true, &m) || check_keys(p, m, "gravity", keys)) return -1;
   c->gravity_line = m.line;
   if (get_number(p, m, "gravity", "mu", true, &c->gravity.mu) < 0 ||
@@ -409,6 +428,12 @@ static int parse_orbit(parse_ctx *p, map_ref root, tb_case_spec *c)
 {
   map_ref m;
   static const char *const keys[] = {"altitude", "radius", "eccentricity", "inclination_deg", "inclination", NULL};
+  if (orbit_is_reference(p, root)) return parse_orbit_reference(p, root, c);
+  if (refuse_overrides(p, root, "orbit_overrides", "orbit: NAME (an orbit of the data base)")) return -1;
+  int oline;
+  struct fy_node *on = lookup(root, "orbit", &oline);
+  if (on && fy_node_get_type(on) == FYNT_SEQUENCE)
+    return fail(p, oline, "orbit", "must be a mapping of key: value or the name of an orbit of the data base");
   if (get_map(p, root, "", "orbit", true, &m) || check_keys(p, m, "orbit", keys)) return -1;
   c->orbit_line = m.line;
   double alt = NAN, radius = NAN, deg = NAN;
@@ -439,6 +464,9 @@ static int parse_orbit(parse_ctx *p, map_ref root, tb_case_spec *c)
 static int parse_bodies(parse_ctx *p, map_ref root, tb_case_spec *c)
 {
   int line;
+  if (!p->in_database && lookup(root, "system", &line)) return parse_system_reference(p, root, c);
+  if (!p->in_database && refuse_overrides(p, root, "tether_overrides", "system: NAME (a system of the data base)"))
+    return -1;
   struct fy_node *seq = lookup(root, "bodies", &line);
   c->bodies_line = line;
   if (!seq) return fail(p, root.line, "bodies", "missing");
@@ -489,6 +517,7 @@ static int parse_bodies(parse_ctx *p, map_ref root, tb_case_spec *c)
 static int parse_tether(parse_ctx *p, map_ref root, tb_case_spec *c)
 {
   int line;
+  if (c->system[0]) return 0; /* the data base's system gave it */
   struct fy_node *seq = lookup(root, "tether", &line);
   c->tether_line = line;
   if (!seq) return fail(p, root.line, "tether", "missing");
@@ -556,38 +585,96 @@ static int parse_tether(parse_ctx *p, map_ref root, tb_case_spec *c)
   return 0;
 }
 
-static int parse_ring(parse_ctx *p, map_ref initial, tb_case_spec *c)
+/* One shape of initial.ring (where: "initial.ring" or "initial.ring[k]"). */
+static int parse_one_ring(parse_ctx *p, map_ref m, const char *where, tb_case_spec *c)
 {
-  map_ref m;
   static const char *const keys[] = {"direction", "legendre", NULL};
-  c->initial.ring = TB_RING_NONE;
-  c->initial.ring_terms = 0;
-  if (get_map(p, initial, "initial", "ring", false, &m)) return -1;
-  if (!m.map) return 0;
-  char dir[32];
+  char dir[32], f[64];
   int dline, line;
-  if (check_keys(p, m, "initial.ring", keys) ||
-      get_string(p, m, "initial.ring", "direction", true, dir, sizeof dir, &dline) < 0)
+  if (check_keys(p, m, where, keys) || get_string(p, m, where, "direction", true, dir, sizeof dir, &dline) < 0)
     return -1;
-  if (!strcmp(dir, "longitudinal")) c->initial.ring = TB_RING_ALONG;
-  else if (!strcmp(dir, "in-plane")) c->initial.ring = TB_RING_ACROSS;
-  else if (!strcmp(dir, "out-of-plane")) c->initial.ring = TB_RING_NORMAL;
-  else return fail(p, dline, "initial.ring.direction", "'%s' is not longitudinal, in-plane or out-of-plane", dir);
+  tb_ring d;
+  snprintf(f, sizeof f, "%s.direction", where);
+  if (!strcmp(dir, "longitudinal")) d = TB_RING_ALONG;
+  else if (!strcmp(dir, "in-plane")) d = TB_RING_ACROSS;
+  else if (!strcmp(dir, "out-of-plane")) d = TB_RING_NORMAL;
+  else return fail(p, dline, f, "'%s' is not longitudinal, in-plane or out-of-plane", dir);
+  for (int k = 0; k < c->initial.nrings; k++)
+    if (c->initial.rings[k].direction == d) return fail(p, dline, f, "a second %s shape: give one per direction", dir);
+  const int r = c->initial.nrings++;
+  c->initial.rings[r].direction = d;
+  c->initial.rings[r].terms = 0;
+  snprintf(f, sizeof f, "%s.legendre", where);
   struct fy_node *seq = lookup(m, "legendre", &line);
-  if (!seq || fy_node_get_type(seq) != FYNT_SEQUENCE)
-    return fail(p, line, "initial.ring.legendre", "give the Legendre coefficients (m) as a list");
+  if (!seq || fy_node_get_type(seq) != FYNT_SEQUENCE) return fail(p, line, f, "give the Legendre coefficients (m) as a list");
   void *it = NULL;
   struct fy_node *item;
   while ((item = fy_node_sequence_iterate(seq, &it))) {
     const int il = item_line(item, line);
-    if (c->initial.ring_terms == TB_CASE_MAX_RING)
-      return fail(p, il, "initial.ring.legendre", "more than %d terms", TB_CASE_MAX_RING);
-    char f[48];
-    snprintf(f, sizeof f, "initial.ring.legendre[%d]", c->initial.ring_terms);
+    int *n = &c->initial.rings[r].terms;
+    if (*n == TB_CASE_MAX_RING) return fail(p, il, f, "more than %d terms", TB_CASE_MAX_RING);
+    char fk[80];
+    snprintf(fk, sizeof fk, "%s[%d]", f, *n);
     double v;
-    if (scalar_number(p, item, il, f, &v)) return -1;
-    if (!isfinite(v)) return fail(p, il, f, "must be finite (m)");
-    c->initial.ring_coeffs[c->initial.ring_terms++] = v;
+    if (scalar_number(p, item, il, fk, &v)) return -1;
+    if (!isfinite(v)) return fail(p, il, fk, "must be finite (m)");
+    c->initial.rings[r].coeffs[(*n)++] = v;
+  }
+  return 0;
+}
+
+/* initial.ring: one shape {direction, legendre}, or a list of them (one per
+ * direction: a tether bowed in and out of plane at once). */
+static int parse_ring(parse_ctx *p, map_ref initial, tb_case_spec *c)
+{
+  c->initial.nrings = 0;
+  int line;
+  struct fy_node *n = lookup(initial, "ring", &line);
+  if (!n) return 0;
+  if (fy_node_get_type(n) == FYNT_MAPPING) return parse_one_ring(p, (map_ref){n, line}, "initial.ring", c);
+  if (fy_node_get_type(n) != FYNT_SEQUENCE)
+    return fail(p, line, "initial.ring", "must be {direction, legendre} or a list of them");
+  void *it = NULL;
+  struct fy_node *item;
+  for (int k = 0; (item = fy_node_sequence_iterate(n, &it)); k++) {
+    char where[32];
+    snprintf(where, sizeof where, "initial.ring[%d]", k);
+    const int il = item_line(item, line);
+    if (fy_node_get_type(item) != FYNT_MAPPING) return fail(p, il, where, "must be a mapping {direction, legendre}");
+    if (parse_one_ring(p, (map_ref){item, il}, where, c)) return -1;
+  }
+  return 0;
+}
+
+/* initial.impulse: {body: NAME, dv: [radial, along-track, normal]} (m/s). */
+static int parse_impulse(parse_ctx *p, map_ref initial, tb_case_spec *c)
+{
+  static const char *const keys[] = {"body", "dv", NULL};
+  c->initial.impulse_body = -1;
+  map_ref m;
+  if (get_map(p, initial, "initial", "impulse", false, &m)) return -1;
+  if (!m.map) return 0;
+  char body[TB_NAME_MAX];
+  int bline, line;
+  if (check_keys(p, m, "initial.impulse", keys) ||
+      get_string(p, m, "initial.impulse", "body", true, body, sizeof body, &bline) < 0)
+    return -1;
+  for (int i = 0; i < c->nbodies; i++)
+    if (!strcmp(c->bodies[i].name, body)) c->initial.impulse_body = i;
+  if (c->initial.impulse_body < 0) return fail(p, bline, "initial.impulse.body", "'%s' is not a body of the case", body);
+  if (isinf(c->bodies[c->initial.impulse_body].mass))
+    return fail(p, bline, "initial.impulse.body", "'%s' has infinite mass: no impulse moves it", body);
+  struct fy_node *seq = lookup(m, "dv", &line);
+  if (!seq || fy_node_get_type(seq) != FYNT_SEQUENCE || fy_node_sequence_item_count(seq) != 3)
+    return fail(p, line, "initial.impulse.dv", "give 3 numbers (m/s): radial, along-track, orbit normal");
+  void *it = NULL;
+  struct fy_node *item;
+  for (int k = 0; (item = fy_node_sequence_iterate(seq, &it)); k++) {
+    char f[40];
+    snprintf(f, sizeof f, "initial.impulse.dv[%d]", k);
+    const int il = item_line(item, line);
+    if (scalar_number(p, item, il, f, &c->initial.impulse[k])) return -1;
+    if (!isfinite(c->initial.impulse[k])) return fail(p, il, f, "must be finite (m/s)");
   }
   return 0;
 }
@@ -627,8 +714,9 @@ static int parse_initial(parse_ctx *p, map_ref root, tb_case_spec *c)
   map_ref m;
   static const char *const keys[] = {"in_plane_deg", "in_plane", "out_of_plane_deg", "out_of_plane",
                                      "in_plane_rate", "in_plane_rate_n", "out_of_plane_rate",
-                                     "out_of_plane_rate_n", "stretch", "ring", "unstretched", NULL};
+                                     "out_of_plane_rate_n", "stretch", "ring", "unstretched", "impulse", NULL};
   memset(&c->initial, 0, sizeof c->initial);
+  c->initial.impulse_body = -1;
   if (get_map(p, root, "", "initial", false, &m)) return -1;
   c->initial_line = m.line;
   if (!m.map) return 0;
@@ -637,7 +725,8 @@ static int parse_initial(parse_ctx *p, map_ref root, tb_case_spec *c)
       get_angle(p, m, "initial", "out_of_plane", &c->initial.phi) ||
       get_rate(p, m, "initial", "in_plane_rate", n0, &c->initial.theta_rate) ||
       get_rate(p, m, "initial", "out_of_plane_rate", n0, &c->initial.phi_rate) ||
-      get_number(p, m, "initial", "stretch", false, &c->initial.stretch) < 0 || parse_ring(p, m, c))
+      get_number(p, m, "initial", "stretch", false, &c->initial.stretch) < 0 || parse_ring(p, m, c) ||
+      parse_impulse(p, m, c))
     return -1;
   char flag[8] = "false";
   int fline = m.line;
@@ -719,6 +808,480 @@ static int parse_run(parse_ctx *p, map_ref root, tb_case_spec *c)
   snprintf(wt, sizeof wt, "%s:%d: run.%s", p->source, tline, ho ? "orbits" : "t_end");
   snprintf(wd, sizeof wd, "%s:%d: run.dt_out", p->source, dline);
   return check_run(p->c, wr, wt, wd) ? -1 : 0;
+}
+
+/* ---- the data base (docs/cases.md, "The data base") ----
+ *
+ * testcases/database.yaml holds named orbits and systems; a case refers to
+ * them with `orbit: NAME` (gravity and orbit) and `system: NAME` (bodies
+ * and tether), and changes single values with `orbit_overrides:` and
+ * `tether_overrides:`. The file is read by the same code as cases (the same
+ * rules, the same messages), its entries' sections by the case's own
+ * section parsers. */
+
+static int first_error(parse_ctx *p, struct fy_diag *diag);
+static int document_marker_line(const char *text, size_t len);
+
+static bool orbit_is_reference(parse_ctx *p, map_ref root)
+{
+  int line;
+  struct fy_node *n = lookup(root, "orbit", &line);
+  return !p->in_database && n && fy_node_get_type(n) == FYNT_SCALAR;
+}
+
+/* key: overrides of a data base entry the case does not refer to. */
+static int refuse_overrides(parse_ctx *p, map_ref root, const char *key, const char *needs)
+{
+  int line;
+  if (lookup(root, key, &line)) return fail(p, line, key, "only with %s", needs);
+  return 0;
+}
+
+/* The built-in data base, or NULL after a message on field. */
+static tb_database *open_database(parse_ctx *p, int line, const char *field)
+{
+  tb_database *db = tb_database_create();
+  if (!db) {
+    fail(p, line, field, "out of memory for the data base");
+    return NULL;
+  }
+  if (tb_database_load(db)) {
+    fail(p, line, field, "the data base cannot be read: %s", tb_database_error(db));
+    tb_database_free(db);
+    return NULL;
+  }
+  return db;
+}
+
+/* The names of one kind of entry, ", "-separated. */
+static void entry_names(const tb_database *db, bool systems, char *out, size_t n)
+{
+  *out = 0;
+  const int count = systems ? db->nsystems : db->norbits;
+  for (int i = 0; i < count; i++) {
+    strncat(out, i ? ", " : "", n - strlen(out) - 1);
+    strncat(out, systems ? db->systems[i].name : db->orbits[i].name, n - strlen(out) - 1);
+  }
+  if (!count) snprintf(out, n, "none");
+}
+
+static int parse_orbit_reference(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  char name[TB_NAME_MAX];
+  int nline, gline;
+  if (get_string(p, root, "", "orbit", true, name, sizeof name, &nline) < 0) return -1;
+  c->orbit_line = c->gravity_line = nline;
+  if (lookup(root, "gravity", &gline))
+    return fail(p, gline, "gravity", "the data base's orbit '%s' gives the gravity: change single values with "
+                "orbit_overrides: (mu, Re, J2, J3, J4)", name);
+  tb_database *db = open_database(p, nline, "orbit");
+  if (!db) return -1;
+  const tb_database_orbit *o = tb_database_find_orbit(db, name);
+  if (!o) {
+    char known[512];
+    entry_names(db, false, known, sizeof known);
+    tb_database_free(db);
+    return fail(p, nline, "orbit", "'%s' is not an orbit of the data base (known: %s; see 'tetherbench database')",
+                name, known);
+  }
+  snprintf(c->orbit_name, sizeof c->orbit_name, "%s", o->name);
+  c->gravity = o->gravity;
+  c->radius = o->radius;
+  c->eccentricity = o->eccentricity;
+  c->inclination = o->inclination;
+  double altitude = o->altitude;
+  tb_database_free(db);
+  c->from_database |= TB_FROM_DATABASE_MU | TB_FROM_DATABASE_RE | TB_FROM_DATABASE_J2 | TB_FROM_DATABASE_J3 |
+                      TB_FROM_DATABASE_J4 | TB_FROM_DATABASE_RADIUS | TB_FROM_DATABASE_ECCENTRICITY |
+                      TB_FROM_DATABASE_INCLINATION;
+
+  /* single values the case changes, checked as in gravity: and orbit: */
+  static const char *const keys[] = {"mu",     "Re",           "J2",              "J3",          "J4", "altitude",
+                                     "radius", "eccentricity", "inclination_deg", "inclination", NULL};
+  static const char *const W = "orbit_overrides";
+  map_ref m;
+  if (get_map(p, root, "", W, false, &m)) return -1;
+  if (!m.map) return 0;
+  if (check_keys(p, m, W, keys)) return -1;
+  int h;
+  if ((h = get_number(p, m, W, "mu", false, &c->gravity.mu)) < 0) return -1;
+  if (h && need_positive(p, p->value_line, "orbit_overrides.mu", c->gravity.mu, false)) return -1;
+  if (h) c->from_database &= ~(unsigned)TB_FROM_DATABASE_MU;
+  if ((h = get_number(p, m, W, "Re", false, &c->gravity.Re)) < 0) return -1;
+  if (h && need_positive(p, p->value_line, "orbit_overrides.Re", c->gravity.Re, false)) return -1;
+  const bool re_given = h;
+  const int reline = p->value_line;
+  if (h) c->from_database &= ~(unsigned)TB_FROM_DATABASE_RE;
+  static const char *const zonal[3] = {"J2", "J3", "J4"};
+  static const unsigned zbit[3] = {TB_FROM_DATABASE_J2, TB_FROM_DATABASE_J3, TB_FROM_DATABASE_J4};
+  double *J[3] = {&c->gravity.J2, &c->gravity.J3, &c->gravity.J4};
+  for (int k = 0; k < 3; k++) {
+    if ((h = get_number(p, m, W, zonal[k], false, J[k])) < 0) return -1;
+    if (!h) continue;
+    c->from_database &= ~zbit[k];
+    if (!(fabs(*J[k]) <= MAX_ZONAL)) {
+      char f[48];
+      snprintf(f, sizeof f, "orbit_overrides.%s", zonal[k]);
+      return fail(p, p->value_line, f, "%g is not a planet's zonal coefficient (|J| <= %g)", *J[k], MAX_ZONAL);
+    }
+  }
+  double alt = NAN, radius = NAN;
+  const int ha = get_number(p, m, W, "altitude", false, &alt);
+  const int aline = p->value_line;
+  const int hr = get_number(p, m, W, "radius", false, &radius);
+  const int rline = p->value_line;
+  if (ha < 0 || hr < 0) return -1;
+  if (ha && hr) return fail(p, m.line, W, "give altitude or radius, not both");
+  const char *rfield = ha ? "orbit_overrides.altitude" : hr ? "orbit_overrides.radius" : "orbit_overrides.Re";
+  if (hr) c->radius = radius;
+  else if (ha) c->radius = c->gravity.Re + alt;
+  else if (re_given && !isnan(altitude)) c->radius = c->gravity.Re + altitude; /* the altitude is above Re */
+  if (ha || hr) c->from_database &= ~(unsigned)TB_FROM_DATABASE_RADIUS;
+  if (!(c->radius > c->gravity.Re) || isinf(c->radius))
+    return fail(p, ha ? aline : hr ? rline : reline, rfield, "the orbit must lie above the surface (Re)");
+  if ((h = get_number(p, m, W, "eccentricity", false, &c->eccentricity)) < 0) return -1;
+  if (h) c->from_database &= ~(unsigned)TB_FROM_DATABASE_ECCENTRICITY;
+  if (!(c->eccentricity >= 0 && c->eccentricity < 1))
+    return fail(p, p->value_line, "orbit_overrides.eccentricity", "must be in [0, 1)");
+  double deg = NAN, rad = NAN;
+  const int hd = get_number(p, m, W, "inclination_deg", false, &deg);
+  const int hi = get_number(p, m, W, "inclination", false, &rad);
+  if (hd < 0 || hi < 0) return -1;
+  if (hd && hi) return fail(p, m.line, W, "give inclination_deg or inclination, not both");
+  if (hd || hi) {
+    c->inclination = hd ? deg * M_PI / 180.0 : rad;
+    c->from_database &= ~(unsigned)TB_FROM_DATABASE_INCLINATION;
+    if (!(fabs(c->inclination) <= M_PI))
+      return fail(p, p->value_line, "orbit_overrides.inclination", "must be within +-180 deg");
+  }
+  return 0;
+}
+
+static int parse_system_reference(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  int sline, line;
+  struct fy_node *n = lookup(root, "system", &sline);
+  sline = node_line(n, sline);
+  tb_database *db = open_database(p, sline, "system");
+  if (!db) return -1;
+  char known[512], name[TB_NAME_MAX];
+  entry_names(db, true, known, sizeof known);
+  if (!n || fy_node_get_type(n) != FYNT_SCALAR) {
+    tb_database_free(db);
+    return fail(p, item_line(n, sline), "system", "must be the name of a system of the data base (known: %s)", known);
+  }
+  if (get_string(p, root, "", "system", true, name, sizeof name, &sline) < 0) {
+    tb_database_free(db);
+    return -1;
+  }
+  const tb_database_system *sys = tb_database_find_system(db, name);
+  if (!sys) {
+    tb_database_free(db);
+    return fail(p, sline, "system", "'%s' is not a system of the data base (known: %s; see 'tetherbench database')",
+                name, known);
+  }
+  c->system_line = c->bodies_line = c->tether_line = sline;
+  if (lookup(root, "bodies", &line)) {
+    tb_database_free(db);
+    return fail(p, line, "bodies", "the data base's system '%s' gives the bodies: give system: or bodies:, not both",
+                name);
+  }
+  if (lookup(root, "tether", &line)) {
+    tb_database_free(db);
+    return fail(p, line, "tether", "the data base's system '%s' gives the tether: change its mass, beads, "
+                "discretisation or damping with tether_overrides:", name);
+  }
+  snprintf(c->system, sizeof c->system, "%s", sys->name);
+  c->nbodies = sys->nbodies;
+  for (int i = 0; i < sys->nbodies; i++) {
+    c->bodies[i] = sys->bodies[i];
+    c->bodies[i].line = sline;
+  }
+  c->nsegments = 1;
+  tb_case_segment *s = &c->segments[0];
+  *s = sys->tether;
+  s->mass = 0; /* the dumbbell, unless the case gives beads (or a mass) */
+  s->beads = 0;
+  s->discretisation = TB_DISCRETISATION_NODE;
+  s->line = sline;
+  const double db_mass = sys->tether.mass;
+  tb_database_free(db);
+  c->from_database |= TB_FROM_DATABASE_BODIES | TB_FROM_DATABASE_LENGTH | TB_FROM_DATABASE_EA |
+                      TB_FROM_DATABASE_DAMPING;
+
+  static const char *const keys[] = {"mass", "beads", "discretisation", "damping", NULL};
+  static const char *const W = "tether_overrides";
+  map_ref m;
+  if (get_map(p, root, "", W, false, &m)) return -1;
+  if (!m.map) return 0;
+  if (check_keys(p, m, W, keys)) return -1;
+  int h;
+  if ((h = get_number(p, m, W, "damping", false, &s->damping)) < 0) return -1;
+  if (h) c->from_database &= ~(unsigned)TB_FROM_DATABASE_DAMPING;
+  if (!(s->damping >= 0) || isinf(s->damping))
+    return fail(p, p->value_line, "tether_overrides.damping", "must be >= 0 and finite");
+  const int hm = get_number(p, m, W, "mass", false, &s->mass);
+  if (hm < 0) return -1;
+  if (!(s->mass >= 0) || isinf(s->mass)) return fail(p, p->value_line, "tether_overrides.mass", "must be >= 0 and finite");
+  double beads = 0;
+  const int hb = get_number(p, m, W, "beads", false, &beads);
+  if (hb < 0) return -1;
+  const int bline = hb ? p->value_line : m.line;
+  if (hb && !hm) {
+    s->mass = db_mass; /* beads split the data base's tether mass */
+    c->from_database |= TB_FROM_DATABASE_MASS;
+  }
+  if (s->mass > 0 && !(beads >= 1 && beads <= TB_CASE_MAX_BEADS && beads == floor(beads)))
+    return fail(p, bline, "tether_overrides.beads", "a tether with mass needs beads: an integer from 1 to %d",
+                TB_CASE_MAX_BEADS);
+  if (s->mass == 0 && hb) return fail(p, bline, "tether_overrides.beads", "beads need a tether mass");
+  s->beads = (int)beads;
+  char disc[16] = "node";
+  int dline;
+  if (get_string(p, m, W, "discretisation", false, disc, sizeof disc, &dline) < 0) return -1;
+  if (!strcmp(disc, "node")) s->discretisation = TB_DISCRETISATION_NODE;
+  else if (!strcmp(disc, "cell")) s->discretisation = TB_DISCRETISATION_CELL;
+  else return fail(p, dline, "tether_overrides.discretisation", "'%s' is not node or cell", disc);
+  if (s->mass == 0 && lookup(m, "discretisation", &dline))
+    return fail(p, dline, "tether_overrides.discretisation", "a discretisation needs a tether mass (and beads)");
+  return 0;
+}
+
+/* ---- the data base file ---- */
+
+static int db_name(parse_ctx *p, map_ref m, tb_database *db, char *name, int *line)
+{
+  if (get_string(p, m, "", "name", true, name, TB_NAME_MAX, line) < 0) return -1;
+  if (!valid_name(name)) return fail(p, *line, "name", "'%s': use letters, digits, '_', '-' and '.' (not first)", name);
+  for (int i = 0; i < db->norbits; i++)
+    if (!strcmp(db->orbits[i].name, name)) return fail(p, *line, "name", "'%s' is the name of orbits[%d] too", name, i);
+  for (int i = 0; i < db->nsystems; i++)
+    if (!strcmp(db->systems[i].name, name))
+      return fail(p, *line, "name", "'%s' is the name of systems[%d] too", name, i);
+  return 0;
+}
+
+/* The common part of an entry: its name, description and (required) source. */
+static int db_entry(parse_ctx *p, map_ref m, tb_database *db, const char *const *keys, char *name, int *line,
+                    char *description, size_t dlen, char *source, size_t slen)
+{
+  if (check_keys(p, m, "", keys) || db_name(p, m, db, name, line) < 0 ||
+      get_string(p, m, "", "description", false, description, dlen, NULL) < 0 ||
+      get_string(p, m, "", "source", true, source, slen, NULL) < 0)
+    return -1;
+  return 0;
+}
+
+static struct fy_node *db_list(parse_ctx *p, map_ref root, const char *key, int *line)
+{
+  struct fy_node *seq = lookup(root, key, line);
+  if (!seq) {
+    fail(p, root.line, key, "missing");
+    return NULL;
+  }
+  if (fy_node_get_type(seq) != FYNT_SEQUENCE) {
+    fail(p, *line, key, "must be a list of entries {name: ..., source: ..., ...}");
+    return NULL;
+  }
+  return seq;
+}
+
+static int db_orbits(parse_ctx *p, map_ref root, tb_database *db, tb_case_spec *scratch)
+{
+  static const char *const keys[] = {"name", "description", "source", "gravity", "orbit", NULL};
+  int line;
+  struct fy_node *seq = db_list(p, root, "orbits", &line), *item;
+  if (!seq) return -1;
+  void *it = NULL;
+  char prefix[48];
+  while ((item = fy_node_sequence_iterate(seq, &it))) {
+    const int iline = item_line(item, line);
+    snprintf(prefix, sizeof prefix, "orbits[%d].", db->norbits);
+    if (db->norbits == TB_DATABASE_MAX_ENTRIES)
+      return fail(p, iline, "orbits", "more than %d entries", TB_DATABASE_MAX_ENTRIES);
+    if (fy_node_get_type(item) != FYNT_MAPPING) {
+      prefix[strlen(prefix) - 1] = 0;
+      return fail(p, iline, prefix, "must be a mapping {name, source, gravity, orbit}");
+    }
+    p->prefix = prefix;
+    map_ref m = {item, iline};
+    tb_database_orbit *o = &db->orbits[db->norbits];
+    memset(o, 0, sizeof *o);
+    if (db_entry(p, m, db, keys, o->name, &o->line, o->description, sizeof o->description, o->source,
+                 sizeof o->source))
+      return -1;
+    m.line = o->line;
+    memset(scratch, 0, sizeof *scratch);
+    if (parse_gravity(p, m, scratch) || parse_orbit(p, m, scratch)) return -1;
+    o->gravity = scratch->gravity;
+    o->radius = scratch->radius;
+    o->eccentricity = scratch->eccentricity;
+    o->inclination = scratch->inclination;
+    map_ref om;
+    o->altitude = NAN;
+    if (get_map(p, m, "", "orbit", true, &om) || get_number(p, om, "orbit", "altitude", false, &o->altitude) < 0)
+      return -1;
+    db->norbits++;
+  }
+  p->prefix = NULL;
+  return 0;
+}
+
+static int db_tether(parse_ctx *p, map_ref entry, tb_database_system *s)
+{
+  static const char *const keys[] = {"name", "length", "diameter", "EA", "mass", "damping", NULL};
+  map_ref m;
+  tb_case_segment *t = &s->tether;
+  int nline;
+  memset(t, 0, sizeof *t);
+  if (get_map(p, entry, "", "tether", true, &m) || check_keys(p, m, "tether", keys) ||
+      get_string(p, m, "tether", "name", true, t->name, sizeof t->name, &nline) < 0 ||
+      check_name(p, nline, "tether.name", t->name))
+    return -1;
+  t->line = nline;
+  for (int i = 0; i < s->nbodies; i++)
+    if (!strcmp(s->bodies[i].name, t->name))
+      return fail(p, nline, "tether.name", "'%s' is the name of bodies[%d] too", t->name, i);
+  if (get_number(p, m, "tether", "length", true, &t->length) < 0 ||
+      need_positive(p, p->value_line, "tether.length", t->length, false) ||
+      get_number(p, m, "tether", "diameter", true, &s->diameter) < 0 ||
+      need_positive(p, p->value_line, "tether.diameter", s->diameter, false) ||
+      get_number(p, m, "tether", "EA", true, &t->EA) < 0 || need_positive(p, p->value_line, "tether.EA", t->EA, false))
+    return -1;
+  if (get_number(p, m, "tether", "mass", false, &t->mass) < 0) return -1;
+  if (!(t->mass >= 0) || isinf(t->mass)) return fail(p, p->value_line, "tether.mass", "must be >= 0 and finite");
+  if (get_number(p, m, "tether", "damping", false, &t->damping) < 0) return -1;
+  if (!(t->damping >= 0) || isinf(t->damping)) return fail(p, p->value_line, "tether.damping", "must be >= 0 and finite");
+  return 0;
+}
+
+static int db_systems(parse_ctx *p, map_ref root, tb_database *db, tb_case_spec *scratch)
+{
+  static const char *const keys[] = {"name", "description", "source", "orbit", "bodies", "tether", NULL};
+  int line;
+  struct fy_node *seq = db_list(p, root, "systems", &line), *item;
+  if (!seq) return -1;
+  void *it = NULL;
+  char prefix[48];
+  while ((item = fy_node_sequence_iterate(seq, &it))) {
+    const int iline = item_line(item, line);
+    snprintf(prefix, sizeof prefix, "systems[%d].", db->nsystems);
+    if (db->nsystems == TB_DATABASE_MAX_ENTRIES)
+      return fail(p, iline, "systems", "more than %d entries", TB_DATABASE_MAX_ENTRIES);
+    if (fy_node_get_type(item) != FYNT_MAPPING) {
+      prefix[strlen(prefix) - 1] = 0;
+      return fail(p, iline, prefix, "must be a mapping {name, source, orbit, bodies, tether}");
+    }
+    p->prefix = prefix;
+    map_ref m = {item, iline};
+    tb_database_system *s = &db->systems[db->nsystems];
+    memset(s, 0, sizeof *s);
+    int oline;
+    if (db_entry(p, m, db, keys, s->name, &s->line, s->description, sizeof s->description, s->source,
+                 sizeof s->source) ||
+        get_string(p, m, "", "orbit", true, s->orbit, sizeof s->orbit, &oline) < 0)
+      return -1;
+    m.line = s->line;
+    if (!tb_database_find_orbit(db, s->orbit)) {
+      char known[512];
+      entry_names(db, false, known, sizeof known);
+      return fail(p, oline, "orbit", "'%s' is not an orbit of the data base (known: %s)", s->orbit, known);
+    }
+    memset(scratch, 0, sizeof *scratch);
+    if (parse_bodies(p, m, scratch)) return -1;
+    if (scratch->nbodies != 2) return fail(p, scratch->bodies_line, "bodies", "a system is two bodies and a tether");
+    for (int i = 0; i < 2; i++)
+      if (isinf(scratch->bodies[i].mass))
+        return fail(p, scratch->bodies[i].line, "bodies", "a system's masses are finite");
+    s->nbodies = scratch->nbodies;
+    memcpy(s->bodies, scratch->bodies, sizeof s->bodies);
+    if (db_tether(p, m, s)) return -1;
+    db->nsystems++;
+  }
+  p->prefix = NULL;
+  return 0;
+}
+
+static int db_document(parse_ctx *p, struct fy_document *doc, void *user)
+{
+  tb_database *db = user;
+  struct fy_node *root = fy_document_root(doc);
+  map_ref r = {root, 1};
+  static const char *const keys[] = {"orbits", "systems", NULL};
+  if (!root || fy_node_get_type(root) != FYNT_MAPPING)
+    return fail(p, 1, "database", "the document must be a mapping (orbits:, systems:)");
+  tb_case_spec *scratch = calloc(1, sizeof *scratch);
+  if (!scratch) return fail(p, 1, "database", "out of memory");
+  const int st = check_keys(p, r, "", keys) || db_orbits(p, r, db, scratch) || db_systems(p, r, db, scratch) ? -1 : 0;
+  free(scratch);
+  return st;
+}
+
+/* Reads one YAML document of text (after the pre-scan) and hands it to body:
+ * TB_VERIFY_OK, or an error status with the message given through p. */
+static int parse_yaml(parse_ctx *p, const char *text, size_t len, int (*body)(parse_ctx *, struct fy_document *, void *),
+                      void *user)
+{
+  if (prescan(p, text ? text : "", len)) return TB_VERIFY_ECASE;
+  struct fy_diag_cfg dcfg;
+  fy_diag_cfg_default(&dcfg);
+  dcfg.fp = NULL;
+  dcfg.output_fn = NULL;
+  struct fy_diag *diag = fy_diag_create(&dcfg);
+  if (!diag) return fail(p, 1, "yaml", "cannot create the YAML parser"), TB_VERIFY_ENOMEM;
+  fy_diag_set_collect_errors(diag, true);
+  struct fy_parse_cfg cfg = {.flags = FYPCF_QUIET | FYPCF_COLLECT_DIAG | FYPCF_ALLOW_DUPLICATE_KEYS, .diag = diag};
+  struct fy_parser *fyp = fy_parser_create(&cfg);
+  int status = TB_VERIFY_ECASE;
+  if (!fyp) {
+    fy_diag_destroy(diag);
+    return fail(p, 1, "yaml", "cannot create the YAML parser"), TB_VERIFY_ENOMEM;
+  }
+  if (fy_parser_set_string(fyp, len ? text : "", len)) {
+    first_error(p, diag);
+  } else {
+    struct fy_document *doc = fy_parse_load_document(fyp);
+    if (!doc) {
+      first_error(p, diag);
+    } else {
+      struct fy_document *second = fy_parse_load_document(fyp);
+      if (second) {
+        fail(p, document_marker_line(text, len), "yaml", "a second YAML document: the file holds one");
+        fy_parse_document_destroy(fyp, second);
+      } else if (fy_diag_got_error(diag)) {
+        first_error(p, diag);
+      } else if (!body(p, doc, user)) {
+        status = TB_VERIFY_OK;
+      }
+      fy_parse_document_destroy(fyp, doc);
+    }
+  }
+  fy_parser_destroy(fyp);
+  fy_diag_destroy(diag);
+  return status;
+}
+
+int tb_database_parse(tb_database *db, const char *source, const char *text, size_t length)
+{
+  if (!db) return TB_VERIFY_EINVAL;
+  db->loaded = false;
+  db->norbits = db->nsystems = 0;
+  if (!source || (!text && length)) {
+    snprintf(db->error, sizeof db->error, "tb_database_parse: NULL argument");
+    return TB_VERIFY_EINVAL;
+  }
+  char src[256];
+  snprintf(src, sizeof src, "%s", source);
+  parse_ctx p = {.source = src, .c = NULL, .value_line = 1, .error = db->error, .error_size = sizeof db->error,
+                 .in_database = true};
+  const int status = parse_yaml(&p, text, length, db_document, db);
+  if (status == TB_VERIFY_OK) {
+    db->loaded = true;
+    db->error[0] = 0;
+  } else {
+    db->norbits = db->nsystems = 0;
+  }
+  return status;
 }
 
 /* A check's negative control: {kind: K, size: X}, the kind one the
@@ -926,8 +1489,9 @@ static int parse_document(parse_ctx *p, struct fy_document *doc, tb_case_spec *c
 {
   struct fy_node *root = fy_document_root(doc);
   map_ref r = {root, 1};
-  static const char *const keys[] = {"id", "description", "gravity", "orbit", "bodies", "tether",
-                                     "initial", "run", "checks", NULL};
+  static const char *const keys[] = {"id",      "description", "gravity", "orbit",           "orbit_overrides",
+                                     "system",  "bodies",      "tether",  "tether_overrides", "initial",
+                                     "run",     "checks",      NULL};
   int idline;
   if (!root || fy_node_get_type(root) != FYNT_MAPPING)
     return fail(p, 1, "case", "the document must be a mapping (id:, gravity:, orbit:, bodies:, ...)");
@@ -949,7 +1513,7 @@ int tb_case_parse(tb_case *cs, const char *source, const char *text, size_t len)
   tb_case_spec *c = &cs->spec;
   memset(c, 0, sizeof *c);
   snprintf(c->source, sizeof c->source, "%s", source);
-  parse_ctx p = {c->source, cs, 1};
+  parse_ctx p = {.source = c->source, .c = cs, .value_line = 1};
   if (prescan(&p, text ? text : "", len)) return TB_VERIFY_ECASE;
   struct fy_diag_cfg dcfg;
   fy_diag_cfg_default(&dcfg);

@@ -121,9 +121,14 @@ typedef struct {
     double theta_rate, phi_rate; /* rad/s, in the orbital frame */
     double stretch;              /* m */
     int unstretched;             /* every segment at its unstretched length: zero tension at t = 0 */
-    tb_ring ring;
-    int ring_terms;
-    double ring_coeffs[TB_CASE_MAX_RING]; /* m */
+    int nrings;                  /* ringing or bowed shapes, at most one per direction */
+    struct {
+      tb_ring direction;
+      int terms;
+      double coeffs[TB_CASE_MAX_RING]; /* m */
+    } rings[3];
+    int impulse_body;            /* index into bodies, or -1: no impulse */
+    double impulse[3];           /* m/s at t = 0: radial, along-track, orbit normal */
   } initial;
   struct {
     char integrator[16];       /* the suite's simulator's integrator (its name is its business) */
@@ -138,7 +143,32 @@ typedef struct {
   /* Lines of the sections, for messages. */
   int gravity_line, orbit_line, bodies_line, tether_line, initial_line, run_line, checks_line;
   int integrator_line, rtol_line;
+  /* What came from the data base (docs/cases.md, "The data base"): the
+   * names the case refers to ("" when it gives its own values) and which
+   * resolved values the data base supplied (TB_FROM_DATABASE_* bits; an
+   * override's value is the case's own). */
+  char system[TB_NAME_MAX];      /* `system: NAME`: bodies and tether */
+  char orbit_name[TB_NAME_MAX];  /* `orbit: NAME`: gravity and orbit */
+  unsigned from_database;
+  int system_line;
 } tb_case_spec;
+
+/* tb_case_spec.from_database: one bit per resolved value. */
+enum {
+  TB_FROM_DATABASE_MU = 1u << 0,
+  TB_FROM_DATABASE_RE = 1u << 1,
+  TB_FROM_DATABASE_J2 = 1u << 2,
+  TB_FROM_DATABASE_J3 = 1u << 3,
+  TB_FROM_DATABASE_J4 = 1u << 4,
+  TB_FROM_DATABASE_RADIUS = 1u << 5,       /* the data base's altitude (or radius) */
+  TB_FROM_DATABASE_ECCENTRICITY = 1u << 6,
+  TB_FROM_DATABASE_INCLINATION = 1u << 7,
+  TB_FROM_DATABASE_BODIES = 1u << 8,       /* names and masses */
+  TB_FROM_DATABASE_LENGTH = 1u << 9,       /* the segment's name and unstretched length */
+  TB_FROM_DATABASE_EA = 1u << 10,
+  TB_FROM_DATABASE_DAMPING = 1u << 11,
+  TB_FROM_DATABASE_MASS = 1u << 12         /* the tether's mass (a case that gives only beads) */
+};
 
 typedef struct tb_case tb_case;
 tb_case *tb_case_create(void);
@@ -172,6 +202,106 @@ int tb_case_set_gravity(tb_case *c, const tb_gravity *gravity);
 int tb_case_builtin_count(void);
 const char *tb_case_builtin_id(int index);
 const char *tb_case_builtin_text(int index);
+
+/* ---- Reference outputs ---- */
+
+/* The reference output of a case with no closed form (reference/ID/
+ * reference.csv, compiled in), as uniform-format text, or NULL. */
+const char *tb_case_reference(const char *id);
+/* Whether two reference outputs of one case agree: every column of a in b,
+ * at the same times, within the sum of their error_estimate.COL metadata
+ * (relative to max |a|). Returns 1 (agree) or 0, writing one line per
+ * column into report (may be NULL), or a negative status on a file that
+ * cannot be read (message in report). */
+int tb_reference_agree(const tb_table *a, const tb_table *b, char *report, size_t length);
+
+/* ---- The data base: standard orbits and systems ----
+ *
+ * Named orbits (gravity and orbit) and systems (bodies and tether) that
+ * cases refer to (`orbit: NAME`, `system: NAME`) instead of repeating
+ * numbers: testcases/database.yaml, compiled in like the cases
+ * (docs/cases.md, "The data base"). Each entry says where its values come
+ * from (`source`). */
+
+#define TB_DATABASE_MAX_ENTRIES 16
+
+typedef struct {
+  char name[TB_NAME_MAX];
+  char description[512];
+  char source[1024];           /* where each value comes from */
+  int line;                    /* of its name in the data base file */
+  tb_gravity gravity;
+  double altitude;             /* m above Re as given, NAN when the radius is given */
+  double radius;               /* m, the CM's initial radius (perigee) */
+  double eccentricity;
+  double inclination;          /* rad */
+} tb_database_orbit;
+
+typedef struct {
+  char name[TB_NAME_MAX];
+  char description[512];
+  char source[1024];
+  int line;
+  char orbit[TB_NAME_MAX];     /* the orbit it flies on (an orbit of the data base) */
+  int nbodies;                 /* lower end first */
+  tb_case_body bodies[TB_CASE_MAX_BODIES];
+  tb_case_segment tether;      /* name, length, EA, damping; mass: the tether's (beads 0: a
+                                  case that refers to the system gets a massless segment unless it
+                                  gives beads) */
+  double diameter;             /* m */
+} tb_database_system;
+
+typedef struct tb_database tb_database;
+tb_database *tb_database_create(void);
+void tb_database_free(tb_database *db);
+const char *tb_database_error(const tb_database *db);
+/* The built-in data base (testcases/database.yaml, compiled in). */
+int tb_database_load(tb_database *db);
+/* A data base file from memory (the built-in one's format; the case files'
+ * rules); `source` names it in messages "file:line: field: problem". */
+int tb_database_parse(tb_database *db, const char *source, const char *text, size_t length);
+const char *tb_database_builtin_text(void);
+int tb_database_orbit_count(const tb_database *db);
+const tb_database_orbit *tb_database_orbit_at(const tb_database *db, int index);
+const tb_database_orbit *tb_database_find_orbit(const tb_database *db, const char *name); /* NULL: none */
+int tb_database_system_count(const tb_database *db);
+const tb_database_system *tb_database_system_at(const tb_database *db, int index);
+const tb_database_system *tb_database_find_system(const tb_database *db, const char *name);
+/* The known names, ", "-separated (orbits, then systems), for messages. */
+void tb_database_names(const tb_database *db, char *out, size_t length);
+
+/* Derived quantities of a system on an orbit (docs/cases.md, "The data
+ * base"), from tetherbench::analytic where it has them. Spherical gravity,
+ * the CM on a circular orbit of the orbit's radius, the tether on the local
+ * vertical; m_r = m1 m2 / (m1 + m2) of the two end bodies. */
+typedef struct {
+  double n;                    /* orbit rate sqrt(mu/R^3), rad/s (tb_orbit_rate) */
+  double period;               /* Kepler period 2 pi sqrt(a^3/mu), s */
+  double reduced_mass;         /* kg */
+  double area;                 /* pi d^2 / 4, m^2 */
+  double linear_density;       /* tether mass / length, kg/m */
+  double material_density;     /* mass / (length pi d^2/4), kg/m^3 */
+  double modulus;              /* EA / area, Pa */
+  double tension;              /* massless rigid dumbbell: 3 n^2 L m_r, N */
+  double stretch;              /* tension L / EA, m */
+  double strain;               /* tension / EA */
+  double tension_massive;      /* with the tether's mass, at the CM (its largest), N */
+  double tension_upper, tension_lower; /* with the tether's mass, at the end bodies, N */
+  double stretch_massive;      /* integral of T/EA along the tether, m */
+  double K;                    /* elastic-dumbbell K = EA / (L m_r n^2) = 3 EA / tension */
+  double stretched_length;     /* elastic-dumbbell equilibrium length (stretch, octupole term), m */
+  double omega_in, omega_out;  /* rigid dumbbell libration sqrt(3) n, 2 n, rad/s */
+  double omega_libration;      /* elastic-dumbbell in-plane libration (finite length, stretch), rad/s */
+  double omega_out_finite;     /* elastic-dumbbell out-of-plane (finite length), rad/s */
+  double omega_bobbing;        /* massless spring sqrt(EA / (L m_r)), rad/s */
+  double bobbing_period;       /* 2 pi / omega_bobbing, s */
+  double omega_longitudinal;   /* elastic-dumbbell longitudinal root (with the orbit's terms), rad/s */
+  double omega_longitudinal_massive; /* longitudinal-modes omega[1] with the tether's mass, rad/s */
+} tb_database_derived;
+/* orbit NULL: the system's own. TB_VERIFY_EINVAL with the message in
+ * tb_database_error when a name is unknown or the analytic library
+ * refuses the values. */
+int tb_database_derive(tb_database *db, const char *system, const char *orbit, tb_database_derived *out);
 
 /* ---- The check vocabulary: analytic solutions ---- */
 

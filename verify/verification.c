@@ -11,6 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_interp.h>
+
 /* Metadata is compared with the case to this relative precision: the file
  * should carry the case's constants as written (17 digits round-trip them). */
 #define META_TOLERANCE 1e-12
@@ -332,6 +334,91 @@ static void diagnose(const tb_case_spec *c, const tb_expectation *x, double meas
     snprintf(out, n, "the measured frequency is within %.2g of %s; ", fabs(measured - rigid) / rigid, what);
 }
 
+static bool increasing(const double *x, size_t n)
+{
+  for (size_t i = 1; i < n; i++)
+    if (!(x[i] > x[i - 1])) return false;
+  return true;
+}
+
+/* Points of the local interpolating polynomial between reference rows:
+ * degree 7. On wg1-out-of-plane's 5 s rows it errs by 6.4e-10 (theta) and
+ * 1.5e-11 (phi) of the largest value halfway between rows, where a natural
+ * cubic spline errs by 8e-9 inside and 8e-6 at the ends. */
+#define REFERENCE_POINTS 8
+
+/* The reference column rv (n rows at times rt, increasing) at time x: the
+ * row's own value at a row's time, else the polynomial through the
+ * REFERENCE_POINTS nearest rows (GSL). */
+static double reference_at(const double *rt, const double *rv, size_t n, double x, gsl_interp *poly)
+{
+  size_t lo = 0, hi = n - 1; /* rt[lo] <= x <= rt[hi] */
+  while (hi - lo > 1) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (rt[mid] <= x) lo = mid;
+    else hi = mid;
+  }
+  const double tol = 1e-9 * fmax(1.0, fabs(x));
+  if (fabs(x - rt[lo]) <= tol) return rv[lo];
+  if (fabs(x - rt[hi]) <= tol) return rv[hi];
+  const size_t m = REFERENCE_POINTS < n ? REFERENCE_POINTS : n;
+  size_t first = lo + 1 >= m / 2 ? lo + 1 - m / 2 : 0;
+  if (first + m > n) first = n - m;
+  /* the window's times increase (checked by the caller): GSL's error
+   * handler is never reached */
+  gsl_interp_init(poly, rt + first, rv + first, m);
+  return gsl_interp_eval(poly, rt + first, rv + first, x, NULL);
+}
+
+/* The largest departure of a record's column from the case's reference
+ * output, over the largest |reference|, compared at the record's times
+ * (reference_at). Times outside the reference are refused. */
+static int reference_deviation(tb_verification *v, const tb_case_spec *c, const tb_check_spec *k, const double *tt,
+                               const double *col, size_t rows, double *measured)
+{
+  const char *text = tb_reference_text(c->id);
+  if (!text)
+    return vfail(v, TB_VERIFY_ECASE,
+                 "%s:%d: expected: there is no reference output for '%s' (make one with tetherbench reference; "
+                 "reference/README.md)", c->source, k->line, c->id);
+  tb_table *ref = tb_table_create();
+  if (!ref) return vfail(v, TB_VERIFY_ENOMEM, "out of memory");
+  char name[160];
+  snprintf(name, sizeof name, "reference/%s/reference.csv", c->id);
+  int status = TB_VERIFY_OK;
+  if (tb_table_parse(ref, name, text, strlen(text))) {
+    status = vfail(v, TB_VERIFY_ERECORD, "%s", tb_table_error(ref));
+  } else {
+    const double *rt = tb_table_column(ref, "t"), *rv = tb_table_column(ref, k->column);
+    const size_t n = tb_table_rows(ref);
+    if (!rt || !rv || n < REFERENCE_POINTS) {
+      status = vfail(v, TB_VERIFY_ECASE, "%s:%d: column: the reference output %s has no %s (or no t, or fewer than "
+                     "%d rows)", c->source, k->line, name, k->column, REFERENCE_POINTS);
+    } else if (!increasing(rt, n)) {
+      status = vfail(v, TB_VERIFY_ERECORD, "%s: t does not increase from row to row", name);
+    } else if (rows && (tt[0] < rt[0] || tt[rows - 1] > rt[n - 1])) {
+      status = vfail(v, TB_VERIFY_ERECORD, "record: t from %g to %g s: the reference covers %g to %g s only", tt[0],
+                     tt[rows - 1], rt[0], rt[n - 1]);
+    } else {
+      gsl_interp *poly = gsl_interp_alloc(gsl_interp_polynomial, REFERENCE_POINTS);
+      if (!poly) {
+        status = vfail(v, TB_VERIFY_ENOMEM, "out of memory");
+      } else {
+        double dev = 0, amp = 0;
+        for (size_t i = 0; i < n; i++) amp = fmax(amp, fabs(rv[i]));
+        for (size_t i = 0; i < rows; i++) {
+          const double d = fabs(col[i] - reference_at(rt, rv, n, tt[i], poly));
+          dev = isnan(d) || isnan(dev) ? NAN : fmax(dev, d);
+        }
+        *measured = amp > 0 ? dev / amp : dev;
+        gsl_interp_free(poly);
+      }
+    }
+  }
+  tb_table_free(ref);
+  return status;
+}
+
 /* ---- one check ---- */
 
 static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const tb_check_spec *k, tb_check_result *r)
@@ -373,6 +460,12 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
   }
   switch (k->measure) {
   case TB_MEASURE_MAX_DEVIATION: {
+    r->expected = 0;
+    if (x.reference) {
+      const int st = reference_deviation(v, c, k, tt, col, rows, &r->measured);
+      if (st) return st;
+      break;
+    }
     double dev = 0, amp = 0;
     for (size_t i = 0; i < rows; i++) {
       double e;
@@ -433,6 +526,10 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
     if (!isfinite(r->rel_error))
       snprintf(r->hint, sizeof r->hint, "the measured value is not finite: a NaN or infinity in the record, or a "
                "quantity the record leaves undefined; it never passes");
+    else if (x.reference)
+      snprintf(r->hint, sizeof r->hint, "the history departs from the reference output (reference/%s) by more than "
+               "its error estimate and the allowance: different physics (gravity, masses, EA as the case gives them), "
+               "another initial state (docs/cases.md), or too loose a tolerance", c->id);
     else
       snprintf(r->hint, sizeof r->hint, "%s%s", diag, tb_measure_hint(k->measure));
   }
@@ -465,4 +562,58 @@ int tb_verification_run(tb_verification *v, const tb_case *cs, const tb_table *t
   v->passed = true;
   for (int i = 0; i < v->count; i++) v->passed &= v->results[i].passed != 0;
   return TB_VERIFY_OK;
+}
+
+/* ---- agreement of two reference outputs ---- */
+
+static double error_estimate(const tb_table *t, const char *column)
+{
+  char key[160];
+  snprintf(key, sizeof key, "error_estimate.%s", column);
+  const char *v = tb_table_meta(t, key);
+  char *end;
+  const double e = v ? strtod(v, &end) : NAN;
+  return v && end != v && e >= 0 ? e : NAN;
+}
+
+int tb_reference_agree(const tb_table *a, const tb_table *b, char *report, size_t length)
+{
+  if (report && length) report[0] = 0;
+  if (!a || !b) return TB_VERIFY_EINVAL;
+  const size_t rows = tb_table_rows(a);
+  const double *ta = tb_table_column(a, "t"), *tb = tb_table_column(b, "t");
+  if (!ta || !tb || rows != tb_table_rows(b)) {
+    if (report && length) snprintf(report, length, "the two outputs do not have the same rows");
+    return TB_VERIFY_ERECORD;
+  }
+  for (size_t i = 0; i < rows; i++)
+    if (fabs(ta[i] - tb[i]) > 1e-9 * fmax(1.0, fabs(ta[i]))) {
+      if (report && length) snprintf(report, length, "row %zu: t = %.17g and %.17g", i + 1, ta[i], tb[i]);
+      return TB_VERIFY_ERECORD;
+    }
+  int agree = 1;
+  size_t used = 0;
+  for (size_t k = 0; k < tb_table_columns(a); k++) {
+    const char *name = tb_table_column_name(a, k);
+    if (!strcmp(name, "t")) continue;
+    const double *x = tb_table_column(a, name), *y = tb_table_column(b, name);
+    const double ea = error_estimate(a, name), eb = error_estimate(b, name);
+    if (!y || isnan(ea) || isnan(eb)) {
+      if (report && length)
+        snprintf(report, length, "%s: %s", name, !y ? "missing from the second output" : "no error_estimate metadata");
+      return TB_VERIFY_ERECORD;
+    }
+    double d = 0, m = 0;
+    for (size_t i = 0; i < rows; i++) {
+      d = fmax(d, fabs(x[i] - y[i]));
+      m = fmax(m, fabs(x[i]));
+    }
+    const double rel = m > 0 ? d / m : d, bound = ea + eb;
+    const bool ok = rel <= bound;
+    agree &= ok;
+    if (report && used < length)
+      used += (size_t)snprintf(report + used, length - used, "%s: differ by %.3g, error estimates %.3g + %.3g: %s\n",
+                               name, rel, ea, eb, ok ? "agree" : "DISAGREE");
+  }
+  return agree;
 }

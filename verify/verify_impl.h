@@ -27,6 +27,24 @@ typedef struct {
 } tb_builtin_case;
 extern const tb_builtin_case tb_builtin_cases[];
 extern const int tb_builtin_case_count;
+/* The built-in data base, testcases/database.yaml (the same script). */
+extern const char tb_builtin_database[];
+
+/* ---- the data base: case.c parses it, database.c answers questions ---- */
+
+struct tb_database {
+  int norbits, nsystems;
+  tb_database_orbit orbits[TB_DATABASE_MAX_ENTRIES];
+  tb_database_system systems[TB_DATABASE_MAX_ENTRIES];
+  bool loaded;
+  char error[1024];
+};
+/* The reference outputs of cases with no closed form (generated from
+ * reference/ID/reference.csv by cmake/EmbedReferences.cmake), by case id. */
+extern const tb_builtin_case tb_builtin_references[];
+extern const int tb_builtin_reference_count;
+/* The reference output of case id, or NULL. */
+const char *tb_reference_text(const char *id);
 
 /* ---- vocabulary.c ---- */
 
@@ -38,6 +56,7 @@ bool tb_measure_reads_state(tb_measure m);
  * possibly through the linearised bead model. */
 typedef struct {
   bool zero, bead_model;
+  bool reference;      /* the case's reference output, column by column */
   const tb_solution *solution;
   int output;          /* index into solution->outputs */
   int index;           /* 1-based entry of a list output */

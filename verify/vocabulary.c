@@ -304,7 +304,8 @@ static int case_libration(case_keys *ck)
   const tb_case_spec *c = ck->c;
   if (c->nbodies != 2) return refuse(ck, "needs two end bodies");
   if (has_zonal(c)) return refuse(ck, "is for spherical gravity");
-  if (c->initial.phi != 0 || c->initial.phi_rate != 0 || c->initial.theta_rate != 0 || c->initial.ring != TB_RING_NONE)
+  if (c->initial.phi != 0 || c->initial.phi_rate != 0 || c->initial.theta_rate != 0 || c->initial.nrings ||
+      c->initial.impulse_body >= 0)
     return refuse(ck, "needs planar libration from rest: in_plane angle only");
   if (orbit_keys(ck, true)) return -1;
   set(ck, "amplitude", fabs(c->initial.theta));
@@ -561,6 +562,11 @@ int tb_expectation_parse(const char *text, tb_expectation *x, char *why, size_t 
     x->zero = true;
     return 0;
   }
+  if (!strcmp(text, "reference")) {
+    x->reference = true;
+    x->kind = TB_OUTPUT_SERIES;
+    return 0;
+  }
   const char *t = text;
   if (!strncmp(t, "bead-model:", 11)) {
     x->bead_model = true;
@@ -569,7 +575,8 @@ int tb_expectation_parse(const char *text, tb_expectation *x, char *why, size_t 
   const char *dot = strchr(t, '.');
   char name[64];
   if (!dot || (size_t)(dot - t) >= sizeof name) {
-    snprintf(why, whylen, "'%s' is not SOLUTION.OUTPUT, SOLUTION.OUTPUT[k], bead-model:SOLUTION.OUTPUT[k] or zero", text);
+    snprintf(why, whylen, "'%s' is not SOLUTION.OUTPUT, SOLUTION.OUTPUT[k], bead-model:SOLUTION.OUTPUT[k], reference or zero",
+             text);
     return -1;
   }
   memcpy(name, t, (size_t)(dot - t));
@@ -764,6 +771,15 @@ static bool known_column(const tb_case_spec *c, const char *col)
   return false;
 }
 
+const char *tb_case_reference(const char *id) { return id ? tb_reference_text(id) : NULL; }
+
+const char *tb_reference_text(const char *id)
+{
+  for (int i = 0; i < tb_builtin_reference_count; i++)
+    if (!strcmp(tb_builtin_references[i].id, id)) return tb_builtin_references[i].text;
+  return NULL;
+}
+
 int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, size_t whylen, const char **field)
 {
   const measure_entry *m = &measures[k->measure];
@@ -791,7 +807,10 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
              m->zero && !m->kinds ? " (it expects zero)" : "");
     return -1;
   }
-  if (!x.zero) {
+  if (x.reference) {
+    /* The reference itself is looked up when the check runs: `tetherbench
+     * reference` must load the case to make it. */
+  } else if (!x.zero) {
     /* The solution must apply to the case (checked once here, with the case's own keys). */
     tb_case tmp;
     memset(&tmp, 0, sizeof tmp);

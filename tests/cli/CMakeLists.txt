@@ -99,6 +99,7 @@ tb_cli_test(analytic_unknown ARGS "analytic|bogus" RC 2 STDOUT EMPTY
 
 # ---- information ----
 file(GLOB builtin_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/testcases/*.yaml)
+list(REMOVE_ITEM builtin_cases ${PROJECT_SOURCE_DIR}/testcases/database.yaml) # the data base, not a case
 list(LENGTH builtin_cases ncases)
 # Every built-in case on a line of its own with its description: none
 # "(invalid: ...)".
@@ -166,6 +167,13 @@ tb_cli_test(validate_missing_file ARGS "validate|libration-in-1km|nofile.csv" RC
   STDERR "nofile.csv: cannot open: No such file or directory")
 tb_cli_test(spectrum PRE "run|libration-in-1km|--t-end|2000|-o|1km.csv" ARGS "spectrum|1km.csv|--column|line.theta|--peaks|1|--json"
   RC 0 STDERR EMPTY JSON_EQ "column=line.theta" JSON_LENGTH "peaks=1")
+# a plain CSV from another tool (header t,x, no metadata): read, and said so;
+# the tone is 2 cos(0.3 t + 0.1) + 0.5, sampled every second
+tb_cli_test(spectrum_plain_csv IN_DATA ARGS "spectrum|plain-tone.csv|--column|x|--peaks|1" RC 0
+  STDERR "plain-tone.csv: a plain CSV (no '# tetherbench-csv: 1' line): read by its header row, no metadata"
+  STDOUT_REGEX "0\\.2999999999999[0-9]* +2(\\.0*)? +0\\.10000000 ")
+tb_cli_test(validate_plain_csv_refused IN_DATA ARGS "validate|libration-in-1km|plain-tone.csv" RC 2 STDOUT EMPTY
+  STDERR "plain-tone.csv:1: tetherbench-csv: first line must be '# tetherbench-csv: 1'")
 
 # ---- output paths: never replace anything but a regular file ----
 # As root, rename() would replace /dev/null itself: refused, still a device.
@@ -398,6 +406,24 @@ tb_cli_test(show_initial_state ARGS "show|libration-in-1km|--initial-state" RC 0
   STDOUT_REGEX "\ninitial state of the suite's simulator [^\n]*\n  orbit rate of the relative equilibrium n = 0\\.00115687357[0-9]* rad/s\n  body +x \\[m\\] [^\n]*\n  0 +-4\\.97562118[0-9]* [^\n]*\n  1 +995\\.124236[0-9]* [^\n]*\n$")
 tb_cli_test(show_initial_state_json ARGS "show|libration-in-1km|--initial-state|--json" RC 0 STDERR EMPTY
   JSON_LENGTH "initial_state=2|initial_state.0=6")
+# The data base (docs/cases.md, "The data base"): each entry with its
+# derived quantities; a case that refers to it says what it took.
+tb_cli_test(database_tss1 ARGS "database|tss1" RC 0 STDERR EMPTY
+  STDOUT_REGEX "^system tss1 \\(testcases/database\\.yaml:[0-9]+\\)\n.*\n  tether tether: length 20000 m, diameter 0\\.00254[0-9]* m, EA 60000 N, mass 146 kg, damping 0 N s\n  derived, on orbit tss1-orbit [^\n]*\n    orbit rate n = sqrt\\(mu/R\\^3\\) +0\\.0011568735759804173 rad/s\n    Kepler period [^\n]* 5431\\.1771291472069 s\n.*\n    linear density m_t/L +0\\.0073000000000000001 kg/m\n    material density [^\n]* 1440\\.67342621[0-9]* kg/m\\^3\n.*\n    tension, massless dumbbell 3 n\\^2 L m_r +39\\.950939426[0-9]* N\n.*\n    elastic-dumbbell K = EA/\\(L m_r n\\^2\\) +4505\\.526092[0-9]*\n.*\n    libration, rigid: in plane sqrt\\(3\\) n +0\\.00200376381153[0-9]* rad/s\n    libration, rigid: out of plane 2 n +0\\.00231374715196[0-9]* rad/s\n.*\n    bobbing sqrt\\(EA/\\(L m_r\\)\\) +0\\.07765307463[0-9]* rad/s \\(period 80\\.913541889[0-9]* s\\)\n.*\n    longitudinal-modes omega.1. \\(tether's mass\\) +0\\.0741062504[0-9]* rad/s\n$")
+tb_cli_test(database_all ARGS "database" RC 0 STDERR EMPTY
+  STDOUT_REGEX "^orbit tss1-orbit \\(testcases/database\\.yaml:[0-9]+\\)\n.*\n  radius 6678137 m \\(altitude 300000 m\\), eccentricity 0, inclination 0\\.49741883681838389 rad \\(28\\.5 deg\\)\n.*\n\nsystem tss1 ")
+tb_cli_test(database_json ARGS "database|tss1|--json" RC 0 STDERR EMPTY
+  JSON_EQ "systems.0.name=tss1|systems.0.tether.mass=146|systems.0.derived.n=0.0011568735759804173|systems.0.derived.linear_density=0.0073000000000000001"
+  JSON_LENGTH "orbits=0|systems=1")
+tb_cli_test(database_unknown ARGS "database|tss2" RC 2 STDOUT EMPTY
+  STDERR "tetherbench database: 'tss2' is not in the data base (known: tss1-orbit, tss1)")
+tb_cli_test(database_unknown_in_case IN_DATA ARGS "show|db-unknown-system.yaml" RC 2 STDOUT EMPTY
+  STDERR "db-unknown-system.yaml:2: system: 'tss2' is not a system of the data base (known: tss1$<SEMICOLON> see 'tetherbench database')")
+tb_cli_test(show_from_database ARGS "show|wg1-out-of-plane" RC 0 STDERR EMPTY
+  STDOUT_REGEX "\ndata base \\(tetherbench database NAME\\): orbit tss1-orbit \\(gravity and orbit\\), system tss1 \\(bodies and tether\\)[^\n]*\ngravity\n  mu 398600441800000 m\\^3/s\\^2  \\(data base tss1-orbit\\)\n.*\n  orbiter              100000 kg  \\(data base tss1\\)\n.*\n  tether               length 20000 m, EA 60000 N, damping 0 N s  \\(data base tss1: name, length, EA, damping\\)\n")
+tb_cli_test(show_from_database_json ARGS "show|wg1-out-of-plane|--json" RC 0 STDERR EMPTY
+  JSON_EQ "database.system=tss1|database.orbit=tss1-orbit|database.fields.0=gravity.mu|gravity.J2=0.00108262668"
+  JSON_LENGTH "database.fields=12")
 
 # ---- progress: on a terminal only, and not with --quiet ----
 # planar-equatorial-j2j4 takes 1.5 CPU s; the line is redrawn every 0.2 s.

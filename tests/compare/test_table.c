@@ -1254,3 +1254,30 @@ Test(table, strerror_names_every_status)
   cr_assert_str_eq(tb_compare_strerror(TB_COMPARE_ELIMIT), "input exceeds a size limit");
   cr_assert_str_eq(tb_compare_strerror(-1), "not a status of the tetherbench comparator");
 }
+
+/* A plain CSV (no magic line, a header, rows) is read only when the handle
+ * accepts it, says it was plain, and carries no metadata; a file in the
+ * format on the same handle is not plain. Off by default: validate needs
+ * the format. */
+Test(table, plain_csv_only_when_accepted)
+{
+  static const char plain[] = "# exported by another tool\nt,x\n0,1.5\n1,2.5\n";
+  static const char formatted[] = "# tetherbench-csv: 1\n# case: c\nt,x\n0,1\n";
+  tb_table *t = tb_table_create();
+  cr_assert_not_null(t);
+  cr_assert_eq(tb_table_parse(t, "p.csv", plain, sizeof plain - 1), TB_COMPARE_EFORMAT);
+  cr_assert_str_eq(tb_table_error(t), "p.csv:1: tetherbench-csv: first line must be '# tetherbench-csv: 1'");
+  cr_assert_eq(tb_table_set_accept_plain(t, 1), TB_COMPARE_OK);
+  cr_assert_eq(tb_table_parse(t, "p.csv", plain, sizeof plain - 1), TB_COMPARE_OK, "%s", tb_table_error(t));
+  cr_assert_eq(tb_table_is_plain(t), 1);
+  cr_assert_eq(tb_table_rows(t), 2);
+  cr_assert_eq(tb_table_column(t, "x")[1], 2.5);
+  cr_assert_eq(tb_table_meta_count(t), 0);
+  cr_assert_eq(tb_table_header_line(t), 2);
+  cr_assert_eq(tb_table_parse(t, "f.csv", formatted, sizeof formatted - 1), TB_COMPARE_OK);
+  cr_assert_eq(tb_table_is_plain(t), 0);
+  cr_assert_str_eq(tb_table_meta(t, "case"), "c");
+  cr_assert_eq(tb_table_set_accept_plain(NULL, 1), TB_COMPARE_EINVAL);
+  cr_assert_eq(tb_table_is_plain(NULL), 0);
+  tb_table_free(t);
+}

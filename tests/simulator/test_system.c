@@ -774,3 +774,70 @@ Test(equilibrium, initial_body_state_is_first_row)
                   "initial body state: no body -1 (4 bodies)", -1, -1);
   tb_system_free(sys);
 }
+
+/* A chain on the vertical at rest, bowed in plane (P2) and out of plane (P1)
+ * at once: each body is displaced across by the in-plane shape and normal
+ * by the out-of-plane one (ORF y and z on the vertical), every segment keeps
+ * its length, the CM stays put; an impulse adds exactly its dv to one body's
+ * initial velocity and no other. */
+Test(equilibrium, two_ring_directions_and_an_impulse)
+{
+  const double in[3] = {0.0, 0.0, 2.0}, out[2] = {0.0, 1.5}, dv[3] = {0.01, -0.2, 0.05};
+  double base_y[30], y[30], d[5][3], v[3];
+  for (int pass = 0; pass < 2; pass++) {
+    tb_system *sys = tb_system_create();
+    const tb_orbit o = {T_R300, 0, 0.5};
+    assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+    for (int i = 0; i < 5; i++) {
+      char name[8];
+      snprintf(name, sizeof name, "b%d", i);
+      cr_assert_eq(tb_system_add_body(sys, name, i == 0 ? 1000.0 : 20.0), i);
+    }
+    for (int k = 0; k < 4; k++) {
+      char name[8];
+      snprintf(name, sizeof name, "s%d", k);
+      cr_assert_eq(tb_system_add_segment(sys, name, k, 250.0, 1e5, 0.0), k);
+    }
+    assert_sim(sys, tb_system_set_ring(sys, TB_RING_IN_PLANE, 3, in), TB_SIM_OK);
+    assert_sim(sys, tb_system_set_ring(sys, TB_RING_OUT_OF_PLANE, 2, out), TB_SIM_OK);
+    if (pass) assert_sim(sys, tb_system_set_impulse(sys, 4, dv), TB_SIM_OK);
+    for (int i = 0; i < 5; i++) assert_sim(sys, tb_system_initial_body_state(sys, i, d[i], v), TB_SIM_OK);
+    cr_assert_eq(tb_system_state_size(sys), 30);
+    assert_sim(sys, tb_system_initial_state(sys, pass ? y : base_y), TB_SIM_OK);
+    /* the shapes' argument: arc position on the equilibrium line */
+    double arc[5] = {0}, u_in[5], u_out[5], mean_in = 0, mean_out = 0, M = 0;
+    for (int k = 0; k < 4; k++) arc[k + 1] = arc[k] + tb_system_equilibrium_length(sys, k);
+    for (int i = 0; i < 5; i++) {
+      const double x = 2.0 * arc[i] / arc[4] - 1.0, m = i == 0 ? 1000.0 : 20.0;
+      u_in[i] = 2.0 * 0.5 * (3 * x * x - 1), u_out[i] = 1.5 * x;
+      mean_in += m * u_in[i], mean_out += m * u_out[i], M += m;
+    }
+    for (int i = 0; i < 5 && !pass; i++) { /* (the impulse turns the ORF by the CM's speed change) */
+      /* offsets from the CM: the shapes less their mass-weighted mean; the
+       * ORF turns with the CM's lateral offset (<u>/R = 2.8e-7 rad: 2.8e-4 m
+       * at 1 km from it), a missing or misdirected shape is off by ~1 m */
+      assert_le("in-plane shape (ORF y), m", fabs(d[i][1] - (u_in[i] - mean_in / M)), 1e-3);
+      assert_le("out-of-plane shape (ORF z), m", fabs(d[i][2] - (u_out[i] - mean_out / M)), 1e-3);
+    }
+    for (int k = 0; k < 4; k++) {
+      const double l = sqrt((d[k + 1][0] - d[k][0]) * (d[k + 1][0] - d[k][0]) +
+                            (d[k + 1][1] - d[k][1]) * (d[k + 1][1] - d[k][1]) +
+                            (d[k + 1][2] - d[k][2]) * (d[k + 1][2] - d[k][2]));
+      assert_le("segment length - equilibrium length, m", fabs(l - tb_system_equilibrium_length(sys, k)), 1e-9);
+    }
+    tb_system_free(sys);
+  }
+  /* the state's velocities (inertial, on the initial orbit's axes, which
+   * are the ORF's at t = 0): dv on body 4 exactly, nothing else moved */
+  for (int i = 0; i < 5; i++)
+    for (int j = 0; j < 6; j++)
+      cr_assert_eq(y[6 * i + j], base_y[6 * i + j] + (i == 4 && j >= 3 ? dv[j - 3] : 0.0), "body %d, entry %d", i, j);
+  /* bad impulses */
+  tb_system *sys = tb_system_create();
+  cr_assert_eq(tb_system_add_body(sys, "a", 10.0), 0);
+  assert_error(sys, tb_system_set_impulse(sys, 1, dv), TB_SIM_EINVAL, "impulse: no body 1");
+  const double bad[3] = {0, NAN, 0};
+  assert_error(sys, tb_system_set_impulse(sys, 0, bad), TB_SIM_EINVAL,
+               "impulse: the velocity increment must be 3 finite numbers");
+  tb_system_free(sys);
+}

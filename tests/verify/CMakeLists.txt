@@ -3,6 +3,7 @@
 tb_unit_test(test_verify
   test_case.c
   test_vocabulary.c
+  test_database.c
   test_measures.c
 )
 target_link_libraries(test_verify PRIVATE tb_verify tb_analytic tb_compare PkgConfig::tb_gsl m)

@@ -104,7 +104,8 @@ Test(case_parse, every_field)
   assert_rel(n0, tb_orbit_rate(3.9e14, R), 2 * DBL_EPSILON);
   cr_assert_eq(c->initial.phi_rate, 2e-4);
   cr_assert_eq(c->initial.stretch, 0.25);
-  cr_assert_eq(c->initial.ring, TB_RING_NONE);
+  cr_assert_eq(c->initial.nrings, 0);
+  cr_assert_eq(c->initial.impulse_body, -1);
   cr_assert_str_eq(c->run.integrator, "erk");
   cr_assert_eq(c->run.t_end, 3000.0);
   cr_assert_eq(c->run.dt_out, 15.0);
@@ -209,7 +210,7 @@ Test(case_parse, defaults)
   cr_assert_eq(c->eccentricity, 0.0);
   cr_assert_eq(c->inclination, 0.0);
   cr_assert(c->initial.theta == 0 && c->initial.phi == 0 && c->initial.theta_rate == 0 && c->initial.phi_rate == 0 &&
-            c->initial.stretch == 0 && c->initial.ring == TB_RING_NONE && c->initial.ring_terms == 0);
+            c->initial.stretch == 0 && c->initial.nrings == 0 && c->initial.impulse_body == -1);
   cr_assert_eq(c->segments[0].damping, 0.0);
   cr_assert_eq(c->segments[0].mass, 0.0);
   cr_assert_eq(c->segments[0].discretisation, TB_DISCRETISATION_NODE);
@@ -279,12 +280,13 @@ Test(case_parse, massive_segments_and_ring)
   cr_assert_eq(c->segments[0].mass, 10.0);
   cr_assert_eq(c->segments[0].beads, 16);
   cr_assert_eq(c->segments[0].discretisation, TB_DISCRETISATION_CELL);
-  cr_assert_eq(c->initial.ring, TB_RING_ALONG);
-  cr_assert_eq(c->initial.ring_terms, 4);
-  cr_assert_eq(c->initial.ring_coeffs[0], 2.5e-5);
-  cr_assert_eq(c->initial.ring_coeffs[1], -2.5e-5);
-  cr_assert_eq(c->initial.ring_coeffs[2], 0.0);
-  cr_assert_eq(c->initial.ring_coeffs[3], 0.5);
+  cr_assert_eq(c->initial.nrings, 1);
+  cr_assert_eq(c->initial.rings[0].direction, TB_RING_ALONG);
+  cr_assert_eq(c->initial.rings[0].terms, 4);
+  cr_assert_eq(c->initial.rings[0].coeffs[0], 2.5e-5);
+  cr_assert_eq(c->initial.rings[0].coeffs[1], -2.5e-5);
+  cr_assert_eq(c->initial.rings[0].coeffs[2], 0.0);
+  cr_assert_eq(c->initial.rings[0].coeffs[3], 0.5);
   tb_case_free(cs);
   static const char *const dirs[] = {"in-plane", "out-of-plane"};
   for (int i = 0; i < 2; i++) {
@@ -295,7 +297,7 @@ Test(case_parse, massive_segments_and_ring)
              "initial: {ring: {direction: %s, legendre: [0, 1.0e-3]}}\nrun: {orbits: 1, dt_out: 20}\n",
              dirs[i]);
     cs = parse_ok(text);
-    cr_assert_eq(tb_case_get(cs)->initial.ring, i ? TB_RING_NORMAL : TB_RING_ACROSS);
+    cr_assert_eq(tb_case_get(cs)->initial.rings[0].direction, i ? TB_RING_NORMAL : TB_RING_ACROSS);
     cr_assert_eq(tb_case_get(cs)->nbodies, 0, "a free tether");
     tb_case_free(cs);
   }
@@ -1277,9 +1279,12 @@ Test(case_checks, expected_names)
     const char *head, *measure, *expected, *why;
   } bad[] = {
     {minimal, "frequency", "no-such.thing", "'no-such' is not an analytic solution (see 'tetherbench list')"},
-    {minimal, "frequency", "omega", "'omega' is not SOLUTION.OUTPUT, SOLUTION.OUTPUT[k], bead-model:SOLUTION.OUTPUT[k] "
-                                    "or zero"},
-    {minimal, "frequency", "\"\"", "'' is not SOLUTION.OUTPUT, SOLUTION.OUTPUT[k], bead-model:SOLUTION.OUTPUT[k] or zero"},
+    {minimal, "frequency", "omega", "'omega' is not SOLUTION.OUTPUT, SOLUTION.OUTPUT[k], bead-model:SOLUTION.OUTPUT[k], "
+                                    "reference or zero"},
+    {minimal, "frequency", "\"\"", "'' is not SOLUTION.OUTPUT, SOLUTION.OUTPUT[k], bead-model:SOLUTION.OUTPUT[k], "
+                                "reference or zero"},
+    /* a reference history takes max-deviation only */
+    {minimal, "frequency", "reference", "frequency cannot compare with 'reference'"},
     {minimal, "frequency", "elastic-dumbbell.omega_bogus",
      "'omega_bogus' is not an output of elastic-dumbbell (n, K, finite_length, stretched_length, omega_libration, "
      "omega_longitudinal, omega_out)"},
@@ -1884,6 +1889,16 @@ Test(case_builtin, every_case_loads)
       cr_assert_eq(tb_check_validate(s, ck, why, sizeof why, &field), 0, "%s: %s: %s", id, ck->name, why);
       tb_expectation x;
       cr_assert_eq(tb_expectation_parse(ck->expected, &x, why, sizeof why), 0, "%s: %s", id, why);
+      if (x.reference) {
+        /* no analytic value: the compiled-in reference output has the column */
+        const char *ref = tb_case_reference(id);
+        cr_assert_not_null(ref, "%s: %s: no reference output", id, ck->name);
+        char header[2 * TB_NAME_MAX + 4];
+        snprintf(header, sizeof header, ",%s", ck->column);
+        cr_assert_not_null(strstr(ref, header), "%s: the reference has no column %s", id, ck->column);
+        cr_assert_gt(strlen(ck->reason), 0, "%s: check %s needs a reason", id, ck->name);
+        continue;
+      }
       x.bead_model = false; /* its continuum target */
       double v = NAN;
       cr_assert_eq(tb_expectation_value(&x, c, 0.0, &v, why, sizeof why), 0, "%s: %s: %s", id, ck->expected, why);
@@ -1911,4 +1926,53 @@ Test(case_rules, unstretched)
   expect_parse_errorf(text, "t.yaml:14: initial.unstretched: must be true or false");
   snprintf(text, sizeof text, "%sinitial:\n  stretch: 0.1\n  unstretched: true\n", minimal);
   expect_parse_errorf(text, "t.yaml:15: initial.unstretched: give either unstretched or stretch, not both");
+}
+
+/* initial.ring as a list: one shape per direction (a tether bowed in and out
+ * of plane at once); a direction twice is refused. */
+Test(case_rules, rings_in_several_directions)
+{
+  char text[1024];
+  snprintf(text, sizeof text,
+           "%sinitial:\n  ring: [{direction: in-plane, legendre: [0, 1.0e-3]}, "
+           "{direction: out-of-plane, legendre: [0, 0, -2.0e-3]}]\n",
+           minimal);
+  tb_case *cs = parse_ok(text);
+  const tb_case_spec *c = tb_case_get(cs);
+  cr_assert_eq(c->initial.nrings, 2);
+  cr_assert_eq(c->initial.rings[0].direction, TB_RING_ACROSS);
+  cr_assert_eq(c->initial.rings[0].terms, 2);
+  cr_assert_eq(c->initial.rings[0].coeffs[1], 1e-3);
+  cr_assert_eq(c->initial.rings[1].direction, TB_RING_NORMAL);
+  cr_assert_eq(c->initial.rings[1].terms, 3);
+  cr_assert_eq(c->initial.rings[1].coeffs[2], -2e-3);
+  tb_case_free(cs);
+  snprintf(text, sizeof text,
+           "%sinitial:\n  ring: [{direction: in-plane, legendre: [0]}, {direction: in-plane, legendre: [1.0e-3]}]\n",
+           minimal);
+  expect_parse_errorf(text, "t.yaml:14: initial.ring[1].direction: a second in-plane shape: give one per direction");
+  snprintf(text, sizeof text, "%sinitial:\n  ring: [1.0e-3]\n", minimal);
+  expect_parse_errorf(text, "t.yaml:14: initial.ring[0]: must be a mapping {direction, legendre}");
+  snprintf(text, sizeof text, "%sinitial:\n  ring: in-plane\n", minimal);
+  expect_parse_errorf(text, "t.yaml:14: initial.ring: must be {direction, legendre} or a list of them");
+}
+
+/* initial.impulse: a body of the case and three numbers. */
+Test(case_rules, impulse)
+{
+  char text[1024];
+  snprintf(text, sizeof text, "%sinitial:\n  impulse: {body: b, dv: [0, 1.0e-1, -2.5e-2]}\n", minimal);
+  tb_case *cs = parse_ok(text);
+  const tb_case_spec *c = tb_case_get(cs);
+  cr_assert_eq(c->initial.impulse_body, 1);
+  cr_assert_eq(c->initial.impulse[0], 0.0);
+  cr_assert_eq(c->initial.impulse[1], 0.1);
+  cr_assert_eq(c->initial.impulse[2], -0.025);
+  tb_case_free(cs);
+  snprintf(text, sizeof text, "%sinitial:\n  impulse: {body: c, dv: [0, 1.0e-1, 0]}\n", minimal);
+  expect_parse_errorf(text, "t.yaml:14: initial.impulse.body: 'c' is not a body of the case");
+  snprintf(text, sizeof text, "%sinitial:\n  impulse: {body: b, dv: [0, 1.0e-1]}\n", minimal);
+  expect_parse_errorf(text, "t.yaml:14: initial.impulse.dv: give 3 numbers (m/s): radial, along-track, orbit normal");
+  snprintf(text, sizeof text, "%sinitial:\n  impulse: {body: b, dv: [0, .inf, 0]}\n", minimal);
+  expect_parse_errorf(text, "t.yaml:14: initial.impulse.dv[1]: must be finite (m/s)");
 }

@@ -646,3 +646,104 @@ Test(record_rules, a_runaway_record_fails)
   tb_table_free(t);
   tb_case_free(c);
 }
+
+/* ---- reference outputs ---- */
+
+/* The built-in wg1-out-of-plane reference as a record: the case's history
+ * checks (a copy of its two, same id) measure 0 on it, and fail it scaled
+ * by 1 + 1e-7 (their control); a record sampled between the reference's
+ * rows is compared through the spline; one running past the reference is
+ * refused. */
+Test(series_measures, reference_history_and_its_control)
+{
+  const char *text = tb_case_reference("wg1-out-of-plane");
+  cr_assert_not_null(text, "wg1-out-of-plane has no compiled-in reference");
+  cr_assert_null(tb_case_reference("libration-in-1km"));
+  tb_table *ref = tb_table_create();
+  cr_assert_eq(tb_table_parse(ref, "ref.csv", text, strlen(text)), TB_COMPARE_OK, "%s", tb_table_error(ref));
+  const size_t rows = tb_table_rows(ref);
+  const double *t = tb_table_column(ref, "t"), *theta = tb_table_column(ref, "line.theta");
+  cr_assert(t && theta && rows > 1000);
+  const double t_end = t[rows - 1], dt = t[1] - t[0];
+  char yaml[2048];
+  snprintf(yaml, sizeof yaml,
+           "id: wg1-out-of-plane\n"
+           "gravity: {mu: 3.986004418e+14, Re: 6378137.0, J2: 1.08262668e-3}\n"
+           "orbit: {altitude: 300.0e+3, inclination_deg: 28.5}\n"
+           "bodies: [{name: orbiter, mass: 1.0e+5}, {name: subsatellite, mass: 500}]\n"
+           "tether: [{name: tether, length: 20.0e+3, EA: 6.0e+4}]\n"
+           "initial: {out_of_plane_deg: 30, unstretched: true}\n"
+           "run: {t_end: %.17g, dt_out: %.17g}\n"
+           "checks:\n  - {name: theta_history, measure: max-deviation, column: line.theta, expected: reference, "
+           "tolerance: 1.7e-8, reason: r}\n",
+           t_end, dt);
+  tb_case *c = parse(yaml);
+  tb_table *rec = tb_table_create();
+  tb_table_add_column(rec, "t", t, rows);
+  tb_table_add_column(rec, "line.theta", theta, rows);
+  tb_table_set_meta(rec, "case", "wg1-out-of-plane");
+  tb_verification *v = run(c, rec);
+  const tb_check_result *r = result(v, "theta_history");
+  /* the reference itself, row by row: the spline is exact at its knots */
+  assert_le("deviation of the reference from itself", r->measured, 1e-15);
+  cr_assert(r->passed);
+  tb_verification_free(v);
+  tb_table_free(rec);
+  /* the control: amplitude 1 + 1e-7 */
+  double *scaled = malloc(rows * sizeof *scaled);
+  for (size_t i = 0; i < rows; i++) scaled[i] = theta[i] * (1 + 1e-7);
+  rec = tb_table_create();
+  tb_table_add_column(rec, "t", t, rows);
+  tb_table_add_column(rec, "line.theta", scaled, rows);
+  tb_table_set_meta(rec, "case", "wg1-out-of-plane");
+  v = run(c, rec);
+  r = result(v, "theta_history");
+  cr_assert(fabs(r->measured - 1e-7) <= 1e-12, "deviation %.6e, made 1e-7", r->measured);
+  cr_assert(!r->passed);
+  tb_verification_free(v);
+  tb_table_free(rec);
+  free(scaled);
+  tb_table_free(ref);
+  tb_case_free(c);
+}
+
+static tb_table *two_column_reference(const double *x, size_t rows, const char *estimate)
+{
+  double *t = malloc(rows * sizeof *t);
+  for (size_t i = 0; i < rows; i++) t[i] = 5.0 * (double)i;
+  tb_table *a = tb_table_create();
+  tb_table_add_column(a, "t", t, rows);
+  tb_table_add_column(a, "x", x, rows);
+  if (estimate) tb_table_set_meta(a, "error_estimate.x", estimate);
+  free(t);
+  return a;
+}
+
+/* Two outputs agree when they differ by no more than the sum of their error
+ * estimates; a difference just above it disagrees; a missing estimate or
+ * other rows are refused. */
+Test(reference, agreement_within_the_error_estimates)
+{
+  enum { N = 50 };
+  double x[N], y[N], z[N];
+  for (int i = 0; i < N; i++) {
+    x[i] = sin(0.1 * i);
+    y[i] = x[i] + (i == 20 ? 1.9e-6 : 0.0); /* max |x| is sin(1.6) = 0.9996 */
+    z[i] = x[i] + (i == 20 ? 2.1e-6 : 0.0);
+  }
+  tb_table *a = two_column_reference(x, N, "1.0e-6"), *b = two_column_reference(y, N, "1.0e-6"),
+           *c = two_column_reference(z, N, "1.0e-6"), *bare = two_column_reference(y, N, NULL),
+           *shorter = two_column_reference(y, N - 1, "1.0e-6");
+  char report[512];
+  cr_assert_eq(tb_reference_agree(a, b, report, sizeof report), 1, "%s", report);
+  cr_assert_eq(tb_reference_agree(a, c, report, sizeof report), 0, "%s", report);
+  cr_assert(strstr(report, "x: differ by 2.1e-06, error estimates 1e-06 + 1e-06: DISAGREE"), "%s", report);
+  cr_assert_eq(tb_reference_agree(a, bare, report, sizeof report), TB_VERIFY_ERECORD);
+  cr_assert_str_eq(report, "x: no error_estimate metadata");
+  cr_assert_eq(tb_reference_agree(a, shorter, report, sizeof report), TB_VERIFY_ERECORD);
+  tb_table_free(a);
+  tb_table_free(b);
+  tb_table_free(c);
+  tb_table_free(bare);
+  tb_table_free(shorter);
+}

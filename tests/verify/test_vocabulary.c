@@ -172,6 +172,9 @@ Test(vocabulary_cases, every_shipped_expectation_is_the_analytic_value)
     const tb_case_spec *s = tb_case_get(c);
     for (int k = 0; k < s->nchecks; k++) {
       const char *x = s->checks[k].expected;
+      /* a reference output is data, not a solution: series_measures::
+       * reference_history_and_its_control checks the engine against it */
+      if (!strcmp(x, "reference")) continue;
       /* series at a few times, including the run's end */
       const double times[] = {0.0, 123.25, 0.37 * s->run.t_end, s->run.t_end};
       for (int j = 0; j < 4; j++) {

@@ -29,6 +29,15 @@ NUMBER_KEYS = {
     ("run",): {"orbits", "t_end", "dt_out", "rtol"},
     ("checks", "LIST"): {"tolerance"},
     ("checks", "LIST", "control"): {"size"},
+    # a case's overrides of the data base's entries (docs/cases.md, "The data base")
+    ("orbit_overrides",): {"mu", "Re", "J2", "J3", "J4", "altitude", "radius", "eccentricity", "inclination_deg",
+                           "inclination"},
+    ("tether_overrides",): {"mass", "beads", "damping"},
+    # the data base itself (testcases/database.yaml)
+    ("orbits", "LIST", "gravity"): {"mu", "Re", "J2", "J3", "J4"},
+    ("orbits", "LIST", "orbit"): {"altitude", "radius", "eccentricity", "inclination_deg", "inclination"},
+    ("systems", "LIST", "bodies", "LIST"): {"mass"},
+    ("systems", "LIST", "tether"): {"length", "diameter", "EA", "mass", "damping"},
 }
 # Lists whose every item is a number.
 NUMBER_LISTS = {("initial", "ring", "legendre")}
