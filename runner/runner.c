@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #define DEFAULT_OUTPUT_LIMIT (1024.0 * 1024.0 * 1024.0)
@@ -393,6 +394,7 @@ static int write_reference(tb_runner *r, const tb_case_spec *s, const tb_table *
   snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
   const int fd = mkstemp(tmp);
   if (fd < 0) return rfail(r, TB_RUNNER_EIO, "%s: cannot create: %s", tmp, strerror(errno));
+  fchmod(fd, 0644); /* mkstemp's 0600 is for temporaries; this is a data file to share */
   FILE *f = fdopen(fd, "w");
   if (!f) {
     close(fd);
