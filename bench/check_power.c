@@ -255,6 +255,10 @@ int main(int argc, char **argv)
       }
       for (int k = 0; k < NKINDS; k++) {
         if (!sees(ck->measure, (kind)k)) continue;
+        /* A reference output is data, not a function of the case's mu: a
+         * simulator with a wrong mu is a wrong record, which the amplitude
+         * row measures; changing the case's mu changes nothing checked. */
+        if (k == MU && !strcmp(ck->expected, "reference")) continue;
         const double e = smallest_detected(t, c, ck, (kind)k, 1.0, r);
         const bool both = k == FREQUENCY || k == AMPLITUDE || k == MU;
         const double em = both ? smallest_detected(t, c, ck, (kind)k, -1.0, r) : NAN;

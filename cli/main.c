@@ -1210,8 +1210,7 @@ static int cmd_reference(int argc, char **argv)
     print_runner_error(r, ncol, "-o");
     code = runner_exit(ncol);
   } else {
-    fprintf(stderr, "%s: wrote %s (%s, rtol %g; error estimates from a run at 10 rtol)\n", s->id, a.output,
-            s->run.integrator, s->run.rtol);
+    fprintf(stderr, "%s: wrote %s (rtol %g; error estimates from a run at 10 rtol)\n", s->id, a.output, s->run.rtol);
     for (int k = 0, j = 0; k < s->nchecks && j < ncol; k++) {
       bool first = !strcmp(s->checks[k].expected, "reference");
       for (int i = 0; i < k && first; i++)
@@ -1479,9 +1478,18 @@ int main(int argc, char **argv)
   int status = dispatch(argc, argv);
   errno = 0;
   if (fflush(stdout) != 0 || ferror(stdout)) {
+    int reason = errno;
+    /* A write that failed while printing (output longer than stdio's
+     * buffer) left the error flag but not its errno: one more byte on the
+     * already broken output tells why (a full disk, a closed pipe). */
+    if (!reason) {
+      clearerr(stdout);
+      errno = 0;
+      if (fputc('\n', stdout) == EOF || fflush(stdout) != 0) reason = errno;
+    }
     /* a CSV already reported its own write error ('-o -') */
     if (status != EXIT_BAD_INPUT)
-      fprintf(stderr, "tetherbench: cannot write to standard output: %s\n", strerror(errno ? errno : EIO));
+      fprintf(stderr, "tetherbench: cannot write to standard output: %s\n", strerror(reason ? reason : EIO));
     status = EXIT_BAD_INPUT;
   }
   return status;

@@ -387,8 +387,9 @@ static double relative_difference(const double *a, const double *b, size_t rows)
   return m > 0 ? d / m : d;
 }
 
-static int write_reference(tb_runner *r, const tb_case_spec *s, const tb_table *fine, const char *const *columns,
-                           int ncolumns, const double *errors, double coarse_rtol, const char *path)
+static int write_reference(tb_runner *r, const tb_case_spec *s, const char *integrator, const tb_table *fine,
+                           const char *const *columns, int ncolumns, const double *errors, double coarse_rtol,
+                           const char *path)
 {
   char tmp[4096 + 16];
   snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
@@ -403,7 +404,7 @@ static int write_reference(tb_runner *r, const tb_case_spec *s, const tb_table *
   }
   fprintf(f, "# tetherbench-csv: 1\n# case: %s\n# generator: tetherbench %s\n", s->id, TB_VERSION_STRING);
   fprintf(f, "# reference.integrator: %s\n# reference.rtol: %.17g\n# reference.compared_rtol: %.17g\n",
-          s->run.integrator, s->run.rtol, coarse_rtol);
+          integrator, s->run.rtol, coarse_rtol);
   fprintf(f, "# regenerate: tetherbench reference %s -o reference/%s/reference.csv\n", s->id, s->id);
   for (int k = 0; k < ncolumns; k++)
     fprintf(f, "# error_estimate.%s: %.3g\n", columns[k], errors[k]);
@@ -449,7 +450,8 @@ int tb_runner_reference(tb_runner *r, tb_case *c, const char *path, double *erro
   const double rtol = s->run.rtol, coarse_rtol = fmin(10 * rtol, 1e-2);
   tb_table *fine = tb_table_create(), *coarse = tb_table_create();
   if (!fine || !coarse) status = rfail(r, TB_RUNNER_ENOMEM, "out of memory");
-  if (!status) status = tb_runner_simulate(r, c, fine_path, NULL);
+  tb_run_stats st = {0};
+  if (!status) status = tb_runner_simulate(r, c, fine_path, &st);
   if (!status && tb_case_set_run(c, NULL, coarse_rtol, NAN, NAN))
     status = rfail(r, TB_RUNNER_EINVAL, "%s", tb_case_error(c));
   if (!status) status = tb_runner_simulate(r, c, coarse_path, NULL);
@@ -464,7 +466,8 @@ int tb_runner_reference(tb_runner *r, tb_case *c, const char *path, double *erro
     else
       err[k] = relative_difference(a, b, tb_table_rows(fine));
   }
-  if (!status) status = write_reference(r, s, fine, columns, ncolumns, err, coarse_rtol, path);
+  if (!status)
+    status = write_reference(r, s, tb_integrator_name(st.integrator), fine, columns, ncolumns, err, coarse_rtol, path);
   for (int k = 0; k < ncolumns && k < max_columns && errors && !status; k++) errors[k] = err[k];
   tb_table_free(fine);
   tb_table_free(coarse);

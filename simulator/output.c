@@ -24,8 +24,8 @@
 /* ---- rows ---- */
 
 /* Values per row: t, the CM's position and velocity, 6 per body, tension and
- * length per segment, the line's two angles. */
-static int row_columns(const tb_model *m) { return 1 + 6 + 6 * m->nbodies + 2 * m->nsegments + 2; }
+ * length per segment, the line's two angles and its two bows. */
+static int row_columns(const tb_model *m) { return 1 + 6 + 6 * m->nbodies + 2 * m->nsegments + 4; }
 
 static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
@@ -109,6 +109,23 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
   const double line[3] = {last[0] - first[0], last[1] - first[1], last[2] - first[2]};
   row[c++] = atan2(line[1], line[0]);
   row[c++] = asin(line[2] / sqrt(dot3(line, line)));
+  /* The shape: every body's largest distance from the line through the end
+   * bodies, across it in the orbit plane (along a = n x e) and out of it
+   * (along n, the orbit normal's part normal to the line e). */
+  double e[3] = {line[0], line[1], line[2]}, nrm[3], a[3];
+  normalise(e);
+  for (int j = 0; j < 3; j++) nrm[j] = (j == 2) - e[2] * e[j];
+  normalise(nrm);
+  cross3(nrm, e, a);
+  double bow_in = 0, bow_out = 0;
+  for (int i = 1; i + 1 < m->nbodies; i++) {
+    const double *p = row + 7 + 6 * i;
+    const double d[3] = {p[0] - first[0], p[1] - first[1], p[2] - first[2]};
+    bow_in = fmax(bow_in, fabs(dot3(d, a)));
+    bow_out = fmax(bow_out, fabs(dot3(d, nrm)));
+  }
+  row[c++] = bow_in;
+  row[c++] = bow_out;
 }
 
 static void write_header(const tb_system *sys, FILE *f)
@@ -123,7 +140,7 @@ static void write_header(const tb_system *sys, FILE *f)
   for (int i = 0; i < sys->nbodies; i++)
     for (int j = 0; j < 6; j++) fprintf(f, ",%s.%s", sys->bodies[i].name, q[j]);
   for (int k = 0; k < sys->nsegments; k++) fprintf(f, ",%s.tension,%s.length", sys->segments[k].name, sys->segments[k].name);
-  fputs(",line.theta,line.phi\n", f);
+  fputs(",line.theta,line.phi,line.bow_in,line.bow_out\n", f);
 }
 
 /* ---- the file ---- */

@@ -59,6 +59,12 @@ add_test(NAME reference_wg1_regenerates
          COMMAND tetherbench reference wg1-out-of-plane -o ${CMAKE_CURRENT_BINARY_DIR}/wg1-reference.csv
                  --against ${PROJECT_SOURCE_DIR}/reference/wg1-out-of-plane/reference.csv)
 set_tests_properties(reference_wg1_regenerates PROPERTIES LABELS reference)
+foreach(id IN ITEMS wg2-bowed-tether wg3-impulse)
+  add_test(NAME reference_${id}_regenerates
+           COMMAND tetherbench reference ${id} -o ${CMAKE_CURRENT_BINARY_DIR}/${id}-reference.csv
+                   --against ${PROJECT_SOURCE_DIR}/reference/${id}/reference.csv)
+  set_tests_properties(reference_${id}_regenerates PROPERTIES LABELS reference)
+endforeach()
 # A record sampled between the reference's rows (every 2.5 s) passes too:
 # the interpolation errs by 6.4e-10 of the 1.7e-8 tolerance.
 add_test(NAME reference_wg1_off_rows

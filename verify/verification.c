@@ -311,6 +311,13 @@ static bool same_discretisation(const tb_case_spec *c, const tb_table *t)
   return true;
 }
 
+static bool massive_case(const tb_case_spec *c)
+{
+  for (int k = 0; k < c->nsegments; k++)
+    if (c->segments[k].mass > 0) return true;
+  return false;
+}
+
 /* A diagnosis for a failed frequency check: the value a simulator missing a
  * known physical term would produce. */
 static void diagnose(const tb_case_spec *c, const tb_expectation *x, double measured, double expected, char *out,
@@ -444,12 +451,15 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
   }
   double expected = 0;
   r->applicable = 1;
-  if (x.bead_model && !same_discretisation(c, t)) {
+  if ((x.bead_model || (x.reference && massive_case(c))) && !same_discretisation(c, t)) {
     r->applicable = 0;
     r->passed = 1;
     r->measured = r->expected = r->rel_error = NAN;
-    snprintf(r->hint, sizeof r->hint, "not applicable: the record is not of the case's bead model (another bead "
-             "count or bead masses); it is checked against the continuum instead");
+    snprintf(r->hint, sizeof r->hint, "%s",
+             x.bead_model ? "not applicable: the record is not of the case's bead model (another bead count or bead "
+                            "masses); it is checked against the continuum instead"
+                          : "not applicable: the reference output is of the case's bead model, and the record is not "
+                            "(another bead count or bead masses; reference/README.md)");
     return 0;
   }
   if (x.bead_model) {

@@ -731,7 +731,9 @@ static bool known_column(const tb_case_spec *c, const char *col)
   static const char *const cmq[] = {"rx", "ry", "rz", "vx", "vy", "vz", NULL};
   static const char *const bq[] = {"x", "y", "z", "vx", "vy", "vz", NULL};
   static const char *const sq[] = {"tension", "length", NULL};
-  if (!strcmp(col, "line.theta") || !strcmp(col, "line.phi")) return true;
+  if (!strcmp(col, "line.theta") || !strcmp(col, "line.phi") || !strcmp(col, "line.bow_in") ||
+      !strcmp(col, "line.bow_out"))
+    return true;
   const char *dot = strrchr(col, '.');
   if (!dot) return false;
   char owner[2 * TB_NAME_MAX];

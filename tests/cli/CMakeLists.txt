@@ -234,7 +234,7 @@ tb_cli_test(run_bad_case_keeps_file PRE "run|libration-in-1km|--t-end|100|-o|out
   UNCHANGED out.csv FILE out.csv FILE_REGEX "^# tetherbench-csv: 1\n# case: libration-in-1km\n.*\n100,[^\n]*\n$")
 tb_cli_test(run_limit_keeps_file PRE "run|libration-in-1km|--t-end|100|-o|out.csv"
   ARGS "run|libration-in-1km|--max-output-mb|0.001|-o|out.csv" RC 2 STDOUT EMPTY
-  STDERR "tetherbench: --max-output-mb: the output would be 1.56 MB (2716 rows every 20 s over 54311.8 s): above the limit of 0.001 MB"
+  STDERR "tetherbench: --max-output-mb: the output would be 1.7 MB (2716 rows every 20 s over 54311.8 s): above the limit of 0.001 MB"
   UNCHANGED out.csv)
 
 # ---- options: each once, in range, named in the message ----
@@ -262,15 +262,15 @@ tb_cli_test(run_t_end_too_many_orbits ARGS "run|libration-in-1km|--t-end|1e12" R
 tb_cli_test(run_dt_out_longer_than_run ARGS "run|libration-in-1km|--t-end|10|--dt-out|20" RC 2 STDOUT EMPTY
   STDERR "tetherbench: --dt-out: 20 s is longer than the run (t_end 10 s)")
 tb_cli_test(run_max_output ARGS "run|libration-in-1km|--max-output-mb|0.001" RC 2 STDOUT EMPTY
-  STDERR "tetherbench: --max-output-mb: the output would be 1.56 MB (2716 rows every 20 s over 54311.8 s): above the limit of 0.001 MB"
+  STDERR "tetherbench: --max-output-mb: the output would be 1.7 MB (2716 rows every 20 s over 54311.8 s): above the limit of 0.001 MB"
   NO_FILE libration-in-1km.csv)
 # The default limit is --help's 1024 MB.
 tb_cli_test(run_default_output_limit ARGS "run|libration-in-1km|--t-end|1e6|--dt-out|0.1" RC 2 STDOUT EMPTY
-  STDERR "tetherbench: --max-output-mb: the output would be 5.75e+03 MB (10000001 rows every 0.1 s over 1e+06 s): above the limit of 1024 MB")
+  STDERR "tetherbench: --max-output-mb: the output would be 6.25e+03 MB (10000001 rows every 0.1 s over 1e+06 s): above the limit of 1024 MB")
 tb_cli_test(run_max_output_zero ARGS "run|libration-in-1km|--max-output-mb|0" RC 2 STDOUT EMPTY
   STDERR "tetherbench: --max-output-mb: '0' is not a positive number")
 tb_cli_test(check_max_output ARGS "check|libration-in-1km|--max-output-mb|0.001" RC 2 STDOUT EMPTY
-  STDERR "tetherbench: --max-output-mb: the output would be 1.56 MB (2716 rows every 20 s over 54311.8 s): above the limit of 0.001 MB")
+  STDERR "tetherbench: --max-output-mb: the output would be 1.7 MB (2716 rows every 20 s over 54311.8 s): above the limit of 0.001 MB")
 
 # ---- analytic: keys once, in the solution's domain ----
 tb_cli_test(analytic_out_of_domain ARGS "analytic|j2-libration|J2=1e10" RC 2 STDOUT EMPTY

@@ -149,10 +149,10 @@ Test(run, writes_uniform_csv)
 
   tb_table *t = load_table(path);
   cr_assert_eq(tb_table_rows(t), 61);
-  /* t, cm r/v (6), 6 per body, tension+length per segment, line angles */
-  cr_assert_eq(tb_table_columns(t), 1 + 6 + 12 + 2 + 2);
-  const char *names[] = {"t", "cm.rx", "cm.vz", "orbiter.x", "orbiter.vz", "sub.z", "tether.tension", "tether.length",
-                         "line.theta", "line.phi"};
+  /* t, cm r/v (6), 6 per body, tension+length per segment, line angles and bows */
+  cr_assert_eq(tb_table_columns(t), 1 + 6 + 12 + 2 + 4);
+  const char *names[] = {"t",          "cm.rx",         "cm.vz",        "orbiter.x",   "orbiter.vz",  "sub.z",
+                         "tether.tension", "tether.length", "line.theta", "line.phi", "line.bow_in", "line.bow_out"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) column(t, names[i]);
   const double *tt = column(t, "t");
   for (int k = 0; k <= 60; k++) cr_assert_eq(tt[k], 10.0 * k, "t[%d] = %.17g", k, tt[k]);
