@@ -36,27 +36,27 @@ checks:
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 1.1e-9
-    reason: "the reference (this suite, bdf, rtol 1.0e-10) has an error estimate of 6.4e-11; the same 16-bead model with the ESDIRK integrator (dirk) differs by 3.1e-11: allowance 1.0e-9 for a correct integration of the same model"
+    tolerance: 2.0e-9
+    reason: "the reference (this suite, bdf, rtol 1.0e-10, 16 node beads) has an error estimate of 6.4e-11; correct integrations of the same model reach 3.1e-11 (dirk), 2.4e-11 (independent DOP853 peer, offsets from the CM) and 5.2e-10 (the peer in inertial axes, rounding of 6.7e6 m coordinates): allowance 1.9e-9"
     control: {kind: amplitude, size: 1.0e-5}
   - name: phi_history
     measure: max-deviation
     column: line.phi
     expected: reference
-    tolerance: 1.1e-9
-    reason: "error estimate 3.7e-11; dirk differs by 3.2e-11: allowance 1.0e-9"
+    tolerance: 2.0e-9
+    reason: "error estimate 3.7e-11; dirk 3.2e-11, peer 2.5e-11 (relative) and 2.5e-10 (inertial): allowance 1.9e-9"
     control: {kind: amplitude, size: 1.0e-5}
   - name: bow_in_history
     measure: max-deviation
     column: line.bow_in
     expected: reference
     tolerance: 1.5e-7
-    reason: "error estimate 4.7e-8; dirk differs by 4.5e-9: allowance 1.0e-7"
+    reason: "error estimate 4.7e-8; dirk 4.5e-9, peer 3.5e-9 (relative) and 4.1e-9 (inertial): allowance 1.0e-7"
     control: {kind: amplitude, size: 1.0e-5}
   - name: bow_out_history
     measure: max-deviation
     column: line.bow_out
     expected: reference
     tolerance: 1.2e-7
-    reason: "error estimate 1.4e-8; dirk differs by 3.4e-8: allowance 1.0e-7"
+    reason: "error estimate 1.4e-8; dirk 3.4e-8, peer 1.6e-8 (relative) and 1.7e-8 (inertial): allowance 1.0e-7"
     control: {kind: amplitude, size: 1.0e-5}

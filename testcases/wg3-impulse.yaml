@@ -28,34 +28,34 @@ checks:
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 1.2e-9
-    reason: "the reference (this suite, bdf, rtol 1.0e-10) has an error estimate of 1.5e-10; the same 16-bead model with the ESDIRK integrator (dirk) differs by 2.0e-11: allowance 1.0e-9 for a correct integration of the same model"
+    tolerance: 2.0e-9
+    reason: "the reference (this suite, bdf, rtol 1.0e-10, 16 node beads) has an error estimate of 1.5e-10; correct integrations of the same model reach 2.0e-11 (dirk), 3.1e-11 (independent DOP853 peer, offsets from the CM) and 2.7e-10 (the peer in inertial axes): allowance 1.8e-9"
     control: {kind: amplitude, size: 1.0e-5}
   - name: phi_history
     measure: max-deviation
     column: line.phi
     expected: reference
-    tolerance: 1.2e-9
-    reason: "error estimate 1.3e-10; dirk differs by 2.0e-11: allowance 1.0e-9"
+    tolerance: 3.0e-9
+    reason: "error estimate 1.3e-10; dirk 2.0e-11, peer 5.6e-11 (relative) and 8.0e-10 to 1.2e-9 (inertial, rtol 1e-11 to 1e-13: rounding of 6.7e6 m coordinates, not integration): allowance 2.9e-9"
     control: {kind: amplitude, size: 1.0e-5}
   - name: bow_in_history
     measure: max-deviation
     column: line.bow_in
     expected: reference
-    tolerance: 1.2e-7
-    reason: "error estimate 1.5e-8; dirk differs by 2.4e-9: allowance 1.0e-7"
+    tolerance: 1.5e-7
+    reason: "error estimate 1.5e-8; dirk 2.4e-9, peer 5.3e-9 (relative) and 4.5e-8 (inertial): allowance 1.3e-7"
     control: {kind: amplitude, size: 1.0e-5}
   - name: bow_out_history
     measure: max-deviation
     column: line.bow_out
     expected: reference
-    tolerance: 1.2e-7
-    reason: "error estimate 1.5e-8; dirk differs by 1.6e-9: allowance 1.0e-7"
+    tolerance: 5.0e-7
+    reason: "error estimate 1.5e-8; dirk 1.6e-9, peer 3.7e-9 (relative) and 1.2e-7 to 1.9e-7 (inertial, 5e-6 m of the bow at any rtol: rounding of 6.7e6 m coordinates): allowance 4.8e-7"
     control: {kind: amplitude, size: 1.0e-5}
   - name: tension_history
     measure: max-deviation
     column: tether.s17.tension
     expected: reference
     tolerance: 5.0e-4
-    reason: "the top piece rings at the chain's highest modes after the impulse, which no tolerance resolves in phase: error estimate 3.5e-4 (rtol 1.0e-10 against 1.0e-9); dirk differs by 3.7e-5: allowance 1.5e-4"
+    reason: "the top piece rings at the chain's highest modes after the impulse, which no tolerance resolves in phase: error estimate 3.5e-4 (rtol 1.0e-10 against 1.0e-9); dirk 3.7e-5, peer 1.3e-4 (relative and inertial, rtol 1e-12) and 2.0e-4 (inertial, rtol 1e-11): allowance 1.5e-4"
     control: {kind: amplitude, size: 2.0e-3}

@@ -17,6 +17,12 @@ scipy.integrate.solve_ivp.  Output: tetherbench's uniform CSV.
         [--initial-from CSV] [--beads N]
     /usr/bin/python3 bench/peers/inertial_peer.py --self-test
 
+Case files may refer to the data base (testcases/database.yaml: `system:
+NAME` with `tether_overrides`, `orbit: NAME` with `orbit_overrides`), start
+unstretched (`initial.unstretched: true`), bowed in several directions at once
+(`initial.ring` as a list of shapes) and with an impulse (`initial.impulse`),
+as docs/cases.md defines them; the record carries line.bow_in, line.bow_out.
+
 Needs numpy, scipy, PyYAML; numba is optional (compiled right-hand side).
 """
 
@@ -83,6 +89,98 @@ def pick(d, keys, what, default=None, conv=None):
     return conv(k, v) if conv else v
 
 
+DATABASE_KEYS_ORBIT = ("mu", "Re", "J2", "J3", "J4", "altitude", "radius", "eccentricity",
+                       "inclination_deg", "inclination")
+DATABASE_KEYS_TETHER = ("mass", "beads", "discretisation", "damping")
+
+
+def database_path(case_path):
+    """testcases/database.yaml: next to the case file, else the suite's own."""
+    here = os.path.join(os.path.dirname(os.path.abspath(case_path)), "database.yaml")
+    if os.path.exists(here):
+        return here
+    return os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "testcases", "database.yaml")
+
+
+def resolve_database(doc, path):
+    """Replace `system: NAME` and `orbit: NAME` (with their overrides) by the
+    data base's values, in place (docs/cases.md, "The data base"): the system
+    gives bodies and one segment (massless unless tether_overrides gives
+    beads; then the data base's mass, or the override's), the orbit gives
+    gravity and orbit. Returns the names used, or None."""
+    sysname = doc.get("system")
+    orbname = doc.get("orbit") if isinstance(doc.get("orbit"), str) else None
+    if doc.get("tether_overrides") is not None and sysname is None:
+        raise CaseError("tether_overrides: only with system: NAME")
+    if doc.get("orbit_overrides") is not None and orbname is None:
+        raise CaseError("orbit_overrides: only with orbit: NAME")
+    if sysname is None and orbname is None:
+        return None
+    dbp = database_path(path)
+    with open(dbp) as f:
+        db = yaml.safe_load(f)
+    used = {}
+    if orbname is not None:
+        if doc.get("gravity") is not None:
+            raise CaseError("gravity: not given with orbit: NAME (the data base gives it)")
+        known = [o["name"] for o in db.get("orbits") or []]
+        if orbname not in known:
+            raise CaseError(f"orbit: {orbname!r} is not an orbit of the data base (known: {', '.join(known)})")
+        ent = (db["orbits"])[known.index(orbname)]
+        grav = dict(ent.get("gravity") or {})
+        orb = dict(ent.get("orbit") or {})
+        ov = doc.get("orbit_overrides") or {}
+        if not isinstance(ov, dict):
+            raise CaseError("orbit_overrides: a mapping")
+        for k, v in ov.items():
+            if k not in DATABASE_KEYS_ORBIT:
+                raise CaseError(f"orbit_overrides: unknown key {k!r} ({', '.join(DATABASE_KEYS_ORBIT)})")
+            if k in ("mu", "Re", "J2", "J3", "J4"):
+                grav[k] = v
+            else:
+                # one value replaces its alternative too (altitude / radius, deg / rad)
+                alt = {"altitude": "radius", "radius": "altitude",
+                       "inclination_deg": "inclination", "inclination": "inclination_deg"}.get(k)
+                if alt is not None:
+                    orb.pop(alt, None)
+                orb[k] = v
+        if "altitude" in ov and "radius" in ov:
+            raise CaseError("orbit_overrides: give one of altitude, radius")
+        doc["gravity"] = grav
+        doc["orbit"] = orb
+        used["orbit"] = orbname
+    if sysname is not None:
+        if doc.get("bodies") is not None or doc.get("tether") is not None:
+            raise CaseError("bodies:, tether: not given with system: NAME (the data base gives them)")
+        known = [x["name"] for x in db.get("systems") or []]
+        if sysname not in known:
+            raise CaseError(f"system: {sysname!r} is not a system of the data base (known: {', '.join(known)})")
+        ent = db["systems"][known.index(sysname)]
+        t = ent["tether"]
+        seg = {"name": t["name"], "length": t["length"], "EA": t["EA"], "damping": t.get("damping", 0)}
+        ov = doc.get("tether_overrides") or {}
+        if not isinstance(ov, dict):
+            raise CaseError("tether_overrides: a mapping")
+        for k in ov:
+            if k not in DATABASE_KEYS_TETHER:
+                raise CaseError(f"tether_overrides: unknown key {k!r} ({', '.join(DATABASE_KEYS_TETHER)})")
+        if "damping" in ov:
+            seg["damping"] = ov["damping"]
+        if "beads" in ov:
+            seg["beads"] = ov["beads"]
+            seg["mass"] = ov["mass"] if "mass" in ov else t["mass"]
+            if num(seg["mass"], "tether_overrides.mass") <= 0:
+                raise CaseError("tether_overrides.mass: must be positive with beads")
+        elif "mass" in ov:
+            seg["mass"] = ov["mass"]   # a massive segment without beads: refused below, as in a segment
+        if "discretisation" in ov:
+            seg["discretisation"] = ov["discretisation"]
+        doc["bodies"] = [{"name": b["name"], "mass": b["mass"]} for b in ent["bodies"]]
+        doc["tether"] = [seg]
+        used["system"] = sysname
+    return used
+
+
 class Case:
     """The physical situation of a case file, plus the chain of point masses
     and pieces it turns into."""
@@ -93,6 +191,7 @@ class Case:
         if not isinstance(doc, dict):
             raise CaseError(f"{path}: not a YAML mapping")
         self.id = str(doc.get("id") or os.path.splitext(os.path.basename(path))[0])
+        self.database = resolve_database(doc, path)
 
         # gravity
         g = doc.get("gravity") or {}
@@ -130,13 +229,34 @@ class Case:
         self.thetadot = pick(ini, ["in_plane_rate", "in_plane_rate_n"], "initial", 0.0, rate)
         self.phidot = pick(ini, ["out_of_plane_rate", "out_of_plane_rate_n"], "initial", 0.0, rate)
         self.stretch = num(ini.get("stretch", 0.0), "initial.stretch")
+        self.unstretched = bool(ini.get("unstretched", False))
+        if self.unstretched and ini.get("stretch") is not None:
+            raise CaseError("initial: unstretched: true is not given with stretch")
         ring = ini.get("ring")
-        self.ring_dir, self.ring_c = None, []
-        if ring:
-            self.ring_dir = str(ring.get("direction", "longitudinal"))
-            if self.ring_dir not in ("longitudinal", "in-plane", "out-of-plane"):
-                raise CaseError(f"initial.ring.direction: {self.ring_dir!r}")
-            self.ring_c = [num(c, "initial.ring.legendre") for c in ring.get("legendre") or []]
+        # the ring: a shape, or a list of shapes one per direction (docs/cases.md, step 4)
+        self.rings = []
+        shapes = ring if isinstance(ring, list) else ([ring] if ring else [])
+        for k, sh in enumerate(shapes):
+            what = "initial.ring" + (f"[{k}]" if isinstance(ring, list) else "")
+            if not isinstance(sh, dict):
+                raise CaseError(f"{what}: a mapping {{direction, legendre}}")
+            dirn = str(sh.get("direction", "longitudinal"))
+            if dirn not in ("longitudinal", "in-plane", "out-of-plane"):
+                raise CaseError(f"{what}.direction: {dirn!r}")
+            if any(d == dirn for d, _ in self.rings):
+                raise CaseError(f"{what}.direction: {dirn!r} given twice (one shape per direction)")
+            coef = [num(c, f"{what}.legendre") for c in sh.get("legendre") or []]
+            if coef:
+                self.rings.append((dirn, coef))
+        imp = ini.get("impulse")
+        self.impulse = None
+        if imp is not None:
+            if not isinstance(imp, dict) or "body" not in imp or "dv" not in imp:
+                raise CaseError("initial.impulse: {body: NAME, dv: [radial, along-track, normal]}")
+            dv = imp["dv"]
+            if not isinstance(dv, list) or len(dv) != 3:
+                raise CaseError("initial.impulse.dv: three numbers (m/s: radial, along-track, orbit normal)")
+            self.impulse = (str(imp["body"]), np.array([num(c, "initial.impulse.dv") for c in dv]))
 
         # run
         run = doc.get("run") or {}
@@ -151,6 +271,10 @@ class Case:
         self.case_rtol = pick(run, ["rtol"], "run", 1e-10)
 
         self._build_chain(doc.get("bodies") or [], doc.get("tether") or [], beads_override)
+        if self.impulse is not None and self.impulse[0] not in self.names:
+            raise CaseError(f"initial.impulse.body: {self.impulse[0]!r} is not a body of the chain")
+        if self.impulse is not None and self.inf[self.names.index(self.impulse[0])]:
+            raise CaseError("initial.impulse.body: not the body of infinite mass")
 
     def _build_chain(self, bodies, tether, beads_override):
         names, masses = [], []
@@ -501,6 +625,12 @@ def initial_state(case, verbose=False, relative=False):
     l = case.l0.copy()
     T = None
     for it in range(200):
+        if case.unstretched:
+            # every segment at l0, no tension at t = 0; n^2 from step 1's
+            # formula at those positions (below), the chain laid along e
+            T = np.zeros(len(l))
+            s = 1.0
+            break
         x = positions(l)
         t = gX(R + x) - gR
         tm = case.ref_mean(t)
@@ -525,7 +655,7 @@ def initial_state(case, verbose=False, relative=False):
     x = positions(l)
     n2 = (-gR - case.ref_mean(gX(R + x) - gR)) / R
     n = math.sqrt(n2)
-    if np.any(s * T <= 0):
+    if not case.unstretched and np.any(s * T <= 0):
         raise CaseError("initial state: a segment is not in tension at the start "
                         f"(tensions {s * T}); the attitude cannot be held")
     if verbose:
@@ -536,21 +666,29 @@ def initial_state(case, verbose=False, relative=False):
     e = np.array([math.cos(ph) * math.cos(th), math.cos(ph) * math.sin(th), math.sin(ph)])
     a_in = np.array([-math.sin(th), math.cos(th), 0.0])
     d = x[:, None] * e
-    if case.ring_dir is not None and case.ring_c:
+    if case.rings:
+        # every shape at the positions before any closing-up; displacements add
         sh = np.clip(2 * (x - x[0]) / (x[-1] - x[0]) - 1, -1.0, 1.0)
-        u = npleg.legval(sh, np.array(case.ring_c))
-        if case.ring_dir == "longitudinal":
-            d = d + u[:, None] * e
-        else:
-            a = a_in if case.ring_dir == "in-plane" else np.cross(e, a_in)
+        u = {dirn: npleg.legval(sh, np.array(c)) for dirn, c in case.rings}
+        a_out = np.cross(e, a_in)
+        ui = u.get("in-plane", np.zeros(nb))
+        uo = u.get("out-of-plane", np.zeros(nb))
+        ul = u.get("longitudinal", np.zeros(nb))
+        if "in-plane" in u or "out-of-plane" in u:
+            # close up along the line: every piece keeps its length, the
+            # squared lateral difference the sum of both directions'; then
+            # one constant shift keeps the CM where it was
             xb = x.copy()
             xn = x.copy()
             for i in range(1, nb):
-                dx, du = xb[i] - xb[i - 1], u[i] - u[i - 1]
-                xn[i] = xn[i - 1] + math.sqrt(dx * dx - du * du)
+                dx = xb[i] - xb[i - 1]
+                du2 = (ui[i] - ui[i - 1])**2 + (uo[i] - uo[i - 1])**2
+                if du2 >= dx * dx:
+                    raise CaseError("initial.ring: a lateral displacement exceeds a piece's length")
+                xn[i] = xn[i - 1] + math.sqrt(dx * dx - du2)
             xn = xn - case.ref_mean(xn - xb)
             x = xn
-            d = x[:, None] * e + u[:, None] * a
+        d = x[:, None] * e + ul[:, None] * e + ui[:, None] * a_in + uo[:, None] * a_out
 
     # velocities in the computation frame (X node, Y along-track, Z normal)
     w = n * math.sqrt(1.0 + case.ecc)
@@ -558,14 +696,19 @@ def initial_state(case, verbose=False, relative=False):
     edot = (thd * math.cos(ph) * a_in
             + phd * np.array([-math.sin(ph) * math.cos(th), -math.sin(ph) * math.sin(th), math.cos(ph)]))
     zxd = np.stack([-d[:, 1], d[:, 0], np.zeros(nb)], axis=1)
-    vel = np.array([0.0, V, 0.0]) + x[:, None] * edot + w * zxd
+    dv = x[:, None] * edot + w * zxd
+    if case.impulse is not None:
+        # step 6: dv on the orbital frame's axes at t = 0 (X radial, Y
+        # along-track, Z orbit normal: the computation frame's), added to
+        # that body's velocity after the state is built
+        dv[case.names.index(case.impulse[0])] += case.impulse[1]
+    vel = np.array([0.0, V, 0.0]) + dv
     pos = np.array([R, 0.0, 0.0]) + d
     ci, si = math.cos(case.incl), math.sin(case.incl)
     rot = np.array([[1.0, 0.0, 0.0], [0.0, ci, -si], [0.0, si, ci]])
     if relative:
         # the same state as offsets from the CM, formed before R and V are
         # added (no rounding of 7e6 m coordinates): for --initial-only
-        dv = x[:, None] * edot + w * zxd
         rel_r = d - case.ref_mean(d)
         rel_v = dv - case.ref_mean(dv)
         rc = np.array([R, 0.0, 0.0]) + case.ref_mean(d)
@@ -627,6 +770,26 @@ def g17(x):
     return "%.17g" % x
 
 
+def bows(off):
+    """line.bow_in, line.bow_out (docs/output-format.md): the largest distance
+    of any body or bead between the ends from the line through the end
+    bodies, along a = n x e (across it in the orbit plane) and along n (out
+    of it), e the line's unit direction and n the unit part of the ORF z axis
+    normal to e. off: (nt, nb, 3) offsets on ORF axes."""
+    nt, nb = off.shape[0], off.shape[1]
+    if nb < 3:
+        return np.zeros(nt), np.zeros(nt)
+    line = off[:, -1, :] - off[:, 0, :]
+    e = line / np.linalg.norm(line, axis=1)[:, None]
+    zax = np.array([0.0, 0.0, 1.0])
+    nz = zax[None, :] - e[:, 2:3] * e
+    nz = nz / np.linalg.norm(nz, axis=1)[:, None]
+    a = np.cross(nz, e)
+    p = off[:, 1:-1, :] - off[:, 0:1, :]
+    return (np.max(np.abs(np.einsum("tij,tj->ti", p, a)), axis=1),
+            np.max(np.abs(np.einsum("tij,tj->ti", p, nz)), axis=1))
+
+
 def write_csv(case, path, t, r, v, rel=None):
     """Uniform CSV (docs/output-format.md), written atomically.  r, v: (nt,
     nb, 3) inertial; or rel = (rc, vc, dr, dv): the CM state (nt, 3) and the
@@ -651,8 +814,9 @@ def write_csv(case, path, t, r, v, rel=None):
     for k, s in enumerate(case.piece_names):
         cols += [f"{s}.tension", f"{s}.length"]
         blocks += [T[:, k:k + 1], l[:, k:k + 1]]
-    cols += ["line.theta", "line.phi"]
-    blocks += [theta[:, None], phi[:, None]]
+    cols += ["line.theta", "line.phi", "line.bow_in", "line.bow_out"]
+    bow_in, bow_out = bows(off)
+    blocks += [theta[:, None], phi[:, None], bow_in[:, None], bow_out[:, None]]
     data = np.concatenate(blocks, axis=1)
     if not np.all(np.isfinite(data)):
         raise CaseError("non-finite values in the result")
