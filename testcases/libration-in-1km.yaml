@@ -26,3 +26,11 @@ checks:
     tolerance: 1.0e-7
     reason: "the solution neglects O((L/R)^2) = 2.2e-8 (measured coefficient about 1.3) and O(amplitude^2) = 8e-9"
     control: {kind: frequency, size: 3.0e-7}
+  - name: omega_linearised
+    measure: frequency
+    column: line.theta
+    expected: bead-model:elastic-dumbbell.omega_libration
+    amplitude_correction: pendulum
+    tolerance: 1.0e-8
+    reason: "the linearised model's mode (exact at zero amplitude, finite length and stretch included) lowered by A^2/4 = 7.6e-9 for the 0.01 deg amplitude; measured 1.4e-14 (this suite), 1.5e-12 (erk), 7.3e-11 (dirk), 1.5e-12 (independent DOP853 peer, offsets from the CM) and 2.5e-9 (the peer in inertial axes: rounding of 6.7e6 m coordinates)"
+    control: {kind: frequency, size: 3.0e-8}

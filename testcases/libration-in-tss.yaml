@@ -28,3 +28,11 @@ checks:
     tolerance: 3.0e-5
     reason: "the first-order finite-length correction is 3e-3 here; O((L/R)^2) = 9e-6 is neglected"
     control: {kind: frequency, size: 9.0e-5}
+  - name: omega_linearised
+    measure: frequency
+    column: line.theta
+    expected: bead-model:elastic-dumbbell.omega_libration
+    amplitude_correction: pendulum
+    tolerance: 3.0e-9
+    reason: "the linearised model's mode lowered by A^2/4 = 1.9e-7 for the 0.05 deg amplitude; left: 7.6e-10, the elastic part of the amplitude dependence (4e-3 of A^2/4, about 17/K), the same for every simulator: this suite 7.6e-10, erk 7.6e-10, dirk 7.5e-10, the DOP853 peer 7.6e-10 (offsets from the CM and inertial axes)"
+    control: {kind: frequency, size: 9.0e-9}

@@ -1322,7 +1322,7 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case_spec *c)
   if (!seq) return 0;
   if (fy_node_get_type(seq) != FYNT_SEQUENCE) return fail(p, line, "checks", "must be a list");
   static const char *const keys[] = {"name",   "measure", "column",  "expected", "tolerance",
-                                     "reason", "every_n", "control", NULL};
+                                     "reason", "every_n", "control", "amplitude_correction", NULL};
   void *it = NULL;
   struct fy_node *item;
   while ((item = fy_node_sequence_iterate(seq, &it))) {
@@ -1356,6 +1356,16 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case_spec *c)
     snprintf(f, sizeof f, "%s.every_n", where);
     if (strcmp(every, "true") && strcmp(every, "false")) return fail(p, eline, f, "must be true or false");
     k->every_n = !strcmp(every, "true");
+    char corr[16] = "none";
+    int aline = m.line;
+    if (get_string(p, m, where, "amplitude_correction", false, corr, sizeof corr, &aline) < 0) return -1;
+    snprintf(f, sizeof f, "%s.amplitude_correction", where);
+    if (strcmp(corr, "none") && strcmp(corr, "pendulum")) return fail(p, aline, f, "'%s' is not none or pendulum", corr);
+    k->pendulum_correction = !strcmp(corr, "pendulum");
+    if (k->pendulum_correction &&
+        (c->initial.phi != 0 || c->initial.phi_rate != 0 || c->initial.theta_rate != 0 || c->initial.nrings ||
+         c->initial.impulse_body >= 0 || c->initial.theta == 0))
+      return fail(p, aline, f, "pendulum needs planar libration from rest: an in_plane angle and nothing else");
     snprintf(f, sizeof f, "%s.measure", where);
     int mi = tb_measure_parse(measure);
     if (mi < 0) {
@@ -1367,6 +1377,10 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case_spec *c)
       return fail(p, mline, f, "'%s' is not one of %s", measure, list);
     }
     k->measure = (tb_measure)mi;
+    if (k->pendulum_correction && k->measure != TB_MEASURE_FREQUENCY) {
+      snprintf(f, sizeof f, "%s.amplitude_correction", where);
+      return fail(p, aline, f, "pendulum corrects a frequency: the measure is %s", measure);
+    }
     if (parse_control(p, m, where, k)) return -1;
     /* The vocabulary decides what this measure can read and compare. */
     char why[300];

@@ -94,6 +94,8 @@ typedef struct {
   double tolerance;
   char reason[512];               /* why this tolerance */
   int every_n;                    /* converge: must hold at every bead count */
+  int pendulum_correction;        /* amplitude_correction: pendulum: the expected frequency times
+                                     1 - A^2/4, A the initial in-plane angle (planar libration) */
   /* Its negative control: the smallest error of this kind the check exists
    * to catch (docs/cases.md, "Checks"): a record perturbed so
    * must fail it. kind "" when none is given. */

@@ -468,6 +468,10 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
   } else if (x.kind != TB_OUTPUT_SERIES && tb_expectation_value(&x, cs, 0, &expected, why, sizeof why)) {
     return vfail(v, TB_VERIFY_ECASE, "%s:%d: expected: %s", c->source, k->line, why);
   }
+  /* The planar pendulum's amplitude dependence: theta'' = -(3 n^2/2) sin 2 theta
+   * is a pendulum in 2 theta, whose frequency drops by (2 A)^2/16 = A^2/4
+   * at amplitude A (the linearised model's mode is the A = 0 limit). */
+  if (k->pendulum_correction) expected *= 1.0 - 0.25 * c->initial.theta * c->initial.theta;
   switch (k->measure) {
   case TB_MEASURE_MAX_DEVIATION: {
     r->expected = 0;

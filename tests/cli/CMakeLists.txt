@@ -155,7 +155,7 @@ tb_cli_test(validate_pass PRE "run|libration-in-1km|-o|1km.csv" ARGS "validate|l
 # what usually causes such a failure.
 tb_cli_test(validate_fail PRE "run|libration-in-1km|--integrator|erk|--rtol|1e-4|-o|loose.csv"
   ARGS "validate|libration-in-1km|loose.csv" RC 1 STDERR EMPTY
-  STDOUT_REGEX "\nlibration-in-1km +omega_libration +FAIL [^\n]*\n  omega_libration failed: [0-9.e-]+ against a tolerance of 1e-07\n    tolerance: the solution neglects [^\n]+\n    likely cause: [^\n]+\nlibration-in-1km on loose\\.csv: FAILED\n$")
+  STDOUT_REGEX "\nlibration-in-1km +omega_libration +FAIL [^\n]*\n +omega_linearised +FAIL [^\n]*\n  omega_libration failed: [0-9.e-]+ against a tolerance of 1e-07\n    tolerance: the solution neglects [^\n]+\n    likely cause: [^\n]+\n  omega_linearised failed: [0-9.e-]+ against a tolerance of 1e-08\n    tolerance: the linearised model's mode [^\n]+\n    likely cause: [^\n]+\nlibration-in-1km on loose\\.csv: FAILED\n$")
 tb_cli_test(validate_json PRE "run|libration-in-1km|-o|1km.csv" ARGS "validate|libration-in-1km|1km.csv|--json"
   RC 0 STDERR EMPTY JSON_EQ "case=libration-in-1km|passed=ON|checks.0.name=omega_libration|checks.0.passed=ON")
 tb_cli_test(validate_bad_csv IN_DATA ARGS "validate|libration-in-1km|bad-number.csv" RC 2
@@ -399,7 +399,7 @@ tb_cli_test(show ARGS "show|libration-in-1km" RC 0 STDERR EMPTY
   STDOUT_REGEX "^case libration-in-1km \\(testcases/libration-in-1km\\.yaml\\)\n.*\n  mu 398600441800000 m\\^3/s\\^2\n.*\nrun\n  t_end 54311\\.771291472069 s \\(10 orbits of the Kepler period [^\n]*\n  output every 20 s: rows at k dt_out, k = 0 \\.\\. 2715\n")
 tb_cli_test(show_json ARGS "show|libration-in-1km|--json" RC 0 STDERR EMPTY
   JSON_EQ "id=libration-in-1km|gravity.mu=398600441800000|gravity.Re=6378137|run.t_end=54311.771291472069|run.dt_out=20|run.orbits=10|bodies.1.mass=500|checks.0.name=omega_libration"
-  JSON_LENGTH "bodies=2|tether=1|checks=1")
+  JSON_LENGTH "bodies=2|tether=1|checks=2")
 tb_cli_test(show_options_json ARGS "show|libration-in-1km|--t-end|2000|--json" RC 0 STDERR EMPTY
   JSON_EQ "run.t_end=2000|run.dt_out=20")
 tb_cli_test(show_initial_state ARGS "show|libration-in-1km|--initial-state" RC 0 STDERR EMPTY

@@ -1976,3 +1976,28 @@ Test(case_rules, impulse)
   snprintf(text, sizeof text, "%sinitial:\n  impulse: {body: b, dv: [0, .inf, 0]}\n", minimal);
   expect_parse_errorf(text, "t.yaml:14: initial.impulse.dv[1]: must be finite (m/s)");
 }
+
+/* amplitude_correction: pendulum, for a frequency of planar libration from
+ * rest only. */
+Test(case_rules, pendulum_amplitude_correction)
+{
+  static const char head[] = "%sinitial:\n  in_plane_deg: 0.5\n%s"
+                             "checks:\n  - {name: w, measure: %s, column: line.theta, expected: "
+                             "elastic-dumbbell.omega_libration, amplitude_correction: %s, tolerance: 1.0e-8, reason: r}\n";
+  char text[2048];
+  snprintf(text, sizeof text, head, minimal, "", "frequency", "pendulum");
+  tb_case *cs = parse_ok(text);
+  cr_assert_eq(tb_case_get(cs)->checks[0].pendulum_correction, 1);
+  tb_case_free(cs);
+  snprintf(text, sizeof text, head, minimal, "", "frequency", "none");
+  cs = parse_ok(text);
+  cr_assert_eq(tb_case_get(cs)->checks[0].pendulum_correction, 0);
+  tb_case_free(cs);
+  snprintf(text, sizeof text, head, minimal, "", "frequency", "quartic");
+  expect_parse_errorf(text, "t.yaml:16: checks[0].amplitude_correction: 'quartic' is not none or pendulum");
+  snprintf(text, sizeof text, head, minimal, "", "amplitude", "pendulum");
+  expect_parse_errorf(text, "t.yaml:16: checks[0].amplitude_correction: pendulum corrects a frequency: the measure is amplitude");
+  snprintf(text, sizeof text, head, minimal, "  out_of_plane_deg: 0.1\n", "frequency", "pendulum");
+  expect_parse_errorf(text, "t.yaml:17: checks[0].amplitude_correction: pendulum needs planar libration from rest: an "
+                            "in_plane angle and nothing else");
+}

@@ -105,6 +105,8 @@ static tb_case *load(const char *id)
 static double direct_value(const char *id, const char *expected, double t)
 {
   if (!strcmp(expected, "zero")) return 0.0;
+  /* bead-model: its continuum target, as the engine's value is */
+  if (!strncmp(expected, "bead-model:elastic-dumbbell.", 28)) expected += 11;
   if (!strcmp(expected, "elastic-dumbbell.omega_libration") || !strcmp(expected, "elastic-dumbbell.omega_out")) {
     tb_dumbbell d;
     if (!strcmp(id, "libration-in-1km") || !strcmp(id, "libration-out-1km"))
