@@ -982,24 +982,35 @@ static tb_system *ringing_chain(void)
   return sys;
 }
 
-/* The largest distance between the two records' bodies, over all rows, / L. */
+/* The largest distance of body `name` between two loaded records, over all
+ * rows, / L. */
+static double body_difference(const tb_table *ta, const tb_table *tb, const char *name, double L)
+{
+  cr_assert_eq(tb_table_rows(ta), tb_table_rows(tb));
+  const double *p[3], *q[3];
+  for (int j = 0; j < 3; j++) {
+    char col[64];
+    snprintf(col, sizeof col, "%s.%c", name, "xyz"[j]);
+    p[j] = tb_table_column(ta, col), q[j] = tb_table_column(tb, col);
+    cr_assert(p[j] && q[j], "column %s", col);
+  }
+  double worst = 0;
+  for (size_t r = 0; r < tb_table_rows(ta); r++) {
+    const double u[3] = {p[0][r], p[1][r], p[2][r]}, v[3] = {q[0][r], q[1][r], q[2][r]};
+    worst = fmax(worst, diff3(u, v) / L);
+  }
+  return worst;
+}
+
+/* The largest distance between the ringing chain's bodies in two records. */
 static double largest_body_difference(const char *a, const char *b, double L)
 {
   tb_table *ta = load_table(a), *tb = load_table(b);
-  cr_assert_eq(tb_table_rows(ta), tb_table_rows(tb));
   double worst = 0;
   for (int i = 0; i <= RING_BEADS; i++) {
-    const double *p[3], *q[3];
-    for (int j = 0; j < 3; j++) {
-      char col[16];
-      snprintf(col, sizeof col, "b%d.%c", i, "xyz"[j]);
-      p[j] = tb_table_column(ta, col), q[j] = tb_table_column(tb, col);
-      cr_assert(p[j] && q[j], "column %s", col);
-    }
-    for (size_t r = 0; r < tb_table_rows(ta); r++) {
-      const double u[3] = {p[0][r], p[1][r], p[2][r]}, v[3] = {q[0][r], q[1][r], q[2][r]};
-      worst = fmax(worst, diff3(u, v) / L);
-    }
+    char name[16];
+    snprintf(name, sizeof name, "b%d", i);
+    worst = fmax(worst, body_difference(ta, tb, name, L));
   }
   tb_table_free(ta);
   tb_table_free(tb);
@@ -1142,18 +1153,7 @@ static tb_system *slack_dumbbell(void)
 static double body_b_difference(const char *pa, const char *pb, double L)
 {
   tb_table *ta = load_table(pa), *tb = load_table(pb);
-  cr_assert_eq(tb_table_rows(ta), tb_table_rows(tb));
-  const double *p[3], *q[3];
-  for (int j = 0; j < 3; j++) {
-    const char col[] = {'b', '.', "xyz"[j], 0};
-    p[j] = tb_table_column(ta, col), q[j] = tb_table_column(tb, col);
-    cr_assert(p[j] && q[j], "column %s", col);
-  }
-  double worst = 0;
-  for (size_t r = 0; r < tb_table_rows(ta); r++) {
-    const double u[3] = {p[0][r], p[1][r], p[2][r]}, v[3] = {q[0][r], q[1][r], q[2][r]};
-    worst = fmax(worst, diff3(u, v) / L);
-  }
+  const double worst = body_difference(ta, tb, "b", L);
   tb_table_free(ta);
   tb_table_free(tb);
   return worst;
