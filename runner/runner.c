@@ -340,19 +340,27 @@ int tb_runner_provide_modes(const tb_case *c, int max_modes, double *omega, void
   return n;
 }
 
+/* A temporary file for a run (its path into path). */
+static int temp_csv(tb_runner *r, char *path, size_t n)
+{
+  const char *dir = getenv("TMPDIR");
+  snprintf(path, n, "%s/tetherbench-XXXXXX", dir && *dir ? dir : "/tmp");
+  const int fd = mkstemp(path);
+  if (fd < 0) return rfail(r, TB_RUNNER_EIO, "%s: cannot create a temporary file: %s", path, strerror(errno));
+  close(fd);
+  return TB_RUNNER_OK;
+}
+
 int tb_runner_provide_record(const tb_case *c, tb_table *out, void *runner, char *message, size_t length)
 {
   tb_runner *r = runner;
-  const char *dir = getenv("TMPDIR");
   char path[4096];
-  snprintf(path, sizeof path, "%s/tetherbench-XXXXXX", dir && *dir ? dir : "/tmp");
-  const int fd = mkstemp(path);
-  if (fd < 0) {
-    if (message && length) snprintf(message, length, "%s: cannot create a temporary file: %s", path, strerror(errno));
-    return TB_RUNNER_EIO;
+  int status = temp_csv(r, path, sizeof path);
+  if (status) {
+    if (message && length) snprintf(message, length, "%s", tb_runner_error(r));
+    return status;
   }
-  close(fd);
-  int status = tb_runner_simulate(r, c, path, NULL);
+  status = tb_runner_simulate(r, c, path, NULL);
   if (status) {
     if (message && length) snprintf(message, length, "%s", tb_runner_error(r));
   } else if (tb_table_load(out, path) != TB_COMPARE_OK) {
@@ -364,17 +372,6 @@ int tb_runner_provide_record(const tb_case *c, tb_table *out, void *runner, char
 }
 
 /* ---- reference outputs ---- */
-
-/* A temporary file for a run (its path into path). */
-static int temp_csv(tb_runner *r, char *path, size_t n)
-{
-  const char *dir = getenv("TMPDIR");
-  snprintf(path, n, "%s/tetherbench-XXXXXX", dir && *dir ? dir : "/tmp");
-  const int fd = mkstemp(path);
-  if (fd < 0) return rfail(r, TB_RUNNER_EIO, "%s: cannot create a temporary file: %s", path, strerror(errno));
-  close(fd);
-  return TB_RUNNER_OK;
-}
 
 /* Largest |a - b| over rows / largest |a|. */
 static double relative_difference(const double *a, const double *b, size_t rows)

@@ -341,13 +341,6 @@ static void diagnose(const tb_case_spec *c, const tb_expectation *x, double meas
     snprintf(out, n, "the measured frequency is within %.2g of %s; ", fabs(measured - rigid) / rigid, what);
 }
 
-static bool increasing(const double *x, size_t n)
-{
-  for (size_t i = 1; i < n; i++)
-    if (!(x[i] > x[i - 1])) return false;
-  return true;
-}
-
 /* Points of the local interpolating polynomial between reference rows:
  * degree 7. On wg1-out-of-plane's 5 s rows it errs by 6.4e-10 (theta) and
  * 1.5e-11 (phi) of the largest value halfway between rows, where a natural
@@ -371,8 +364,8 @@ static double reference_at(const double *rt, const double *rv, size_t n, double 
   const size_t m = REFERENCE_POINTS < n ? REFERENCE_POINTS : n;
   size_t first = lo + 1 >= m / 2 ? lo + 1 - m / 2 : 0;
   if (first + m > n) first = n - m;
-  /* the window's times increase (checked by the caller): GSL's error
-   * handler is never reached */
+  /* the window's times increase (the table reader refuses a t that does
+   * not): GSL's error handler is never reached */
   gsl_interp_init(poly, rt + first, rv + first, m);
   return gsl_interp_eval(poly, rt + first, rv + first, x, NULL);
 }
@@ -401,8 +394,6 @@ static int reference_deviation(tb_verification *v, const tb_case_spec *c, const 
     if (!rt || !rv || n < REFERENCE_POINTS) {
       status = vfail(v, TB_VERIFY_ECASE, "%s:%d: column: the reference output %s has no %s (or no t, or fewer than "
                      "%d rows)", c->source, k->line, name, k->column, REFERENCE_POINTS);
-    } else if (!increasing(rt, n)) {
-      status = vfail(v, TB_VERIFY_ERECORD, "%s: t does not increase from row to row", name);
     } else if (rows && (tt[0] < rt[0] || tt[rows - 1] > rt[n - 1])) {
       status = vfail(v, TB_VERIFY_ERECORD, "record: t from %g to %g s: the reference covers %g to %g s only", tt[0],
                      tt[rows - 1], rt[0], rt[n - 1]);

@@ -478,9 +478,10 @@ static double coupling_at(double t, const void *p)
   return *scale * (2 * phi0 * phi0 / 13) * (sin(4 * n * t) - 4 / sqrt(3.0) * sin(sqrt(3.0) * n * t));
 }
 
-Test(series_measures, max_deviation_and_its_control)
+/* A 1 km dumbbell librating out of plane (0.01 rad), checked by one
+ * max-deviation check `dev` against the libration-coupling series. */
+static tb_case *coupling_case(double T, double dt, const char *tolerance)
 {
-  const double T = 5 * ORBIT, dt = 10;
   char text[2048];
   snprintf(text, sizeof text,
            "id: lines\n"
@@ -491,9 +492,15 @@ Test(series_measures, max_deviation_and_its_control)
            "initial: {out_of_plane: 0.01}\n"
            "run: {t_end: %.1f, dt_out: %.1f}\n"
            "checks:\n  - {name: dev, measure: max-deviation, column: line.theta, expected: libration-coupling.theta, "
-           "tolerance: 1.0e-6, reason: r}\n",
-           R0, T, dt);
-  tb_case *c = parse(text);
+           "tolerance: %s, reason: r}\n",
+           R0, T, dt, tolerance);
+  return parse(text);
+}
+
+Test(series_measures, max_deviation_and_its_control)
+{
+  const double T = 5 * ORBIT, dt = 10;
+  tb_case *c = coupling_case(T, dt, "1.0e-6");
   double scale = 1;
   tb_table *t = line_record(T, dt, coupling_at, &scale, "line.theta");
   tb_verification *v = run(c, t);
@@ -624,19 +631,7 @@ Test(record_rules, metadata_that_contradicts_the_case_fails)
 Test(record_rules, a_runaway_record_fails)
 {
   const double T = 10 * ORBIT, dt = 20;
-  char text[2048];
-  snprintf(text, sizeof text,
-           "id: lines\n"
-           "gravity: {mu: 3.986004418e+14, Re: 6378137.0}\n"
-           "orbit: {radius: %.17g}\n"
-           "bodies: [{name: lower, mass: 1000}, {name: upper, mass: 1000}]\n"
-           "tether: [{name: tether, length: 1000, EA: 6.69e+6}]\n"
-           "initial: {out_of_plane: 0.01}\n"
-           "run: {t_end: %.1f, dt_out: %.1f}\n"
-           "checks:\n  - {name: dev, measure: max-deviation, column: line.theta, expected: libration-coupling.theta, "
-           "tolerance: 1.0e+3, reason: r}\n",
-           R0, T, dt);
-  tb_case *c = parse(text);
+  tb_case *c = coupling_case(T, dt, "1.0e+3");
   double scale = 1e300;
   tb_table *t = line_record(T, dt, coupling_at, &scale, "line.theta");
   tb_verification *v = run(c, t);
