@@ -38,7 +38,13 @@ static const char usage[] =
   "  validate CASE FILE.csv [--json]        run CASE's checks on any simulator's output\n"
   "  suite [--json] [--quiet]               check every built-in case, print a table\n"
   "  converge CASE --beads N1,N2,... [--expect-order P[:TOL]] [run options] [--json]\n"
-  "                                         bead-count convergence of CASE's frequency checks\n"
+  "                                         bead-count convergence of CASE's frequency checks;\n"
+  "                                         a case without them (or with --columns A,B,...):\n"
+  "                                         self-convergence of the histories of its reference\n"
+  "                                         checks' columns (successive differences, order,\n"
+  "                                         Richardson error of the finest run with error bars)\n"
+  "  converge CASE --rtols R1,R2,... [--columns A,B,...] [--expect-order P[:TOL]] [...]\n"
+  "                                         the same self-convergence in rtol (decreasing)\n"
   "  reference CASE -o FILE.csv [--against REF.csv] [run options]\n"
   "                                         regenerate CASE's reference output with its error\n"
   "                                         estimates; --against: agree with REF within them\n"
@@ -1354,9 +1360,145 @@ static void study_progress(int index, int count, int beads, void *user)
   fprintf(stderr, "%s: N = %d (%d of %d) ...\n", id, beads, index + 1, count);
 }
 
+/* "1e-6,1e-8,1e-10": at least three, decreasing, each in (0, 1). */
+static int parse_rtols(const char *text, double *rtol, int *count)
+{
+  *count = 0;
+  const char *p = text;
+  while (*p) {
+    char *end;
+    const double v = strtod(p, &end);
+    if (end == p || !(v > 0 && v < 1) || *count == TB_STUDY_MAX_RESOLUTIONS) return -1;
+    if (*count && !(v < rtol[*count - 1])) return -1;
+    rtol[(*count)++] = v;
+    p = end;
+    if (*p == ',') p++;
+    else if (*p) return -1;
+  }
+  return *count >= 3 ? 0 : -1;
+}
+
+/* "a,b,c" split in place into at most max names. */
+static int parse_columns(char *text, const char **names, int max)
+{
+  int n = 0;
+  for (char *p = text; p && *p;) {
+    char *comma = strchr(p, ',');
+    if (comma) *comma = '\0';
+    if (!*p || n == max) return -1;
+    names[n++] = p;
+    p = comma ? comma + 1 : NULL;
+  }
+  return n;
+}
+
+typedef struct {
+  const char *id;
+  const double *rtol; /* an rtol study's levels, NULL in beads */
+} history_progress_state;
+
+static void history_progress(int index, int count, int beads, void *user)
+{
+  const history_progress_state *h = user;
+  if (h->rtol) fprintf(stderr, "%s: rtol = %g (%d of %d) ...\n", h->id, h->rtol[index], index + 1, count);
+  else fprintf(stderr, "%s: N = %d (%d of %d) ...\n", h->id, beads, index + 1, count);
+}
+
+/* The self-convergence study of histories (tb_study_run_histories): prints
+ * it and returns the exit status. */
+static int converge_histories(const run_args *a, tb_case *c, tb_study_axis axis, const double *levels, int nres,
+                              const char *const *columns, int ncolumns, double want_order, double order_tol)
+{
+  const tb_case_spec *s = tb_case_get(c);
+  progress_state ps = {s->id, false, 0};
+  tb_runner *r = make_runner(a, &ps);
+  tb_study *st = tb_study_create();
+  if (!r || !st) {
+    fprintf(stderr, "tetherbench: out of memory\n");
+    tb_runner_free(r);
+    tb_study_free(st);
+    return EXIT_BAD_INPUT;
+  }
+  history_progress_state hp = {s->id, axis == TB_STUDY_IN_RTOL ? levels : NULL};
+  const int rs = tb_study_run_histories(st, c, axis, levels, nres, columns, ncolumns, want_order, order_tol,
+                                        tb_runner_provide_record, r, a->quiet ? NULL : history_progress, &hp);
+  end_progress(&ps);
+  tb_runner_free(r);
+  if (rs) {
+    fprintf(stderr, "%s\n", tb_study_error(st));
+    tb_study_free(st);
+    return EXIT_BAD_INPUT;
+  }
+  const char *axis_name = axis == TB_STUDY_IN_BEADS ? "beads" : "rtol";
+  tb_json j;
+  if (a->json) {
+    tb_json_begin(&j, stdout);
+    tb_json_object(&j, NULL);
+    tb_json_string(&j, "case", s->id);
+    tb_json_string(&j, "study", axis == TB_STUDY_IN_BEADS ? "self-convergence in beads" : "self-convergence in rtol");
+    tb_json_array(&j, axis_name);
+    for (int q = 0; q < nres; q++) tb_json_number(&j, NULL, levels[q]);
+    tb_json_close_array(&j);
+    tb_json_array(&j, "columns");
+  }
+  for (int h = 0; h < tb_study_history_count(st); h++) {
+    const tb_study_history *sh = tb_study_history_at(st, h);
+    const bool expect = !isnan(want_order);
+    if (a->json) {
+      tb_json_object(&j, NULL);
+      tb_json_string(&j, "column", sh->column);
+      tb_json_array(&j, "differences");
+      for (int q = 0; q + 1 < nres; q++) tb_json_number(&j, NULL, sh->difference[q]);
+      tb_json_close_array(&j);
+      tb_json_number(&j, "scale", sh->scale);
+      if (sh->fitted) {
+        tb_json_number(&j, "order", sh->fit.order);
+        tb_json_number(&j, "order_stderr", sh->fit.order_stderr);
+        tb_json_number(&j, "error_estimate", sh->fit.extrap_error);
+        tb_json_number(&j, "error_low", sh->error_low);
+        tb_json_number(&j, "error_high", sh->error_high);
+      } else {
+        tb_json_string(&j, "fit_error", sh->fit.message);
+      }
+      tb_json_bool(&j, "passed", sh->order_ok);
+      tb_json_close_object(&j);
+      continue;
+    }
+    printf("%s: %s, self-convergence in %s (max |x| %.6g)\n", s->id, sh->column, axis_name, sh->scale);
+    printf("  %10s %24s\n", axis_name, "max |x - x previous|");
+    for (int q = 0; q < nres; q++) {
+      if (q) printf("  %10g %24.6e\n", levels[q], sh->difference[q - 1]);
+      else printf("  %10g %24s\n", levels[q], "");
+    }
+    const char *verdict = !expect ? "" : sh->order_ok ? " (as expected)" : " (NOT as expected)";
+    if (!sh->fitted) printf("  no order fit: %s%s\n", sh->fit.message, verdict);
+    else if (isinf(sh->fit.order)) printf("  converged beyond measurement: every difference is zero\n");
+    else if (isnan(sh->fit.order_stderr))
+      printf("  observed order %.3f (two differences)%s; the finest run's error (Richardson): %.3e\n", sh->fit.order,
+             verdict, sh->fit.extrap_error);
+    else
+      printf("  observed order %.3f +- %.3f%s; the finest run's error (Richardson): %.3e (%.3e .. %.3e)\n",
+             sh->fit.order, sh->fit.order_stderr, verdict, sh->fit.extrap_error, sh->error_low, sh->error_high);
+  }
+  const bool ok = tb_study_passed(st);
+  if (a->json) {
+    tb_json_close_array(&j);
+    tb_json_bool(&j, "passed", ok);
+    tb_json_close_object(&j);
+    tb_json_end(&j);
+  } else {
+    printf("converge %s: %s\n", s->id, ok ? "passed" : "FAILED");
+  }
+  tb_study_free(st);
+  return ok ? EXIT_PASS : EXIT_CHECK_FAILED;
+}
+
 static int cmd_converge(int argc, char **argv)
 {
-  int beads[TB_STUDY_MAX_RESOLUTIONS], nres = 0;
+  int beads[TB_STUDY_MAX_RESOLUTIONS], nres = 0, nrtol = 0, ncolumns = 0;
+  double rtols[TB_STUDY_MAX_RESOLUTIONS];
+  const char *columns[TB_CASE_MAX_CHECKS];
+  char column_text[1024];
   double want_order = NAN, order_tol = 0.25;
   int k = 0;
   for (int i = 0; i < argc; i++) {
@@ -1364,6 +1506,18 @@ static int cmd_converge(int argc, char **argv)
       if (nres) return usage_error("converge: %s: given twice", "--beads");
       if (parse_beads(argv[++i], beads, &nres))
         return usage_error("converge: --beads: '%s' is not an increasing list such as 4,8,16,32", argv[i]);
+    } else if (!strcmp(argv[i], "--rtols") && i + 1 < argc) {
+      if (nrtol) return usage_error("converge: %s: given twice", "--rtols");
+      if (parse_rtols(argv[++i], rtols, &nrtol))
+        return usage_error("converge: --rtols: '%s' is not a decreasing list of three or more such as 1e-6,1e-8,1e-10",
+                           argv[i]);
+    } else if (!strcmp(argv[i], "--columns") && i + 1 < argc) {
+      if (ncolumns) return usage_error("converge: %s: given twice", "--columns");
+      snprintf(column_text, sizeof column_text, "%s", argv[++i]);
+      ncolumns = strlen(argv[i]) < sizeof column_text ? parse_columns(column_text, columns, TB_CASE_MAX_CHECKS) : -1;
+      if (ncolumns <= 0)
+        return usage_error("converge: --columns: '%s' is not a list of 1 to 8 column names such as line.theta,line.phi",
+                           argv[i]);
     } else if (!strcmp(argv[i], "--expect-order") && i + 1 < argc) {
       char *end;
       if (!isnan(want_order)) return usage_error("converge: %s: given twice", "--expect-order");
@@ -1377,10 +1531,23 @@ static int cmd_converge(int argc, char **argv)
   }
   run_args a;
   if (parse_run_args(k, argv, &a, false, false)) return EXIT_BAD_INPUT;
-  if (nres < 2) return usage_error("%s", "converge: give --beads N1,N2,... (at least two, increasing)");
+  if (nres && nrtol) return usage_error("%s", "converge: give --beads or --rtols, not both");
+  if (nrtol && !isnan(a.rtol)) return usage_error("%s", "converge: --rtol and --rtols: give one");
+  if (nres < 2 && !nrtol)
+    return usage_error("%s", "converge: give --beads N1,N2,... (at least two, increasing) or --rtols R1,R2,R3,...");
   tb_case *c = load_case(a.case_arg, &a);
   if (!c) return EXIT_BAD_INPUT;
   const tb_case_spec *s = tb_case_get(c);
+  bool has_frequency = false;
+  for (int q = 0; q < s->nchecks; q++) has_frequency |= s->checks[q].measure == TB_MEASURE_FREQUENCY;
+  if (nrtol || ncolumns || !has_frequency) {
+    double levels[TB_STUDY_MAX_RESOLUTIONS];
+    for (int q = 0; q < nres; q++) levels[q] = beads[q];
+    const int rc = nrtol ? converge_histories(&a, c, TB_STUDY_IN_RTOL, rtols, nrtol, columns, ncolumns, want_order, order_tol)
+                         : converge_histories(&a, c, TB_STUDY_IN_BEADS, levels, nres, columns, ncolumns, want_order, order_tol);
+    tb_case_free(c);
+    return rc;
+  }
   progress_state ps = {s->id, false, 0};
   tb_runner *r = make_runner(&a, &ps);
   tb_study *st = tb_study_create();

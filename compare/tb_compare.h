@@ -196,6 +196,14 @@ typedef struct {
  * N <= 0 or a non-finite N or value; out->message says which (and the four
  * results are NAN). out NULL: TB_COMPARE_EINVAL, nothing written. */
 int tb_convergence_fit(const double *N, const double *values, int count, double exact, tb_convergence *out);
+/* The same fit from the successive differences themselves, for a quantity
+ * with no single value (a history): d[i] >= 0 is a norm of v_{i+1} - v_i,
+ * i = 0 .. count - 2, attributed to N[i]; count >= 3 resolutions. order and
+ * order_stderr as above (all d zero: INFINITY and 0); extrapolated is NAN;
+ * extrap_error is the Richardson estimate of the finest resolution's error,
+ * d[count-2] / ((N[count-1] / N[count-2])^p - 1) (INFINITY when p <= 0).
+ * TB_COMPARE_EINVAL as above, and for a negative or non-finite d. */
+int tb_convergence_fit_differences(const double *N, const double *d, int count, tb_convergence *out);
 
 #ifdef __cplusplus
 }

@@ -39,7 +39,11 @@ endforeach()
 # long study (more and larger N) is switched on with -DTB_LONG_TESTS=ON.
 option(TB_LONG_TESTS "Also run the long convergence studies" OFF)
 function(tb_convergence_test name case beads)
-  add_test(NAME ${name} COMMAND tetherbench converge ${case} --beads ${beads} ${ARGN})
+  if(beads STREQUAL "")
+    add_test(NAME ${name} COMMAND tetherbench converge ${case} ${ARGN}) # a study in rtol
+  else()
+    add_test(NAME ${name} COMMAND tetherbench converge ${case} --beads ${beads} ${ARGN})
+  endif()
   set_tests_properties(${name} PROPERTIES LABELS convergence)
 endfunction()
 # Node-based: O(N^-2); the fitted order over 8..32 is 1.87 and rises towards 2
@@ -48,6 +52,21 @@ endfunction()
 tb_convergence_test(converge_longitudinal_fixed modes-longitudinal-fixed 8,16,32 --expect-order 2:0.25)
 tb_convergence_test(converge_longitudinal_two_masses modes-longitudinal-two-masses 8,16,32 --expect-order 2:0.25)
 tb_convergence_test(converge_lateral_cell modes-lateral-free 4,8)
+# Self-convergence of histories (the Working Group's cases, no closed form).
+# In rtol: CVODE holds the local error of each step to the tolerance, so a
+# method of order q has a global error ~ rtol^(q/(q+1)): 0.83 at BDF's order
+# 5, 0.75 at order 3. Measured 0.93 and 0.90 (wg1's theta and phi), 0.88,
+# 0.82 and 0.82 (wg3-massless). 0.85 +- 0.15 takes orders 3 to 5 and a
+# controller that does a little better; an integrator whose error does not
+# follow its tolerance (order near 0) fails.
+tb_convergence_test(converge_wg1_rtol wg1-out-of-plane "" --rtols 1e-7,1e-9,1e-11,1e-13 --expect-order 0.85:0.15)
+tb_convergence_test(converge_wg3_massless_rtol wg3-massless "" --rtols 1e-7,1e-9,1e-11,1e-13 --expect-order 0.85:0.15)
+# In beads: the node chain's O(N^-2). Over the first 600 s of wg2 (before
+# the string modes' phase errors build up) the libration angles and the
+# subsatellite's position converge at 2.01, 1.81, 1.87 and 1.81 over
+# N = 16, 32, 64 (1 s); the bows are slower (1.36 and 1.64 over 16..128).
+tb_convergence_test(converge_wg2_beads wg2-bowed-tether 16,32,64 --t-end 600 --expect-order 2:0.25
+                    --columns line.theta,line.phi,subsatellite.x,subsatellite.z)
 # Reference outputs (reference/README.md), regenerated and compared with the
 # file here within the two error estimates: at 10 times the reference's
 # rtol (label "convergence", half a second) and in full (label "reference").

@@ -11,6 +11,9 @@
 
 struct tb_study {
   char error[1024];
+  int nhistories;
+  tb_study_history histories[TB_CASE_MAX_CHECKS];
+  char columns[TB_CASE_MAX_CHECKS][2 * TB_NAME_MAX];
   int nmodes;
   tb_study_mode modes[TB_CASE_MAX_CHECKS];
   char names[TB_CASE_MAX_CHECKS][TB_NAME_MAX];
@@ -32,8 +35,14 @@ __attribute__((format(printf, 3, 4))) static int sfail(tb_study *s, int status, 
 tb_study *tb_study_create(void) { return calloc(1, sizeof(tb_study)); }
 void tb_study_free(tb_study *s) { free(s); }
 const char *tb_study_error(const tb_study *s) { return s ? s->error : "no study (NULL)"; }
-int tb_study_passed(const tb_study *s) { return s && s->nmodes > 0 && s->passed; }
+int tb_study_passed(const tb_study *s) { return s && (s->nmodes > 0 || s->nhistories > 0) && s->passed; }
 int tb_study_mode_count(const tb_study *s) { return s ? s->nmodes : 0; }
+int tb_study_history_count(const tb_study *s) { return s ? s->nhistories : 0; }
+
+const tb_study_history *tb_study_history_at(const tb_study *s, int i)
+{
+  return s && i >= 0 && i < s->nhistories ? &s->histories[i] : NULL;
+}
 
 const tb_study_mode *tb_study_mode_at(const tb_study *s, int i)
 {
@@ -45,7 +54,7 @@ int tb_study_run(tb_study *s, const tb_case *base, const int *beads, int count, 
                  tb_study_progress_fn progress, void *progress_user)
 {
   if (!s) return TB_VERIFY_EINVAL;
-  s->nmodes = 0;
+  s->nmodes = s->nhistories = 0;
   s->passed = false;
   s->error[0] = 0;
   const tb_case_spec *c = tb_case_get(base);
@@ -135,6 +144,162 @@ int tb_study_run(tb_study *s, const tb_case *base, const int *beads, int count, 
     if (sm->fitted && !isnan(expect_order) && !sm->every_n)
       sm->order_ok = fabs(sm->fit.order - expect_order) <= order_tolerance;
     if (!sm->order_ok) failed = true;
+  }
+  s->passed = !failed;
+  return TB_VERIFY_OK;
+}
+
+/* The simulated record of case cr into *t (a fresh table), or a status. */
+static int simulate_one(tb_study *s, const tb_case *cr, tb_table **t, tb_simulate_fn simulate, void *user,
+                        const char *what)
+{
+  tb_table_free(*t);
+  *t = tb_table_create();
+  if (!*t) return sfail(s, TB_VERIFY_ENOMEM, "out of memory");
+  char msg[1024] = "";
+  if (simulate(cr, *t, user, msg, sizeof msg))
+    return sfail(s, TB_VERIFY_EPROVIDER, "%s (%s): %s", tb_case_get(cr)->id, what, msg);
+  return TB_VERIFY_OK;
+}
+
+int tb_study_run_histories(tb_study *s, const tb_case *base, tb_study_axis axis, const double *levels, int count,
+                           const char *const *columns, int ncolumns, double expect_order, double order_tolerance,
+                           tb_simulate_fn simulate, void *user, tb_study_progress_fn progress, void *progress_user)
+{
+  if (!s) return TB_VERIFY_EINVAL;
+  s->nmodes = s->nhistories = 0;
+  s->passed = false;
+  s->error[0] = 0;
+  const tb_case_spec *c = tb_case_get(base);
+  if (!c || !levels || !simulate)
+    return sfail(s, TB_VERIFY_EINVAL, "tb_study_run_histories: no case, levels or simulator");
+  if (axis != TB_STUDY_IN_BEADS && axis != TB_STUDY_IN_RTOL)
+    return sfail(s, TB_VERIFY_EINVAL, "tb_study_run_histories: axis %d is neither beads nor rtol", (int)axis);
+  /* three resolutions: two differences are the fewest an order is fitted from */
+  if (count < 3 || count > TB_STUDY_MAX_RESOLUTIONS)
+    return sfail(s, TB_VERIFY_EINVAL, "%s: give 3 to %d levels", axis ? "rtol" : "beads", TB_STUDY_MAX_RESOLUTIONS);
+  for (int r = 0; r < count; r++) {
+    const bool ok = axis == TB_STUDY_IN_BEADS
+                        ? levels[r] >= 1 && levels[r] <= TB_CASE_MAX_BEADS && levels[r] == floor(levels[r]) &&
+                              (!r || levels[r] > levels[r - 1])
+                        : levels[r] > 0 && levels[r] < 1 && (!r || levels[r] < levels[r - 1]);
+    if (!ok && axis == TB_STUDY_IN_BEADS)
+      return sfail(s, TB_VERIFY_EINVAL, "beads: %g: the counts must increase, each a whole number from 1 to %d",
+                   levels[r], TB_CASE_MAX_BEADS);
+    if (!ok) return sfail(s, TB_VERIFY_EINVAL, "rtol: %g: the tolerances must decrease, each in (0, 1)", levels[r]);
+  }
+  bool massive = false;
+  for (int k = 0; k < c->nsegments; k++) massive |= c->segments[k].mass > 0;
+  if (axis == TB_STUDY_IN_BEADS && !massive)
+    return sfail(s, TB_VERIFY_ECASE, "%s:%d: tether: a study in beads needs a segment with mass and beads", c->source,
+                 c->tether_line);
+  if (columns && ncolumns > 0) {
+    if (ncolumns > TB_CASE_MAX_CHECKS)
+      return sfail(s, TB_VERIFY_EINVAL, "columns: %d given, at most %d", ncolumns, TB_CASE_MAX_CHECKS);
+    for (int k = 0; k < ncolumns; k++) {
+      if (!columns[k] || !columns[k][0] || strlen(columns[k]) >= sizeof s->columns[0] || !strcmp(columns[k], "t"))
+        return sfail(s, TB_VERIFY_EINVAL, "columns: '%s' is not a column to study", columns[k] ? columns[k] : "");
+      snprintf(s->columns[s->nhistories++], sizeof s->columns[0], "%s", columns[k]);
+    }
+  } else {
+    for (int i = 0; i < c->nchecks; i++)
+      if (!strcmp(c->checks[i].expected, "reference") && strcmp(c->checks[i].column, "state"))
+        snprintf(s->columns[s->nhistories++], sizeof s->columns[0], "%s", c->checks[i].column);
+    if (!s->nhistories)
+      return sfail(s, TB_VERIFY_ECASE, "%s:%d: checks: no reference checks: name the columns to study", c->source,
+                   c->checks_line);
+  }
+  for (int h = 0; h < s->nhistories; h++)
+    s->histories[h] = (tb_study_history){.column = s->columns[h], .count = count};
+
+  tb_case *cr = tb_case_create();
+  tb_table *prev = NULL, *t = NULL;
+  int status = cr ? TB_VERIFY_OK : sfail(s, TB_VERIFY_ENOMEM, "out of memory");
+  int case_beads = -1, nmassive = 0;
+  for (int k = 0; k < c->nsegments; k++)
+    if (c->segments[k].mass > 0) case_beads = nmassive++ ? -1 : c->segments[k].beads;
+  for (int r = 0; status == TB_VERIFY_OK && r < count; r++) {
+    tb_case_copy(cr, base);
+    /* The study runs no checks; a check's bead column may not exist at another N. */
+    cr->spec.nchecks = 0;
+    const int set = axis == TB_STUDY_IN_BEADS ? tb_case_set_beads(cr, (int)levels[r])
+                                              : tb_case_set_run(cr, NULL, levels[r], NAN, NAN);
+    if (set) {
+      status = sfail(s, TB_VERIFY_EINVAL, "%s", tb_case_error(cr));
+      break;
+    }
+    if (progress) progress(r, count, axis == TB_STUDY_IN_BEADS ? (int)levels[r] : case_beads, progress_user);
+    char what[64];
+    snprintf(what, sizeof what, axis == TB_STUDY_IN_BEADS ? "N = %.0f" : "rtol = %g", levels[r]);
+    tb_table *keep = prev;
+    prev = t;
+    t = keep;
+    status = simulate_one(s, cr, &t, simulate, user, what);
+    if (status) break;
+    const double *time = tb_table_column(t, "t");
+    const size_t rows = tb_table_rows(t);
+    if (!time) {
+      status = sfail(s, TB_VERIFY_ERECORD, "%s: the record has no t column", what);
+      break;
+    }
+    for (int h = 0; h < s->nhistories && !status; h++)
+      if (!tb_table_column(t, s->columns[h]))
+        status = sfail(s, TB_VERIFY_ERECORD, "%s: the record has no column %s", what, s->columns[h]);
+    if (status || !r) continue;
+    /* Differences row by row: both records must hold the same times. */
+    const double *tp = tb_table_column(prev, "t");
+    if (tb_table_rows(prev) != rows) {
+      status = sfail(s, TB_VERIFY_ERECORD, "%s: %zu rows against %zu at the previous level: the records must share their rows",
+                     what, rows, tb_table_rows(prev));
+      break;
+    }
+    for (size_t i = 0; i < rows; i++)
+      if (fabs(time[i] - tp[i]) > 1e-9 * fmax(1.0, fabs(time[i]))) {
+        status = sfail(s, TB_VERIFY_ERECORD, "%s: row %zu at t = %.17g against %.17g at the previous level", what, i,
+                       time[i], tp[i]);
+        break;
+      }
+    for (int h = 0; h < s->nhistories && !status; h++) {
+      const double *x = tb_table_column(t, s->columns[h]), *xp = tb_table_column(prev, s->columns[h]);
+      double d = 0;
+      for (size_t i = 0; i < rows; i++) d = fmax(d, fabs(x[i] - xp[i]));
+      s->histories[h].difference[r - 1] = d;
+    }
+  }
+  for (int h = 0; h < s->nhistories && status == TB_VERIFY_OK; h++) {
+    const double *x = tb_table_column(t, s->columns[h]);
+    double scale = 0;
+    for (size_t i = 0; i < tb_table_rows(t); i++) scale = fmax(scale, fabs(x[i]));
+    s->histories[h].scale = scale;
+  }
+  tb_case_free(cr);
+  tb_table_free(prev);
+  tb_table_free(t);
+  if (status) {
+    s->nhistories = 0;
+    return status;
+  }
+  bool failed = false;
+  for (int h = 0; h < s->nhistories; h++) {
+    tb_study_history *sh = &s->histories[h];
+    double N[TB_STUDY_MAX_RESOLUTIONS];
+    for (int r = 0; r < count; r++) {
+      sh->level[r] = levels[r];
+      N[r] = axis == TB_STUDY_IN_BEADS ? levels[r] : 1.0 / levels[r];
+    }
+    sh->fitted = tb_convergence_fit_differences(N, sh->difference, count, &sh->fit) == TB_COMPARE_OK;
+    sh->error_low = sh->error_high = NAN;
+    if (sh->fitted && isfinite(sh->fit.order) && isfinite(sh->fit.order_stderr)) {
+      /* Richardson's estimate d / (r^p - 1) with the order at either end of its one-sigma range */
+      const double ratio = N[count - 1] / N[count - 2], d = sh->difference[count - 2];
+      const double p_hi = sh->fit.order + sh->fit.order_stderr, p_lo = sh->fit.order - sh->fit.order_stderr;
+      sh->error_low = d / (pow(ratio, p_hi) - 1.0);
+      sh->error_high = p_lo > 0 ? d / (pow(ratio, p_lo) - 1.0) : INFINITY;
+    }
+    sh->order_ok = 1;
+    if (!isnan(expect_order) && !(sh->fitted && isinf(sh->fit.order)))
+      sh->order_ok = sh->fitted && fabs(sh->fit.order - expect_order) <= order_tolerance;
+    if (!sh->order_ok) failed = true;
   }
   s->passed = !failed;
   return TB_VERIFY_OK;

@@ -428,7 +428,8 @@ typedef struct tb_study tb_study;
 tb_study *tb_study_create(void);
 void tb_study_free(tb_study *s);
 const char *tb_study_error(const tb_study *s);
-/* Called before each resolution's simulation with its index and bead count. */
+/* Called before each resolution's simulation with its index and bead count
+ * (the case's own, or -1 with several segments, in an rtol study). */
 typedef void (*tb_study_progress_fn)(int index, int count, int beads, void *user);
 
 /*
@@ -459,6 +460,39 @@ typedef struct {
   int every_n;
 } tb_study_mode;
 const tb_study_mode *tb_study_mode_at(const tb_study *s, int index);
+
+/*
+ * Self-convergence of histories, for cases with no closed form (the
+ * Working Group's): simulates c at each level, in beads (levels[i] bead
+ * counts, increasing) or in rtol (levels[i] tolerances, decreasing), and for
+ * each column takes the successive differences d_i = max over the rows of
+ * |x_{i+1}(t) - x_i(t)| (the records share their rows: same t_end and
+ * dt_out). The order is fitted against the resolution N = beads or 1/rtol
+ * (tb_convergence_fit_differences), and Richardson gives the finest
+ * record's error, with bars from the order's standard error. columns NULL
+ * (ncolumns 0): the columns of c's reference checks. expect_order NAN: none
+ * expected; else each fitted order must be within order_tolerance. A
+ * column's order is not required of a column that converged beyond
+ * measurement (every d zero).
+ */
+typedef enum { TB_STUDY_IN_BEADS = 0, TB_STUDY_IN_RTOL = 1 } tb_study_axis;
+int tb_study_run_histories(tb_study *s, const tb_case *c, tb_study_axis axis, const double *levels, int count,
+                           const char *const *columns, int ncolumns, double expect_order, double order_tolerance,
+                           tb_simulate_fn simulate, void *user, tb_study_progress_fn progress, void *progress_user);
+int tb_study_history_count(const tb_study *s);  /* columns studied */
+typedef struct {
+  const char *column;
+  int count;                                     /* resolutions */
+  double level[TB_STUDY_MAX_RESOLUTIONS];        /* beads or rtol */
+  double difference[TB_STUDY_MAX_RESOLUTIONS];   /* d_i, i < count - 1 (column units) */
+  double scale;                                  /* max |x| over the finest record */
+  int fitted;                                    /* whether the order fit succeeded */
+  tb_convergence fit;          /* order in N = beads or 1/rtol; extrap_error: the finest record's error */
+  double error_low, error_high;  /* that error with the order + and - its standard error (NAN: no
+                                    standard error, three resolutions; high INFINITY: order - stderr <= 0) */
+  int order_ok;
+} tb_study_history;
+const tb_study_history *tb_study_history_at(const tb_study *s, int index);
 
 #ifdef __cplusplus
 }

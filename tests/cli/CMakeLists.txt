@@ -272,6 +272,35 @@ tb_cli_test(run_max_output_zero ARGS "run|libration-in-1km|--max-output-mb|0" RC
 tb_cli_test(check_max_output ARGS "check|libration-in-1km|--max-output-mb|0.001" RC 2 STDOUT EMPTY
   STDERR "tetherbench: --max-output-mb: the output would be 1.7 MB (2716 rows every 20 s over 54311.8 s): above the limit of 0.001 MB")
 
+# ---- converge: self-convergence of histories ----
+set(rtols_bad "is not a decreasing list of three or more such as 1e-6,1e-8,1e-10${see_help}")
+tb_cli_test(converge_rtols_two ARGS "converge|wg1-out-of-plane|--rtols|1e-6,1e-8" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: converge: --rtols: '1e-6,1e-8' ${rtols_bad}")
+tb_cli_test(converge_rtols_increasing ARGS "converge|wg1-out-of-plane|--rtols|1e-8,1e-6,1e-10" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: converge: --rtols: '1e-8,1e-6,1e-10' ${rtols_bad}")
+tb_cli_test(converge_beads_and_rtols ARGS "converge|wg2-bowed-tether|--rtols|1e-6,1e-8,1e-10|--beads|4,8" RC 2
+  STDOUT EMPTY STDERR "tetherbench: converge: give --beads or --rtols, not both${see_help}")
+tb_cli_test(converge_rtol_and_rtols ARGS "converge|wg1-out-of-plane|--rtols|1e-6,1e-8,1e-10|--rtol|1e-9" RC 2
+  STDOUT EMPTY STDERR "tetherbench: converge: --rtol and --rtols: give one${see_help}")
+tb_cli_test(converge_columns_empty ARGS "converge|wg1-out-of-plane|--rtols|1e-6,1e-8,1e-10|--columns|a,,b" RC 2
+  STDOUT EMPTY
+  STDERR "tetherbench: converge: --columns: 'a,,b' is not a list of 1 to 8 column names such as line.theta,line.phi${see_help}")
+tb_cli_test(converge_no_reference_checks ARGS "converge|libration-in-1km|--rtols|1e-6,1e-8,1e-10" RC 2 STDOUT EMPTY
+  STDERR "testcases/libration-in-1km.yaml:21: checks: no reference checks: name the columns to study")
+tb_cli_test(converge_massless_in_beads ARGS "converge|wg1-out-of-plane|--beads|2,4,8|--quiet" RC 2 STDOUT EMPTY
+  STDERR "testcases/wg1-out-of-plane.yaml:13: tether: a study in beads needs a segment with mass and beads")
+tb_cli_test(converge_missing_column ARGS "converge|wg1-out-of-plane|--rtols|1e-6,1e-8,1e-10|--columns|line.psi|--quiet"
+  RC 2 STDOUT EMPTY STDERR "rtol = 1e-06: the record has no column line.psi")
+# A study that runs (0.1 s): the reference checks' two columns, each with its
+# order and error estimate; and the same study failing an order it does not
+# have (over 1000 s the order in rtol is 0.66 and 0.70, not 2).
+tb_cli_test(converge_rtol_json ARGS "converge|wg1-out-of-plane|--rtols|1e-7,1e-9,1e-11|--t-end|1000|--quiet|--json"
+  RC 0 STDERR EMPTY JSON_LENGTH "columns=2|rtol=3|columns.0.differences=2"
+  JSON_EQ "study=self-convergence in rtol|columns.0.column=line.theta|columns.1.column=line.phi|passed=ON")
+tb_cli_test(converge_rtol_wrong_order ARGS "converge|wg1-out-of-plane|--rtols|1e-7,1e-9,1e-11|--t-end|1000|--quiet|--expect-order|2"
+  RC 1 STDERR EMPTY
+  STDOUT_REGEX "line.theta, self-convergence in rtol .*observed order 0.6[0-9]+ \\(two differences\\) \\(NOT as expected\\).*converge wg1-out-of-plane: FAILED\n$")
+
 # ---- analytic: keys once, in the solution's domain ----
 tb_cli_test(analytic_out_of_domain ARGS "analytic|j2-libration|J2=1e10" RC 2 STDOUT EMPTY
   STDERR "tetherbench analytic j2-libration: J2: eps = J2 (Re/R)^2 = 9.12e+09 is beyond the solution's first order (|eps| <= 0.02$<SEMICOLON> Earth: 1e-3)")

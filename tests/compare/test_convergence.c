@@ -229,3 +229,62 @@ Test(convergence, exact_messages)
   cr_assert_eq(tb_convergence_fit(N, v, 3, 1.0, &c), TB_COMPARE_OK);
   cr_assert_str_eq(c.message, "", "cleared by the next success");
 }
+
+/* A history x_N(t) = x*(t) + C N^-2 f(t) gives the differences
+ * max_t |x_{N'} - x_N| = C |N'^-2 - N^-2| max |f|: the fit from them must
+ * give the order and the finest resolution's true error. */
+Test(convergence, differences_of_a_history)
+{
+  const double N[4] = {8, 16, 32, 64};
+  double d[3];
+  for (int i = 0; i < 3; i++) d[i] = 0.7 * (pow(N[i], -2) - pow(N[i + 1], -2));
+  tb_convergence c;
+  snprintf(c.message, sizeof c.message, "stale");
+  cr_assert_eq(tb_convergence_fit_differences(N, d, 4, &c), TB_COMPARE_OK, "%s", c.message);
+  cr_assert_str_eq(c.message, "");
+  const double true_err = 0.7 * pow(64, -2);
+  cr_log_info("history differences: order - 2 = %.2e, stderr %.2e, estimate/true - 1 = %.2e", c.order - 2.0,
+              c.order_stderr, c.extrap_error / true_err - 1.0);
+  /* an exact power law on a geometric sequence: round-off of logs of ~1e-3 */
+  cr_assert(fabs(c.order - 2.0) < 1e-12, "order %.15g", c.order);
+  cr_assert(c.order_stderr < 1e-12, "stderr %g", c.order_stderr);
+  /* Richardson is exact for it: round-off relative to the error */
+  cr_assert(fabs(c.extrap_error - true_err) < 1e-12 * true_err, "estimate %.17g true %.17g", c.extrap_error, true_err);
+  cr_assert(isnan(c.extrapolated), "a history has no extrapolated value");
+
+  /* negative control: first-order differences are not read as second order */
+  for (int i = 0; i < 3; i++) d[i] = 0.7 * (1.0 / N[i] - 1.0 / N[i + 1]);
+  cr_assert_eq(tb_convergence_fit_differences(N, d, 4, &c), TB_COMPARE_OK);
+  cr_assert(fabs(c.order - 1.0) < 1e-12, "order %.15g", c.order);
+  /* and its estimate is the first-order error, twice what p = 2 would claim */
+  cr_assert(fabs(c.extrap_error - 0.7 / 64) < 1e-12 * 0.7 / 64);
+
+  /* differences that grow: not converging, no estimate */
+  const double grow[3] = {1e-3, 2e-3, 4e-3};
+  cr_assert_eq(tb_convergence_fit_differences(N, grow, 4, &c), TB_COMPARE_OK);
+  cr_assert(c.order < 0 && isinf(c.extrap_error), "order %g estimate %g", c.order, c.extrap_error);
+
+  /* all zero: converged beyond measurement */
+  const double zero[3] = {0, 0, 0};
+  cr_assert_eq(tb_convergence_fit_differences(N, zero, 4, &c), TB_COMPARE_OK);
+  cr_assert(isinf(c.order) && c.order_stderr == 0.0 && c.extrap_error == 0.0);
+}
+
+Test(convergence, differences_bad_input)
+{
+  const double N[3] = {8, 16, 32}, d[2] = {1e-3, 2.5e-4};
+  tb_convergence c;
+  cr_assert_eq(tb_convergence_fit_differences(N, d, 2, &c), TB_COMPARE_EINVAL);
+  cr_assert(strstr(c.message, "need at least 3"), "%s", c.message);
+  const double neg[2] = {1e-3, -1e-4};
+  cr_assert_eq(tb_convergence_fit_differences(N, neg, 3, &c), TB_COMPARE_EINVAL);
+  cr_assert(strstr(c.message, "must be finite and >= 0"), "%s", c.message);
+  const double down[3] = {8, 4, 32};
+  cr_assert_eq(tb_convergence_fit_differences(down, d, 3, &c), TB_COMPARE_EINVAL);
+  cr_assert(strstr(c.message, "not increasing"), "%s", c.message);
+  const double some_zero[2] = {1e-3, 0};
+  cr_assert_eq(tb_convergence_fit_differences(N, some_zero, 3, &c), TB_COMPARE_EINVAL);
+  cr_assert(strstr(c.message, "difference is zero"), "%s", c.message);
+  cr_assert_eq(tb_convergence_fit_differences(N, d, 3, NULL), TB_COMPARE_EINVAL);
+  cr_assert_eq(tb_convergence_fit_differences(NULL, d, 3, &c), TB_COMPARE_EINVAL);
+}
