@@ -1516,7 +1516,7 @@ static int cmd_converge(int argc, char **argv)
       snprintf(column_text, sizeof column_text, "%s", argv[++i]);
       ncolumns = strlen(argv[i]) < sizeof column_text ? parse_columns(column_text, columns, TB_CASE_MAX_CHECKS) : -1;
       if (ncolumns <= 0)
-        return usage_error("converge: --columns: '%s' is not a list of 1 to 8 column names such as line.theta,line.phi",
+        return usage_error("converge: --columns: '%s' is not a list of 1 to 16 column names such as line.theta,line.phi",
                            argv[i]);
     } else if (!strcmp(argv[i], "--expect-order") && i + 1 < argc) {
       char *end;

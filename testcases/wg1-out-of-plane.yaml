@@ -49,3 +49,38 @@ checks:
     tolerance: 1.2e-8
     reason: "the reference's error estimate is 9.9e-10 (reference/wg1-out-of-plane); correct simulators reach 7.6e-10 (inertial DOP853, rtol 1.0e-12) and 3.4e-10 (relative DOP853): allowance 1.0e-8"
     control: {kind: amplitude, size: 1.0e-7}
+  - name: tension_peak
+    measure: peak
+    column: tether.tension
+    expected: reference
+    tolerance: 1.2e-5
+    reason: "the largest tension (78.54 N at 43398 s; every local maximum of the rows refined between rows) against the reference's: error estimate 7.7e-6 (bdf rtol 1.0e-13 against 1.0e-12); correct simulators reach 1.3e-6 (relative DOP853 rtol 1.0e-12, and erk), 6.1e-8 (inertial DOP853), 1.1e-7 (dirk), and records sampled every 1 or 2.5 s 2.0e-7 (the 5 s reference's interpolation): allowance 3 x 1.3e-6; the tension carries the length's error times L/stretch = 770"
+    control: {kind: amplitude, size: 3.0e-5}
+  - name: tension_peak_time
+    measure: peak-time
+    column: tether.tension
+    expected: reference
+    tolerance: 4.4e-8
+    reason: "the time of that peak, relative: error estimate 5.5e-10; correct simulators reach 4.5e-9 (inertial DOP853), 8.3e-11 (relative DOP853), 6.2e-11 (erk) and 1.2e-10 (dirk); records sampled every 2.5 s and 1 s 1.4e-8 and 6.7e-9 (a flat maximum's time from the 5 s reference's interpolation): allowance 3 x 1.4e-8; the other peaks are at least 5e-5 lower, so a simulator within the height's tolerance finds this one"
+    control: {kind: frequency, size: 2.0e-7}
+  - name: subsatellite_x_history
+    measure: max-deviation
+    column: subsatellite.x
+    expected: reference
+    tolerance: 4.0e-8
+    reason: "the subsatellite's radial offset from the CM, over its largest value: error estimate 1.5e-8; correct simulators reach 8.3e-9 (inertial DOP853), 2.6e-9 (relative DOP853, erk) and 4.4e-10 (dirk): allowance 3 x 8.3e-9"
+    control: {kind: amplitude, size: 1.0e-7}
+  - name: subsatellite_y_history
+    measure: max-deviation
+    column: subsatellite.y
+    expected: reference
+    tolerance: 4.0e-8
+    reason: "along-track offset: error estimate 1.5e-8; correct simulators reach 8.4e-9 (inertial DOP853), 2.6e-9 (relative DOP853, erk) and 5.5e-10 (dirk): allowance 3 x 8.4e-9"
+    control: {kind: amplitude, size: 1.0e-7}
+  - name: subsatellite_z_history
+    measure: max-deviation
+    column: subsatellite.z
+    expected: reference
+    tolerance: 4.1e-8
+    reason: "out-of-plane offset: error estimate 1.5e-8; correct simulators reach 8.5e-9 (inertial DOP853), 2.7e-9 (relative DOP853, erk) and 5.2e-10 (dirk): allowance 3 x 8.5e-9"
+    control: {kind: amplitude, size: 1.0e-7}

@@ -60,3 +60,24 @@ checks:
     tolerance: 1.2e-7
     reason: "error estimate 1.4e-8; dirk 3.4e-8, peer 1.6e-8 (relative) and 1.7e-8 (inertial): allowance 1.0e-7"
     control: {kind: amplitude, size: 1.0e-5}
+  - name: subsatellite_x_history
+    measure: max-deviation
+    column: subsatellite.x
+    expected: reference
+    tolerance: 1.3e-11
+    reason: "radial offset (19.9 km): error estimate 3.7e-13; correct simulators of the 16-bead model reach 3.3e-12 (inertial DOP853), 3.9e-13 (relative DOP853, erk) and 4.1e-12 (dirk): allowance 3 x 4.1e-12"
+    control: {kind: amplitude, size: 1.0e-10}
+  - name: subsatellite_y_history
+    measure: max-deviation
+    column: subsatellite.y
+    expected: reference
+    tolerance: 1.7e-9
+    reason: "along-track offset: error estimate 6.4e-11; correct simulators reach 5.3e-10 (inertial DOP853), 2.4e-11 (relative DOP853), 2.0e-11 (erk) and 3.1e-11 (dirk): allowance 3 x 5.3e-10"
+    control: {kind: amplitude, size: 1.0e-8}
+  - name: subsatellite_z_history
+    measure: max-deviation
+    column: subsatellite.z
+    expected: reference
+    tolerance: 9.5e-10
+    reason: "out-of-plane offset: error estimate 3.7e-11; correct simulators reach 3.0e-10 (inertial DOP853), 2.5e-11 (relative DOP853), 2.4e-11 (erk) and 3.2e-11 (dirk): allowance 3 x 3.0e-10"
+    control: {kind: amplitude, size: 1.0e-8}

@@ -59,3 +59,24 @@ checks:
     tolerance: 5.0e-4
     reason: "the top piece rings at the chain's highest modes after the impulse, which no tolerance resolves in phase: error estimate 3.5e-4 (rtol 1.0e-10 against 1.0e-9); dirk 3.7e-5, peer 1.3e-4 (relative and inertial, rtol 1e-12) and 2.0e-4 (inertial, rtol 1e-11): allowance 1.5e-4"
     control: {kind: amplitude, size: 2.0e-3}
+  - name: subsatellite_x_history
+    measure: max-deviation
+    column: subsatellite.x
+    expected: reference
+    tolerance: 3.7e-10
+    reason: "radial offset: error estimate 1.7e-10; correct simulators of the 16-bead model reach 6.4e-11 (inertial DOP853), 6.3e-11 (relative DOP853, erk) and 1.8e-11 (dirk): allowance 3 x 6.4e-11"
+    control: {kind: amplitude, size: 2.0e-9}
+  - name: subsatellite_y_history
+    measure: max-deviation
+    column: subsatellite.y
+    expected: reference
+    tolerance: 1.1e-9
+    reason: "along-track offset: error estimate 2.4e-10; correct simulators reach 2.7e-10 (inertial DOP853), 8.2e-11 (relative DOP853, erk) and 3.6e-11 (dirk): allowance 3 x 2.7e-10"
+    control: {kind: amplitude, size: 5.0e-9}
+  - name: subsatellite_z_history
+    measure: max-deviation
+    column: subsatellite.z
+    expected: reference
+    tolerance: 2.7e-9
+    reason: "out-of-plane offset: error estimate 2.4e-10; correct simulators reach 8.1e-10 (inertial DOP853), 6.4e-11 (relative DOP853, erk) and 2.3e-11 (dirk): allowance 3 x 8.1e-10"
+    control: {kind: amplitude, size: 1.0e-8}

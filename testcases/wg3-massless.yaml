@@ -44,3 +44,38 @@ checks:
     tolerance: 2.5e-6
     reason: "error estimate 1.1e-6 (the 81 s bobbing, 67 periods); dirk and erk differ by 4.5e-8 and 1.8e-7: allowance 1.4e-6"
     control: {kind: amplitude, size: 1.0e-5}
+  - name: tension_peak
+    measure: peak
+    column: tether.tension
+    expected: reference
+    tolerance: 3.1e-7
+    reason: "the largest tension (60.49 N at 21.0 s, the first stretch after the impulse) against the reference's: error estimate 2.0e-12 (bdf rtol 1.0e-12 against 1.0e-11); correct simulators reach 5.9e-9 (inertial DOP853, rtol 1.0e-12), 8.8e-11 (relative DOP853), 3.2e-11 (erk) and 5.9e-11 (dirk), and records sampled every 2.5 s or 1 s 1.0e-7 (the 5 s reference's interpolation near the start): allowance 3 x 1.0e-7"
+    control: {kind: amplitude, size: 1.0e-6}
+  - name: tension_peak_time
+    measure: peak-time
+    column: tether.tension
+    expected: reference
+    tolerance: 6.3e-6
+    reason: "its time, relative to 21.0 s: error estimate 1.5e-8; correct simulators reach 1.3e-7 (inertial DOP853), 1.5e-9 (relative DOP853), 1.6e-8 (erk) and 7.1e-10 (dirk), and records sampled every 2.5 s or 1 s 2.1e-6 (a flat maximum's time from the 5 s reference's interpolation): allowance 3 x 2.1e-6"
+    control: {kind: frequency, size: 2.0e-5}
+  - name: subsatellite_x_history
+    measure: max-deviation
+    column: subsatellite.x
+    expected: reference
+    tolerance: 3.5e-9
+    reason: "radial offset: error estimate 1.1e-9; correct simulators reach 8.0e-10 (inertial DOP853), 1.8e-10 (relative DOP853, erk) and 4.6e-11 (dirk): allowance 3 x 8.0e-10"
+    control: {kind: amplitude, size: 1.0e-8}
+  - name: subsatellite_y_history
+    measure: max-deviation
+    column: subsatellite.y
+    expected: reference
+    tolerance: 7.4e-9
+    reason: "along-track offset: error estimate 2.5e-9; correct simulators reach 1.6e-9 (inertial DOP853), 6.0e-10 (relative DOP853, erk) and 4.6e-10 (dirk): allowance 3 x 1.6e-9"
+    control: {kind: amplitude, size: 2.0e-8}
+  - name: subsatellite_z_history
+    measure: max-deviation
+    column: subsatellite.z
+    expected: reference
+    tolerance: 3.0e-9
+    reason: "out-of-plane offset: error estimate 8.4e-10; correct simulators reach 7.1e-10 (inertial DOP853), 1.5e-10 (relative DOP853, erk) and 4.1e-11 (dirk): allowance 3 x 7.1e-10"
+    control: {kind: amplitude, size: 1.0e-8}

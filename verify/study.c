@@ -202,9 +202,12 @@ int tb_study_run_histories(tb_study *s, const tb_case *base, tb_study_axis axis,
       snprintf(s->columns[s->nhistories++], sizeof s->columns[0], "%s", columns[k]);
     }
   } else {
-    for (int i = 0; i < c->nchecks; i++)
-      if (!strcmp(c->checks[i].expected, "reference") && strcmp(c->checks[i].column, "state"))
-        snprintf(s->columns[s->nhistories++], sizeof s->columns[0], "%s", c->checks[i].column);
+    for (int i = 0; i < c->nchecks; i++) {
+      if (strcmp(c->checks[i].expected, "reference") || !strcmp(c->checks[i].column, "state")) continue;
+      bool seen = false; /* a column's peak and history are both reference checks */
+      for (int h = 0; h < s->nhistories; h++) seen |= !strcmp(s->columns[h], c->checks[i].column);
+      if (!seen) snprintf(s->columns[s->nhistories++], sizeof s->columns[0], "%s", c->checks[i].column);
+    }
     if (!s->nhistories)
       return sfail(s, TB_VERIFY_ECASE, "%s:%d: checks: no reference checks: name the columns to study", c->source,
                    c->checks_line);

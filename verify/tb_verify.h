@@ -48,7 +48,7 @@ const char *tb_verify_strerror(int status);
 
 #define TB_NAME_MAX 64          /* body, segment and check names, with the terminating NUL */
 #define TB_CASE_MAX_BODIES 16
-#define TB_CASE_MAX_CHECKS 8
+#define TB_CASE_MAX_CHECKS 16
 #define TB_CASE_MAX_BEADS 1024  /* beads of one massive segment */
 #define TB_CASE_MAX_RING 16     /* Legendre terms of a ringing start */
 #define TB_CASE_MAX_BYTES (1 << 20) /* a case file is at most 1 MiB */
@@ -62,9 +62,11 @@ typedef enum {
   TB_MEASURE_AXIAL_MOMENTUM_DRIFT, /* max |Hz - Hz0| / (n I0), the same way */
   TB_MEASURE_JACOBI_DRIFT,     /* max |J - J0| / (n^2 I0), J = E - n z.H */
   TB_MEASURE_ENERGY_INCREASE,  /* max (E[k] - min E[j<k]) / (n^2 I0), or 0 */
-  TB_MEASURE_DECAY_RATE        /* decay rate of a column's line, from its two halves */
+  TB_MEASURE_DECAY_RATE,       /* decay rate of a column's line, from its two halves */
+  TB_MEASURE_PEAK,             /* a column's largest value, between rows too (against the reference's) */
+  TB_MEASURE_PEAK_TIME         /* the time of that value, s (against the reference's) */
 } tb_measure;
-#define TB_MEASURE_COUNT 9
+#define TB_MEASURE_COUNT 11
 /* The measure's name in case files ("frequency", "max-out-of-plane", ...). */
 const char *tb_measure_name(tb_measure measure);
 

@@ -12,6 +12,8 @@
 #include <string.h>
 
 #include <gsl/gsl_interp.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
 
 /* Metadata is compared with the case to this relative precision: the file
  * should carry the case's constants as written (17 digits round-trip them). */
@@ -370,11 +372,89 @@ static double reference_at(const double *rt, const double *rv, size_t n, double 
   return gsl_interp_eval(poly, rt + first, rv + first, x, NULL);
 }
 
+typedef struct {
+  const double *t, *x;
+  size_t n;
+  gsl_interp *poly;
+} peak_curve;
+
+static double minus_curve(double s, void *p)
+{
+  const peak_curve *c = p;
+  return -reference_at(c->t, c->x, c->n, s, c->poly);
+}
+
+/* The maximum of the local polynomial (reference_at) between the rows
+ * either side of row k, a strict local maximum of the rows: GSL's Brent
+ * minimiser on the bracket (t[k-1], t[k], t[k+1]). */
+static void refine_peak(const double *t, const double *x, size_t n, size_t k, gsl_interp *poly, double *value,
+                        double *when)
+{
+  *value = x[k];
+  *when = t[k];
+  peak_curve pc = {t, x, n, poly};
+  gsl_function f = {minus_curve, &pc};
+  gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+  if (!m) return;
+  /* the bracket holds: -x[k] is below both neighbours (the caller's test) */
+  if (gsl_min_fminimizer_set_with_values(m, &f, t[k], -x[k], t[k - 1], -x[k - 1], t[k + 1], -x[k + 1]) == GSL_SUCCESS) {
+    /* a peak's time is defined to about sqrt(value error / curvature):
+     * 1e-12 of the bracket is far below that */
+    const double eps = 1e-12 * (t[k + 1] - t[k - 1]);
+    for (int it = 0; it < 200; it++) {
+      if (gsl_min_fminimizer_iterate(m) != GSL_SUCCESS) break;
+      if (gsl_min_test_interval(gsl_min_fminimizer_x_lower(m), gsl_min_fminimizer_x_upper(m), eps, 0.0) == GSL_SUCCESS)
+        break;
+    }
+    *when = gsl_min_fminimizer_x_minimum(m);
+    *value = -gsl_min_fminimizer_f_minimum(m);
+  }
+  gsl_min_fminimizer_free(m);
+}
+
+/* The largest value of column x (n rows at times t, increasing) and its
+ * time, between rows too: every strict local maximum of the rows refined
+ * (refine_peak), so that records sampled differently find the same peak
+ * (the highest row need not be next to the highest peak: a peak between
+ * two rows is lower there). The end rows count as they are. A column with
+ * a value that is not finite has NAN for both. */
+static void column_peak(const double *t, const double *x, size_t n, gsl_interp *poly, double *value, double *when)
+{
+  *value = -INFINITY;
+  *when = NAN;
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(x[i])) {
+      /* never passes; and GSL's minimiser would stop the program on it */
+      *value = *when = NAN;
+      return;
+    }
+  for (size_t i = 0; i < n; i++) {
+    double v = x[i], w = t[i];
+    if (i > 0 && i + 1 < n && x[i] > x[i - 1] && x[i] > x[i + 1]) refine_peak(t, x, n, i, poly, &v, &w);
+    if (v > *value) {
+      *value = v;
+      *when = w;
+    }
+  }
+}
+
+int tb_column_peak(const double *t, const double *x, size_t n, double *value, double *when)
+{
+  if (!t || !x || n < REFERENCE_POINTS) return TB_VERIFY_EINVAL;
+  gsl_interp *poly = gsl_interp_alloc(gsl_interp_polynomial, REFERENCE_POINTS);
+  if (!poly) return TB_VERIFY_ENOMEM;
+  column_peak(t, x, n, poly, value, when);
+  gsl_interp_free(poly);
+  return TB_VERIFY_OK;
+}
+
 /* The largest departure of a record's column from the case's reference
  * output, over the largest |reference|, compared at the record's times
- * (reference_at). Times outside the reference are refused. */
+ * (reference_at), with expected 0; or for the peak measures the record's
+ * peak (value or time) and the reference's. Times outside the reference
+ * are refused. */
 static int reference_deviation(tb_verification *v, const tb_case_spec *c, const tb_check_spec *k, const double *tt,
-                               const double *col, size_t rows, double *measured)
+                               const double *col, size_t rows, double *measured, double *expected)
 {
   const char *text = tb_reference_text(c->id);
   if (!text)
@@ -394,21 +474,35 @@ static int reference_deviation(tb_verification *v, const tb_case_spec *c, const 
     if (!rt || !rv || n < REFERENCE_POINTS) {
       status = vfail(v, TB_VERIFY_ECASE, "%s:%d: column: the reference output %s has no %s (or no t, or fewer than "
                      "%d rows)", c->source, k->line, name, k->column, REFERENCE_POINTS);
-    } else if (rows && (tt[0] < rt[0] || tt[rows - 1] > rt[n - 1])) {
+    } else if (rows && (tt[0] < rt[0] || tt[rows - 1] > rt[n - 1] + (rt[n - 1] - rt[n - 2]))) {
       status = vfail(v, TB_VERIFY_ERECORD, "record: t from %g to %g s: the reference covers %g to %g s only", tt[0],
                      tt[rows - 1], rt[0], rt[n - 1]);
     } else {
+      /* The reference's last row is the last of its sampling before the
+       * run's end; a record sampled more finely goes on to the end: its
+       * rows after the reference's last are not compared. */
+      while (rows && tt[rows - 1] > rt[n - 1]) rows--;
       gsl_interp *poly = gsl_interp_alloc(gsl_interp_polynomial, REFERENCE_POINTS);
       if (!poly) {
         status = vfail(v, TB_VERIFY_ENOMEM, "out of memory");
       } else {
-        double dev = 0, amp = 0;
-        for (size_t i = 0; i < n; i++) amp = fmax(amp, fabs(rv[i]));
-        for (size_t i = 0; i < rows; i++) {
-          const double d = fabs(col[i] - reference_at(rt, rv, n, tt[i], poly));
-          dev = isnan(d) || isnan(dev) ? NAN : fmax(dev, d);
+        if (k->measure == TB_MEASURE_PEAK || k->measure == TB_MEASURE_PEAK_TIME) {
+          double mv, mt, ev, et;
+          column_peak(tt, col, rows, poly, &mv, &mt);
+          column_peak(rt, rv, n, poly, &ev, &et);
+          const bool value = k->measure == TB_MEASURE_PEAK;
+          *measured = value ? mv : mt;
+          *expected = value ? ev : et;
+        } else {
+          double dev = 0, amp = 0;
+          for (size_t i = 0; i < n; i++) amp = fmax(amp, fabs(rv[i]));
+          for (size_t i = 0; i < rows; i++) {
+            const double d = fabs(col[i] - reference_at(rt, rv, n, tt[i], poly));
+            dev = isnan(d) || isnan(dev) ? NAN : fmax(dev, d);
+          }
+          *measured = amp > 0 ? dev / amp : dev;
+          *expected = 0;
         }
-        *measured = amp > 0 ? dev / amp : dev;
         gsl_interp_free(poly);
       }
     }
@@ -464,10 +558,12 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
    * at amplitude A (the linearised model's mode is the A = 0 limit). */
   if (k->pendulum_correction) expected *= 1.0 - 0.25 * c->initial.theta * c->initial.theta;
   switch (k->measure) {
+  case TB_MEASURE_PEAK:
+  case TB_MEASURE_PEAK_TIME: /* expected: reference (tb_check_validate) */
   case TB_MEASURE_MAX_DEVIATION: {
     r->expected = 0;
     if (x.reference) {
-      const int st = reference_deviation(v, c, k, tt, col, rows, &r->measured);
+      const int st = reference_deviation(v, c, k, tt, col, rows, &r->measured, &r->expected);
       if (st) return st;
       break;
     }

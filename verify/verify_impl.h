@@ -72,4 +72,9 @@ const char *tb_control_applies(const char *kind, tb_measure m);
  * ("column", "expected", "measure") is at fault. */
 int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, size_t whylen, const char **field);
 
+/* The largest value of column x (n >= 8 rows at increasing times t) and its
+ * time, between rows too (verification.c: the peak measures); NAN for both
+ * when a value is not finite. TB_VERIFY_EINVAL for fewer rows. */
+int tb_column_peak(const double *t, const double *x, size_t n, double *value, double *when);
+
 #endif

@@ -707,6 +707,12 @@ static const measure_entry measures[TB_MEASURE_COUNT] = {
   [TB_MEASURE_DECAY_RATE] = {"decay-rate", NEEDS_SIGNAL, KIND(TB_OUTPUT_RATE), false,
                              "the damping differs from the case's Kelvin-Voigt law T = EA e + c e' (c in N s), or the "
                              "record's two halves do not show the same line"},
+  [TB_MEASURE_PEAK] = {"peak", NEEDS_SIGNAL, KIND(TB_OUTPUT_SERIES), false,
+                       "the largest value differs from the reference's: the energy exchanged between the modes (a "
+                       "tension peak: EA, the masses, the initial stretch) differs from the case's"},
+  [TB_MEASURE_PEAK_TIME] = {"peak-time", NEEDS_SIGNAL, KIND(TB_OUTPUT_SERIES), false,
+                            "the largest value comes at another time than the reference's: the phases of the modes "
+                            "drift (frequencies: mu, EA, the masses), or another peak of nearly the same height won"},
 };
 
 const char *tb_measure_name(tb_measure m)
@@ -809,6 +815,10 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
              m->zero && !m->kinds ? " (it expects zero)" : "");
     return -1;
   }
+  if ((k->measure == TB_MEASURE_PEAK || k->measure == TB_MEASURE_PEAK_TIME) && !x.reference) {
+    snprintf(why, whylen, "%s compares with the case's reference output: write expected: reference", m->name);
+    return -1;
+  }
   if (x.reference) {
     /* The reference itself is looked up when the check runs: `tetherbench
      * reference` must load the case to make it. */
@@ -877,8 +887,8 @@ const char *tb_control_applies(const char *kind, tb_measure m)
     const char *kind;
     unsigned measures;
   } controls[] = {
-    {"frequency", 1u << TB_MEASURE_FREQUENCY},
-    {"amplitude", 1u << TB_MEASURE_AMPLITUDE | 1u << TB_MEASURE_MAX_DEVIATION},
+    {"frequency", 1u << TB_MEASURE_FREQUENCY | 1u << TB_MEASURE_PEAK_TIME},
+    {"amplitude", 1u << TB_MEASURE_AMPLITUDE | 1u << TB_MEASURE_MAX_DEVIATION | 1u << TB_MEASURE_PEAK},
     {"velocity-drift", 1u << TB_MEASURE_ENERGY_DRIFT | 1u << TB_MEASURE_AXIAL_MOMENTUM_DRIFT |
                          1u << TB_MEASURE_JACOBI_DRIFT | 1u << TB_MEASURE_ENERGY_INCREASE},
     {"plane-offset", 1u << TB_MEASURE_MAX_OUT_OF_PLANE},

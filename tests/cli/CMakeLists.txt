@@ -284,19 +284,20 @@ tb_cli_test(converge_rtol_and_rtols ARGS "converge|wg1-out-of-plane|--rtols|1e-6
   STDOUT EMPTY STDERR "tetherbench: converge: --rtol and --rtols: give one${see_help}")
 tb_cli_test(converge_columns_empty ARGS "converge|wg1-out-of-plane|--rtols|1e-6,1e-8,1e-10|--columns|a,,b" RC 2
   STDOUT EMPTY
-  STDERR "tetherbench: converge: --columns: 'a,,b' is not a list of 1 to 8 column names such as line.theta,line.phi${see_help}")
+  STDERR "tetherbench: converge: --columns: 'a,,b' is not a list of 1 to 16 column names such as line.theta,line.phi${see_help}")
 tb_cli_test(converge_no_reference_checks ARGS "converge|libration-in-1km|--rtols|1e-6,1e-8,1e-10" RC 2 STDOUT EMPTY
   STDERR "testcases/libration-in-1km.yaml:21: checks: no reference checks: name the columns to study")
 tb_cli_test(converge_massless_in_beads ARGS "converge|wg1-out-of-plane|--beads|2,4,8|--quiet" RC 2 STDOUT EMPTY
   STDERR "testcases/wg1-out-of-plane.yaml:13: tether: a study in beads needs a segment with mass and beads")
 tb_cli_test(converge_missing_column ARGS "converge|wg1-out-of-plane|--rtols|1e-6,1e-8,1e-10|--columns|line.psi|--quiet"
   RC 2 STDOUT EMPTY STDERR "rtol = 1e-06: the record has no column line.psi")
-# A study that runs (0.1 s): the reference checks' two columns, each with its
+# A study that runs (0.1 s): the reference checks' six columns (the tension's
+# peak and peak time read one), each with its
 # order and error estimate; and the same study failing an order it does not
 # have (over 1000 s the order in rtol is 0.66 and 0.70, not 2).
 tb_cli_test(converge_rtol_json ARGS "converge|wg1-out-of-plane|--rtols|1e-7,1e-9,1e-11|--t-end|1000|--quiet|--json"
-  RC 0 STDERR EMPTY JSON_LENGTH "columns=2|rtol=3|columns.0.differences=2"
-  JSON_EQ "study=self-convergence in rtol|columns.0.column=line.theta|columns.1.column=line.phi|passed=ON")
+  RC 0 STDERR EMPTY JSON_LENGTH "columns=6|rtol=3|columns.0.differences=2"
+  JSON_EQ "study=self-convergence in rtol|columns.0.column=line.theta|columns.1.column=line.phi|columns.2.column=tether.tension|columns.5.column=subsatellite.z|passed=ON")
 tb_cli_test(converge_rtol_wrong_order ARGS "converge|wg1-out-of-plane|--rtols|1e-7,1e-9,1e-11|--t-end|1000|--quiet|--expect-order|2"
   RC 1 STDERR EMPTY
   STDOUT_REGEX "line.theta, self-convergence in rtol .*observed order 0.6[0-9]+ \\(two differences\\) \\(NOT as expected\\).*converge wg1-out-of-plane: FAILED\n$")

@@ -186,7 +186,7 @@ Test(case_parse, every_check_field)
   /* every measure's name in case files */
   static const char *const names[TB_MEASURE_COUNT] = {"frequency", "amplitude", "max-deviation", "max-out-of-plane",
                                                       "energy-drift", "axial-momentum-drift", "jacobi-drift",
-                                                      "energy-increase", "decay-rate"};
+                                                      "energy-increase", "decay-rate", "peak", "peak-time"};
   for (int i = 0; i < TB_MEASURE_COUNT; i++) {
     cr_assert_str_eq(tb_measure_name((tb_measure)i), names[i]);
     cr_assert_eq(tb_measure_parse(names[i]), i);
@@ -441,7 +441,7 @@ Test(case_errors, bad_measure)
   /* The field carries its item, as every other message does. */
   assert_parse_error(text, "t.yaml:15: checks[0].measure: 'freq' is not one of frequency, amplitude, max-deviation, "
                            "max-out-of-plane, energy-drift, axial-momentum-drift, jacobi-drift, energy-increase, "
-                           "decay-rate");
+                           "decay-rate, peak, peak-time");
 }
 
 Test(case_errors, check_without_reason)
@@ -1027,7 +1027,7 @@ Test(case_rules, messages_escape_bytes)
              "  - {name: c, measure: \"\\x9b2J\", column: line.theta, expected: zero, tolerance: 1, reason: r}\n");
   expect_parse_error(text, "t.yaml:14: checks[0].measure: '\\xc2\\x9b2J' is not one of frequency, amplitude, "
                            "max-deviation, max-out-of-plane, energy-drift, axial-momentum-drift, jacobi-drift, "
-                           "energy-increase, decay-rate");
+                           "energy-increase, decay-rate, peak, peak-time");
 }
 
 Test(case_rules, infinite_masses)
@@ -1502,15 +1502,16 @@ Test(case_checks, check_fields)
   expect_parse_error(text, "t.yaml:14: checks[0]: must be a mapping");
   snprintf(text, sizeof text, "%schecks: {name: c}\n", minimal);
   expect_parse_error(text, "t.yaml:13: checks: must be a list");
-  /* at most 8 checks: the ninth is refused at its line */
-  snprintf(text, sizeof text, "%schecks:\n", minimal);
-  for (int i = 0; i < 9; i++) {
+  /* at most 16 checks: the seventeenth is refused at its line */
+  char many[4096];
+  snprintf(many, sizeof many, "%schecks:\n", minimal);
+  for (int i = 0; i < 17; i++) {
     char line[200];
     snprintf(line, sizeof line, "  - {name: c%d, measure: frequency, column: line.theta, expected: %s, tolerance: 1, "
              "reason: r}\n", i, f);
-    strcat(text, line);
+    strcat(many, line);
   }
-  expect_parse_error(text, "t.yaml:22: checks: more than 8 checks");
+  expect_parse_error(many, "t.yaml:30: checks: more than 16 checks");
 }
 
 /* ---- loading ---- */
@@ -2000,4 +2001,31 @@ Test(case_rules, pendulum_amplitude_correction)
   snprintf(text, sizeof text, head, minimal, "  out_of_plane_deg: 0.1\n", "frequency", "pendulum");
   expect_parse_errorf(text, "t.yaml:17: checks[0].amplitude_correction: pendulum needs planar libration from rest: an "
                             "in_plane angle and nothing else");
+}
+
+Test(case_rules, peak_measures_need_the_reference)
+{
+  static const char base[] =
+    "id: p\n" EARTH "orbit: {altitude: 300000.0}\n"
+    "bodies: [{name: a, mass: 1000}, {name: b, mass: 100}]\n"
+    "tether: [{name: s, length: 1000, EA: 1.0e+4}]\n"
+    "run: {orbits: 1, dt_out: 5}\n"
+    "checks:\n"
+    "  - {name: p, measure: peak, column: s.tension, expected: zero, tolerance: 1.0e-6, reason: r}\n";
+  tb_case *c = tb_case_create();
+  cr_assert_eq(tb_case_parse(c, "t.yaml", base, strlen(base)), TB_VERIFY_ECASE);
+  cr_assert(strstr(tb_case_error(c), "peak cannot compare with 'zero'"), "%s", tb_case_error(c));
+  static const char analytic[] =
+    "id: p\n" EARTH "orbit: {altitude: 300000.0}\n"
+    "bodies: [{name: a, mass: 1000}, {name: b, mass: 100}]\n"
+    "tether: [{name: s, length: 1000, EA: 1.0e+4}]\n"
+    "initial: {out_of_plane: 0.01}\n"
+    "run: {orbits: 1, dt_out: 5}\n"
+    "checks:\n"
+    "  - {name: p, measure: peak-time, column: line.theta, expected: libration-coupling.theta, tolerance: 1.0e-6, "
+    "reason: r}\n";
+  cr_assert_eq(tb_case_parse(c, "t.yaml", analytic, strlen(analytic)), TB_VERIFY_ECASE);
+  cr_assert(strstr(tb_case_error(c), "peak-time compares with the case's reference output: write expected: reference"),
+            "%s", tb_case_error(c));
+  tb_case_free(c);
 }

@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "tb_verify.h"
+#include "verify_impl.h" /* tb_column_peak */
 
 #define MU 3.986004418e14
 #define RE 6378137.0
@@ -742,3 +743,55 @@ Test(reference, agreement_within_the_error_estimates)
   tb_table_free(bare);
   tb_table_free(shorter);
 }
+
+/* ---- the peak measures' refinement (tb_column_peak) ---- */
+
+/* A carrier of period 81 s (the bobbing of the Working Group's tether)
+ * under a slow envelope whose top is at 812.5 s, a carrier peak halfway
+ * between two 5 s rows: its rows are 1.9 % low there, while other
+ * carrier peaks fall nearly on a row. */
+static double enveloped(double t)
+{
+  const double w = 2 * M_PI / 81.0, W = 2 * M_PI / 2000.0;
+  return 50.0 * (1.0 + 1e-3 * cos(W * (t - 812.5))) * cos(w * (t - 2.5));
+}
+
+Test(peak_measures, the_highest_peak_between_rows_is_found)
+{
+  enum { N = 1087 }; /* 5430 s every 5 s */
+  double t[N], x[N];
+  size_t top = 0;
+  for (size_t i = 0; i < N; i++) {
+    t[i] = 5.0 * (double)i;
+    x[i] = enveloped(t[i]);
+    if (x[i] > x[top]) top = i;
+  }
+  double value, when;
+  cr_assert_eq(tb_column_peak(t, x, N, &value, &when), TB_VERIFY_OK);
+  const double exact = 50.0 * 1.001; /* at 812.5 s, where the envelope and the carrier peak together */
+  cr_log_info("peak: value - exact = %.3e (relative %.2e), time - 812.5 = %.3e s; highest row at %g s",
+              value - exact, (value - exact) / exact, when - 812.5, t[top]);
+  /* negative control: the highest row is next to another carrier peak, so
+   * refining only around it would miss the peak */
+  cr_assert(fabs(t[top] - 812.5) > 40.0, "highest row at %g s", t[top]);
+  /* degree-7 interpolation halfway between rows: (omega h)^8 (105/16)^2 /
+   * 8! = 1.07e-3 (omega h)^8 = 5.4e-7 of the amplitude at omega h = 0.39
+   * (measured 5.3e-7); 1e-6 */
+  cr_assert(fabs(value - exact) < 1e-6 * exact, "value %.15g exact %.15g", value, exact);
+  /* the time: the slope's interpolation error over the curvature, about
+   * that relative error over omega = 7e-6 s (measured 5.9e-7 s: the rows
+   * are symmetric about this peak) */
+  cr_assert(fabs(when - 812.5) < 7e-6, "time %.12g", when);
+
+  /* a peak on a row, or at an end, is that row */
+  double ramp[N];
+  for (size_t i = 0; i < N; i++) ramp[i] = (double)i;
+  cr_assert_eq(tb_column_peak(t, ramp, N, &value, &when), TB_VERIFY_OK);
+  cr_assert(value == N - 1 && when == t[N - 1]);
+  /* a value that is not finite: no peak */
+  x[500] = NAN;
+  cr_assert_eq(tb_column_peak(t, x, N, &value, &when), TB_VERIFY_OK);
+  cr_assert(isnan(value) && isnan(when));
+  cr_assert_eq(tb_column_peak(t, x, 7, &value, &when), TB_VERIFY_EINVAL);
+}
+

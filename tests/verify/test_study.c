@@ -34,7 +34,8 @@ static int fake_simulate(const tb_case *c, tb_table *out, void *user, char *mess
   (void)length;
   return tb_table_add_column(out, "t", t, rows) || tb_table_add_column(out, "line.theta", theta, rows) ||
          tb_table_add_column(out, "line.phi", phi, rows) || tb_table_add_column(out, "line.bow_in", bow, rows) ||
-         tb_table_add_column(out, "line.bow_out", bow, rows);
+         tb_table_add_column(out, "line.bow_out", bow, rows) || tb_table_add_column(out, "subsatellite.x", bow, rows) ||
+         tb_table_add_column(out, "subsatellite.y", bow, rows) || tb_table_add_column(out, "subsatellite.z", bow, rows);
 }
 
 static tb_case *load(const char *id)
@@ -55,13 +56,14 @@ Test(study, histories_in_beads)
                TB_VERIFY_OK, "%s", tb_study_error(s));
   cr_assert_eq(law.calls, 4);
   /* the reference checks' columns, in the case's order */
-  cr_assert_eq(tb_study_history_count(s), 4);
+  cr_assert_eq(tb_study_history_count(s), 7);
   cr_assert_str_eq(tb_study_history_at(s, 0)->column, "line.theta");
   cr_assert_str_eq(tb_study_history_at(s, 3)->column, "line.bow_out");
+  cr_assert_str_eq(tb_study_history_at(s, 6)->column, "subsatellite.z");
   /* max over the rows of each column's |C g(t)|: theta's 0.5 cos(2e-3 t) at t = 0; phi's 1.5 sin(3e-3 t + 0.25)
-     peaks at t = 440 s, a row (rows every 10 s); the bows' 3.5 is constant */
-  const double peak[4] = {0.5, 1.5 * fabs(sin(3e-3 * 440 + 0.25)), 3.5, 3.5};
-  for (int h = 0; h < 4; h++) {
+     peaks at t = 440 s, a row (rows every 10 s); the rest's 3.5 is constant */
+  const double peak[7] = {0.5, 1.5 * fabs(sin(3e-3 * 440 + 0.25)), 3.5, 3.5, 3.5, 3.5, 3.5};
+  for (int h = 0; h < 7; h++) {
     const tb_study_history *sh = tb_study_history_at(s, h);
     cr_assert(sh->fitted, "%s", sh->fit.message);
     /* an exact power law: the order to round-off of logs of ~1e-4 differences */
