@@ -5,6 +5,8 @@
  */
 #include "tb_runner.h"
 
+#include "runner_impl.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -388,17 +390,10 @@ static int write_reference(tb_runner *r, const tb_case_spec *s, const char *inte
                            const char *const *columns, int ncolumns, const double *errors, double coarse_rtol,
                            const char *path)
 {
-  char tmp[4096 + 16];
-  snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
-  const int fd = mkstemp(tmp);
-  if (fd < 0) return rfail(r, TB_RUNNER_EIO, "%s: cannot create: %s", tmp, strerror(errno));
-  fchmod(fd, 0644); /* mkstemp's 0600 is for temporaries; this is a data file to share */
-  FILE *f = fdopen(fd, "w");
-  if (!f) {
-    close(fd);
-    remove(tmp);
-    return rfail(r, TB_RUNNER_EIO, "%s: %s", tmp, strerror(errno));
-  }
+  tb_atomic_file out;
+  char msg[sizeof r->error];
+  if (tb_atomic_open(&out, path, msg, sizeof msg)) return rfail(r, TB_RUNNER_EIO, "%s", msg);
+  FILE *f = out.f;
   fprintf(f, "# tetherbench-csv: 1\n# case: %s\n# generator: tetherbench %s\n", s->id, TB_VERSION_STRING);
   fprintf(f, "# reference.integrator: %s\n# reference.rtol: %.17g\n# reference.compared_rtol: %.17g\n",
           integrator, s->run.rtol, coarse_rtol);
@@ -414,12 +409,7 @@ static int write_reference(tb_runner *r, const tb_case_spec *s, const char *inte
     for (int k = 0; k < ncolumns; k++) fprintf(f, ",%.17g", tb_table_column(fine, columns[k])[i]);
     fputc('\n', f);
   }
-  const bool ok = !ferror(f) && fflush(f) == 0 && fsync(fileno(f)) == 0;
-  if (fclose(f) != 0 || !ok || rename(tmp, path) != 0) {
-    const int e = errno;
-    remove(tmp);
-    return rfail(r, TB_RUNNER_EIO, "%s: cannot write: %s", path, strerror(e));
-  }
+  if (tb_atomic_commit(&out, msg, sizeof msg)) return rfail(r, TB_RUNNER_EIO, "%s", msg);
   return TB_RUNNER_OK;
 }
 

@@ -72,6 +72,66 @@ int tb_runner_provide_modes(const tb_case *c, int max_modes, double *omega, void
                             size_t length);
 int tb_runner_provide_record(const tb_case *c, tb_table *out, void *runner, char *message, size_t length);
 
+/* ---- JUnit XML reports ----
+ *
+ * Check results as a JUnit XML report for CI systems (docs/user-guide.md,
+ * "CI integration: JUnit XML"; the schema the tests hold it to:
+ * tests/cli/junit.xsd). A report is a <testsuites name=...> of
+ * <testsuite>s, one per case (or convergence study), each opened with
+ * tb_junit_begin_suite and closed with tb_junit_end_suite:
+ *   - tb_junit_add_verification: a <testcase classname=SUITE name=CHECK>
+ *     per check; a failed one holds <failure message=... type="tolerance">
+ *     with the measured and expected values, the error, the tolerance and
+ *     its reason (and the likely cause in its text); one that does not apply
+ *     (n/a) <skipped message=HINT/>. The numbers are also the testsuite's
+ *     <property name="CHECK.measured" value="%.17g"/> (.expected, .error,
+ *     .tolerance; .result: pass, fail or n/a).
+ *   - tb_junit_add_study: a testcase per frequency check of a convergence
+ *     study: failed when its fitted order is not the expected one (type
+ *     "order") or when an every_n check fails at some N (type "every-n");
+ *     skipped when no order could be fitted. Properties CHECK.order,
+ *     .order_stderr, .extrapolated, .extrapolation_error, .expected_order,
+ *     .order_tolerance, and CHECK.N<beads>.measured, .expected, .error, .result.
+ *   - tb_junit_add_error: a testcase NAME holding <error message=... type=...>,
+ *     for a case that could not be checked (bad input, a failed run).
+ *   - tb_junit_property: a <property> of the open testsuite (e.g. the file
+ *     checked).
+ * Counts (tests, failures, errors, skipped) are summed per testsuite and
+ * over the report; time attributes are seconds with 3 decimals (a
+ * testsuite's: as given to tb_junit_end_suite; a testcase's 0; the
+ * report's: their sum), and are the only part of the output that varies
+ * between runs on the same inputs. Text is escaped (tb_junit_escape).
+ * tb_junit_write writes the report atomically (a temporary file in path's
+ * directory renamed into place; an existing path must be a regular file);
+ * tb_junit_check_path says beforehand whether that can work. Statuses:
+ * TB_RUNNER_EINVAL (misuse: a suite not open, or still open at write),
+ * _EIO (the file cannot be written: path and the OS's reason), _ENOMEM.
+ */
+typedef struct tb_junit tb_junit;
+/* A report named name (the <testsuites name>); NULL when out of memory. */
+tb_junit *tb_junit_create(const char *name);
+void tb_junit_free(tb_junit *j);
+const char *tb_junit_error(const tb_junit *j);
+int tb_junit_check_path(tb_junit *j, const char *path);
+int tb_junit_begin_suite(tb_junit *j, const char *name);
+int tb_junit_property(tb_junit *j, const char *name, const char *value);
+int tb_junit_add_verification(tb_junit *j, const tb_verification *v);
+/* expect_order, order_tolerance: as given to tb_study_run (NAN: none expected). */
+int tb_junit_add_study(tb_junit *j, const tb_study *st, double expect_order, double order_tolerance);
+int tb_junit_add_error(tb_junit *j, const char *name, const char *type, const char *message);
+/* Closes the open testsuite; seconds: its time attribute (CPU seconds; NAN: 0). */
+int tb_junit_end_suite(tb_junit *j, double seconds);
+int tb_junit_write(tb_junit *j, const char *path);
+
+/* text escaped for XML 1.0 attribute values and character data: & < > " '
+ * as entity references, tab, newline and carriage return as character
+ * references (kept in attributes), and every byte XML 1.0 does not allow
+ * (other control characters, DEL, bytes that are not well-formed UTF-8,
+ * U+FFFE, U+FFFF) as the four characters \xHH. Writes at most size - 1
+ * characters and a NUL to out (out may be NULL when size is 0) and returns
+ * the length of the whole escaped text, as snprintf. text NULL: "". */
+size_t tb_junit_escape(char *out, size_t size, const char *text);
+
 #ifdef __cplusplus
 }
 #endif
