@@ -2,6 +2,7 @@
  * libraries (tetherbench::verify and ::runner) and prints. */
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -35,10 +36,13 @@ static const char usage[] =
   "  spectrum FILE.csv --column COL [--peaks K] [--json]\n"
   "                                         spectral lines of a column\n"
   "  check CASE [run options] [--json]      simulate CASE and run its checks\n"
-  "  validate CASE FILE.csv [--json]        run CASE's checks on any simulator's output\n"
-  "  suite [--json] [--quiet]               check every built-in case, print a table\n"
+  "  validate CASE FILE.csv [--json] [--junit FILE.xml]\n"
+  "                                         run CASE's checks on any simulator's output\n"
+  "  suite [CASE ...] [--json] [--quiet] [--junit FILE.xml]\n"
+  "                                         check every built-in case (or the CASEs given),\n"
+  "                                         print a table\n"
   "  converge CASE --beads N1,N2,... [--expect-order P[:TOL]] [run options] [--json]\n"
-  "                                         bead-count convergence of CASE's frequency checks\n"
+  "           [--junit FILE.xml]            bead-count convergence of CASE's frequency checks\n"
   "  reference CASE -o FILE.csv [--against REF.csv] [run options]\n"
   "                                         regenerate CASE's reference output with its error\n"
   "                                         estimates; --against: agree with REF within them\n"
@@ -48,6 +52,9 @@ static const char usage[] =
   "  --integrator bdf|adams|erk|dirk|auto   --max-order K (bdf, adams)   --rtol X\n"
   "  --t-end SECONDS   --dt-out SECONDS\n"
   "  --max-output-mb N (default 1024)   --quiet (no progress line)\n"
+  "--junit FILE.xml (suite, validate, converge): also write the checks as a JUnit\n"
+  "  XML report for CI (a testsuite per case, a testcase per check), whether\n"
+  "  they pass or fail; written atomically (docs/user-guide.md, 'CI integration').\n"
   "\n"
   "exit status: 0 passed, 1 a check failed, 2 bad usage or bad input.\n"
   "Documentation: docs/ (user guide: docs/user-guide.md; cases: docs/cases.md;\n"
@@ -59,6 +66,24 @@ static int usage_error(const char *fmt, const char *arg)
   fprintf(stderr, fmt, arg);
   fputs("\n(see 'tetherbench --help')\n", stderr);
   return EXIT_BAD_INPUT;
+}
+
+/* The last error message printed (without its newline), for the JUnit
+ * report's <error> of a case that could not be checked. */
+static char last_error[16384];
+
+/* Prints a message (fmt ends in a newline) to stderr and keeps it. */
+__attribute__((format(printf, 1, 2))) static void errorf(const char *fmt, ...)
+{
+  va_list ap, copy;
+  va_start(ap, fmt);
+  va_copy(copy, ap);
+  vfprintf(stderr, fmt, ap); /* in full, however long */
+  vsnprintf(last_error, sizeof last_error, fmt, copy);
+  va_end(copy);
+  va_end(ap);
+  const size_t n = strlen(last_error);
+  if (n && last_error[n - 1] == '\n') last_error[n - 1] = 0;
 }
 
 /* A user's or a file's text for the terminal: bytes that are not printable
@@ -190,11 +215,11 @@ static tb_case *load_case(const char *arg, const run_args *a)
 {
   tb_case *c = tb_case_create();
   if (!c) {
-    fprintf(stderr, "tetherbench: out of memory\n");
+    errorf("tetherbench: out of memory\n");
     return NULL;
   }
   if (tb_case_load(c, arg)) {
-    fprintf(stderr, "%s\n", tb_case_error(c));
+    errorf("%s\n", tb_case_error(c));
     tb_case_free(c);
     return NULL;
   }
@@ -208,13 +233,13 @@ static tb_case *load_case(const char *arg, const run_args *a)
     const char *opt = !strncmp(m, "rtol", 4) ? "--rtol" : !strncmp(m, "t_end", 5) ? "--t-end"
                       : dt ? (isnan(a->dt_out) ? "--t-end" : "--dt-out") : "--integrator";
     const char *colon = strchr(m, ':');
-    if (dt && isnan(a->dt_out)) fprintf(stderr, "tetherbench: %s: the case's %s\n", opt, m);
-    else fprintf(stderr, "tetherbench: %s:%s\n", opt, colon ? colon + 1 : m);
+    if (dt && isnan(a->dt_out)) errorf("tetherbench: %s: the case's %s\n", opt, m);
+    else errorf("tetherbench: %s:%s\n", opt, colon ? colon + 1 : m);
     tb_case_free(c);
     return NULL;
   }
   if (a && a->integrator && tb_integrator_parse(a->integrator) < 0) {
-    fprintf(stderr, "tetherbench: --integrator: '%s' is not one of %s\n", a->integrator, TB_INTEGRATOR_NAMES);
+    errorf("tetherbench: --integrator: '%s' is not one of %s\n", a->integrator, TB_INTEGRATOR_NAMES);
     tb_case_free(c);
     return NULL;
   }
@@ -238,11 +263,11 @@ static tb_runner *make_runner(const run_args *a, progress_state *ps)
 static void print_runner_error(const tb_runner *r, int status, const char *output_option)
 {
   const char *m = tb_runner_error(r);
-  if (status == TB_RUNNER_ELIMIT) fprintf(stderr, "tetherbench: --max-output-mb: %s\n", m);
-  else if (status == TB_RUNNER_EINVAL) fprintf(stderr, "tetherbench: %s\n", m);
-  else if (status == TB_RUNNER_EIO && output_option) fprintf(stderr, "tetherbench: %s: %s\n", output_option, m);
-  else if (status == TB_RUNNER_EIO) fprintf(stderr, "tetherbench: %s\n", m);
-  else fprintf(stderr, "%s\n", m);
+  if (status == TB_RUNNER_ELIMIT) errorf("tetherbench: --max-output-mb: %s\n", m);
+  else if (status == TB_RUNNER_EINVAL) errorf("tetherbench: %s\n", m);
+  else if (status == TB_RUNNER_EIO && output_option) errorf("tetherbench: %s: %s\n", output_option, m);
+  else if (status == TB_RUNNER_EIO) errorf("tetherbench: %s\n", m);
+  else errorf("%s\n", m);
 }
 
 /* Exit status of a runner failure: the user's input (2) or a failed run (1). */
@@ -1112,40 +1137,54 @@ static int report(const tb_case_spec *s, const tb_verification *v, double cpu, t
   return passed ? EXIT_PASS : EXIT_CHECK_FAILED;
 }
 
-/* Verifies case c on table t; bad input is printed and gives 2. */
+/* The JUnit report's testcase for a case that could not be checked: the
+ * message just printed (last_error); status: the exit status it gives. */
+static int junit_case_error(tb_junit *ju, int status)
+{
+  if (ju) tb_junit_add_error(ju, "checks", status == EXIT_BAD_INPUT ? "bad-input" : "run-failed", last_error);
+  return status;
+}
+
+/* Verifies case c on table t; bad input is printed and gives 2. ju: the
+ * JUnit report's open testsuite (NULL: none). */
 static int verify_table(const tb_case *c, const tb_table *t, tb_runner *r, double cpu, tb_json *j, bool table,
-                        bool header)
+                        bool header, tb_junit *ju)
 {
   tb_verification *v = tb_verification_create();
-  if (!v) return EXIT_BAD_INPUT;
+  if (!v) {
+    errorf("tetherbench: out of memory\n");
+    return junit_case_error(ju, EXIT_BAD_INPUT);
+  }
   tb_verification_set_linear_modes(v, tb_runner_provide_modes, r);
   int status;
   if (tb_verification_run(v, c, t)) {
-    fprintf(stderr, "%s\n", tb_verification_error(v));
-    status = EXIT_BAD_INPUT;
+    errorf("%s\n", tb_verification_error(v));
+    status = junit_case_error(ju, EXIT_BAD_INPUT);
   } else {
     if (header) table_header();
     status = report(tb_case_get(c), v, cpu, j, table);
+    if (ju) tb_junit_add_verification(ju, v);
   }
   tb_verification_free(v);
   return status;
 }
 
 /* Simulates c into a private temporary file and verifies it. */
-static int check_case(const tb_case *c, const run_args *a, tb_json *j, bool table, bool header, double *cpu)
+static int check_case(const tb_case *c, const run_args *a, tb_json *j, bool table, bool header, double *cpu,
+                      tb_junit *ju)
 {
   const tb_case_spec *s = tb_case_get(c);
   if (s->nchecks == 0) {
-    fprintf(stderr, "%s:%d: checks: the case has no checks\n", s->source, s->checks_line);
-    return EXIT_BAD_INPUT;
+    errorf("%s:%d: checks: the case has no checks\n", s->source, s->checks_line);
+    return junit_case_error(ju, EXIT_BAD_INPUT);
   }
   const char *dir = getenv("TMPDIR");
   char path[4096];
   snprintf(path, sizeof path, "%s/tetherbench-XXXXXX", dir && *dir ? dir : "/tmp");
   const int fd = mkstemp(path);
   if (fd < 0) {
-    fprintf(stderr, "tetherbench: cannot create a temporary file in %s (TMPDIR)\n", dir && *dir ? dir : "/tmp");
-    return EXIT_BAD_INPUT;
+    errorf("tetherbench: cannot create a temporary file in %s (TMPDIR)\n", dir && *dir ? dir : "/tmp");
+    return junit_case_error(ju, EXIT_BAD_INPUT);
   }
   close(fd);
   progress_state ps = {s->id, false, 0};
@@ -1154,17 +1193,19 @@ static int check_case(const tb_case *c, const run_args *a, tb_json *j, bool tabl
   int status = EXIT_BAD_INPUT;
   tb_run_stats st = {0};
   if (!r || !t) {
-    fprintf(stderr, "tetherbench: out of memory\n");
+    errorf("tetherbench: out of memory\n");
+    junit_case_error(ju, status);
   } else {
     const int rs = tb_runner_simulate(r, c, path, &st);
     end_progress(&ps);
     if (rs) {
       print_runner_error(r, rs, NULL);
-      status = runner_exit(rs);
+      status = junit_case_error(ju, runner_exit(rs));
     } else if (tb_table_load(t, path)) {
-      fprintf(stderr, "%s\n", tb_table_error(t));
+      errorf("%s\n", tb_table_error(t));
+      junit_case_error(ju, status);
     } else {
-      status = verify_table(c, t, r, st.cpu_seconds, j, table, header);
+      status = verify_table(c, t, r, st.cpu_seconds, j, table, header, ju);
     }
   }
   if (cpu) *cpu = st.cpu_seconds;
@@ -1236,6 +1277,45 @@ static int cmd_reference(int argc, char **argv)
   return code;
 }
 
+/* --junit FILE: takes the option at argv[*i] (a value must follow); -1:
+ * printed, bad usage. */
+static int take_junit(int argc, char **argv, int *i, const char **path)
+{
+  if (*path) return fprintf(stderr, "tetherbench: --junit: given twice\n"), -1;
+  if (*i + 1 >= argc) return fprintf(stderr, "tetherbench: unknown option or missing value: --junit\n"), -1;
+  *path = argv[++*i];
+  if (!**path) return fprintf(stderr, "tetherbench: --junit: the path is empty\n"), -1;
+  return 0;
+}
+
+/* The report for --junit path, its path checked now (before any work):
+ * NULL with the message printed when it cannot be written. */
+static tb_junit *junit_open(const char *path, const char *name, bool *failed)
+{
+  *failed = false;
+  if (!path) return NULL;
+  tb_junit *ju = tb_junit_create(name);
+  if (!ju) fprintf(stderr, "tetherbench: out of memory\n");
+  else if (tb_junit_check_path(ju, path)) fprintf(stderr, "tetherbench: --junit: %s\n", tb_junit_error(ju));
+  else return ju;
+  tb_junit_free(ju);
+  *failed = true;
+  return NULL;
+}
+
+/* Writes and frees the report; the command's status, or 2 when the report
+ * cannot be written. */
+static int junit_close(tb_junit *ju, const char *path, int status)
+{
+  if (!ju) return status;
+  if (tb_junit_write(ju, path)) {
+    fprintf(stderr, "tetherbench: --junit: %s\n", tb_junit_error(ju));
+    status = EXIT_BAD_INPUT;
+  }
+  tb_junit_free(ju);
+  return status;
+}
+
 static int cmd_check(int argc, char **argv)
 {
   run_args a;
@@ -1245,7 +1325,7 @@ static int cmd_check(int argc, char **argv)
   tb_json j;
   if (a.json) tb_json_begin(&j, stdout);
   double cpu = NAN;
-  const int status = check_case(c, &a, a.json ? &j : NULL, !a.json, !a.json, &cpu);
+  const int status = check_case(c, &a, a.json ? &j : NULL, !a.json, !a.json, &cpu, NULL);
   if (a.json && status != EXIT_BAD_INPUT) tb_json_end(&j);
   else if (!a.json && status != EXIT_BAD_INPUT)
     printf("%s: %s (%.2f CPU s)\n", tb_case_get(c)->id, status ? "FAILED" : "passed", cpu);
@@ -1256,46 +1336,72 @@ static int cmd_check(int argc, char **argv)
 static int cmd_validate(int argc, char **argv)
 {
   bool json = false;
-  const char *case_arg = NULL, *file = NULL;
+  const char *case_arg = NULL, *file = NULL, *junit = NULL;
   for (int i = 0; i < argc; i++) {
     if (!strcmp(argv[i], "--json")) json = true;
-    else if (argv[i][0] == '-' && argv[i][1]) return usage_error("validate: unknown option %s", argv[i]);
+    else if (!strcmp(argv[i], "--junit")) {
+      if (take_junit(argc, argv, &i, &junit)) return EXIT_BAD_INPUT;
+    } else if (argv[i][0] == '-' && argv[i][1]) return usage_error("validate: unknown option %s", argv[i]);
     else if (!case_arg) case_arg = argv[i];
     else if (!file) file = argv[i];
     else return usage_error("validate: unexpected argument %s", argv[i]);
   }
   if (!file) return usage_error("%s", "validate: give CASE and FILE.csv");
+  bool bad_report;
+  tb_junit *ju = junit_open(junit, "tetherbench validate", &bad_report);
+  if (bad_report) return EXIT_BAD_INPUT;
+  const clock_t c0 = clock();
   tb_case *c = load_case(case_arg, NULL);
-  if (!c) return EXIT_BAD_INPUT;
-  tb_table *t = tb_table_create();
-  tb_runner *r = tb_runner_create();
+  if (ju) {
+    tb_junit_begin_suite(ju, c ? tb_case_get(c)->id : case_arg);
+    tb_junit_property(ju, "file", file);
+  }
+  tb_table *t = c ? tb_table_create() : NULL;
+  tb_runner *r = c ? tb_runner_create() : NULL;
   int status = EXIT_BAD_INPUT;
   tb_json j;
-  if (!t || !r) {
-    fprintf(stderr, "tetherbench: out of memory\n");
+  if (!c) {
+    junit_case_error(ju, status);
+  } else if (!t || !r) {
+    errorf("tetherbench: out of memory\n");
+    junit_case_error(ju, status);
   } else if (tb_table_load(t, file)) {
-    fprintf(stderr, "%s\n", tb_table_error(t));
+    errorf("%s\n", tb_table_error(t));
+    junit_case_error(ju, status);
   } else {
     if (json) tb_json_begin(&j, stdout);
-    status = verify_table(c, t, r, NAN, json ? &j : NULL, !json, !json);
+    status = verify_table(c, t, r, NAN, json ? &j : NULL, !json, !json, ju);
     if (json && status != EXIT_BAD_INPUT) tb_json_end(&j);
     else if (!json && status != EXIT_BAD_INPUT)
       printf("%s on %s: %s\n", tb_case_get(c)->id, file, status ? "FAILED" : "passed");
   }
+  if (ju) tb_junit_end_suite(ju, (double)(clock() - c0) / CLOCKS_PER_SEC);
   tb_table_free(t);
   tb_runner_free(r);
   tb_case_free(c);
-  return status;
+  return junit_close(ju, junit, status);
 }
 
 static int cmd_suite(int argc, char **argv)
 {
   bool json = false, quiet = false;
+  const char *junit = NULL;
+  char **cases = malloc((size_t)(argc + 1) * sizeof *cases);
+  if (!cases) return fprintf(stderr, "tetherbench: out of memory\n"), EXIT_BAD_INPUT;
+  int ncases = 0;
   for (int i = 0; i < argc; i++) {
     if (!strcmp(argv[i], "--json")) json = true;
     else if (!strcmp(argv[i], "--quiet")) quiet = true;
-    else return usage_error("suite: unexpected argument %s", argv[i]);
+    else if (!strcmp(argv[i], "--junit")) {
+      if (take_junit(argc, argv, &i, &junit)) return free(cases), EXIT_BAD_INPUT;
+    } else if (argv[i][0] == '-' && argv[i][1]) {
+      free(cases);
+      return usage_error("suite: unexpected argument %s", argv[i]);
+    } else cases[ncases++] = argv[i];
   }
+  bool bad_report;
+  tb_junit *ju = junit_open(junit, "tetherbench suite", &bad_report);
+  if (bad_report) return free(cases), EXIT_BAD_INPUT;
   tb_json j;
   if (json) {
     tb_json_begin(&j, stdout);
@@ -1307,16 +1413,23 @@ static int cmd_suite(int argc, char **argv)
   const run_args a = {.rtol = NAN, .t_end = NAN, .dt_out = NAN, .max_output_mb = NAN, .quiet = quiet};
   int worst = EXIT_PASS, passed = 0, failed = 0;
   const clock_t c0 = clock();
-  for (int i = 0; i < tb_case_builtin_count(); i++) {
-    tb_case *c = load_case(tb_case_builtin_id(i), NULL);
+  const int n = ncases ? ncases : tb_case_builtin_count();
+  for (int i = 0; i < n; i++) {
+    const char *id = ncases ? cases[i] : tb_case_builtin_id(i);
+    tb_case *c = load_case(id, NULL);
     int s = EXIT_BAD_INPUT;
-    if (c) s = check_case(c, &a, json ? &j : NULL, !json, false, NULL);
+    double cpu = NAN;
+    if (ju) tb_junit_begin_suite(ju, c ? tb_case_get(c)->id : id);
+    if (c) s = check_case(c, &a, json ? &j : NULL, !json, false, &cpu, ju);
+    else junit_case_error(ju, s);
+    if (ju) tb_junit_end_suite(ju, cpu);
     tb_case_free(c);
     if (s == EXIT_PASS) passed++;
     else failed++;
     if (s > worst) worst = s;
     fflush(stdout);
   }
+  free(cases);
   if (json) {
     tb_json_close_array(&j);
     tb_json_bool(&j, "passed", worst == EXIT_PASS);
@@ -1326,7 +1439,7 @@ static int cmd_suite(int argc, char **argv)
     printf("\nsuite: %d passed, %d failed (%.1f CPU s)\n", passed, failed, (double)(clock() - c0) / CLOCKS_PER_SEC);
   }
   /* bad input (2) outranks a failed check (1) */
-  return worst;
+  return junit_close(ju, junit, worst);
 }
 
 /* ---- converge ---- */
@@ -1358,9 +1471,12 @@ static int cmd_converge(int argc, char **argv)
 {
   int beads[TB_STUDY_MAX_RESOLUTIONS], nres = 0;
   double want_order = NAN, order_tol = 0.25;
+  const char *junit = NULL;
   int k = 0;
   for (int i = 0; i < argc; i++) {
-    if (!strcmp(argv[i], "--beads") && i + 1 < argc) {
+    if (!strcmp(argv[i], "--junit")) {
+      if (take_junit(argc, argv, &i, &junit)) return EXIT_BAD_INPUT;
+    } else if (!strcmp(argv[i], "--beads") && i + 1 < argc) {
       if (nres) return usage_error("converge: %s: given twice", "--beads");
       if (parse_beads(argv[++i], beads, &nres))
         return usage_error("converge: --beads: '%s' is not an increasing list such as 4,8,16,32", argv[i]);
@@ -1378,28 +1494,51 @@ static int cmd_converge(int argc, char **argv)
   run_args a;
   if (parse_run_args(k, argv, &a, false, false)) return EXIT_BAD_INPUT;
   if (nres < 2) return usage_error("%s", "converge: give --beads N1,N2,... (at least two, increasing)");
+  bool bad_report;
+  tb_junit *ju = junit_open(junit, "tetherbench converge", &bad_report);
+  if (bad_report) return EXIT_BAD_INPUT;
   tb_case *c = load_case(a.case_arg, &a);
-  if (!c) return EXIT_BAD_INPUT;
+  if (ju) {
+    char list[16 * TB_STUDY_MAX_RESOLUTIONS] = "";
+    for (int q = 0, o = 0; q < nres; q++) o += snprintf(list + o, sizeof list - (size_t)o, "%s%d", q ? "," : "", beads[q]);
+    tb_junit_begin_suite(ju, c ? tb_case_get(c)->id : a.case_arg);
+    tb_junit_property(ju, "beads", list);
+  }
+  if (!c) {
+    junit_case_error(ju, EXIT_BAD_INPUT);
+    if (ju) tb_junit_end_suite(ju, 0);
+    return junit_close(ju, junit, EXIT_BAD_INPUT);
+  }
   const tb_case_spec *s = tb_case_get(c);
   progress_state ps = {s->id, false, 0};
   tb_runner *r = make_runner(&a, &ps);
   tb_study *st = tb_study_create();
   if (!r || !st) {
-    fprintf(stderr, "tetherbench: out of memory\n");
+    errorf("tetherbench: out of memory\n");
+    junit_case_error(ju, EXIT_BAD_INPUT);
+    if (ju) tb_junit_end_suite(ju, 0);
     tb_runner_free(r);
     tb_study_free(st);
     tb_case_free(c);
-    return EXIT_BAD_INPUT;
+    return junit_close(ju, junit, EXIT_BAD_INPUT);
   }
+  const clock_t c0 = clock();
   const int rs = tb_study_run(st, c, beads, nres, want_order, order_tol, tb_runner_provide_record,
                               tb_runner_provide_modes, r, a.quiet ? NULL : study_progress, (void *)s->id);
   end_progress(&ps);
+  const double cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
   if (rs) {
-    fprintf(stderr, "%s\n", tb_study_error(st));
+    errorf("%s\n", tb_study_error(st));
+    junit_case_error(ju, EXIT_BAD_INPUT);
+    if (ju) tb_junit_end_suite(ju, cpu);
     tb_runner_free(r);
     tb_study_free(st);
     tb_case_free(c);
-    return EXIT_BAD_INPUT;
+    return junit_close(ju, junit, EXIT_BAD_INPUT);
+  }
+  if (ju) {
+    tb_junit_add_study(ju, st, want_order, order_tol);
+    tb_junit_end_suite(ju, cpu);
   }
   tb_json j;
   if (a.json) {
@@ -1466,7 +1605,7 @@ static int cmd_converge(int argc, char **argv)
   tb_runner_free(r);
   tb_study_free(st);
   tb_case_free(c);
-  return ok ? EXIT_PASS : EXIT_CHECK_FAILED;
+  return junit_close(ju, junit, ok ? EXIT_PASS : EXIT_CHECK_FAILED);
 }
 
 static int dispatch(int argc, char **argv);

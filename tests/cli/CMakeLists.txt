@@ -394,6 +394,86 @@ tb_cli_test(validate_out_of_plane PRE "run|planar-equatorial-j2j4|-o|full.csv"
   ARGS "validate|planar-equatorial-j2j4|r.csv" RC 1 STDERR EMPTY
   STDOUT_REGEX "\nplanar-equatorial-j2j4 +max_out_of_plane +FAIL [^\n]*\n  max_out_of_plane failed: [^\n]+\n    tolerance: [^\n]+\n    likely cause: [^\n]+\nplanar-equatorial-j2j4 on r\\.csv: FAILED\n$")
 
+# ---- JUnit XML reports (--junit FILE): written whether the checks pass or
+# fail, checked against junit.xsd by xmllint; time attributes are the only
+# part that varies between runs ----
+find_program(TB_XMLLINT xmllint DOC "xmllint(1) from libxml2-utils: JUnit reports against tests/cli/junit.xsd")
+set(junit_xsd ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd)
+if(TB_XMLLINT)
+  # r.xml is valid against the schema, and its tests count is its testcases'
+  set(junit_valid POST_CHECK
+    "\"${TB_XMLLINT}\" --noout --schema \"${junit_xsd}\" r.xml && test \"$(\"${TB_XMLLINT}\" --xpath 'count(//testcase)' r.xml)\" = \"$(\"${TB_XMLLINT}\" --xpath 'string(/testsuites/@tests)' r.xml)\"")
+else()
+  message(STATUS "xmllint not found (libxml2-utils, see scripts/install-deps): the JUnit schema checks are skipped")
+  set(junit_valid)
+endif()
+set(junit_head "^<\\?xml version=\"1\\.0\" encoding=\"UTF-8\"\\?>\n")
+set(secs "[0-9]+\\.[0-9][0-9][0-9]")
+set(junit_quick libration-in-1km|libration-out-1km|libration-coupling) # 0.7 CPU s together
+tb_cli_test(junit_suite ARGS "suite|${junit_quick}|--quiet|--junit|r.xml" RC 0 STDERR EMPTY
+  STDOUT_REGEX "\nsuite: 3 passed, 0 failed " ${junit_valid} FILE r.xml
+  FILE_REGEX "${junit_head}<testsuites name=\"tetherbench suite\" tests=\"4\" failures=\"0\" errors=\"0\" skipped=\"0\" time=\"${secs}\">\n  <testsuite name=\"libration-in-1km\" tests=\"2\" failures=\"0\" errors=\"0\" skipped=\"0\" time=\"${secs}\">\n    <properties>\n      <property name=\"omega_libration\\.measured\" value=\"0\\.0020033333[0-9]*\"/>\n      <property name=\"omega_libration\\.expected\" value=\"0\\.0020033332831[0-9]*\"/>\n      <property name=\"omega_libration\\.error\" value=\"[0-9.e-]+\"/>\n      <property name=\"omega_libration\\.tolerance\" value=\"9\\.9999999999999995e-08\"/>\n      <property name=\"omega_libration\\.result\" value=\"pass\"/>\n.*    </properties>\n    <testcase classname=\"libration-in-1km\" name=\"omega_libration\" time=\"0\\.000\"/>\n    <testcase classname=\"libration-in-1km\" name=\"omega_linearised\" time=\"0\\.000\"/>\n  </testsuite>\n  <testsuite name=\"libration-out-1km\" tests=\"1\" .*<testsuite name=\"libration-coupling\" tests=\"1\" .*\n  </testsuite>\n</testsuites>\n$")
+# Deterministic: two runs differ in their time attributes only.
+tb_cli_test(junit_suite_deterministic PRE "suite|${junit_quick}|--quiet|--junit|a.xml"
+  ARGS "suite|${junit_quick}|--quiet|--junit|b.xml" RC 0 STDERR EMPTY
+  POST_CHECK "sed -E 's/ time=\"[0-9.]+\"//g' a.xml > a.txt && sed -E 's/ time=\"[0-9.]+\"//g' b.xml > b.txt && cmp a.txt b.txt && ! grep -q 'time=' a.txt && ! cmp -s a.xml a.txt")
+# A failed check (validate_fail's inaccurate record): exit 1, and each
+# failure says measured, expected, error, tolerance and its reason, also as
+# properties.
+tb_cli_test(junit_validate_fail PRE "run|libration-in-1km|--integrator|erk|--rtol|1e-4|-o|loose.csv"
+  ARGS "validate|libration-in-1km|loose.csv|--junit|r.xml" RC 1 STDERR EMPTY
+  STDOUT_REGEX "\nlibration-in-1km on loose\\.csv: FAILED\n$" ${junit_valid} FILE r.xml
+  FILE_REGEX "${junit_head}<testsuites name=\"tetherbench validate\" tests=\"2\" failures=\"2\" errors=\"0\" skipped=\"0\" time=\"${secs}\">\n  <testsuite name=\"libration-in-1km\" tests=\"2\" failures=\"2\" errors=\"0\" skipped=\"0\" time=\"${secs}\">\n    <properties>\n      <property name=\"file\" value=\"loose\\.csv\"/>\n      <property name=\"omega_libration\\.measured\" value=\"0\\.00200333[0-9]*\"/>\n      <property name=\"omega_libration\\.expected\" value=\"0\\.0020033332831[0-9]*\"/>\n      <property name=\"omega_libration\\.error\" value=\"[0-9.]+e-07\"/>\n      <property name=\"omega_libration\\.tolerance\" value=\"9\\.9999999999999995e-08\"/>\n      <property name=\"omega_libration\\.result\" value=\"fail\"/>\n.*\n    <testcase classname=\"libration-in-1km\" name=\"omega_libration\" time=\"0\\.000\">\n      <failure message=\"measured 0\\.00200333[0-9]*, expected 0\\.0020033332831[0-9]*: error [0-9.]+e-07 against a tolerance of 1e-07 \\(tolerance: the solution neglects [^\"\n]+\\)\" type=\"tolerance\">measured  0\\.00200333[0-9]*\nexpected  0\\.0020033332831[0-9]*\nerror     [0-9.]+e-07\ntolerance 9\\.9999999999999995e-08\ntolerance: the solution neglects [^\n]+\nlikely cause: the simulated restoring forces differ from the case&apos$<SEMICOLON>s physics [^\n]+\n</failure>\n    </testcase>\n    <testcase classname=\"libration-in-1km\" name=\"omega_linearised\" time=\"0\\.000\">\n      <failure message=\"[^\"\n]+ against a tolerance of 1e-08 [^\"\n]+\" type=\"tolerance\">")
+# A record that cannot be checked: exit 2, the message as the case's <error>.
+tb_cli_test(junit_validate_bad_record SETUP "cp \"$DATA/bad-number.csv\" ."
+  ARGS "validate|libration-in-1km|bad-number.csv|--junit|r.xml" RC 2 STDOUT EMPTY
+  STDERR "bad-number.csv:5: cm.ry: not a number: 'abc'" ${junit_valid} FILE r.xml
+  FILE_REGEX "<testsuites name=\"tetherbench validate\" tests=\"1\" failures=\"0\" errors=\"1\" skipped=\"0\" [^\n]*\n.*      <property name=\"file\" value=\"bad-number\\.csv\"/>\n    </properties>\n    <testcase classname=\"libration-in-1km\" name=\"checks\" time=\"0\\.000\">\n      <error message=\"bad-number\\.csv:5: cm\\.ry: not a number: &apos$<SEMICOLON>abc&apos$<SEMICOLON>\" type=\"bad-input\">bad-number\\.csv:5: cm\\.ry: not a number: &apos$<SEMICOLON>abc&apos$<SEMICOLON></error>\n    </testcase>\n")
+# Markup and a control character (ESC) in a path: escaped, never raw.
+string(ASCII 27 esc)
+tb_cli_test(junit_escaped_path SETUP "cp \"$DATA/bad-number.csv\" 'a&b<c>\"d${esc}e.csv'"
+  ARGS "validate|libration-in-1km|a&b<c>\"d${esc}e.csv|--junit|r.xml" RC 2 STDOUT EMPTY ${junit_valid} FILE r.xml
+  FILE_REGEX "\n      <property name=\"file\" value=\"a&amp$<SEMICOLON>b&lt$<SEMICOLON>c&gt$<SEMICOLON>&quot$<SEMICOLON>d\\\\x1be\\.csv\"/>\n")
+# A convergence study: a testcase per frequency check, a failed order
+# (3 expected, 1.7 observed) a failure with the fit; the bead-model checks
+# (every_n) pass at every N.
+tb_cli_test(junit_converge ARGS "converge|modes-longitudinal-fixed|--beads|4,8|--expect-order|3:0.1|--quiet|--junit|r.xml"
+  RC 1 STDERR EMPTY STDOUT_REGEX "\nconverge modes-longitudinal-fixed: FAILED\n$" ${junit_valid} FILE r.xml
+  FILE_REGEX "${junit_head}<testsuites name=\"tetherbench converge\" tests=\"4\" failures=\"2\" errors=\"0\" skipped=\"0\" time=\"${secs}\">\n  <testsuite name=\"modes-longitudinal-fixed\" [^\n]*>\n    <properties>\n      <property name=\"beads\" value=\"4,8\"/>\n      <property name=\"omega1\\.expected_from\" value=\"longitudinal-modes\\.omega.1.\"/>\n      <property name=\"omega1\\.order\" value=\"1\\.69[0-9]*\"/>\n.*      <property name=\"omega1\\.expected_order\" value=\"3\"/>\n      <property name=\"omega1\\.order_tolerance\" value=\"0\\.10000000000000001\"/>\n      <property name=\"omega1\\.N4\\.measured\" value=\"5\\.01398597[0-9]*\"/>\n.*    <testcase classname=\"modes-longitudinal-fixed\" name=\"omega1\" time=\"0\\.000\">\n      <failure message=\"observed order 1\\.69[0-9], expected 3 within 0\\.1 \\(Richardson: [^\"]+\\)\" type=\"order\">observed order 1\\.69[0-9]* \\(two points\\)\n.*    <testcase classname=\"modes-longitudinal-fixed\" name=\"omega1_bead_model\" time=\"0\\.000\"/>\n")
+# The report's path is checked before any work: exit 2 and the OS's reason.
+foreach(cmd IN ITEMS "suite|libration-in-1km" "validate|libration-in-1km|none.csv" "converge|modes-longitudinal-fixed|--beads|4,8")
+  string(REGEX MATCH "^[a-z]+" c "${cmd}")
+  tb_cli_test(junit_unwritable_${c} ARGS "${cmd}|--junit|no-dir/r.xml" RC 2 STDOUT EMPTY
+    STDERR "tetherbench: --junit: no-dir/r.xml: cannot create the output file in no-dir: No such file or directory")
+endforeach()
+tb_cli_test(junit_directory SETUP "mkdir r.xml" ARGS "suite|libration-in-1km|--junit|r.xml" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --junit: r.xml: exists and is a directory, not a regular file: refusing to replace it"
+  POST_CHECK "test -d r.xml")
+tb_cli_test(junit_unwritable_directory UNPRIVILEGED SETUP "mkdir ro && chmod 555 ro"
+  ARGS "suite|libration-in-1km|--junit|ro/r.xml" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --junit: ro/r.xml: cannot create the output file in ro: Permission denied"
+  POST_CHECK "test -z \"$(ls -A ro)\"")
+tb_cli_test(junit_twice ARGS "validate|libration-in-1km|x.csv|--junit|a.xml|--junit|b.xml" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --junit: given twice" NO_FILE a.xml)
+tb_cli_test(junit_in_help ARGS "converge|--help" RC 0 STDERR EMPTY
+  STDOUT_REGEX "\n  validate CASE FILE.csv .--json. .--junit FILE.xml.\n.*\n  suite .CASE ....? .--json. .--quiet. .--junit FILE.xml.\n.*\n +.--junit FILE.xml. +bead-count convergence[^\n]*\n.*\n--junit FILE.xml .suite, validate, converge.: also write the checks as a JUnit\n")
+tb_cli_test(junit_missing_value ARGS "suite|--junit" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: unknown option or missing value: --junit")
+# The schema check can fail: well-formed JUnit documents that break it (a
+# testcase outside any testsuite, a failure without its message) are
+# rejected by the same xmllint and junit.xsd.
+foreach(bad IN ITEMS testcase-outside failure-no-message)
+  if(TB_XMLLINT)
+    add_test(NAME cli_junit_schema_rejects_${bad}
+      COMMAND sh -c "\"$1\" --noout \"$3\" || exit 1; out=$(\"$1\" --noout --schema \"$2\" \"$3\" 2>&1); rc=$?; echo \"$out\"; test $rc -eq 3 && echo \"$out\" | grep -q 'fails to validate'"
+              sh ${TB_XMLLINT} ${junit_xsd} ${cli_data}/junit-${bad}.xml)
+  else()
+    add_test(NAME cli_junit_schema_rejects_${bad}
+      COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: xmllint not found (libxml2-utils, scripts/install-deps): no JUnit schema check")
+  endif()
+  set_tests_properties(cli_junit_schema_rejects_${bad} PROPERTIES LABELS unit TIMEOUT 20 SKIP_REGULAR_EXPRESSION "SKIPPED: ")
+endforeach()
+
 # ---- show ----
 tb_cli_test(show ARGS "show|libration-in-1km" RC 0 STDERR EMPTY
   STDOUT_REGEX "^case libration-in-1km \\(testcases/libration-in-1km\\.yaml\\)\n.*\n  mu 398600441800000 m\\^3/s\\^2\n.*\nrun\n  t_end 54311\\.771291472069 s \\(10 orbits of the Kepler period [^\n]*\n  output every 20 s: rows at k dt_out, k = 0 \\.\\. 2715\n")
