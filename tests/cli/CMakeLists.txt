@@ -399,7 +399,7 @@ tb_cli_test(validate_out_of_plane PRE "run|planar-equatorial-j2j4|-o|full.csv"
 # part that varies between runs ----
 find_program(TB_XMLLINT xmllint DOC "xmllint(1) from libxml2-utils: JUnit reports against tests/cli/junit.xsd")
 set(junit_xsd ${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd)
-if(TB_XMLLINT)
+if(TB_XMLLINT AND EXISTS "${TB_XMLLINT}")
   # r.xml is valid against the schema, and its tests count is its testcases'
   set(junit_valid POST_CHECK
     "\"${TB_XMLLINT}\" --noout --schema \"${junit_xsd}\" r.xml && test \"$(\"${TB_XMLLINT}\" --xpath 'count(//testcase)' r.xml)\" = \"$(\"${TB_XMLLINT}\" --xpath 'string(/testsuites/@tests)' r.xml)\"")
@@ -463,7 +463,7 @@ tb_cli_test(junit_missing_value ARGS "suite|--junit" RC 2 STDOUT EMPTY
 # testcase outside any testsuite, a failure without its message) are
 # rejected by the same xmllint and junit.xsd.
 foreach(bad IN ITEMS testcase-outside failure-no-message)
-  if(TB_XMLLINT)
+  if(TB_XMLLINT AND EXISTS "${TB_XMLLINT}")
     add_test(NAME cli_junit_schema_rejects_${bad}
       COMMAND sh -c "\"$1\" --noout \"$3\" || exit 1; out=$(\"$1\" --noout --schema \"$2\" \"$3\" 2>&1); rc=$?; echo \"$out\"; test $rc -eq 3 && echo \"$out\" | grep -q 'fails to validate'"
               sh ${TB_XMLLINT} ${junit_xsd} ${cli_data}/junit-${bad}.xml)
