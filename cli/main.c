@@ -36,8 +36,9 @@ static const char usage[] =
   "                                         spectral lines of a column\n"
   "  check CASE [run options] [--json]      simulate CASE and run its checks\n"
   "  validate CASE FILE.csv [--json]        run CASE's checks on any simulator's output\n"
-  "  suite [--json] [--quiet]               check every built-in case, print a table\n"
-  "  converge CASE --beads N1,N2,... [--expect-order P[:TOL]] [run options] [--json]\n"
+  "  suite [CASE ...] [--jobs N] [--json] [--quiet]\n"
+  "                                         check every built-in case (or the CASEs given), print a table\n"
+  "  converge CASE --beads N1,N2,... [--expect-order P[:TOL]] [--jobs N] [run options] [--json]\n"
   "                                         bead-count convergence of CASE's frequency checks\n"
   "  reference CASE -o FILE.csv [--against REF.csv] [run options]\n"
   "                                         regenerate CASE's reference output with its error\n"
@@ -48,6 +49,9 @@ static const char usage[] =
   "  --integrator bdf|adams|erk|dirk|auto   --max-order K (bdf, adams)   --rtol X\n"
   "  --t-end SECONDS   --dt-out SECONDS\n"
   "  --max-output-mb N (default 1024)   --quiet (no progress line)\n"
+  "--jobs N (suite, converge): run N cases (bead counts) at a time on worker\n"
+  "  threads; default: the number of processors online. The output is the same\n"
+  "  for any N, in the same order, except the timing fields (CPU s, wall s).\n"
   "\n"
   "exit status: 0 passed, 1 a check failed, 2 bad usage or bad input.\n"
   "Documentation: docs/ (user guide: docs/user-guide.md; cases: docs/cases.md;\n"
@@ -113,6 +117,57 @@ static void end_progress(progress_state *s)
   if (s->shown) fputs("\r\033[K", stderr);
   s->shown = false;
   s->last = 0;
+}
+
+/* The progress line of many runs on worker threads (tb_runner_run_many):
+ * drawn by the pool's progress callback on the main thread. */
+typedef struct {
+  const char *label;
+  bool shown;
+} jobs_display;
+
+static void show_jobs(const tb_jobs_progress *p, void *user)
+{
+  jobs_display *d = user;
+  if (p->done == p->total) {
+    if (d->shown) fputs("\r\033[K", stderr);
+    d->shown = false;
+    return;
+  }
+  char left[48] = "";
+  if (!isnan(p->remaining)) snprintf(left, sizeof left, ", ~%.0f s left", p->remaining);
+  fprintf(stderr, "\r\033[K%s: %d of %d done, %d running, %d failed, %.0f s%s", d->label, p->done, p->total,
+          p->running, p->failed, p->elapsed, left);
+  d->shown = true;
+}
+
+/* Before printing anything else: the progress line goes (the next call of
+ * show_jobs draws it again). */
+static void clear_jobs(jobs_display *d)
+{
+  if (d->shown) fputs("\r\033[K", stderr);
+  d->shown = false;
+}
+
+/* --jobs N: a whole number of worker threads, 1 to 4096. */
+static int parse_jobs(const char *cmd, const char *text, int *jobs)
+{
+  char *end;
+  if (*jobs) {
+    fprintf(stderr, "tetherbench: %s: --jobs: given twice\n", cmd);
+    return -1;
+  }
+  errno = 0;
+  const long v = strtol(text, &end, 10);
+  if (!*text || *end || errno || v < 1 || v > 4096) {
+    fprintf(stderr,
+            "tetherbench: %s: --jobs: '%s' is not a number of worker threads: give a whole number from 1 to "
+            "4096 (default: the %d processors online)\n",
+            cmd, text, tb_runner_default_threads());
+    return -1;
+  }
+  *jobs = (int)v;
+  return 0;
 }
 
 /* ---- run options shared by run / check / converge ---- */
@@ -185,16 +240,17 @@ static int parse_run_args(int argc, char **argv, run_args *a, bool allow_output,
   return 0;
 }
 
-/* Loads the case and applies the command's overrides; prints what is wrong. */
-static tb_case *load_case(const char *arg, const run_args *a)
+/* Loads the case and applies the command's overrides; prints what is wrong
+ * on err. */
+static tb_case *load_case_to(FILE *err, const char *arg, const run_args *a)
 {
   tb_case *c = tb_case_create();
   if (!c) {
-    fprintf(stderr, "tetherbench: out of memory\n");
+    fprintf(err, "tetherbench: out of memory\n");
     return NULL;
   }
   if (tb_case_load(c, arg)) {
-    fprintf(stderr, "%s\n", tb_case_error(c));
+    fprintf(err, "%s\n", tb_case_error(c));
     tb_case_free(c);
     return NULL;
   }
@@ -208,18 +264,20 @@ static tb_case *load_case(const char *arg, const run_args *a)
     const char *opt = !strncmp(m, "rtol", 4) ? "--rtol" : !strncmp(m, "t_end", 5) ? "--t-end"
                       : dt ? (isnan(a->dt_out) ? "--t-end" : "--dt-out") : "--integrator";
     const char *colon = strchr(m, ':');
-    if (dt && isnan(a->dt_out)) fprintf(stderr, "tetherbench: %s: the case's %s\n", opt, m);
-    else fprintf(stderr, "tetherbench: %s:%s\n", opt, colon ? colon + 1 : m);
+    if (dt && isnan(a->dt_out)) fprintf(err, "tetherbench: %s: the case's %s\n", opt, m);
+    else fprintf(err, "tetherbench: %s:%s\n", opt, colon ? colon + 1 : m);
     tb_case_free(c);
     return NULL;
   }
   if (a && a->integrator && tb_integrator_parse(a->integrator) < 0) {
-    fprintf(stderr, "tetherbench: --integrator: '%s' is not one of %s\n", a->integrator, TB_INTEGRATOR_NAMES);
+    fprintf(err, "tetherbench: --integrator: '%s' is not one of %s\n", a->integrator, TB_INTEGRATOR_NAMES);
     tb_case_free(c);
     return NULL;
   }
   return c;
 }
+
+static tb_case *load_case(const char *arg, const run_args *a) { return load_case_to(stderr, arg, a); }
 
 static tb_runner *make_runner(const run_args *a, progress_state *ps)
 {
@@ -235,14 +293,19 @@ static tb_runner *make_runner(const run_args *a, progress_state *ps)
 /* A failed simulation's message. The runner's output problems are about
  * options, not the case file: an output path (-o, or the default ID.csv),
  * the size limit (--max-output-mb). */
-static void print_runner_error(const tb_runner *r, int status, const char *output_option)
+static void print_runner_error_to(FILE *err, const tb_runner *r, int status, const char *output_option)
 {
   const char *m = tb_runner_error(r);
-  if (status == TB_RUNNER_ELIMIT) fprintf(stderr, "tetherbench: --max-output-mb: %s\n", m);
-  else if (status == TB_RUNNER_EINVAL) fprintf(stderr, "tetherbench: %s\n", m);
-  else if (status == TB_RUNNER_EIO && output_option) fprintf(stderr, "tetherbench: %s: %s\n", output_option, m);
-  else if (status == TB_RUNNER_EIO) fprintf(stderr, "tetherbench: %s\n", m);
-  else fprintf(stderr, "%s\n", m);
+  if (status == TB_RUNNER_ELIMIT) fprintf(err, "tetherbench: --max-output-mb: %s\n", m);
+  else if (status == TB_RUNNER_EINVAL) fprintf(err, "tetherbench: %s\n", m);
+  else if (status == TB_RUNNER_EIO && output_option) fprintf(err, "tetherbench: %s: %s\n", output_option, m);
+  else if (status == TB_RUNNER_EIO) fprintf(err, "tetherbench: %s\n", m);
+  else fprintf(err, "%s\n", m);
+}
+
+static void print_runner_error(const tb_runner *r, int status, const char *output_option)
+{
+  print_runner_error_to(stderr, r, status, output_option);
 }
 
 /* Exit status of a runner failure: the user's input (2) or a failed run (1). */
@@ -1131,12 +1194,17 @@ static int verify_table(const tb_case *c, const tb_table *t, tb_runner *r, doubl
   return status;
 }
 
-/* Simulates c into a private temporary file and verifies it. */
-static int check_case(const tb_case *c, const run_args *a, tb_json *j, bool table, bool header, double *cpu)
+/* Simulates c into a private temporary file with runner r and verifies it:
+ * *v (the caller frees it) holds the verdict when the checks ran. Messages
+ * go to err; ps (may be NULL): the progress line to end before them.
+ * Returns the case's exit status. */
+static int run_case(const tb_case *c, tb_runner *r, FILE *err, progress_state *ps, tb_verification **v, double *cpu)
 {
   const tb_case_spec *s = tb_case_get(c);
+  *v = NULL;
+  *cpu = 0;
   if (s->nchecks == 0) {
-    fprintf(stderr, "%s:%d: checks: the case has no checks\n", s->source, s->checks_line);
+    fprintf(err, "%s:%d: checks: the case has no checks\n", s->source, s->checks_line);
     return EXIT_BAD_INPUT;
   }
   const char *dir = getenv("TMPDIR");
@@ -1144,32 +1212,60 @@ static int check_case(const tb_case *c, const run_args *a, tb_json *j, bool tabl
   snprintf(path, sizeof path, "%s/tetherbench-XXXXXX", dir && *dir ? dir : "/tmp");
   const int fd = mkstemp(path);
   if (fd < 0) {
-    fprintf(stderr, "tetherbench: cannot create a temporary file in %s (TMPDIR)\n", dir && *dir ? dir : "/tmp");
+    fprintf(err, "tetherbench: cannot create a temporary file in %s (TMPDIR)\n", dir && *dir ? dir : "/tmp");
     return EXIT_BAD_INPUT;
   }
   close(fd);
-  progress_state ps = {s->id, false, 0};
-  tb_runner *r = make_runner(a, &ps);
   tb_table *t = tb_table_create();
+  tb_verification *ver = tb_verification_create();
   int status = EXIT_BAD_INPUT;
   tb_run_stats st = {0};
-  if (!r || !t) {
-    fprintf(stderr, "tetherbench: out of memory\n");
+  if (!t || !ver) {
+    fprintf(err, "tetherbench: out of memory\n");
   } else {
     const int rs = tb_runner_simulate(r, c, path, &st);
-    end_progress(&ps);
+    if (ps) end_progress(ps);
     if (rs) {
-      print_runner_error(r, rs, NULL);
+      print_runner_error_to(err, r, rs, NULL);
       status = runner_exit(rs);
     } else if (tb_table_load(t, path)) {
-      fprintf(stderr, "%s\n", tb_table_error(t));
+      fprintf(err, "%s\n", tb_table_error(t));
     } else {
-      status = verify_table(c, t, r, st.cpu_seconds, j, table, header);
+      tb_verification_set_linear_modes(ver, tb_runner_provide_modes, r);
+      if (tb_verification_run(ver, c, t)) {
+        fprintf(err, "%s\n", tb_verification_error(ver));
+      } else {
+        status = tb_verification_passed(ver) ? EXIT_PASS : EXIT_CHECK_FAILED;
+        *v = ver;
+        ver = NULL;
+      }
     }
   }
-  if (cpu) *cpu = st.cpu_seconds;
+  *cpu = st.cpu_seconds;
   remove(path);
   tb_table_free(t);
+  tb_verification_free(ver);
+  return status;
+}
+
+/* check: run_case on the command's own runner, and the report. */
+static int check_case(const tb_case *c, const run_args *a, tb_json *j, bool table, bool header, double *cpu)
+{
+  progress_state ps = {tb_case_get(c)->id, false, 0};
+  tb_runner *r = make_runner(a, &ps);
+  if (!r) {
+    fprintf(stderr, "tetherbench: out of memory\n");
+    return EXIT_BAD_INPUT;
+  }
+  tb_verification *v;
+  double run_cpu;
+  int status = run_case(c, r, stderr, &ps, &v, &run_cpu);
+  if (v) {
+    if (header) table_header();
+    status = report(tb_case_get(c), v, run_cpu, j, table);
+  }
+  if (cpu) *cpu = run_cpu;
+  tb_verification_free(v);
   tb_runner_free(r);
   return status;
 }
@@ -1288,14 +1384,110 @@ static int cmd_validate(int argc, char **argv)
   return status;
 }
 
+/* suite: each case is a job of tb_runner_run_many; its slot holds what the
+ * job found until the main thread prints it, in case order. */
+typedef struct {
+  const char *arg;       /* built-in id or YAML path */
+  tb_case *c;
+  tb_verification *v;    /* the verdict, when the checks ran */
+  int status;            /* the case's exit status */
+  double cpu;
+  char *messages;        /* what the case has to say on standard error */
+  size_t length;
+} suite_slot;
+
+typedef struct {
+  suite_slot *slots;
+  tb_json *j;            /* --json, or NULL: the table */
+  int worst, passed, failed;
+  jobs_display display;
+} suite_state;
+
+/* On a worker thread: loads and checks one case into its slot. */
+static int suite_job(int index, tb_runner *r, void *user)
+{
+  suite_slot *s = &((suite_state *)user)->slots[index];
+  s->status = EXIT_BAD_INPUT;
+  FILE *err = open_memstream(&s->messages, &s->length);
+  if (!err) return 1; /* said by suite_done */
+  s->c = load_case_to(err, s->arg, NULL);
+  if (s->c) s->status = run_case(s->c, r, err, NULL, &s->v, &s->cpu);
+  if (fclose(err)) s->status = EXIT_BAD_INPUT;
+  return s->status != EXIT_PASS;
+}
+
+/* On the main thread, in case order: what the case's job found. */
+static void suite_done(int index, int job_status, void *user)
+{
+  (void)job_status;
+  suite_state *x = user;
+  suite_slot *s = &x->slots[index];
+  clear_jobs(&x->display);
+  if (!s->messages) fprintf(stderr, "tetherbench: %s: out of memory\n", s->arg);
+  else fwrite(s->messages, 1, s->length, stderr);
+  if (s->v) report(tb_case_get(s->c), s->v, s->cpu, x->j, !x->j);
+  if (s->status == EXIT_PASS) x->passed++;
+  else x->failed++;
+  if (s->status > x->worst) x->worst = s->status;
+  fflush(stdout);
+  tb_verification_free(s->v);
+  tb_case_free(s->c);
+  free(s->messages);
+  *s = (suite_slot){s->arg, NULL, NULL, s->status, 0, NULL, 0};
+}
+
+/* A rough cost of checking case arg, for starting the longest runs first:
+ * the simulated time times the point masses (bodies and beads); 0 for a case
+ * that does not load (its job says why). */
+static double suite_cost(const char *arg)
+{
+  FILE *null = fopen("/dev/null", "w");
+  tb_case *c = null ? load_case_to(null, arg, NULL) : NULL;
+  if (null) fclose(null);
+  const tb_case_spec *s = tb_case_get(c);
+  double cost = 0;
+  if (s) {
+    int masses = s->nbodies;
+    for (int k = 0; k < s->nsegments; k++) masses += s->segments[k].mass > 0 ? s->segments[k].beads : 0;
+    cost = s->run.t_end * masses;
+  }
+  tb_case_free(c);
+  return cost;
+}
+
+static const double *sort_costs;
+static int by_cost(const void *a, const void *b)
+{
+  const int i = *(const int *)a, k = *(const int *)b;
+  const double x = sort_costs[i], y = sort_costs[k];
+  return x > y ? -1 : x < y ? 1 : i - k; /* the most expensive first; ties in case order */
+}
+
+static void suite_progress(const tb_jobs_progress *p, void *user) { show_jobs(p, &((suite_state *)user)->display); }
+
 static int cmd_suite(int argc, char **argv)
 {
   bool json = false, quiet = false;
+  int jobs = 0, ncases = 0;
+  const char **cases = malloc(((size_t)argc + (size_t)tb_case_builtin_count()) * sizeof *cases);
+  if (!cases) return fprintf(stderr, "tetherbench: out of memory\n"), EXIT_BAD_INPUT;
   for (int i = 0; i < argc; i++) {
     if (!strcmp(argv[i], "--json")) json = true;
     else if (!strcmp(argv[i], "--quiet")) quiet = true;
-    else return usage_error("suite: unexpected argument %s", argv[i]);
+    else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
+      if (parse_jobs("suite", argv[++i], &jobs)) return free(cases), EXIT_BAD_INPUT;
+    } else if (argv[i][0] == '-' && argv[i][1]) {
+      free(cases);
+      return usage_error("suite: unexpected argument %s", argv[i]);
+    } else {
+      cases[ncases++] = argv[i];
+    }
   }
+  if (!ncases)
+    for (int i = 0; i < tb_case_builtin_count(); i++) cases[ncases++] = tb_case_builtin_id(i);
+  suite_slot *slots = calloc((size_t)ncases, sizeof *slots);
+  if (!slots) return free(cases), fprintf(stderr, "tetherbench: out of memory\n"), EXIT_BAD_INPUT;
+  for (int i = 0; i < ncases; i++) slots[i].arg = cases[i];
   tb_json j;
   if (json) {
     tb_json_begin(&j, stdout);
@@ -1304,29 +1496,52 @@ static int cmd_suite(int argc, char **argv)
   } else {
     table_header();
   }
-  const run_args a = {.rtol = NAN, .t_end = NAN, .dt_out = NAN, .max_output_mb = NAN, .quiet = quiet};
-  int worst = EXIT_PASS, passed = 0, failed = 0;
-  const clock_t c0 = clock();
-  for (int i = 0; i < tb_case_builtin_count(); i++) {
-    tb_case *c = load_case(tb_case_builtin_id(i), NULL);
-    int s = EXIT_BAD_INPUT;
-    if (c) s = check_case(c, &a, json ? &j : NULL, !json, false, NULL);
-    tb_case_free(c);
-    if (s == EXIT_PASS) passed++;
-    else failed++;
-    if (s > worst) worst = s;
-    fflush(stdout);
+  fflush(stdout);
+  suite_state x = {slots, json ? &j : NULL, EXIT_PASS, 0, 0, {"suite", false}};
+  /* On several threads the longest runs start first (the output stays in
+   * case order): a long one started last would run on alone. */
+  int *order = malloc((size_t)ncases * sizeof *order);
+  double *costs = malloc((size_t)ncases * sizeof *costs);
+  const int threads = jobs ? jobs : tb_runner_default_threads();
+  if (order && costs && threads > 1 && ncases > 1) {
+    for (int i = 0; i < ncases; i++) order[i] = i, costs[i] = suite_cost(cases[i]);
+    sort_costs = costs;
+    qsort(order, (size_t)ncases, sizeof *order, by_cost);
+  } else {
+    free(order);
+    order = NULL;
   }
+  const tb_jobs pool = {.threads = jobs, .run = suite_job, .done = suite_done,
+                        .progress = !quiet && isatty(STDERR_FILENO) ? suite_progress : NULL, .user = &x,
+                        .start_order = order};
+  const double w0 = monotonic_seconds();
+  const clock_t c0 = clock();
+  /* the settings of every case's runner: --help's default output limit (MB) */
+  tb_runner *settings = tb_runner_create();
+  int ps = settings ? tb_runner_set_output_limit(settings, 1024 * 1e6) : TB_RUNNER_ENOMEM;
+  if (!ps) ps = tb_runner_run_many(settings, ncases, &pool);
+  clear_jobs(&x.display);
+  if (ps) {
+    fprintf(stderr, "tetherbench: suite: %s\n", settings ? tb_runner_error(settings) : "out of memory");
+    x.worst = EXIT_BAD_INPUT;
+  }
+  tb_runner_free(settings);
   if (json) {
     tb_json_close_array(&j);
-    tb_json_bool(&j, "passed", worst == EXIT_PASS);
+    tb_json_bool(&j, "passed", x.worst == EXIT_PASS);
     tb_json_close_object(&j);
     tb_json_end(&j);
   } else {
-    printf("\nsuite: %d passed, %d failed (%.1f CPU s)\n", passed, failed, (double)(clock() - c0) / CLOCKS_PER_SEC);
+    /* CPU: every thread's; the wall time shows what --jobs gained */
+    printf("\nsuite: %d passed, %d failed (%.1f CPU s, %.1f s wall)\n", x.passed, x.failed,
+           (double)(clock() - c0) / CLOCKS_PER_SEC, monotonic_seconds() - w0);
   }
+  free(order);
+  free(costs);
+  free(slots);
+  free(cases);
   /* bad input (2) outranks a failed check (1) */
-  return worst;
+  return x.worst;
 }
 
 /* ---- converge ---- */
@@ -1348,19 +1563,45 @@ static int parse_beads(const char *text, int *beads, int *count)
   return *count >= 2 ? 0 : -1;
 }
 
-static void study_progress(int index, int count, int beads, void *user)
+/* converge: each bead count is a job of tb_runner_run_many
+ * (tb_study_resolution writes its own slot of the study). */
+typedef struct {
+  tb_study *study;
+  const tb_case *c;
+  const int *beads;
+  int count;
+  bool quiet;
+  jobs_display display;
+} converge_state;
+
+static int converge_job(int index, tb_runner *r, void *user)
 {
-  const char *id = user;
-  fprintf(stderr, "%s: N = %d (%d of %d) ...\n", id, beads, index + 1, count);
+  converge_state *x = user;
+  return tb_study_resolution(x->study, x->c, index, tb_runner_provide_record, tb_runner_provide_modes, r) != 0;
+}
+
+static void converge_progress(const tb_jobs_progress *p, void *user)
+{
+  show_jobs(p, &((converge_state *)user)->display);
+}
+
+static void converge_started(int index, void *user)
+{
+  converge_state *x = user;
+  if (x->quiet) return;
+  clear_jobs(&x->display);
+  fprintf(stderr, "%s: N = %d (%d of %d) ...\n", tb_case_get(x->c)->id, x->beads[index], index + 1, x->count);
 }
 
 static int cmd_converge(int argc, char **argv)
 {
   int beads[TB_STUDY_MAX_RESOLUTIONS], nres = 0;
   double want_order = NAN, order_tol = 0.25;
-  int k = 0;
+  int k = 0, jobs = 0;
   for (int i = 0; i < argc; i++) {
-    if (!strcmp(argv[i], "--beads") && i + 1 < argc) {
+    if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
+      if (parse_jobs("converge", argv[++i], &jobs)) return EXIT_BAD_INPUT;
+    } else if (!strcmp(argv[i], "--beads") && i + 1 < argc) {
       if (nres) return usage_error("converge: %s: given twice", "--beads");
       if (parse_beads(argv[++i], beads, &nres))
         return usage_error("converge: --beads: '%s' is not an increasing list such as 4,8,16,32", argv[i]);
@@ -1382,7 +1623,7 @@ static int cmd_converge(int argc, char **argv)
   if (!c) return EXIT_BAD_INPUT;
   const tb_case_spec *s = tb_case_get(c);
   progress_state ps = {s->id, false, 0};
-  tb_runner *r = make_runner(&a, &ps);
+  tb_runner *r = make_runner(&a, &ps); /* the settings of every bead count's runner */
   tb_study *st = tb_study_create();
   if (!r || !st) {
     fprintf(stderr, "tetherbench: out of memory\n");
@@ -1391,9 +1632,26 @@ static int cmd_converge(int argc, char **argv)
     tb_case_free(c);
     return EXIT_BAD_INPUT;
   }
-  const int rs = tb_study_run(st, c, beads, nres, want_order, order_tol, tb_runner_provide_record,
-                              tb_runner_provide_modes, r, a.quiet ? NULL : study_progress, (void *)s->id);
-  end_progress(&ps);
+  converge_state x = {st, c, beads, nres, a.quiet, {s->id, false}};
+  /* On several threads the largest bead count, the longest run, first;
+   * whatever the order, the study's results and messages are the same. */
+  int order[TB_STUDY_MAX_RESOLUTIONS];
+  for (int q = 0; q < nres; q++) order[q] = nres - 1 - q;
+  const int threads = jobs ? jobs : tb_runner_default_threads();
+  const tb_jobs pool = {.threads = jobs, .run = converge_job, .started = converge_started,
+                        .progress = !a.quiet && isatty(STDERR_FILENO) ? converge_progress : NULL, .user = &x,
+                        .start_order = threads > 1 ? order : NULL};
+  int rs = tb_study_begin(st, c, beads, nres);
+  if (!rs && tb_runner_run_many(r, nres, &pool)) {
+    clear_jobs(&x.display);
+    fprintf(stderr, "tetherbench: converge: %s\n", tb_runner_error(r));
+    tb_runner_free(r);
+    tb_study_free(st);
+    tb_case_free(c);
+    return EXIT_BAD_INPUT;
+  }
+  clear_jobs(&x.display);
+  if (!rs) rs = tb_study_end(st, want_order, order_tol);
   if (rs) {
     fprintf(stderr, "%s\n", tb_study_error(st));
     tb_runner_free(r);

@@ -36,6 +36,15 @@ macro(tb_pkg name module package)
 endmacro()
 
 tb_pkg(fftw fftw3 libfftw3-dev)
+# FFTW's own planner lock (fftw_make_planner_thread_safe, FFTW >= 3.3.5) is
+# in libfftw3_threads, which Debian's libfftw3-dev ships without a
+# pkg-config file; the runner's pool of worker threads needs pthreads.
+find_library(TB_FFTW_THREADS_LIBRARY fftw3_threads HINTS ${tb_fftw_LIBRARY_DIRS})
+if(NOT TB_FFTW_THREADS_LIBRARY OR tb_fftw_VERSION VERSION_LESS 3.3.5)
+  message(FATAL_ERROR "tetherbench needs libfftw3_threads from FFTW >= 3.3.5 (Debian package 'libfftw3-dev').")
+endif()
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
 tb_pkg(gsl gsl libgsl-dev)
 tb_pkg(lapacke lapacke liblapacke-dev)
 tb_pkg(fyaml libfyaml libfyaml-dev)

@@ -37,6 +37,8 @@ set(tb_pc_private_compare "fftw3 gsl")
 set(tb_pc_private_simulator "gsl lapacke")
 set(tb_pc_private_verify "libfyaml gsl")
 set(tb_pc_private_runner "")
+set(tb_pc_libs_private_compare "-lfftw3_threads -pthread")
+set(tb_pc_libs_private_runner "-pthread")
 set(tb_pc_libs_private_simulator
   "-lsundials_cvode -lsundials_arkode -lsundials_nvecserial -lsundials_sunmatrixsparse -lsundials_sunlinsolklu -lsundials_sunnonlinsolfixedpoint -lklu")
 # Relocatable: the prefix is found from the .pc file's own place.

@@ -22,9 +22,11 @@
  * decorrelates frequency from phase in the fits; results are converted to
  * omega and to the phase at t0 at the end.
  *
- * Thread safety: no global state here, but FFTW's planner is not thread-safe,
- * so concurrent calls need the caller to serialise them (or to have called
- * fftw_make_planner_thread_safe).
+ * Thread safety: no global state here. FFTW's planner (fftw_plan_*,
+ * fftw_destroy_plan) is process-global and not thread-safe, so the first
+ * call makes it so with FFTW's own fftw_make_planner_thread_safe (libfftw3
+ * >= 3.3.5, libfftw3_threads), once (pthread_once); fftw_execute is
+ * thread-safe anyway.
  * GSL's error handler is never triggered on validated input (the Brent bracket
  * is checked before gsl_min_fminimizer_set), so the caller's handler choice is
  * left alone.
@@ -39,6 +41,7 @@
 #include <gsl/gsl_multifit_nlinear.h>
 #include <gsl/gsl_statistics_double.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -49,6 +52,9 @@
 #else
 #define PRINTF_LIKE(f, a)
 #endif
+
+/* fftw_make_planner_thread_safe, once per process, before the first plan. */
+static pthread_once_t planner_once = PTHREAD_ONCE_INIT;
 
 /* Hann^p window order: p = 2 gives sidelobes falling as f^-5 and a main lobe
  * of +-3 bins, a good compromise between leakage and resolution. */
@@ -381,6 +387,7 @@ int tb_spectrum_analyse(tb_spectrum *s, const double *x, size_t count, double dt
   int result = TB_COMPARE_ENOMEM;
   if (!w || !xc || !resid || !wr || !power || !params || !trial || !fft_in || !fft_out || !wv)
     goto done;
+  pthread_once(&planner_once, fftw_make_planner_thread_safe);
   plan = fftw_plan_dft_r2c_1d((int)m, fft_in, fft_out, FFTW_ESTIMATE);
   if (!plan) goto done;
 

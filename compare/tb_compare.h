@@ -9,9 +9,11 @@
  * made with _create and released with _free (which accepts NULL); the
  * message of a handle's last failure is held by the handle (_error). Every
  * entry point checks its pointers. No global mutable state; distinct handles
- * may be used from distinct threads, except that FFTW's planner, used by
- * tb_spectrum_analyse, is global (serialise those calls, or call
- * fftw_make_planner_thread_safe first).
+ * may be used from distinct threads. FFTW's planner, used by
+ * tb_spectrum_analyse, is process-global: the first tb_spectrum_analyse
+ * calls fftw_make_planner_thread_safe() (once), after which concurrent calls
+ * are safe; a program that plans FFTW transforms of its own on other threads
+ * should call it itself before starting them (docs/library.md).
  */
 #ifndef TB_COMPARE_H
 #define TB_COMPARE_H

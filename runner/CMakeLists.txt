@@ -1,1 +1,1 @@
-tb_library(runner SOURCES runner.c HEADER tb_runner.h PUBLIC tb_verify tb_simulator)
+tb_library(runner SOURCES runner.c HEADER tb_runner.h PUBLIC tb_verify tb_simulator PRIVATE Threads::Threads)

@@ -7,12 +7,14 @@
 
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #define DEFAULT_OUTPUT_LIMIT (1024.0 * 1024.0 * 1024.0)
@@ -471,4 +473,211 @@ int tb_runner_reference(tb_runner *r, tb_case *c, const char *path, double *erro
   remove(fine_path);
   remove(coarse_path);
   return status ? status : ncolumns;
+}
+
+/* ---- many runs on a pool of worker threads ---- */
+
+int tb_runner_default_threads(void)
+{
+  const long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n < 1 ? 1 : n > 1024 ? 1024 : (int)n;
+}
+
+typedef struct pool pool;
+
+typedef struct {
+  pool *p;
+  tb_runner *r;       /* the worker's own */
+  pthread_t thread;
+  double fraction;    /* simulated time reached / final time of its current run (under the pool's lock) */
+} worker;
+
+struct pool {
+  pthread_mutex_t lock;
+  pthread_cond_t changed; /* a job started or finished (the caller's thread waits on it) */
+  const tb_jobs *jobs;
+  int count;
+  int next;               /* the next position in the start order */
+  int *status;            /* each job's status from run */
+  unsigned char *finished;
+  int *started;           /* the jobs in the order they started */
+  int nstarted, done, running, failed;
+  worker *workers;
+  int nworkers;
+};
+
+static double monotonic_seconds(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The runner's progress callback on a worker: how far its run has got, for
+ * the estimate of the time left. */
+static int worker_progress(const tb_progress *pr, void *user)
+{
+  worker *w = user;
+  pthread_mutex_lock(&w->p->lock);
+  w->fraction = pr->t_end > 0 ? fmin(1, fmax(0, pr->t / pr->t_end)) : 0;
+  pthread_mutex_unlock(&w->p->lock);
+  return 0;
+}
+
+static void *worker_main(void *arg)
+{
+  worker *w = arg;
+  pool *p = w->p;
+  pthread_mutex_lock(&p->lock);
+  while (p->next < p->count) {
+    const int i = p->jobs->start_order ? p->jobs->start_order[p->next] : p->next;
+    p->next++;
+    p->started[p->nstarted++] = i;
+    p->running++;
+    w->fraction = 0;
+    pthread_cond_signal(&p->changed);
+    pthread_mutex_unlock(&p->lock);
+    const int st = p->jobs->run(i, w->r, p->jobs->user);
+    pthread_mutex_lock(&p->lock);
+    p->status[i] = st;
+    p->finished[i] = 1;
+    p->running--;
+    p->done++;
+    if (st) p->failed++;
+    w->fraction = 0;
+    pthread_cond_signal(&p->changed);
+  }
+  pthread_mutex_unlock(&p->lock);
+  return NULL;
+}
+
+/* Under the lock: the counts and an estimate of the time left. */
+static tb_jobs_progress snapshot(const pool *p, double t0)
+{
+  tb_jobs_progress s = {p->count, p->done, p->running, p->failed, monotonic_seconds() - t0, NAN};
+  double f = p->done;
+  for (int k = 0; k < p->nworkers; k++) f += p->workers[k].fraction;
+  if (p->done == p->count) s.remaining = 0;
+  else if (f >= 0.02 && s.elapsed >= 0.5) s.remaining = s.elapsed * (p->count - f) / f;
+  return s;
+}
+
+int tb_runner_run_many(tb_runner *settings, int count, const tb_jobs *jobs)
+{
+  if (!jobs || !jobs->run || count < 0 || jobs->threads < 0)
+    return settings ? rfail(settings, TB_RUNNER_EINVAL, "tb_runner_run_many: no jobs, count < 0 or threads < 0")
+                    : TB_RUNNER_EINVAL;
+  if (count == 0) return TB_RUNNER_OK;
+  pool p = {.jobs = jobs, .count = count};
+  p.status = calloc((size_t)count, sizeof *p.status);
+  p.finished = calloc((size_t)count, 1);
+  p.started = calloc((size_t)count, sizeof *p.started);
+  int nthreads = jobs->threads ? jobs->threads : tb_runner_default_threads();
+  if (nthreads > count) nthreads = count;
+  p.workers = calloc((size_t)nthreads, sizeof *p.workers);
+  int status = p.status && p.finished && p.started && p.workers ? TB_RUNNER_OK : TB_RUNNER_ENOMEM;
+  if (status && settings) rfail(settings, status, "out of memory");
+  if (!status && jobs->start_order) {
+    /* a permutation: each job exactly once (p.finished as the marks, cleared after) */
+    for (int k = 0; k < count && !status; k++) {
+      const int i = jobs->start_order[k];
+      if (i < 0 || i >= count || p.finished[i]) status = TB_RUNNER_EINVAL;
+      else p.finished[i] = 1;
+    }
+    memset(p.finished, 0, (size_t)count);
+    if (status && settings) rfail(settings, status, "tb_runner_run_many: start_order is not a permutation of 0 .. %d", count - 1);
+  }
+  pthread_condattr_t ca;
+  bool sync = false;
+  if (!status) {
+    pthread_condattr_init(&ca);
+    pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
+    sync = pthread_mutex_init(&p.lock, NULL) == 0;
+    if (sync && pthread_cond_init(&p.changed, &ca) != 0) {
+      pthread_mutex_destroy(&p.lock);
+      sync = false;
+    }
+    pthread_condattr_destroy(&ca);
+    if (!sync) status = settings ? rfail(settings, TB_RUNNER_ENOMEM, "cannot create a lock") : TB_RUNNER_ENOMEM;
+  }
+  /* each worker's runner: the template's settings, the pool's progress */
+  for (int k = 0; !status && k < nthreads; k++) {
+    worker *w = &p.workers[k];
+    w->p = &p;
+    if (!(w->r = tb_runner_create())) {
+      status = settings ? rfail(settings, TB_RUNNER_ENOMEM, "out of memory") : TB_RUNNER_ENOMEM;
+      break;
+    }
+    if (settings) w->r->output_limit = settings->output_limit, w->r->max_order = settings->max_order;
+    if (jobs->progress) tb_runner_set_progress(w->r, worker_progress, w);
+  }
+  if (!status) {
+    pthread_attr_t attr;
+    const bool attr_ok = pthread_attr_init(&attr) == 0;
+    /* as much stack as a main thread usually has (8 MiB), and room for sanitizers */
+    if (attr_ok) pthread_attr_setstacksize(&attr, (size_t)16 << 20);
+    int err = 0;
+    for (int k = 0; k < nthreads && !err; k++)
+      if (!(err = pthread_create(&p.workers[k].thread, attr_ok ? &attr : NULL, worker_main, &p.workers[k])))
+        p.nworkers++;
+    if (attr_ok) pthread_attr_destroy(&attr);
+    /* fewer threads than asked: the rest of the jobs go to those that started */
+    if (!p.nworkers) status = settings ? rfail(settings, TB_RUNNER_ENOMEM, "cannot start a thread: %s", strerror(err))
+                                       : TB_RUNNER_ENOMEM;
+  }
+  if (!status) {
+    const double t0 = monotonic_seconds();
+    double last = 0;
+    int reported = 0, emitted = 0;
+    pthread_mutex_lock(&p.lock);
+    while (emitted < count) {
+      bool news = false;
+      while (reported < p.nstarted) {
+        const int i = p.started[reported++];
+        news = true;
+        if (!jobs->started) continue;
+        pthread_mutex_unlock(&p.lock);
+        jobs->started(i, jobs->user);
+        pthread_mutex_lock(&p.lock);
+      }
+      while (emitted < count && p.finished[emitted]) {
+        const int i = emitted++, st = p.status[i];
+        news = true;
+        if (!jobs->done) continue;
+        pthread_mutex_unlock(&p.lock);
+        jobs->done(i, st, jobs->user);
+        pthread_mutex_lock(&p.lock);
+      }
+      const double now = monotonic_seconds();
+      if (jobs->progress && (news || now - last >= 0.2)) {
+        const tb_jobs_progress snap = snapshot(&p, t0);
+        last = now;
+        pthread_mutex_unlock(&p.lock);
+        jobs->progress(&snap, jobs->user);
+        pthread_mutex_lock(&p.lock);
+      }
+      if (emitted >= count || reported < p.nstarted || p.finished[emitted]) continue;
+      if (jobs->progress) {
+        struct timespec ts;
+        clock_gettime(CLOCK_MONOTONIC, &ts);
+        ts.tv_nsec += 200000000L;
+        if (ts.tv_nsec >= 1000000000L) ts.tv_sec++, ts.tv_nsec -= 1000000000L;
+        pthread_cond_timedwait(&p.changed, &p.lock, &ts);
+      } else {
+        pthread_cond_wait(&p.changed, &p.lock);
+      }
+    }
+    pthread_mutex_unlock(&p.lock);
+  }
+  for (int k = 0; k < p.nworkers; k++) pthread_join(p.workers[k].thread, NULL);
+  for (int k = 0; p.workers && k < nthreads; k++) tb_runner_free(p.workers[k].r);
+  if (sync) {
+    pthread_cond_destroy(&p.changed);
+    pthread_mutex_destroy(&p.lock);
+  }
+  free(p.workers);
+  free(p.started);
+  free(p.finished);
+  free(p.status);
+  return status;
 }

@@ -10,7 +10,8 @@
  * an opaque handle whose last failure's message tb_runner_error() holds;
  * messages about what a case file says are "file:line: field: problem";
  * NULL checks at every entry point. A runner may be used by one thread at a
- * time; distinct runners are independent.
+ * time; distinct runners are independent, and tb_runner_run_many runs many
+ * cases on a pool of threads, a runner each.
  */
 #ifndef TB_RUNNER_H
 #define TB_RUNNER_H
@@ -71,6 +72,64 @@ int tb_runner_reference(tb_runner *r, tb_case *c, const char *path, double *erro
 int tb_runner_provide_modes(const tb_case *c, int max_modes, double *omega, void *runner, char *message,
                             size_t length);
 int tb_runner_provide_record(const tb_case *c, tb_table *out, void *runner, char *message, size_t length);
+
+/* ---- many runs on a pool of worker threads ----
+ *
+ * tb_runner_run_many runs jobs 0 .. count - 1 on `threads` worker threads
+ * (pthreads). Each worker has its own tb_runner, made with the settings of
+ * the template (output limit, max order; not its progress callback), and
+ * each run builds its own system (its own SUNDIALS context, KLU solver and
+ * state): a job uses only its runner and its own slot of the caller's data.
+ * Workers take the next job as they become free (dynamic scheduling: runs
+ * differ in cost by orders of magnitude), in the order of `start_order`
+ * when given (e.g. the most expensive first). Whatever the number of
+ * threads or the order they run in, `done` is called for 0, 1, 2, ... in
+ * that order, each as soon as that job and every earlier one have finished,
+ * so a caller that prints its results there prints the same bytes for any
+ * number of threads. All callbacks but `run` are called on the caller's
+ * thread, one at a time, never under the pool's lock.
+ */
+
+/* Where a pool stands, for a progress line. */
+typedef struct {
+  int total;       /* jobs */
+  int done;        /* finished (failed ones included) */
+  int running;
+  int failed;      /* finished with a nonzero status from `run` */
+  double elapsed;  /* wall seconds since the start */
+  double remaining; /* estimated wall seconds left (from the jobs finished and the simulated time
+                     * the running ones have reached); NAN: no estimate yet */
+} tb_jobs_progress;
+
+typedef struct {
+  int threads;   /* worker threads; 0: tb_runner_default_threads(); never more than count */
+  /* Runs job index on runner r (the worker's own), on a worker thread;
+   * returns 0, or nonzero to count the job as failed (the pool goes on). */
+  int (*run)(int index, tb_runner *r, void *user);
+  /* May be NULL. started: job index is about to run (in the order the jobs
+   * start); done: job index has finished with run's status (in index order). */
+  void (*started)(int index, void *user);
+  void (*done)(int index, int status, void *user);
+  /* May be NULL: called when a job starts or finishes, and about every
+   * 0.2 s while jobs run. */
+  void (*progress)(const tb_jobs_progress *p, void *user);
+  void *user;
+  /* May be NULL (index order): a permutation of 0 .. count - 1, the order
+   * in which jobs are started. */
+  const int *start_order;
+} tb_jobs;
+
+/* The number of online processors (sysconf(_SC_NPROCESSORS_ONLN)), at
+ * least 1: the default number of worker threads. */
+int tb_runner_default_threads(void);
+
+/* Runs every job (see above); settings: the template runner (NULL: the
+ * defaults). Returns TB_RUNNER_OK once every job has run and been reported,
+ * whatever the jobs returned, or TB_RUNNER_EINVAL (bad arguments: no run
+ * function, count < 0, threads < 0, start_order not a permutation) or
+ * TB_RUNNER_ENOMEM (no runner or thread could be made) before any job ran;
+ * the message is the template's tb_runner_error() when there is one. */
+int tb_runner_run_many(tb_runner *settings, int count, const tb_jobs *jobs);
 
 #ifdef __cplusplus
 }

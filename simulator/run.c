@@ -21,7 +21,7 @@
 #include "fast_ops.h"
 #include "system_impl.h"
 
-/* Progress inside an output interval: clock() is read every this many RHS
+/* Progress inside an output interval: the CPU clock is read every this many RHS
  * evaluations, and the callback is called once this much CPU time has
  * passed since its last call. */
 #define PROGRESS_EVALS 64
@@ -36,7 +36,7 @@ typedef struct {
   tb_progress_fn progress;
   void *user;
   double t_end;             /* the last output time */
-  clock_t c0, last_report;
+  double c0, last_report;   /* CPU seconds of this thread (cpu_seconds()) */
   long rhs_count;
   double t_reported;        /* the largest t reported so far */
   bool stopped;             /* the callback asked to stop */
@@ -57,6 +57,15 @@ static double now_seconds(void)
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* CPU seconds of the calling thread: a run's own, also when other runs use
+ * other threads of the process (clock() would count them all). */
+static double cpu_seconds(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 /* ---- progress ---- */
 
 static long steps_taken(const tb_run_ctx *c)
@@ -72,10 +81,10 @@ static long steps_taken(const tb_run_ctx *c)
 /* Calls the progress callback; false when it asks to stop. */
 static bool report(tb_run_ctx *c, double t)
 {
-  c->last_report = clock();
+  c->last_report = cpu_seconds();
   if (t < c->t_reported) t = c->t_reported; /* never backwards */
   c->t_reported = t;
-  const tb_progress p = {t, c->t_end, steps_taken(c), (double)(c->last_report - c->c0) / CLOCKS_PER_SEC};
+  const tb_progress p = {t, c->t_end, steps_taken(c), c->last_report - c->c0};
   if (c->progress(&p, c->user) != 0) c->stopped = true;
   return !c->stopped;
 }
@@ -122,7 +131,7 @@ static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     return 1;
   }
   if (c->progress && ++c->rhs_count % PROGRESS_EVALS == 0 && c->mem &&
-      (double)(clock() - c->last_report) >= PROGRESS_CPU_SECONDS * CLOCKS_PER_SEC && !report(c, current_time(c)))
+      cpu_seconds() - c->last_report >= PROGRESS_CPU_SECONDS && !report(c, current_time(c)))
     return -1;
   return 0;
 }
@@ -574,7 +583,7 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
                   .progress = progress,
                   .user = user,
                   .t_end = (double)rows * o->dt_out};
-  c.c0 = c.last_report = clock();
+  c.c0 = c.last_report = cpu_seconds();
   status = solver_create(sys, o, &s, &c);
   if (status == TB_SIM_OK) status = tb_output_header(sys, &out);
   if (status == TB_SIM_OK) status = tb_output_row(sys, &out, 0.0, sys->y0);
@@ -586,7 +595,7 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
       status = tb_fail(sys, TB_SIM_ESTOPPED, -1, -1, "run stopped by the progress callback at t = %.6g s", tout);
   }
   if (stats) {
-    stats->cpu_seconds = (double)(clock() - c.c0) / CLOCKS_PER_SEC;
+    stats->cpu_seconds = cpu_seconds() - c.c0;
     stats->rhs_seconds = c.rhs_s;
     stats->jacobian_seconds = c.jac_s;
     stats->factor_seconds = c.factor_s;

@@ -79,7 +79,7 @@ typedef struct {
 
 typedef struct {
   tb_integrator integrator; /* the one that ran (auto resolved) */
-  double cpu_seconds;   /* process CPU time spent integrating */
+  double cpu_seconds;   /* CPU time the calling thread spent on the run (its own, with other runs on other threads) */
   long steps;
   long rhs_evals;
   long jac_evals;

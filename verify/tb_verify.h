@@ -445,6 +445,22 @@ typedef void (*tb_study_progress_fn)(int index, int count, int beads, void *user
 int tb_study_run(tb_study *s, const tb_case *c, const int *beads, int count, double expect_order,
                  double order_tolerance, tb_simulate_fn simulate, tb_linear_modes_fn linear_modes, void *user,
                  tb_study_progress_fn progress, void *progress_user);
+/*
+ * tb_study_run in three steps, for a caller that runs the resolutions in
+ * parallel (tetherbench::runner's tb_runner_run_many): tb_study_begin checks
+ * the arguments and sets the study up; tb_study_resolution simulates and
+ * checks resolution index (0 .. count - 1; c is the case given to begin,
+ * user the providers' own: one per thread, e.g. a tb_runner each) and
+ * writes only that resolution's results, so calls for distinct indices may
+ * run at the same time on distinct threads (never with begin or end);
+ * tb_study_end, after every resolution, fits the orders. Whatever order the
+ * resolutions ran in, the results and the message of a failure (that of the
+ * first failed resolution in bead order) are tb_study_run's.
+ */
+int tb_study_begin(tb_study *s, const tb_case *c, const int *beads, int count);
+int tb_study_resolution(tb_study *s, const tb_case *c, int index, tb_simulate_fn simulate,
+                        tb_linear_modes_fn linear_modes, void *user);
+int tb_study_end(tb_study *s, double expect_order, double order_tolerance);
 int tb_study_passed(const tb_study *s);
 int tb_study_mode_count(const tb_study *s);  /* frequency checks studied */
 typedef struct {

@@ -436,3 +436,46 @@ if(TB_SCRIPT)
     STDOUT_REGEX "^planar-equatorial-j2j4: wrote p\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, bdf, rtol 1e-10\\)\r?\n$"
     FILE p.csv)
 endif()
+
+# ---- --jobs: worker threads for suite and converge ----
+set(jobs_bad "is not a number of worker threads: give a whole number from 1 to 4096 \\(default: the [0-9]+ processors online\\)\n$")
+tb_cli_test(suite_jobs_zero ARGS "suite|--jobs|0" RC 2 STDOUT EMPTY STDERR_REGEX "^tetherbench: suite: --jobs: '0' ${jobs_bad}")
+tb_cli_test(suite_jobs_negative ARGS "suite|--jobs|-2" RC 2 STDOUT EMPTY STDERR_REGEX "^tetherbench: suite: --jobs: '-2' ${jobs_bad}")
+tb_cli_test(suite_jobs_not_a_number ARGS "suite|--jobs|two" RC 2 STDOUT EMPTY STDERR_REGEX "^tetherbench: suite: --jobs: 'two' ${jobs_bad}")
+tb_cli_test(suite_jobs_fraction ARGS "suite|--jobs|1.5" RC 2 STDOUT EMPTY STDERR_REGEX "^tetherbench: suite: --jobs: '1.5' ${jobs_bad}")
+tb_cli_test(suite_jobs_too_many ARGS "suite|--jobs|100000" RC 2 STDOUT EMPTY STDERR_REGEX "^tetherbench: suite: --jobs: '100000' ${jobs_bad}")
+tb_cli_test(suite_jobs_twice ARGS "suite|--jobs|1|--jobs|2" RC 2 STDOUT EMPTY STDERR "tetherbench: suite: --jobs: given twice")
+tb_cli_test(suite_jobs_missing ARGS "suite|--jobs" RC 2 STDOUT EMPTY STDERR "tetherbench: suite: unexpected argument --jobs${see_help}")
+tb_cli_test(converge_jobs_zero ARGS "converge|modes-lateral-free|--beads|4,8|--jobs|0" RC 2 STDOUT EMPTY
+  STDERR_REGEX "^tetherbench: converge: --jobs: '0' ${jobs_bad}")
+tb_cli_test(converge_jobs_not_a_number ARGS "converge|modes-lateral-free|--beads|4,8|--jobs|x" RC 2 STDOUT EMPTY
+  STDERR_REGEX "^tetherbench: converge: --jobs: 'x' ${jobs_bad}")
+tb_cli_test(suite_unknown_option ARGS "suite|--bogus" RC 2 STDOUT EMPTY STDERR "tetherbench: suite: unexpected argument --bogus${see_help}")
+# suite CASE ...: the cases given, in order; a bad one is said in its place
+tb_cli_test(suite_cases IN_DATA ARGS "suite|no-checks.yaml|libration-out-1km|--jobs|2" RC 2
+  STDERR "no-checks.yaml:1: checks: the case has no checks"
+  STDOUT_REGEX "^case +check +result[^\n]*\nlibration-out-1km +omega_out +pass [^\n]*\n\nsuite: 1 passed, 1 failed \\([0-9.]+ CPU s, [0-9.]+ s wall\\)\n$")
+tb_cli_test(suite_cases_json ARGS "suite|libration-out-1km|wg3-massless|--json|--jobs|2" RC 0 STDERR EMPTY
+  JSON_EQ "cases.0.case=libration-out-1km|cases.1.case=wg3-massless|passed=ON" JSON_LENGTH "cases=2")
+
+# The same output (timing fields aside) for --jobs 1, 2 and 3 (jobs_identical.py),
+# quick cases and a quick study; bad cases for the order of the messages.
+set(jobs_cases libration-in-1km no-checks.yaml libration-out-1km bad-syntax.yaml wg3-massless conservation-jacobi)
+foreach(form text json)
+  set(flag)
+  if(form STREQUAL json)
+    set(flag --json)
+  endif()
+  add_test(NAME cli_jobs_identical_suite_${form}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/jobs_identical.py $<TARGET_FILE:tetherbench> ${cli_data}
+            suite ${jobs_cases} ${flag})
+  add_test(NAME cli_jobs_identical_converge_${form}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/jobs_identical.py $<TARGET_FILE:tetherbench> ${cli_data}
+            converge modes-longitudinal-fixed --beads 2,4,8 ${flag})
+  set_tests_properties(cli_jobs_identical_suite_${form} cli_jobs_identical_converge_${form}
+    PROPERTIES LABELS unit TIMEOUT 120 PASS_REGULAR_EXPRESSION "\nidentical\n")
+endforeach()
+if(TB_SCRIPT)
+  tb_cli_test(suite_progress_on_terminal PTY ARGS "suite|planar-equatorial-j2j4|libration-in-1km|--jobs|2" RC 0
+    STDOUT_REGEX "\r${esc}.Ksuite: [0-9] of 2 done, [0-9] running, 0 failed, [0-9]+ s.*suite: 2 passed, 0 failed")
+endif()
