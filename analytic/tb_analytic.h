@@ -147,6 +147,63 @@ int tb_lateral_modes_string(double M1, double M2, double tether_mass, double len
  * free-free omega_j = 2 sqrt(k/m) sin(j pi / (2 N)), j = 0..N-1. omega: N long. */
 int tb_chain_modes(int beads, double k, double m, tb_chain_ends ends, double *omega);
 
+/* ---- Elevator crawl control laws (docs/analytic/elevator-control-laws.md) ---- */
+
+/* The controlled change dl(t) of the unstretched length of the tether the
+ * elevator crawls along, t from the start of the crawl (t = 0).
+ * RE, retarded exponential: dl = D [1 / (1 + exp(alpha (Dt - t)))]^gamma.
+ * MHT, modified hyperbolic tangent, and MIMCL, mirror image motion control
+ * law, as reconstructed here from their described properties: a velocity
+ * ramp tanh(gamma alpha t) over one time constant 1/alpha, modified to end
+ * exactly at the cruise speed with zero acceleration, a cruise over the fraction 1 - chi of D, and a deceleration
+ * ramp that is the time mirror of the acceleration ramp, twice as long for
+ * MHT (peak deceleration half the peak acceleration), as long for MIMCL
+ * (dl(t_end - t) = D - dl(t)). */
+typedef enum { TB_CRAWL_RE = 0, TB_CRAWL_MHT = 1, TB_CRAWL_MIMCL = 2 } tb_crawl_kind;
+
+/* Smallest gamma of the MHT and MIMCL ramps (below it their normalisation
+ * cancels: tanh k - k sech^2 k ~ 2 k^3 / 3). */
+#define TB_CRAWL_RAMP_GAMMA_MIN 0.5
+
+typedef struct {
+  tb_crawl_kind kind;
+  double distance;  /* D = dl_T, the total change, m (> 0; a crawl the other way is -dl) */
+  double alpha_inv; /* time constant 1/alpha, s (> 0) */
+  double gamma;     /* RE: shape exponent (> 0); MHT, MIMCL: steepness of the tanh ramp,
+                     * tanh(gamma alpha t) (>= TB_CRAWL_RAMP_GAMMA_MIN) */
+  double delay;     /* RE: the delay Dt, s (>= 0); unused by MHT, MIMCL */
+  double chi;       /* MHT, MIMCL: share of D covered by the ramps, (0, 1]; 1: no cruise.
+                     * Unused by RE */
+  double tau;       /* the duration is the time dl reaches (1 - tau) D: RE (0, 1),
+                     * MHT and MIMCL [0, 1) (0: the end of the law) */
+} tb_crawl_law;
+
+/* TB_ANALYTIC_EDOMAIN when a parameter the law uses is outside the ranges above. */
+int tb_crawl_check(const tb_crawl_law *law);
+
+/* dl, dl' and dl'' at time t (closed form; any output pointer may be NULL).
+ * RE is its formula at any t (dl(0) = D (1 + exp(alpha Dt))^-gamma, not 0);
+ * MHT and MIMCL are at rest before t = 0 and after their end. */
+int tb_crawl_eval(const tb_crawl_law *law, double t, double *dl, double *rate, double *accel);
+
+typedef struct {
+  double duration;           /* t_c: dl reaches (1 - tau) D, s. RE:
+                              * Dt - (1/alpha) ln[(1 - tau)^(-1/gamma) - 1] (0 if negative) */
+  double end;                /* dl reaches D exactly, s (RE: INFINITY) */
+  double cruise_start, cruise_end; /* MHT, MIMCL: the constant-speed phase, s (RE: NAN) */
+  double peak_speed, t_peak_speed;                 /* largest dl' over t >= 0, m/s, s */
+  double peak_acceleration, t_peak_acceleration;   /* largest dl'', m/s^2 (>= 0) */
+  double peak_deceleration, t_peak_deceleration;   /* largest -dl'', m/s^2 (>= 0) */
+  double start_acceleration; /* dl''(0), m/s^2; RE with Dt = 0:
+                              * D alpha^2 gamma (gamma - 1) 2^-(gamma + 2) */
+} tb_crawl_summary;
+
+/* Duration and peaks of a law over t >= 0. RE's stationary points are in
+ * closed form (the peak speed where gamma (1 - s) = s, the acceleration
+ * extremes at the roots of a quadratic in s); the MHT and MIMCL ramps peak at
+ * their ends; the MHT and MIMCL duration is a root (Brent). */
+int tb_crawl_summarize(const tb_crawl_law *law, tb_crawl_summary *out);
+
 #ifdef __cplusplus
 }
 #endif
