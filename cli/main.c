@@ -29,6 +29,10 @@ static const char usage[] =
   "  database [NAME] [--json]               the data base of standard orbits and systems, with\n"
   "                                         derived quantities (orbit rate, tension, frequencies)\n"
   "  analytic NAME [key=value ...] [--json] evaluate a closed-form solution\n"
+  "  analytic NAME [key=value ...] --history FILE.csv [--dt-out SECONDS] [--t-end SECONDS]\n"
+  "                                         its functions of time (the crawl laws' dl, dl_rate,\n"
+  "                                         dl_accel) at t = 0, dt (default 1 s), ... to --t-end\n"
+  "                                         (default: its duration), as uniform CSV ('-': stdout)\n"
   "  analytic bead-model-modes case=CASE [beads=N] [modes=K] [--json]\n"
   "                                         exact modes of the linearised bead model\n"
   "  run CASE [run options] [-o FILE.csv]   simulate CASE, write the uniform CSV ('-o -': stdout)\n"
@@ -772,6 +776,96 @@ static int cmd_database(int argc, char **argv)
 
 /* ---- analytic ---- */
 
+typedef struct {
+  const char *path;  /* --history FILE.csv ("-": standard output) */
+  double dt, t_end;  /* --dt-out, --t-end; NAN: not given */
+} history_args;
+
+/* The most rows a history may have (at 17 digits a row of four columns is
+ * about 100 bytes: 100 MB). */
+#define HISTORY_MAX_ROWS 1000000
+
+/* `analytic NAME ... --history FILE.csv`: the solution's series outputs (its
+ * functions of the key t) at t = 0, dt, 2 dt, ... up to t_end (default: the
+ * solution's duration output) as a uniform CSV, with the solution and its
+ * keys as metadata. The table checks the columns and writes atomically. */
+static int write_history(const tb_solution *s, double *keys, unsigned char *given, const tb_solution_result *summary,
+                         const history_args *h)
+{
+  int kt = -1, nseries = 0;
+  for (int k = 0; k < s->nkeys; k++)
+    if (!strcmp(s->keys[k].name, "t")) kt = k;
+  for (int i = 0; i < s->noutputs; i++) nseries += s->outputs[i].kind == TB_OUTPUT_SERIES;
+  if (kt < 0 || !nseries) {
+    fprintf(stderr, "tetherbench analytic %s: --history: this solution has no function of time (key t)\n", s->name);
+    return EXIT_BAD_INPUT;
+  }
+  if (given[kt]) {
+    fprintf(stderr, "tetherbench analytic %s: --history samples t itself: leave out t=\n", s->name);
+    return EXIT_BAD_INPUT;
+  }
+  double t_end = h->t_end;
+  for (int i = 0; isnan(t_end) && i < summary->count; i++)
+    if (!strcmp(summary->outputs[i].name, "duration")) t_end = summary->outputs[i].v[0];
+  if (isnan(t_end)) {
+    fprintf(stderr, "tetherbench analytic %s: --history: give --t-end SECONDS\n", s->name);
+    return EXIT_BAD_INPUT;
+  }
+  const double dt = isnan(h->dt) ? 1.0 : h->dt;
+  /* rows at k dt, the last at or just past t_end */
+  const double steps = ceil(t_end / dt * (1 - 1e-12));
+  if (!(steps + 1 <= HISTORY_MAX_ROWS)) {
+    fprintf(stderr, "tetherbench analytic %s: --history: %.0f rows at --dt-out %g s to %g s (at most %d)\n", s->name,
+            steps + 1, dt, t_end, HISTORY_MAX_ROWS);
+    return EXIT_BAD_INPUT;
+  }
+  const size_t rows = (size_t)steps + 1;
+  double *col = malloc((size_t)(nseries + 1) * rows * sizeof *col);
+  tb_table *t = tb_table_create();
+  if (!col || !t) {
+    free(col);
+    tb_table_free(t);
+    fputs("tetherbench: out of memory\n", stderr);
+    return EXIT_BAD_INPUT;
+  }
+  given[kt] = 1;
+  int status = EXIT_PASS;
+  for (size_t row = 0; row < rows && status == EXIT_PASS; row++) {
+    keys[kt] = (double)row * dt;
+    col[row] = keys[kt];
+    tb_solution_result r;
+    if (tb_solution_evaluate(s, keys, given, &r)) {
+      fprintf(stderr, "tetherbench analytic %s: t = %g: %s\n", s->name, keys[kt], r.message);
+      status = EXIT_BAD_INPUT;
+    }
+    for (int i = 0, c = 1; status == EXIT_PASS && i < s->noutputs; i++)
+      if (s->outputs[i].kind == TB_OUTPUT_SERIES) col[(size_t)c++ * rows + row] = r.outputs[i].v[0];
+  }
+  char value[64];
+  int ts = status == EXIT_PASS ? tb_table_add_column(t, "t", col, rows) : 0;
+  for (int i = 0, c = 1; !ts && status == EXIT_PASS && i < s->noutputs; i++)
+    if (s->outputs[i].kind == TB_OUTPUT_SERIES) ts = tb_table_add_column(t, s->outputs[i].name, col + (size_t)c++ * rows, rows);
+  if (!ts && status == EXIT_PASS) ts = tb_table_set_meta(t, "solution", s->name);
+  if (!ts && status == EXIT_PASS) ts = tb_table_set_meta(t, "generator", "tetherbench " TB_VERSION_STRING);
+  for (int k = 0; !ts && status == EXIT_PASS && k < s->nkeys; k++) {
+    if (k == kt) continue;
+    snprintf(value, sizeof value, "%.17g", keys[k]);
+    char key[80];
+    snprintf(key, sizeof key, "%s.%s", s->name, s->keys[k].name);
+    ts = tb_table_set_meta(t, key, value);
+  }
+  if (!ts && status == EXIT_PASS) ts = tb_table_write(t, h->path);
+  if (ts) {
+    fprintf(stderr, "tetherbench analytic %s: %s\n", s->name, tb_table_error(t));
+    status = EXIT_BAD_INPUT;
+  } else if (status == EXIT_PASS && strcmp(h->path, "-")) {
+    fprintf(stderr, "%s: wrote %s (%zu rows, t = 0 to %.17g s)\n", s->name, h->path, rows, col[rows - 1]);
+  }
+  free(col);
+  tb_table_free(t);
+  return status;
+}
+
 static int cmd_analytic(int argc, char **argv, bool json)
 {
   if (argc < 1) {
@@ -786,7 +880,19 @@ static int cmd_analytic(int argc, char **argv, bool json)
   double keys[TB_SOLUTION_MAX_KEYS];
   unsigned char given[TB_SOLUTION_MAX_KEYS] = {0};
   for (int k = 0; k < s->nkeys; k++) keys[k] = s->keys[k].fallback;
+  history_args h = {NULL, NAN, NAN};
   for (int i = 1; i < argc; i++) {
+    if (!strcmp(argv[i], "--history") || !strcmp(argv[i], "--dt-out") || !strcmp(argv[i], "--t-end")) {
+      if (i + 1 >= argc) return usage_error("analytic: %s needs a value", argv[i]);
+      const char *opt = argv[i++];
+      if (!strcmp(opt, "--history")) {
+        if (h.path) return usage_error("analytic: %s: given twice", opt);
+        h.path = argv[i];
+      } else if (parse_positive(opt, argv[i], !strcmp(opt, "--dt-out") ? &h.dt : &h.t_end)) {
+        return EXIT_BAD_INPUT;
+      }
+      continue;
+    }
     const char *eq = strchr(argv[i], '=');
     int k = -1;
     for (int q = 0; eq && q < s->nkeys; q++)
@@ -823,6 +929,9 @@ static int cmd_analytic(int argc, char **argv, bool json)
     fprintf(stderr, "tetherbench analytic %s: %s\n", s->name, r.message);
     return EXIT_BAD_INPUT;
   }
+  if (!h.path && (!isnan(h.dt) || !isnan(h.t_end)))
+    return usage_error("analytic: --dt-out and --t-end go with --history FILE.csv%s", "");
+  if (h.path) return write_history(s, keys, given, &r, &h);
   const int ialt = 2, irad = 3; /* orbit solutions: altitude or radius, as given */
   const bool orbit = s->nkeys > irad && !strcmp(s->keys[irad].name, "radius");
   if (json) {

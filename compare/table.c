@@ -1,7 +1,8 @@
 /*
  * table.c - the uniform CSV format (docs/output-format.md) as a table of
  * columns: the reader (tb_table_load, tb_table_parse) and tables built from a
- * program's arrays (tb_table_add_column, tb_table_set_meta).
+ * program's arrays (tb_table_add_column, tb_table_set_meta), and the writer
+ * (tb_table_write).
  *
  * Reading. Both entry points feed the same line assembler: tb_table_load
  * reads the FILE in fread chunks, tb_table_parse hands over its buffer as one
@@ -30,6 +31,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <math.h>
 #include <stdarg.h>
@@ -974,3 +976,79 @@ const char *tb_table_meta_key(const tb_table *t, size_t index)
 }
 
 size_t tb_table_header_line(const tb_table *t) { return t ? t->header_line : 0; }
+
+/* ---- writing ---- */
+
+/* The file's bytes: the format's first line, the metadata in the order it
+ * was set, the header and the rows at %.17g (round-trips every double). */
+static void write_rows(const tb_table *t, FILE *f)
+{
+  fputs(MAGIC_LINE "\n", f);
+  for (size_t k = 0; k < t->nmeta; k++)
+    if (strcmp(t->keys[k], MAGIC_KEY) != 0) fprintf(f, "# %s: %s\n", t->keys[k], t->values[k]);
+  for (size_t j = 0; j < t->cols; j++) fprintf(f, "%s%s", j ? "," : "", t->names[j]);
+  fputc('\n', f);
+  for (size_t i = 0; i < t->rows; i++) {
+    for (size_t j = 0; j < t->cols; j++) fprintf(f, "%s%.17g", j ? "," : "", t->data[j][i]);
+    fputc('\n', f);
+  }
+}
+
+int tb_table_write(tb_table *t, const char *path)
+{
+  if (!t) return TB_COMPARE_EINVAL;
+  if (!path || !*path || t->cols == 0) {
+    set_msg(t, "tb_table_write: no path, or a table without columns");
+    return TB_COMPARE_EINVAL;
+  }
+  if (!strcmp(path, "-")) {
+    errno = 0;
+    write_rows(t, stdout);
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+      set_msg(t, "-: cannot write to standard output: %s", strerror(errno ? errno : EIO));
+      return TB_COMPARE_EIO;
+    }
+    clear_msg(t);
+    return TB_COMPARE_OK;
+  }
+  /* Only a regular file is ever replaced: as root, rename() would put the
+   * table in place of /dev/null or a FIFO. */
+  struct stat st;
+  if (lstat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+    set_msg(t, "%s: exists and is not a regular file: refusing to replace it", path);
+    return TB_COMPARE_EIO;
+  }
+  /* Atomic: a complete temporary file beside the target, renamed into place. */
+  const size_t n = strlen(path) + sizeof ".tmpXXXXXX";
+  char *tmp = malloc(n);
+  if (!tmp) return nomem_at(t, 0);
+  snprintf(tmp, n, "%s.tmpXXXXXX", path);
+  const int fd = mkstemp(tmp);
+  if (fd < 0) {
+    set_msg(t, "%s: cannot create a temporary file %s: %s", path, tmp, strerror(errno));
+    free(tmp);
+    return TB_COMPARE_EIO;
+  }
+  fchmod(fd, 0644); /* mkstemp's 0600 is for temporaries; this is a data file to share */
+  FILE *f = fdopen(fd, "w");
+  if (!f) {
+    set_msg(t, "%s: cannot open the output stream: %s", path, strerror(errno));
+    close(fd);
+    unlink(tmp);
+    free(tmp);
+    return TB_COMPARE_EIO;
+  }
+  errno = 0;
+  write_rows(t, f);
+  const bool ok = !ferror(f) && fflush(f) == 0 && fsync(fd) == 0;
+  const int err = errno ? errno : EIO;
+  if (fclose(f) != 0 || !ok || rename(tmp, path) != 0) {
+    set_msg(t, "%s: cannot write: %s", path, strerror(ok ? errno : err));
+    unlink(tmp);
+    free(tmp);
+    return TB_COMPARE_EIO;
+  }
+  free(tmp);
+  clear_msg(t);
+  return TB_COMPARE_OK;
+}

@@ -148,6 +148,14 @@ int tb_table_set_meta(tb_table *t, const char *key, const char *value);
  * _EINVAL (NULL). A failed call leaves the table as it was. Columns may also
  * be added to a table that was read (same row count).
  */
+/* Writes t as a uniform-format file (docs/output-format.md): the format's
+ * first line, the metadata in the order set, the header, every row at
+ * %.17g. Atomically: a temporary file beside path, renamed into place when
+ * complete, so a failure leaves an existing file as it was and no temporary
+ * behind. path "-": standard output (not atomic). An existing path that is
+ * not a regular file is refused. Statuses: _EIO (with "path: reason"),
+ * _ENOMEM, _EINVAL (NULL, empty path, no columns). */
+int tb_table_write(tb_table *t, const char *path);
 /* Addition: sets the name messages use (copied). */
 int tb_table_set_name(tb_table *t, const char *name);
 

@@ -26,6 +26,20 @@ static const char *const ends_choices[] = {"fixed-fixed", "free-free", NULL};
 #define ORBIT_KEYS KEY_MU, KEY_RE, KEY_ALT, KEY_RADIUS
 #define N_ORBIT_KEYS 4
 
+/* ---- keys of the crawl laws (the report's 10 m runs by default) ---- */
+
+#define KEY_DISTANCE(d) {"distance", d, "total controlled change of the tether's length dl_T, m", NULL}
+#define KEY_ALPHA_INV {"alpha_inv", 400, "time constant 1/alpha, s", NULL}
+#define KEY_TAU {"tau", 1e-3, "duration: until dl is within tau dl_T of the end", NULL}
+#define KEY_LAW_T {"t", 0, "time since the start of the crawl, s (for dl, dl_rate, dl_accel)", NULL}
+#define KEY_CHI {"chi", 0.2, "share of the distance in the ramps (1 - chi at constant speed)", NULL}
+#define KEY_RAMP_GAMMA {"gamma", 4, "steepness of the tanh ramp tanh(gamma alpha t), >= 0.5", NULL}
+#define CRAWL_OUTPUTS                                                                                                  \
+  8, {{"duration", "s", TB_OUTPUT_OTHER, 1}, {"peak_speed", "m/s", TB_OUTPUT_OTHER, 1},                               \
+      {"peak_acceleration", "m/s^2", TB_OUTPUT_OTHER, 1}, {"peak_deceleration", "m/s^2", TB_OUTPUT_OTHER, 1},         \
+      {"start_acceleration", "m/s^2", TB_OUTPUT_OTHER, 1}, {"dl", "m", TB_OUTPUT_SERIES, 1},                          \
+      {"dl_rate", "m/s", TB_OUTPUT_SERIES, 1}, {"dl_accel", "m/s^2", TB_OUTPUT_SERIES, 1}}
+
 /* Key values by name (the tables below stay readable). */
 typedef struct {
   const tb_solution *s;
@@ -240,6 +254,38 @@ static int eval_chain(const keyset *ks, tb_solution_result *r)
   put(r, "omega", "rad/s", b, w);
   return 0;
 }
+
+/* The crawl laws: the summary, and dl, dl', dl'' at the key t (a series,
+ * which `tetherbench analytic --history` samples). */
+static int eval_crawl(const keyset *ks, tb_solution_result *r, tb_crawl_kind kind)
+{
+  /* keys a law does not take are NAN, and the analytic library ignores them */
+  const tb_crawl_law law = {kind, K(ks, "distance"), K(ks, "alpha_inv"), K(ks, "gamma"), K(ks, "delay"), K(ks, "chi"),
+                            K(ks, "tau")};
+  tb_crawl_summary sum;
+  double dl, rate, accel;
+  int s = tb_crawl_summarize(&law, &sum);
+  if (!s) s = tb_crawl_eval(&law, K(ks, "t"), &dl, &rate, &accel);
+  if (s) {
+    snprintf(r->message, sizeof r->message, "%s (distance > 0, alpha_inv > 0, %s)", tb_analytic_strerror(s),
+             kind == TB_CRAWL_RE ? "gamma > 0, delay >= 0, 0 < tau < 1"
+                                 : "gamma >= 0.5, 0 < chi <= 1, 0 <= tau < 1");
+    return TB_VERIFY_EINVAL;
+  }
+  put1(r, "duration", "s", sum.duration);
+  put1(r, "peak_speed", "m/s", sum.peak_speed);
+  put1(r, "peak_acceleration", "m/s^2", sum.peak_acceleration);
+  put1(r, "peak_deceleration", "m/s^2", sum.peak_deceleration);
+  put1(r, "start_acceleration", "m/s^2", sum.start_acceleration);
+  put1(r, "dl", "m", dl);
+  put1(r, "dl_rate", "m/s", rate);
+  put1(r, "dl_accel", "m/s^2", accel);
+  return 0;
+}
+
+static int eval_re(const keyset *ks, tb_solution_result *r) { return eval_crawl(ks, r, TB_CRAWL_RE); }
+static int eval_mht(const keyset *ks, tb_solution_result *r) { return eval_crawl(ks, r, TB_CRAWL_MHT); }
+static int eval_mimcl(const keyset *ks, tb_solution_result *r) { return eval_crawl(ks, r, TB_CRAWL_MIMCL); }
 
 /* ---- keys from a case ---- */
 
@@ -469,6 +515,20 @@ static const solution_entry solutions[] = {
      {"ends", 0, "fixed-fixed | free-free", ends_choices}},
     1, {{"omega", "rad/s", TB_OUTPUT_FREQUENCY, 0}}},
    eval_chain, NULL},
+  {{"re-law", "elevator crawl, retarded exponential law: duration, peaks, dl(t)",
+    "docs/analytic/elevator-control-laws.md", 6,
+    {KEY_DISTANCE(10), KEY_ALPHA_INV, {"gamma", 4, "shape exponent gamma", NULL}, {"delay", 1000, "delay Dt, s", NULL},
+     KEY_TAU, KEY_LAW_T},
+    CRAWL_OUTPUTS},
+   eval_re, NULL},
+  {{"mht-law", "elevator crawl, modified hyperbolic tangent law (reconstructed): duration, peaks, dl(t)",
+    "docs/analytic/elevator-control-laws.md", 6, {KEY_DISTANCE(10), KEY_ALPHA_INV, KEY_RAMP_GAMMA, KEY_CHI, KEY_TAU, KEY_LAW_T},
+    CRAWL_OUTPUTS},
+   eval_mht, NULL},
+  {{"mimcl-law", "elevator crawl, mirror image motion control law (reconstructed): duration, peaks, dl(t)",
+    "docs/analytic/elevator-control-laws.md", 6,
+    {KEY_DISTANCE(4000), KEY_ALPHA_INV, KEY_RAMP_GAMMA, KEY_CHI, KEY_TAU, KEY_LAW_T}, CRAWL_OUTPUTS},
+   eval_mimcl, NULL},
 };
 #define NSOLUTIONS ((int)(sizeof solutions / sizeof solutions[0]))
 

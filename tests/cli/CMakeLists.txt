@@ -115,6 +115,40 @@ tb_cli_test(analytic_libration_json ARGS "analytic|libration|--json" RC 0 STDERR
   JSON_EQ "name=libration|params.altitude=300000|params.plane=in|results.ratio=1"
   STDOUT_REGEX "\"n\":0\\.001156873575980[0-9]*,\"omega\":0\\.00200376381153[0-9]*,")
 
+# ---- the elevator crawl laws (docs/analytic/elevator-control-laws.md) ----
+# The report's first RE run (t_c = 1329.3 s) in text, the default 400 s run
+# in JSON, the MHT and MIMCL reconstructions at their scenario parameters.
+tb_cli_test(analytic_re_law ARGS "analytic|re-law|alpha_inv=100|delay=500" RC 0 STDERR EMPTY
+  STDOUT_REGEX "^re-law\n  duration +1329\\.34243664951[0-9]* s\n  peak_speed +0\\.03276[0-9]* m/s\n")
+tb_cli_test(analytic_re_law_json ARGS "analytic|re-law|--json" RC 0 STDERR EMPTY
+  JSON_EQ "name=re-law|params.distance=10|params.alpha_inv=400|params.gamma=4|params.delay=1000|params.tau=0.001"
+  STDOUT_REGEX "\"duration\":4317\\.369746598[0-9]*,\"peak_speed\":0\\.0081919999[0-9]*,")
+tb_cli_test(analytic_mht_law_json ARGS "analytic|mht-law|--json" RC 0 STDERR EMPTY
+  JSON_EQ "name=mht-law|params.chi=0.20000000000000001|results.dl=0"
+  STDOUT_REGEX "\"peak_speed\":0\\.00201016708824[0-9]*,\"peak_acceleration\":2\\.01965919275[0-9]*e-05,\"peak_deceleration\":1\\.00982959637[0-9]*e-05,")
+tb_cli_test(analytic_mimcl_law_json ARGS "analytic|mimcl-law|distance=9.75|--json" RC 0 STDERR EMPTY
+  JSON_EQ "name=mimcl-law|params.distance=9.75"
+  STDOUT_REGEX "\"peak_acceleration\":2\\.9537515694[0-9]*e-05,\"peak_deceleration\":2\\.9537515694[0-9]*e-05,")
+tb_cli_test(analytic_law_at_t ARGS "analytic|re-law|delay=0|t=0|--json" RC 0 STDERR EMPTY
+  JSON_EQ "results.dl=0.625|results.dl_accel=1.171875e-05")
+tb_cli_test(analytic_law_bad_key ARGS "analytic|mht-law|delay=1000" RC 2 STDOUT EMPTY
+  STDERR "tetherbench analytic mht-law: 'delay=1000' is not key=value with a key of this solution:\n  distance         total controlled change of the tether's length dl_T, m\n  alpha_inv        time constant 1/alpha, s\n  gamma            steepness of the tanh ramp tanh(gamma alpha t), >= 0.5\n  chi              share of the distance in the ramps (1 - chi at constant speed)\n  tau              duration: until dl is within tau dl_T of the end\n  t                time since the start of the crawl, s (for dl, dl_rate, dl_accel)")
+tb_cli_test(analytic_law_out_of_domain ARGS "analytic|re-law|tau=0" RC 2 STDOUT EMPTY
+  STDERR "tetherbench analytic re-law: argument outside the analytic solution's domain of validity (distance > 0, alpha_inv > 0, gamma > 0, delay >= 0, 0 < tau < 1)")
+# The history: uniform CSV, written atomically, every 100 s to the duration.
+tb_cli_test(analytic_law_history ARGS "analytic|re-law|--history|h.csv|--dt-out|100" RC 0 STDOUT EMPTY
+  STDERR "re-law: wrote h.csv (45 rows, t = 0 to 4400 s)" FILE h.csv
+  FILE_REGEX "^# tetherbench-csv: 1\n# solution: re-law\n# generator: tetherbench [^\n]+\n# re-law.distance: 10\n# re-law.alpha_inv: 400\n# re-law.gamma: 4\n# re-law.delay: 1000\n# re-law.tau: 0.001\nt,dl,dl_rate,dl_accel\n0,0\\.00033113849898[0-9]*,[^\n]+\n.*\n1000,0\\.625,0\\.0031250000000000002,1\\.171875e-05\n.*\n4400,9\\.99[0-9]*,[^\n]+\n$")
+tb_cli_test(analytic_law_history_stdout ARGS "analytic|mimcl-law|chi=1|--history|-|--dt-out|400" RC 0 STDERR EMPTY
+  STDOUT_REGEX "\nt,dl,dl_rate,dl_accel\n0,0,0,[^\n]+\n400,[^\n]+\n800,4000,0,[^\n]+\n$")
+tb_cli_test(analytic_law_history_refuses_a_device ARGS "analytic|re-law|--history|/dev/null" RC 2 STDOUT EMPTY
+  STDERR "tetherbench analytic re-law: /dev/null: exists and is not a regular file: refusing to replace it"
+  POST_CHECK "test -c /dev/null")
+tb_cli_test(analytic_history_needs_time ARGS "analytic|libration|--history|-" RC 2 STDOUT EMPTY
+  STDERR "tetherbench analytic libration: --history: this solution has no function of time (key t)")
+tb_cli_test(analytic_history_options_alone ARGS "analytic|re-law|--dt-out|5" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: analytic: --dt-out and --t-end go with --history FILE.csv${see_help}")
+
 # ---- bad case files: exit 2 and "file:line: field: problem" ----
 tb_cli_test(case_unknown_key IN_DATA ARGS "run|bad-typo.yaml" RC 2 STDOUT EMPTY
   STDERR "bad-typo.yaml:5: orbit.altitudee: unknown key")

@@ -465,7 +465,7 @@ Test(vocabulary_solutions, which_solutions_come_from_cases)
       cr_expect_gt(strlen(why), 0, "%s refuses with a reason", s->name);
     }
   }
-  cr_assert_eq(tb_solution_count(), 10);
+  cr_assert_eq(tb_solution_count(), 13); /* the 10 orbit and tether solutions, the 3 crawl laws */
   tb_case_free(c);
 }
 
@@ -632,7 +632,7 @@ Test(vocabulary_evaluate, fallbacks)
 Test(vocabulary_table, find_at_count)
 {
   const int n = tb_solution_count();
-  cr_assert_eq(n, 10);
+  cr_assert_eq(n, 13);
   for (int i = 0; i < n; i++) {
     const tb_solution *s = tb_solution_at(i);
     cr_assert_not_null(s);
@@ -767,4 +767,64 @@ Test(vocabulary_verification, missing_column)
   tb_verification_free(v);
   tb_table_free(t);
   tb_case_free(c);
+}
+
+/* ---- the crawl laws: the vocabulary passes its keys to the analytic library ---- */
+
+/* Evaluates solution `name` with its defaults and key = value (NULL: none). */
+static int eval_law(const char *name, const char *key, double value, tb_solution_result *r)
+{
+  const tb_solution *s = tb_solution_find(name);
+  cr_assert_not_null(s, "%s", name);
+  double keys[TB_SOLUTION_MAX_KEYS];
+  unsigned char given[TB_SOLUTION_MAX_KEYS] = {0};
+  for (int k = 0; k < s->nkeys; k++) keys[k] = s->keys[k].fallback;
+  if (key) {
+    const int k = key_of(s, key);
+    cr_assert_geq(k, 0, "%s has key %s", name, key);
+    keys[k] = value, given[k] = 1;
+  }
+  return tb_solution_evaluate(s, keys, given, r);
+}
+
+Test(vocabulary_crawl, laws_are_the_library_values)
+{
+  static const struct {
+    const char *name;
+    tb_crawl_law law; /* the vocabulary's defaults, t = 2000 s */
+  } laws[] = {
+    {"re-law", {TB_CRAWL_RE, 10, 400, 4, 1000, NAN, 1e-3}},
+    {"mht-law", {TB_CRAWL_MHT, 10, 400, 4, NAN, 0.2, 1e-3}},
+    {"mimcl-law", {TB_CRAWL_MIMCL, 4000, 400, 4, NAN, 0.2, 1e-3}},
+  };
+  for (size_t i = 0; i < 3; i++) {
+    tb_solution_result r;
+    cr_assert_eq(eval_law(laws[i].name, "t", 2000, &r), TB_VERIFY_OK, "%s: %s", laws[i].name, r.message);
+    tb_crawl_summary s;
+    double dl, v, a;
+    cr_assert_eq(tb_crawl_summarize(&laws[i].law, &s), TB_ANALYTIC_OK);
+    cr_assert_eq(tb_crawl_eval(&laws[i].law, 2000, &dl, &v, &a), TB_ANALYTIC_OK);
+    /* the same calls with the same arguments: the same bits */
+    cr_assert(out(&r, "duration", 0) == s.duration && out(&r, "peak_speed", 0) == s.peak_speed &&
+                  out(&r, "peak_acceleration", 0) == s.peak_acceleration &&
+                  out(&r, "peak_deceleration", 0) == s.peak_deceleration &&
+                  out(&r, "start_acceleration", 0) == s.start_acceleration,
+              "%s: the summary", laws[i].name);
+    cr_assert(out(&r, "dl", 0) == dl && out(&r, "dl_rate", 0) == v && out(&r, "dl_accel", 0) == a, "%s: at t",
+              laws[i].name);
+  }
+}
+
+Test(vocabulary_crawl, out_of_domain_names_the_ranges)
+{
+  tb_solution_result r;
+  cr_assert_eq(eval_law("re-law", "tau", 0, &r), TB_VERIFY_EINVAL);
+  cr_assert_str_eq(r.message, "argument outside the analytic solution's domain of validity (distance > 0, alpha_inv > 0, "
+                              "gamma > 0, delay >= 0, 0 < tau < 1)");
+  cr_assert_eq(eval_law("mht-law", "chi", 1.5, &r), TB_VERIFY_EINVAL);
+  cr_assert_str_eq(r.message, "argument outside the analytic solution's domain of validity (distance > 0, alpha_inv > 0, "
+                              "gamma >= 0.5, 0 < chi <= 1, 0 <= tau < 1)");
+  cr_assert_eq(eval_law("mimcl-law", "distance", -1, &r), TB_VERIFY_EINVAL);
+  /* a law is not evaluated from a case (nothing in a case says how it crawls) */
+  cr_assert_null(tb_solution_find("re-law")->keys[0].choices);
 }
