@@ -388,39 +388,33 @@ static int write_reference(tb_runner *r, const tb_case_spec *s, const char *inte
                            const char *const *columns, int ncolumns, const double *errors, double coarse_rtol,
                            const char *path)
 {
-  char tmp[4096 + 16];
-  snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
-  const int fd = mkstemp(tmp);
-  if (fd < 0) return rfail(r, TB_RUNNER_EIO, "%s: cannot create: %s", tmp, strerror(errno));
-  fchmod(fd, 0644); /* mkstemp's 0600 is for temporaries; this is a data file to share */
-  FILE *f = fdopen(fd, "w");
-  if (!f) {
-    close(fd);
-    remove(tmp);
-    return rfail(r, TB_RUNNER_EIO, "%s: %s", tmp, strerror(errno));
+  /* the uniform writer (tb_table_write: atomic, regular files only) on a
+   * table of the fine run's t and reference columns, with the metadata */
+  tb_table *out = tb_table_create();
+  if (!out) return rfail(r, TB_RUNNER_ENOMEM, "out of memory");
+  char value[64], key[2 * TB_NAME_MAX + 32];
+  const size_t rows = tb_table_rows(fine);
+  int st = tb_table_add_column(out, "t", tb_table_column(fine, "t"), rows);
+  for (int k = 0; !st && k < ncolumns; k++) st = tb_table_add_column(out, columns[k], tb_table_column(fine, columns[k]), rows);
+  if (!st) st = tb_table_set_meta(out, "case", s->id);
+  if (!st) st = tb_table_set_meta(out, "generator", "tetherbench " TB_VERSION_STRING);
+  if (!st) st = tb_table_set_meta(out, "reference.integrator", integrator);
+  snprintf(value, sizeof value, "%.17g", s->run.rtol);
+  if (!st) st = tb_table_set_meta(out, "reference.rtol", value);
+  snprintf(value, sizeof value, "%.17g", coarse_rtol);
+  if (!st) st = tb_table_set_meta(out, "reference.compared_rtol", value);
+  char regenerate[2 * sizeof s->id + 64];
+  snprintf(regenerate, sizeof regenerate, "tetherbench reference %s -o reference/%s/reference.csv", s->id, s->id);
+  if (!st) st = tb_table_set_meta(out, "regenerate", regenerate);
+  for (int k = 0; !st && k < ncolumns; k++) {
+    snprintf(key, sizeof key, "error_estimate.%s", columns[k]);
+    snprintf(value, sizeof value, "%.3g", errors[k]);
+    st = tb_table_set_meta(out, key, value);
   }
-  fprintf(f, "# tetherbench-csv: 1\n# case: %s\n# generator: tetherbench %s\n", s->id, TB_VERSION_STRING);
-  fprintf(f, "# reference.integrator: %s\n# reference.rtol: %.17g\n# reference.compared_rtol: %.17g\n",
-          integrator, s->run.rtol, coarse_rtol);
-  fprintf(f, "# regenerate: tetherbench reference %s -o reference/%s/reference.csv\n", s->id, s->id);
-  for (int k = 0; k < ncolumns; k++)
-    fprintf(f, "# error_estimate.%s: %.3g\n", columns[k], errors[k]);
-  fputs("t", f);
-  for (int k = 0; k < ncolumns; k++) fprintf(f, ",%s", columns[k]);
-  fputc('\n', f);
-  const double *t = tb_table_column(fine, "t");
-  for (size_t i = 0; i < tb_table_rows(fine); i++) {
-    fprintf(f, "%.17g", t[i]);
-    for (int k = 0; k < ncolumns; k++) fprintf(f, ",%.17g", tb_table_column(fine, columns[k])[i]);
-    fputc('\n', f);
-  }
-  const bool ok = !ferror(f) && fflush(f) == 0 && fsync(fileno(f)) == 0;
-  if (fclose(f) != 0 || !ok || rename(tmp, path) != 0) {
-    const int e = errno;
-    remove(tmp);
-    return rfail(r, TB_RUNNER_EIO, "%s: cannot write: %s", path, strerror(e));
-  }
-  return TB_RUNNER_OK;
+  if (!st) st = tb_table_write(out, path);
+  const int status = st ? rfail(r, TB_RUNNER_EIO, "%s", tb_table_error(out)) : TB_RUNNER_OK;
+  tb_table_free(out);
+  return status;
 }
 
 int tb_runner_reference(tb_runner *r, tb_case *c, const char *path, double *errors, int max_columns)

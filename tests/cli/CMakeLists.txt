@@ -141,9 +141,9 @@ tb_cli_test(analytic_law_history ARGS "analytic|re-law|--history|h.csv|--dt-out|
   FILE_REGEX "^# tetherbench-csv: 1\n# solution: re-law\n# generator: tetherbench [^\n]+\n# re-law.distance: 10\n# re-law.alpha_inv: 400\n# re-law.gamma: 4\n# re-law.delay: 1000\n# re-law.tau: 0.001\nt,dl,dl_rate,dl_accel\n0,0\\.00033113849898[0-9]*,[^\n]+\n.*\n1000,0\\.625,0\\.0031250000000000002,1\\.171875e-05\n.*\n4400,9\\.99[0-9]*,[^\n]+\n$")
 tb_cli_test(analytic_law_history_stdout ARGS "analytic|mimcl-law|chi=1|--history|-|--dt-out|400" RC 0 STDERR EMPTY
   STDOUT_REGEX "\nt,dl,dl_rate,dl_accel\n0,0,0,[^\n]+\n400,[^\n]+\n800,4000,0,[^\n]+\n$")
-tb_cli_test(analytic_law_history_refuses_a_device ARGS "analytic|re-law|--history|/dev/null" RC 2 STDOUT EMPTY
-  STDERR "tetherbench analytic re-law: /dev/null: exists and is not a regular file: refusing to replace it"
-  POST_CHECK "test -c /dev/null")
+tb_cli_test(analytic_law_history_refuses_a_directory SETUP "mkdir h.csv" ARGS "analytic|re-law|--history|h.csv" RC 2
+  STDOUT EMPTY STDERR "tetherbench analytic re-law: h.csv: exists and is not a regular file: refusing to replace it"
+  POST_CHECK "test -d h.csv")
 tb_cli_test(analytic_history_needs_time ARGS "analytic|libration|--history|-" RC 2 STDOUT EMPTY
   STDERR "tetherbench analytic libration: --history: this solution has no function of time (key t)")
 tb_cli_test(analytic_history_options_alone ARGS "analytic|re-law|--dt-out|5" RC 2 STDOUT EMPTY

@@ -1281,3 +1281,81 @@ Test(table, plain_csv_only_when_accepted)
   cr_assert_eq(tb_table_is_plain(NULL), 0);
   tb_table_free(t);
 }
+
+/* ---- tb_table_write ---- */
+
+/* A table built from arrays, written and read back: the same values bit for
+ * bit (%.17g round-trips), the metadata in order, the exact bytes; a second
+ * write replaces the file whole; no temporary is left. */
+Test(table, write_round_trip)
+{
+  scratch s;
+  scratch_open(&s, "w.csv");
+  tb_table *t = new_table(NULL);
+  const double tv[] = {0, 0.1, 1e-300 + 1}, x[] = {-0.0, 1.0 / 3.0, 6.02214076e23};
+  cr_assert_eq(tb_table_add_column(t, "t", tv, 3), TB_COMPARE_OK, "%s", tb_table_error(t));
+  cr_assert_eq(tb_table_add_column(t, "a.x", x, 3), TB_COMPARE_OK, "%s", tb_table_error(t));
+  cr_assert_eq(tb_table_set_meta(t, "solution", "re-law"), TB_COMPARE_OK);
+  cr_assert_eq(tb_table_set_meta(t, "re-law.delay", "1000"), TB_COMPARE_OK);
+  cr_assert_eq(tb_table_write(t, s.path), TB_COMPARE_OK, "%s", tb_table_error(t));
+  char text[512] = "";
+  FILE *f = fopen(s.path, "r");
+  cr_assert_not_null(f);
+  const size_t n = fread(text, 1, sizeof text - 1, f);
+  fclose(f);
+  text[n] = 0;
+  cr_assert_str_eq(text, "# tetherbench-csv: 1\n# solution: re-law\n# re-law.delay: 1000\nt,a.x\n0,-0\n"
+                         "0.10000000000000001,0.33333333333333331\n1,6.0221407599999999e+23\n");
+  struct stat st;
+  cr_assert_eq(stat(s.path, &st), 0);
+  cr_assert_eq(st.st_mode & 0777, 0644, "a data file to share, not mkstemp's 0600");
+  tb_table *back = new_table(NULL);
+  cr_assert_eq(tb_table_load(back, s.path), TB_COMPARE_OK, "%s", tb_table_error(back));
+  cr_assert(memcmp(tb_table_column(back, "a.x"), x, sizeof x) == 0, "values bit for bit");
+  cr_assert_str_eq(tb_table_meta(back, "re-law.delay"), "1000");
+  /* a table that was read writes its own first line once */
+  cr_assert_eq(tb_table_write(back, s.path), TB_COMPARE_OK, "%s", tb_table_error(back));
+  f = fopen(s.path, "r");
+  char again[512] = "";
+  again[fread(again, 1, sizeof again - 1, f)] = 0;
+  fclose(f);
+  cr_assert_str_eq(again, text);
+  tb_table_free(back);
+  tb_table_free(t);
+  scratch_close(&s); /* rmdir fails if a temporary were left: checked below */
+  cr_assert_neq(access(s.dir, F_OK), 0, "%s: nothing but the file was left", s.dir);
+}
+
+Test(table, write_refusals)
+{
+  tb_table *t = new_table(NULL);
+  const double tv[] = {0};
+  cr_assert_eq(tb_table_write(t, "x.csv"), TB_COMPARE_EINVAL); /* no columns */
+  cr_assert_str_eq(tb_table_error(t), "tb_table_write: no path, or a table without columns");
+  cr_assert_eq(tb_table_add_column(t, "t", tv, 1), TB_COMPARE_OK);
+  cr_assert_eq(tb_table_write(t, ""), TB_COMPARE_EINVAL);
+  cr_assert_eq(tb_table_write(NULL, "x.csv"), TB_COMPARE_EINVAL);
+  /* what is not a regular file is never replaced (as root, rename() would
+   * replace even a device): a directory and a FIFO of a scratch directory,
+   * not /dev/null, so that a broken writer cannot damage the machine */
+  scratch s;
+  scratch_open(&s, "d.csv");
+  cr_assert_eq(mkdir(s.path, 0755), 0);
+  char want[700];
+  snprintf(want, sizeof want, "%s: exists and is not a regular file: refusing to replace it", s.path);
+  cr_assert_eq(tb_table_write(t, s.path), TB_COMPARE_EIO);
+  cr_assert_str_eq(tb_table_error(t), want);
+  cr_assert_eq(rmdir(s.path), 0, "the directory is still a directory");
+  cr_assert_eq(mkfifo(s.path, 0644), 0);
+  cr_assert_eq(tb_table_write(t, s.path), TB_COMPARE_EIO);
+  cr_assert_str_eq(tb_table_error(t), want);
+  struct stat st;
+  cr_assert(lstat(s.path, &st) == 0 && S_ISFIFO(st.st_mode), "the FIFO is still a FIFO");
+  scratch_close(&s);
+  /* a directory that does not exist: no temporary can be made */
+  cr_assert_eq(tb_table_write(t, "/nonexistent-dir/x.csv"), TB_COMPARE_EIO);
+  const char *prefix = "/nonexistent-dir/x.csv: cannot create a temporary file /nonexistent-dir/x.csv.tmp";
+  cr_assert(!strncmp(tb_table_error(t), prefix, strlen(prefix)), "%s", tb_table_error(t));
+  cr_assert(strstr(tb_table_error(t), ": No such file or directory") != NULL, "%s", tb_table_error(t));
+  tb_table_free(t);
+}
