@@ -842,14 +842,18 @@ static int write_history(const tb_solution *s, double *keys, unsigned char *give
       if (s->outputs[i].kind == TB_OUTPUT_SERIES) col[(size_t)c++ * rows + row] = r.outputs[i].v[0];
   }
   char value[64];
+  bool radius_given = false;
+  for (int k = 0; k < s->nkeys; k++) radius_given |= !strcmp(s->keys[k].name, "radius") && given[k];
   int ts = status == EXIT_PASS ? tb_table_add_column(t, "t", col, rows) : 0;
   for (int i = 0, c = 1; !ts && status == EXIT_PASS && i < s->noutputs; i++)
     if (s->outputs[i].kind == TB_OUTPUT_SERIES) ts = tb_table_add_column(t, s->outputs[i].name, col + (size_t)c++ * rows, rows);
   if (!ts && status == EXIT_PASS) ts = tb_table_set_meta(t, "solution", s->name);
   if (!ts && status == EXIT_PASS) ts = tb_table_set_meta(t, "generator", "tetherbench " TB_VERSION_STRING);
   for (int k = 0; !ts && status == EXIT_PASS && k < s->nkeys; k++) {
-    if (k == kt) continue;
-    snprintf(value, sizeof value, "%.17g", keys[k]);
+    if (k == kt || isnan(keys[k])) continue; /* t is the column; NAN: a key not given and without default */
+    if (!strcmp(s->keys[k].name, "altitude") && radius_given) continue; /* the orbit is the radius */
+    if (s->keys[k].choices) snprintf(value, sizeof value, "%s", s->keys[k].choices[(int)keys[k]]);
+    else snprintf(value, sizeof value, "%.17g", keys[k]);
     char key[80];
     snprintf(key, sizeof key, "%s.%s", s->name, s->keys[k].name);
     ts = tb_table_set_meta(t, key, value);

@@ -345,6 +345,41 @@ Test(crawl_ramps, mht_duration_is_the_root) {
   tb_crawl_law exact = law;
   exact.tau = 0.0;
   cr_assert(summary_of(&exact).duration == s.end, "tau = 0: the end");
+  /* a large tau puts the root on the cruise or the acceleration ramp: the
+   * same bracket [0, end] finds it (dl' > 0 inside, 4 ulp of t as above) */
+  const double taus[] = {0.5, 0.95, 0.999};
+  for (size_t i = 0; i < 3; i++) {
+    tb_crawl_law coarse = law;
+    coarse.tau = taus[i];
+    const tb_crawl_summary c = summary_of(&coarse);
+    assert_rel(dl_at(&coarse, c.duration), (1.0 - taus[i]) * 10.0, 8 * DBL_EPSILON / (1.0 - taus[i]));
+  }
+  /* chi = 1: no cruise, the two ramps meet at the peak speed */
+  tb_crawl_law ramps = law;
+  ramps.chi = 1.0;
+  const tb_crawl_summary r = summary_of(&ramps);
+  cr_assert(r.cruise_start == r.cruise_end && r.cruise_start == 400.0, "no cruise: [%g, %g]", r.cruise_start,
+            r.cruise_end);
+  assert_rel(r.end, 3.0 * 400.0, 4 * DBL_EPSILON); /* T1 + 0 + 2 T1 */
+  assert_rel(dl_at(&ramps, r.end), 10.0, 0.0);
+}
+
+/* RE's stationary points before t = 0 leave the peaks at the start: gamma = 1
+ * with no delay starts at its peak speed and only decelerates. */
+Test(crawl_re, peaks_before_the_start) {
+  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 400.0, 1.0, 0.0, 0.0, 1e-3};
+  const tb_crawl_summary s = summary_of(&law);
+  cr_assert(s.t_peak_speed == 0.0 && s.t_peak_acceleration == 0.0, "clamped to t = 0");
+  /* dl'(0) = D alpha / 4 (s = c = 1/2), exact scalings of one rounded 1/400 */
+  assert_rel(s.peak_speed, 10.0 / 400.0 / 4.0, 2 * DBL_EPSILON);
+  cr_assert(s.peak_acceleration == 0.0, "no acceleration at all: %g", s.peak_acceleration);
+  /* the deceleration peak lies after the start, at the larger root of
+   * 6 s^2 - 6 s + 1 (the quadratic for gamma = 1), s+ = (3 + sqrt 3)/6, where
+   * -dl'' = D alpha^2 s c (s - c); the law reaches s+ through exp and a log:
+   * 16 ulp as for the other peaks */
+  assert_ge("t of the deceleration peak", s.t_peak_deceleration, 1.0);
+  const double sp = (3.0 + sqrt(3.0)) / 6.0, cp = 1.0 - sp;
+  assert_rel(s.peak_deceleration, 10.0 / (400.0 * 400.0) * sp * cp * (sp - cp), 16 * DBL_EPSILON);
 }
 
 Test(crawl_ramps, mimcl_is_its_own_mirror) {

@@ -144,6 +144,11 @@ tb_cli_test(analytic_law_history_stdout ARGS "analytic|mimcl-law|chi=1|--history
 tb_cli_test(analytic_law_history_refuses_a_directory SETUP "mkdir h.csv" ARGS "analytic|re-law|--history|h.csv" RC 2
   STDOUT EMPTY STDERR "tetherbench analytic re-law: h.csv: exists and is not a regular file: refusing to replace it"
   POST_CHECK "test -d h.csv")
+# Any solution with a function of time has a history: --t-end where it has no duration.
+tb_cli_test(analytic_coupling_history ARGS "analytic|libration-coupling|--history|-|--t-end|2|--dt-out|1" RC 0
+  STDERR EMPTY STDOUT_REGEX "\n# libration-coupling.altitude: 300000\n# libration-coupling.phi0: 0.01\nt,theta\n0,0\n1,[^\n]+\n2,[^\n]+\n$")
+tb_cli_test(analytic_history_needs_an_end ARGS "analytic|libration-coupling|--history|-" RC 2 STDOUT EMPTY
+  STDERR "tetherbench analytic libration-coupling: --history: give --t-end SECONDS")
 tb_cli_test(analytic_history_needs_time ARGS "analytic|libration|--history|-" RC 2 STDOUT EMPTY
   STDERR "tetherbench analytic libration: --history: this solution has no function of time (key t)")
 tb_cli_test(analytic_history_options_alone ARGS "analytic|re-law|--dt-out|5" RC 2 STDOUT EMPTY
