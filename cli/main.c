@@ -1803,6 +1803,22 @@ static int parse_beads(const char *text, int *beads, int *count)
   return *count >= 2 ? 0 : -1;
 }
 
+/* A study's verdict: closes its JSON document (j, its list open) or prints
+ * the last line. */
+static bool study_verdict(const tb_study *st, tb_json *j, const char *id)
+{
+  const bool ok = tb_study_passed(st);
+  if (j) {
+    tb_json_close_array(j);
+    tb_json_bool(j, "passed", ok);
+    tb_json_close_object(j);
+    tb_json_end(j);
+  } else {
+    printf("converge %s: %s\n", id, ok ? "passed" : "FAILED");
+  }
+  return ok;
+}
+
 /* "1e-6,1e-8,1e-10": at least three, decreasing, each in (0, 1). */
 static int parse_rtols(const char *text, double *rtol, int *count)
 {
@@ -1934,15 +1950,7 @@ static int converge_histories(const run_args *a, tb_case *c, tb_study_axis axis,
       printf("  observed order %.3f +- %.3f%s; the finest run's error (Richardson): %.3e (%.3e .. %.3e)\n",
              sh->fit.order, sh->fit.order_stderr, verdict, sh->fit.extrap_error, sh->error_low, sh->error_high);
   }
-  const bool ok = tb_study_passed(st);
-  if (a->json) {
-    tb_json_close_array(&j);
-    tb_json_bool(&j, "passed", ok);
-    tb_json_close_object(&j);
-    tb_json_end(&j);
-  } else {
-    printf("converge %s: %s\n", s->id, ok ? "passed" : "FAILED");
-  }
+  const bool ok = study_verdict(st, a->json ? &j : NULL, s->id);
   tb_study_free(st);
   return ok ? EXIT_PASS : EXIT_CHECK_FAILED;
 }
@@ -2156,15 +2164,7 @@ static int cmd_converge(int argc, char **argv)
     else
       printf("  no order fit: %s\n", sm->fit.message);
   }
-  const bool ok = tb_study_passed(st);
-  if (a.json) {
-    tb_json_close_array(&j);
-    tb_json_bool(&j, "passed", ok);
-    tb_json_close_object(&j);
-    tb_json_end(&j);
-  } else {
-    printf("converge %s: %s\n", s->id, ok ? "passed" : "FAILED");
-  }
+  const bool ok = study_verdict(st, a.json ? &j : NULL, s->id);
   tb_runner_free(r);
   tb_study_free(st);
   tb_case_free(c);
