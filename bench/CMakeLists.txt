@@ -4,6 +4,8 @@ add_executable(bench_orbit bench_orbit.c)
 target_link_libraries(bench_orbit PRIVATE tb_runner)
 add_executable(bench_beads bench_beads.c)
 target_link_libraries(bench_beads PRIVATE tb_runner PkgConfig::tb_gsl m)
+add_executable(bench_wg bench_wg.c)
+target_link_libraries(bench_wg PRIVATE tb_runner m)
 # What each built-in check detects (docs/cases.md); --controls is the ctest
 # test negative_controls.
 add_executable(check_power check_power.c)
