@@ -26,3 +26,11 @@ checks:
     tolerance: 1.0e-7
     reason: "the solution neglects O((L/R)^2) = 2.2e-8 (measured coefficient about 1.3) and O(amplitude^2) = 8e-9"
     control: {kind: frequency, size: 3.0e-7}
+  - name: omega_linearised
+    measure: frequency
+    column: line.phi
+    expected: bead-model:elastic-dumbbell.omega_out
+    amplitude_correction: out-of-plane
+    tolerance: 1.0e-8
+    reason: "the linearised model's out-of-plane mode (exact at zero amplitude, finite length and stretch included) lowered by 9 A^2/52 = 5.3e-9 for the 0.01 deg amplitude (the roll pendulum's A^2/4 less the in-plane pitch it drives: docs/analytic/libration-coupling.md); measured 4.1e-11 (this suite), 3.0e-12 (adams), 4.4e-13 (erk), 3.7e-13 (dirk), 1.4e-13 (independent DOP853 peer, offsets from the CM) and 7.9e-11 (the peer in inertial axes)"
+    control: {kind: frequency, size: 3.0e-8}

@@ -28,3 +28,11 @@ checks:
     tolerance: 3.0e-5
     reason: "the first-order finite-length correction is 3e-3 here; O((L/R)^2) = 9e-6 is neglected"
     control: {kind: frequency, size: 9.0e-5}
+  - name: omega_linearised
+    measure: frequency
+    column: line.phi
+    expected: bead-model:elastic-dumbbell.omega_out
+    amplitude_correction: out-of-plane
+    tolerance: 3.0e-9
+    reason: "the linearised model's out-of-plane mode lowered by 9 A^2/52 = 1.3e-7 for the 0.05 deg amplitude (docs/analytic/libration-coupling.md); every simulator measures 8.5e-10 to 1.3e-9 (this suite 8.9e-10, adams 1.3e-9, erk and dirk 8.7e-10, the DOP853 peer 8.5e-10 and 8.7e-10): the elastic tether's coefficient is 0.7 % below the rigid dumbbell's 9/52 (0.1719 measured at 1 deg)"
+    control: {kind: frequency, size: 1.0e-8}

@@ -1360,12 +1360,19 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case_spec *c)
     int aline = m.line;
     if (get_string(p, m, where, "amplitude_correction", false, corr, sizeof corr, &aline) < 0) return -1;
     snprintf(f, sizeof f, "%s.amplitude_correction", where);
-    if (strcmp(corr, "none") && strcmp(corr, "pendulum")) return fail(p, aline, f, "'%s' is not none or pendulum", corr);
-    k->pendulum_correction = !strcmp(corr, "pendulum");
-    if (k->pendulum_correction &&
-        (c->initial.phi != 0 || c->initial.phi_rate != 0 || c->initial.theta_rate != 0 || c->initial.nrings ||
-         c->initial.impulse_body >= 0 || c->initial.theta == 0))
+    if (strcmp(corr, "none") && strcmp(corr, "pendulum") && strcmp(corr, "out-of-plane"))
+      return fail(p, aline, f, "'%s' is not none, pendulum or out-of-plane", corr);
+    k->pendulum_correction = !strcmp(corr, "pendulum")       ? TB_CORRECTION_PENDULUM
+                             : !strcmp(corr, "out-of-plane") ? TB_CORRECTION_OUT_OF_PLANE
+                                                             : TB_CORRECTION_NONE;
+    const bool other_motion = c->initial.phi_rate != 0 || c->initial.theta_rate != 0 || c->initial.nrings ||
+                              c->initial.impulse_body >= 0;
+    if (k->pendulum_correction == TB_CORRECTION_PENDULUM && (other_motion || c->initial.phi != 0 || c->initial.theta == 0))
       return fail(p, aline, f, "pendulum needs planar libration from rest: an in_plane angle and nothing else");
+    if (k->pendulum_correction == TB_CORRECTION_OUT_OF_PLANE &&
+        (other_motion || c->initial.theta != 0 || c->initial.phi == 0))
+      return fail(p, aline, f, "out-of-plane needs libration from rest out of the plane: an out_of_plane angle and "
+                  "nothing else");
     snprintf(f, sizeof f, "%s.measure", where);
     int mi = tb_measure_parse(measure);
     if (mi < 0) {
@@ -1379,7 +1386,7 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case_spec *c)
     k->measure = (tb_measure)mi;
     if (k->pendulum_correction && k->measure != TB_MEASURE_FREQUENCY) {
       snprintf(f, sizeof f, "%s.amplitude_correction", where);
-      return fail(p, aline, f, "pendulum corrects a frequency: the measure is %s", measure);
+      return fail(p, aline, f, "%s corrects a frequency: the measure is %s", corr, measure);
     }
     if (parse_control(p, m, where, k)) return -1;
     /* The vocabulary decides what this measure can read and compare. */

@@ -71,6 +71,8 @@ typedef enum {
 const char *tb_measure_name(tb_measure measure);
 
 typedef enum { TB_DISCRETISATION_NODE = 0, TB_DISCRETISATION_CELL = 1 } tb_discretisation;
+/* tb_check_spec.pendulum_correction */
+enum { TB_CORRECTION_NONE = 0, TB_CORRECTION_PENDULUM = 1, TB_CORRECTION_OUT_OF_PLANE = 2 };
 typedef enum { TB_RING_NONE = 0, TB_RING_ALONG = 1, TB_RING_ACROSS = 2, TB_RING_NORMAL = 3 } tb_ring;
 
 typedef struct {
@@ -96,8 +98,11 @@ typedef struct {
   double tolerance;
   char reason[512];               /* why this tolerance */
   int every_n;                    /* converge: must hold at every bead count */
-  int pendulum_correction;        /* amplitude_correction: pendulum: the expected frequency times
-                                     1 - A^2/4, A the initial in-plane angle (planar libration) */
+  int pendulum_correction;        /* amplitude_correction: pendulum (TB_CORRECTION_PENDULUM): the expected
+                                     frequency times 1 - A^2/4, A the initial in-plane angle (planar
+                                     libration); out-of-plane (TB_CORRECTION_OUT_OF_PLANE): times
+                                     1 - 9 A^2/52, A the initial out-of-plane angle (libration from rest
+                                     out of the plane, with the in-plane pitch it drives); 0: none */
   /* Its negative control: the smallest error of this kind the check exists
    * to catch (docs/cases.md, "Checks"): a record perturbed so
    * must fail it. kind "" when none is given. */

@@ -556,7 +556,14 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
   /* The planar pendulum's amplitude dependence: theta'' = -(3 n^2/2) sin 2 theta
    * is a pendulum in 2 theta, whose frequency drops by (2 A)^2/16 = A^2/4
    * at amplitude A (the linearised model's mode is the A = 0 limit). */
-  if (k->pendulum_correction) expected *= 1.0 - 0.25 * c->initial.theta * c->initial.theta;
+  if (k->pendulum_correction == TB_CORRECTION_PENDULUM) expected *= 1.0 - 0.25 * c->initial.theta * c->initial.theta;
+  /* Out of the plane from rest: phi'' + [(theta' + n)^2 + 3 n^2] sin phi cos phi = 0
+   * is a pendulum in 2 phi at 2n (its frequency drops by phi0^2/4), and
+   * the pitch it drives, theta' = (8 n phi0^2/13) (cos 4nt - cos sqrt3 nt),
+   * adds 2 n theta' phi, whose part at 2n raises the stiffness by
+   * (8/13) n^2 phi0^2: omega = 2n (1 - (1/4 - 1/13) phi0^2) = 2n (1 - 9 phi0^2/52)
+   * (docs/analytic/libration-coupling.md). */
+  if (k->pendulum_correction == TB_CORRECTION_OUT_OF_PLANE) expected *= 1.0 - 9.0 / 52.0 * c->initial.phi * c->initial.phi;
   switch (k->measure) {
   case TB_MEASURE_PEAK:
   case TB_MEASURE_PEAK_TIME: /* expected: reference (tb_check_validate) */

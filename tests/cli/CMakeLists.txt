@@ -16,6 +16,14 @@
 set(cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(cli_keys STDERR STDOUT STDERR_REGEX STDOUT_REGEX PRE JSON_EQ JSON_LENGTH FILE FILE_REGEX NO_FILE SETUP UNCHANGED
     POST_CHECK TIMEOUT STDOUT_FILE WRAP)
+# A hang guard, not a measure: the tests that simulate a whole case take a
+# few seconds, several times that under the sanitizers (measured 11 to 14 s
+# for the planar-equatorial-j2j4 ones under ASan on a loaded machine).
+if(TB_SANITIZE)
+  set(cli_timeout 60)
+else()
+  set(cli_timeout 20)
+endif()
 function(tb_cli_test name)
   cmake_parse_arguments(T "IN_DATA;PTY;UNPRIVILEGED" "RC;ARGS;${cli_keys}" "" ${ARGN})
   if(T_UNPARSED_ARGUMENTS)
@@ -44,7 +52,7 @@ function(tb_cli_test name)
   add_test(NAME cli_${name}
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:tetherbench> ${where} "-DARGS=${T_ARGS}" -DRC=${T_RC} ${defs}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/RunCli.cmake)
-  set_tests_properties(cli_${name} PROPERTIES LABELS unit TIMEOUT 20 SKIP_REGULAR_EXPRESSION "SKIPPED: ")
+  set_tests_properties(cli_${name} PROPERTIES LABELS unit TIMEOUT ${cli_timeout} SKIP_REGULAR_EXPRESSION "SKIPPED: ")
 endfunction()
 find_program(TB_SCRIPT script DOC "script(1) from util-linux: a pseudo-terminal for the progress tests")
 find_program(TB_PRLIMIT prlimit DOC "prlimit(1) from util-linux: memory limits for the large-input tests")
@@ -481,7 +489,7 @@ set(secs "[0-9]+\\.[0-9][0-9][0-9]")
 set(junit_quick libration-in-1km|libration-out-1km|libration-coupling) # 0.7 CPU s together
 tb_cli_test(junit_suite ARGS "suite|${junit_quick}|--quiet|--junit|r.xml" RC 0 STDERR EMPTY
   STDOUT_REGEX "\nsuite: 3 passed, 0 failed " ${junit_valid} FILE r.xml
-  FILE_REGEX "${junit_head}<testsuites name=\"tetherbench suite\" tests=\"4\" failures=\"0\" errors=\"0\" skipped=\"0\" time=\"${secs}\">\n  <testsuite name=\"libration-in-1km\" tests=\"2\" failures=\"0\" errors=\"0\" skipped=\"0\" time=\"${secs}\">\n    <properties>\n      <property name=\"omega_libration\\.measured\" value=\"0\\.0020033333[0-9]*\"/>\n      <property name=\"omega_libration\\.expected\" value=\"0\\.0020033332831[0-9]*\"/>\n      <property name=\"omega_libration\\.error\" value=\"[0-9.e-]+\"/>\n      <property name=\"omega_libration\\.tolerance\" value=\"9\\.9999999999999995e-08\"/>\n      <property name=\"omega_libration\\.result\" value=\"pass\"/>\n.*    </properties>\n    <testcase classname=\"libration-in-1km\" name=\"omega_libration\" time=\"0\\.000\"/>\n    <testcase classname=\"libration-in-1km\" name=\"omega_linearised\" time=\"0\\.000\"/>\n  </testsuite>\n  <testsuite name=\"libration-out-1km\" tests=\"1\" .*<testsuite name=\"libration-coupling\" tests=\"1\" .*\n  </testsuite>\n</testsuites>\n$")
+  FILE_REGEX "${junit_head}<testsuites name=\"tetherbench suite\" tests=\"5\" failures=\"0\" errors=\"0\" skipped=\"0\" time=\"${secs}\">\n  <testsuite name=\"libration-in-1km\" tests=\"2\" failures=\"0\" errors=\"0\" skipped=\"0\" time=\"${secs}\">\n    <properties>\n      <property name=\"omega_libration\\.measured\" value=\"0\\.0020033333[0-9]*\"/>\n      <property name=\"omega_libration\\.expected\" value=\"0\\.0020033332831[0-9]*\"/>\n      <property name=\"omega_libration\\.error\" value=\"[0-9.e-]+\"/>\n      <property name=\"omega_libration\\.tolerance\" value=\"9\\.9999999999999995e-08\"/>\n      <property name=\"omega_libration\\.result\" value=\"pass\"/>\n.*    </properties>\n    <testcase classname=\"libration-in-1km\" name=\"omega_libration\" time=\"0\\.000\"/>\n    <testcase classname=\"libration-in-1km\" name=\"omega_linearised\" time=\"0\\.000\"/>\n  </testsuite>\n  <testsuite name=\"libration-out-1km\" tests=\"2\" .*<testsuite name=\"libration-coupling\" tests=\"1\" .*\n  </testsuite>\n</testsuites>\n$")
 # Deterministic: two runs differ in their time attributes only.
 tb_cli_test(junit_suite_deterministic PRE "suite|${junit_quick}|--quiet|--junit|a.xml"
   ARGS "suite|${junit_quick}|--quiet|--junit|b.xml" RC 0 STDERR EMPTY
@@ -603,7 +611,7 @@ tb_cli_test(suite_unknown_option ARGS "suite|--bogus" RC 2 STDOUT EMPTY STDERR "
 # suite CASE ...: the cases given, in order; a bad one is said in its place
 tb_cli_test(suite_cases IN_DATA ARGS "suite|no-checks.yaml|libration-out-1km|--jobs|2" RC 2
   STDERR "no-checks.yaml:1: checks: the case has no checks"
-  STDOUT_REGEX "^case +check +result[^\n]*\nlibration-out-1km +omega_out +pass [^\n]*\n\nsuite: 1 passed, 1 failed \\([0-9.]+ CPU s, [0-9.]+ s wall\\)\n$")
+  STDOUT_REGEX "^case +check +result[^\n]*\nlibration-out-1km +omega_out +pass [^\n]*\n +omega_linearised +pass [^\n]*\n\nsuite: 1 passed, 1 failed \\([0-9.]+ CPU s, [0-9.]+ s wall\\)\n$")
 tb_cli_test(suite_cases_json ARGS "suite|libration-out-1km|wg3-massless|--json|--jobs|2" RC 0 STDERR EMPTY
   JSON_EQ "cases.0.case=libration-out-1km|cases.1.case=wg3-massless|passed=ON" JSON_LENGTH "cases=2")
 

@@ -1995,12 +1995,26 @@ Test(case_rules, pendulum_amplitude_correction)
   cr_assert_eq(tb_case_get(cs)->checks[0].pendulum_correction, 0);
   tb_case_free(cs);
   snprintf(text, sizeof text, head, minimal, "", "frequency", "quartic");
-  expect_parse_errorf(text, "t.yaml:16: checks[0].amplitude_correction: 'quartic' is not none or pendulum");
+  expect_parse_errorf(text, "t.yaml:16: checks[0].amplitude_correction: 'quartic' is not none, pendulum or out-of-plane");
   snprintf(text, sizeof text, head, minimal, "", "amplitude", "pendulum");
   expect_parse_errorf(text, "t.yaml:16: checks[0].amplitude_correction: pendulum corrects a frequency: the measure is amplitude");
   snprintf(text, sizeof text, head, minimal, "  out_of_plane_deg: 0.1\n", "frequency", "pendulum");
   expect_parse_errorf(text, "t.yaml:17: checks[0].amplitude_correction: pendulum needs planar libration from rest: an "
                             "in_plane angle and nothing else");
+  /* out-of-plane: libration from rest out of the plane only */
+  static const char roll[] = "%sinitial:\n  out_of_plane_deg: 0.5\n%s"
+                             "checks:\n  - {name: w, measure: %s, column: line.phi, expected: "
+                             "elastic-dumbbell.omega_out, amplitude_correction: %s, tolerance: 1.0e-8, reason: r}\n";
+  snprintf(text, sizeof text, roll, minimal, "", "frequency", "out-of-plane");
+  cs = parse_ok(text);
+  cr_assert_eq(tb_case_get(cs)->checks[0].pendulum_correction, TB_CORRECTION_OUT_OF_PLANE);
+  tb_case_free(cs);
+  snprintf(text, sizeof text, roll, minimal, "  in_plane_deg: 0.1\n", "frequency", "out-of-plane");
+  expect_parse_errorf(text, "t.yaml:17: checks[0].amplitude_correction: out-of-plane needs libration from rest out of "
+                            "the plane: an out_of_plane angle and nothing else");
+  snprintf(text, sizeof text, roll, minimal, "", "amplitude", "out-of-plane");
+  expect_parse_errorf(text, "t.yaml:16: checks[0].amplitude_correction: out-of-plane corrects a frequency: the measure "
+                            "is amplitude");
 }
 
 Test(case_rules, peak_measures_need_the_reference)

@@ -13,15 +13,15 @@ int main(void)
   printf("tetherbench %s (compiled against %s)\n", tb_version(), TB_VERSION_STRING);
   if (strcmp(tb_version(), TB_VERSION_STRING) != 0) return 1;
   tb_case *c = tb_case_create();
-  /* libration-out-1km's check is against a closed form (libration-in-1km's
-   * bead-model: check would need the runner's linearised model) */
-  if (tb_case_load(c, "libration-out-1km")) {
+  /* libration-in-60deg's check is against a closed form (the libration
+   * cases' bead-model: checks need the runner's linearised model) */
+  if (tb_case_load(c, "libration-in-60deg")) {
     fprintf(stderr, "%s\n", tb_case_error(c));
     return 1;
   }
   const tb_case_spec *s = tb_case_get(c);
-  /* the predicted out-of-plane libration frequency, from the engine's own vocabulary */
-  const tb_solution *sol = tb_solution_find("elastic-dumbbell");
+  /* the predicted libration frequency at 60 deg, from the engine's own vocabulary */
+  const tb_solution *sol = tb_solution_find("libration");
   double keys[TB_SOLUTION_MAX_KEYS];
   unsigned char given[TB_SOLUTION_MAX_KEYS];
   tb_solution_result r;
@@ -30,16 +30,16 @@ int main(void)
   if (tb_solution_evaluate(sol, keys, given, &r)) return 1;
   double w = NAN;
   for (int i = 0; i < r.count; i++)
-    if (!strcmp(r.outputs[i].name, "omega_out")) w = r.outputs[i].v[0];
+    if (!strcmp(r.outputs[i].name, "omega_at_amplitude")) w = r.outputs[i].v[0];
   /* "our simulator": a pure libration line, sampled as the case asks */
   const size_t rows = (size_t)floor(s->run.t_end / s->run.dt_out) + 1;
-  double *t = malloc(rows * sizeof *t), *phi = malloc(rows * sizeof *phi);
+  double *t = malloc(rows * sizeof *t), *theta = malloc(rows * sizeof *theta);
   for (size_t k = 0; k < rows; k++) {
     t[k] = (double)k * s->run.dt_out;
-    phi[k] = s->initial.phi * cos(w * t[k]);
+    theta[k] = s->initial.theta * cos(w * t[k]);
   }
   tb_table *rec = tb_table_create();
-  if (tb_table_add_column(rec, "t", t, rows) || tb_table_add_column(rec, "line.phi", phi, rows) ||
+  if (tb_table_add_column(rec, "t", t, rows) || tb_table_add_column(rec, "line.theta", theta, rows) ||
       tb_table_set_meta(rec, "case", s->id)) {
     fprintf(stderr, "%s\n", tb_table_error(rec));
     return 1;
@@ -57,6 +57,6 @@ int main(void)
   tb_table_free(rec);
   tb_case_free(c);
   free(t);
-  free(phi);
+  free(theta);
   return ok ? 0 : 1;
 }
