@@ -55,8 +55,9 @@ tb_convergence_test(converge_lateral_cell modes-lateral-free 4,8)
 # Self-convergence of histories (the Working Group's cases, no closed form).
 # In rtol: CVODE holds the local error of each step to the tolerance, so a
 # method of order q has a global error ~ rtol^(q/(q+1)): 0.83 at BDF's order
-# 5, 0.75 at order 3. Measured 0.93 and 0.90 (wg1's theta and phi), 0.88,
-# 0.82 and 0.82 (wg3-massless). 0.85 +- 0.15 takes orders 3 to 5 and a
+# 5, 0.75 at order 3. Measured 0.83 to 0.93 over wg1's six reference
+# columns (theta 0.93, phi 0.90, tension 0.83, the subsatellite's x, y, z
+# 0.83 to 0.86), 0.82 to 0.88 over wg3-massless's. 0.85 +- 0.15 takes orders 3 to 5 and a
 # controller that does a little better; an integrator whose error does not
 # follow its tolerance (order near 0) fails.
 tb_convergence_test(converge_wg1_rtol wg1-out-of-plane "" --rtols 1e-7,1e-9,1e-11,1e-13 --expect-order 0.85:0.15)
