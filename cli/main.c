@@ -53,6 +53,11 @@ static const char usage[] =
   "                                         Richardson error of the finest run with error bars)\n"
   "  converge CASE --rtols R1,R2,... [--columns A,B,...] [--expect-order P[:TOL]] [...]\n"
   "                                         the same self-convergence in rtol (decreasing)\n"
+  "  report [CASE ...] -o REPORT.html [--simulator DIR ...] [--results DIR] [--jobs N]\n"
+  "                                         the suite's simulator and third-party result sets\n"
+  "                                         (DIR: manifest.yaml, CASE-ID.csv) on the cases, as one\n"
+  "                                         HTML page with plots, and REPORT.json, REPORT.md\n"
+  "                                         (docs/reports.md); --results: keep the suite's records\n"
   "  reference CASE -o FILE.csv [--against REF.csv] [run options]\n"
   "                                         regenerate CASE's reference output with its error\n"
   "                                         estimates; --against: agree with REF within them\n"
@@ -2173,6 +2178,69 @@ static int cmd_converge(int argc, char **argv)
 
 static int dispatch(int argc, char **argv);
 
+/* report [CASE ...] -o FILE.html [--simulator DIR ...] [--results DIR] [--jobs N]:
+ * tb_report_make (runner/report.c) does the work; this prints its notes
+ * and a line per simulator. */
+static int cmd_report(int argc, char **argv)
+{
+  const char *out = NULL, *results = NULL;
+  int jobs = 0, ncases = 0, nsets = 0;
+  const char **cases = malloc(((size_t)argc + 1) * sizeof *cases);
+  const char **sets = malloc(((size_t)argc + 1) * sizeof *sets);
+  int status = EXIT_BAD_INPUT;
+  if (!cases || !sets) {
+    fprintf(stderr, "tetherbench: out of memory\n");
+    goto done;
+  }
+  for (int i = 0; i < argc; i++) {
+    if (!strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
+    else if (!strcmp(argv[i], "--simulator") && i + 1 < argc) sets[nsets++] = argv[++i];
+    else if (!strcmp(argv[i], "--results") && i + 1 < argc) results = argv[++i];
+    else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
+      if (parse_jobs("report", argv[++i], &jobs)) goto done;
+    } else if (argv[i][0] == '-' && argv[i][1]) {
+      status = usage_error("report: unexpected argument %s", argv[i]);
+      goto done;
+    } else {
+      cases[ncases++] = argv[i];
+    }
+  }
+  if (!out) {
+    status = usage_error("%s", "report: give -o REPORT.html");
+    goto done;
+  }
+  tb_report *r = tb_report_create();
+  if (!r) {
+    fprintf(stderr, "tetherbench: out of memory\n");
+    goto done;
+  }
+  const tb_report_options o = {.cases = cases, .ncases = ncases, .result_sets = sets, .nresult_sets = nsets,
+                               .results_dir = results, .jobs = jobs};
+  const int rs = tb_report_make(r, &o, out);
+  fputs(tb_report_notes(r), stderr);
+  if (rs) {
+    char safe[4096];
+    fprintf(stderr, "tetherbench: report: %s\n", printable(tb_report_error(r), safe, sizeof safe));
+    status = rs == TB_RUNNER_ENOMEM || rs == TB_RUNNER_ECASE || rs == TB_RUNNER_EIO || rs == TB_RUNNER_EINVAL
+               ? EXIT_BAD_INPUT
+               : runner_exit(rs);
+  } else {
+    for (int s = 0; s < tb_report_simulator_count(r); s++) {
+      int p, f, e, n;
+      tb_report_simulator_counts(r, s, &p, &f, &e, &n);
+      printf("%s: %d passed, %d failed, %d could not be checked, %d not run\n", tb_report_simulator_name(r, s), p, f,
+             e, n);
+    }
+    printf("wrote %s, %s, %s\n", tb_report_path(r, 0), tb_report_path(r, 1), tb_report_path(r, 2));
+    status = tb_report_worst(r) ? EXIT_CHECK_FAILED : EXIT_PASS;
+  }
+  tb_report_free(r);
+done:
+  free(cases);
+  free(sets);
+  return status;
+}
+
 /* Whatever the command printed must have reached standard output: a full
  * disk or a closed pipe's EIO is bad (lost) output, never a silent 0. */
 int main(int argc, char **argv)
@@ -2236,5 +2304,6 @@ static int dispatch(int argc, char **argv)
   if (!strcmp(cmd, "validate")) return cmd_validate(argc, argv);
   if (!strcmp(cmd, "suite")) return cmd_suite(argc, argv);
   if (!strcmp(cmd, "converge")) return cmd_converge(argc, argv);
+  if (!strcmp(cmd, "report")) return cmd_report(argc, argv);
   return usage_error("unknown command '%s'", cmd);
 }

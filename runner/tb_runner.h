@@ -191,6 +191,64 @@ int tb_runner_default_threads(void);
  * the message is the template's tb_runner_error() when there is one. */
 int tb_runner_run_many(tb_runner *settings, int count, const tb_jobs *jobs);
 
+/* ---- Reports: the suite and third-party result sets (docs/reports.md) ----
+ *
+ * tb_report_make runs the suite's own simulator on the cases (all the
+ * built-in ones, or those given) on a pool of threads, checks each result
+ * set DIR (DIR/manifest.yaml, a simulator manifest, tb_manifest_load; and
+ * DIR/CASE-ID.csv, a record per case in the uniform format: a case with no
+ * file is "not run", a file named after no case of the report is noted),
+ * and writes one self-contained HTML page (CSS and SVG inline, no
+ * scripts), the same results as JSON and as Markdown: PATH, and PATH with
+ * .html replaced by (or followed by) .json and .md, each atomically.
+ * Sections: a summary (cases passed per simulator), the simulators'
+ * manifests and attribute matrix with the abbreviation key, per case its
+ * description and a table of every check per simulator (measured,
+ * expected, error, tolerance, result) and the time history of each checked
+ * column overlaid across the simulators (SVG drawn by gnuplot; without
+ * gnuplot the page says so in place of each plot), and a timing section
+ * (the only part that changes between runs on the same inputs; between
+ * "<!-- timing:begin -->" and "<!-- timing:end -->" in HTML and Markdown,
+ * the last member "timing" on a line of its own in JSON) holding the CPU
+ * seconds per orbit of the suite's simulator with 10 masses, measured
+ * (one orbit of the data base's tss1 system with 8 beads), and each run's.
+ *
+ * Statuses: TB_RUNNER_OK when the files are written (whatever the checks
+ * found: tb_report_worst); TB_RUNNER_ECASE (a case, a manifest or a result
+ * set cannot be read: the message names the file), _EIO (a file cannot be
+ * written), _EINVAL, _ENOMEM; the message in tb_report_error.
+ */
+typedef struct {
+  const char *const *cases;       /* built-in ids or case files; NULL (ncases 0): every built-in case */
+  int ncases;
+  const char *const *result_sets; /* third-party result set directories */
+  int nresult_sets;
+  const char *results_dir;        /* where the suite's own records are kept (CASE-ID.csv); NULL: a
+                                     temporary directory, removed */
+  int jobs;                       /* worker threads; 0: tb_runner_default_threads() */
+  const char *gnuplot;            /* the gnuplot program; NULL: "gnuplot" looked up on PATH */
+} tb_report_options;
+
+typedef struct tb_report tb_report;
+tb_report *tb_report_create(void);
+void tb_report_free(tb_report *r);
+const char *tb_report_error(const tb_report *r);
+int tb_report_make(tb_report *r, const tb_report_options *options, const char *html_path);
+/* After a successful make: the simulators (0: the suite's own), and each
+ * one's cases passed, failed (a check failed), not checkable (the record
+ * cannot be read or checked, or the run failed), not run. */
+int tb_report_simulator_count(const tb_report *r);
+const char *tb_report_simulator_name(const tb_report *r, int index);
+int tb_report_simulator_counts(const tb_report *r, int index, int *passed, int *failed, int *errors, int *not_run);
+/* 0 when every record checked passed, 1 when a check failed or a record
+ * could not be checked (missing records do not count). */
+int tb_report_worst(const tb_report *r);
+/* What the report noted, one line each ("" when nothing): files named after
+ * no case, gnuplot not found. */
+const char *tb_report_notes(const tb_report *r);
+/* The paths written. */
+const char *tb_report_path(const tb_report *r, int which); /* 0 html, 1 json, 2 md */
+
 #ifdef __cplusplus
 }
 #endif

@@ -1711,3 +1711,260 @@ int tb_case_set_gravity(tb_case *c, const tb_gravity *g)
   c->spec.run.period = orbit_period(&c->spec);
   return TB_VERIFY_OK;
 }
+
+/* ---- simulator manifests (docs/reports.md) ---- */
+
+/* The questionnaire's attributes, in the matrix's order: group, the item
+ * written in the manifest, its abbreviation, what it means. Environment
+ * items are graded (none, simple, complex); the others are present or not. */
+static const tb_manifest_attribute manifest_attributes[] = {
+  {"end_masses", "fixed", "EF", "end masses: fixed (an end held at a point)", 0},
+  {"end_masses", "point", "EP", "end masses: point masses", 0},
+  {"end_masses", "attitude", "EA", "end masses: rigid bodies with attitude dynamics", 0},
+  {"end_masses", "drag", "ED", "end masses: atmospheric drag", 0},
+  {"end_masses", "aerodynamics", "EAe", "end masses: aerodynamic forces and moments", 0},
+  {"tether.structure", "rigid", "SR", "tether structure: rigid rod", 0},
+  {"tether.structure", "lumped-mass", "SL", "tether structure: lumped masses (beads)", 0},
+  {"tether.structure", "finite-element", "SFE", "tether structure: finite elements", 0},
+  {"tether.structure", "finite-difference", "SFD", "tether structure: finite differences", 0},
+  {"tether.structure", "modal", "SM", "tether structure: modal expansion", 0},
+  {"tether.properties", "elastic", "PE", "tether properties: elastic", 0},
+  {"tether.properties", "damped", "PD", "tether properties: damped", 0},
+  {"tether.properties", "bending", "PB", "tether properties: bending stiffness", 0},
+  {"tether.properties", "torsion", "PT", "tether properties: torsion", 0},
+  {"tether.properties", "thermal", "PTh", "tether properties: thermal", 0},
+  {"tether.properties", "electrodynamic", "PEd", "tether properties: electrodynamic", 0},
+  {"tether.properties", "drag", "PDr", "tether properties: drag", 0},
+  {"control", "reel", "CR", "control: reel (deployment, retrieval)", 0},
+  {"control", "current", "CI", "control: tether current", 0},
+  {"control", "thrusters", "CT", "control: thrusters", 0},
+  {"environment", "atmosphere", "NA", "environment: atmosphere", 1},
+  {"environment", "plasma", "NP", "environment: plasma", 1},
+  {"environment", "magnetic-field", "NM", "environment: magnetic field", 1},
+  {"environment", "gravity", "NG", "environment: gravity", 1},
+  {"environment", "lunar-solar-gravity", "NL", "environment: lunar and solar gravity", 1},
+  {"environment", "radiation", "NR", "environment: radiation", 1},
+  {"restrictions", "short-tether", "RS", "restriction: short tether", 0},
+  {"restrictions", "small-angles", "RA", "restriction: small angles", 0},
+  {"restrictions", "nearly-straight", "RN", "restriction: nearly straight tether", 0},
+};
+#define MANIFEST_NATTR ((int)(sizeof manifest_attributes / sizeof manifest_attributes[0]))
+_Static_assert(MANIFEST_NATTR <= TB_MANIFEST_MAX_ATTRIBUTES, "attributes fit tb_manifest");
+
+int tb_manifest_attribute_count(void) { return MANIFEST_NATTR; }
+
+const tb_manifest_attribute *tb_manifest_attribute_at(int index)
+{
+  return index >= 0 && index < MANIFEST_NATTR ? &manifest_attributes[index] : NULL;
+}
+
+/* The items of group (", "-separated) for messages. */
+static void group_items(const char *group, char *out, size_t n)
+{
+  *out = 0;
+  for (int i = 0; i < MANIFEST_NATTR; i++)
+    if (!strcmp(manifest_attributes[i].group, group)) {
+      strncat(out, *out ? ", " : "", n - strlen(out) - 1);
+      strncat(out, manifest_attributes[i].item, n - strlen(out) - 1);
+    }
+}
+
+/* A list of items of group: key: [a, b] (or [] / absent: none). */
+static int manifest_list(parse_ctx *p, map_ref m, const char *where, const char *key, const char *group,
+                         tb_manifest *out)
+{
+  int line;
+  struct fy_node *n = lookup(m, key, &line);
+  char field[160];
+  field_name(field, sizeof field, where, key);
+  if (!n) return 0;
+  char items[400];
+  group_items(group, items, sizeof items);
+  if (fy_node_get_type(n) != FYNT_SEQUENCE) return fail(p, node_line(n, line), field, "must be a list of: %s", items);
+  void *it = NULL;
+  struct fy_node *e;
+  int k = 0;
+  while ((e = fy_node_sequence_iterate(n, &it))) {
+    char f[180];
+    snprintf(f, sizeof f, "%s[%d]", field, k++);
+    const int el = node_line(e, line);
+    size_t len;
+    const char *s = fy_node_get_type(e) == FYNT_SCALAR ? fy_node_get_scalar(e, &len) : NULL;
+    if (!s) return fail(p, el, f, "must be one of: %s", items);
+    int found = -1;
+    for (int i = 0; i < MANIFEST_NATTR; i++)
+      if (!strcmp(manifest_attributes[i].group, group) && strlen(manifest_attributes[i].item) == len &&
+          !strncmp(manifest_attributes[i].item, s, len))
+        found = i;
+    if (found < 0) return fail(p, el, f, "'%.*s' is not one of: %s", (int)(len > 60 ? 60 : len), s, items);
+    if (out->attributes[found]) return fail(p, el, f, "'%.*s' given twice", (int)len, s);
+    out->attributes[found] = 1;
+  }
+  return 0;
+}
+
+typedef struct {
+  tb_manifest *m;
+  int allow_measured;
+} manifest_job;
+
+static int manifest_document(parse_ctx *p, struct fy_document *doc, void *user)
+{
+  manifest_job *job = user;
+  tb_manifest *m = job->m;
+  struct fy_node *root = fy_document_root(doc);
+  map_ref r = {root, 1};
+  static const char *const keys[] = {"name",        "institute",    "features",     "derived_from", "stage",
+                                     "end_masses",  "tether",       "control",      "environment",  "restrictions",
+                                     "language",    "availability", "outputs",      "interactive",  "documentation",
+                                     "cpu_per_orbit_10_masses",     "category",     NULL};
+  static const char *const tether_keys[] = {"structure", "properties", NULL};
+  if (!root || fy_node_get_type(root) != FYNT_MAPPING)
+    return fail(p, 1, "manifest", "the document must be a mapping (name:, institute:, ...)");
+  if (check_keys(p, r, "", keys)) return -1;
+  int line;
+  struct {
+    const char *key;
+    char *out;
+    size_t size;
+    bool required;
+  } texts[] = {
+    {"name", m->name, sizeof m->name, true},
+    {"institute", m->institute, sizeof m->institute, false},
+    {"features", m->features, sizeof m->features, false},
+    {"derived_from", m->derived_from, sizeof m->derived_from, false},
+    {"stage", m->stage, sizeof m->stage, false},
+    {"language", m->language, sizeof m->language, false},
+    {"availability", m->availability, sizeof m->availability, false},
+    {"outputs", m->outputs, sizeof m->outputs, false},
+    {"documentation", m->documentation, sizeof m->documentation, false},
+    {"category", m->category, sizeof m->category, false},
+  };
+  for (size_t i = 0; i < sizeof texts / sizeof texts[0]; i++)
+    if (get_string(p, r, "", texts[i].key, texts[i].required, texts[i].out, texts[i].size, &line) < 0) return -1;
+  if (!m->name[0]) return fail(p, line, "name", "must not be empty");
+  static const char *const stages[] = {"planned", "development", "operational", "retired", NULL};
+  if (m->stage[0]) {
+    bool ok = false;
+    for (int i = 0; stages[i]; i++) ok |= !strcmp(stages[i], m->stage);
+    lookup(r, "stage", &line);
+    if (!ok) return fail(p, line, "stage", "'%s' is not one of: planned, development, operational, retired", m->stage);
+  }
+  map_ref t;
+  if (manifest_list(p, r, "", "end_masses", "end_masses", m) || get_map(p, r, "", "tether", false, &t)) return -1;
+  if (t.map && (check_keys(p, t, "tether", tether_keys) ||
+                manifest_list(p, t, "tether", "structure", "tether.structure", m) ||
+                manifest_list(p, t, "tether", "properties", "tether.properties", m)))
+    return -1;
+  if (manifest_list(p, r, "", "control", "control", m) || manifest_list(p, r, "", "restrictions", "restrictions", m))
+    return -1;
+  map_ref env;
+  if (get_map(p, r, "", "environment", false, &env)) return -1;
+  if (env.map) {
+    const char *env_keys[MANIFEST_NATTR + 1];
+    int ne = 0;
+    for (int i = 0; i < MANIFEST_NATTR; i++)
+      if (manifest_attributes[i].graded) env_keys[ne++] = manifest_attributes[i].item;
+    env_keys[ne] = NULL;
+    if (check_keys(p, env, "environment", env_keys)) return -1;
+    for (int i = 0; i < MANIFEST_NATTR; i++) {
+      if (!manifest_attributes[i].graded) continue;
+      char v[16], field[80];
+      const int got = get_string(p, env, "environment", manifest_attributes[i].item, false, v, sizeof v, &line);
+      if (got < 0) return -1;
+      if (!got) continue;
+      snprintf(field, sizeof field, "environment.%s", manifest_attributes[i].item);
+      if (!strcmp(v, "none")) m->attributes[i] = 0;
+      else if (!strcmp(v, "simple")) m->attributes[i] = 1;
+      else if (!strcmp(v, "complex")) m->attributes[i] = 2;
+      else return fail(p, line, field, "'%s' is not one of: none, simple, complex", v);
+    }
+  }
+  char b[16];
+  const int gi = get_string(p, r, "", "interactive", false, b, sizeof b, &line);
+  if (gi < 0) return -1;
+  m->interactive = -1;
+  if (gi) {
+    if (!strcmp(b, "true")) m->interactive = 1;
+    else if (!strcmp(b, "false")) m->interactive = 0;
+    else return fail(p, line, "interactive", "'%s' is not true or false", b);
+  }
+  m->cpu_per_orbit = NAN;
+  m->cpu_measured = 0;
+  struct fy_node *cpu = lookup(r, "cpu_per_orbit_10_masses", &line);
+  if (cpu) {
+    size_t len;
+    const char *s = fy_node_get_type(cpu) == FYNT_SCALAR ? fy_node_get_scalar(cpu, &len) : NULL;
+    line = node_line(cpu, line);
+    if (s && len == 8 && !strncmp(s, "measured", 8)) {
+      if (!job->allow_measured)
+        return fail(p, line, "cpu_per_orbit_10_masses",
+                    "'measured' is for the suite's own simulator (the report times it): give CPU seconds");
+      m->cpu_measured = 1;
+    } else {
+      double v;
+      if (scalar_number(p, cpu, line, "cpu_per_orbit_10_masses", &v)) return -1;
+      if (!(v > 0) || isinf(v))
+        return fail(p, line, "cpu_per_orbit_10_masses", "must be a positive number of CPU seconds");
+      m->cpu_per_orbit = v;
+    }
+  }
+  return 0;
+}
+
+int tb_manifest_parse(tb_manifest *m, const char *source, const char *text, size_t length, int allow_measured,
+                      char *error, size_t error_size)
+{
+  char dummy[8];
+  if (!error || !error_size) error = dummy, error_size = sizeof dummy;
+  *error = 0;
+  if (!m || !source || (!text && length)) {
+    snprintf(error, error_size, "tb_manifest_parse: NULL argument");
+    return TB_VERIFY_EINVAL;
+  }
+  memset(m, 0, sizeof *m);
+  snprintf(m->source, sizeof m->source, "%s", source);
+  parse_ctx p = {.source = m->source, .c = NULL, .value_line = 1, .error = error, .error_size = error_size};
+  manifest_job job = {m, allow_measured};
+  const int status = parse_yaml(&p, text, length, manifest_document, &job);
+  if (status) {
+    char source_copy[sizeof m->source];
+    memcpy(source_copy, m->source, sizeof source_copy);
+    memset(m, 0, sizeof *m);
+    memcpy(m->source, source_copy, sizeof source_copy);
+  }
+  return status;
+}
+
+int tb_manifest_load(tb_manifest *m, const char *path, int allow_measured, char *error, size_t error_size)
+{
+  char dummy[8];
+  if (!error || !error_size) error = dummy, error_size = sizeof dummy;
+  if (!m || !path) {
+    snprintf(error, error_size, "tb_manifest_load: NULL argument");
+    return TB_VERIFY_EINVAL;
+  }
+  FILE *f = tb_stream_open(path);
+  if (!f) {
+    snprintf(error, error_size, "%s: cannot open: %s", path, strerror(errno));
+    return TB_VERIFY_EIO;
+  }
+  char *buf = malloc(TB_CASE_MAX_BYTES + 1);
+  if (!buf) {
+    fclose(f);
+    snprintf(error, error_size, "%s: out of memory", path);
+    return TB_VERIFY_ENOMEM;
+  }
+  const size_t n = fread(buf, 1, TB_CASE_MAX_BYTES + 1, f);
+  const bool bad = ferror(f);
+  fclose(f);
+  int status;
+  if (bad) {
+    snprintf(error, error_size, "%s:1: file: cannot be read", path);
+    status = TB_VERIFY_EIO;
+  } else {
+    status = tb_manifest_parse(m, path, buf, n, allow_measured, error, error_size);
+  }
+  free(buf);
+  return status;
+}

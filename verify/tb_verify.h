@@ -512,6 +512,47 @@ typedef struct {
 } tb_study_history;
 const tb_study_history *tb_study_history_at(const tb_study *s, int index);
 
+/* ---- Simulator manifests (docs/reports.md) ----
+ *
+ * What a simulator is and models, after the 1987 Working Group's
+ * questionnaire: a YAML file per simulator (a result set's manifest.yaml,
+ * the suite's own testcases/simulators/tetherbench.yaml), read with the case
+ * files' rules (one document, unknown keys refused, portable numbers).
+ * The attribute matrix of a report is tb_manifest.attributes against
+ * tb_manifest_attribute_at(0 .. count - 1), each with its abbreviation.
+ */
+#define TB_MANIFEST_MAX_ATTRIBUTES 40
+
+typedef struct {
+  const char *group;   /* the manifest's key: end_masses, tether.structure, tether.properties, control,
+                          environment, restrictions */
+  const char *item;    /* the item written in the manifest (fixed, lumped-mass, atmosphere, ...) */
+  const char *abbrev;  /* its column in the attribute matrix */
+  const char *meaning;
+  int graded;          /* environment: none (0), simple (1) or complex (2); else present (1) or not */
+} tb_manifest_attribute;
+int tb_manifest_attribute_count(void);
+const tb_manifest_attribute *tb_manifest_attribute_at(int index);
+
+typedef struct {
+  char source[256];
+  char name[64];
+  char institute[256], features[512], derived_from[128], stage[32], language[64];
+  char availability[256], outputs[256], documentation[256], category[64];
+  int interactive;             /* 1, 0, or -1: not said */
+  double cpu_per_orbit;        /* CPU seconds per orbit with 10 masses; NAN: not given */
+  int cpu_measured;            /* "measured": the report times the suite's own simulator */
+  unsigned char attributes[TB_MANIFEST_MAX_ATTRIBUTES]; /* by tb_manifest_attribute index */
+} tb_manifest;
+
+/* Reads a manifest from memory (source names it in messages) or a file:
+ * TB_VERIFY_OK, or TB_VERIFY_ECASE / _EIO / _ENOMEM / _EINVAL with
+ * "file:line: field: what is wrong" in error. allow_measured: whether
+ * cpu_per_orbit_10_masses may be "measured" (the suite's own manifest). */
+int tb_manifest_parse(tb_manifest *m, const char *source, const char *text, size_t length, int allow_measured,
+                      char *error, size_t error_size);
+int tb_manifest_load(tb_manifest *m, const char *path, int allow_measured, char *error, size_t error_size);
+
 #ifdef __cplusplus
 }
 #endif

@@ -628,3 +628,35 @@ if(TB_SCRIPT)
   tb_cli_test(suite_progress_on_terminal PTY ARGS "suite|planar-equatorial-j2j4|libration-in-1km|--jobs|2" RC 0
     STDOUT_REGEX "\r${esc}.Ksuite: [0-9] of 2 done, [0-9] running, 0 failed, [0-9]+ s.*suite: 2 passed, 0 failed")
 endif()
+
+# ---- report (docs/reports.md) ----
+# Usage and bad input: exit 2 with the file:line: field: message.
+tb_cli_test(report_no_output ARGS "report|libration-in-1km" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: report: give -o REPORT.html${see_help}")
+tb_cli_test(report_bad_option ARGS "report|-o|r.html|--bogus" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: report: unexpected argument --bogus${see_help}")
+tb_cli_test(report_bad_manifest SETUP "mkdir bad && cp \"$DATA/report/bad-manifest.yaml\" bad/manifest.yaml"
+  ARGS "report|libration-in-1km|-o|r.html|--simulator|bad" RC 2 STDOUT EMPTY NO_FILE r.html
+  STDERR "tetherbench: report: bad/manifest.yaml:2: languge: unknown key")
+tb_cli_test(report_no_manifest SETUP "mkdir empty"
+  ARGS "report|libration-in-1km|-o|r.html|--simulator|empty" RC 2 STDOUT EMPTY NO_FILE r.html
+  STDERR "tetherbench: report: empty: no manifest.yaml (the simulator's manifest, docs/reports.md)")
+tb_cli_test(report_not_a_directory ARGS "report|libration-in-1km|-o|r.html|--simulator|missing" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: report: missing: not a directory (a result set is a directory of CASE-ID.csv and manifest.yaml)")
+tb_cli_test(report_unknown_case ARGS "report|no-such-case|-o|r.html" RC 2 STDOUT EMPTY NO_FILE r.html
+  STDERR "tetherbench: report: no-such-case: no built-in case of that id and no such file (see 'tetherbench list')")
+# --results keeps the suite's own records, a result set of CASE-ID.csv.
+tb_cli_test(report_results SETUP "mkdir rec" ARGS "report|libration-in-1km|-o|r.html|--results|rec" RC 0
+  STDERR EMPTY STDOUT "tetherbench: 1 passed, 0 failed, 0 could not be checked, 0 not run\nwrote r.html, r.json, r.md"
+  FILE rec/libration-in-1km.csv FILE_REGEX "^# tetherbench-csv: 1\n# case: libration-in-1km\n")
+# The report on three quick cases, the suite's simulator alone and with two
+# synthetic third-party result sets (one fails), without gnuplot, twice for
+# identical bytes outside the timing section, and rendered by headless
+# Chromium (skipped without it): report_test.py says what each asserts.
+find_program(TB_CHROMIUM chromium DOC "Chromium: the report test renders the page headless")
+foreach(t basic third-party no-gnuplot deterministic chromium)
+  add_test(NAME cli_report_${t}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py ${t} $<TARGET_FILE:tetherbench>
+            ${CMAKE_CURRENT_BINARY_DIR}/work/report_${t} ${cli_data}/report ${cli_data}/csv-edit.awk "${TB_CHROMIUM}")
+  set_tests_properties(cli_report_${t} PROPERTIES LABELS unit TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIPPED: ")
+endforeach()

@@ -6,6 +6,7 @@ tb_unit_test(test_verify
   test_database.c
   test_measures.c
   test_study.c
+  test_manifest.c
 )
 target_link_libraries(test_verify PRIVATE tb_verify tb_analytic tb_compare PkgConfig::tb_gsl m)
 # The tests may use the engine's internal header (verify_impl.h).
