@@ -664,6 +664,8 @@ static void write_html(tb_report *r, FILE *f, char **plots, const char **plot_wh
                   "<td class=\"%s\">%s</td>",
                   num(b1, sizeof b1, x->measured), num(b2, sizeof b2, x->expected), num(b3, sizeof b3, x->rel_error),
                   num(b4, sizeof b4, x->tolerance), !x->applicable ? "notrun" : x->passed ? "pass" : "fail", word);
+        } else if (c->state == CELL_PASS || c->state == CELL_FAIL) {
+          fputs("<td colspan=\"4\"></td><td class=\"notrun\">-</td>", f); /* checked: no such check on this record */
         } else {
           fprintf(f, "<td colspan=\"4\"></td><td class=\"%s\">%s</td>", cell_class(c->state), cell_words[c->state]);
         }
@@ -757,7 +759,7 @@ static void write_md(tb_report *r, FILE *f, const char **plot_why, char **plots,
                   num(b3, sizeof b3, x->rel_error), num(b4, sizeof b4, x->tolerance),
                   !x->applicable ? "n/a" : x->passed ? "pass" : "FAIL");
         else
-          fprintf(f, " | | | | %s |\n", cell_words[c->state]);
+          fprintf(f, " | | | | %s |\n", c->state == CELL_PASS || c->state == CELL_FAIL ? "-" : cell_words[c->state]);
       }
     for (int s = 0; s < r->nsim; s++) {
       const cell *c = &r->cells[i * r->nsim + s];
@@ -799,7 +801,11 @@ static void write_json(tb_report *r, FILE *f, char **plots, const int *plot_base
     manifest_fields(m, names, values, &nf, cpu, sizeof cpu);
     for (int k = 0; k < nf; k++) {
       if (!strncmp(names[k], "CPU", 3)) continue;
-      fputc(',', f), put_json(f, names[k]), fputc(':', f), put_json(f, values[k]);
+      char key[64]; /* the manifest's key: derived_from */
+      snprintf(key, sizeof key, "%s", names[k]);
+      for (char *q = key; *q; q++)
+        if (*q == ' ') *q = '_';
+      fputc(',', f), put_json(f, key), fputc(':', f), put_json(f, values[k]);
     }
     fputs(",\"cpu_per_orbit_10_masses\":", f);
     if (m->cpu_measured) fputs("\"measured\"", f);

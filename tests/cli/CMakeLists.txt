@@ -660,3 +660,7 @@ foreach(t basic third-party no-gnuplot deterministic chromium)
             ${CMAKE_CURRENT_BINARY_DIR}/work/report_${t} ${cli_data}/report ${cli_data}/csv-edit.awk "${TB_CHROMIUM}")
   set_tests_properties(cli_report_${t} PROPERTIES LABELS unit TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIPPED: ")
 endforeach()
+# The suite's own manifest (testcases/simulators/tetherbench.yaml) is not
+# read as a case: testcases/*.yaml are, a subfolder's files are not.
+tb_cli_test(report_manifest_not_a_case ARGS "show|tetherbench" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: no built-in case of that id and no such file (see 'tetherbench list')")
