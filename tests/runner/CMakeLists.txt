@@ -1,5 +1,7 @@
 # Unit tests of the runner's JUnit XML reports: the escaping, the document
 # written, misuse, and the atomic file (the reports of real checks are
 # tested through the command, tests/cli: cli_junit_*).
-tb_unit_test(test_runner test_junit.c)
+# (and its HTML, JSON and Markdown reports: misuse and one small report;
+# their contents are tested through the command: cli_report_*)
+tb_unit_test(test_runner test_junit.c test_report.c)
 target_link_libraries(test_runner PRIVATE tb_runner)
