@@ -198,6 +198,15 @@ static int run_job(int index, tb_runner *runner, void *user)
   return 0;
 }
 
+/* A rough cost of a run: the simulated time times the point masses. */
+static double run_cost(const tb_case *c)
+{
+  const tb_case_spec *s = tb_case_get(c);
+  int masses = s->nbodies;
+  for (int k = 0; k < s->nsegments; k++) masses += s->segments[k].mass > 0 ? s->segments[k].beads : 0;
+  return s->run.t_end * masses;
+}
+
 /* The CPU seconds per orbit of the suite's simulator with 10 masses: the
  * data base's tss1 system, 8 beads between its two end bodies, one orbit. */
 static double measure_cpu_per_orbit(tb_runner *runner, const char *dir)
@@ -952,11 +961,22 @@ static int make(tb_report *r, const tb_report_options *o, const char *html_path,
   }
   /* the suite's own runs */
   run_state x = {r, records};
-  const tb_jobs pool = {.threads = o->jobs, .run = run_job, .user = &x};
+  /* the longest runs first (as suite does): one started last would run on alone */
+  int *order = malloc((size_t)r->ncases * sizeof *order);
+  if (!order) return fail(r, TB_RUNNER_ENOMEM, "out of memory");
+  for (int i = 0; i < r->ncases; i++) order[i] = i;
+  for (int i = 1; i < r->ncases; i++)
+    for (int k = i; k > 0 && run_cost(r->cases[order[k]]) > run_cost(r->cases[order[k - 1]]); k--) {
+      const int t = order[k];
+      order[k] = order[k - 1];
+      order[k - 1] = t;
+    }
+  const tb_jobs pool = {.threads = o->jobs, .run = run_job, .user = &x, .start_order = order};
   tb_runner *settings = tb_runner_create();
   if (!settings) return fail(r, TB_RUNNER_ENOMEM, "out of memory");
   int st = tb_runner_set_output_limit(settings, 1024 * 1e6);
   if (!st) st = tb_runner_run_many(settings, r->ncases, &pool);
+  free(order);
   if (st) {
     fail(r, st, "%s", tb_runner_error(settings));
     tb_runner_free(settings);
