@@ -53,6 +53,13 @@ static const char usage[] =
   "                                         Richardson error of the finest run with error bars)\n"
   "  converge CASE --rtols R1,R2,... [--columns A,B,...] [--expect-order P[:TOL]] [...]\n"
   "                                         the same self-convergence in rtol (decreasing)\n"
+  "  sweep SPEC.yaml [-o PREFIX] [--jobs N] [--resume] [--quiet]\n"
+  "                                         run a case many times with values varied (run\n"
+  "                                         options, any case value by a dotted path) and\n"
+  "                                         record checks, CPU, steps and column statistics in\n"
+  "                                         PREFIX.csv and PREFIX.json (default PREFIX: the\n"
+  "                                         sweep's name); each finished run is journaled in\n"
+  "                                         PREFIX.journal: --resume skips those (docs/sweeps.md)\n"
   "  reference CASE -o FILE.csv [--against REF.csv] [run options]\n"
   "                                         regenerate CASE's reference output with its error\n"
   "                                         estimates; --against: agree with REF within them\n"
@@ -65,11 +72,11 @@ static const char usage[] =
   "--junit FILE.xml (suite, validate, converge): also write the checks as a JUnit\n"
   "  XML report for CI (a testsuite per case, a testcase per check), whether\n"
   "  they pass or fail; written atomically (docs/user-guide.md, 'CI integration').\n"
-  "--jobs N (suite, converge): run N cases (bead counts) at a time on worker\n"
+  "--jobs N (suite, converge, sweep): run N cases (bead counts, runs) at a time on worker\n"
   "  threads; default: the number of processors online. The output is the same\n"
   "  for any N, in the same order, except the timing fields (CPU s, wall s).\n"
   "\n"
-  "exit status: 0 passed, 1 a check failed, 2 bad usage or bad input.\n"
+  "exit status: 0 passed, 1 a check failed (sweep: a run failed), 2 bad usage or bad input.\n"
   "Documentation: docs/ (user guide: docs/user-guide.md; cases: docs/cases.md;\n"
   "formats: docs/output-format.md).\n";
 
@@ -2171,6 +2178,85 @@ static int cmd_converge(int argc, char **argv)
   return junit_close(ju, junit, ok ? EXIT_PASS : EXIT_CHECK_FAILED);
 }
 
+/* ---- sweep ---- */
+
+typedef struct {
+  const tb_sweep *sweep;
+  jobs_display display;
+} sweep_state;
+
+static void sweep_progress(const tb_jobs_progress *p, void *user) { show_jobs(p, &((sweep_state *)user)->display); }
+
+/* A failed run's message, in run order. */
+static void sweep_run_done(int index, const char *message, void *user)
+{
+  sweep_state *x = user;
+  if (!message) return;
+  clear_jobs(&x->display);
+  char key[4096] = "", buf[8192];
+  size_t o = 0;
+  for (int p = 0; p < tb_sweep_parameter_count(x->sweep) && o < sizeof key; p++)
+    o += (size_t)snprintf(key + o, sizeof key - o, "%s%s=%s", p ? " " : "", tb_sweep_parameter_name(x->sweep, p),
+                          tb_sweep_value(x->sweep, index, p));
+  fprintf(stderr, "tetherbench: sweep: run %d (%s) failed: %s\n", index, key, printable(message, buf, sizeof buf));
+}
+
+static int cmd_sweep(int argc, char **argv)
+{
+  const char *spec = NULL, *output = NULL;
+  bool resume = false, quiet = false;
+  int jobs = 0;
+  for (int i = 0; i < argc; i++) {
+    if (!strcmp(argv[i], "--resume")) resume = true;
+    else if (!strcmp(argv[i], "--quiet")) quiet = true;
+    else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
+      if (parse_jobs("sweep", argv[++i], &jobs)) return EXIT_BAD_INPUT;
+    } else if (!strcmp(argv[i], "-o") && i + 1 < argc) {
+      if (output) return usage_error("sweep: -o: given %s", "twice");
+      output = argv[++i];
+      if (!*output) return usage_error("sweep: -o: the prefix is empty%s", "");
+    } else if (argv[i][0] == '-' && argv[i][1]) {
+      return usage_error("sweep: unknown option or missing value: %s", argv[i]);
+    } else if (!spec) {
+      spec = argv[i];
+    } else {
+      return usage_error("sweep: unexpected argument %s", argv[i]);
+    }
+  }
+  if (!spec) return usage_error("sweep: give a SPEC.yaml%s", " (docs/sweeps.md)");
+  tb_sweep *sw = tb_sweep_create();
+  tb_runner *settings = tb_runner_create();
+  int status = EXIT_BAD_INPUT;
+  if (!sw || !settings) {
+    fprintf(stderr, "tetherbench: out of memory\n");
+  } else if (tb_sweep_load(sw, spec)) {
+    fprintf(stderr, "%s\n", tb_sweep_error(sw));
+  } else {
+    sweep_state x = {sw, {"sweep", false}};
+    const tb_sweep_options o = {.threads = jobs, .output = output, .resume = resume,
+                                .progress = !quiet && isatty(STDERR_FILENO) ? sweep_progress : NULL,
+                                .run_done = sweep_run_done, .user = &x};
+    tb_runner_set_output_limit(settings, 1024 * 1e6);
+    const double w0 = monotonic_seconds();
+    const clock_t c0 = clock();
+    const int rs = tb_sweep_execute(sw, settings, &o);
+    clear_jobs(&x.display);
+    if (rs) {
+      fprintf(stderr, "tetherbench: sweep: %s\n", tb_sweep_error(sw));
+    } else {
+      const int n = tb_sweep_count(sw), failed = tb_sweep_failed(sw), resumed = tb_sweep_resumed(sw);
+      printf("sweep %s: %d runs", tb_sweep_name(sw), n);
+      if (resumed) printf(" (%d from the journal)", resumed);
+      printf(", %d failed: %s, %s (%.1f CPU s, %.1f s wall)\n", failed, tb_sweep_csv_path(sw), tb_sweep_json_path(sw),
+             (double)(clock() - c0) / CLOCKS_PER_SEC, monotonic_seconds() - w0);
+      status = failed ? EXIT_CHECK_FAILED : EXIT_PASS;
+    }
+  }
+  tb_runner_free(settings);
+  tb_sweep_free(sw);
+  return status;
+}
+
 static int dispatch(int argc, char **argv);
 
 /* Whatever the command printed must have reached standard output: a full
@@ -2236,5 +2322,6 @@ static int dispatch(int argc, char **argv)
   if (!strcmp(cmd, "validate")) return cmd_validate(argc, argv);
   if (!strcmp(cmd, "suite")) return cmd_suite(argc, argv);
   if (!strcmp(cmd, "converge")) return cmd_converge(argc, argv);
+  if (!strcmp(cmd, "sweep")) return cmd_sweep(argc, argv);
   return usage_error("unknown command '%s'", cmd);
 }

@@ -36,7 +36,7 @@ set(tb_pc_private_analytic "gsl")
 set(tb_pc_private_compare "fftw3 gsl")
 set(tb_pc_private_simulator "gsl lapacke")
 set(tb_pc_private_verify "libfyaml gsl")
-set(tb_pc_private_runner "")
+set(tb_pc_private_runner "libfyaml")
 set(tb_pc_libs_private_compare "-lfftw3_threads -pthread")
 set(tb_pc_libs_private_runner "-pthread")
 set(tb_pc_libs_private_simulator

@@ -191,6 +191,87 @@ int tb_runner_default_threads(void);
  * the message is the template's tb_runner_error() when there is one. */
 int tb_runner_run_many(tb_runner *settings, int count, const tb_jobs *jobs);
 
+/* ---- parameter sweeps ----
+ *
+ * A sweep (docs/sweeps.md) runs one base case (a built-in id or a case
+ * file) many times with some of its values varied, and records per run each
+ * check's measured value, rel_error and pass, the simulation's CPU seconds
+ * and steps, and the max, min, mean and final value of chosen columns. The
+ * spec is a YAML file:
+ *
+ *   sweep: NAME                 # the default output prefix
+ *   description: TEXT           # optional
+ *   case: ID-OR-PATH            # a path relative to the spec's directory
+ *   combine: product            # or zip (every list of one length)
+ *   parameters:                 # in this order; product: the last varies fastest
+ *     integrator: [bdf, adams]  # a list of values
+ *     rtol: {log: [1.0e-6, 1.0e-10], count: 5}
+ *     bodies.subsatellite.mass: {linear: [100, 1000], count: 4}
+ *   record:                     # optional
+ *     checks: [NAME, ...]       # default: every check of the base case
+ *     columns: [line.theta]     # statistics of these columns
+ *
+ * A parameter is a run option (rtol, integrator, beads, t_end, dt_out: as
+ * the command's options) or a dotted path to a scalar of the case file
+ * (mapping keys; in a list, an entry's name or its index:
+ * bodies.subsatellite.mass, tether.tether.EA, initial.in_plane_deg); the
+ * last key of a path may be one the file leaves out. Every run's case is
+ * built and checked when the spec is read, so a value the case refuses is a
+ * "spec:line: field: problem" error before anything runs.
+ *
+ * tb_sweep_execute runs the runs on tb_runner_run_many's pool and writes
+ * OUT.csv and OUT.json atomically, rows in run order whatever the number of
+ * threads: byte-identical for any thread count apart from the cpu_seconds
+ * values. Each finished run is appended (and fsync'd) to OUT.journal as it
+ * completes; with resume, the runs a journal of the same spec (a hash of
+ * the spec and the base case's text) holds are not run again. A failed run
+ * records its message and the sweep goes on. Statuses: TB_RUNNER_ECASE (the
+ * spec or a run's case, "file:line: field: problem"), _EIO (a file: path
+ * and the OS's reason; a journal of another spec), _EINVAL, _ENOMEM.
+ */
+typedef struct tb_sweep tb_sweep;
+tb_sweep *tb_sweep_create(void);
+void tb_sweep_free(tb_sweep *s);
+const char *tb_sweep_error(const tb_sweep *s);
+/* Reads a spec file; tb_sweep_parse from memory (source: its name in
+ * messages; dir: where a relative case path is, NULL: "."). */
+int tb_sweep_load(tb_sweep *s, const char *path);
+int tb_sweep_parse(tb_sweep *s, const char *source, const char *text, size_t length, const char *dir);
+const char *tb_sweep_name(const tb_sweep *s);
+int tb_sweep_count(const tb_sweep *s);      /* runs */
+int tb_sweep_parameter_count(const tb_sweep *s);
+const char *tb_sweep_parameter_name(const tb_sweep *s, int p);
+/* The text of run index's value of parameter p (as written, or the
+ * generated value of a range at %.17g), NULL when out of range. */
+const char *tb_sweep_value(const tb_sweep *s, int index, int p);
+/* Run index's case (the base case with the run's values) into out;
+ * callable from many threads at once (on distinct out). */
+int tb_sweep_case(const tb_sweep *s, int index, tb_case *out, char *message, size_t length);
+/* The spec's hash (FNV-1a 64 of the spec's and the base case's text). */
+unsigned long long tb_sweep_hash(const tb_sweep *s);
+
+typedef struct {
+  int threads;          /* tb_jobs.threads */
+  const char *output;   /* prefix of OUT.csv, OUT.json, OUT.journal; NULL: the sweep's name */
+  int resume;           /* skip the runs a matching OUT.journal holds */
+  /* May be NULL: the pool's progress (main thread). */
+  void (*progress)(const tb_jobs_progress *p, void *user);
+  /* May be NULL: each run run now (not resumed) once finished, in run
+   * order, on the main thread; message NULL when the run succeeded. */
+  void (*run_done)(int index, const char *message, void *user);
+  void *user;
+} tb_sweep_options;
+
+/* Runs the sweep (settings: the template runner, NULL: the defaults).
+ * TB_RUNNER_OK once every run has run (failed or not: tb_sweep_failed) and
+ * the outputs are written. */
+int tb_sweep_execute(tb_sweep *s, tb_runner *settings, const tb_sweep_options *o);
+int tb_sweep_failed(const tb_sweep *s);     /* runs that failed (after execute) */
+int tb_sweep_resumed(const tb_sweep *s);    /* runs taken from the journal */
+/* The paths written by the last execute (valid until the next). */
+const char *tb_sweep_csv_path(const tb_sweep *s);
+const char *tb_sweep_json_path(const tb_sweep *s);
+
 #ifdef __cplusplus
 }
 #endif
