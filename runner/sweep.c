@@ -610,9 +610,9 @@ static int set_path(struct fy_document *doc, const char *path, const char *text,
   char done[128] = "";
   while (part) {
     char *next = strtok_r(NULL, ".", &save);
+    if (!n) break; /* done: the path to the entry not found */
     const int dl = (int)strlen(done);
     sp(done + dl, sizeof done - (size_t)dl, "%s%s", dl ? "." : "", part);
-    if (!n) break;
     if (fy_node_get_type(n) == FYNT_MAPPING) {
       struct fy_node_pair *pair = fy_node_mapping_lookup_pair_by_string(n, part, FY_NT);
       if (!next) {
