@@ -628,3 +628,36 @@ if(TB_SCRIPT)
   tb_cli_test(suite_progress_on_terminal PTY ARGS "suite|planar-equatorial-j2j4|libration-in-1km|--jobs|2" RC 0
     STDOUT_REGEX "\r${esc}.Ksuite: [0-9] of 2 done, [0-9] running, 0 failed, [0-9]+ s.*suite: 2 passed, 0 failed")
 endif()
+
+# ---- sweep (docs/sweeps.md) ----
+tb_cli_test(sweep_bad_spec IN_DATA ARGS "sweep|sweep-bad.yaml" RC 2 STDOUT EMPTY
+  STDERR "sweep-bad.yaml:5: parameters.integrator[1]: 'rk4' is not one of bdf, adams, erk, dirk, auto")
+tb_cli_test(sweep_no_spec ARGS "sweep" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: sweep: give a SPEC.yaml (docs/sweeps.md)${see_help}")
+tb_cli_test(sweep_missing_spec ARGS "sweep|nothing.yaml" RC 2 STDOUT EMPTY
+  STDERR "nothing.yaml: cannot open: No such file or directory")
+tb_cli_test(sweep_unknown_option ARGS "sweep|x.yaml|--bogus" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: sweep: unknown option or missing value: --bogus${see_help}")
+# Failed runs are said in run order, recorded, and give exit status 1; the sweep goes on.
+tb_cli_test(sweep_failed_runs ARGS "sweep|${cli_data}/sweep-failing.yaml|--jobs|2" RC 1
+  STDERR "tetherbench: sweep: run 0 (t_end=600) failed: record.columns: 'nope' is not a column of the record\ntetherbench: sweep: run 1 (t_end=700) failed: record.columns: 'nope' is not a column of the record"
+  STDOUT_REGEX "^sweep failing: 2 runs, 2 failed: failing.csv, failing.json \\([0-9.]+ CPU s, [0-9.]+ s wall\\)\n$"
+  FILE failing.csv FILE_REGEX "# failed: 2\n# run.0.error: record.columns: 'nope' is not a column of the record\n")
+# The built-in example sweeps run without a failed run (testcases/sweeps/).
+tb_cli_test(sweep_example_mass_ratio ARGS "sweep|${PROJECT_SOURCE_DIR}/testcases/sweeps/mass-ratio.yaml|--jobs|2" RC 0
+  STDERR EMPTY STDOUT_REGEX "^sweep mass-ratio: 7 runs, 0 failed: mass-ratio.csv, mass-ratio.json "
+  FILE mass-ratio.csv FILE_REGEX "\nindex,bodies.subsatellite.mass,status,omega_libration.measured,[^\n]*\n0,50,ok,[^\n]*\n1,[^\n]*\n2,500,ok,.*\n6,50000,ok,")
+tb_cli_test(sweep_example_work_precision ARGS "sweep|${PROJECT_SOURCE_DIR}/testcases/sweeps/work-precision.yaml|--jobs|2" RC 0
+  STDERR EMPTY STDOUT_REGEX "^sweep work-precision: 20 runs, 0 failed: work-precision.csv, work-precision.json "
+  FILE work-precision.csv FILE_REGEX "\n19,dirk,1e-10,ok,")
+set_tests_properties(cli_sweep_example_mass_ratio cli_sweep_example_work_precision PROPERTIES TIMEOUT 240)
+if(TB_SCRIPT)
+  tb_cli_test(sweep_progress_on_terminal PTY ARGS "sweep|${PROJECT_SOURCE_DIR}/testcases/sweeps/mass-ratio.yaml|--jobs|2" RC 0
+    STDOUT_REGEX "\r${esc}.Ksweep: [0-9] of 7 done, [0-9] running, 0 failed, [0-9]+ s.*sweep mass-ratio: 7 runs, 0 failed")
+  set_tests_properties(cli_sweep_progress_on_terminal PROPERTIES TIMEOUT 240)
+endif()
+# Interrupted (SIGINT) and resumed, on 1 and 2 threads: the same outputs, cpu_seconds aside.
+add_test(NAME cli_sweep_resume
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.py $<TARGET_FILE:tetherbench>
+          ${cli_data}/sweep-resume.yaml ${CMAKE_CURRENT_BINARY_DIR}/work/sweep_resume)
+set_tests_properties(cli_sweep_resume PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "\nidentical\n")
