@@ -17,6 +17,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -50,6 +51,7 @@ typedef struct {
 } run_result;
 
 struct tb_sweep {
+  pthread_mutex_t journal_lock; /* first: what tb_sweep_parse resets follows it */
   char error[2048];
   char source[512];
   char name[128], description[512];
@@ -73,7 +75,6 @@ struct tb_sweep {
   int failed, resumed;
   char csv_path[4096], json_path[4096], journal_path[4096];
   int journal_fd;
-  pthread_mutex_t journal_lock;
   int journal_status;     /* the first failed append */
   const tb_sweep_options *opts;
   int *todo;
@@ -542,7 +543,8 @@ int tb_sweep_parse(tb_sweep *s, const char *source, const char *text, size_t len
 {
   if (!s) return TB_RUNNER_EINVAL;
   clear(s);
-  *s = (tb_sweep){.journal_fd = -1, .journal_lock = s->journal_lock};
+  memset((char *)s + offsetof(tb_sweep, error), 0, sizeof *s - offsetof(tb_sweep, error));
+  s->journal_fd = -1;
   if (!source || !text) return sfail(s, TB_RUNNER_EINVAL, "tb_sweep_parse: NULL argument");
   sp(s->source, sizeof s->source, "%s", source);
   if (length > MAX_SPEC_BYTES) return at(s, 1, "file", "larger than 1 MiB");
