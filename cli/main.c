@@ -53,13 +53,15 @@ static const char usage[] =
   "                                         Richardson error of the finest run with error bars)\n"
   "  converge CASE --rtols R1,R2,... [--columns A,B,...] [--expect-order P[:TOL]] [...]\n"
   "                                         the same self-convergence in rtol (decreasing)\n"
-  "  sweep SPEC.yaml [-o PREFIX] [--jobs N] [--resume] [--quiet]\n"
+  "  sweep SPEC.yaml [-o PREFIX] [--jobs N] [--resume] [--quiet] [--mpi]\n"
   "                                         run a case many times with values varied (run\n"
   "                                         options, any case value by a dotted path) and\n"
   "                                         record checks, CPU, steps and column statistics in\n"
   "                                         PREFIX.csv and PREFIX.json (default PREFIX: the\n"
   "                                         sweep's name); each finished run is journaled in\n"
-  "                                         PREFIX.journal: --resume skips those (docs/sweeps.md)\n"
+  "                                         PREFIX.journal: --resume skips those; --mpi (under\n"
+  "                                         mpirun, a -DTB_MPI=ON build): runs spread over the\n"
+  "                                         job's processes (docs/sweeps.md)\n"
   "  reference CASE -o FILE.csv [--against REF.csv] [run options]\n"
   "                                         regenerate CASE's reference output with its error\n"
   "                                         estimates; --against: agree with REF within them\n"
@@ -2204,11 +2206,12 @@ static void sweep_run_done(int index, const char *message, void *user)
 static int cmd_sweep(int argc, char **argv)
 {
   const char *spec = NULL, *output = NULL;
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, mpi = false;
   int jobs = 0;
   for (int i = 0; i < argc; i++) {
     if (!strcmp(argv[i], "--resume")) resume = true;
     else if (!strcmp(argv[i], "--quiet")) quiet = true;
+    else if (!strcmp(argv[i], "--mpi")) mpi = true;
     else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
       if (parse_jobs("sweep", argv[++i], &jobs)) return EXIT_BAD_INPUT;
     } else if (!strcmp(argv[i], "-o") && i + 1 < argc) {
@@ -2226,30 +2229,39 @@ static int cmd_sweep(int argc, char **argv)
   if (!spec) return usage_error("sweep: give a SPEC.yaml%s", " (docs/sweeps.md)");
   tb_sweep *sw = tb_sweep_create();
   tb_runner *settings = tb_runner_create();
-  int status = EXIT_BAD_INPUT;
   if (!sw || !settings) {
     fprintf(stderr, "tetherbench: out of memory\n");
-  } else if (tb_sweep_load(sw, spec)) {
-    fprintf(stderr, "%s\n", tb_sweep_error(sw));
-  } else {
+    tb_runner_free(settings);
+    tb_sweep_free(sw);
+    return EXIT_BAD_INPUT;
+  }
+  int status = EXIT_BAD_INPUT;
+  const bool loaded = !tb_sweep_load(sw, spec);
+  if (!loaded) fprintf(stderr, "%s\n", tb_sweep_error(sw));
+  if (loaded || mpi) {
     sweep_state x = {sw, {"sweep", false}};
     const tb_sweep_options o = {.threads = jobs, .output = output, .resume = resume,
-                                .progress = !quiet && isatty(STDERR_FILENO) ? sweep_progress : NULL,
+                                .progress = !quiet && !mpi && isatty(STDERR_FILENO) ? sweep_progress : NULL,
                                 .run_done = sweep_run_done, .user = &x};
     tb_runner_set_output_limit(settings, 1024 * 1e6);
     const double w0 = monotonic_seconds();
     const clock_t c0 = clock();
-    const int rs = tb_sweep_execute(sw, settings, &o);
+    int rank = 0;
+    const int rs = mpi ? tb_sweep_execute_mpi(sw, loaded, settings, &o, &rank) : tb_sweep_execute(sw, settings, &o);
     clear_jobs(&x.display);
     if (rs) {
-      fprintf(stderr, "tetherbench: sweep: %s\n", tb_sweep_error(sw));
-    } else {
+      /* a spec one process could not read: that process said why */
+      if (loaded) fprintf(stderr, "tetherbench: sweep: %s\n", tb_sweep_error(sw));
+    } else if (rank == 0) {
       const int n = tb_sweep_count(sw), failed = tb_sweep_failed(sw), resumed = tb_sweep_resumed(sw);
       printf("sweep %s: %d runs", tb_sweep_name(sw), n);
       if (resumed) printf(" (%d from the journal)", resumed);
+      /* under MPI: rank 0's own CPU (it runs nothing), the runs' is in the outputs */
       printf(", %d failed: %s, %s (%.1f CPU s, %.1f s wall)\n", failed, tb_sweep_csv_path(sw), tb_sweep_json_path(sw),
              (double)(clock() - c0) / CLOCKS_PER_SEC, monotonic_seconds() - w0);
       status = failed ? EXIT_CHECK_FAILED : EXIT_PASS;
+    } else {
+      status = EXIT_PASS;
     }
   }
   tb_runner_free(settings);

@@ -1043,10 +1043,10 @@ static int write_outputs(tb_sweep *s)
   return 0;
 }
 
-int tb_sweep_execute(tb_sweep *s, tb_runner *settings, const tb_sweep_options *o)
+/* What every execution does first: the paths, the results, the journal
+ * read (resume) and opened, the runs still to run in s->todo; their number. */
+static int prepare(tb_sweep *s, const tb_sweep_options *o, int *count)
 {
-  if (!s) return TB_RUNNER_EINVAL;
-  if (!o || !s->nruns) return sfail(s, TB_RUNNER_EINVAL, "tb_sweep_execute: no options, or no sweep read");
   clear_runs(s);
   s->failed = s->resumed = 0;
   s->journal_status = 0;
@@ -1065,8 +1065,8 @@ int tb_sweep_execute(tb_sweep *s, tb_runner *settings, const tb_sweep_options *o
     if (!(s->runs[i].v = calloc((size_t)s->nvalues + 1, sizeof(double)))) return sfail(s, TB_RUNNER_ENOMEM, "out of memory");
   char header[160];
   sp(header, sizeof header, "tetherbench-sweep-journal 1 spec_hash %016llx runs %d values %d", s->hash, s->nruns,
-           s->nvalues);
-  int status = o->resume ? read_journal(s, header) : 0;
+     s->nvalues);
+  const int status = o->resume ? read_journal(s, header) : 0;
   if (status) return status;
   bool fresh = true;
   for (int i = 0; i < s->nruns; i++) fresh &= !s->runs[i].done;
@@ -1081,19 +1081,225 @@ int tb_sweep_execute(tb_sweep *s, tb_runner *settings, const tb_sweep_options *o
       return sfail(s, TB_RUNNER_EIO, "%s: cannot be written: %s", s->journal_path, strerror(errno));
     }
   }
-  int count = 0;
+  *count = 0;
   for (int i = 0; i < s->nruns; i++) {
     if (s->runs[i].done) s->resumed++;
-    else s->todo[count++] = i;
+    else s->todo[(*count)++] = i;
   }
-  const tb_jobs pool = {.threads = o->threads, .run = sweep_job, .done = sweep_done,
-                        .progress = o->progress ? sweep_progress : NULL, .user = s};
-  status = count ? tb_runner_run_many(settings, count, &pool) : 0;
-  close(s->journal_fd);
+  return 0;
+}
+
+/* After every run: the journal closed, the outputs written. */
+static int finish(tb_sweep *s)
+{
+  if (s->journal_fd >= 0) close(s->journal_fd);
   s->journal_fd = -1;
-  if (status) return sfail(s, status, "%s", settings ? tb_runner_error(settings) : "the worker threads cannot start");
   if (s->journal_status)
     return sfail(s, TB_RUNNER_EIO, "%s: a run could not be recorded (disk full?)", s->journal_path);
   for (int i = 0; i < s->nruns; i++) s->failed += s->runs[i].failed;
   return write_outputs(s);
 }
+
+int tb_sweep_execute(tb_sweep *s, tb_runner *settings, const tb_sweep_options *o)
+{
+  if (!s) return TB_RUNNER_EINVAL;
+  if (!o || !s->nruns) return sfail(s, TB_RUNNER_EINVAL, "tb_sweep_execute: no options, or no sweep read");
+  int count;
+  int status = prepare(s, o, &count);
+  if (status) {
+    if (s->journal_fd >= 0) close(s->journal_fd);
+    s->journal_fd = -1;
+    return status;
+  }
+  const tb_jobs pool = {.threads = o->threads, .run = sweep_job, .done = sweep_done,
+                        .progress = o->progress ? sweep_progress : NULL, .user = s};
+  status = count ? tb_runner_run_many(settings, count, &pool) : 0;
+  if (status) {
+    close(s->journal_fd);
+    s->journal_fd = -1;
+    return sfail(s, status, "%s", settings ? tb_runner_error(settings) : "the worker threads cannot start");
+  }
+  return finish(s);
+}
+
+/* ---- over the processes of an MPI job ---- */
+
+#ifdef TB_MPI
+#include <mpi.h>
+
+enum { TAG_INDEX = 1, TAG_RESULT = 2 };
+
+/* A result as bytes: index, failed, the message's length, the values, the message. */
+static char *pack(const tb_sweep *s, int index, int *size)
+{
+  const run_result *r = &s->runs[index];
+  const int el = r->error ? (int)strlen(r->error) : 0;
+  const int head[3] = {index, r->failed, el};
+  *size = (int)(sizeof head + (size_t)s->nvalues * sizeof(double)) + el;
+  char *b = malloc((size_t)*size);
+  if (!b) return NULL;
+  memcpy(b, head, sizeof head);
+  memcpy(b + sizeof head, r->v, (size_t)s->nvalues * sizeof(double));
+  if (el) memcpy(b + sizeof head + (size_t)s->nvalues * sizeof(double), r->error, (size_t)el);
+  return b;
+}
+
+static int unpack(tb_sweep *s, const char *b, int size)
+{
+  int head[3];
+  const size_t fixed = sizeof head + (size_t)s->nvalues * sizeof(double);
+  if ((size_t)size < fixed) return -1;
+  memcpy(head, b, sizeof head);
+  if (head[0] < 0 || head[0] >= s->nruns || head[2] < 0 || (size_t)size != fixed + (size_t)head[2]) return -1;
+  run_result *r = &s->runs[head[0]];
+  memcpy(r->v, b + sizeof head, (size_t)s->nvalues * sizeof(double));
+  r->failed = head[1];
+  free(r->error);
+  r->error = NULL;
+  if (r->failed) {
+    r->error = malloc((size_t)head[2] + 1);
+    if (!r->error) return -1;
+    memcpy(r->error, b + fixed, (size_t)head[2]);
+    r->error[head[2]] = 0;
+  }
+  r->done = 1;
+  return head[0];
+}
+
+/* Rank 0: hands out run indices as processes become free, journals each
+ * result as it comes, reports them in run order. */
+static int master(tb_sweep *s, int size, int count)
+{
+  int next = 0, active = 0, cursor = 0, status = 0;
+  const int stop = -1;
+  for (int w = 1; w < size; w++) {
+    if (next < count) {
+      MPI_Send(&s->todo[next++], 1, MPI_INT, w, TAG_INDEX, MPI_COMM_WORLD);
+      active++;
+    } else {
+      MPI_Send(&stop, 1, MPI_INT, w, TAG_INDEX, MPI_COMM_WORLD);
+    }
+  }
+  while (active) {
+    MPI_Status st;
+    int n;
+    MPI_Probe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &st);
+    MPI_Get_count(&st, MPI_BYTE, &n);
+    char *b = malloc((size_t)(n > 0 ? n : 1));
+    if (!b) return sfail(s, TB_RUNNER_ENOMEM, "out of memory");
+    MPI_Recv(b, n, MPI_BYTE, st.MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    const int index = unpack(s, b, n);
+    free(b);
+    active--;
+    if (index < 0) {
+      if (!status) status = sfail(s, TB_RUNNER_EIO, "process %d sent a result that is not one of this sweep", st.MPI_SOURCE);
+    } else {
+      journal_append(s, index);
+    }
+    if (next < count && !status) {
+      MPI_Send(&s->todo[next++], 1, MPI_INT, st.MPI_SOURCE, TAG_INDEX, MPI_COMM_WORLD);
+      active++;
+    } else {
+      MPI_Send(&stop, 1, MPI_INT, st.MPI_SOURCE, TAG_INDEX, MPI_COMM_WORLD);
+    }
+    for (; cursor < count && s->runs[s->todo[cursor]].done; cursor++)
+      if (s->opts->run_done) {
+        const run_result *r = &s->runs[s->todo[cursor]];
+        s->opts->run_done(s->todo[cursor], r->failed ? r->error : NULL, s->opts->user);
+      }
+  }
+  return status;
+}
+
+/* The other ranks: run the index received, send its result, until -1. */
+static int worker(tb_sweep *s, tb_runner *settings)
+{
+  tb_runner *own = settings ? NULL : tb_runner_create();
+  tb_runner *r = settings ? settings : own;
+  s->runs = calloc((size_t)s->nruns, sizeof *s->runs);
+  double *v = calloc((size_t)s->nvalues + 1, sizeof *v);
+  int status = r && s->runs && v ? 0 : sfail(s, TB_RUNNER_ENOMEM, "out of memory");
+  for (;;) {
+    int index;
+    MPI_Recv(&index, 1, MPI_INT, 0, TAG_INDEX, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (index < 0 || index >= s->nruns) break;
+    run_result *res = &s->runs[index];
+    res->v = v;
+    if (status) {
+      set_error(res, "out of memory");
+      for (int k = 0; k < s->nvalues; k++) v[k] = NAN;
+    } else {
+      run_one(s, index, r, res);
+    }
+    int size;
+    char *b = pack(s, index, &size);
+    if (!b) {
+      int head[3] = {-1, 1, 0};
+      MPI_Send(head, (int)sizeof head, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
+    } else {
+      MPI_Send(b, size, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
+    }
+    free(b);
+    res->v = NULL;
+    free(res->error);
+    res->error = NULL;
+    res->failed = 0;
+  }
+  free(v);
+  free(s->runs);
+  s->runs = NULL;
+  tb_runner_free(own);
+  return status;
+}
+
+int tb_sweep_execute_mpi(tb_sweep *s, int loaded, tb_runner *settings, const tb_sweep_options *o, int *rank_out)
+{
+  if (!s || !o || !rank_out) return TB_RUNNER_EINVAL;
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (!initialised && MPI_Init(NULL, NULL) != MPI_SUCCESS) return sfail(s, TB_RUNNER_EINVAL, "MPI_Init failed");
+  int rank, size;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  *rank_out = rank;
+  /* every process read the same spec: the same hash, or none runs */
+  unsigned long long hash = loaded ? s->hash : 0;
+  MPI_Bcast(&hash, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  int bad = !loaded || hash != s->hash || (rank == 0 && !s->nruns), any_bad = 0;
+  MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  int status = 0;
+  if (any_bad) {
+    if (loaded) status = sfail(s, TB_RUNNER_ECASE, "%s: not the spec every process of the MPI job read", s->source);
+    else status = TB_RUNNER_ECASE; /* s says why */
+  } else if (size == 1) {
+    status = tb_sweep_execute(s, settings, o);
+  } else if (rank == 0) {
+    int count = 0;
+    status = prepare(s, o, &count);
+    int go = !status;
+    /* the workers wait for their first index: a failed start stops them */
+    if (!go) {
+      const int stop = -1;
+      for (int w = 1; w < size; w++) MPI_Send(&stop, 1, MPI_INT, w, TAG_INDEX, MPI_COMM_WORLD);
+      if (s->journal_fd >= 0) close(s->journal_fd);
+      s->journal_fd = -1;
+    } else {
+      status = master(s, size, count);
+      const int fs = finish(s);
+      if (!status) status = fs;
+    }
+  } else {
+    status = worker(s, settings);
+  }
+  MPI_Finalize();
+  return status;
+}
+#else
+int tb_sweep_execute_mpi(tb_sweep *s, int loaded, tb_runner *settings, const tb_sweep_options *o, int *rank)
+{
+  (void)loaded, (void)settings, (void)o;
+  if (rank) *rank = 0;
+  if (!s) return TB_RUNNER_EINVAL;
+  return sfail(s, TB_RUNNER_EINVAL, "--mpi: this tetherbench was built without MPI (configure with -DTB_MPI=ON)");
+}
+#endif

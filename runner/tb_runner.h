@@ -266,6 +266,18 @@ typedef struct {
  * TB_RUNNER_OK once every run has run (failed or not: tb_sweep_failed) and
  * the outputs are written. */
 int tb_sweep_execute(tb_sweep *s, tb_runner *settings, const tb_sweep_options *o);
+/* The same over the processes of an MPI job (a build with -DTB_MPI=ON;
+ * otherwise TB_RUNNER_EINVAL): every process calls it with its own sweep
+ * read from the same spec (loaded: whether that read succeeded; when it did
+ * not, every process returns TB_RUNNER_ECASE). MPI_Init (unless already
+ * done) and MPI_Finalize are called inside. Rank 0 hands out the indices
+ * of the runs still to run one at a time to the other ranks as they become
+ * free (MPI_Send/MPI_Recv; rank 0 runs none itself), journals each result
+ * as it arrives and writes the outputs, the same bytes as tb_sweep_execute
+ * apart from cpu_seconds; the others run one run at a time (threads is
+ * not used) and return TB_RUNNER_OK. run_done: rank 0 only, in run order.
+ * *rank: this process's rank. One process alone: tb_sweep_execute. */
+int tb_sweep_execute_mpi(tb_sweep *s, int loaded, tb_runner *settings, const tb_sweep_options *o, int *rank);
 int tb_sweep_failed(const tb_sweep *s);     /* runs that failed (after execute) */
 int tb_sweep_resumed(const tb_sweep *s);    /* runs taken from the journal */
 /* The paths written by the last execute (valid until the next). */

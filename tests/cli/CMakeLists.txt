@@ -661,3 +661,14 @@ add_test(NAME cli_sweep_resume
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.py $<TARGET_FILE:tetherbench>
           ${cli_data}/sweep-resume.yaml ${CMAKE_CURRENT_BINARY_DIR}/work/sweep_resume)
 set_tests_properties(cli_sweep_resume PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "\nidentical\n")
+if(TB_MPI)
+  # Over 3 MPI processes (rank 0 hands out the runs): the same outputs as --jobs 1, also resumed.
+  find_package(MPI REQUIRED COMPONENTS C)
+  add_test(NAME cli_sweep_mpi
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi.py $<TARGET_FILE:tetherbench> ${MPIEXEC_EXECUTABLE}
+            ${cli_data}/sweep-resume.yaml ${CMAKE_CURRENT_BINARY_DIR}/work/sweep_mpi)
+  set_tests_properties(cli_sweep_mpi PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "\nidentical\n")
+else()
+  tb_cli_test(sweep_mpi_not_built ARGS "sweep|${cli_data}/sweep-failing.yaml|--mpi" RC 2 STDOUT EMPTY
+    STDERR "tetherbench: sweep: --mpi: this tetherbench was built without MPI (configure with -DTB_MPI=ON)")
+endif()
