@@ -24,6 +24,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #define MAX_PARAMS 16
@@ -1182,8 +1183,14 @@ static int master(tb_sweep *s, int size, int count)
   }
   while (active) {
     MPI_Status st;
-    int n;
-    MPI_Probe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &st);
+    int n, arrived = 0;
+    /* not MPI_Probe: OpenMPI's blocking wait spins a core that the other
+     * ranks' runs may need */
+    for (;;) {
+      MPI_Iprobe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &arrived, &st);
+      if (arrived) break;
+      nanosleep(&(struct timespec){0, 2000000}, NULL);
+    }
     MPI_Get_count(&st, MPI_BYTE, &n);
     char *b = malloc((size_t)(n > 0 ? n : 1));
     if (!b) return sfail(s, TB_RUNNER_ENOMEM, "out of memory");
