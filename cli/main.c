@@ -74,11 +74,13 @@ static const char usage[] =
   "--junit FILE.xml (suite, validate, converge): also write the checks as a JUnit\n"
   "  XML report for CI (a testsuite per case, a testcase per check), whether\n"
   "  they pass or fail; written atomically (docs/user-guide.md, 'CI integration').\n"
-  "--jobs N (suite, converge, sweep): run N cases (bead counts, runs) at a time on worker\n"
-  "  threads; default: the number of processors online. The output is the same\n"
-  "  for any N, in the same order, except the timing fields (CPU s, wall s).\n"
+  "--jobs N (suite, converge, sweep): run N cases (bead counts, runs) at a time\n"
+  "  on worker threads; default: the number of processors online. The output is\n"
+  "  the same for any N, in the same order, except the timing fields (CPU s,\n"
+  "  wall s, cpu_seconds).\n"
   "\n"
-  "exit status: 0 passed, 1 a check failed (sweep: a run failed), 2 bad usage or bad input.\n"
+  "exit status: 0 passed, 1 a check failed (sweep: a run failed), 2 bad usage or\n"
+  "bad input.\n"
   "Documentation: docs/ (user guide: docs/user-guide.md; cases: docs/cases.md;\n"
   "formats: docs/output-format.md).\n";
 

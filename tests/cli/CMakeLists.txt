@@ -63,7 +63,7 @@ set(see_help "\\n(see 'tetherbench --help')")
 
 # ---- usage: exit 0 for help and information, 2 for bad usage ----
 tb_cli_test(help ARGS "--help" RC 0 STDERR EMPTY
-  STDOUT_REGEX "^usage: tetherbench COMMAND \\[ARGS\\]\n.*exit status: 0 passed, 1 a check failed, 2 bad usage or bad input\\.\n")
+  STDOUT_REGEX "^usage: tetherbench COMMAND \\[ARGS\\]\n.*exit status: 0 passed, 1 a check failed \\(sweep: a run failed\\), 2 bad usage or\nbad input\\.\n")
 tb_cli_test(no_arguments ARGS "" RC 2 STDOUT EMPTY STDERR_REGEX "^usage: tetherbench COMMAND")
 tb_cli_test(command_help ARGS "check|--help" RC 0 STDERR EMPTY STDOUT_REGEX "^usage: tetherbench COMMAND")
 tb_cli_test(version ARGS "--version" RC 0 STDOUT "tetherbench ${PROJECT_VERSION}" STDERR EMPTY)
