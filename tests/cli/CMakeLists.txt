@@ -71,7 +71,7 @@ set(see_help "\\n(see 'tetherbench --help')")
 
 # ---- usage: exit 0 for help and information, 2 for bad usage ----
 tb_cli_test(help ARGS "--help" RC 0 STDERR EMPTY
-  STDOUT_REGEX "^usage: tetherbench COMMAND \\[ARGS\\]\n.*exit status: 0 passed, 1 a check failed, 2 bad usage or bad input\\.\n")
+  STDOUT_REGEX "^usage: tetherbench COMMAND \\[ARGS\\]\n.*exit status: 0 passed, 1 a check failed \\(sweep: a run failed\\), 2 bad usage or\nbad input\\.\n")
 tb_cli_test(no_arguments ARGS "" RC 2 STDOUT EMPTY STDERR_REGEX "^usage: tetherbench COMMAND")
 tb_cli_test(command_help ARGS "check|--help" RC 0 STDERR EMPTY STDOUT_REGEX "^usage: tetherbench COMMAND")
 tb_cli_test(version ARGS "--version" RC 0 STDOUT "tetherbench ${PROJECT_VERSION}" STDERR EMPTY)
@@ -672,3 +672,46 @@ endforeach()
 # read as a case: testcases/*.yaml are, a subfolder's files are not.
 tb_cli_test(report_manifest_not_a_case ARGS "show|tetherbench" RC 2 STDOUT EMPTY
   STDERR "tetherbench: no built-in case of that id and no such file (see 'tetherbench list')")
+# ---- sweep (docs/sweeps.md) ----
+tb_cli_test(sweep_bad_spec IN_DATA ARGS "sweep|sweep-bad.yaml" RC 2 STDOUT EMPTY
+  STDERR "sweep-bad.yaml:5: parameters.integrator[1]: 'rk4' is not one of bdf, adams, erk, dirk, auto")
+tb_cli_test(sweep_no_spec ARGS "sweep" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: sweep: give a SPEC.yaml (docs/sweeps.md)${see_help}")
+tb_cli_test(sweep_missing_spec ARGS "sweep|nothing.yaml" RC 2 STDOUT EMPTY
+  STDERR "nothing.yaml: cannot open: No such file or directory")
+tb_cli_test(sweep_unknown_option ARGS "sweep|x.yaml|--bogus" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: sweep: unknown option or missing value: --bogus${see_help}")
+# Failed runs are said in run order, recorded, and give exit status 1; the sweep goes on.
+tb_cli_test(sweep_failed_runs ARGS "sweep|${cli_data}/sweep-failing.yaml|--jobs|2" RC 1
+  STDERR "tetherbench: sweep: run 0 (t_end=600) failed: record.columns: 'nope' is not a column of the record\ntetherbench: sweep: run 1 (t_end=700) failed: record.columns: 'nope' is not a column of the record"
+  STDOUT_REGEX "^sweep failing: 2 runs, 2 failed: failing.csv, failing.json \\([0-9.]+ CPU s, [0-9.]+ s wall\\)\n$"
+  FILE failing.csv FILE_REGEX "# failed: 2\n# run.0.error: record.columns: 'nope' is not a column of the record\n")
+# The built-in example sweeps run without a failed run (testcases/sweeps/).
+tb_cli_test(sweep_example_mass_ratio ARGS "sweep|${PROJECT_SOURCE_DIR}/testcases/sweeps/mass-ratio.yaml|--jobs|2" RC 0
+  STDERR EMPTY STDOUT_REGEX "^sweep mass-ratio: 7 runs, 0 failed: mass-ratio.csv, mass-ratio.json "
+  FILE mass-ratio.csv FILE_REGEX "\nindex,bodies.subsatellite.mass,status,omega_libration.measured,[^\n]*\n0,50,ok,[^\n]*\n1,[^\n]*\n2,500,ok,.*\n6,50000,ok,")
+tb_cli_test(sweep_example_work_precision ARGS "sweep|${PROJECT_SOURCE_DIR}/testcases/sweeps/work-precision.yaml|--jobs|2" RC 0
+  STDERR EMPTY STDOUT_REGEX "^sweep work-precision: 20 runs, 0 failed: work-precision.csv, work-precision.json "
+  FILE work-precision.csv FILE_REGEX "\n19,dirk,1e-10,ok,")
+set_tests_properties(cli_sweep_example_mass_ratio cli_sweep_example_work_precision PROPERTIES TIMEOUT 240)
+if(TB_SCRIPT)
+  tb_cli_test(sweep_progress_on_terminal PTY ARGS "sweep|${PROJECT_SOURCE_DIR}/testcases/sweeps/mass-ratio.yaml|--jobs|2" RC 0
+    STDOUT_REGEX "\r${esc}.Ksweep: [0-9] of 7 done, [0-9] running, 0 failed, [0-9]+ s.*sweep mass-ratio: 7 runs, 0 failed")
+  set_tests_properties(cli_sweep_progress_on_terminal PROPERTIES TIMEOUT 240)
+endif()
+# Interrupted (SIGINT) and resumed, on 1 and 2 threads: the same outputs, cpu_seconds aside.
+add_test(NAME cli_sweep_resume
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.py $<TARGET_FILE:tetherbench>
+          ${cli_data}/sweep-resume.yaml ${CMAKE_CURRENT_BINARY_DIR}/work/sweep_resume)
+set_tests_properties(cli_sweep_resume PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "\nidentical\n")
+if(TB_MPI)
+  # Over 3 MPI processes (rank 0 hands out the runs): the same outputs as --jobs 1, also resumed.
+  find_package(MPI REQUIRED COMPONENTS C)
+  add_test(NAME cli_sweep_mpi
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi.py $<TARGET_FILE:tetherbench> ${MPIEXEC_EXECUTABLE}
+            ${cli_data}/sweep-resume.yaml ${CMAKE_CURRENT_BINARY_DIR}/work/sweep_mpi)
+  set_tests_properties(cli_sweep_mpi PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "\nidentical\n")
+else()
+  tb_cli_test(sweep_mpi_not_built ARGS "sweep|${cli_data}/sweep-failing.yaml|--mpi" RC 2 STDOUT EMPTY
+    STDERR "tetherbench: sweep: --mpi: this tetherbench was built without MPI (configure with -DTB_MPI=ON)")
+endif()

@@ -5,3 +5,6 @@
 # their contents are tested through the command: cli_report_*)
 tb_unit_test(test_runner test_junit.c test_report.c)
 target_link_libraries(test_runner PRIVATE tb_runner)
+# Parameter sweeps: the spec, the runs' cases, a small sweep journaled and resumed.
+tb_unit_test(test_sweep test_sweep.c)
+target_link_libraries(test_sweep PRIVATE tb_runner)
