@@ -28,7 +28,7 @@ install(FILES ${PROJECT_BINARY_DIR}/tetherbenchConfig.cmake ${PROJECT_BINARY_DIR
 set(tb_pc_requires_physics "")
 set(tb_pc_requires_analytic "tetherbench-physics")
 set(tb_pc_requires_compare "")
-set(tb_pc_requires_simulator "tetherbench-physics")
+set(tb_pc_requires_simulator "tetherbench-physics tetherbench-analytic")
 set(tb_pc_requires_verify "tetherbench-physics tetherbench-analytic tetherbench-compare")
 set(tb_pc_requires_runner "tetherbench-verify tetherbench-simulator")
 set(tb_pc_private_physics "")

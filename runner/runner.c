@@ -266,6 +266,15 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
     prev = idx;
   }
   if (!status && impulse_index >= 0) status = tb_system_set_impulse(sys, impulse_index, c->initial.impulse);
+  if (!status && c->crawl.active) {
+    /* massless segments only (case.c): case segment k is the simulator's segment of that name */
+    int sim[2] = {-1, -1};
+    const int ks[2] = {c->crawl.lengthens, c->crawl.shortens};
+    for (int j = 0; j < 2; j++)
+      for (int q = 0; ks[j] >= 0 && q < tb_system_segment_count(sys); q++)
+        if (r->origin->segment_of[q] == ks[j]) sim[j] = q;
+    status = tb_system_set_crawl(sys, sim[0], sim[1], &c->crawl.law, c->crawl.start);
+  }
   if (!status) status = tb_system_prepare(sys);
   if (status) {
     const int rs = sim_fail(r, c, sys, status);

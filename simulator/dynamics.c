@@ -68,7 +68,7 @@ void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
     const tb_segment *sg = &m->segments[k];
     double r[3], w[3], u[3], l, T;
     const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    if (!tb_segment_tension_rw(sg, r, w, stretch, u, &l, &T)) continue;
+    if (!tb_segment_tension_rw(sg, t, r, w, stretch, u, &l, &T)) continue;
     double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
     const double fa = T * m->bodies[sg->lower].inv_mass, fb = T * m->bodies[sg->upper].inv_mass;
     for (int j = 0; j < 3; j++) {
@@ -210,17 +210,19 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
     const tb_segment *s = &m->segments[k];
     double r[3], w[3], u[3], l, T;
     const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    if (!tb_segment_tension_rw(s, r, w, stretch, u, &l, &T)) continue;
+    if (!tb_segment_tension_rw(s, t, r, w, stretch, u, &l, &T)) continue;
     /*
      * Force on the lower body T u, with r = d_b - d_a, w = v_b - v_a:
      * d(Tu)/dr = u (dT/dr)^T + (T/l)(I - u u^T), dT/dr = (EA/l0) u + (c/l0)(w - (u.w)u)/l,
-     * d(Tu)/dw = (c/l0) u u^T.
+     * d(Tu)/dw = (c/l0) u u^T; a crawling segment's l0(t) adds
+     * -(c l0'/l0^2) u to dT/dr (the strain rate's -l l0'/l0^2 term).
      */
-    double uw = 0;
+    double uw = 0, l0_rate;
     for (int j = 0; j < 3; j++) uw += u[j] * w[j];
-    const double kl = s->EA / s->length, cl = s->damping / s->length;
+    const double l0 = tb_segment_l0(s, t, &l0_rate);
+    const double kl = s->EA / l0, cl = s->damping / l0, kc = kl - cl * l0_rate / l0;
     double dTdr[3], Kr[9], Kw[9];
-    for (int j = 0; j < 3; j++) dTdr[j] = kl * u[j] + cl * (w[j] - uw * u[j]) / l;
+    for (int j = 0; j < 3; j++) dTdr[j] = kc * u[j] + cl * (w[j] - uw * u[j]) / l;
     for (int a = 0; a < 3; a++)
       for (int b = 0; b < 3; b++) {
         Kr[3 * a + b] = u[a] * dTdr[b] + T / l * ((a == b) - u[a] * u[b]);
@@ -253,8 +255,10 @@ void tb_slack_functions(const tb_model *m, double t, const double *y, double *g)
     /* The strain is offset by SLACK_STRAIN_OFFSET: an unstretched start
      * holds it at exactly 0 for microseconds, a zero that root finding
      * cannot bracket (CVODE fails with "root found at and very near t"). */
-    const double elastic = s->EA * (stretch / s->length + SLACK_STRAIN_OFFSET);
-    const double viscous = s->damping * (r[0] * w[0] + r[1] * w[1] + r[2] * w[2]) / (l * s->length);
+    double l0_rate;
+    const double l0 = tb_segment_l0(s, t, &l0_rate);
+    const double elastic = s->EA * (stretch / l0 + SLACK_STRAIN_OFFSET);
+    const double viscous = s->damping * ((r[0] * w[0] + r[1] * w[1] + r[2] * w[2]) / l - l * l0_rate / l0) / l0;
     /* continuous, and positive where tb_segment_tension_rw pulls */
     g[k] = fmin(elastic, elastic + viscous);
   }

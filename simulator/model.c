@@ -11,7 +11,19 @@
 tb_turn tb_turn_at(const tb_model *m, double t)
 {
   const double n = m->orbit_rate;
-  return (tb_turn){n, cos(n * t), sin(n * t)};
+  return (tb_turn){n, cos(n * t), sin(n * t), t};
+}
+
+double tb_segment_l0(const tb_segment *s, double t, double *rate)
+{
+  if (!s->crawl) {
+    if (rate) *rate = 0.0;
+    return s->length;
+  }
+  double dl = 0, v = 0;
+  tb_crawl_eval(&s->law, t - s->crawl_start, &dl, &v, NULL); /* checked by tb_system_set_crawl */
+  if (rate) *rate = s->crawl * v;
+  return s->length + s->crawl * dl;
 }
 
 void tb_reference_point(const tb_model *m, const tb_turn *q, double R[3], double V[3])
@@ -43,18 +55,23 @@ double tb_segment_vectors(const tb_model *m, const tb_turn *tq, const double *y,
    * l - dx = (2 dx p + e.e)/(l + dx); dx - l0 is the equilibrium stretch. */
   const double p = c * e[0] + s * e[1], ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
   const double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  return (dx - sg->length) + (2.0 * dx * p + ee) / (l + dx);
+  /* A crawling segment: l0(t) - l0(0) is the law's dl, formed apart. */
+  const double l00 = sg->crawl ? tb_segment_l0(sg, 0.0, NULL) : sg->length;
+  const double dl0 = sg->crawl ? tb_segment_l0(sg, tq->t, NULL) - l00 : 0.0;
+  return (dx - l00) - dl0 + (2.0 * dx * p + ee) / (l + dx);
 }
 
-bool tb_segment_tension_rw(const tb_segment *s, const double r[3], const double w[3], double stretch,
+bool tb_segment_tension_rw(const tb_segment *s, double t, const double r[3], const double w[3], double stretch,
                            double u[3], double *l, double *T)
 {
   *l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   for (int i = 0; i < 3; i++) u[i] = r[i] / *l;
   *T = 0.0;
   if (!(stretch > 0)) return false; /* slack: a tether does not push */
-  const double strain = stretch / s->length;
-  const double rate = (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) / s->length;
+  double l0_rate;
+  const double l0 = tb_segment_l0(s, t, &l0_rate);
+  const double strain = stretch / l0;
+  const double rate = ((u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) - *l * l0_rate / l0) / l0;
   const double T_ = s->EA * strain + s->damping * rate;
   if (T_ <= 0) return false;
   *T = T_;
@@ -66,5 +83,6 @@ bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
 {
   const double r[3] = {db[0] - da[0], db[1] - da[1], db[2] - da[2]};
   const double w[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
-  return tb_segment_tension_rw(s, r, w, sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - s->length, u, l, T);
+  return tb_segment_tension_rw(s, 0.0, r, w, sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - tb_segment_l0(s, 0.0, NULL),
+                               u, l, T);
 }

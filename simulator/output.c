@@ -25,7 +25,35 @@
 
 /* Values per row: t, the CM's position and velocity, 6 per body, tension and
  * length per segment, the line's two angles and its two bows. */
-static int row_columns(const tb_model *m) { return 1 + 6 + 6 * m->nbodies + 2 * m->nsegments + 4; }
+/* Crawling segments (tb_system_set_crawl), and the body both meet at (or -1). */
+static int crawl_count(const tb_model *m, int *crawler)
+{
+  int n = 0, first = -1, second = -1;
+  for (int k = 0; k < m->nsegments; k++)
+    if (m->segments[k].crawl) {
+      if (n++ == 0) first = k;
+      else second = k;
+    }
+  if (crawler) {
+    *crawler = -1;
+    if (second >= 0) {
+      const tb_segment *a = &m->segments[first], *b = &m->segments[second];
+      *crawler = a->upper == b->lower ? a->upper : a->lower;
+    }
+  }
+  return n;
+}
+
+/* The crawl's columns: S.l0, S.l0_rate per crawling segment, B.fx, B.fy, B.fz
+ * per body, and the crawler's B.f_along, B.f_across, B.f_normal. */
+static int crawl_columns(const tb_model *m)
+{
+  int crawler;
+  const int n = crawl_count(m, &crawler);
+  return n ? 2 * n + 3 * m->nbodies + (crawler >= 0 ? 3 : 0) : 0;
+}
+
+static int row_columns(const tb_model *m) { return 1 + 6 + 6 * m->nbodies + 2 * m->nsegments + 4 + crawl_columns(m); }
 
 static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
@@ -102,10 +130,11 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
   for (int k = 0; k < m->nsegments; k++) {
     double r[3], w[3], u[3], l, T;
     const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    tb_segment_tension_rw(&m->segments[k], r, w, stretch, u, &l, &T);
+    tb_segment_tension_rw(&m->segments[k], t, r, w, stretch, u, &l, &T);
     row[c++] = T;
     row[c++] = l;
   }
+  const int ncrawl = crawl_count(m, NULL);
   const double line[3] = {last[0] - first[0], last[1] - first[1], last[2] - first[2]};
   row[c++] = atan2(line[1], line[0]);
   row[c++] = asin(line[2] / sqrt(dot3(line, line)));
@@ -126,6 +155,43 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
   }
   row[c++] = bow_in;
   row[c++] = bow_out;
+  if (!ncrawl) return;
+  int crawler;
+  crawl_count(m, &crawler);
+  for (int k = 0; k < m->nsegments; k++)
+    if (m->segments[k].crawl) {
+      double rate;
+      row[c++] = tb_segment_l0(&m->segments[k], t, &rate);
+      row[c++] = rate;
+    }
+  /* What an accelerometer on each body reads: the specific force of the
+   * tethers (tension / mass; gravity is not felt), on the ORF axes; the
+   * crawler's also along the segment above it (lower to upper end), across
+   * it in the orbit plane (a = n x e as for the bow) and normal to it. */
+  double up[3] = {1, 0, 0};
+  for (int i = 0; i < m->nbodies; i++) {
+    double f[3] = {0, 0, 0};
+    for (int k = 0; k < m->nsegments; k++) {
+      const tb_segment *sg = &m->segments[k];
+      if (sg->lower != i && sg->upper != i) continue;
+      double r[3], w[3], u[3], l, T;
+      const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
+      tb_segment_tension_rw(sg, t, r, w, stretch, u, &l, &T);
+      const double sign = sg->lower == i ? 1.0 : -1.0;
+      for (int j = 0; j < 3; j++) f[j] += sign * T * m->bodies[i].inv_mass * u[j];
+      if (i == crawler && sg->lower == i) memcpy(up, u, sizeof up);
+    }
+    const double fo[3] = {dot3(f, ex), dot3(f, ey), dot3(f, ez)};
+    row[c++] = fo[0], row[c++] = fo[1], row[c++] = fo[2];
+    if (i == crawler) {
+      double ue[3] = {dot3(up, ex), dot3(up, ey), dot3(up, ez)}, un[3], ua[3];
+      normalise(ue);
+      for (int j = 0; j < 3; j++) un[j] = (j == 2) - ue[2] * ue[j];
+      normalise(un);
+      cross3(un, ue, ua);
+      row[c++] = dot3(fo, ue), row[c++] = dot3(fo, ua), row[c++] = dot3(fo, un);
+    }
+  }
 }
 
 static void write_header(const tb_system *sys, FILE *f)
@@ -140,7 +206,19 @@ static void write_header(const tb_system *sys, FILE *f)
   for (int i = 0; i < sys->nbodies; i++)
     for (int j = 0; j < 6; j++) fprintf(f, ",%s.%s", sys->bodies[i].name, q[j]);
   for (int k = 0; k < sys->nsegments; k++) fprintf(f, ",%s.tension,%s.length", sys->segments[k].name, sys->segments[k].name);
-  fputs(",line.theta,line.phi,line.bow_in,line.bow_out\n", f);
+  fputs(",line.theta,line.phi,line.bow_in,line.bow_out", f);
+  if (crawl_count(&sys->model, NULL)) {
+    int crawler;
+    crawl_count(&sys->model, &crawler);
+    for (int k = 0; k < sys->nsegments; k++)
+      if (sys->segments[k].crawl) fprintf(f, ",%s.l0,%s.l0_rate", sys->segments[k].name, sys->segments[k].name);
+    for (int i = 0; i < sys->nbodies; i++) {
+      fprintf(f, ",%s.fx,%s.fy,%s.fz", sys->bodies[i].name, sys->bodies[i].name, sys->bodies[i].name);
+      if (i == crawler)
+        fprintf(f, ",%s.f_along,%s.f_across,%s.f_normal", sys->bodies[i].name, sys->bodies[i].name, sys->bodies[i].name);
+    }
+  }
+  fputc('\n', f);
 }
 
 /* ---- the file ---- */

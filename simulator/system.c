@@ -306,8 +306,54 @@ int tb_system_add_segment(tb_system *sys, const char *name, int lower, double le
   char *copy = copy_string(name);
   if (!copy) return tb_fail(sys, TB_SIM_ENOMEM, -1, index, "out of memory");
   unprepare(sys);
-  sys->segments[sys->nsegments] = (tb_segment){copy, lower, lower + 1, length, EA, damping};
+  sys->segments[sys->nsegments] = (tb_segment){copy, lower, lower + 1, length, EA, damping, 0, 0.0, {0}};
   return sys->nsegments++;
+}
+
+int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_crawl_law *law, double start)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  unprepare(sys);
+  for (int k = 0; k < sys->nsegments; k++) sys->segments[k].crawl = 0;
+  if (!law) return TB_SIM_OK;
+  const int ns = sys->nsegments;
+  if ((lengthens < -1 || lengthens >= ns) || (shortens < -1 || shortens >= ns) || (lengthens < 0 && shortens < 0) ||
+      lengthens == shortens)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "crawl: needs one or two distinct segments (given %d and %d of %d)",
+                   lengthens, shortens, ns);
+  if (tb_crawl_check(law))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "crawl: the law's parameters are out of range (tb_crawl_check)");
+  if (!(start >= 0) || !isfinite(start)) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "crawl: start must be >= 0 and finite");
+  if (lengthens >= 0 && shortens >= 0) {
+    const tb_segment *a = &sys->segments[lengthens], *b = &sys->segments[shortens];
+    if (a->upper != b->lower && b->upper != a->lower)
+      return tb_fail(sys, TB_SIM_EINVAL, -1, shortens, "crawl: %s and %s do not meet at a body", a->name, b->name);
+  }
+  if (shortens >= 0 && !(sys->segments[shortens].length > law->distance))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, shortens, "crawl: %s (%.17g m) must be longer than the distance %.17g m",
+                   sys->segments[shortens].name, sys->segments[shortens].length, law->distance);
+  for (int k = 0; k < ns; k++) {
+    tb_segment *g = &sys->segments[k];
+    g->crawl = k == lengthens ? 1 : k == shortens ? -1 : 0;
+    g->crawl_start = start;
+    g->law = *law;
+  }
+  return TB_SIM_OK;
+}
+
+int tb_system_crawler(const tb_system *sys)
+{
+  if (!sys) return -1;
+  int up = -1, down = -1;
+  for (int k = 0; k < sys->nsegments; k++) {
+    if (sys->segments[k].crawl == 0) continue;
+    if (up < 0) up = k;
+    else down = k;
+  }
+  if (up < 0 || down < 0) return -1;
+  const tb_segment *a = &sys->segments[up], *b = &sys->segments[down];
+  return a->upper == b->lower ? a->upper : a->lower;
 }
 
 int tb_system_body_count(const tb_system *sys) { return sys ? sys->nbodies : TB_SIM_EINVAL; }
@@ -384,8 +430,17 @@ int tb_system_prepare(tb_system *sys)
   m->gravity.pole[1] = sin(inc);
   m->gravity.pole[2] = cos(inc);
   tb_equilibrium eq;
-  status = tb_equilibrium_solve(nb, sys->bodies, ns, sys->segments, &m->gravity, &sys->orbit, &sys->attitude,
-                                m->eq_length, m->eq_offset, &eq);
+  /* Crawling segments at their unstretched lengths at t = 0. */
+  tb_segment *at0 = malloc((size_t)ns * sizeof *at0);
+  if (!at0) return prepare_failed(sys, x, NULL, tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory"));
+  for (int k = 0; k < ns; k++) {
+    at0[k] = sys->segments[k];
+    at0[k].length = tb_segment_l0(&sys->segments[k], 0.0, NULL);
+    at0[k].crawl = 0;
+  }
+  status = tb_equilibrium_solve(nb, sys->bodies, ns, at0, &m->gravity, &sys->orbit, &sys->attitude, m->eq_length,
+                                m->eq_offset, &eq);
+  free(at0);
   if (status != TB_SIM_OK) return prepare_failed(sys, x, NULL, tb_fail_equilibrium(sys, status, &eq, ""));
   m->orbit_rate = sqrt(eq.n2);
   m->n2_excess = eq.n2_excess;

@@ -38,6 +38,7 @@
 #include <stdbool.h>
 #include <stdio.h>
 
+#include "tb_analytic.h"
 #include "tb_physics.h"
 #include "tb_simulator.h"
 
@@ -55,7 +56,15 @@ typedef struct {
   double length;          /* unstretched, m */
   double EA;              /* N */
   double damping;         /* N s */
+  /* A crawl (tb_system_set_crawl): l0(t) = length + crawl * dl(t - crawl_start),
+   * crawl +1 (lengthens), -1 (shortens) or 0 (fixed length). */
+  int crawl;
+  double crawl_start;     /* s: the law's t = 0 */
+  tb_crawl_law law;
 } tb_segment;
+
+/* Unstretched length of segment s at time t and its rate (rate may be NULL). */
+TB_HIDDEN double tb_segment_l0(const tb_segment *s, double t, double *rate);
 
 /* ---- dynamics.c: the Jacobian's block pattern ---- */
 
@@ -157,6 +166,7 @@ static inline int body_offset(int i) { return 6 * i; }
  * sine: formed once per evaluation, not once per body. */
 typedef struct {
   double n, c, s;
+  double t; /* the time itself (the crawl's unstretched lengths) */
 } tb_turn;
 TB_HIDDEN tb_turn tb_turn_at(const tb_model *m, double t);
 
@@ -167,15 +177,17 @@ TB_HIDDEN void tb_body_offset(const tb_model *m, const tb_turn *q, const double 
 
 /* Tension of a segment from the relative positions and velocities of its
  * ends: unit vector u (lower to upper), length l, tension T >= 0, and whether
- * it is taut (T > 0). */
+ * it is taut (T > 0); a crawling segment at its length at t = 0. */
 TB_HIDDEN bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
                         const double *db, const double *vb, double u[3], double *l,
                         double *T);
 
-/* The same from the segment's vector r (lower to upper end), its rate w and
- * its stretch l - l0 (given separately: see tb_segment_vectors). */
-TB_HIDDEN bool tb_segment_tension_rw(const tb_segment *s, const double r[3], const double w[3], double stretch,
-                           double u[3], double *l, double *T);
+/* The same at time t from the segment's vector r (lower to upper end), its
+ * rate w and its stretch l - l0(t) (given separately: see
+ * tb_segment_vectors). Strain e = (l - l0)/l0, its rate
+ * e' = (l' l0 - l l0')/l0^2 (a crawling segment's l0 changes). */
+TB_HIDDEN bool tb_segment_tension_rw(const tb_segment *s, double t, const double r[3], const double w[3],
+                           double stretch, double u[3], double *l, double *T);
 /* Segment k's vector and rate at (t, y), formed as the turned equilibrium
  * segment plus the difference of the ends' departures, and its stretch
  * l - l0 formed from the small quantities alone (no 100 m lengths are

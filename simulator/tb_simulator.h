@@ -25,6 +25,7 @@
 #ifndef TB_SIMULATOR_H
 #define TB_SIMULATOR_H
 
+#include "tb_analytic.h"
 #include "tb_physics.h"
 
 #ifdef __cplusplus
@@ -161,6 +162,20 @@ int tb_system_set_ring(tb_system *sys, tb_ring_direction direction, int count, c
  * initial state is built. A later call for the same body replaces it;
  * adding bodies keeps it. */
 int tb_system_set_impulse(tb_system *sys, int body, const double dv[3]);
+
+/* An elevator's crawl: segment `lengthens` has the unstretched length
+ * l0 + dl(t - start), segment `shortens` l0 - dl(t - start), dl the law's
+ * (tb_crawl_eval; its t = 0 at `start`, s, >= 0). One of the two may be -1
+ * (a single controlled segment); given both, they meet at one body, the
+ * crawler, whose accelerometer columns the output adds. The shortening
+ * segment must be longer than the law's distance. The tension uses
+ * e = (l - l0(t))/l0(t) and e' = (l' l0 - l l0')/l0^2. NULL law removes the
+ * crawl. The output adds S.l0 and S.l0_rate for both segments and, for every
+ * body, the specific tether force (docs/output-format.md, "Crawl columns").
+ * Segments added later do not crawl. */
+int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_crawl_law *law, double start);
+/* The crawler body (between the two crawling segments), or -1. */
+int tb_system_crawler(const tb_system *sys);
 
 int tb_system_body_count(const tb_system *sys);
 int tb_system_segment_count(const tb_system *sys);

@@ -18,6 +18,17 @@ orbits:
       altitude: 300.0e+3    # m above Re: DESIGN.md section 5 (~300 km)
       eccentricity: 0       # circular: DESIGN.md section 5
       inclination_deg: 28.5 # DESIGN.md section 5
+  - name: elevator-orbit
+    description: "the space elevator scenarios' orbit: circular, 400 km, 28.5 deg, Earth with J2"
+    source: "representative values (the seed report gives no orbit for its elevator runs): a space station's altitude of about 400 km, circular, at the Shuttle's due-east inclination 28.5 deg as the TSS-1-like orbit; mu, Re: WGS 84; J2: EGM96/JGM-3 (physics/tb_physics.h), J3, J4 off; docs/elevator-scenarios.md"
+    gravity:
+      mu: 3.986004418e+14   # m^3/s^2, WGS 84 GM (TB_EARTH_MU)
+      Re: 6378137.0         # m, WGS 84 equatorial radius (TB_EARTH_RADIUS)
+      J2: 1.08262668e-3     # EGM96/JGM-3 (TB_EARTH_J2); J3, J4 off
+    orbit:
+      altitude: 400.0e+3    # m above Re: a space station's (representative)
+      eccentricity: 0       # circular
+      inclination_deg: 28.5 # as tss1-orbit
 systems:
   - name: tss1
     description: "TSS-1-like: orbiter 1.0e+5 kg below, subsatellite 500 kg above, 20 km tether of 2.54 mm, EA 6.0e+4 N, 146 kg"

@@ -78,7 +78,8 @@ add_test(NAME reference_wg1_regenerates
          COMMAND tetherbench reference wg1-out-of-plane -o ${CMAKE_CURRENT_BINARY_DIR}/wg1-reference.csv
                  --against ${PROJECT_SOURCE_DIR}/reference/wg1-out-of-plane/reference.csv)
 set_tests_properties(reference_wg1_regenerates PROPERTIES LABELS reference)
-foreach(id IN ITEMS wg2-bowed-tether wg3-impulse wg3-massless)
+foreach(id IN ITEMS wg2-bowed-tether wg3-impulse wg3-massless elevator-re-100 elevator-re-200 elevator-re-400
+                   elevator-mht-400)
   add_test(NAME reference_${id}_regenerates
            COMMAND tetherbench reference ${id} -o ${CMAKE_CURRENT_BINARY_DIR}/${id}-reference.csv
                    --against ${PROJECT_SOURCE_DIR}/reference/${id}/reference.csv)
@@ -90,6 +91,12 @@ add_test(NAME reference_wg1_off_rows
          COMMAND sh -c "\"$1\" run wg1-out-of-plane --dt-out 2.5 --quiet -o \"$2\" && \"$1\" validate wg1-out-of-plane \"$2\""
                  sh $<TARGET_FILE:tetherbench> ${CMAKE_CURRENT_BINARY_DIR}/wg1-2.5s.csv)
 set_tests_properties(reference_wg1_off_rows PROPERTIES LABELS benchmark)
+# The same for the elevator's crawl (docs/elevator-scenarios.md): rows every
+# 1 s depart from the 5 s reference by 4.6e-7 of the 9.4e-6 tolerance.
+add_test(NAME reference_elevator_off_rows
+         COMMAND sh -c "\"$1\" run elevator-re-100 --dt-out 1 --quiet -o \"$2\" && \"$1\" validate elevator-re-100 \"$2\""
+                 sh $<TARGET_FILE:tetherbench> ${CMAKE_CURRENT_BINARY_DIR}/elevator-1s.csv)
+set_tests_properties(reference_elevator_off_rows PROPERTIES LABELS benchmark)
 if(TB_LONG_TESTS)
   tb_convergence_test(converge_longitudinal_fixed_long modes-longitudinal-fixed 8,16,32,64,128 --expect-order 2:0.25)
   tb_convergence_test(converge_longitudinal_two_masses_long modes-longitudinal-two-masses 8,16,32,64,128 --expect-order 2:0.25)

@@ -29,7 +29,7 @@ add_custom_command(
 tb_library(verify
   SOURCES case.c database.c vocabulary.c state.c verification.c study.c status.c ${builtin_c} ${references_c}
   HEADER tb_verify.h
-  PUBLIC tb_physics tb_compare
-  PRIVATE tb_analytic PkgConfig::tb_fyaml PkgConfig::tb_gsl)
+  PUBLIC tb_physics tb_analytic tb_compare
+  PRIVATE PkgConfig::tb_fyaml PkgConfig::tb_gsl)
 # builtin_cases.c includes the internal header
 target_include_directories(tb_verify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

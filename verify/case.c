@@ -390,6 +390,7 @@ static int check_name(parse_ctx *p, int line, const char *field, const char *nam
 
 /* The data base's part (below): `orbit: NAME` and `system: NAME`. */
 static bool orbit_is_reference(parse_ctx *p, map_ref root);
+static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c);
 static int parse_orbit_reference(parse_ctx *p, map_ref root, tb_case_spec *c);
 static int parse_system_reference(parse_ctx *p, map_ref root, tb_case_spec *c);
 static int refuse_overrides(parse_ctx *p, map_ref root, const char *key, const char *needs);
@@ -744,6 +745,91 @@ static int parse_initial(parse_ctx *p, map_ref root, tb_case_spec *c)
 }
 
 /* Kepler period of the CM's orbit: the unit of `orbits`. */
+/* A crawling segment by name: massless, one of the case's. */
+static int crawl_segment(parse_ctx *p, map_ref m, const char *key, const tb_case_spec *c, int *index, int *at)
+{
+  char name[TB_NAME_MAX], field[32];
+  int line = m.line;
+  *index = -1;
+  snprintf(field, sizeof field, "crawl.%s", key);
+  const int h = get_string(p, m, "crawl", key, false, name, sizeof name, &line);
+  *at = line;
+  if (h <= 0) return h;
+  for (int k = 0; k < c->nsegments; k++)
+    if (!strcmp(c->segments[k].name, name)) *index = k;
+  if (*index < 0) return fail(p, line, field, "'%s' is not a segment of the tether", name);
+  if (c->segments[*index].mass > 0)
+    return fail(p, line, field, "'%s' is massive: a crawl controls massless segments only", name);
+  return 1;
+}
+
+static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  static const char *const keys[] = {"law", "distance", "alpha_inv", "gamma", "delay", "chi", "tau",
+                                     "start", "lengthens", "shortens", NULL};
+  c->crawl.lengthens = c->crawl.shortens = -1;
+  map_ref m;
+  if (get_map(p, root, "", "crawl", false, &m)) return -1;
+  if (!m.map) return 0;
+  if (check_keys(p, m, "crawl", keys)) return -1;
+  c->crawl.line = m.line;
+  char law[16];
+  int line;
+  if (get_string(p, m, "crawl", "law", true, law, sizeof law, &line) < 0) return -1;
+  tb_crawl_law *L = &c->crawl.law;
+  if (!strcmp(law, "re")) L->kind = TB_CRAWL_RE;
+  else if (!strcmp(law, "mht")) L->kind = TB_CRAWL_MHT;
+  else if (!strcmp(law, "mimcl")) L->kind = TB_CRAWL_MIMCL;
+  else return fail(p, line, "crawl.law", "'%s' is not re, mht or mimcl", law);
+  const bool re = L->kind == TB_CRAWL_RE;
+  /* The keys each law uses: RE delay (its Dt), the others chi; a key the
+   * law does not use is refused rather than ignored. */
+  if (lookup(m, re ? "chi" : "delay", &line))
+    return fail(p, line, re ? "crawl.chi" : "crawl.delay", "the %s law has no %s (%s)", law, re ? "chi" : "delay",
+                re ? "chi is MHT's and MIMCL's share of the distance in the ramps" : "delay is RE's Dt");
+  if (get_number(p, m, "crawl", "distance", true, &L->distance) < 0 ||
+      need_positive(p, p->value_line, "crawl.distance", L->distance, false) ||
+      get_number(p, m, "crawl", "alpha_inv", true, &L->alpha_inv) < 0 ||
+      need_positive(p, p->value_line, "crawl.alpha_inv", L->alpha_inv, false) ||
+      get_number(p, m, "crawl", "gamma", true, &L->gamma) < 0 ||
+      need_positive(p, p->value_line, "crawl.gamma", L->gamma, false))
+    return -1;
+  if (!re && L->gamma < TB_CRAWL_RAMP_GAMMA_MIN)
+    return fail(p, p->value_line, "crawl.gamma", "the %s ramp's gamma must be >= %g", law, TB_CRAWL_RAMP_GAMMA_MIN);
+  if (re) {
+    if (get_number(p, m, "crawl", "delay", true, &L->delay) < 0) return -1;
+    if (!(L->delay >= 0) || isinf(L->delay)) return fail(p, p->value_line, "crawl.delay", "must be >= 0 and finite");
+  } else {
+    if (get_number(p, m, "crawl", "chi", true, &L->chi) < 0) return -1;
+    if (!(L->chi > 0 && L->chi <= 1)) return fail(p, p->value_line, "crawl.chi", "must be in (0, 1]");
+  }
+  L->tau = 1e-3;
+  const int ht = get_number(p, m, "crawl", "tau", false, &L->tau);
+  if (ht < 0) return -1;
+  if (re ? !(L->tau > 0 && L->tau < 1) : !(L->tau >= 0 && L->tau < 1))
+    return fail(p, ht ? p->value_line : m.line, "crawl.tau", "must be in %s", re ? "(0, 1)" : "[0, 1)");
+  c->crawl.start = 0;
+  if (get_number(p, m, "crawl", "start", false, &c->crawl.start) < 0) return -1;
+  if (!(c->crawl.start >= 0) || isinf(c->crawl.start))
+    return fail(p, p->value_line, "crawl.start", "must be >= 0 and finite");
+  if (tb_crawl_check(L)) return fail(p, m.line, "crawl", "the law's parameters are out of range");
+  int sline = m.line;
+  if (crawl_segment(p, m, "lengthens", c, &c->crawl.lengthens, &sline) < 0 ||
+      crawl_segment(p, m, "shortens", c, &c->crawl.shortens, &sline) < 0)
+    return -1;
+  const int a = c->crawl.lengthens, b = c->crawl.shortens;
+  if (a < 0 && b < 0) return fail(p, m.line, "crawl", "name the segment that lengthens, shortens, or both");
+  if (a == b) return fail(p, sline, "crawl.shortens", "'%s' cannot both lengthen and shorten", c->segments[a].name);
+  if (a >= 0 && b >= 0 && abs(a - b) != 1)
+    return fail(p, sline, "crawl.shortens", "'%s' and '%s' must meet at a body (the crawler)",
+                c->segments[a].name, c->segments[b].name);
+  if (b >= 0 && !(c->segments[b].length > L->distance))
+    return fail(p, m.line, "crawl.distance", "%.17g m would use up '%s' (%.17g m unstretched)", L->distance,
+                c->segments[b].name, c->segments[b].length);
+  c->crawl.active = 1;
+  return 0;
+}
+
 static double orbit_period(const tb_case_spec *c)
 {
   const double a = c->radius / (1.0 - c->eccentricity);
@@ -1505,7 +1591,7 @@ static int parse_document(parse_ctx *p, struct fy_document *doc, tb_case_spec *c
   map_ref r = {root, 1};
   static const char *const keys[] = {"id",      "description", "gravity", "orbit",           "orbit_overrides",
                                      "system",  "bodies",      "tether",  "tether_overrides", "initial",
-                                     "run",     "checks",      NULL};
+                                     "run",     "checks",      "crawl",   NULL};
   int idline;
   if (!root || fy_node_get_type(root) != FYNT_MAPPING)
     return fail(p, 1, "case", "the document must be a mapping (id:, gravity:, orbit:, bodies:, ...)");
@@ -1513,8 +1599,8 @@ static int parse_document(parse_ctx *p, struct fy_document *doc, tb_case_spec *c
       check_id(p, idline, c->id) ||
       get_string(p, r, "", "description", false, c->description, sizeof c->description, NULL) < 0 ||
       parse_gravity(p, r, c) || parse_orbit(p, r, c) || parse_bodies(p, r, c) || parse_tether(p, r, c) ||
-      parse_initial(p, r, c) || parse_run(p, r, c) || check_generated_names(p, c) || check_above_surface(p, c) ||
-      parse_checks(p, r, c))
+      parse_initial(p, r, c) || parse_crawl(p, r, c) || parse_run(p, r, c) || check_generated_names(p, c) ||
+      check_above_surface(p, c) || parse_checks(p, r, c))
     return -1;
   return 0;
 }

@@ -26,6 +26,7 @@
 
 #include <stddef.h>
 
+#include "tb_analytic.h"
 #include "tb_compare.h"
 #include "tb_physics.h"
 
@@ -142,6 +143,16 @@ typedef struct {
     double orbits;             /* as given, or NAN when t_end was */
     double period;             /* Kepler period of the CM's orbit, 2 pi sqrt(a^3/mu), s */
   } run;
+  /* The elevator's crawl (docs/cases.md, "Crawl"): massless segment
+   * `lengthens` has the unstretched length l0 + dl(t - start), `shortens`
+   * l0 - dl(t - start), dl the law's (tb_crawl_eval). */
+  struct {
+    int active;              /* 0: no crawl */
+    tb_crawl_law law;
+    double start;            /* s: the law's t = 0 (the settling lag) */
+    int lengthens, shortens; /* segment indices, or -1 (one of them may be absent) */
+    int line;
+  } crawl;
   int nchecks;
   tb_check_spec checks[TB_CASE_MAX_CHECKS];
   /* Lines of the sections, for messages. */

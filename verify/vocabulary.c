@@ -437,6 +437,29 @@ static int case_lateral(case_keys *ck)
   return 0;
 }
 
+/* The crawl laws from a case's crawl (docs/cases.md, "Crawl"); their t is
+ * the record's time less the crawl's start (tb_expectation_value). */
+static int case_crawl(case_keys *ck, tb_crawl_kind kind)
+{
+  const tb_case_spec *c = ck->c;
+  static const char *const names[] = {"re", "mht", "mimcl"};
+  if (!c->crawl.active || c->crawl.law.kind != kind) {
+    snprintf(ck->why, ck->whylen, "needs a case with crawl: {law: %s, ...}", names[kind]);
+    return -1;
+  }
+  const tb_crawl_law *L = &c->crawl.law;
+  set(ck, "distance", L->distance);
+  set(ck, "alpha_inv", L->alpha_inv);
+  set(ck, "gamma", L->gamma);
+  set(ck, "tau", L->tau);
+  if (kind == TB_CRAWL_RE) set(ck, "delay", L->delay);
+  else set(ck, "chi", L->chi);
+  return 0;
+}
+static int case_re(case_keys *ck) { return case_crawl(ck, TB_CRAWL_RE); }
+static int case_mht(case_keys *ck) { return case_crawl(ck, TB_CRAWL_MHT); }
+static int case_mimcl(case_keys *ck) { return case_crawl(ck, TB_CRAWL_MIMCL); }
+
 /* ---- the solution table ---- */
 
 typedef struct {
@@ -520,15 +543,15 @@ static const solution_entry solutions[] = {
     {KEY_DISTANCE(10), KEY_ALPHA_INV, {"gamma", 4, "shape exponent gamma", NULL}, {"delay", 1000, "delay Dt, s", NULL},
      KEY_TAU, KEY_LAW_T},
     CRAWL_OUTPUTS},
-   eval_re, NULL},
+   eval_re, case_re},
   {{"mht-law", "elevator crawl, modified hyperbolic tangent law (reconstructed): duration, peaks, dl(t)",
     "docs/analytic/elevator-control-laws.md", 6, {KEY_DISTANCE(10), KEY_ALPHA_INV, KEY_RAMP_GAMMA, KEY_CHI, KEY_TAU, KEY_LAW_T},
     CRAWL_OUTPUTS},
-   eval_mht, NULL},
+   eval_mht, case_mht},
   {{"mimcl-law", "elevator crawl, mirror image motion control law (reconstructed): duration, peaks, dl(t)",
     "docs/analytic/elevator-control-laws.md", 6,
     {KEY_DISTANCE(4000), KEY_ALPHA_INV, KEY_RAMP_GAMMA, KEY_CHI, KEY_TAU, KEY_LAW_T}, CRAWL_OUTPUTS},
-   eval_mimcl, NULL},
+   eval_mimcl, case_mimcl},
 };
 #define NSOLUTIONS ((int)(sizeof solutions / sizeof solutions[0]))
 
@@ -705,7 +728,10 @@ int tb_expectation_value(const tb_expectation *x, const tb_case *c, double t, do
   if (tb_solution_keys_of_case(s, c, keys, why, whylen)) return -1;
   for (int k = 0; k < s->nkeys; k++) given_[k] = !isnan(keys[k]);
   const int tk = key_index(s, "t");
-  if (tk >= 0) keys[tk] = t, given_[tk] = 1;
+  /* the crawl laws' t runs from the crawl's start */
+  const solution_entry *e = entry_of(s);
+  const bool crawl = e && (e->from_case == case_re || e->from_case == case_mht || e->from_case == case_mimcl);
+  if (tk >= 0) keys[tk] = crawl ? t - tb_case_get(c)->crawl.start : t, given_[tk] = 1;
   const int mk = key_index(s, "modes");
   if (mk >= 0) keys[mk] = x->index, given_[mk] = 1;
   tb_solution_result r;
@@ -836,6 +862,24 @@ static bool known_column(const tb_case_spec *c, const char *col)
     if (!strcmp(q, bq[i])) return true;
   for (int i = 0; segment && sq[i]; i++)
     if (!strcmp(q, sq[i])) return true;
+  /* A crawl's columns (docs/output-format.md, "Crawl columns"): every body's
+   * specific tether force, the crawler's along its tether, the crawling
+   * segments' controlled l0 and its rate. */
+  if (c->crawl.active) {
+    static const char *const fq[] = {"fx", "fy", "fz", NULL};
+    static const char *const cq[] = {"f_along", "f_across", "f_normal", NULL};
+    for (int i = 0; body && fq[i]; i++)
+      if (!strcmp(q, fq[i])) return true;
+    const int a = c->crawl.lengthens, b = c->crawl.shortens;
+    if (a >= 0 && b >= 0) {
+      const int crawler = a < b ? a + 1 : b + 1; /* body k + 1 is above segment k */
+      for (int i = 0; cq[i]; i++)
+        if (!strcmp(q, cq[i]) && !strcmp(owner, c->bodies[crawler].name)) return true;
+    }
+    for (int k = 0; k < c->nsegments; k++)
+      if ((k == a || k == b) && !strcmp(owner, c->segments[k].name) && (!strcmp(q, "l0") || !strcmp(q, "l0_rate")))
+        return true;
+  }
   return false;
 }
 
@@ -856,6 +900,14 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
     snprintf(why, whylen, "%s reads the whole state: write column: state", m->name);
     return -1;
   }
+  /* The crawl's control does work on the system, and the energy measures
+   * take l0 from the case as a constant. */
+  if (c->crawl.active && (k->measure == TB_MEASURE_ENERGY_DRIFT || k->measure == TB_MEASURE_JACOBI_DRIFT ||
+                          k->measure == TB_MEASURE_ENERGY_INCREASE)) {
+    *field = "measure";
+    snprintf(why, whylen, "%s needs fixed unstretched lengths: the case's crawl does work on the system", m->name);
+    return -1;
+  }
   if (m->column == NEEDS_SIGNAL) {
     if (!strcmp(k->column, "state")) {
       snprintf(why, whylen, "%s reads one column of the record (e.g. line.theta), not the state", m->name);
@@ -863,7 +915,9 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
     }
     if (!known_column(c, k->column)) {
       snprintf(why, whylen, "'%s' is not a column of this case's record (line.theta, line.phi, cm.rx.., BODY.x.., "
-               "SEGMENT.length, SEGMENT.tension)", k->column);
+               "SEGMENT.length, SEGMENT.tension%s)", k->column,
+               c->crawl.active ? "; with its crawl BODY.fx.., the crawler's BODY.f_along.., the crawling SEGMENT.l0, "
+                                 "SEGMENT.l0_rate" : "");
       return -1;
     }
   }

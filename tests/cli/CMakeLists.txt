@@ -565,7 +565,7 @@ tb_cli_test(database_json ARGS "database|tss1|--json" RC 0 STDERR EMPTY
   JSON_EQ "systems.0.name=tss1|systems.0.tether.mass=146|systems.0.derived.n=0.0011568735759804173|systems.0.derived.linear_density=0.0073000000000000001"
   JSON_LENGTH "orbits=0|systems=1")
 tb_cli_test(database_unknown ARGS "database|tss2" RC 2 STDOUT EMPTY
-  STDERR "tetherbench database: 'tss2' is not in the data base (known: tss1-orbit, tss1)")
+  STDERR "tetherbench database: 'tss2' is not in the data base (known: tss1-orbit, elevator-orbit, tss1)")
 tb_cli_test(database_unknown_in_case IN_DATA ARGS "show|db-unknown-system.yaml" RC 2 STDOUT EMPTY
   STDERR "db-unknown-system.yaml:2: system: 'tss2' is not a system of the data base (known: tss1$<SEMICOLON> see 'tetherbench database')")
 tb_cli_test(show_from_database ARGS "show|wg1-out-of-plane" RC 0 STDERR EMPTY

@@ -259,3 +259,35 @@ Test(jacobian, two_bodies_point_mass_equatorial)
     }
   tb_system_free(sys);
 }
+
+Test(jacobian, crawling_segments_match_differences)
+{
+  /* The elevator's crawl: seg1 lengthens and seg2 shortens by the RE law's
+   * dl(t - 100 s) (10 m, 1/alpha = 100 s, gamma 4, Dt = 500 s), damped: at
+   * t = 650 s the law is mid-ramp (l0' ~ 2e-2 m/s), where the strain rate's
+   * -l l0'/l0^2 term changes dT/dr by c l0'/l0^2 ~ 1e-4 of EA/l0, three
+   * orders above the comparison's 1e-7. */
+  tb_system *sys = three_body_system(80.0);
+  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, 0.0, 1e-3};
+  assert_sim(sys, tb_system_set_crawl(sys, 0, 1, &law, 100.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_crawler(sys), 1);
+  double y[24], e[3], rate;
+  line_direction(attitude_theta, attitude_phi, e);
+  assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+  perturb(sys, y, e);
+  cr_assert_eq(tb_crawl_eval(&law, 550.0, NULL, &rate, NULL), 0);
+  cr_assert(rate > 1e-2, "the law's rate at 550 s: %g m/s", rate); /* the peak is 2.6e-2 m/s at 555 s */
+  compare_columns(sys, 650.0, y, 1000.0, 0, true, "crawling segments, mid-crawl");
+  compare_columns(sys, 3000.0, y, 1000.0, 0, true, "crawling segments, after the crawl");
+  /* The crawl is in the equations: the same state at 650 s with and without it
+   * differs (10 m of dl on 400 m changes the tensions by EA 2.5e-2 / l0). */
+  const int n = tb_system_state_size(sys);
+  double f1[24], f0[24];
+  assert_sim(sys, tb_system_rhs(sys, 650.0, y, f1), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl(sys, 0, 1, NULL, 0.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_rhs(sys, 650.0, y, f0), TB_SIM_OK);
+  double diff = 0;
+  for (int i = 0; i < n; i++) diff = fmax(diff, fabs(f1[i] - f0[i]));
+  cr_assert_gt(diff, 1e-3, "the crawl changes no acceleration (max change %g m/s^2)", diff);
+  tb_system_free(sys);
+}

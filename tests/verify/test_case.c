@@ -2029,3 +2029,130 @@ Test(case_rules, peak_measures_need_the_reference)
             "%s", tb_case_error(c));
   tb_case_free(c);
 }
+
+/* ---- crawl: the elevator's controlled segments (docs/cases.md, "Crawl") ---- */
+
+/* Three bodies (station, elevator, upper) on two massless segments; lines 1-13. */
+static const char crawl_head[] =
+  "id: t\n"                                    /*  1 */
+  EARTH                                        /*  2 */
+  "orbit:\n"                                   /*  3 */
+  "  altitude: 400.0e+3\n"                     /*  4 */
+  "bodies:\n"                                  /*  5 */
+  "  - {name: a, mass: 1000}\n"                /*  6 */
+  "  - {name: e, mass: 500}\n"                 /*  7 */
+  "  - {name: b, mass: 800}\n"                 /*  8 */
+  "tether:\n"                                  /*  9 */
+  "  - {name: s2, length: 1000, EA: 2.0e+4}\n" /* 10 */
+  "  - {name: s3, length: 9000, EA: 2.0e+4}\n" /* 11 */
+  "run: {t_end: 100, dt_out: 10}\n"            /* 12 */
+  "# the crawl follows\n";                     /* 13 */
+
+static void crawl_text(char *out, size_t n, const char *crawl)
+{
+  snprintf(out, n, "%scrawl:\n%s", crawl_head, crawl);
+}
+
+Test(case_crawl, parsed)
+{
+  char text[2048];
+  crawl_text(text, sizeof text,
+             "  law: re\n  distance: 10\n  alpha_inv: 400\n  gamma: 4\n  delay: 1000\n  tau: 1.0e-3\n"
+             "  start: 1000\n  lengthens: s2\n  shortens: s3\n");
+  tb_case *c = parse_ok(text);
+  const tb_case_spec *s = tb_case_get(c);
+  cr_assert_eq(s->crawl.active, 1);
+  cr_assert_eq(s->crawl.law.kind, TB_CRAWL_RE);
+  cr_assert_eq(s->crawl.law.distance, 10.0);
+  cr_assert_eq(s->crawl.law.alpha_inv, 400.0);
+  cr_assert_eq(s->crawl.law.gamma, 4.0);
+  cr_assert_eq(s->crawl.law.delay, 1000.0);
+  cr_assert_eq(s->crawl.law.tau, 1e-3);
+  cr_assert_eq(s->crawl.start, 1000.0);
+  cr_assert_eq(s->crawl.lengthens, 0);
+  cr_assert_eq(s->crawl.shortens, 1);
+  cr_assert_eq(s->crawl.line, 14);
+  tb_case_free(c);
+  /* MHT: chi instead of delay; tau defaults to 1e-3, start to 0; one segment alone */
+  crawl_text(text, sizeof text, "  law: mht\n  distance: 10\n  alpha_inv: 400\n  gamma: 4\n  chi: 0.2\n  shortens: s3\n");
+  c = parse_ok(text);
+  s = tb_case_get(c);
+  cr_assert_eq(s->crawl.law.kind, TB_CRAWL_MHT);
+  cr_assert_eq(s->crawl.law.chi, 0.2);
+  cr_assert_eq(s->crawl.law.tau, 1e-3);
+  cr_assert_eq(s->crawl.start, 0.0);
+  cr_assert_eq(s->crawl.lengthens, -1);
+  cr_assert_eq(s->crawl.shortens, 1);
+  tb_case_free(c);
+  /* no crawl: inactive, no segments */
+  c = parse_ok(minimal);
+  cr_assert_eq(tb_case_get(c)->crawl.active, 0);
+  cr_assert_eq(tb_case_get(c)->crawl.lengthens, -1);
+  tb_case_free(c);
+}
+
+Test(case_crawl, refused_with_file_line_field)
+{
+  char text[2048];
+#define RE_KEYS "  law: re\n  distance: 10\n  alpha_inv: 400\n  gamma: 4\n  delay: 1000\n" /* lines 15-19 */
+  crawl_text(text, sizeof text, "  law: linear\n  distance: 10\n");
+  expect_parse_error(text, "t.yaml:15: crawl.law: 'linear' is not re, mht or mimcl");
+  crawl_text(text, sizeof text, RE_KEYS "  speed: 1\n  lengthens: s2\n");
+  expect_parse_error(text, "t.yaml:20: crawl.speed: unknown key");
+  crawl_text(text, sizeof text, RE_KEYS "  chi: 0.2\n  lengthens: s2\n");
+  expect_parse_error(text, "t.yaml:20: crawl.chi: the re law has no chi (chi is MHT's and MIMCL's share of the distance "
+                           "in the ramps)");
+  crawl_text(text, sizeof text, "  law: mimcl\n  distance: 10\n  alpha_inv: 400\n  gamma: 4\n  delay: 5\n");
+  expect_parse_error(text, "t.yaml:19: crawl.delay: the mimcl law has no delay (delay is RE's Dt)");
+  crawl_text(text, sizeof text, "  law: re\n  distance: -10\n");
+  expect_parse_error(text, "t.yaml:16: crawl.distance: must be positive and finite");
+  crawl_text(text, sizeof text, "  law: mht\n  distance: 10\n  alpha_inv: 400\n  gamma: 0.25\n");
+  expect_parse_error(text, "t.yaml:18: crawl.gamma: the mht ramp's gamma must be >= 0.5");
+  crawl_text(text, sizeof text, "  law: mht\n  distance: 10\n  alpha_inv: 400\n  gamma: 4\n  chi: 1.5\n");
+  expect_parse_error(text, "t.yaml:19: crawl.chi: must be in (0, 1]");
+  crawl_text(text, sizeof text, RE_KEYS "  tau: 1\n  lengthens: s2\n");
+  expect_parse_error(text, "t.yaml:20: crawl.tau: must be in (0, 1)");
+  crawl_text(text, sizeof text, RE_KEYS "  start: -1\n  lengthens: s2\n");
+  expect_parse_error(text, "t.yaml:20: crawl.start: must be >= 0 and finite");
+  crawl_text(text, sizeof text, RE_KEYS "  lengthens: s9\n");
+  expect_parse_error(text, "t.yaml:20: crawl.lengthens: 's9' is not a segment of the tether");
+  crawl_text(text, sizeof text, RE_KEYS);
+  expect_parse_error(text, "t.yaml:14: crawl: name the segment that lengthens, shortens, or both");
+  crawl_text(text, sizeof text, RE_KEYS "  lengthens: s2\n  shortens: s2\n");
+  expect_parse_error(text, "t.yaml:21: crawl.shortens: 's2' cannot both lengthen and shorten");
+  crawl_text(text, sizeof text, "  law: re\n  distance: 9000\n  alpha_inv: 400\n  gamma: 4\n  delay: 1000\n"
+                                "  shortens: s3\n");
+  expect_parse_error(text, "t.yaml:14: crawl.distance: 9000 m would use up 's3' (9000 m unstretched)");
+  crawl_text(text, sizeof text, "  - law: re\n");
+  expect_parse_error(text, "t.yaml:14: crawl: must be a mapping of key: value");
+#undef RE_KEYS
+}
+
+Test(case_crawl, energy_measures_refused)
+{
+  /* the control does work: energy, Jacobi and energy-increase checks are refused */
+  char head[2048], text[4096];
+  crawl_text(head, sizeof head, "  law: re\n  distance: 10\n  alpha_inv: 400\n  gamma: 4\n  delay: 1000\n  lengthens: s2\n");
+  const int at = text_lines(head) + AT_MEASURE;
+  static const char *const m[] = {"energy-drift", "jacobi-drift", "energy-increase"};
+  for (int i = 0; i < 3; i++) {
+    one_check(text, sizeof text, head, m[i], "state", "zero", NULL);
+    expect_parse_errorf(text, "t.yaml:%d: checks[0].measure: %s needs fixed unstretched lengths: the case's crawl does "
+                              "work on the system", at, m[i]);
+  }
+  /* the axial angular momentum is still conserved (zonal gravity, internal forces) */
+  one_check(text, sizeof text, head, "axial-momentum-drift", "state", "zero", NULL);
+  tb_case_free(parse_ok(text));
+}
+
+Test(case_crawl, massive_segment_refused)
+{
+  char text[2048];
+  snprintf(text, sizeof text,
+           "id: t\n" EARTH "orbit: {altitude: 400.0e+3}\n"
+           "bodies:\n  - {name: a, mass: 1000}\n  - {name: b, mass: 500}\n"
+           "tether:\n  - {name: s, length: 1000, EA: 2.0e+4, mass: 5, beads: 2}\n"
+           "run: {t_end: 100}\n"
+           "crawl: {law: re, distance: 1, alpha_inv: 10, gamma: 4, delay: 0, lengthens: s}\n");
+  expect_parse_error(text, "t.yaml:10: crawl.lengthens: 's' is massive: a crawl controls massless segments only");
+}

@@ -34,7 +34,7 @@ static tb_database *load_builtin(void)
 Test(database, builtin_values)
 {
   tb_database *db = load_builtin();
-  cr_assert_eq(tb_database_orbit_count(db), 1);
+  cr_assert_eq(tb_database_orbit_count(db), 2);
   cr_assert_eq(tb_database_system_count(db), 1);
   const tb_database_orbit *o = tb_database_find_orbit(db, "tss1-orbit");
   cr_assert_not_null(o);
@@ -51,6 +51,19 @@ Test(database, builtin_values)
   cr_assert_eq(o->inclination, TSS_INCLINATION_DEG * M_PI / 180.0);
   cr_assert_gt(strlen(o->source), 0, "every entry says where its values come from");
   cr_assert_gt(o->line, 0);
+
+  /* The elevator scenarios' orbit (docs/elevator-scenarios.md). */
+  const tb_database_orbit *e = tb_database_find_orbit(db, "elevator-orbit");
+  cr_assert_not_null(e);
+  cr_assert_eq(e, tb_database_orbit_at(db, 1));
+  cr_assert_eq(e->gravity.mu, TB_EARTH_MU);
+  cr_assert_eq(e->gravity.J2, TB_EARTH_J2);
+  cr_assert_eq(e->gravity.J3, 0.0);
+  cr_assert_eq(e->altitude, 400.0e3);
+  cr_assert_eq(e->radius, TB_EARTH_RADIUS + 400.0e3);
+  cr_assert_eq(e->eccentricity, 0.0);
+  cr_assert_eq(e->inclination, 28.5 * M_PI / 180.0);
+  cr_assert_gt(strlen(e->source), 0);
 
   const tb_database_system *s = tb_database_find_system(db, "tss1");
   cr_assert_not_null(s);
@@ -72,10 +85,10 @@ Test(database, builtin_values)
 
   char names[256];
   tb_database_names(db, names, sizeof names);
-  cr_assert_str_eq(names, "tss1-orbit, tss1");
+  cr_assert_str_eq(names, "tss1-orbit, elevator-orbit, tss1");
   cr_assert_null(tb_database_find_orbit(db, "tss1"), "a system is not an orbit");
   cr_assert_null(tb_database_find_system(db, "tss1-orbit"));
-  cr_assert_null(tb_database_orbit_at(db, 1));
+  cr_assert_null(tb_database_orbit_at(db, 2));
   cr_assert_null(tb_database_system_at(db, -1));
   cr_assert_not_null(strstr(tb_database_builtin_text(), "name: tss1\n"));
   tb_database_free(db);
@@ -146,9 +159,9 @@ Test(database, derived_quantities)
 
   /* an unknown name lists the known ones */
   cr_assert_eq(tb_database_derive(db, "tss2", NULL, &d), TB_VERIFY_EINVAL);
-  cr_assert_str_eq(tb_database_error(db), "'tss2' is not a system of the data base (known: tss1-orbit, tss1)");
+  cr_assert_str_eq(tb_database_error(db), "'tss2' is not a system of the data base (known: tss1-orbit, elevator-orbit, tss1)");
   cr_assert_eq(tb_database_derive(db, "tss1", "leo", &d), TB_VERIFY_EINVAL);
-  cr_assert_str_eq(tb_database_error(db), "'leo' is not an orbit of the data base (known: tss1-orbit, tss1)");
+  cr_assert_str_eq(tb_database_error(db), "'leo' is not an orbit of the data base (known: tss1-orbit, elevator-orbit, tss1)");
   tb_database_free(db);
 }
 
@@ -380,7 +393,7 @@ Test(database_case, errors)
                      "t.yaml:2: system: 'tss2' is not a system of the data base (known: tss1; see 'tetherbench "
                      "database')");
   expect_parse_error("id: t\nsystem: tss1\norbit: leo\nrun: {orbits: 1, dt_out: 10}\n",
-                     "t.yaml:3: orbit: 'leo' is not an orbit of the data base (known: tss1-orbit; see 'tetherbench "
+                     "t.yaml:3: orbit: 'leo' is not an orbit of the data base (known: tss1-orbit, elevator-orbit; see 'tetherbench "
                      "database')");
   /* wrong types */
   expect_parse_error("id: t\nsystem: [tss1]\norbit: tss1-orbit\nrun: {orbits: 1, dt_out: 10}\n",

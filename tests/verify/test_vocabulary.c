@@ -76,7 +76,9 @@ static double engine_value(const tb_case *c, const char *expected, double t)
   cr_assert_eq(tb_solution_keys_of_case(s, c, keys, why, sizeof why), TB_VERIFY_OK, "%s: %s", expected, why);
   for (int k = 0; k < s->nkeys; k++) given[k] = !isnan(keys[k]);
   const int tk = key_of(s, "t"), mk = key_of(s, "modes");
-  if (tk >= 0) keys[tk] = t, given[tk] = 1;
+  /* the crawl laws' t runs from the case's crawl start (docs/cases.md, "Crawl") */
+  const bool crawl_law = strstr(s->name, "-law") != NULL;
+  if (tk >= 0) keys[tk] = crawl_law ? t - tb_case_get(c)->crawl.start : t, given[tk] = 1;
   if (mk >= 0) keys[mk] = x.index, given[mk] = 1;
   tb_solution_result r;
   cr_assert_eq(tb_solution_evaluate(s, keys, given, &r), TB_VERIFY_OK, "%s: %s", expected, r.message);
@@ -105,6 +107,18 @@ static tb_case *load(const char *id)
 static double direct_value(const char *id, const char *expected, double t)
 {
   if (!strcmp(expected, "zero")) return 0.0;
+  /* the elevator cases' crawl laws, as their files give them, from 1000 s */
+  if (!strncmp(id, "elevator-", 9) && strstr(expected, "-law.dl_rate")) {
+    tb_crawl_law law;
+    if (!strcmp(id, "elevator-re-100")) law = (tb_crawl_law){TB_CRAWL_RE, 10, 100, 4, 500, NAN, 1e-3};
+    else if (!strcmp(id, "elevator-re-200")) law = (tb_crawl_law){TB_CRAWL_RE, 10, 200, 4, 500, NAN, 1e-3};
+    else if (!strcmp(id, "elevator-re-400")) law = (tb_crawl_law){TB_CRAWL_RE, 10, 400, 4, 1000, NAN, 1e-3};
+    else if (!strcmp(id, "elevator-mht-400")) law = (tb_crawl_law){TB_CRAWL_MHT, 10, 400, 4, NAN, 0.2, 1e-3};
+    else return NAN;
+    double rate;
+    cr_assert_eq(tb_crawl_eval(&law, t - 1000.0, NULL, &rate, NULL), TB_ANALYTIC_OK);
+    return rate;
+  }
   /* bead-model: its continuum target, as the engine's value is */
   if (!strncmp(expected, "bead-model:elastic-dumbbell.", 28)) expected += 11;
   if (!strcmp(expected, "elastic-dumbbell.omega_libration") || !strcmp(expected, "elastic-dumbbell.omega_out")) {
@@ -443,17 +457,18 @@ Test(vocabulary_solutions, modes_are_the_analytic_solution)
   tb_case_free(c);
 }
 
-/* Every solution but the chain's takes its keys from a case; the chain's says so. */
+/* Every solution but the chain's takes its keys from a case (the crawl laws
+ * from its crawl: refused here, the minimal case has none); the chain's says so. */
 Test(vocabulary_solutions, which_solutions_come_from_cases)
 {
   static const char *const from_case[] = {"libration", "elastic-dumbbell", "damped-dumbbell", "j2-libration",
                                           "libration-coupling", "eccentric-pitch", "j3-plane-offset",
-                                          "longitudinal-modes", "lateral-modes"};
+                                          "longitudinal-modes", "lateral-modes", "re-law", "mht-law", "mimcl-law"};
   tb_case *c = parse_ok(minimal);
   for (int i = 0; i < tb_solution_count(); i++) {
     const tb_solution *s = tb_solution_at(i);
     bool listed = false;
-    for (int j = 0; j < 9; j++) listed |= !strcmp(s->name, from_case[j]);
+    for (int j = 0; j < 12; j++) listed |= !strcmp(s->name, from_case[j]);
     double keys[TB_SOLUTION_MAX_KEYS];
     char why[256] = "";
     const int st = tb_solution_keys_of_case(s, c, keys, why, sizeof why);
@@ -827,4 +842,35 @@ Test(vocabulary_crawl, out_of_domain_names_the_ranges)
   cr_assert_eq(eval_law("mimcl-law", "distance", -1, &r), TB_VERIFY_EINVAL);
   /* a law is not evaluated from a case (nothing in a case says how it crawls) */
   cr_assert_null(tb_solution_find("re-law")->keys[0].choices);
+}
+
+/* The crawl laws from a case's crawl: its parameters, and t from the crawl's
+ * start (the record's time less crawl.start). */
+Test(vocabulary_solutions, crawl_law_from_case)
+{
+  static const char text[] = "id: t\n" EARTH "orbit: {altitude: 400.0e+3}\n"
+                             "bodies:\n  - {name: a, mass: 1000}\n  - {name: e, mass: 500}\n  - {name: b, mass: 800}\n"
+                             "tether:\n  - {name: s2, length: 1000, EA: 2.0e+4}\n  - {name: s3, length: 9000, EA: 2.0e+4}\n"
+                             "run: {t_end: 100, dt_out: 10}\n"
+                             "crawl: {law: re, distance: 10, alpha_inv: 100, gamma: 4, delay: 500, tau: 1.0e-3, "
+                             "start: 1000, lengthens: s2, shortens: s3}\n";
+  tb_case *c = parse_ok(text);
+  const tb_crawl_law law = {TB_CRAWL_RE, 10, 100, 4, 500, NAN, 1e-3};
+  double dl, rate;
+  for (int i = 0; i < 3; i++) {
+    const double t = 1000.0 + 400.0 * i; /* the law's 0, 400 and 800 s */
+    cr_assert_eq(tb_crawl_eval(&law, t - 1000.0, &dl, &rate, NULL), 0);
+    /* the same closed form, the same arguments: equal */
+    cr_assert_eq(expected_value(c, "re-law.dl", t), dl, "t = %g", t);
+    cr_assert_eq(expected_value(c, "re-law.dl_rate", t), rate, "t = %g", t);
+  }
+  /* the duration: t_c = 1329.3 s for 1/alpha = 100 s, Dt = 500 s (DESIGN.md section 6) */
+  cr_assert(fabs(expected_value(c, "re-law.duration", 0) - 1329.3424) < 1e-4);
+  /* another law than the case's is refused with a reason */
+  const tb_solution *m = tb_solution_find("mht-law");
+  double keys[TB_SOLUTION_MAX_KEYS];
+  char why[256] = "";
+  cr_assert_eq(tb_solution_keys_of_case(m, c, keys, why, sizeof why), TB_VERIFY_ECASE);
+  cr_assert_str_eq(why, "needs a case with crawl: {law: mht, ...}");
+  tb_case_free(c);
 }

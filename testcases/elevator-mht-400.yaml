@@ -1,0 +1,74 @@
+id: elevator-mht-400
+description: "space elevator: a 10 m crawl, MHT law (reconstructed) 1/alpha = 400 s, gamma 4, 80 % at constant speed, after a 1000 s settling lag (t_F = 6135 s), four masses on massless Kevlar tethers"
+# The seed report's four-mass elevator model (docs/elevator-scenarios.md):
+# lower platform, space station, elevator, upper platform on three massless
+# tension-only tethers, undamped (the report's series dampers are not
+# modelled). Representative values, the report gives none: station
+# 2.4e+5 kg; elevator 5000 kg, 1 km above the station; upper platform
+# 1.0e+4 kg at the top of the 10 km upper tether (s2 + s3); lower tether s1
+# 10 km; the lower platform's 10 496.6 kg puts the system CM at the station
+# in the stretched equilibrium (solved with GSL's Brent root finder:
+# tests/simulator/test_elevator.c). Tethers Kevlar 29, 1 mm, E = 70 GPa:
+# EA = E pi d^2/4 = 54 977.87 N. The orbit: the data base's elevator-orbit
+# (400 km circular, 28.5 deg, J2).
+# The crawl: s2's unstretched length grows by dl(t - 1000 s) of the MHT law
+# as the analytic library reconstructs it (10 m, 1/alpha = 400 s, gamma = 4,
+# chi = 0.2: 80 % of the distance at constant speed; the report's RE-vs-MHT
+# run, whose RE half is elevator-re-400), s3's shrinks by as much; the
+# law's duration to within tau = 1e-3 of the end is t_c = 5135 s, so
+# t_F = 1000 s + t_c = 6135 s. The law's acceleration steps at its start
+# and end ring the undamped longitudinal modes far harder than RE does, and
+# their phase error grows over the run: the reference's error estimate is
+# 3.0e-4 of the station's largest acceleration here, 5.4e-7 for RE 400 s.
+orbit: elevator-orbit
+bodies:   # lower end first
+  - {name: lower, mass: 10496.6}      # kg: the CM at the station (above)
+  - {name: station, mass: 2.4e+5}     # kg, representative
+  - {name: elevator, mass: 5000}      # kg, representative
+  - {name: upper, mass: 1.0e+4}       # kg, representative
+tether:
+  - {name: s1, length: 10.0e+3, EA: 54977.871437821379}  # m, N: lower tether
+  - {name: s2, length: 1000, EA: 54977.871437821379}     # station to elevator: lengthens
+  - {name: s3, length: 9000, EA: 54977.871437821379}     # elevator to upper platform: shortens
+crawl: {law: mht, distance: 10, alpha_inv: 400, gamma: 4, chi: 0.2, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
+run:
+  t_end: 12000
+  dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s (tb_system_linear_modes, equatorial)
+  integrator: bdf
+  rtol: 1.0e-13   # the station's acceleration differs by 2.4e-2 of its largest between rtol 1e-10 and 1e-9, 5.4e-7 between 1e-13 and 1e-12
+checks:
+  - name: l0_rate_law
+    measure: max-deviation
+    column: s2.l0_rate
+    expected: mht-law.dl_rate
+    tolerance: 1.0e-9
+    reason: "the controlled rate of s2's unstretched length against the MHT law's closed form dl'(t - 1000 s): the same formula here, deviation 0 (written with 17 digits); 1e-9 allows another evaluation of the closed form (rounding ~1e-15); a law 1e-8 too large fails it (any error of the lag, chi, gamma or 1/alpha is far larger)"
+    control: {kind: amplitude, size: 1.0e-8}
+  - name: station_accel_history
+    measure: max-deviation
+    column: station.fx
+    expected: reference
+    tolerance: 2.1e-3
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 0.0003; correct simulators reach dirk 1.8e-4, erk 5.2e-5 (rtol 1e-12), dirk 1.8e-5, erk 5.2e-5 (1e-13), 5.4e-4 and 5.7e-4 (rows every 2.5 s, 1 s): the estimate + 3 x 0.00057"
+    control: {kind: amplitude, size: 6.3e-3}
+  - name: elevator_accel_history
+    measure: max-deviation
+    column: elevator.f_along
+    expected: reference
+    tolerance: 1.5e-4
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.1e-05; correct simulators reach dirk 1.3e-5, erk 3.7e-6 (rtol 1e-12), dirk 1.3e-6, erk 3.7e-6 (1e-13), 3.8e-5 and 4.0e-5 (rows every 2.5 s, 1 s): the estimate + 3 x 4e-05"
+    control: {kind: amplitude, size: 4.5e-4}
+  - name: s2_tension_history
+    measure: max-deviation
+    column: s2.tension
+    expected: reference
+    tolerance: 6.2e-6
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 9.3e-07; correct simulators reach dirk 5.4e-7, erk 1.6e-7 (rtol 1e-12), dirk 5.3e-8, erk 1.6e-7 (1e-13), 1.7e-6 and 1.8e-6 (rows every 2.5 s, 1 s): the estimate + 3 x 1.7e-06"
+    control: {kind: amplitude, size: 1.9e-5}
+  - name: theta_history
+    measure: max-deviation
+    column: line.theta
+    expected: reference
+    tolerance: 4.5e-10
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.5e-10; correct simulators reach dirk 9.7e-11, erk 3.7e-11 (rtol 1e-12), dirk 2.8e-11, erk 3.9e-11 (1e-13), 4.6e-12 and 2.0e-11 (rows every 2.5 s, 1 s): the estimate + 3 x 9.7e-11"
+    control: {kind: amplitude, size: 1.4e-9}

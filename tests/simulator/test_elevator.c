@@ -1,0 +1,191 @@
+/*
+ * test_elevator.c - the elevator (crawler) scenario's simulator pieces: the
+ * lower platform's mass that puts the system CM at the station in the
+ * stretched equilibrium (solved here with GSL's Brent root finder, the value
+ * testcases/elevator-*.yaml write), the crawling segments' unstretched
+ * lengths and tensions in the output, the accelerometer columns, and the
+ * builder's refusals of a bad crawl.
+ */
+#include "sim_test.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+
+/* The representative elevator system (docs/elevator-scenarios.md): Kevlar 29,
+ * 1 mm, E = 70 GPa: EA = E pi d^2/4. */
+#define E_EA (70.0e9 * M_PI * 1.0e-6 / 4.0)
+#define E_R (T_RE + 400.0e3)
+/* The lower platform's mass the cases write (kg, rounded to 0.1 kg). */
+#define E_LOWER_MASS 10496.6
+
+static tb_system *elevator_system(double lower_mass)
+{
+  tb_system *sys = tb_system_create();
+  cr_assert_not_null(sys);
+  const tb_gravity g = {T_MU, T_RE, T_J2, 0, 0, {0, 0, 0}};
+  const tb_orbit o = {E_R, 0.0, 28.5 * M_PI / 180};
+  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "lower", lower_mass), 0);
+  cr_assert_eq(tb_system_add_body(sys, "station", 2.4e5), 1);
+  cr_assert_eq(tb_system_add_body(sys, "elevator", 5000.0), 2);
+  cr_assert_eq(tb_system_add_body(sys, "upper", 1.0e4), 3);
+  cr_assert_eq(tb_system_add_segment(sys, "s1", 0, 10.0e3, E_EA, 0), 0);
+  cr_assert_eq(tb_system_add_segment(sys, "s2", 1, 1.0e3, E_EA, 0), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "s3", 2, 9.0e3, E_EA, 0), 2);
+  return sys;
+}
+
+/* The station's radial offset from the system CM in the stretched equilibrium, m. */
+static double station_offset(double lower_mass, void *unused)
+{
+  (void)unused;
+  tb_system *sys = elevator_system(lower_mass);
+  double d[3], v[3];
+  assert_sim(sys, tb_system_initial_body_state(sys, 1, d, v), TB_SIM_OK);
+  tb_system_free(sys);
+  return d[0];
+}
+
+Test(elevator, lower_platform_mass_puts_the_cm_at_the_station)
+{
+  /* m1 x1 + m3 x3 + m4 x4 = 0 about the station with the stretched lengths,
+   * which depend on the tensions and so on m1: a root in m1 (10 496.64 kg).
+   * The rigid estimate (5000 * 1 km + 1e4 * 10 km) / 10 km = 10 500 kg
+   * brackets it with 20 %. */
+  gsl_function F = {station_offset, NULL};
+  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  cr_assert_not_null(s);
+  cr_assert_eq(gsl_root_fsolver_set(s, &F, 0.8 * 10500.0, 1.2 * 10500.0), GSL_SUCCESS);
+  int status = GSL_CONTINUE;
+  for (int i = 0; i < 100 && status == GSL_CONTINUE; i++) {
+    cr_assert_eq(gsl_root_fsolver_iterate(s), GSL_SUCCESS);
+    status = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 1e-9, 0);
+  }
+  cr_assert_eq(status, GSL_SUCCESS);
+  const double m1 = gsl_root_fsolver_root(s);
+  gsl_root_fsolver_free(s);
+  cr_log_info("lower platform mass %.6f kg", m1);
+  /* the cases write it to 0.1 kg: within half of that */
+  cr_assert(fabs(m1 - E_LOWER_MASS) <= 0.05, "solved %.6f kg, the cases write %.1f", m1, E_LOWER_MASS);
+  /* with the written mass the station is within 0.05 kg * 10 km / 2.6e5 kg = 2 mm of the CM */
+  const double off = station_offset(E_LOWER_MASS, NULL);
+  cr_assert(fabs(off) < 2e-3, "station %.3e m from the CM", off);
+}
+
+/* Column `name` of a loaded table (asserted present). */
+static const double *col(const tb_table *t, const char *name)
+{
+  const double *c = tb_table_column(t, name);
+  cr_assert_not_null(c, "no column %s", name);
+  return c;
+}
+
+Test(elevator, crawl_columns_and_accelerometers)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "elevator.csv", path, sizeof path);
+  tb_system *sys = elevator_system(E_LOWER_MASS);
+  /* elevator-re-100's law: 10 m, 1/alpha = 100 s, gamma 4, Dt = 500 s, after 1000 s */
+  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3};
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_crawler(sys), 2);
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-12, 6000.0, 5.0, 0};
+  tb_run_stats st;
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, &st), TB_SIM_OK);
+  const double n = tb_system_orbit_rate(sys);
+  tb_system_free(sys);
+  tb_table *t = tb_table_create();
+  cr_assert_eq(tb_table_load(t, path), 0, "%s", tb_table_error(t));
+  const size_t rows = tb_table_rows(t);
+  cr_assert_eq(rows, 1201);
+  const double *tt = col(t, "t"), *l02 = col(t, "s2.l0"), *r02 = col(t, "s2.l0_rate"), *l03 = col(t, "s3.l0"),
+               *r03 = col(t, "s3.l0_rate"), *T2 = col(t, "s2.tension"), *L2 = col(t, "s2.length");
+  double max_law = 0, max_tension = 0, max_sum = 0, max_station = 0;
+  const double *sfx = col(t, "station.fx"), *sfy = col(t, "station.fy"), *sfz = col(t, "station.fz");
+  static const char *const bodies[4] = {"lower", "station", "elevator", "upper"};
+  static const double mass[4] = {E_LOWER_MASS, 2.4e5, 5000.0, 1.0e4};
+  for (size_t i = 0; i < rows; i++) {
+    double dl, rate;
+    cr_assert_eq(tb_crawl_eval(&law, tt[i] - 1000.0, &dl, &rate, NULL), 0);
+    max_law = fmax(max_law, fmax(fabs(l02[i] - (1000.0 + dl)), fabs(l03[i] - (9000.0 - dl))));
+    max_law = fmax(max_law, fmax(fabs(r02[i] - rate), fabs(r03[i] + rate)));
+    /* undamped: T = EA (l - l0(t))/l0(t) */
+    max_tension = fmax(max_tension, fabs(T2[i] - E_EA * (L2[i] - l02[i]) / l02[i]));
+    /* the tethers' forces are internal: sum m f = 0 on each axis */
+    static const char *const ax[3] = {"fx", "fy", "fz"};
+    for (int a = 0; a < 3; a++) {
+      double sum = 0;
+      for (int b = 0; b < 4; b++) {
+        char name[32];
+        snprintf(name, sizeof name, "%s.%s", bodies[b], ax[a]);
+        sum += mass[b] * col(t, name)[i];
+      }
+      max_sum = fmax(max_sum, fabs(sum));
+    }
+    const double d[3] = {sfx[i] - sfx[0], sfy[i] - sfy[0], sfz[i] - sfz[0]};
+    max_station = fmax(max_station, norm3(d));
+  }
+  /* l0 = l0 + dl written with 17 digits: rounding of 1000 m and 9000 m (1e-12 m) */
+  cr_assert(max_law < 1e-11, "controlled lengths off the law by %.3e", max_law);
+  /* the tension is formed from the stretch without cancellation, the columns from l: rounding of 1 km (1e-13 m) x EA/l0 */
+  cr_assert(max_tension < 1e-8, "tension off EA e by %.3e N", max_tension);
+  /* ~400 N tensions on 3 axes: rounding of 400 N x 2.4e5 kg / m ... (1e-10 N) */
+  cr_assert(max_sum < 1e-9, "tether forces not internal: %.3e N", max_sum);
+  /* The issue's requirement: the station's acceleration fluctuates by less than 1e-5 g;
+   * measured 4.1e-7 g over this run (10 m crawl, 1/alpha = 100 s, the
+   * fastest, and the libration J2 drives at 28.5 deg), 24 times below it */
+  cr_assert(max_station < 1e-5 * 9.80665, "station fluctuation %.3e g", max_station / 9.80665);
+  cr_assert(max_station > 1e-8 * 9.80665, "the crawl moves the station (%.3e g)", max_station / 9.80665);
+  /* At rest before the crawl the elevator's accelerometer reads the tidal
+   * pull 3 n^2 d down along its tether (d its height above the CM). Measured
+   * 1.96e-3 above 3 n^2 d: J2 (eps = J2 (Re/R)^2 = 9.6e-4 of the gradient,
+   * DESIGN.md section 4's a = 3 (1 + eps) n^2) and the curvature of the
+   * tidal field over the 20 km system (the mean tidal pull, O(d/R), 5e-4):
+   * within 2.5e-3, and more than 5e-4 (the corrections are there). */
+  const double *fa = col(t, "elevator.f_along"), *ex = col(t, "elevator.x"), *cx = col(t, "station.x");
+  (void)cx;
+  const double tidal = 3.0 * n * n * ex[0], rel = -fa[0] / tidal - 1.0;
+  cr_assert(rel > 5e-4 && rel < 2.5e-3, "elevator at rest: f_along %.6e, 3 n^2 d %.6e (rel %.3e)", fa[0], tidal, rel);
+  /* Until the crawl starts (the law's dl(-1000 s) = 2e-32 m) the reading
+   * drifts only as J2 at 28.5 deg makes the vertical's equilibrium inexact
+   * (the line librates by 4e-4 rad by 900 s): measured 5.9e-4 of it, within 1e-3. */
+  double drift = 0;
+  for (size_t i = 0; tt[i] <= 900.0; i++) drift = fmax(drift, fabs(fa[i] - fa[0]) / fabs(fa[0]));
+  cr_assert(drift < 1e-3, "f_along drifts by %.3e before the crawl", drift);
+  tb_table_free(t);
+}
+
+Test(elevator, bad_crawls_refused)
+{
+  tb_system *sys = elevator_system(E_LOWER_MASS);
+  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3};
+  assert_error(sys, tb_system_set_crawl(sys, -1, -1, &law, 0), TB_SIM_EINVAL,
+               "crawl: needs one or two distinct segments (given -1 and -1 of 3)");
+  assert_error(sys, tb_system_set_crawl(sys, 1, 1, &law, 0), TB_SIM_EINVAL,
+               "crawl: needs one or two distinct segments (given 1 and 1 of 3)");
+  assert_error(sys, tb_system_set_crawl(sys, 1, 3, &law, 0), TB_SIM_EINVAL,
+               "crawl: needs one or two distinct segments (given 1 and 3 of 3)");
+  assert_error_at(sys, tb_system_set_crawl(sys, 0, 2, &law, 0), TB_SIM_EINVAL, "crawl: s1 and s3 do not meet at a body",
+                  -1, 2);
+  assert_error(sys, tb_system_set_crawl(sys, 1, 2, &law, -1), TB_SIM_EINVAL, "crawl: start must be >= 0 and finite");
+  const tb_crawl_law bad = {TB_CRAWL_RE, 10.0, -100.0, 4.0, 500.0, NAN, 1e-3};
+  assert_error(sys, tb_system_set_crawl(sys, 1, 2, &bad, 0), TB_SIM_EINVAL,
+               "crawl: the law's parameters are out of range (tb_crawl_check)");
+  const tb_crawl_law far = {TB_CRAWL_RE, 1000.0, 100.0, 4.0, 500.0, NAN, 1e-3};
+  assert_error_at(sys, tb_system_set_crawl(sys, 2, 1, &far, 0), TB_SIM_EINVAL,
+                  "crawl: s2 (1000 m) must be longer than the distance 1000 m", -1, 1);
+  /* a refused crawl leaves none; a good one, then NULL, removes it */
+  cr_assert_eq(tb_system_crawler(sys), -1);
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 0), TB_SIM_OK);
+  cr_assert_eq(tb_system_crawler(sys), 2);
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, NULL, 0), TB_SIM_OK);
+  cr_assert_eq(tb_system_crawler(sys), -1);
+  /* one segment alone: no crawler */
+  assert_sim(sys, tb_system_set_crawl(sys, -1, 2, &law, 0), TB_SIM_OK);
+  cr_assert_eq(tb_system_crawler(sys), -1);
+  cr_assert_eq(tb_system_set_crawl(NULL, 1, 2, &law, 0), TB_SIM_EINVAL);
+  tb_system_free(sys);
+}
