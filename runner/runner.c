@@ -274,6 +274,10 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
       for (int q = 0; ks[j] >= 0 && q < tb_system_segment_count(sys); q++)
         if (r->origin->segment_of[q] == ks[j]) sim[j] = q;
     status = tb_system_set_crawl(sys, sim[0], sim[1], &c->crawl.law, c->crawl.start);
+    int balance = -1;
+    for (int q = 0; c->crawl.balances >= 0 && q < tb_system_segment_count(sys); q++)
+      if (r->origin->segment_of[q] == c->crawl.balances) balance = q;
+    if (!status && balance >= 0) status = tb_system_set_crawl_balance(sys, balance, c->crawl.balance_factor);
   }
   if (!status) status = tb_system_prepare(sys);
   if (status) {

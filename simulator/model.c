@@ -22,8 +22,8 @@ double tb_segment_l0(const tb_segment *s, double t, double *rate)
   }
   double dl = 0, v = 0;
   tb_crawl_eval(&s->law, t - s->crawl_start, &dl, &v, NULL); /* checked by tb_system_set_crawl */
-  if (rate) *rate = s->crawl * v;
-  return s->length + s->crawl * dl;
+  if (rate) *rate = s->crawl_factor * v;
+  return s->length + s->crawl_factor * dl;
 }
 
 void tb_reference_point(const tb_model *m, const tb_turn *q, double R[3], double V[3])

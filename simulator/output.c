@@ -29,14 +29,15 @@
 static int crawl_count(const tb_model *m, int *crawler)
 {
   int n = 0, first = -1, second = -1;
-  for (int k = 0; k < m->nsegments; k++)
-    if (m->segments[k].crawl) {
-      if (n++ == 0) first = k;
-      else second = k;
-    }
+  for (int k = 0; k < m->nsegments; k++) {
+    const int role = m->segments[k].crawl;
+    n += role != 0;
+    if (role == 1) first = k;
+    if (role == -1) second = k;
+  }
   if (crawler) {
     *crawler = -1;
-    if (second >= 0) {
+    if (first >= 0 && second >= 0) {
       const tb_segment *a = &m->segments[first], *b = &m->segments[second];
       *crawler = a->upper == b->lower ? a->upper : a->lower;
     }

@@ -306,7 +306,7 @@ int tb_system_add_segment(tb_system *sys, const char *name, int lower, double le
   char *copy = copy_string(name);
   if (!copy) return tb_fail(sys, TB_SIM_ENOMEM, -1, index, "out of memory");
   unprepare(sys);
-  sys->segments[sys->nsegments] = (tb_segment){copy, lower, lower + 1, length, EA, damping, 0, 0.0, {0}};
+  sys->segments[sys->nsegments] = (tb_segment){copy, lower, lower + 1, length, EA, damping, 0, 0.0, 0.0, {0}};
   return sys->nsegments++;
 }
 
@@ -336,9 +336,36 @@ int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_cr
   for (int k = 0; k < ns; k++) {
     tb_segment *g = &sys->segments[k];
     g->crawl = k == lengthens ? 1 : k == shortens ? -1 : 0;
+    g->crawl_factor = g->crawl;
     g->crawl_start = start;
     g->law = *law;
   }
+  return TB_SIM_OK;
+}
+
+int tb_system_set_crawl_balance(tb_system *sys, int segment, double factor)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  int any = -1;
+  for (int k = 0; k < sys->nsegments; k++)
+    if (sys->segments[k].crawl == 1 || sys->segments[k].crawl == -1) any = k;
+  if (any < 0) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "crawl balance: set the crawl first (tb_system_set_crawl)");
+  if (segment < 0 || segment >= sys->nsegments || sys->segments[segment].crawl == 1 || sys->segments[segment].crawl == -1)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl balance: needs a segment that does not crawl (given %d of %d)",
+                   segment, sys->nsegments);
+  const tb_segment *c = &sys->segments[any];
+  if (!isfinite(factor) || factor == 0)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl balance: the factor must be finite and non-zero");
+  tb_segment *g = &sys->segments[segment];
+  if (!(g->length + factor * c->law.distance > 0))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl balance: %s (%.17g m) would be used up by %.17g x %.17g m",
+                   g->name, g->length, factor, c->law.distance);
+  unprepare(sys);
+  g->crawl = 2;
+  g->crawl_factor = factor;
+  g->crawl_start = c->crawl_start;
+  g->law = c->law;
   return TB_SIM_OK;
 }
 
@@ -347,9 +374,8 @@ int tb_system_crawler(const tb_system *sys)
   if (!sys) return -1;
   int up = -1, down = -1;
   for (int k = 0; k < sys->nsegments; k++) {
-    if (sys->segments[k].crawl == 0) continue;
-    if (up < 0) up = k;
-    else down = k;
+    if (sys->segments[k].crawl == 1) up = k;
+    if (sys->segments[k].crawl == -1) down = k;
   }
   if (up < 0 || down < 0) return -1;
   const tb_segment *a = &sys->segments[up], *b = &sys->segments[down];

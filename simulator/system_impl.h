@@ -56,9 +56,11 @@ typedef struct {
   double length;          /* unstretched, m */
   double EA;              /* N */
   double damping;         /* N s */
-  /* A crawl (tb_system_set_crawl): l0(t) = length + crawl * dl(t - crawl_start),
-   * crawl +1 (lengthens), -1 (shortens) or 0 (fixed length). */
+  /* A crawl (tb_system_set_crawl): l0(t) = length + crawl_factor * dl(t - crawl_start);
+   * crawl is the role: 1 lengthens (factor 1), -1 shortens (factor -1),
+   * 2 balances (tb_system_set_crawl_balance: its own factor) or 0 (fixed length). */
   int crawl;
+  double crawl_factor;
   double crawl_start;     /* s: the law's t = 0 */
   tb_crawl_law law;
 } tb_segment;

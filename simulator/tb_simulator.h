@@ -174,6 +174,14 @@ int tb_system_set_impulse(tb_system *sys, int body, const double dv[3]);
  * body, the specific tether force (docs/output-format.md, "Crawl columns").
  * Segments added later do not crawl. */
 int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_crawl_law *law, double start);
+/* Tether 1's balance of the crawl (a feedforward, not a feedback): segment's
+ * unstretched length l0 + factor dl(t - start) with the crawl's law and
+ * start (call after tb_system_set_crawl, which removes it). A factor of
+ * m_crawler / m_below, m_below the masses below a segment beneath the
+ * crawler, keeps the CM where it was relative to the bodies between
+ * (quasi-statically, the stretch's change aside). Its S.l0, S.l0_rate are
+ * in the output. */
+int tb_system_set_crawl_balance(tb_system *sys, int segment, double factor);
 /* The crawler body (between the two crawling segments), or -1. */
 int tb_system_crawler(const tb_system *sys);
 

@@ -79,7 +79,7 @@ add_test(NAME reference_wg1_regenerates
                  --against ${PROJECT_SOURCE_DIR}/reference/wg1-out-of-plane/reference.csv)
 set_tests_properties(reference_wg1_regenerates PROPERTIES LABELS reference)
 foreach(id IN ITEMS wg2-bowed-tether wg3-impulse wg3-massless elevator-re-100 elevator-re-200 elevator-re-400
-                   elevator-mht-400)
+                   elevator-mht-400 elevator-balanced-100)
   add_test(NAME reference_${id}_regenerates
            COMMAND tetherbench reference ${id} -o ${CMAKE_CURRENT_BINARY_DIR}/${id}-reference.csv
                    --against ${PROJECT_SOURCE_DIR}/reference/${id}/reference.csv)

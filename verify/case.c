@@ -766,8 +766,8 @@ static int crawl_segment(parse_ctx *p, map_ref m, const char *key, const tb_case
 static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
 {
   static const char *const keys[] = {"law", "distance", "alpha_inv", "gamma", "delay", "chi", "tau",
-                                     "start", "lengthens", "shortens", NULL};
-  c->crawl.lengthens = c->crawl.shortens = -1;
+                                     "start", "lengthens", "shortens", "balances", NULL};
+  c->crawl.lengthens = c->crawl.shortens = c->crawl.balances = -1;
   map_ref m;
   if (get_map(p, root, "", "crawl", false, &m)) return -1;
   if (!m.map) return 0;
@@ -826,6 +826,27 @@ static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
   if (b >= 0 && !(c->segments[b].length > L->distance))
     return fail(p, m.line, "crawl.distance", "%.17g m would use up '%s' (%.17g m unstretched)", L->distance,
                 c->segments[b].name, c->segments[b].length);
+  /* Tether 1's balance: a segment k below the crawler lengthens by
+   * m_crawler / (m_0 + .. m_k) dl, so that the CM stays where it was among
+   * the bodies between (docs/cases.md, "Crawl"). */
+  int bline = m.line;
+  const int hb = crawl_segment(p, m, "balances", c, &c->crawl.balances, &bline);
+  if (hb < 0) return -1;
+  if (hb) {
+    const int k = c->crawl.balances;
+    if (a < 0 || b < 0)
+      return fail(p, bline, "crawl.balances", "a balance needs the crawler: give lengthens and shortens");
+    if (k == a || k == b)
+      return fail(p, bline, "crawl.balances", "'%s' already crawls", c->segments[k].name);
+    if (k > (a < b ? a : b))
+      return fail(p, bline, "crawl.balances", "'%s' must be below the crawler", c->segments[k].name);
+    const double crawler = c->bodies[(a < b ? a : b) + 1].mass;
+    double below = 0;
+    for (int i = 0; i <= k; i++) below += c->bodies[i].mass;
+    if (isinf(crawler) || isinf(below))
+      return fail(p, bline, "crawl.balances", "a balance needs finite masses");
+    c->crawl.balance_factor = crawler / below;
+  }
   c->crawl.active = 1;
   return 0;
 }

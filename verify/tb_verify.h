@@ -151,6 +151,8 @@ typedef struct {
     tb_crawl_law law;
     double start;            /* s: the law's t = 0 (the settling lag) */
     int lengthens, shortens; /* segment indices, or -1 (one of them may be absent) */
+    int balances;            /* tether 1's balance: a segment below the crawler, or -1 */
+    double balance_factor;   /* its l0 + factor dl: m_crawler / (the masses below it) */
     int line;
   } crawl;
   int nchecks;

@@ -877,7 +877,8 @@ static bool known_column(const tb_case_spec *c, const char *col)
         if (!strcmp(q, cq[i]) && !strcmp(owner, c->bodies[crawler].name)) return true;
     }
     for (int k = 0; k < c->nsegments; k++)
-      if ((k == a || k == b) && !strcmp(owner, c->segments[k].name) && (!strcmp(q, "l0") || !strcmp(q, "l0_rate")))
+      if ((k == a || k == b || k == c->crawl.balances) && !strcmp(owner, c->segments[k].name) &&
+          (!strcmp(q, "l0") || !strcmp(q, "l0_rate")))
         return true;
   }
   return false;

@@ -189,3 +189,56 @@ Test(elevator, bad_crawls_refused)
   cr_assert_eq(tb_system_set_crawl(NULL, 1, 2, &law, 0), TB_SIM_EINVAL);
   tb_system_free(sys);
 }
+
+/* The largest |station.x| (its radial offset from the CM) of a run of the
+ * elevator-re-100 crawl to 6000 s, with or without tether 1's balance. */
+static double station_drift(bool balanced, double *s1_l0_end)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "balance.csv", path, sizeof path);
+  tb_system *sys = elevator_system(E_LOWER_MASS);
+  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3};
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  if (balanced) assert_sim(sys, tb_system_set_crawl_balance(sys, 0, 5000.0 / E_LOWER_MASS), TB_SIM_OK);
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-12, 6000.0, 5.0, 0};
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
+  tb_system_free(sys);
+  tb_table *t = tb_table_create();
+  cr_assert_eq(tb_table_load(t, path), 0, "%s", tb_table_error(t));
+  const double *x = col(t, "station.x");
+  double worst = 0;
+  for (size_t i = 0; i < tb_table_rows(t); i++) worst = fmax(worst, fabs(x[i]));
+  const double *l01 = tb_table_column(t, "s1.l0");
+  cr_assert_eq(l01 != NULL, balanced, "s1.l0 is a column exactly when s1 balances");
+  if (l01) *s1_l0_end = l01[tb_table_rows(t) - 1];
+  tb_table_free(t);
+  return worst;
+}
+
+Test(elevator, tether_1_balance_holds_the_station_at_the_cm)
+{
+  double l01 = NAN;
+  const double free_drift = station_drift(false, &l01), held = station_drift(true, &l01);
+  /* without the balance the station ends 5000 kg x 10 m / 2.6e5 kg = 0.19 m below the CM */
+  cr_assert(free_drift > 0.18 && free_drift < 0.20, "station drifts %.4f m", free_drift);
+  /* s1 lengthens by (5000 / 10 496.6) x 10 m = 4.763 m (the law within 1e-3 of its end by 2329 s) */
+  cr_assert(fabs(l01 - (10.0e3 + 10.0 * 5000.0 / E_LOWER_MASS)) < 1e-3 * 4.8, "s1.l0 %.6f m at the end", l01);
+  /* held: measured 1.19e-2 m, 6.2 % of the free drift (what the feedforward
+   * leaves: the tethers' changed stretch and the undamped ringing the
+   * balance itself excites, not separated here): within 10 % */
+  cr_assert(held < 0.1 * free_drift, "balanced station drifts %.4e m (free %.4f)", held, free_drift);
+  tb_system *sys = elevator_system(E_LOWER_MASS);
+  assert_error(sys, tb_system_set_crawl_balance(sys, 0, 0.5), TB_SIM_EINVAL,
+               "crawl balance: set the crawl first (tb_system_set_crawl)");
+  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3};
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  assert_error(sys, tb_system_set_crawl_balance(sys, 1, 0.5), TB_SIM_EINVAL,
+               "crawl balance: needs a segment that does not crawl (given 1 of 3)");
+  assert_error(sys, tb_system_set_crawl_balance(sys, 0, 0.0), TB_SIM_EINVAL,
+               "crawl balance: the factor must be finite and non-zero");
+  assert_error(sys, tb_system_set_crawl_balance(sys, 0, -1000.0), TB_SIM_EINVAL,
+               "crawl balance: s1 (10000 m) would be used up by -1000 x 10 m");
+  tb_system_free(sys);
+}

@@ -2156,3 +2156,28 @@ Test(case_crawl, massive_segment_refused)
            "crawl: {law: re, distance: 1, alpha_inv: 10, gamma: 4, delay: 0, lengthens: s}\n");
   expect_parse_error(text, "t.yaml:10: crawl.lengthens: 's' is massive: a crawl controls massless segments only");
 }
+
+Test(case_crawl, balance)
+{
+  /* four bodies: the balance of s1 lengthens it by m_e / m_p dl = 500 / 2000 dl */
+  static const char head[] = "id: t\n" EARTH "orbit: {altitude: 400.0e+3}\n"              /* 1-3 */
+                             "bodies:\n  - {name: p, mass: 2000}\n  - {name: a, mass: 1000}\n" /* 4-6 */
+                             "  - {name: e, mass: 500}\n  - {name: b, mass: 800}\n"           /* 7-8 */
+                             "tether:\n  - {name: s1, length: 1000, EA: 2.0e+4}\n"            /* 9-10 */
+                             "  - {name: s2, length: 1000, EA: 2.0e+4}\n  - {name: s3, length: 9000, EA: 2.0e+4}\n"
+                             "run: {t_end: 100, dt_out: 10}\n"                                /* 13 */
+                             "crawl:\n  law: re\n  distance: 10\n  alpha_inv: 400\n  gamma: 4\n  delay: 1000\n"
+                             "  lengthens: s2\n";                                             /* 14-20 */
+  char text[2048];
+  snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s1\n", head);
+  tb_case *c = parse_ok(text);
+  cr_assert_eq(tb_case_get(c)->crawl.balances, 0);
+  cr_assert_eq(tb_case_get(c)->crawl.balance_factor, 0.25);
+  tb_case_free(c);
+  snprintf(text, sizeof text, "%s  balances: s1\n", head);
+  expect_parse_error(text, "t.yaml:21: crawl.balances: a balance needs the crawler: give lengthens and shortens");
+  snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s3\n", head);
+  expect_parse_error(text, "t.yaml:22: crawl.balances: 's3' already crawls");
+  snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s9\n", head);
+  expect_parse_error(text, "t.yaml:22: crawl.balances: 's9' is not a segment of the tether");
+}
