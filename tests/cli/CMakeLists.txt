@@ -693,7 +693,14 @@ tb_cli_test(sweep_example_mass_ratio ARGS "sweep|${PROJECT_SOURCE_DIR}/testcases
 tb_cli_test(sweep_example_work_precision ARGS "sweep|${PROJECT_SOURCE_DIR}/testcases/sweeps/work-precision.yaml|--jobs|2" RC 0
   STDERR EMPTY STDOUT_REGEX "^sweep work-precision: 20 runs, 0 failed: work-precision.csv, work-precision.json "
   FILE work-precision.csv FILE_REGEX "\n19,dirk,1e-10,ok,")
-set_tests_properties(cli_sweep_example_mass_ratio cli_sweep_example_work_precision PROPERTIES TIMEOUT 240)
+# The seed report's parametric study of the RE law (1/alpha = 100, 200, 400 s)
+# as one command: every run's controlled rate follows its own law exactly.
+tb_cli_test(sweep_example_re_law ARGS "sweep|${PROJECT_SOURCE_DIR}/testcases/sweeps/re-law-study.yaml|--jobs|2" RC 0
+  STDERR EMPTY STDOUT_REGEX "^sweep re-law-study: 3 runs, 0 failed: re-law-study.csv, re-law-study.json "
+  FILE re-law-study.csv
+  FILE_REGEX "\nindex,crawl.alpha_inv,crawl.delay,t_end,status,l0_rate_law.measured,l0_rate_law.rel_error,l0_rate_law.pass,[^\n]*\n0,100,500,10000,ok,0,0,1,[^\n]*\n1,200,500,10000,ok,0,0,1,[^\n]*\n2,400,1000,12000,ok,0,0,1,")
+set_tests_properties(cli_sweep_example_mass_ratio cli_sweep_example_work_precision cli_sweep_example_re_law
+                     PROPERTIES TIMEOUT 240)
 if(TB_SCRIPT)
   tb_cli_test(sweep_progress_on_terminal PTY ARGS "sweep|${PROJECT_SOURCE_DIR}/testcases/sweeps/mass-ratio.yaml|--jobs|2" RC 0
     STDOUT_REGEX "\r${esc}.Ksweep: [0-9] of 7 done, [0-9] running, 0 failed, [0-9]+ s.*sweep mass-ratio: 7 runs, 0 failed")
