@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "json.h"
@@ -42,9 +43,10 @@ static const char usage[] =
   "  check CASE [run options] [--json]      simulate CASE and run its checks\n"
   "  validate CASE FILE.csv [--json] [--junit FILE.xml]\n"
   "                                         run CASE's checks on any simulator's output\n"
-  "  suite [CASE ...] [--jobs N] [--json] [--quiet] [--junit FILE.xml]\n"
+  "  suite [CASE ...] [--jobs N] [--json] [--quiet] [--junit FILE.xml] [--mpi]\n"
   "                                         check every built-in case (or the CASEs given),\n"
-  "                                         print a table\n"
+  "                                         print a table; --mpi: the cases spread over the\n"
+  "                                         processes of mpirun (a -DTB_MPI=ON build)\n"
   "  converge CASE --beads N1,N2,... [--expect-order P[:TOL]] [--jobs N] [run options]\n"
   "           [--json] [--junit FILE.xml]   bead-count convergence of CASE's frequency checks;\n"
   "                                         a case without them (or with --columns A,B,...):\n"
@@ -70,6 +72,10 @@ static const char usage[] =
   "  reference CASE -o FILE.csv [--against REF.csv] [run options]\n"
   "                                         regenerate CASE's reference output with its error\n"
   "                                         estimates; --against: agree with REF within them\n"
+  "  reference --all [-d DIR] [--against REFDIR] [--jobs N] [--quiet]\n"
+  "                                         every built-in case's reference, DIR/ID/reference.csv\n"
+  "                                         (DIR: reference); --against: each agrees with\n"
+  "                                         REFDIR/ID/reference.csv\n"
   "\n"
   "CASE is a built-in case id (see 'list') or the path of a YAML case file.\n"
   "run options (override the case's run: section):\n"
@@ -1450,8 +1456,194 @@ static int check_case(const tb_case *c, const run_args *a, tb_json *j, bool tabl
 }
 
 /* reference CASE -o FILE [--against FILE] [run options] */
+/* What a regenerated reference says: the file written (on err) and each
+ * column's error estimate (on out). */
+static void reference_written(FILE *out, FILE *err, const tb_case_spec *s, const char *path, const double *estimate,
+                              int ncol)
+{
+  report_to(err, "%s: wrote %s (rtol %g; error estimates from a run at 10 rtol)\n", s->id, path, s->run.rtol);
+  for (int k = 0, j = 0; k < s->nchecks && j < ncol; k++) {
+    bool first = !strcmp(s->checks[k].expected, "reference");
+    for (int i = 0; i < k && first; i++)
+      first = strcmp(s->checks[i].expected, "reference") || strcmp(s->checks[i].column, s->checks[k].column);
+    if (first) fprintf(out, "  %-24s error estimate %.3g\n", s->checks[k].column, estimate[j++]);
+  }
+}
+
+/* --against: whether the reference at path agrees with the one at against,
+ * within their error estimates: an exit status. */
+static int reference_against(FILE *out, FILE *err, const char *against, const char *path)
+{
+  tb_table *x = tb_table_create(), *y = tb_table_create();
+  char report[2048];
+  int agree = -1;
+  if (!x || !y) report_to(err, "tetherbench: out of memory\n");
+  else if (tb_table_load(x, against)) report_to(err, "%s\n", tb_table_error(x));
+  else if (tb_table_load(y, path)) report_to(err, "%s\n", tb_table_error(y));
+  else if ((agree = tb_reference_agree(x, y, report, sizeof report)) < 0) report_to(err, "%s: %s\n", against, report);
+  else fprintf(out, "against %s:\n%s", against, report);
+  tb_table_free(x);
+  tb_table_free(y);
+  return agree < 0 ? EXIT_BAD_INPUT : agree ? EXIT_PASS : EXIT_CHECK_FAILED;
+}
+
+static int *longest_first(const char *const *cases, int n, int jobs);
+
+/* reference --all: every built-in case with reference checks is a job of
+ * tb_runner_run_many; what each says is kept in its slot and printed in
+ * case order. */
+typedef struct {
+  const char *id;
+  int status;
+  char *out, *err;
+  size_t out_length, err_length;
+} reference_slot;
+
+typedef struct {
+  reference_slot *slots;
+  const char *dir, *against;
+  int worst;
+  jobs_display display;
+} reference_state;
+
+static int reference_job(int index, tb_runner *r, void *user)
+{
+  reference_state *x = user;
+  reference_slot *s = &x->slots[index];
+  s->status = EXIT_BAD_INPUT;
+  FILE *out = open_memstream(&s->out, &s->out_length), *err = open_memstream(&s->err, &s->err_length);
+  if (!out || !err) {
+    if (out) fclose(out);
+    if (err) fclose(err);
+    return 1;
+  }
+  char path[4096];
+  const int n = snprintf(path, sizeof path, "%s/%s", x->dir, s->id);
+  tb_case *c = load_case_to(err, s->id, NULL);
+  if (!c) {
+    /* load_case_to said why */
+  } else if (n < 0 || (size_t)n + sizeof "/reference.csv" > sizeof path) {
+    report_to(err, "tetherbench: reference: -d: %s: the path is too long\n", x->dir);
+  } else if (mkdir(path, 0755) && errno != EEXIST) {
+    report_to(err, "tetherbench: reference: -d: %s: cannot be made: %s\n", path, strerror(errno));
+  } else {
+    strcat(path, "/reference.csv");
+    double estimate[TB_CASE_MAX_CHECKS];
+    const int ncol = tb_runner_reference(r, c, path, estimate, TB_CASE_MAX_CHECKS);
+    if (ncol < 0) {
+      print_runner_error_to(err, r, ncol, "-d");
+      s->status = runner_exit(ncol);
+    } else {
+      fprintf(out, "%s\n", s->id);
+      reference_written(out, err, tb_case_get(c), path, estimate, ncol);
+      s->status = EXIT_PASS;
+      if (x->against) {
+        char ref[4096];
+        if (snprintf(ref, sizeof ref, "%s/%s/reference.csv", x->against, s->id) >= (int)sizeof ref)
+          report_to(err, "tetherbench: reference: --against: %s: the path is too long\n", x->against),
+              s->status = EXIT_BAD_INPUT;
+        else
+          s->status = reference_against(out, err, ref, path);
+      }
+    }
+  }
+  tb_case_free(c);
+  if (fclose(out) | fclose(err)) s->status = EXIT_BAD_INPUT;
+  return s->status != EXIT_PASS;
+}
+
+static void reference_done(int index, int job_status, void *user)
+{
+  (void)job_status;
+  reference_state *x = user;
+  reference_slot *s = &x->slots[index];
+  clear_jobs(&x->display);
+  if (!s->out || !s->err) fprintf(stderr, "tetherbench: %s: out of memory\n", s->id);
+  if (s->err) fwrite(s->err, 1, s->err_length, stderr);
+  if (s->out) fwrite(s->out, 1, s->out_length, stdout);
+  fflush(stdout);
+  if (s->status > x->worst) x->worst = s->status;
+  free(s->out);
+  free(s->err);
+  s->out = s->err = NULL;
+}
+
+static void reference_progress(const tb_jobs_progress *p, void *user)
+{
+  show_jobs(p, &((reference_state *)user)->display);
+}
+
+/* Whether built-in case id has a check against a reference output. */
+static bool has_reference_checks(const char *id)
+{
+  char *text = NULL;
+  size_t length = 0;
+  FILE *quiet = open_memstream(&text, &length);
+  tb_case *c = quiet ? load_case_to(quiet, id, NULL) : NULL;
+  if (quiet) fclose(quiet);
+  free(text);
+  const tb_case_spec *s = tb_case_get(c);
+  bool has = false;
+  for (int k = 0; s && k < s->nchecks; k++) has |= !strcmp(s->checks[k].expected, "reference");
+  tb_case_free(c);
+  return has;
+}
+
+static int reference_all(int argc, char **argv)
+{
+  const char *dir = "reference", *against = NULL;
+  bool quiet = false;
+  int jobs = 0;
+  for (int i = 0; i < argc; i++) {
+    if (!strcmp(argv[i], "--all")) continue;
+    if (!strcmp(argv[i], "--quiet")) quiet = true;
+    else if (!strcmp(argv[i], "-d") && i + 1 < argc) dir = argv[++i];
+    else if (!strcmp(argv[i], "--against") && i + 1 < argc) against = argv[++i];
+    else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
+      if (parse_jobs("reference", argv[++i], &jobs)) return EXIT_BAD_INPUT;
+    } else {
+      return usage_error("reference --all: unexpected argument %s (the cases' own run sections are used)", argv[i]);
+    }
+  }
+  if (!*dir) return usage_error("reference: -d: the directory is %s", "empty");
+  struct stat st;
+  if (stat(dir, &st) || !S_ISDIR(st.st_mode))
+    return usage_error("reference: -d: %s: not a directory", dir);
+  const int nbuiltin = tb_case_builtin_count();
+  reference_slot *slots = calloc((size_t)nbuiltin, sizeof *slots);
+  if (!slots) return fprintf(stderr, "tetherbench: out of memory\n"), EXIT_BAD_INPUT;
+  int n = 0;
+  for (int i = 0; i < nbuiltin; i++)
+    if (has_reference_checks(tb_case_builtin_id(i))) slots[n++].id = tb_case_builtin_id(i);
+  reference_state x = {slots, dir, against, EXIT_PASS, {"reference", false}};
+  const char **ids = malloc((size_t)(n > 0 ? n : 1) * sizeof *ids);
+  for (int i = 0; ids && i < n; i++) ids[i] = slots[i].id;
+  int *order = ids ? longest_first(ids, n, jobs) : NULL;
+  free(ids);
+  const tb_jobs pool = {.threads = jobs, .run = reference_job, .done = reference_done,
+                        .progress = !quiet && isatty(STDERR_FILENO) ? reference_progress : NULL, .user = &x,
+                        .start_order = order};
+  const double w0 = monotonic_seconds();
+  tb_runner *settings = tb_runner_create();
+  int ps = settings ? tb_runner_set_output_limit(settings, 1024 * 1e6) : TB_RUNNER_ENOMEM;
+  if (!ps) ps = tb_runner_run_many(settings, n, &pool);
+  clear_jobs(&x.display);
+  if (ps) {
+    fprintf(stderr, "tetherbench: reference: %s\n", settings ? tb_runner_error(settings) : "out of memory");
+    x.worst = EXIT_BAD_INPUT;
+  } else {
+    fprintf(stderr, "reference: %d cases in %s (%.1f s wall)\n", n, dir, monotonic_seconds() - w0);
+  }
+  tb_runner_free(settings);
+  free(order);
+  free(slots);
+  return x.worst;
+}
+
 static int cmd_reference(int argc, char **argv)
 {
+  for (int i = 0; i < argc; i++)
+    if (!strcmp(argv[i], "--all")) return reference_all(argc, argv);
   const char *against = NULL;
   char **rest = malloc((size_t)(argc + 1) * sizeof *rest);
   if (!rest) return fprintf(stderr, "tetherbench: out of memory\n"), EXIT_BAD_INPUT;
@@ -1485,27 +1677,9 @@ static int cmd_reference(int argc, char **argv)
     print_runner_error(r, ncol, "-o");
     code = runner_exit(ncol);
   } else {
-    fprintf(stderr, "%s: wrote %s (rtol %g; error estimates from a run at 10 rtol)\n", s->id, a.output, s->run.rtol);
-    for (int k = 0, j = 0; k < s->nchecks && j < ncol; k++) {
-      bool first = !strcmp(s->checks[k].expected, "reference");
-      for (int i = 0; i < k && first; i++)
-        first = strcmp(s->checks[i].expected, "reference") || strcmp(s->checks[i].column, s->checks[k].column);
-      if (first) printf("  %-24s error estimate %.3g\n", s->checks[k].column, err[j++]);
-    }
+    reference_written(stdout, stderr, s, a.output, err, ncol);
   }
-  if (!code && against) {
-    tb_table *x = tb_table_create(), *y = tb_table_create();
-    char report[2048];
-    int agree = -1;
-    if (!x || !y) fprintf(stderr, "tetherbench: out of memory\n");
-    else if (tb_table_load(x, against)) fprintf(stderr, "%s\n", tb_table_error(x));
-    else if (tb_table_load(y, a.output)) fprintf(stderr, "%s\n", tb_table_error(y));
-    else if ((agree = tb_reference_agree(x, y, report, sizeof report)) < 0) fprintf(stderr, "%s: %s\n", against, report);
-    else printf("against %s:\n%s", against, report);
-    code = agree < 0 ? EXIT_BAD_INPUT : agree ? EXIT_PASS : EXIT_CHECK_FAILED;
-    tb_table_free(x);
-    tb_table_free(y);
-  }
+  if (!code && against) code = reference_against(stdout, stderr, against, a.output);
   tb_runner_free(r);
   tb_case_free(c);
   return code;
@@ -1682,6 +1856,65 @@ static void suite_done(int index, int job_status, void *user)
   *s = (suite_slot){s->arg, NULL, NULL, s->status, 0, NULL, 0};
 }
 
+/* Over MPI, on the process that ran the case: its slot as bytes (status,
+ * CPU, the messages, the verdict saved against the case), then released. */
+typedef struct {
+  int status, has_verdict;
+  double cpu;
+  size_t length, verdict_size;
+} suite_packed;
+
+static int suite_pack(int index, void *user, void **bytes, size_t *size)
+{
+  suite_slot *s = &((suite_state *)user)->slots[index];
+  void *verdict = NULL;
+  suite_packed h = {s->status, s->v != NULL, s->cpu, s->messages ? s->length : 0, 0};
+  if (s->v && tb_verification_save(s->v, s->c, &verdict, &h.verdict_size)) return -1;
+  char *b = malloc(sizeof h + h.length + h.verdict_size);
+  if (b) {
+    memcpy(b, &h, sizeof h);
+    if (h.length) memcpy(b + sizeof h, s->messages, h.length);
+    if (h.verdict_size) memcpy(b + sizeof h + h.length, verdict, h.verdict_size);
+    *bytes = b;
+    *size = sizeof h + h.length + h.verdict_size;
+  }
+  free(verdict);
+  tb_verification_free(s->v);
+  tb_case_free(s->c);
+  free(s->messages);
+  *s = (suite_slot){s->arg, NULL, NULL, s->status, 0, NULL, 0};
+  return b ? 0 : -1;
+}
+
+/* On process 0: the slot back from those bytes (the case read again here,
+ * for its id and the reasons the verdict points to). */
+static int suite_unpack(int index, void *user, const void *bytes, size_t size)
+{
+  suite_slot *s = &((suite_state *)user)->slots[index];
+  suite_packed h;
+  if (size < sizeof h) return -1;
+  memcpy(&h, bytes, sizeof h);
+  if (size != sizeof h + h.length + h.verdict_size || !h.has_verdict != !h.verdict_size) return -1;
+  const char *b = bytes;
+  s->status = h.status;
+  s->cpu = h.cpu;
+  if (!(s->messages = malloc(h.length + 1))) return -1;
+  memcpy(s->messages, b + sizeof h, h.length);
+  s->messages[h.length] = 0;
+  s->length = h.length;
+  char *text = NULL;
+  size_t length = 0;
+  FILE *quiet = open_memstream(&text, &length); /* what it says, the process that ran it said */
+  s->c = quiet ? load_case_to(quiet, s->arg, NULL) : NULL;
+  if (quiet) fclose(quiet);
+  free(text);
+  if (h.has_verdict) {
+    s->v = tb_verification_create();
+    if (!s->c || !s->v || tb_verification_restore(s->v, s->c, b + sizeof h + h.length, h.verdict_size)) return -1;
+  }
+  return 0;
+}
+
 /* A rough cost of checking case arg, for starting the longest runs first:
  * the simulated time times the point masses (bodies and beads); 0 for a case
  * that does not load (its job says why). */
@@ -1705,19 +1938,54 @@ static double suite_cost(const char *arg)
   return cost;
 }
 
-static const double *sort_costs;
+typedef struct {
+  double cost;
+  int index;
+} costed;
+
 static int by_cost(const void *a, const void *b)
 {
-  const int i = *(const int *)a, k = *(const int *)b;
-  const double x = sort_costs[i], y = sort_costs[k];
-  return x > y ? -1 : x < y ? 1 : i - k; /* the most expensive first; ties in case order */
+  const costed *x = a, *y = b;
+  /* the most expensive first; ties in case order */
+  return x->cost > y->cost ? -1 : x->cost < y->cost ? 1 : x->index - y->index;
+}
+
+/* On several threads the longest runs start first (the output stays in
+ * case order): a long one started last would run on alone. The order of
+ * cases[0 .. n - 1] to start them in (malloc'd), or NULL: index order. */
+static int *longest_first(const char *const *cases, int n, int jobs)
+{
+  const int threads = jobs ? jobs : tb_runner_default_threads();
+  if (threads < 2 || n < 2) return NULL;
+  int *order = malloc((size_t)n * sizeof *order);
+  costed *costs = malloc((size_t)n * sizeof *costs);
+  if (order && costs) {
+    for (int i = 0; i < n; i++) costs[i] = (costed){suite_cost(cases[i]), i};
+    qsort(costs, (size_t)n, sizeof *costs, by_cost);
+    for (int i = 0; i < n; i++) order[i] = costs[i].index;
+  } else {
+    free(order);
+    order = NULL;
+  }
+  free(costs);
+  return order;
 }
 
 static void suite_progress(const tb_jobs_progress *p, void *user) { show_jobs(p, &((suite_state *)user)->display); }
 
+/* --mpi: MPI started, this process's rank; or a message and false. */
+static bool start_mpi(const char *command, int *rank)
+{
+  char m[256];
+  int size;
+  if (!tb_runner_mpi_start(rank, &size, m, sizeof m)) return true;
+  fprintf(stderr, "tetherbench: %s: --mpi: %s\n", command, m);
+  return false;
+}
+
 static int cmd_suite(int argc, char **argv)
 {
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, mpi = false;
   const char *junit = NULL;
   int jobs = 0, ncases = 0;
   const char **cases = malloc(((size_t)argc + (size_t)tb_case_builtin_count()) * sizeof *cases);
@@ -1725,6 +1993,7 @@ static int cmd_suite(int argc, char **argv)
   for (int i = 0; i < argc; i++) {
     if (!strcmp(argv[i], "--json")) json = true;
     else if (!strcmp(argv[i], "--quiet")) quiet = true;
+    else if (!strcmp(argv[i], "--mpi")) mpi = true;
     else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
       if (parse_jobs("suite", argv[++i], &jobs)) return free(cases), EXIT_BAD_INPUT;
     } else if (!strcmp(argv[i], "--junit")) {
@@ -1738,6 +2007,11 @@ static int cmd_suite(int argc, char **argv)
   }
   if (!ncases)
     for (int i = 0; i < tb_case_builtin_count(); i++) cases[ncases++] = tb_case_builtin_id(i);
+  /* Under MPI the outputs are process 0's; the others run cases and send
+   * their results to it. */
+  int rank = 0;
+  if (mpi && !start_mpi("suite", &rank)) return free(cases), EXIT_BAD_INPUT;
+  if (rank) json = false, junit = NULL;
   bool bad_report;
   tb_junit *ju = junit_open(junit, "tetherbench suite", &bad_report);
   if (bad_report) return free(cases), EXIT_BAD_INPUT;
@@ -1749,39 +2023,34 @@ static int cmd_suite(int argc, char **argv)
     tb_json_begin(&j, stdout);
     tb_json_object(&j, NULL);
     tb_json_array(&j, "cases");
-  } else {
+  } else if (!rank) {
     table_header();
   }
   fflush(stdout);
   suite_state x = {slots, json ? &j : NULL, ju, EXIT_PASS, 0, 0, {"suite", false}};
-  /* On several threads the longest runs start first (the output stays in
-   * case order): a long one started last would run on alone. */
-  int *order = malloc((size_t)ncases * sizeof *order);
-  double *costs = malloc((size_t)ncases * sizeof *costs);
-  const int threads = jobs ? jobs : tb_runner_default_threads();
-  if (order && costs && threads > 1 && ncases > 1) {
-    for (int i = 0; i < ncases; i++) order[i] = i, costs[i] = suite_cost(cases[i]);
-    sort_costs = costs;
-    qsort(order, (size_t)ncases, sizeof *order, by_cost);
-  } else {
-    free(order);
-    order = NULL;
-  }
+  int *order = longest_first(cases, ncases, mpi ? 2 : jobs);
   const tb_jobs pool = {.threads = jobs, .run = suite_job, .done = suite_done,
                         .progress = !quiet && isatty(STDERR_FILENO) ? suite_progress : NULL, .user = &x,
-                        .start_order = order};
+                        .start_order = order, .pack = suite_pack, .unpack = suite_unpack};
   const double w0 = monotonic_seconds();
   const clock_t c0 = clock();
   /* the settings of every case's runner: --help's default output limit (MB) */
   tb_runner *settings = tb_runner_create();
   int ps = settings ? tb_runner_set_output_limit(settings, 1024 * 1e6) : TB_RUNNER_ENOMEM;
-  if (!ps) ps = tb_runner_run_many(settings, ncases, &pool);
+  if (!ps) ps = mpi ? tb_runner_run_many_mpi(settings, ncases, &pool) : tb_runner_run_many(settings, ncases, &pool);
   clear_jobs(&x.display);
   if (ps) {
     fprintf(stderr, "tetherbench: suite: %s\n", settings ? tb_runner_error(settings) : "out of memory");
     x.worst = EXIT_BAD_INPUT;
   }
   tb_runner_free(settings);
+  if (mpi) tb_runner_mpi_stop();
+  if (rank) {
+    /* a process that ran cases for process 0: its outputs are process 0's */
+    free(order), free(slots), free(cases);
+    tb_junit_free(ju);
+    return ps ? EXIT_BAD_INPUT : EXIT_PASS;
+  }
   if (json) {
     tb_json_close_array(&j);
     tb_json_bool(&j, "passed", x.worst == EXIT_PASS);
@@ -1793,7 +2062,6 @@ static int cmd_suite(int argc, char **argv)
            (double)(clock() - c0) / CLOCKS_PER_SEC, monotonic_seconds() - w0);
   }
   free(order);
-  free(costs);
   free(slots);
   free(cases);
   /* bad input (2) outranks a failed check (1) */
@@ -1988,6 +2256,17 @@ static int converge_job(int index, tb_runner *r, void *user)
   return tb_study_resolution(x->study, x->c, index, tb_runner_provide_record, tb_runner_provide_modes, r) != 0;
 }
 
+/* Over MPI: a bead count's results travel as the study's own bytes. */
+static int converge_pack(int index, void *user, void **bytes, size_t *size)
+{
+  return tb_study_resolution_save(((converge_state *)user)->study, index, bytes, size);
+}
+
+static int converge_unpack(int index, void *user, const void *bytes, size_t size)
+{
+  return tb_study_resolution_restore(((converge_state *)user)->study, index, bytes, size);
+}
+
 static void converge_progress(const tb_jobs_progress *p, void *user)
 {
   show_jobs(p, &((converge_state *)user)->display);
@@ -2001,6 +2280,10 @@ static void converge_started(int index, void *user)
   fprintf(stderr, "%s: N = %d (%d of %d) ...\n", tb_case_get(x->c)->id, x->beads[index], index + 1, x->count);
 }
 
+static int converge_on(run_args *ap, const int *beads, int nres, const double *rtols, int nrtol,
+                       const char *const *columns, int ncolumns, double want_order, double order_tol,
+                       const char *junit, int jobs, bool mpi, int rank);
+
 static int cmd_converge(int argc, char **argv)
 {
   int beads[TB_STUDY_MAX_RESOLUTIONS], nres = 0, nrtol = 0, ncolumns = 0;
@@ -2010,8 +2293,11 @@ static int cmd_converge(int argc, char **argv)
   const char *junit = NULL;
   double want_order = NAN, order_tol = 0.25;
   int k = 0, jobs = 0;
+  bool mpi = false;
   for (int i = 0; i < argc; i++) {
-    if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
+    if (!strcmp(argv[i], "--mpi")) {
+      mpi = true;
+    } else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
       if (parse_jobs("converge", argv[++i], &jobs)) return EXIT_BAD_INPUT;
     } else if (!strcmp(argv[i], "--beads") && i + 1 < argc) {
       if (nres) return usage_error("converge: %s: given twice", "--beads");
@@ -2048,6 +2334,22 @@ static int cmd_converge(int argc, char **argv)
   if (nrtol && !isnan(a.rtol)) return usage_error("%s", "converge: --rtol and --rtols: give one");
   if (nres < 2 && !nrtol)
     return usage_error("%s", "converge: give --beads N1,N2,... (at least two, increasing) or --rtols R1,R2,R3,...");
+  /* Under MPI the outputs are process 0's; the others run bead counts. */
+  int rank = 0;
+  if (mpi && !start_mpi("converge", &rank)) return EXIT_BAD_INPUT;
+  if (rank) junit = NULL, a.json = false;
+  const int rc = converge_on(&a, beads, nres, rtols, nrtol, columns, ncolumns, want_order, order_tol, junit, jobs,
+                             mpi, rank);
+  if (mpi) tb_runner_mpi_stop();
+  return rc;
+}
+
+/* converge once the arguments are read; rank: this process's under MPI. */
+static int converge_on(run_args *ap, const int *beads, int nres, const double *rtols, int nrtol,
+                       const char *const *columns, int ncolumns, double want_order, double order_tol,
+                       const char *junit, int jobs, bool mpi, int rank)
+{
+  run_args a = *ap;
   bool bad_report;
   tb_junit *ju = junit_open(junit, "tetherbench converge", &bad_report);
   if (bad_report) return EXIT_BAD_INPUT;
@@ -2068,6 +2370,14 @@ static int cmd_converge(int argc, char **argv)
   bool has_frequency = false;
   for (int q = 0; q < s->nchecks; q++) has_frequency |= s->checks[q].measure == TB_MEASURE_FREQUENCY;
   if (nrtol || ncolumns || !has_frequency) {
+    /* a study of histories compares each record with the one before: its
+     * runs are made in turn, in process 0 */
+    if (rank) {
+      tb_case_free(c);
+      return EXIT_PASS;
+    }
+    if (mpi && !a.quiet)
+      errorf("tetherbench: converge: --mpi: a study of histories runs its records in turn, in process 0\n");
     double levels[TB_STUDY_MAX_RESOLUTIONS];
     for (int q = 0; q < nres; q++) levels[q] = beads[q];
     const int rc = nrtol ? converge_histories(&a, c, TB_STUDY_IN_RTOL, rtols, nrtol, columns, ncolumns, want_order,
@@ -2097,10 +2407,11 @@ static int cmd_converge(int argc, char **argv)
   const int threads = jobs ? jobs : tb_runner_default_threads();
   const tb_jobs pool = {.threads = jobs, .run = converge_job, .started = converge_started,
                         .progress = !a.quiet && isatty(STDERR_FILENO) ? converge_progress : NULL, .user = &x,
-                        .start_order = threads > 1 ? order : NULL};
+                        .start_order = threads > 1 || mpi ? order : NULL, .pack = converge_pack,
+                        .unpack = converge_unpack};
   const double w0 = monotonic_seconds();
   int rs = tb_study_begin(st, c, beads, nres);
-  if (!rs && tb_runner_run_many(r, nres, &pool)) {
+  if (!rs && (mpi ? tb_runner_run_many_mpi(r, nres, &pool) : tb_runner_run_many(r, nres, &pool))) {
     clear_jobs(&x.display);
     errorf("tetherbench: converge: %s\n", tb_runner_error(r));
     junit_case_error(ju, EXIT_BAD_INPUT);
@@ -2111,6 +2422,14 @@ static int cmd_converge(int argc, char **argv)
     return junit_close(ju, junit, EXIT_BAD_INPUT);
   }
   clear_jobs(&x.display);
+  if (rank) {
+    /* a process that ran bead counts for process 0: the study is process 0's */
+    tb_runner_free(r);
+    tb_study_free(st);
+    tb_case_free(c);
+    tb_junit_free(ju);
+    return EXIT_PASS;
+  }
   /* the report's time: the study's wall seconds (its runs are on several threads) */
   const double seconds = monotonic_seconds() - w0;
   if (!rs) rs = tb_study_end(st, want_order, order_tol);
@@ -2248,7 +2567,7 @@ static int cmd_sweep(int argc, char **argv)
   if (loaded || mpi) {
     sweep_state x = {sw, {"sweep", false}};
     const tb_sweep_options o = {.threads = jobs, .output = output, .resume = resume,
-                                .progress = !quiet && !mpi && isatty(STDERR_FILENO) ? sweep_progress : NULL,
+                                .progress = !quiet && isatty(STDERR_FILENO) ? sweep_progress : NULL,
                                 .run_done = sweep_run_done, .user = &x};
     tb_runner_set_output_limit(settings, 1024 * 1e6);
     const double w0 = monotonic_seconds();
@@ -2270,6 +2589,7 @@ static int cmd_sweep(int argc, char **argv)
     } else {
       status = EXIT_PASS;
     }
+    if (mpi) tb_runner_mpi_stop();
   }
   tb_runner_free(settings);
   tb_sweep_free(sw);

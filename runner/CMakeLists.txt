@@ -9,9 +9,9 @@ add_custom_command(
   DEPENDS ${manifest_file} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding the suite's simulator manifest"
   VERBATIM)
-tb_library(runner SOURCES runner.c atomic.c junit.c report.c sweep.c ${manifest_c} HEADER tb_runner.h
+tb_library(runner SOURCES runner.c mpi.c atomic.c junit.c report.c sweep.c ${manifest_c} HEADER tb_runner.h
            PUBLIC tb_verify tb_simulator PRIVATE Threads::Threads PkgConfig::tb_fyaml)
-# tetherbench sweep --mpi: runs spread over the processes of an MPI job
+# --mpi (suite, converge, sweep): runs spread over the processes of an MPI job
 # (docs/sweeps.md, "Over MPI"); OpenMPI from Debian (libopenmpi-dev).
 if(TB_MPI)
   find_package(MPI REQUIRED COMPONENTS C)

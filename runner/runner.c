@@ -515,11 +515,26 @@ struct pool {
   int nworkers;
 };
 
-static double monotonic_seconds(void)
+double tb_monotonic_seconds(void)
 {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int tb_runner_fail(tb_runner *r, int status, const char *fmt, ...)
+{
+  if (!r) return status;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(r->error, sizeof r->error, fmt, ap);
+  va_end(ap);
+  return status;
+}
+
+void tb_runner_copy_settings(tb_runner *to, const tb_runner *from)
+{
+  if (to && from) to->output_limit = from->output_limit, to->max_order = from->max_order;
 }
 
 /* The runner's progress callback on a worker: how far its run has got, for
@@ -563,7 +578,7 @@ static void *worker_main(void *arg)
 /* Under the lock: the counts and an estimate of the time left. */
 static tb_jobs_progress snapshot(const pool *p, double t0)
 {
-  tb_jobs_progress s = {p->count, p->done, p->running, p->failed, monotonic_seconds() - t0, NAN};
+  tb_jobs_progress s = {p->count, p->done, p->running, p->failed, tb_monotonic_seconds() - t0, NAN};
   double f = p->done;
   for (int k = 0; k < p->nworkers; k++) f += p->workers[k].fraction;
   if (p->done == p->count) s.remaining = 0;
@@ -617,7 +632,7 @@ int tb_runner_run_many(tb_runner *settings, int count, const tb_jobs *jobs)
       status = settings ? rfail(settings, TB_RUNNER_ENOMEM, "out of memory") : TB_RUNNER_ENOMEM;
       break;
     }
-    if (settings) w->r->output_limit = settings->output_limit, w->r->max_order = settings->max_order;
+    tb_runner_copy_settings(w->r, settings);
     if (jobs->progress) tb_runner_set_progress(w->r, worker_progress, w);
   }
   if (!status) {
@@ -635,7 +650,7 @@ int tb_runner_run_many(tb_runner *settings, int count, const tb_jobs *jobs)
                                        : TB_RUNNER_ENOMEM;
   }
   if (!status) {
-    const double t0 = monotonic_seconds();
+    const double t0 = tb_monotonic_seconds();
     double last = 0;
     int reported = 0, emitted = 0;
     pthread_mutex_lock(&p.lock);
@@ -657,7 +672,7 @@ int tb_runner_run_many(tb_runner *settings, int count, const tb_jobs *jobs)
         jobs->done(i, st, jobs->user);
         pthread_mutex_lock(&p.lock);
       }
-      const double now = monotonic_seconds();
+      const double now = tb_monotonic_seconds();
       if (jobs->progress && (news || now - last >= 0.2)) {
         const tb_jobs_progress snap = snapshot(&p, t0);
         last = now;

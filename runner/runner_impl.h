@@ -37,4 +37,14 @@ TB_RUNNER_HIDDEN int tb_atomic_commit(tb_atomic_file *a, char *message, size_t l
 /* Removes the temporary file and releases a (any state, also zeroed). */
 TB_RUNNER_HIDDEN void tb_atomic_abort(tb_atomic_file *a);
 
+/* Seconds on CLOCK_MONOTONIC: wall time for progress and estimates. */
+TB_RUNNER_HIDDEN double tb_monotonic_seconds(void);
+/* The settings a pool's runners take from its template (output limit, max
+ * order; not the progress callback); from NULL: nothing. */
+typedef struct tb_runner tb_runner;
+TB_RUNNER_HIDDEN void tb_runner_copy_settings(tb_runner *to, const tb_runner *from);
+/* Sets r's message (r may be NULL) and returns status. */
+TB_RUNNER_HIDDEN int tb_runner_fail(tb_runner *r, int status, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
 #endif

@@ -1128,185 +1128,113 @@ int tb_sweep_execute(tb_sweep *s, tb_runner *settings, const tb_sweep_options *o
 #ifdef TB_MPI
 #include <mpi.h>
 
-enum { TAG_INDEX = 1, TAG_RESULT = 2 };
-
-/* A result as bytes: index, failed, the message's length, the values, the message. */
-static char *pack(const tb_sweep *s, int index, int *size)
+/* A run's result as bytes (tb_jobs.pack): failed, the message's length,
+ * the values, the message; the run's message is released after. */
+static int sweep_pack(int k, void *user, void **bytes, size_t *size)
 {
-  const run_result *r = &s->runs[index];
+  tb_sweep *s = user;
+  run_result *r = &s->runs[s->todo[k]];
   const int el = r->error ? (int)strlen(r->error) : 0;
-  const int head[3] = {index, r->failed, el};
-  *size = (int)(sizeof head + (size_t)s->nvalues * sizeof(double)) + el;
-  char *b = malloc((size_t)*size);
-  if (!b) return NULL;
+  const int head[2] = {r->failed, el};
+  const size_t values = (size_t)s->nvalues * sizeof(double);
+  char *b = malloc(sizeof head + values + (size_t)el);
+  if (!b) return -1;
   memcpy(b, head, sizeof head);
-  memcpy(b + sizeof head, r->v, (size_t)s->nvalues * sizeof(double));
-  if (el) memcpy(b + sizeof head + (size_t)s->nvalues * sizeof(double), r->error, (size_t)el);
-  return b;
+  memcpy(b + sizeof head, r->v, values);
+  if (el) memcpy(b + sizeof head + values, r->error, (size_t)el);
+  *bytes = b;
+  *size = sizeof head + values + (size_t)el;
+  free(r->error);
+  r->error = NULL;
+  return 0;
 }
 
-static int unpack(tb_sweep *s, const char *b, int size)
+/* Process 0 (tb_jobs.unpack): the run's result back, journaled at once. */
+static int sweep_unpack(int k, void *user, const void *bytes, size_t size)
 {
-  int head[3];
+  tb_sweep *s = user;
+  run_result *r = &s->runs[s->todo[k]];
+  int head[2];
   const size_t fixed = sizeof head + (size_t)s->nvalues * sizeof(double);
-  if ((size_t)size < fixed) return -1;
-  memcpy(head, b, sizeof head);
-  if (head[0] < 0 || head[0] >= s->nruns || head[2] < 0 || (size_t)size != fixed + (size_t)head[2]) return -1;
-  run_result *r = &s->runs[head[0]];
-  memcpy(r->v, b + sizeof head, (size_t)s->nvalues * sizeof(double));
-  r->failed = head[1];
+  if (size < sizeof head) return -1;
+  memcpy(head, bytes, sizeof head);
+  if (head[1] < 0 || size != fixed + (size_t)head[1]) return -1;
+  memcpy(r->v, (const char *)bytes + sizeof head, (size_t)s->nvalues * sizeof(double));
+  r->failed = head[0];
   free(r->error);
   r->error = NULL;
   if (r->failed) {
-    r->error = malloc((size_t)head[2] + 1);
-    if (!r->error) return -1;
-    memcpy(r->error, b + fixed, (size_t)head[2]);
-    r->error[head[2]] = 0;
+    if (!(r->error = malloc((size_t)head[1] + 1))) return -1;
+    memcpy(r->error, (const char *)bytes + fixed, (size_t)head[1]);
+    r->error[head[1]] = 0;
   }
   r->done = 1;
-  return head[0];
+  journal_append(s, s->todo[k]);
+  return 0;
 }
 
-/* Rank 0: hands out run indices as processes become free, journals each
- * result as it comes, reports them in run order. */
-static int master(tb_sweep *s, int size, int count)
+/* A process other than 0: room for the results of the runs it may be
+ * given, and the list of runs to run (process 0's, broadcast). */
+static int prepare_worker(tb_sweep *s, const tb_sweep_options *o, int count)
 {
-  int next = 0, active = 0, cursor = 0, status = 0;
-  const int stop = -1;
-  for (int w = 1; w < size; w++) {
-    if (next < count) {
-      MPI_Send(&s->todo[next++], 1, MPI_INT, w, TAG_INDEX, MPI_COMM_WORLD);
-      active++;
-    } else {
-      MPI_Send(&stop, 1, MPI_INT, w, TAG_INDEX, MPI_COMM_WORLD);
-    }
-  }
-  while (active) {
-    MPI_Status st;
-    int n, arrived = 0;
-    /* not MPI_Probe: OpenMPI's blocking wait spins a core that the other
-     * ranks' runs may need */
-    for (;;) {
-      MPI_Iprobe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &arrived, &st);
-      if (arrived) break;
-      nanosleep(&(struct timespec){0, 2000000}, NULL);
-    }
-    MPI_Get_count(&st, MPI_BYTE, &n);
-    char *b = malloc((size_t)(n > 0 ? n : 1));
-    if (!b) return sfail(s, TB_RUNNER_ENOMEM, "out of memory");
-    MPI_Recv(b, n, MPI_BYTE, st.MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    const int index = unpack(s, b, n);
-    free(b);
-    active--;
-    if (index < 0) {
-      if (!status) status = sfail(s, TB_RUNNER_EIO, "process %d sent a result that is not one of this sweep", st.MPI_SOURCE);
-    } else {
-      journal_append(s, index);
-    }
-    if (next < count && !status) {
-      MPI_Send(&s->todo[next++], 1, MPI_INT, st.MPI_SOURCE, TAG_INDEX, MPI_COMM_WORLD);
-      active++;
-    } else {
-      MPI_Send(&stop, 1, MPI_INT, st.MPI_SOURCE, TAG_INDEX, MPI_COMM_WORLD);
-    }
-    for (; cursor < count && s->runs[s->todo[cursor]].done; cursor++)
-      if (s->opts->run_done) {
-        const run_result *r = &s->runs[s->todo[cursor]];
-        s->opts->run_done(s->todo[cursor], r->failed ? r->error : NULL, s->opts->user);
-      }
-  }
-  return status;
-}
-
-/* The other ranks: run the index received, send its result, until -1. */
-static int worker(tb_sweep *s, tb_runner *settings)
-{
-  tb_runner *own = settings ? NULL : tb_runner_create();
-  tb_runner *r = settings ? settings : own;
+  clear_runs(s);
+  s->opts = o;
   s->runs = calloc((size_t)s->nruns, sizeof *s->runs);
-  double *v = calloc((size_t)s->nvalues + 1, sizeof *v);
-  int status = r && s->runs && v ? 0 : sfail(s, TB_RUNNER_ENOMEM, "out of memory");
-  for (;;) {
-    int index;
-    MPI_Recv(&index, 1, MPI_INT, 0, TAG_INDEX, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    if (index < 0 || index >= s->nruns) break;
-    run_result *res = &s->runs[index];
-    res->v = v;
-    if (status) {
-      set_error(res, "out of memory");
-      for (int k = 0; k < s->nvalues; k++) v[k] = NAN;
-    } else {
-      run_one(s, index, r, res);
-    }
-    int size;
-    char *b = pack(s, index, &size);
-    if (!b) {
-      int head[3] = {-1, 1, 0};
-      MPI_Send(head, (int)sizeof head, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
-    } else {
-      MPI_Send(b, size, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
-    }
-    free(b);
-    res->v = NULL;
-    free(res->error);
-    res->error = NULL;
-    res->failed = 0;
-  }
-  free(v);
-  free(s->runs);
-  s->runs = NULL;
-  tb_runner_free(own);
-  return status;
+  s->todo = calloc((size_t)(count > 0 ? count : 1), sizeof *s->todo);
+  int bad = !s->runs || !s->todo;
+  for (int i = 0; !bad && i < s->nruns; i++) bad = !(s->runs[i].v = calloc((size_t)s->nvalues + 1, sizeof(double)));
+  return bad ? sfail(s, TB_RUNNER_ENOMEM, "out of memory") : 0;
 }
 
 int tb_sweep_execute_mpi(tb_sweep *s, int loaded, tb_runner *settings, const tb_sweep_options *o, int *rank_out)
 {
   if (!s || !o || !rank_out) return TB_RUNNER_EINVAL;
-  int initialised = 0;
-  MPI_Initialized(&initialised);
-  if (!initialised && MPI_Init(NULL, NULL) != MPI_SUCCESS) return sfail(s, TB_RUNNER_EINVAL, "MPI_Init failed");
   int rank, size;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  char m[256];
+  if (tb_runner_mpi_start(&rank, &size, m, sizeof m)) return sfail(s, TB_RUNNER_EINVAL, "%s", m);
   *rank_out = rank;
   /* every process read the same spec: the same hash, or none runs */
   unsigned long long hash = loaded ? s->hash : 0;
   MPI_Bcast(&hash, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
   int bad = !loaded || hash != s->hash || (rank == 0 && !s->nruns), any_bad = 0;
   MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  int status = 0;
   if (any_bad) {
-    if (loaded) status = sfail(s, TB_RUNNER_ECASE, "%s: not the spec every process of the MPI job read", s->source);
-    else status = TB_RUNNER_ECASE; /* s says why */
-  } else if (size == 1) {
-    status = tb_sweep_execute(s, settings, o);
-  } else if (rank == 0) {
-    int count = 0;
-    status = prepare(s, o, &count);
-    int go = !status;
-    /* the workers wait for their first index: a failed start stops them */
-    if (!go) {
-      const int stop = -1;
-      for (int w = 1; w < size; w++) MPI_Send(&stop, 1, MPI_INT, w, TAG_INDEX, MPI_COMM_WORLD);
-      if (s->journal_fd >= 0) close(s->journal_fd);
-      s->journal_fd = -1;
-    } else {
-      status = master(s, size, count);
-      const int fs = finish(s);
-      if (!status) status = fs;
-    }
-  } else {
-    status = worker(s, settings);
+    if (!loaded) return TB_RUNNER_ECASE; /* s says why */
+    return sfail(s, TB_RUNNER_ECASE, "%s: not the spec every process of the MPI job read", s->source);
   }
-  MPI_Finalize();
-  return status;
+  if (size == 1) return tb_sweep_execute(s, settings, o);
+  /* process 0 reads the journal and decides what is left to run */
+  int plan[2] = {0, 0}; /* go, count */
+  int status = 0;
+  if (rank == 0) {
+    status = prepare(s, o, &plan[1]);
+    plan[0] = !status;
+  }
+  MPI_Bcast(plan, 2, MPI_INT, 0, MPI_COMM_WORLD);
+  if (!plan[0]) {
+    if (s->journal_fd >= 0) close(s->journal_fd);
+    s->journal_fd = -1;
+    return rank == 0 ? status : TB_RUNNER_OK;
+  }
+  if (rank != 0 && prepare_worker(s, o, plan[1])) {
+    fprintf(stderr, "tetherbench: sweep: process %d: %s\n", rank, s->error);
+    MPI_Abort(MPI_COMM_WORLD, 2); /* the collective below cannot go on without it */
+  }
+  if (plan[1]) MPI_Bcast(s->todo, plan[1], MPI_INT, 0, MPI_COMM_WORLD);
+  const tb_jobs pool = {.run = sweep_job, .done = sweep_done, .progress = o->progress ? sweep_progress : NULL,
+                        .user = s, .pack = sweep_pack, .unpack = sweep_unpack};
+  status = tb_runner_run_many_mpi(settings, plan[1], &pool);
+  if (status) status = sfail(s, status, "%s", settings ? tb_runner_error(settings) : "the MPI pool failed");
+  if (rank != 0) return status;
+  const int fs = finish(s);
+  return status ? status : fs;
 }
 #else
 int tb_sweep_execute_mpi(tb_sweep *s, int loaded, tb_runner *settings, const tb_sweep_options *o, int *rank)
 {
   (void)loaded, (void)settings, (void)o;
-  if (rank) *rank = 0;
-  if (!s) return TB_RUNNER_EINVAL;
-  return sfail(s, TB_RUNNER_EINVAL, "--mpi: this tetherbench was built without MPI (configure with -DTB_MPI=ON)");
+  char m[256];
+  tb_runner_mpi_start(rank, NULL, m, sizeof m);
+  return s ? sfail(s, TB_RUNNER_EINVAL, "--mpi: %s", m) : TB_RUNNER_EINVAL;
 }
 #endif

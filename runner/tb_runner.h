@@ -177,6 +177,15 @@ typedef struct {
   /* May be NULL (index order): a permutation of 0 .. count - 1, the order
    * in which jobs are started. */
   const int *start_order;
+  /* Over MPI only (tb_runner_run_many_mpi; may be NULL otherwise). pack:
+   * on the process that ran job index, its result as bytes (*bytes from
+   * malloc, freed by the pool), after which the job's own storage there may
+   * be released; nonzero: out of memory. unpack: on process 0, puts those
+   * bytes back where done will find them; nonzero: they are not a result of
+   * job index. The processes must be the same build (the bytes are memory
+   * images, not a portable format). */
+  int (*pack)(int index, void *user, void **bytes, size_t *size);
+  int (*unpack)(int index, void *user, const void *bytes, size_t size);
 } tb_jobs;
 
 /* The number of online processors (sysconf(_SC_NPROCESSORS_ONLN)), at
@@ -190,6 +199,32 @@ int tb_runner_default_threads(void);
  * TB_RUNNER_ENOMEM (no runner or thread could be made) before any job ran;
  * the message is the template's tb_runner_error() when there is one. */
 int tb_runner_run_many(tb_runner *settings, int count, const tb_jobs *jobs);
+
+/* ---- Over the processes of an MPI job (docs/sweeps.md, "Over MPI") ----
+ *
+ * A build configured with -DTB_MPI=ON (OpenMPI); in other builds these
+ * return TB_RUNNER_EINVAL with a message saying so.
+ *
+ * tb_runner_mpi_start: MPI_Init_thread (MPI_THREAD_FUNNELED: only the
+ * calling thread makes MPI calls) unless MPI is initialised already; this
+ * process's rank and the job's size (MPI_COMM_WORLD). tb_runner_mpi_stop:
+ * MPI_Finalize, when MPI is initialised and not finalised yet.
+ *
+ * tb_runner_run_many_mpi: tb_runner_run_many's jobs spread over the
+ * processes, called by every process with the same count (checked: a
+ * mismatch gives TB_RUNNER_EINVAL on every process, nothing run) and
+ * jobs->pack and ->unpack set. Process 0 hands job indices, in start_order
+ * when given, one at a time to the other processes as they become free
+ * (dynamic load balancing; process 0 runs none itself), puts each result
+ * back with unpack and calls started, done (in index order, as
+ * tb_runner_run_many does) and progress; the others call only run and pack,
+ * one job at a time (threads is not used). One process alone:
+ * tb_runner_run_many. A process that dies ends the MPI job: mpirun reports
+ * it and exits nonzero (MPI's default error handler), nothing hangs.
+ */
+int tb_runner_mpi_start(int *rank, int *size, char *message, size_t length);
+void tb_runner_mpi_stop(void);
+int tb_runner_run_many_mpi(tb_runner *settings, int count, const tb_jobs *jobs);
 
 /* ---- Reports: the suite and third-party result sets (docs/reports.md) ----
  *
@@ -326,14 +361,16 @@ int tb_sweep_execute(tb_sweep *s, tb_runner *settings, const tb_sweep_options *o
 /* The same over the processes of an MPI job (a build with -DTB_MPI=ON;
  * otherwise TB_RUNNER_EINVAL): every process calls it with its own sweep
  * read from the same spec (loaded: whether that read succeeded; when it did
- * not, every process returns TB_RUNNER_ECASE). MPI_Init (unless already
- * done) and MPI_Finalize are called inside. Rank 0 hands out the indices
- * of the runs still to run one at a time to the other ranks as they become
- * free (MPI_Send/MPI_Recv; rank 0 runs none itself), journals each result
- * as it arrives and writes the outputs, the same bytes as tb_sweep_execute
- * apart from cpu_seconds; the others run one run at a time (threads is
- * not used) and return TB_RUNNER_OK. run_done: rank 0 only, in run order.
- * *rank: this process's rank. One process alone: tb_sweep_execute. */
+ * not, every process returns TB_RUNNER_ECASE). It calls tb_runner_mpi_start
+ * (MPI_Init unless done already); the caller ends MPI with
+ * tb_runner_mpi_stop. Rank 0 reads the journal, hands out the runs still to
+ * run through tb_runner_run_many_mpi (one at a time to the other ranks as
+ * they become free; rank 0 runs none itself), journals each result as it
+ * arrives and writes the outputs, the same bytes as tb_sweep_execute apart
+ * from cpu_seconds; the others run one run at a time (threads is not used)
+ * and return TB_RUNNER_OK. run_done and progress: rank 0 only, run_done in
+ * run order. *rank: this process's rank. One process alone:
+ * tb_sweep_execute. */
 int tb_sweep_execute_mpi(tb_sweep *s, int loaded, tb_runner *settings, const tb_sweep_options *o, int *rank);
 int tb_sweep_failed(const tb_sweep *s);     /* runs that failed (after execute) */
 int tb_sweep_resumed(const tb_sweep *s);    /* runs taken from the journal */

@@ -75,17 +75,14 @@ add_test(NAME reference_wg1_cheap
          COMMAND tetherbench reference wg1-out-of-plane --rtol 1e-12 -o ${CMAKE_CURRENT_BINARY_DIR}/wg1-cheap.csv
                  --against ${PROJECT_SOURCE_DIR}/reference/wg1-out-of-plane/reference.csv)
 set_tests_properties(reference_wg1_cheap PROPERTIES LABELS convergence)
-add_test(NAME reference_wg1_regenerates
-         COMMAND tetherbench reference wg1-out-of-plane -o ${CMAKE_CURRENT_BINARY_DIR}/wg1-reference.csv
-                 --against ${PROJECT_SOURCE_DIR}/reference/wg1-out-of-plane/reference.csv)
-set_tests_properties(reference_wg1_regenerates PROPERTIES LABELS reference)
-foreach(id IN ITEMS wg2-bowed-tether wg3-impulse wg3-massless elevator-re-100 elevator-re-200 elevator-re-400
-                   elevator-mht-400 elevator-balanced-100)
-  add_test(NAME reference_${id}_regenerates
-           COMMAND tetherbench reference ${id} -o ${CMAKE_CURRENT_BINARY_DIR}/${id}-reference.csv
-                   --against ${PROJECT_SOURCE_DIR}/reference/${id}/reference.csv)
-  set_tests_properties(reference_${id}_regenerates PROPERTIES LABELS reference)
-endforeach()
+# Every reference regenerated in full (reference --all) on 1 and 2 threads:
+# the same bytes, each agreeing with the file here; and a reference moved by
+# 3 error estimates reported DISAGREE (tests/cli/reference_all.py, 30 s).
+add_test(NAME reference_all_regenerates
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/reference_all.py $<TARGET_FILE:tetherbench>
+                 ${PROJECT_SOURCE_DIR}/reference ${CMAKE_CURRENT_BINARY_DIR}/reference-all)
+set_tests_properties(reference_all_regenerates PROPERTIES LABELS reference TIMEOUT 600
+                     PASS_REGULAR_EXPRESSION "\nidentical\n")
 # A record sampled between the reference's rows (every 2.5 s) passes too:
 # the interpolation errs by 6.4e-10 of the 1.7e-8 tolerance.
 add_test(NAME reference_wg1_off_rows

@@ -145,6 +145,61 @@ int tb_study_resolution(tb_study *s, const tb_case *base, int r, tb_simulate_fn 
   return status;
 }
 
+/* The bytes of a resolution: this, then per mode its value there. */
+typedef struct {
+  char magic[8];
+  int index, nmodes, status;
+  char error[1024];
+} saved_resolution;
+typedef struct {
+  int beads, passed;
+  double measured, expected;
+} saved_mode;
+static const char resolution_magic[8] = "tbres01";
+
+int tb_study_resolution_save(const tb_study *s, int r, void **bytes, size_t *size)
+{
+  if (!s || r < 0 || r >= s->count || !bytes || !size) return TB_VERIFY_EINVAL;
+  saved_resolution h = {.index = r, .nmodes = s->nmodes, .status = s->res_status[r]};
+  memcpy(h.magic, resolution_magic, sizeof h.magic);
+  memcpy(h.error, s->res_error[r], sizeof h.error);
+  char *b = malloc(sizeof h + (size_t)s->nmodes * sizeof(saved_mode));
+  if (!b) return TB_VERIFY_ENOMEM;
+  memcpy(b, &h, sizeof h);
+  for (int m = 0; m < s->nmodes; m++) {
+    const tb_study_mode *sm = &s->modes[m];
+    const saved_mode one = {sm->beads[r], sm->passed[r], sm->measured[r], sm->expected[r]};
+    memcpy(b + sizeof h + (size_t)m * sizeof one, &one, sizeof one);
+  }
+  *bytes = b;
+  *size = sizeof h + (size_t)s->nmodes * sizeof(saved_mode);
+  return TB_VERIFY_OK;
+}
+
+int tb_study_resolution_restore(tb_study *s, int r, const void *bytes, size_t size)
+{
+  if (!s || r < 0 || r >= s->count || !bytes) return TB_VERIFY_EINVAL;
+  saved_resolution h;
+  if (size < sizeof h) return sfail(s, TB_VERIFY_EINVAL, "tb_study_resolution_restore: not a saved resolution");
+  memcpy(&h, bytes, sizeof h);
+  if (memcmp(h.magic, resolution_magic, sizeof h.magic) || h.index != r || h.nmodes != s->nmodes ||
+      size != sizeof h + (size_t)s->nmodes * sizeof(saved_mode))
+    return sfail(s, TB_VERIFY_EINVAL, "tb_study_resolution_restore: not resolution %d of this study", r);
+  for (int m = 0; m < s->nmodes; m++) {
+    saved_mode one;
+    memcpy(&one, (const char *)bytes + sizeof h + (size_t)m * sizeof one, sizeof one);
+    tb_study_mode *sm = &s->modes[m];
+    sm->beads[r] = one.beads;
+    sm->passed[r] = one.passed;
+    sm->measured[r] = one.measured;
+    sm->expected[r] = one.expected;
+  }
+  s->res_status[r] = h.status;
+  h.error[sizeof h.error - 1] = 0;
+  memcpy(s->res_error[r], h.error, sizeof h.error);
+  return TB_VERIFY_OK;
+}
+
 int tb_study_end(tb_study *s, double expect_order, double order_tolerance)
 {
   if (!s) return TB_VERIFY_EINVAL;

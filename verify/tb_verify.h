@@ -439,6 +439,15 @@ int tb_verification_run(tb_verification *v, const tb_case *c, const tb_table *t)
 int tb_verification_count(const tb_verification *v);
 const tb_check_result *tb_verification_result(const tb_verification *v, int index);
 int tb_verification_passed(const tb_verification *v);
+/* The verdict as bytes, for another process of the same build (the
+ * processes of an MPI job: tetherbench suite --mpi): the results, each
+ * reason stored as which check of case c (the case it was run on) it
+ * belongs to. *bytes from malloc, the caller frees. restore: into v, given
+ * the same case (read by that process), whose reasons the results then
+ * point to; TB_VERIFY_EINVAL when the bytes are not a saved verdict of a
+ * case with that many checks. */
+int tb_verification_save(const tb_verification *v, const tb_case *c, void **bytes, size_t *size);
+int tb_verification_restore(tb_verification *v, const tb_case *c, const void *bytes, size_t size);
 
 /* ---- Convergence studies ---- */
 
@@ -482,6 +491,14 @@ int tb_study_begin(tb_study *s, const tb_case *c, const int *beads, int count);
 int tb_study_resolution(tb_study *s, const tb_case *c, int index, tb_simulate_fn simulate,
                         tb_linear_modes_fn linear_modes, void *user);
 int tb_study_end(tb_study *s, double expect_order, double order_tolerance);
+/* What tb_study_resolution wrote for resolution index (its status, message
+ * and each check's value there) as bytes, for another process of the same
+ * build (tetherbench converge --mpi); *bytes from malloc, the caller frees.
+ * restore: into a study begun with the same arguments, before
+ * tb_study_end; TB_VERIFY_EINVAL when the bytes are not that resolution of
+ * such a study. */
+int tb_study_resolution_save(const tb_study *s, int index, void **bytes, size_t *size);
+int tb_study_resolution_restore(tb_study *s, int index, const void *bytes, size_t size);
 int tb_study_passed(const tb_study *s);
 int tb_study_mode_count(const tb_study *s);  /* frequency checks studied */
 typedef struct {

@@ -75,6 +75,70 @@ const tb_check_result *tb_verification_result(const tb_verification *v, int i)
 
 int tb_verification_passed(const tb_verification *v) { return v && v->count > 0 && v->passed; }
 
+static const char metadata_reason[] =
+    "the file's metadata must describe the case's physical situation (docs/output-format.md)";
+
+/* The bytes of a verdict: this header, then per result the result (its
+ * reason pointer cleared) and where its reason is. */
+typedef struct {
+  char magic[8];
+  int count, passed;
+} saved_head;
+static const char saved_magic[8] = "tbverd1";
+
+int tb_verification_save(const tb_verification *v, const tb_case *c, void **bytes, size_t *size)
+{
+  const tb_case_spec *cs = tb_case_get(c);
+  if (!v || !cs || !bytes || !size) return TB_VERIFY_EINVAL;
+  const size_t one = sizeof(tb_check_result) + sizeof(int);
+  char *b = malloc(sizeof(saved_head) + (size_t)v->count * one);
+  if (!b) return TB_VERIFY_ENOMEM;
+  saved_head h = {.count = v->count, .passed = v->passed};
+  memcpy(h.magic, saved_magic, sizeof h.magic);
+  memcpy(b, &h, sizeof h);
+  for (int i = 0; i < v->count; i++) {
+    tb_check_result r = v->results[i];
+    /* -1: no reason, -2: the metadata check's, else the case's check k */
+    int where = r.reason == metadata_reason ? -2 : -1;
+    for (int k = 0; k < cs->nchecks && where == -1; k++)
+      if (r.reason == cs->checks[k].reason) where = k;
+    r.reason = NULL;
+    memcpy(b + sizeof h + (size_t)i * one, &r, sizeof r);
+    memcpy(b + sizeof h + (size_t)i * one + sizeof r, &where, sizeof where);
+  }
+  *bytes = b;
+  *size = sizeof h + (size_t)v->count * one;
+  return TB_VERIFY_OK;
+}
+
+int tb_verification_restore(tb_verification *v, const tb_case *c, const void *bytes, size_t size)
+{
+  const tb_case_spec *cs = tb_case_get(c);
+  if (!v || !cs || !bytes) return TB_VERIFY_EINVAL;
+  const size_t one = sizeof(tb_check_result) + sizeof(int);
+  saved_head h;
+  if (size < sizeof h) return vfail(v, TB_VERIFY_EINVAL, "tb_verification_restore: not a saved verdict");
+  memcpy(&h, bytes, sizeof h);
+  if (memcmp(h.magic, saved_magic, sizeof h.magic) || h.count < 0 || h.count > TB_CASE_MAX_CHECKS + 1 ||
+      size != sizeof h + (size_t)h.count * one)
+    return vfail(v, TB_VERIFY_EINVAL, "tb_verification_restore: not a saved verdict");
+  tb_check_result results[TB_CASE_MAX_CHECKS + 1];
+  for (int i = 0; i < h.count; i++) {
+    int where;
+    memcpy(&results[i], (const char *)bytes + sizeof h + (size_t)i * one, sizeof results[i]);
+    memcpy(&where, (const char *)bytes + sizeof h + (size_t)i * one + sizeof results[i], sizeof where);
+    if (where < -2 || where >= cs->nchecks)
+      return vfail(v, TB_VERIFY_EINVAL, "tb_verification_restore: a verdict on another case");
+    results[i].reason = where == -2 ? metadata_reason : where >= 0 ? cs->checks[where].reason : NULL;
+    results[i].name[sizeof results[i].name - 1] = 0;
+    results[i].hint[sizeof results[i].hint - 1] = 0;
+  }
+  memcpy(v->results, results, (size_t)h.count * sizeof results[0]);
+  v->count = h.count;
+  v->passed = h.passed != 0;
+  return TB_VERIFY_OK;
+}
+
 /* ---- the record against the case ---- */
 
 /* Where a metadata key is (or would be: line 1 of a file). */
@@ -156,7 +220,7 @@ static void match_metadata(tb_verification *v, const tb_case_spec *c, const tb_t
   tb_check_result *r = &v->results[v->count];
   memset(r, 0, sizeof *r);
   snprintf(r->name, sizeof r->name, "metadata");
-  r->reason = "the file's metadata must describe the case's physical situation (docs/output-format.md)";
+  r->reason = metadata_reason;
   r->tolerance = META_TOLERANCE;
   r->passed = 1;
   r->applicable = 1;

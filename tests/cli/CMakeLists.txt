@@ -718,7 +718,44 @@ if(TB_MPI)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi.py $<TARGET_FILE:tetherbench> ${MPIEXEC_EXECUTABLE}
             ${cli_data}/sweep-resume.yaml ${CMAKE_CURRENT_BINARY_DIR}/work/sweep_mpi)
   set_tests_properties(cli_sweep_mpi PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "\nidentical\n")
+  # suite and converge over 2 and 3 processes: the same output as --jobs 1 (the cases of
+  # cli_jobs_identical_*, bad ones included, whose messages travel from the process that read them).
+  foreach(form text json)
+    set(flag)
+    if(form STREQUAL json)
+      set(flag --json)
+    endif()
+    add_test(NAME cli_mpi_identical_suite_${form}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/jobs_identical.py --mpiexec ${MPIEXEC_EXECUTABLE}
+              $<TARGET_FILE:tetherbench> ${cli_data} suite ${jobs_cases} ${flag})
+    add_test(NAME cli_mpi_identical_converge_${form}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/jobs_identical.py --mpiexec ${MPIEXEC_EXECUTABLE}
+              $<TARGET_FILE:tetherbench> ${cli_data} converge modes-longitudinal-fixed --beads 2,4,8 ${flag})
+    set_tests_properties(cli_mpi_identical_suite_${form} cli_mpi_identical_converge_${form}
+      PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "\nidentical\n")
+  endforeach()
+  # A process killed mid-sweep: mpirun reports it and exits within 60 s, the journal resumes.
+  add_test(NAME cli_mpi_rank_failure
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi_rank_failure.py $<TARGET_FILE:tetherbench>
+            ${MPIEXEC_EXECUTABLE} ${cli_data}/sweep-resume.yaml ${CMAKE_CURRENT_BINARY_DIR}/work/mpi_rank_failure)
+  set_tests_properties(cli_mpi_rank_failure PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "\nidentical\n")
+  # scripts/cluster/sweep.sbatch as Slurm runs it (srun standing for mpirun -n 3): outputs, then a resume.
+  add_test(NAME cli_mpi_sbatch_script
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sbatch_script.py $<TARGET_FILE:tetherbench>
+            ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cluster/sweep.sbatch ${cli_data}/sweep-resume.yaml
+            ${CMAKE_CURRENT_BINARY_DIR}/work/mpi_sbatch)
+  set_tests_properties(cli_mpi_sbatch_script PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "\nidentical\n")
 else()
   tb_cli_test(sweep_mpi_not_built ARGS "sweep|${cli_data}/sweep-failing.yaml|--mpi" RC 2 STDOUT EMPTY
     STDERR "tetherbench: sweep: --mpi: this tetherbench was built without MPI (configure with -DTB_MPI=ON)")
+  tb_cli_test(suite_mpi_not_built ARGS "suite|libration-in-1km|--mpi" RC 2 STDOUT EMPTY
+    STDERR "tetherbench: suite: --mpi: this tetherbench was built without MPI (configure with -DTB_MPI=ON)")
+  tb_cli_test(converge_mpi_not_built ARGS "converge|modes-longitudinal-fixed|--beads|2,4|--mpi" RC 2 STDOUT EMPTY
+    STDERR "tetherbench: converge: --mpi: this tetherbench was built without MPI (configure with -DTB_MPI=ON)")
 endif()
+
+# reference --all: bad usage before any run (the runs: reference_all_regenerates in tests/)
+tb_cli_test(reference_all_no_dir ARGS "reference|--all|-d|no-such-dir" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: reference: -d: no-such-dir: not a directory${see_help}")
+tb_cli_test(reference_all_run_option ARGS "reference|--all|--rtol|1e-6" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: reference --all: unexpected argument --rtol (the cases' own run sections are used)${see_help}")

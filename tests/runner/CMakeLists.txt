@@ -8,3 +8,7 @@ target_link_libraries(test_runner PRIVATE tb_runner)
 # Parameter sweeps: the spec, the runs' cases, a small sweep journaled and resumed.
 tb_unit_test(test_sweep test_sweep.c)
 target_link_libraries(test_sweep PRIVATE tb_runner)
+# Verdicts and study resolutions as bytes (how results travel between MPI
+# processes): restored bit for bit; another case's or a cut message refused.
+tb_unit_test(test_saved test_saved.c)
+target_link_libraries(test_saved PRIVATE tb_runner)
