@@ -45,10 +45,10 @@ static const char usage[] =
   "                                         run CASE's checks on any simulator's output\n"
   "  suite [CASE ...] [--jobs N] [--json] [--quiet] [--junit FILE.xml] [--mpi]\n"
   "                                         check every built-in case (or the CASEs given),\n"
-  "                                         print a table; --mpi: the cases spread over the\n"
-  "                                         processes of mpirun (a -DTB_MPI=ON build)\n"
+  "                                         print a table\n"
   "  converge CASE --beads N1,N2,... [--expect-order P[:TOL]] [--jobs N] [run options]\n"
-  "           [--json] [--junit FILE.xml]   bead-count convergence of CASE's frequency checks;\n"
+  "           [--json] [--junit FILE.xml] [--mpi]\n"
+  "                                         bead-count convergence of CASE's frequency checks;\n"
   "                                         a case without them (or with --columns A,B,...):\n"
   "                                         self-convergence of the histories of its reference\n"
   "                                         checks' columns (successive differences, order,\n"
@@ -85,10 +85,13 @@ static const char usage[] =
   "--junit FILE.xml (suite, validate, converge): also write the checks as a JUnit\n"
   "  XML report for CI (a testsuite per case, a testcase per check), whether\n"
   "  they pass or fail; written atomically (docs/user-guide.md, 'CI integration').\n"
-  "--jobs N (suite, converge, sweep): run N cases (bead counts, runs) at a time\n"
-  "  on worker threads; default: the number of processors online. The output is\n"
-  "  the same for any N, in the same order, except the timing fields (CPU s,\n"
-  "  wall s, cpu_seconds).\n"
+  "--jobs N (suite, converge, sweep, report, reference --all): run N cases (bead\n"
+  "  counts or tolerances, runs, references) at a time on worker threads;\n"
+  "  default: the number of processors online. The output is the same for any\n"
+  "  N, in the same order, except the timing fields (CPU s, wall s, cpu_seconds).\n"
+  "--mpi (suite, converge, sweep; a -DTB_MPI=ON build): under mpirun, the runs\n"
+  "  spread over the processes (process 0 hands them out and prints); the same\n"
+  "  output as --jobs 1 (docs/sweeps.md, 'Over MPI').\n"
   "\n"
   "exit status: 0 passed, 1 a check failed (sweep: a run failed), 2 bad usage or\n"
   "bad input.\n"
@@ -2135,27 +2138,55 @@ static int parse_columns(char *text, const char **names, int max)
   return n;
 }
 
+/* A study of histories: each level is a job of tb_runner_run_many (or of
+ * the MPI pool); tb_study_histories_resolution writes its own slot. */
 typedef struct {
-  const char *id;
-  const double *rtol; /* an rtol study's levels, NULL in beads */
-} history_progress_state;
+  tb_study *study;
+  const tb_case *c;
+  const double *levels;
+  bool in_rtol, quiet;
+  int count, case_beads;
+  jobs_display display;
+} history_state;
 
-static void history_progress(int index, int count, int beads, void *user)
+static int history_job(int index, tb_runner *r, void *user)
 {
-  const history_progress_state *h = user;
-  if (h->rtol) fprintf(stderr, "%s: rtol = %g (%d of %d) ...\n", h->id, h->rtol[index], index + 1, count);
-  else fprintf(stderr, "%s: N = %d (%d of %d) ...\n", h->id, beads, index + 1, count);
+  history_state *x = user;
+  return tb_study_histories_resolution(x->study, x->c, index, tb_runner_provide_record, r) != 0;
 }
 
-/* The self-convergence study of histories (tb_study_run_histories): prints
- * it and returns the exit status. */
+static void history_started(int index, void *user)
+{
+  history_state *x = user;
+  if (x->quiet) return;
+  clear_jobs(&x->display);
+  const char *id = tb_case_get(x->c)->id;
+  if (x->in_rtol) fprintf(stderr, "%s: rtol = %g (%d of %d) ...\n", id, x->levels[index], index + 1, x->count);
+  else fprintf(stderr, "%s: N = %.0f (%d of %d) ...\n", id, x->levels[index], index + 1, x->count);
+}
+
+static void history_progress(const tb_jobs_progress *p, void *user) { show_jobs(p, &((history_state *)user)->display); }
+
+static int history_pack(int index, void *user, void **bytes, size_t *size)
+{
+  return tb_study_resolution_save(((history_state *)user)->study, index, bytes, size);
+}
+
+static int history_unpack(int index, void *user, const void *bytes, size_t size)
+{
+  return tb_study_resolution_restore(((history_state *)user)->study, index, bytes, size);
+}
+
+/* The self-convergence study of histories: runs its levels on jobs threads
+ * (or over MPI), prints it and returns the exit status; rank: this
+ * process's under MPI (only process 0 prints). */
 static int converge_histories(const run_args *a, tb_case *c, tb_study_axis axis, const double *levels, int nres,
                               const char *const *columns, int ncolumns, double want_order, double order_tol,
-                              tb_junit *ju)
+                              tb_junit *ju, int jobs, bool mpi, int rank)
 {
   const tb_case_spec *s = tb_case_get(c);
   progress_state ps = {s->id, false, 0};
-  tb_runner *r = make_runner(a, &ps);
+  tb_runner *r = make_runner(a, &ps); /* the settings of every level's runner */
   tb_study *st = tb_study_create();
   if (!r || !st) {
     errorf("tetherbench: out of memory\n");
@@ -2165,23 +2196,45 @@ static int converge_histories(const run_args *a, tb_case *c, tb_study_axis axis,
     tb_study_free(st);
     return EXIT_BAD_INPUT;
   }
-  const clock_t c0 = clock();
-  history_progress_state hp = {s->id, axis == TB_STUDY_IN_RTOL ? levels : NULL};
-  const int rs = tb_study_run_histories(st, c, axis, levels, nres, columns, ncolumns, want_order, order_tol,
-                                        tb_runner_provide_record, r, a->quiet ? NULL : history_progress, &hp);
+  history_state x = {st, c, levels, axis == TB_STUDY_IN_RTOL, a->quiet, nres, -1, {s->id, false}};
+  /* On several threads the finest level, the longest run, first; whatever
+   * the order, the study's results and messages are the same. */
+  int order[TB_STUDY_MAX_RESOLUTIONS];
+  for (int q = 0; q < nres; q++) order[q] = nres - 1 - q;
+  const int threads = jobs ? jobs : tb_runner_default_threads();
+  const tb_jobs pool = {.threads = jobs, .run = history_job, .started = history_started,
+                        .progress = !a->quiet && isatty(STDERR_FILENO) ? history_progress : NULL, .user = &x,
+                        .start_order = threads > 1 || mpi ? order : NULL, .pack = history_pack,
+                        .unpack = history_unpack};
+  const double w0 = monotonic_seconds();
+  int rs = tb_study_histories_begin(st, c, axis, levels, nres, columns, ncolumns);
+  bool pool_failed = false;
+  if (!rs && (mpi ? tb_runner_run_many_mpi(r, nres, &pool) : tb_runner_run_many(r, nres, &pool))) {
+    clear_jobs(&x.display);
+    errorf("tetherbench: converge: %s\n", tb_runner_error(r));
+    pool_failed = true;
+  }
+  clear_jobs(&x.display);
   end_progress(&ps);
   tb_runner_free(r);
-  const double cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
-  if (rs) {
-    errorf("%s\n", tb_study_error(st));
+  if (rank) {
+    /* a process that ran levels for process 0: the study is process 0's */
+    tb_study_free(st);
+    return EXIT_PASS;
+  }
+  /* the report's time: the study's wall seconds (its runs are on several threads) */
+  const double seconds = monotonic_seconds() - w0;
+  if (!rs && !pool_failed) rs = tb_study_histories_end(st, want_order, order_tol);
+  if (rs || pool_failed) {
+    if (rs) errorf("%s\n", tb_study_error(st));
     junit_case_error(ju, EXIT_BAD_INPUT);
-    if (ju) tb_junit_end_suite(ju, cpu);
+    if (ju) tb_junit_end_suite(ju, seconds);
     tb_study_free(st);
     return EXIT_BAD_INPUT;
   }
   if (ju) {
     tb_junit_add_study(ju, st, want_order, order_tol);
-    tb_junit_end_suite(ju, cpu);
+    tb_junit_end_suite(ju, seconds);
   }
   const char *axis_name = axis == TB_STUDY_IN_BEADS ? "beads" : "rtol";
   tb_json j;
@@ -2370,20 +2423,12 @@ static int converge_on(run_args *ap, const int *beads, int nres, const double *r
   bool has_frequency = false;
   for (int q = 0; q < s->nchecks; q++) has_frequency |= s->checks[q].measure == TB_MEASURE_FREQUENCY;
   if (nrtol || ncolumns || !has_frequency) {
-    /* a study of histories compares each record with the one before: its
-     * runs are made in turn, in process 0 */
-    if (rank) {
-      tb_case_free(c);
-      return EXIT_PASS;
-    }
-    if (mpi && !a.quiet)
-      errorf("tetherbench: converge: --mpi: a study of histories runs its records in turn, in process 0\n");
     double levels[TB_STUDY_MAX_RESOLUTIONS];
     for (int q = 0; q < nres; q++) levels[q] = beads[q];
     const int rc = nrtol ? converge_histories(&a, c, TB_STUDY_IN_RTOL, rtols, nrtol, columns, ncolumns, want_order,
-                                              order_tol, ju)
+                                              order_tol, ju, jobs, mpi, rank)
                          : converge_histories(&a, c, TB_STUDY_IN_BEADS, levels, nres, columns, ncolumns, want_order,
-                                              order_tol, ju);
+                                              order_tol, ju, jobs, mpi, rank);
     tb_case_free(c);
     return junit_close(ju, junit, rc);
   }

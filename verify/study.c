@@ -27,7 +27,24 @@ struct tb_study {
    * slot, so that distinct resolutions may run on distinct threads). */
   int res_status[TB_STUDY_MAX_RESOLUTIONS];
   char res_error[TB_STUDY_MAX_RESOLUTIONS][1024];
+  /* A study of histories (tb_study_histories_begin): its axis and levels,
+   * and each resolution's record of the studied columns, row-major
+   * (t, then each column), until tb_study_histories_end. */
+  bool of_histories;
+  tb_study_axis axis;
+  double levels[TB_STUDY_MAX_RESOLUTIONS];
+  double *series[TB_STUDY_MAX_RESOLUTIONS];
+  size_t rows[TB_STUDY_MAX_RESOLUTIONS];
 };
+
+static void drop_series(tb_study *s)
+{
+  for (int r = 0; r < TB_STUDY_MAX_RESOLUTIONS; r++) {
+    free(s->series[r]);
+    s->series[r] = NULL;
+    s->rows[r] = 0;
+  }
+}
 
 __attribute__((format(printf, 3, 4))) static int sfail(tb_study *s, int status, const char *fmt, ...)
 {
@@ -41,7 +58,11 @@ __attribute__((format(printf, 3, 4))) static int sfail(tb_study *s, int status, 
 }
 
 tb_study *tb_study_create(void) { return calloc(1, sizeof(tb_study)); }
-void tb_study_free(tb_study *s) { free(s); }
+void tb_study_free(tb_study *s)
+{
+  if (s) drop_series(s);
+  free(s);
+}
 const char *tb_study_error(const tb_study *s) { return s ? s->error : "no study (NULL)"; }
 int tb_study_passed(const tb_study *s) { return s && (s->nmodes > 0 || s->nhistories > 0) && s->passed; }
 int tb_study_mode_count(const tb_study *s) { return s ? s->nmodes : 0; }
@@ -60,6 +81,8 @@ const tb_study_mode *tb_study_mode_at(const tb_study *s, int i)
 int tb_study_begin(tb_study *s, const tb_case *base, const int *beads, int count)
 {
   if (!s) return TB_VERIFY_EINVAL;
+  drop_series(s);
+  s->of_histories = false;
   s->nmodes = s->nhistories = 0;
   s->count = 0;
   s->passed = false;
@@ -115,7 +138,7 @@ __attribute__((format(printf, 4, 5))) static int rfail(tb_study *s, int r, int s
 int tb_study_resolution(tb_study *s, const tb_case *base, int r, tb_simulate_fn simulate, tb_linear_modes_fn linear_modes,
                         void *user)
 {
-  if (!s || r < 0 || r >= s->count) return TB_VERIFY_EINVAL;
+  if (!s || s->of_histories || r < 0 || r >= s->count) return TB_VERIFY_EINVAL;
   const tb_case_spec *c = tb_case_get(base);
   if (!c || !simulate) return rfail(s, r, TB_VERIFY_EINVAL, "tb_study_run: no case, bead counts or simulator");
   tb_case *cr = tb_case_create();
@@ -145,34 +168,51 @@ int tb_study_resolution(tb_study *s, const tb_case *base, int r, tb_simulate_fn 
   return status;
 }
 
-/* The bytes of a resolution: this, then per mode its value there. */
+/* The bytes of a resolution: this, then per mode its value there (a study
+ * of frequencies) or its record of t and the studied columns (of histories). */
 typedef struct {
   char magic[8];
-  int index, nmodes, status;
+  int index, of_histories, count, status;
+  unsigned long long rows;
   char error[1024];
 } saved_resolution;
 typedef struct {
   int beads, passed;
   double measured, expected;
 } saved_mode;
-static const char resolution_magic[8] = "tbres01";
+static const char resolution_magic[8] = "tbres02";
+
+/* The size of the body after the header. */
+static size_t saved_body(const tb_study *s, unsigned long long rows)
+{
+  return s->of_histories ? (size_t)rows * ((size_t)s->nhistories + 1) * sizeof(double)
+                         : (size_t)s->nmodes * sizeof(saved_mode);
+}
 
 int tb_study_resolution_save(const tb_study *s, int r, void **bytes, size_t *size)
 {
   if (!s || r < 0 || r >= s->count || !bytes || !size) return TB_VERIFY_EINVAL;
-  saved_resolution h = {.index = r, .nmodes = s->nmodes, .status = s->res_status[r]};
+  saved_resolution h = {.index = r, .of_histories = s->of_histories,
+                        .count = s->of_histories ? s->nhistories : s->nmodes, .status = s->res_status[r],
+                        .rows = s->of_histories ? s->rows[r] : 0};
   memcpy(h.magic, resolution_magic, sizeof h.magic);
   memcpy(h.error, s->res_error[r], sizeof h.error);
-  char *b = malloc(sizeof h + (size_t)s->nmodes * sizeof(saved_mode));
+  if (s->of_histories && !s->series[r]) h.rows = 0; /* failed, or not run here */
+  const size_t body = saved_body(s, h.rows);
+  char *b = malloc(sizeof h + body + 1);
   if (!b) return TB_VERIFY_ENOMEM;
   memcpy(b, &h, sizeof h);
-  for (int m = 0; m < s->nmodes; m++) {
-    const tb_study_mode *sm = &s->modes[m];
-    const saved_mode one = {sm->beads[r], sm->passed[r], sm->measured[r], sm->expected[r]};
-    memcpy(b + sizeof h + (size_t)m * sizeof one, &one, sizeof one);
+  if (s->of_histories) {
+    if (body) memcpy(b + sizeof h, s->series[r], body);
+  } else {
+    for (int m = 0; m < s->nmodes; m++) {
+      const tb_study_mode *sm = &s->modes[m];
+      const saved_mode one = {sm->beads[r], sm->passed[r], sm->measured[r], sm->expected[r]};
+      memcpy(b + sizeof h + (size_t)m * sizeof one, &one, sizeof one);
+    }
   }
   *bytes = b;
-  *size = sizeof h + (size_t)s->nmodes * sizeof(saved_mode);
+  *size = sizeof h + body;
   return TB_VERIFY_OK;
 }
 
@@ -182,17 +222,28 @@ int tb_study_resolution_restore(tb_study *s, int r, const void *bytes, size_t si
   saved_resolution h;
   if (size < sizeof h) return sfail(s, TB_VERIFY_EINVAL, "tb_study_resolution_restore: not a saved resolution");
   memcpy(&h, bytes, sizeof h);
-  if (memcmp(h.magic, resolution_magic, sizeof h.magic) || h.index != r || h.nmodes != s->nmodes ||
-      size != sizeof h + (size_t)s->nmodes * sizeof(saved_mode))
+  const int count = s->of_histories ? s->nhistories : s->nmodes;
+  if (memcmp(h.magic, resolution_magic, sizeof h.magic) || h.index != r || h.of_histories != s->of_histories ||
+      h.count != count || h.rows > (unsigned long long)(size / sizeof(double)) || size != sizeof h + saved_body(s, h.rows))
     return sfail(s, TB_VERIFY_EINVAL, "tb_study_resolution_restore: not resolution %d of this study", r);
-  for (int m = 0; m < s->nmodes; m++) {
-    saved_mode one;
-    memcpy(&one, (const char *)bytes + sizeof h + (size_t)m * sizeof one, sizeof one);
-    tb_study_mode *sm = &s->modes[m];
-    sm->beads[r] = one.beads;
-    sm->passed[r] = one.passed;
-    sm->measured[r] = one.measured;
-    sm->expected[r] = one.expected;
+  const char *body = (const char *)bytes + sizeof h;
+  if (s->of_histories) {
+    double *x = NULL;
+    if (h.rows && !(x = malloc(size - sizeof h))) return sfail(s, TB_VERIFY_ENOMEM, "out of memory");
+    if (x) memcpy(x, body, size - sizeof h);
+    free(s->series[r]);
+    s->series[r] = x;
+    s->rows[r] = (size_t)h.rows;
+  } else {
+    for (int m = 0; m < s->nmodes; m++) {
+      saved_mode one;
+      memcpy(&one, body + (size_t)m * sizeof one, sizeof one);
+      tb_study_mode *sm = &s->modes[m];
+      sm->beads[r] = one.beads;
+      sm->passed[r] = one.passed;
+      sm->measured[r] = one.measured;
+      sm->expected[r] = one.expected;
+    }
   }
   s->res_status[r] = h.status;
   h.error[sizeof h.error - 1] = 0;
@@ -204,9 +255,9 @@ int tb_study_end(tb_study *s, double expect_order, double order_tolerance)
 {
   if (!s) return TB_VERIFY_EINVAL;
   s->passed = false;
-  if (!s->count) {
+  if (!s->count || s->of_histories) {
     s->nmodes = 0;
-    return s->error[0] ? TB_VERIFY_EINVAL : sfail(s, TB_VERIFY_EINVAL, "tb_study_end: no study begun");
+    return s->error[0] ? TB_VERIFY_EINVAL : sfail(s, TB_VERIFY_EINVAL, "tb_study_end: no study of frequencies begun");
   }
   const int count = s->count;
   /* the first failure in the order of the resolutions, whatever order they ran in */
@@ -258,29 +309,24 @@ int tb_study_run(tb_study *s, const tb_case *base, const int *beads, int count, 
 }
 
 /* The simulated record of case cr into *t (a fresh table), or a status. */
-static int simulate_one(tb_study *s, const tb_case *cr, tb_table **t, tb_simulate_fn simulate, void *user,
-                        const char *what)
+/* What a level is called in messages: "N = 16" or "rtol = 1e-08". */
+static void level_name(const tb_study *s, int r, char *what, size_t n)
 {
-  tb_table_free(*t);
-  *t = tb_table_create();
-  if (!*t) return sfail(s, TB_VERIFY_ENOMEM, "out of memory");
-  char msg[1024] = "";
-  if (simulate(cr, *t, user, msg, sizeof msg))
-    return sfail(s, TB_VERIFY_EPROVIDER, "%s (%s): %s", tb_case_get(cr)->id, what, msg);
-  return TB_VERIFY_OK;
+  snprintf(what, n, s->axis == TB_STUDY_IN_BEADS ? "N = %.0f" : "rtol = %g", s->levels[r]);
 }
 
-int tb_study_run_histories(tb_study *s, const tb_case *base, tb_study_axis axis, const double *levels, int count,
-                           const char *const *columns, int ncolumns, double expect_order, double order_tolerance,
-                           tb_simulate_fn simulate, void *user, tb_study_progress_fn progress, void *progress_user)
+int tb_study_histories_begin(tb_study *s, const tb_case *base, tb_study_axis axis, const double *levels, int count,
+                             const char *const *columns, int ncolumns)
 {
   if (!s) return TB_VERIFY_EINVAL;
+  drop_series(s);
   s->nmodes = s->nhistories = 0;
+  s->count = 0;
+  s->of_histories = true;
   s->passed = false;
   s->error[0] = 0;
   const tb_case_spec *c = tb_case_get(base);
-  if (!c || !levels || !simulate)
-    return sfail(s, TB_VERIFY_EINVAL, "tb_study_run_histories: no case, levels or simulator");
+  if (!c || !levels) return sfail(s, TB_VERIFY_EINVAL, "tb_study_run_histories: no case, levels or simulator");
   if (axis != TB_STUDY_IN_BEADS && axis != TB_STUDY_IN_RTOL)
     return sfail(s, TB_VERIFY_EINVAL, "tb_study_run_histories: axis %d is neither beads nor rtol", (int)axis);
   /* three resolutions: two differences are the fewest an order is fitted from */
@@ -305,8 +351,10 @@ int tb_study_run_histories(tb_study *s, const tb_case *base, tb_study_axis axis,
     if (ncolumns > TB_CASE_MAX_CHECKS)
       return sfail(s, TB_VERIFY_EINVAL, "columns: %d given, at most %d", ncolumns, TB_CASE_MAX_CHECKS);
     for (int k = 0; k < ncolumns; k++) {
-      if (!columns[k] || !columns[k][0] || strlen(columns[k]) >= sizeof s->columns[0] || !strcmp(columns[k], "t"))
+      if (!columns[k] || !columns[k][0] || strlen(columns[k]) >= sizeof s->columns[0] || !strcmp(columns[k], "t")) {
+        s->nhistories = 0;
         return sfail(s, TB_VERIFY_EINVAL, "columns: '%s' is not a column to study", columns[k] ? columns[k] : "");
+      }
       snprintf(s->columns[s->nhistories++], sizeof s->columns[0], "%s", columns[k]);
     }
   } else {
@@ -322,70 +370,111 @@ int tb_study_run_histories(tb_study *s, const tb_case *base, tb_study_axis axis,
   }
   for (int h = 0; h < s->nhistories; h++)
     s->histories[h] = (tb_study_history){.column = s->columns[h], .count = count};
+  s->axis = axis;
+  for (int r = 0; r < count; r++) {
+    s->levels[r] = levels[r];
+    char what[64];
+    level_name(s, r, what, sizeof what);
+    s->res_status[r] = TB_VERIFY_EINVAL;
+    snprintf(s->res_error[r], sizeof s->res_error[r], "%s: not run", what);
+  }
+  s->count = count;
+  return TB_VERIFY_OK;
+}
 
+int tb_study_histories_resolution(tb_study *s, const tb_case *base, int r, tb_simulate_fn simulate, void *user)
+{
+  if (!s || !s->of_histories || r < 0 || r >= s->count) return TB_VERIFY_EINVAL;
+  if (!tb_case_get(base) || !simulate)
+    return rfail(s, r, TB_VERIFY_EINVAL, "tb_study_histories_resolution: no case or simulator");
+  char what[64];
+  level_name(s, r, what, sizeof what);
   tb_case *cr = tb_case_create();
-  tb_table *prev = NULL, *t = NULL;
-  int status = cr ? TB_VERIFY_OK : sfail(s, TB_VERIFY_ENOMEM, "out of memory");
-  int case_beads = -1, nmassive = 0;
-  for (int k = 0; k < c->nsegments; k++)
-    if (c->segments[k].mass > 0) case_beads = nmassive++ ? -1 : c->segments[k].beads;
-  for (int r = 0; status == TB_VERIFY_OK && r < count; r++) {
+  tb_table *t = tb_table_create();
+  int status = cr && t ? TB_VERIFY_OK : rfail(s, r, TB_VERIFY_ENOMEM, "out of memory");
+  if (!status) {
     tb_case_copy(cr, base);
     /* The study runs no checks; a check's bead column may not exist at another N. */
     cr->spec.nchecks = 0;
-    const int set = axis == TB_STUDY_IN_BEADS ? tb_case_set_beads(cr, (int)levels[r])
-                                              : tb_case_set_run(cr, NULL, levels[r], NAN, NAN);
-    if (set) {
-      status = sfail(s, TB_VERIFY_EINVAL, "%s", tb_case_error(cr));
-      break;
-    }
-    if (progress) progress(r, count, axis == TB_STUDY_IN_BEADS ? (int)levels[r] : case_beads, progress_user);
-    char what[64];
-    snprintf(what, sizeof what, axis == TB_STUDY_IN_BEADS ? "N = %.0f" : "rtol = %g", levels[r]);
-    tb_table *keep = prev;
-    prev = t;
-    t = keep;
-    status = simulate_one(s, cr, &t, simulate, user, what);
-    if (status) break;
-    const double *time = tb_table_column(t, "t");
-    const size_t rows = tb_table_rows(t);
-    if (!time) {
-      status = sfail(s, TB_VERIFY_ERECORD, "%s: the record has no t column", what);
-      break;
-    }
-    for (int h = 0; h < s->nhistories && !status; h++)
-      if (!tb_table_column(t, s->columns[h]))
-        status = sfail(s, TB_VERIFY_ERECORD, "%s: the record has no column %s", what, s->columns[h]);
-    if (status || !r) continue;
-    /* Differences row by row: both records must hold the same times. */
-    const double *tp = tb_table_column(prev, "t");
-    if (tb_table_rows(prev) != rows) {
-      status = sfail(s, TB_VERIFY_ERECORD, "%s: %zu rows against %zu at the previous level: the records must share their rows",
-                     what, rows, tb_table_rows(prev));
-      break;
-    }
-    for (size_t i = 0; i < rows; i++)
-      if (fabs(time[i] - tp[i]) > 1e-9 * fmax(1.0, fabs(time[i]))) {
-        status = sfail(s, TB_VERIFY_ERECORD, "%s: row %zu at t = %.17g against %.17g at the previous level", what, i,
-                       time[i], tp[i]);
-        break;
+    const int set = s->axis == TB_STUDY_IN_BEADS ? tb_case_set_beads(cr, (int)s->levels[r])
+                                                 : tb_case_set_run(cr, NULL, s->levels[r], NAN, NAN);
+    if (set) status = rfail(s, r, TB_VERIFY_EINVAL, "%s", tb_case_error(cr));
+  }
+  char msg[1024] = "";
+  if (!status && simulate(cr, t, user, msg, sizeof msg))
+    status = rfail(s, r, TB_VERIFY_EPROVIDER, "%s (%s): %s", tb_case_get(base)->id, what, msg);
+  const double *time = status ? NULL : tb_table_column(t, "t");
+  if (!status && !time) status = rfail(s, r, TB_VERIFY_ERECORD, "%s: the record has no t column", what);
+  for (int h = 0; h < s->nhistories && !status; h++)
+    if (!tb_table_column(t, s->columns[h]))
+      status = rfail(s, r, TB_VERIFY_ERECORD, "%s: the record has no column %s", what, s->columns[h]);
+  if (!status) {
+    /* keep only t and the studied columns, row-major */
+    const size_t rows = tb_table_rows(t), width = (size_t)s->nhistories + 1;
+    double *x = malloc((rows ? rows : 1) * width * sizeof *x);
+    if (!x) {
+      status = rfail(s, r, TB_VERIFY_ENOMEM, "out of memory");
+    } else {
+      for (size_t i = 0; i < rows; i++) x[i * width] = time[i];
+      for (int h = 0; h < s->nhistories; h++) {
+        const double *col = tb_table_column(t, s->columns[h]);
+        for (size_t i = 0; i < rows; i++) x[i * width + 1 + (size_t)h] = col[i];
       }
+      free(s->series[r]);
+      s->series[r] = x;
+      s->rows[r] = rows;
+      s->res_status[r] = TB_VERIFY_OK;
+      s->res_error[r][0] = 0;
+    }
+  }
+  tb_case_free(cr);
+  tb_table_free(t);
+  return status;
+}
+
+int tb_study_histories_end(tb_study *s, double expect_order, double order_tolerance)
+{
+  if (!s) return TB_VERIFY_EINVAL;
+  s->passed = false;
+  if (!s->of_histories || !s->count) {
+    s->nhistories = 0;
+    return s->error[0] ? TB_VERIFY_EINVAL : sfail(s, TB_VERIFY_EINVAL, "tb_study_histories_end: no study begun");
+  }
+  const int count = s->count, width = s->nhistories + 1;
+  int status = TB_VERIFY_OK;
+  /* the first failure in the order of the levels, whatever order they ran in */
+  for (int r = 0; r < count && !status; r++)
+    if (s->res_status[r]) {
+      memcpy(s->error, s->res_error[r], sizeof s->error); /* the same size, sanitized already */
+      status = s->res_status[r];
+    }
+  /* Differences row by row: both records must hold the same times. */
+  for (int r = 1; r < count && !status; r++) {
+    char what[64];
+    level_name(s, r, what, sizeof what);
+    const size_t rows = s->rows[r];
+    const double *x = s->series[r], *xp = s->series[r - 1];
+    if (s->rows[r - 1] != rows) {
+      status = sfail(s, TB_VERIFY_ERECORD, "%s: %zu rows against %zu at the previous level: the records must share their rows",
+                     what, rows, s->rows[r - 1]);
+      break;
+    }
+    for (size_t i = 0; i < rows && !status; i++)
+      if (fabs(x[i * width] - xp[i * width]) > 1e-9 * fmax(1.0, fabs(x[i * width])))
+        status = sfail(s, TB_VERIFY_ERECORD, "%s: row %zu at t = %.17g against %.17g at the previous level", what, i,
+                       x[i * width], xp[i * width]);
     for (int h = 0; h < s->nhistories && !status; h++) {
-      const double *x = tb_table_column(t, s->columns[h]), *xp = tb_table_column(prev, s->columns[h]);
       double d = 0;
-      for (size_t i = 0; i < rows; i++) d = fmax(d, fabs(x[i] - xp[i]));
+      for (size_t i = 0; i < rows; i++) d = fmax(d, fabs(x[i * width + 1 + h] - xp[i * width + 1 + h]));
       s->histories[h].difference[r - 1] = d;
     }
   }
-  for (int h = 0; h < s->nhistories && status == TB_VERIFY_OK; h++) {
-    const double *x = tb_table_column(t, s->columns[h]);
+  for (int h = 0; h < s->nhistories && !status; h++) {
     double scale = 0;
-    for (size_t i = 0; i < tb_table_rows(t); i++) scale = fmax(scale, fabs(x[i]));
+    for (size_t i = 0; i < s->rows[count - 1]; i++) scale = fmax(scale, fabs(s->series[count - 1][i * width + 1 + h]));
     s->histories[h].scale = scale;
   }
-  tb_case_free(cr);
-  tb_table_free(prev);
-  tb_table_free(t);
+  drop_series(s);
   if (status) {
     s->nhistories = 0;
     return status;
@@ -395,8 +484,8 @@ int tb_study_run_histories(tb_study *s, const tb_case *base, tb_study_axis axis,
     tb_study_history *sh = &s->histories[h];
     double N[TB_STUDY_MAX_RESOLUTIONS];
     for (int r = 0; r < count; r++) {
-      sh->level[r] = levels[r];
-      N[r] = axis == TB_STUDY_IN_BEADS ? levels[r] : 1.0 / levels[r];
+      sh->level[r] = s->levels[r];
+      N[r] = s->axis == TB_STUDY_IN_BEADS ? s->levels[r] : 1.0 / s->levels[r];
     }
     sh->fitted = tb_convergence_fit_differences(N, sh->difference, count, &sh->fit) == TB_COMPARE_OK;
     sh->error_low = sh->error_high = NAN;
@@ -414,4 +503,28 @@ int tb_study_run_histories(tb_study *s, const tb_case *base, tb_study_axis axis,
   }
   s->passed = !failed;
   return TB_VERIFY_OK;
+}
+
+int tb_study_run_histories(tb_study *s, const tb_case *base, tb_study_axis axis, const double *levels, int count,
+                           const char *const *columns, int ncolumns, double expect_order, double order_tolerance,
+                           tb_simulate_fn simulate, void *user, tb_study_progress_fn progress, void *progress_user)
+{
+  if (!s) return TB_VERIFY_EINVAL;
+  if (!simulate) {
+    s->nmodes = s->nhistories = 0;
+    s->passed = false;
+    return sfail(s, TB_VERIFY_EINVAL, "tb_study_run_histories: no case, levels or simulator");
+  }
+  int status = tb_study_histories_begin(s, base, axis, levels, count, columns, ncolumns);
+  if (status) return status;
+  int case_beads = -1, nmassive = 0;
+  const tb_case_spec *c = tb_case_get(base);
+  for (int k = 0; k < c->nsegments; k++)
+    if (c->segments[k].mass > 0) case_beads = nmassive++ ? -1 : c->segments[k].beads;
+  /* in turn, stopping at the first level that fails */
+  for (int r = 0; r < count; r++) {
+    if (progress) progress(r, count, axis == TB_STUDY_IN_BEADS ? (int)levels[r] : case_beads, progress_user);
+    if (tb_study_histories_resolution(s, base, r, simulate, user)) break;
+  }
+  return tb_study_histories_end(s, expect_order, order_tolerance);
 }

@@ -491,12 +491,13 @@ int tb_study_begin(tb_study *s, const tb_case *c, const int *beads, int count);
 int tb_study_resolution(tb_study *s, const tb_case *c, int index, tb_simulate_fn simulate,
                         tb_linear_modes_fn linear_modes, void *user);
 int tb_study_end(tb_study *s, double expect_order, double order_tolerance);
-/* What tb_study_resolution wrote for resolution index (its status, message
- * and each check's value there) as bytes, for another process of the same
- * build (tetherbench converge --mpi); *bytes from malloc, the caller frees.
- * restore: into a study begun with the same arguments, before
- * tb_study_end; TB_VERIFY_EINVAL when the bytes are not that resolution of
- * such a study. */
+/* What tb_study_resolution (or tb_study_histories_resolution) wrote for
+ * resolution index (its status, message and each check's value there, or
+ * its record of the studied columns) as bytes, for another process of the
+ * same build (tetherbench converge --mpi); *bytes from malloc, the caller
+ * frees. restore: into a study begun with the same arguments, before its
+ * end; TB_VERIFY_EINVAL when the bytes are not that resolution of such a
+ * study. */
 int tb_study_resolution_save(const tb_study *s, int index, void **bytes, size_t *size);
 int tb_study_resolution_restore(tb_study *s, int index, const void *bytes, size_t size);
 int tb_study_passed(const tb_study *s);
@@ -532,6 +533,23 @@ typedef enum { TB_STUDY_IN_BEADS = 0, TB_STUDY_IN_RTOL = 1 } tb_study_axis;
 int tb_study_run_histories(tb_study *s, const tb_case *c, tb_study_axis axis, const double *levels, int count,
                            const char *const *columns, int ncolumns, double expect_order, double order_tolerance,
                            tb_simulate_fn simulate, void *user, tb_study_progress_fn progress, void *progress_user);
+/*
+ * tb_study_run_histories in three steps, for a caller that runs the levels
+ * in parallel (as tb_study_begin, _resolution, _end for frequencies):
+ * _begin checks the arguments and sets the study up; _resolution simulates
+ * level index and keeps its record of t and the studied columns, writing
+ * only that level's slot (distinct indices may run at the same time on
+ * distinct threads, each with its own user); _end, after every level,
+ * takes the differences, fits the orders and releases the records. The
+ * results, and the message of a failure (that of the first failed level in
+ * level order), do not depend on the order the levels ran in.
+ * tb_study_resolution_save/restore carry a level's record between
+ * processes.
+ */
+int tb_study_histories_begin(tb_study *s, const tb_case *c, tb_study_axis axis, const double *levels, int count,
+                             const char *const *columns, int ncolumns);
+int tb_study_histories_resolution(tb_study *s, const tb_case *c, int index, tb_simulate_fn simulate, void *user);
+int tb_study_histories_end(tb_study *s, double expect_order, double order_tolerance);
 int tb_study_history_count(const tb_study *s);  /* columns studied */
 typedef struct {
   const char *column;

@@ -629,7 +629,12 @@ foreach(form text json)
   add_test(NAME cli_jobs_identical_converge_${form}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/jobs_identical.py $<TARGET_FILE:tetherbench> ${cli_data}
             converge modes-longitudinal-fixed --beads 2,4,8 ${flag})
+  # a study of histories, its levels on several threads
+  add_test(NAME cli_jobs_identical_converge_histories_${form}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/jobs_identical.py $<TARGET_FILE:tetherbench> ${cli_data}
+            converge wg3-massless --rtols 1e-6,1e-7,1e-8,1e-9 ${flag})
   set_tests_properties(cli_jobs_identical_suite_${form} cli_jobs_identical_converge_${form}
+    cli_jobs_identical_converge_histories_${form}
     PROPERTIES LABELS unit TIMEOUT 120 PASS_REGULAR_EXPRESSION "\nidentical\n")
 endforeach()
 if(TB_SCRIPT)
@@ -731,7 +736,11 @@ if(TB_MPI)
     add_test(NAME cli_mpi_identical_converge_${form}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/jobs_identical.py --mpiexec ${MPIEXEC_EXECUTABLE}
               $<TARGET_FILE:tetherbench> ${cli_data} converge modes-longitudinal-fixed --beads 2,4,8 ${flag})
+    add_test(NAME cli_mpi_identical_converge_histories_${form}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/jobs_identical.py --mpiexec ${MPIEXEC_EXECUTABLE}
+              $<TARGET_FILE:tetherbench> ${cli_data} converge wg3-massless --rtols 1e-6,1e-7,1e-8,1e-9 ${flag})
     set_tests_properties(cli_mpi_identical_suite_${form} cli_mpi_identical_converge_${form}
+      cli_mpi_identical_converge_histories_${form}
       PROPERTIES LABELS unit TIMEOUT 300 PASS_REGULAR_EXPRESSION "\nidentical\n")
   endforeach()
   # A process killed mid-sweep: mpirun reports it and exits within 60 s, the journal resumes.

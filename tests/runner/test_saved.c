@@ -127,3 +127,47 @@ Test(saved, study_resolution_round_trip)
   tb_case_free(c);
   tb_runner_free(r);
 }
+
+Test(saved, history_level_round_trip)
+{
+  tb_runner *r = tb_runner_create();
+  tb_case *c = load("wg3-massless");
+  const double rtol[3] = {1e-6, 1e-7, 1e-8};
+  tb_study *a = tb_study_create(), *b = tb_study_create();
+  cr_assert_eq(tb_study_histories_begin(a, c, TB_STUDY_IN_RTOL, rtol, 3, NULL, 0), TB_VERIFY_OK, "%s",
+               tb_study_error(a));
+  cr_assert_eq(tb_study_histories_begin(b, c, TB_STUDY_IN_RTOL, rtol, 3, NULL, 0), TB_VERIFY_OK);
+  for (int i = 0; i < 3; i++)
+    cr_assert_eq(tb_study_histories_resolution(a, c, i, tb_runner_provide_record, r), TB_VERIFY_OK, "%s",
+                 tb_study_error(a));
+  for (int i = 1; i < 3; i++) cr_assert_eq(tb_study_histories_resolution(b, c, i, tb_runner_provide_record, r), 0);
+  void *bytes = NULL;
+  size_t size = 0;
+  cr_assert_eq(tb_study_resolution_save(a, 0, &bytes, &size), TB_VERIFY_OK);
+  cr_assert_gt(size, 1000 * sizeof(double), "a whole record travels (t and six columns, 1087 rows)");
+  /* negative controls: another level, a cut record, a frequency study */
+  cr_assert_eq(tb_study_resolution_restore(b, 1, bytes, size), TB_VERIFY_EINVAL);
+  cr_assert_eq(tb_study_resolution_restore(b, 0, bytes, size - sizeof(double)), TB_VERIFY_EINVAL);
+  tb_study *f = tb_study_create();
+  tb_case *modes = load("modes-longitudinal-fixed");
+  const int beads[3] = {2, 4, 8};
+  cr_assert_eq(tb_study_begin(f, modes, beads, 3), TB_VERIFY_OK);
+  cr_assert_eq(tb_study_resolution_restore(f, 0, bytes, size), TB_VERIFY_EINVAL, "a record into a frequency study");
+  cr_assert_eq(tb_study_resolution_restore(b, 0, bytes, size), TB_VERIFY_OK, "%s", tb_study_error(b));
+  cr_assert_eq(tb_study_histories_end(a, NAN, 0), TB_VERIFY_OK, "%s", tb_study_error(a));
+  cr_assert_eq(tb_study_histories_end(b, NAN, 0), TB_VERIFY_OK, "%s", tb_study_error(b));
+  cr_assert_eq(tb_study_history_count(a), 6);
+  cr_assert_eq(tb_study_history_count(b), 6);
+  for (int h = 0; h < 6; h++) {
+    const tb_study_history *x = tb_study_history_at(a, h), *y = tb_study_history_at(b, h);
+    cr_assert_eq(memcmp(x->difference, y->difference, sizeof x->difference), 0, "%s", x->column);
+    cr_assert_gt(x->difference[0], 0, "%s: the levels differ", x->column);
+  }
+  free(bytes);
+  tb_study_free(f);
+  tb_study_free(b);
+  tb_study_free(a);
+  tb_case_free(modes);
+  tb_case_free(c);
+  tb_runner_free(r);
+}

@@ -163,3 +163,65 @@ Test(study, histories_refuse_what_cannot_be_differenced)
   tb_study_free(s);
   tb_case_free(c);
 }
+
+/* A fake that fails at one level (h = 1/N), as a run that diverges. */
+static int failing_simulate(const tb_case *c, tb_table *out, void *user, char *message, size_t length)
+{
+  const int *fail_at = user;
+  const tb_case_spec *s = tb_case_get(c);
+  for (int k = 0; k < s->nsegments; k++)
+    if (s->segments[k].mass > 0 && s->segments[k].beads == *fail_at) {
+      snprintf(message, length, "diverged at N = %d", *fail_at);
+      return -1;
+    }
+  fake_law law = {.order = 2};
+  return fake_simulate(c, out, &law, message, length);
+}
+
+Test(study, histories_in_steps_any_order)
+{
+  /* the levels run last to first (as threads may) give tb_study_run_histories's results */
+  tb_case *c = load("wg2-bowed-tether");
+  tb_study *whole = tb_study_create(), *steps = tb_study_create();
+  const double beads[4] = {8, 16, 32, 64};
+  fake_law law = {.order = 2};
+  cr_assert_eq(tb_study_run_histories(whole, c, TB_STUDY_IN_BEADS, beads, 4, NULL, 0, 2.0, 0.1, fake_simulate, &law,
+                                      NULL, NULL),
+               TB_VERIFY_OK, "%s", tb_study_error(whole));
+  cr_assert_eq(tb_study_histories_begin(steps, c, TB_STUDY_IN_BEADS, beads, 4, NULL, 0), TB_VERIFY_OK);
+  for (int r = 3; r >= 0; r--)
+    cr_assert_eq(tb_study_histories_resolution(steps, c, r, fake_simulate, &law), TB_VERIFY_OK, "%s",
+                 tb_study_error(steps));
+  cr_assert_eq(tb_study_histories_end(steps, 2.0, 0.1), TB_VERIFY_OK, "%s", tb_study_error(steps));
+  cr_assert_eq(tb_study_history_count(steps), tb_study_history_count(whole));
+  for (int h = 0; h < tb_study_history_count(whole); h++) {
+    const tb_study_history *a = tb_study_history_at(whole, h), *b = tb_study_history_at(steps, h);
+    cr_assert_str_eq(a->column, b->column);
+    cr_assert_eq(memcmp(a->difference, b->difference, sizeof a->difference), 0, "%s: the same differences", a->column);
+    cr_assert_eq(memcmp(&a->fit.order, &b->fit.order, sizeof a->fit.order), 0, "%s: the same order", a->column);
+  }
+  cr_assert_eq(tb_study_passed(steps), tb_study_passed(whole));
+  /* a level not run: the study says which, and gives no orders */
+  cr_assert_eq(tb_study_histories_begin(steps, c, TB_STUDY_IN_BEADS, beads, 4, NULL, 0), TB_VERIFY_OK);
+  for (int r = 0; r < 4; r++)
+    if (r != 2) tb_study_histories_resolution(steps, c, r, fake_simulate, &law);
+  cr_assert_neq(tb_study_histories_end(steps, NAN, 0), TB_VERIFY_OK);
+  cr_assert(strstr(tb_study_error(steps), "N = 32: not run"), "%s", tb_study_error(steps));
+  cr_assert_eq(tb_study_history_count(steps), 0);
+  /* two failed levels, run in reverse: the message is the first level's */
+  int fail_at = 16;
+  cr_assert_eq(tb_study_histories_begin(steps, c, TB_STUDY_IN_BEADS, beads, 4, NULL, 0), TB_VERIFY_OK);
+  for (int r = 3; r >= 0; r--) {
+    fail_at = r == 3 ? 64 : 16;
+    tb_study_histories_resolution(steps, c, r, failing_simulate, &fail_at);
+  }
+  cr_assert_eq(tb_study_histories_end(steps, NAN, 0), TB_VERIFY_EPROVIDER);
+  cr_assert(strstr(tb_study_error(steps), "(N = 16): diverged at N = 16"), "%s", tb_study_error(steps));
+  /* a frequency study's steps refuse a study of histories, and the other way round */
+  cr_assert_eq(tb_study_histories_begin(steps, c, TB_STUDY_IN_BEADS, beads, 4, NULL, 0), TB_VERIFY_OK);
+  cr_assert_eq(tb_study_resolution(steps, c, 0, fake_simulate, NULL, &law), TB_VERIFY_EINVAL);
+  cr_assert_eq(tb_study_end(steps, NAN, 0), TB_VERIFY_EINVAL);
+  tb_study_free(whole);
+  tb_study_free(steps);
+  tb_case_free(c);
+}
