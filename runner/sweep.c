@@ -71,6 +71,7 @@ struct tb_sweep {
   int nvalues;
   unsigned long long hash;
   int line_parameters;
+  double *cost;           /* each run's expected cost (simulated time x point masses), for the start order */
   /* execute */
   run_result *runs;
   int failed, resumed;
@@ -250,6 +251,8 @@ static void clear(tb_sweep *s)
   s->case_text = NULL;
   tb_case_free(s->base);
   s->base = NULL;
+  free(s->cost);
+  s->cost = NULL;
   s->nruns = 0;
 }
 
@@ -529,13 +532,25 @@ static int parse_root(tb_sweep *s, struct fy_node *root, const char *dir)
       return TB_RUNNER_ECASE;
   }
   s->nvalues = 3 * s->nchecks + 2 + 4 * s->ncols;
-  /* every run's case, now: a value the case refuses is the spec's error */
+  /* every run's case, now: a value the case refuses is the spec's error;
+   * and its cost, to start the longest runs first */
   tb_case *c = tb_case_create();
-  if (!c) return sfail(s, TB_RUNNER_ENOMEM, "out of memory");
+  s->cost = calloc((size_t)s->nruns, sizeof *s->cost);
+  if (!c || !s->cost) {
+    tb_case_free(c);
+    return sfail(s, TB_RUNNER_ENOMEM, "out of memory");
+  }
   char m[1500];
-  for (int i = 0; i < s->nruns && !status; i++)
-    if (tb_sweep_case(s, i, c, m, sizeof m))
+  for (int i = 0; i < s->nruns && !status; i++) {
+    if (tb_sweep_case(s, i, c, m, sizeof m)) {
       status = sfail(s, TB_RUNNER_ECASE, "%s:%d: parameters: run %d: %s", s->source, s->line_parameters, i, m);
+      break;
+    }
+    const tb_case_spec *cs = tb_case_get(c);
+    int masses = cs->nbodies;
+    for (int k = 0; k < cs->nsegments; k++) masses += cs->segments[k].mass > 0 ? cs->segments[k].beads : 0;
+    s->cost[i] = cs->run.t_end * masses;
+  }
   tb_case_free(c);
   return status;
 }
@@ -1090,6 +1105,37 @@ static int prepare(tb_sweep *s, const tb_sweep_options *o, int *count)
   return 0;
 }
 
+typedef struct {
+  double cost;
+  int position;
+} costed_run;
+
+static int by_run_cost(const void *a, const void *b)
+{
+  const costed_run *x = a, *y = b;
+  return x->cost > y->cost ? -1 : x->cost < y->cost ? 1 : x->position - y->position;
+}
+
+/* The positions in s->todo (count of them) in the order to start their
+ * runs: the most expensive first, ties in run order (a long run started
+ * last would run on alone). NULL: run order (out of memory, or one run). */
+static int *longest_first(const tb_sweep *s, int count)
+{
+  if (count < 2 || !s->cost) return NULL;
+  int *order = malloc((size_t)count * sizeof *order);
+  costed_run *c = malloc((size_t)count * sizeof *c);
+  if (order && c) {
+    for (int k = 0; k < count; k++) c[k] = (costed_run){s->cost[s->todo[k]], k};
+    qsort(c, (size_t)count, sizeof *c, by_run_cost);
+    for (int k = 0; k < count; k++) order[k] = c[k].position;
+  } else {
+    free(order);
+    order = NULL;
+  }
+  free(c);
+  return order;
+}
+
 /* After every run: the journal closed, the outputs written. */
 static int finish(tb_sweep *s)
 {
@@ -1112,9 +1158,11 @@ int tb_sweep_execute(tb_sweep *s, tb_runner *settings, const tb_sweep_options *o
     s->journal_fd = -1;
     return status;
   }
+  int *order = longest_first(s, count);
   const tb_jobs pool = {.threads = o->threads, .run = sweep_job, .done = sweep_done,
-                        .progress = o->progress ? sweep_progress : NULL, .user = s};
+                        .progress = o->progress ? sweep_progress : NULL, .user = s, .start_order = order};
   status = count ? tb_runner_run_many(settings, count, &pool) : 0;
+  free(order);
   if (status) {
     close(s->journal_fd);
     s->journal_fd = -1;
@@ -1221,9 +1269,11 @@ int tb_sweep_execute_mpi(tb_sweep *s, int loaded, tb_runner *settings, const tb_
     MPI_Abort(MPI_COMM_WORLD, 2); /* the collective below cannot go on without it */
   }
   if (plan[1]) MPI_Bcast(s->todo, plan[1], MPI_INT, 0, MPI_COMM_WORLD);
+  int *order = rank == 0 ? longest_first(s, plan[1]) : NULL;
   const tb_jobs pool = {.run = sweep_job, .done = sweep_done, .progress = o->progress ? sweep_progress : NULL,
-                        .user = s, .pack = sweep_pack, .unpack = sweep_unpack};
+                        .user = s, .start_order = order, .pack = sweep_pack, .unpack = sweep_unpack};
   status = tb_runner_run_many_mpi(settings, plan[1], &pool);
+  free(order);
   if (status) status = sfail(s, status, "%s", settings ? tb_runner_error(settings) : "the MPI pool failed");
   if (rank != 0) return status;
   const int fs = finish(s);
