@@ -75,6 +75,13 @@ add_test(NAME reference_wg1_cheap
          COMMAND tetherbench reference wg1-out-of-plane --rtol 1e-12 -o ${CMAKE_CURRENT_BINARY_DIR}/wg1-cheap.csv
                  --against ${PROJECT_SOURCE_DIR}/reference/wg1-out-of-plane/reference.csv)
 set_tests_properties(reference_wg1_cheap PROPERTIES LABELS convergence)
+# The reference files are those their checksums name (reference/SHA256SUMS):
+# a reference changed by hand or by a regeneration not recorded there fails.
+# Negative control: a copy with one digit changed fails the same check.
+add_test(NAME reference_checksums
+         COMMAND sh -c "cd \"$1\" && sha256sum --check --strict --quiet SHA256SUMS && d=$(mktemp -d) && cp -r . \"$d\" && sed -i '20s/5/6/' \"$d\"/wg3-massless/reference.csv && ! (cd \"$d\" && sha256sum --check --strict --quiet SHA256SUMS 2>/dev/null); rc=$?; rm -rf \"$d\"; exit $rc"
+                 sh ${PROJECT_SOURCE_DIR}/reference)
+set_tests_properties(reference_checksums PROPERTIES LABELS unit)
 # Every reference regenerated in full (reference --all) on 1 and 2 threads:
 # the same bytes, each agreeing with the file here; and a reference moved by
 # 3 error estimates reported DISAGREE (tests/cli/reference_all.py, 30 s).
