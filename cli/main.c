@@ -1930,27 +1930,9 @@ static double suite_cost(const char *arg)
   tb_case *c = quiet ? load_case_to(quiet, arg, NULL) : NULL;
   if (quiet) fclose(quiet);
   free(text);
-  const tb_case_spec *s = tb_case_get(c);
-  double cost = 0;
-  if (s) {
-    int masses = s->nbodies;
-    for (int k = 0; k < s->nsegments; k++) masses += s->segments[k].mass > 0 ? s->segments[k].beads : 0;
-    cost = s->run.t_end * masses;
-  }
+  const double cost = tb_runner_cost_estimate(c);
   tb_case_free(c);
   return cost;
-}
-
-typedef struct {
-  double cost;
-  int index;
-} costed;
-
-static int by_cost(const void *a, const void *b)
-{
-  const costed *x = a, *y = b;
-  /* the most expensive first; ties in case order */
-  return x->cost > y->cost ? -1 : x->cost < y->cost ? 1 : x->index - y->index;
 }
 
 /* On several threads the longest runs start first (the output stays in
@@ -1960,16 +1942,9 @@ static int *longest_first(const char *const *cases, int n, int jobs)
 {
   const int threads = jobs ? jobs : tb_runner_default_threads();
   if (threads < 2 || n < 2) return NULL;
-  int *order = malloc((size_t)n * sizeof *order);
-  costed *costs = malloc((size_t)n * sizeof *costs);
-  if (order && costs) {
-    for (int i = 0; i < n; i++) costs[i] = (costed){suite_cost(cases[i]), i};
-    qsort(costs, (size_t)n, sizeof *costs, by_cost);
-    for (int i = 0; i < n; i++) order[i] = costs[i].index;
-  } else {
-    free(order);
-    order = NULL;
-  }
+  double *costs = malloc((size_t)n * sizeof *costs);
+  for (int i = 0; costs && i < n; i++) costs[i] = suite_cost(cases[i]);
+  int *order = tb_runner_longest_first(costs, n);
   free(costs);
   return order;
 }

@@ -586,6 +586,43 @@ static tb_jobs_progress snapshot(const pool *p, double t0)
   return s;
 }
 
+double tb_runner_cost_estimate(const tb_case *c)
+{
+  const tb_case_spec *s = tb_case_get(c);
+  if (!s) return 0;
+  int masses = s->nbodies;
+  for (int k = 0; k < s->nsegments; k++) masses += s->segments[k].mass > 0 ? s->segments[k].beads : 0;
+  return s->run.t_end * masses;
+}
+
+typedef struct {
+  double cost;
+  int index;
+} costed_job;
+
+static int by_cost(const void *a, const void *b)
+{
+  const costed_job *x = a, *y = b;
+  return x->cost > y->cost ? -1 : x->cost < y->cost ? 1 : x->index - y->index;
+}
+
+int *tb_runner_longest_first(const double *cost, int count)
+{
+  if (!cost || count < 2) return NULL;
+  int *order = malloc((size_t)count * sizeof *order);
+  costed_job *c = malloc((size_t)count * sizeof *c);
+  if (order && c) {
+    for (int k = 0; k < count; k++) c[k] = (costed_job){cost[k], k};
+    qsort(c, (size_t)count, sizeof *c, by_cost);
+    for (int k = 0; k < count; k++) order[k] = c[k].index;
+  } else {
+    free(order);
+    order = NULL;
+  }
+  free(c);
+  return order;
+}
+
 int tb_runner_run_many(tb_runner *settings, int count, const tb_jobs *jobs)
 {
   if (!jobs || !jobs->run || count < 0 || jobs->threads < 0)

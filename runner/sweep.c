@@ -546,10 +546,7 @@ static int parse_root(tb_sweep *s, struct fy_node *root, const char *dir)
       status = sfail(s, TB_RUNNER_ECASE, "%s:%d: parameters: run %d: %s", s->source, s->line_parameters, i, m);
       break;
     }
-    const tb_case_spec *cs = tb_case_get(c);
-    int masses = cs->nbodies;
-    for (int k = 0; k < cs->nsegments; k++) masses += cs->segments[k].mass > 0 ? cs->segments[k].beads : 0;
-    s->cost[i] = cs->run.t_end * masses;
+    s->cost[i] = tb_runner_cost_estimate(c);
   }
   tb_case_free(c);
   return status;
@@ -1105,34 +1102,14 @@ static int prepare(tb_sweep *s, const tb_sweep_options *o, int *count)
   return 0;
 }
 
-typedef struct {
-  double cost;
-  int position;
-} costed_run;
-
-static int by_run_cost(const void *a, const void *b)
-{
-  const costed_run *x = a, *y = b;
-  return x->cost > y->cost ? -1 : x->cost < y->cost ? 1 : x->position - y->position;
-}
-
 /* The positions in s->todo (count of them) in the order to start their
- * runs: the most expensive first, ties in run order (a long run started
- * last would run on alone). NULL: run order (out of memory, or one run). */
+ * runs, the most expensive first; NULL: run order. */
 static int *longest_first(const tb_sweep *s, int count)
 {
-  if (count < 2 || !s->cost) return NULL;
-  int *order = malloc((size_t)count * sizeof *order);
-  costed_run *c = malloc((size_t)count * sizeof *c);
-  if (order && c) {
-    for (int k = 0; k < count; k++) c[k] = (costed_run){s->cost[s->todo[k]], k};
-    qsort(c, (size_t)count, sizeof *c, by_run_cost);
-    for (int k = 0; k < count; k++) order[k] = c[k].position;
-  } else {
-    free(order);
-    order = NULL;
-  }
-  free(c);
+  double *cost = count > 1 && s->cost ? malloc((size_t)count * sizeof *cost) : NULL;
+  for (int k = 0; cost && k < count; k++) cost[k] = s->cost[s->todo[k]];
+  int *order = tb_runner_longest_first(cost, count);
+  free(cost);
   return order;
 }
 

@@ -192,6 +192,16 @@ typedef struct {
  * least 1: the default number of worker threads. */
 int tb_runner_default_threads(void);
 
+/* A rough cost of simulating case c, for starting the longest runs first:
+ * its simulated time times its point masses (bodies and beads); 0 for
+ * NULL. It does not see the tolerance or the integrator. */
+double tb_runner_cost_estimate(const tb_case *c);
+/* A start order (tb_jobs.start_order) for jobs of these costs: the most
+ * expensive first, ties in index order, so that a long job started last
+ * does not run on alone. From malloc (the caller frees); NULL when count <
+ * 2 or out of memory (then index order serves). */
+int *tb_runner_longest_first(const double *cost, int count);
+
 /* Runs every job (see above); settings: the template runner (NULL: the
  * defaults). Returns TB_RUNNER_OK once every job has run and been reported,
  * whatever the jobs returned, or TB_RUNNER_EINVAL (bad arguments: no run

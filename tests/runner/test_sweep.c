@@ -259,3 +259,27 @@ Test(sweep_run, failed_run_recorded)
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
   cr_assert_eq(system(cmd), 0);
 }
+
+/* The start order of the pools: the most expensive first, ties in index
+ * order; and the estimate it sorts by (simulated time x point masses). */
+Test(jobs, longest_first)
+{
+  const double cost[5] = {1, 5, 5, 0, 3};
+  int *order = tb_runner_longest_first(cost, 5);
+  cr_assert_not_null(order);
+  const int want[5] = {1, 2, 4, 0, 3};
+  for (int k = 0; k < 5; k++) cr_assert_eq(order[k], want[k], "position %d: job %d, expected %d", k, order[k], want[k]);
+  free(order);
+  cr_assert_null(tb_runner_longest_first(cost, 1), "one job: index order");
+  cr_assert_null(tb_runner_longest_first(NULL, 5));
+  tb_case *c = tb_case_create();
+  cr_assert_eq(tb_case_load(c, "libration-in-1km"), TB_VERIFY_OK);
+  const tb_case_spec *s = tb_case_get(c);
+  cr_assert_eq(s->nbodies, 2);
+  cr_assert_eq(tb_runner_cost_estimate(c), 2 * s->run.t_end, "two bodies, no beads");
+  cr_assert_eq(tb_case_load(c, "wg2-bowed-tether"), TB_VERIFY_OK);
+  s = tb_case_get(c);
+  cr_assert_eq(tb_runner_cost_estimate(c), (2 + 16) * s->run.t_end, "two bodies and 16 beads");
+  cr_assert_eq(tb_runner_cost_estimate(NULL), 0);
+  tb_case_free(c);
+}
