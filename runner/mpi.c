@@ -49,6 +49,22 @@ void tb_runner_mpi_stop(void)
   if (initialised && !finalised) MPI_Finalize();
 }
 
+/* Process 0: sends process w the next job, or -1 (stop) when none is left;
+ * 1 when a job was sent. */
+static int hand_out(const tb_jobs *jobs, int count, int *next, int w)
+{
+  const int stop = -1;
+  if (*next >= count) {
+    MPI_Send(&stop, 1, MPI_INT, w, TAG_INDEX, MPI_COMM_WORLD);
+    return 0;
+  }
+  const int i = jobs->start_order ? jobs->start_order[*next] : *next;
+  ++*next;
+  MPI_Send(&i, 1, MPI_INT, w, TAG_INDEX, MPI_COMM_WORLD);
+  if (jobs->started) jobs->started(i, jobs->user);
+  return 1;
+}
+
 /* Process 0: hands out the jobs and gathers their results. */
 static int dispatch(tb_runner *settings, int count, const tb_jobs *jobs, int size)
 {
@@ -67,17 +83,7 @@ static int dispatch(tb_runner *settings, int count, const tb_jobs *jobs, int siz
   const int stop = -1;
   const double t0 = tb_monotonic_seconds();
   double last = -1;
-  for (int w = 1; w < size; w++) {
-    if (next < count) {
-      const int i = jobs->start_order ? jobs->start_order[next] : next;
-      next++;
-      MPI_Send(&i, 1, MPI_INT, w, TAG_INDEX, MPI_COMM_WORLD);
-      active++;
-      if (jobs->started) jobs->started(i, jobs->user);
-    } else {
-      MPI_Send(&stop, 1, MPI_INT, w, TAG_INDEX, MPI_COMM_WORLD);
-    }
-  }
+  for (int w = 1; w < size; w++) active += hand_out(jobs, count, &next, w);
   while (active) {
     MPI_Status st;
     int arrived = 0;
@@ -125,15 +131,8 @@ static int dispatch(tb_runner *settings, int count, const tb_jobs *jobs, int siz
       failed += head[1] != 0;
     }
     free(b);
-    if (next < count && !bad) {
-      const int k = jobs->start_order ? jobs->start_order[next] : next;
-      next++;
-      MPI_Send(&k, 1, MPI_INT, source, TAG_INDEX, MPI_COMM_WORLD);
-      active++;
-      if (jobs->started) jobs->started(k, jobs->user);
-    } else {
-      MPI_Send(&stop, 1, MPI_INT, source, TAG_INDEX, MPI_COMM_WORLD);
-    }
+    if (bad) MPI_Send(&stop, 1, MPI_INT, source, TAG_INDEX, MPI_COMM_WORLD);
+    else active += hand_out(jobs, count, &next, source);
     for (; emitted < count && finished[emitted]; emitted++)
       if (jobs->done) jobs->done(emitted, status[emitted], jobs->user);
     if (jobs->progress) {
