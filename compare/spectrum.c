@@ -492,3 +492,55 @@ done:
   free(w);
   return result;
 }
+
+/* ---- the amplitude spectrum, for plots ---- */
+
+static size_t padded_size(size_t count, int pad)
+{
+  size_t m = 1;
+  while (m < count * (size_t)pad) m *= 2;
+  return m;
+}
+
+size_t tb_spectrum_amplitude_bins(size_t count, int pad)
+{
+  return count < 16 || pad < 1 || pad > 64 ? 0 : padded_size(count, pad) / 2 + 1;
+}
+
+int tb_spectrum_amplitude(const double *x, size_t count, double dt, int pad, double *omega, double *amplitude)
+{
+  if (!x || !omega || !amplitude || count < 16 || pad < 1 || pad > 64 || !(isfinite(dt) && dt > 0.0))
+    return TB_COMPARE_EINVAL;
+  for (size_t i = 0; i < count; i++)
+    if (!isfinite(x[i])) return TB_COMPARE_EINVAL;
+  const size_t m = padded_size(count, pad), nbins = m / 2 + 1;
+  double *in = fftw_alloc_real(m);
+  fftw_complex *out = fftw_alloc_complex(nbins);
+  int status = TB_COMPARE_ENOMEM;
+  fftw_plan plan = NULL;
+  if (in && out) {
+    pthread_once(&planner_once, fftw_make_planner_thread_safe);
+    plan = fftw_plan_dft_r2c_1d((int)m, in, out, FFTW_ESTIMATE); /* ESTIMATE: no timing, the same plan every run */
+  }
+  if (plan) {
+    /* the window-weighted mean: the windowed record then has no DC at all */
+    double sw = 0.0, swx = 0.0;
+    for (size_t i = 0; i < m; i++) {
+      in[i] = i < count ? 0.5 * (1.0 - cos(2.0 * M_PI * (double)i / (double)(count - 1))) : 0.0;
+      sw += in[i];
+      swx += i < count ? in[i] * x[i] : 0.0;
+    }
+    for (size_t i = 0; i < count; i++) in[i] *= x[i] - swx / sw;
+    fftw_execute(plan);
+    /* A cos(omega t) on a bin gives |X| = A sw / 2 */
+    for (size_t k = 0; k < nbins; k++) {
+      omega[k] = 2.0 * M_PI * (double)k / ((double)m * dt);
+      amplitude[k] = 2.0 * hypot(out[k][0], out[k][1]) / sw;
+    }
+    fftw_destroy_plan(plan);
+    status = TB_COMPARE_OK;
+  }
+  fftw_free(out);
+  fftw_free(in);
+  return status;
+}

@@ -76,6 +76,20 @@ const char *tb_spectrum_error(const tb_spectrum *s);
 int tb_spectrum_analyse(tb_spectrum *s, const double *x, size_t count, double dt, double t0,
                         int max_peaks, tb_peak *peaks);
 
+/*
+ * The amplitude spectrum of x[0..count-1] (sample interval dt), for plots:
+ * the mean removed, a Hann window, zero-padded to the smallest power of two
+ * of at least pad * count samples (pad >= 1; zero-padding interpolates
+ * between the record's own bins, 2 pi / (count dt) apart), one real FFT
+ * (FFTW). Bin k (0 .. tb_spectrum_amplitude_bins(count, pad) - 1) is at
+ * omega[k] = 2 pi k / (padded dt) rad/s, and amplitude[k] is scaled so that
+ * a line A cos(omega t) on a bin shows as A. Arrays are the caller's, that
+ * many long. count >= 16, dt > 0 and finite, every sample finite, pad 1 to
+ * 64, else TB_COMPARE_EINVAL; TB_COMPARE_ENOMEM. Thread-safe as
+ * tb_spectrum_analyse.
+ */
+size_t tb_spectrum_amplitude_bins(size_t count, int pad);
+int tb_spectrum_amplitude(const double *x, size_t count, double dt, int pad, double *omega, double *amplitude);
 /* ---- The uniform CSV format (docs/output-format.md) ---- */
 
 typedef struct tb_table tb_table;

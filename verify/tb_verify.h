@@ -237,6 +237,16 @@ const char *tb_case_reference(const char *id);
  * cannot be read (message in report). */
 int tb_reference_agree(const tb_table *a, const tb_table *b, char *report, size_t length);
 
+/* The departure of a record's column x (rows values at times t) from case
+ * id's reference output, as the max-deviation checks against "reference"
+ * measure it (the reference's local interpolating polynomial at each t):
+ * diff[i] = (x[i] - reference(t[i])) / max |reference|, signed, NAN for a t
+ * outside the reference's rows; so max |diff| is such a check's measured
+ * value. For the report's plots. TB_VERIFY_ECASE: no reference output for
+ * id, or it has no such column; TB_VERIFY_EINVAL, TB_VERIFY_ENOMEM. */
+int tb_reference_difference(const char *id, const char *column, const double *t, const double *x, size_t rows,
+                            double *diff);
+
 /* ---- The data base: standard orbits and systems ----
  *
  * Named orbits (gravity and orbit) and systems (bodies and tether) that

@@ -511,6 +511,39 @@ static int reference_deviation(tb_verification *v, const tb_case_spec *c, const 
   return status;
 }
 
+int tb_reference_difference(const char *id, const char *column, const double *t, const double *x, size_t rows,
+                            double *diff)
+{
+  if (!id || !column || (rows && (!t || !x || !diff))) return TB_VERIFY_EINVAL;
+  const char *text = tb_reference_text(id);
+  if (!text) return TB_VERIFY_ECASE;
+  tb_table *ref = tb_table_create();
+  if (!ref) return TB_VERIFY_ENOMEM;
+  int status = TB_VERIFY_ECASE;
+  if (!tb_table_parse(ref, "reference", text, strlen(text))) {
+    const double *rt = tb_table_column(ref, "t"), *rv = tb_table_column(ref, column);
+    const size_t n = tb_table_rows(ref);
+    gsl_interp *poly = rt && rv && n >= REFERENCE_POINTS ? gsl_interp_alloc(gsl_interp_polynomial, REFERENCE_POINTS)
+                                                         : NULL;
+    if (poly) {
+      /* the scale and the values as reference_deviation's, so that the
+       * largest |diff| is a max-deviation check's measured value exactly */
+      double amp = 0;
+      for (size_t i = 0; i < n; i++) amp = fmax(amp, fabs(rv[i]));
+      for (size_t i = 0; i < rows; i++) {
+        const double d = t[i] < rt[0] || t[i] > rt[n - 1] ? NAN : x[i] - reference_at(rt, rv, n, t[i], poly);
+        diff[i] = amp > 0 ? d / amp : d;
+      }
+      gsl_interp_free(poly);
+      status = TB_VERIFY_OK;
+    } else if (rt && rv && n >= REFERENCE_POINTS) {
+      status = TB_VERIFY_ENOMEM;
+    }
+  }
+  tb_table_free(ref);
+  return status;
+}
+
 /* ---- one check ---- */
 
 static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const tb_check_spec *k, tb_check_result *r)

@@ -483,3 +483,38 @@ Test(spectrum, null_arguments)
   cr_assert_str_eq(tb_spectrum_error(s), "spectrum: NULL argument");
   tb_spectrum_free(s);
 }
+
+/* The plotting spectrum: a tone on a bin shows at its amplitude (the Hann
+ * window's coherent gain removed), its peak at its frequency; off a bin the
+ * zero-padding keeps the peak within a small part of the record's bin. */
+Test(spectrum_amplitude, tone_on_and_off_a_bin)
+{
+  const size_t n = 1000;
+  const double dt = 0.5, bin = 2.0 * M_PI / ((double)n * dt);
+  const double cycles[] = {40.0, 40.37};
+  for (int c = 0; c < 2; c++) {
+    const double w0 = cycles[c] * bin;
+    double x[1000];
+    for (size_t i = 0; i < n; i++) x[i] = 3.0 + 1.7 * cos(w0 * (double)i * dt + 0.3);
+    const size_t nb = tb_spectrum_amplitude_bins(n, 16);
+    cr_assert_eq(nb, 8193u);
+    double *om = malloc(nb * sizeof *om), *am = malloc(nb * sizeof *am);
+    cr_assert_eq(tb_spectrum_amplitude(x, n, dt, 16, om, am), TB_COMPARE_OK);
+    size_t k = 1;
+    for (size_t j = 1; j < nb; j++)
+      if (am[j] > am[k]) k = j;
+    assert_le("peak offset in record bins", fabs(om[k] - w0) / bin, 0.05);
+    /* on a bin: the amplitude; off it, the Hann scalloping loss (at most 1.42 dB) */
+    if (c == 0) assert_rel(am[k], 1.7, 1e-3);
+    else assert_le("scalloping", fabs(am[k] - 1.7) / 1.7, 0.16);
+    assert_le("the weighted mean removed", am[0], 1e-12);
+    free(om);
+    free(am);
+  }
+  double x[16] = {0};
+  double om[9], am[9];
+  cr_assert_eq(tb_spectrum_amplitude(x, 15, 1.0, 1, om, am), TB_COMPARE_EINVAL);
+  cr_assert_eq(tb_spectrum_amplitude(x, 16, 0.0, 1, om, am), TB_COMPARE_EINVAL);
+  cr_assert_eq(tb_spectrum_amplitude(x, 16, 1.0, 0, om, am), TB_COMPARE_EINVAL);
+  cr_assert_eq(tb_spectrum_amplitude_bins(16, 1), 9u);
+}
