@@ -47,6 +47,10 @@ typedef struct {
   int counts[4];
 } simulator;
 
+typedef struct study_result study_result;
+typedef struct work_precision work_precision;
+typedef struct plot plot;
+
 struct tb_report {
   char error[2048];
   char *notes;
@@ -63,6 +67,11 @@ struct tb_report {
   double cpu_per_orbit, wall;
   int worst;
   char *paths[3];
+  plot *plots;          /* case i's: plots[plot_base[i] .. plot_base[i + 1] - 1] */
+  int *plot_base;
+  int nplots;
+  study_result *studies; /* NSTUDIES, or NULL: --no-studies */
+  work_precision *wp;    /* NULL: --no-studies */
 };
 
 __attribute__((format(printf, 3, 4))) static int fail(tb_report *r, int status, const char *fmt, ...)
@@ -76,8 +85,11 @@ __attribute__((format(printf, 3, 4))) static int fail(tb_report *r, int status, 
 
 tb_report *tb_report_create(void) { return calloc(1, sizeof(tb_report)); }
 
+static void free_extras(tb_report *r);
+
 static void clear(tb_report *r)
 {
+  free_extras(r);
   for (int i = 0; i < r->ncases * r->nsim && r->cells; i++) {
     free(r->cells[i].message);
     free(r->cells[i].csv);
@@ -415,65 +427,111 @@ static void put_gp(FILE *f, const char *text)
   fputc('"', f);
 }
 
-/* Draws column col of case ci across the simulators into a malloc'ed SVG
- * element (NULL: no simulator's record has the column, or gnuplot failed:
- * *why says which). */
-static char *plot_column(tb_report *r, int ci, const char *col, int plot_id, const char **why)
+/* The rows of case ci's table: its checks, then what a record's checks
+ * added (the metadata check of a record whose metadata disagrees). */
+static int check_names(const tb_report *r, int ci, const char **names)
 {
-  *why = "no record has this column";
+  const tb_case_spec *cs = tb_case_get(r->cases[ci]);
+  int n = 0;
+  for (int k = 0; k < cs->nchecks; k++) names[n++] = cs->checks[k].name;
+  for (int s = 0; s < r->nsim; s++) {
+    const cell *c = &r->cells[ci * r->nsim + s];
+    for (int j = 0; j < c->nresults && n < 2 * TB_CASE_MAX_CHECKS; j++) {
+      bool seen = false;
+      for (int i = 0; i < n; i++) seen |= !strcmp(names[i], c->results[j].name);
+      if (!seen) names[n++] = c->results[j].name;
+    }
+  }
+  return n;
+}
+
+static const tb_check_result *find_result(const cell *c, const char *name)
+{
+  for (int j = 0; j < c->nresults; j++)
+    if (!strcmp(c->results[j].name, name)) return &c->results[j];
+  return NULL;
+}
+
+/* ---- plots: gnuplot ---- */
+
+/* The plot kinds of a case, in the page's order. */
+enum { PLOT_HISTORY = 0, PLOT_SPECTRUM = 1, PLOT_DIFFERENCE = 2 };
+static const char *const plot_kinds[] = {"history", "spectrum", "difference"};
+
+#define MAX_LINES TB_CASE_MAX_CHECKS
+#define SPECTRUM_PAD 16 /* zero-padding: the strongest line's bin within 1/32 of the record's bins */
+
+/* One plot of a case and the numbers it shows (per simulator; NAN: the
+ * simulator has no curve in it). */
+struct plot {
+  int kind;
+  const char *column;
+  char *svg;            /* NULL: not drawn, why says why */
+  const char *why;
+  /* spectrum: the predicted lines (the frequency checks' expected values,
+   * equal ones merged) and per simulator the strongest line in the plot,
+   * the nearest predicted one and the record's bin 2 pi / T */
+  int nlines;
+  double line[MAX_LINES];
+  char line_names[MAX_LINES][256];
+  double *peak, *nearest, *bin;
+  /* difference: the check's tolerance and per simulator max |x - ref| / max |ref| */
+  double tolerance;
+  double *deviation;
+};
+
+static char *data_path(const tb_report *r, int k, char *buf, size_t n)
+{
+  snprintf(buf, n, "%s/data%d.dat", r->tmpdir, k);
+  return buf;
+}
+
+/* A plot's script: the svg terminal, the output, title and axis labels.
+ * The caller adds its settings and plot command and calls run_gnuplot. */
+static FILE *plot_script(tb_report *r, int height, const char *title, const char *xlabel, const char *ylabel)
+{
   char script[4096], svg[4096];
   snprintf(script, sizeof script, "%s/plot.gp", r->tmpdir);
   snprintf(svg, sizeof svg, "%s/plot.svg", r->tmpdir);
   FILE *g = fopen(script, "w");
-  if (!g) return *why = "cannot write the plot's script", NULL;
-  fprintf(g, "set terminal svg size 900,340 font \"sans,11\" background \"white\"\n");
-  fputs("set output ", g);
+  if (!g) return NULL;
+  fprintf(g, "set terminal svg size 900,%d font \"sans,11\" background \"white\"\nset output ", height);
   put_gp(g, svg);
-  fputs("\nset title ", g);
-  put_gp(g, col);
-  fputs(" noenhanced\nset xlabel \"t (s)\"\nset ylabel ", g);
-  put_gp(g, col);
-  fputs(" noenhanced\nset key outside right top noenhanced\nset grid\nset format y \"%.4g\"\nplot ", g);
-  int curves = 0;
-  for (int si = 0; si < r->nsim; si++) {
-    const cell *c = &r->cells[ci * r->nsim + si];
-    if (!c->csv || c->state == CELL_NOT_RUN) continue;
-    tb_table *t = tb_table_create();
-    if (t && !tb_table_load(t, c->csv)) {
-      const double *tt = tb_table_column(t, "t"), *x = tb_table_column(t, col);
-      char data[4096];
-      snprintf(data, sizeof data, "%s/curve%d.dat", r->tmpdir, si);
-      if (tt && x && !write_curve(data, tt, x, tb_table_rows(t))) {
-        fputs(curves ? ", " : "", g);
-        put_gp(g, data);
-        fputs(" using 1:2 with lines lw 1.5 title ", g);
-        put_gp(g, r->sims[si].m.name);
-        curves++;
-      }
-    }
-    tb_table_free(t);
-  }
-  fputs("\n", g);
-  if (fclose(g) || !curves) return NULL;
-  /* gnuplot SCRIPT, its output into a log (its messages, if it fails) */
-  char log[4096];
+  fputs("\nset title ", g), put_gp(g, title);
+  fputs(" noenhanced\nset xlabel ", g), put_gp(g, xlabel);
+  fputs(" noenhanced\nset ylabel ", g), put_gp(g, ylabel);
+  fputs(" noenhanced\nset key outside right top noenhanced\nset grid\n", g);
+  return g;
+}
+
+/* Runs gnuplot on the script plot_script wrote (g, closed here) and
+ * returns its SVG element, malloc'ed, with gnuplot's ids made unique in the
+ * page by plot_id; NULL with *why. Removes data files 0 .. ndata - 1. */
+static char *run_gnuplot(tb_report *r, FILE *g, int ndata, int plot_id, const char **why)
+{
+  char script[4096], svg[4096], log[4096];
+  snprintf(script, sizeof script, "%s/plot.gp", r->tmpdir);
+  snprintf(svg, sizeof svg, "%s/plot.svg", r->tmpdir);
   snprintf(log, sizeof log, "%s/gnuplot.log", r->tmpdir);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log, O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  char *argv[] = {(char *)"gnuplot", script, NULL};
-  pid_t pid;
-  remove(svg);
-  int ok = posix_spawn(&pid, r->gnuplot, &fa, NULL, argv, environ) == 0;
-  posix_spawn_file_actions_destroy(&fa);
-  int wstatus = 0;
-  if (ok) ok = waitpid(pid, &wstatus, 0) == pid && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
-  for (int si = 0; si < r->nsim; si++) {
+  int ok = !fclose(g);
+  if (ok) {
+    /* gnuplot SCRIPT, its output into a log (its messages, if it fails) */
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+    char *argv[] = {(char *)"gnuplot", script, NULL};
+    pid_t pid;
+    remove(svg);
+    ok = posix_spawn(&pid, r->gnuplot, &fa, NULL, argv, environ) == 0;
+    posix_spawn_file_actions_destroy(&fa);
+    int wstatus = 0;
+    if (ok) ok = waitpid(pid, &wstatus, 0) == pid && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0;
+  }
+  for (int k = 0; k < ndata; k++) {
     char data[4096];
-    snprintf(data, sizeof data, "%s/curve%d.dat", r->tmpdir, si);
-    remove(data);
+    remove(data_path(r, k, data, sizeof data));
   }
   if (!ok) return *why = "gnuplot failed", NULL;
   FILE *f = fopen(svg, "r");
@@ -512,29 +570,533 @@ static char *plot_column(tb_report *r, int ci, const char *col, int plot_id, con
   return out;
 }
 
-/* The rows of case ci's table: its checks, then what a record's checks
- * added (the metadata check of a record whose metadata disagrees). */
-static int check_names(const tb_report *r, int ci, const char **names)
+/* The rows of a record up to the case's t_end (validate uses no more). */
+static size_t rows_to_end(const tb_case_spec *cs, const tb_table *t)
 {
-  const tb_case_spec *cs = tb_case_get(r->cases[ci]);
-  int n = 0;
-  for (int k = 0; k < cs->nchecks; k++) names[n++] = cs->checks[k].name;
-  for (int s = 0; s < r->nsim; s++) {
-    const cell *c = &r->cells[ci * r->nsim + s];
-    for (int j = 0; j < c->nresults && n < 2 * TB_CASE_MAX_CHECKS; j++) {
-      bool seen = false;
-      for (int i = 0; i < n; i++) seen |= !strcmp(names[i], c->results[j].name);
-      if (!seen) names[n++] = c->results[j].name;
-    }
-  }
+  const double *tt = tb_table_column(t, "t");
+  size_t n = tb_table_rows(t);
+  while (n && tt[n - 1] > cs->run.t_end * (1 + 1e-12) + 1e-9) n--;
   return n;
 }
 
-static const tb_check_result *find_result(const cell *c, const char *name)
+/* Draws column col of case ci across the simulators (the time history). */
+static char *plot_column(tb_report *r, int ci, const char *col, int plot_id, const char **why)
 {
-  for (int j = 0; j < c->nresults; j++)
-    if (!strcmp(c->results[j].name, name)) return &c->results[j];
-  return NULL;
+  *why = "no record has this column";
+  FILE *g = plot_script(r, 340, col, "t (s)", col);
+  if (!g) return *why = "cannot write the plot's script", NULL;
+  fputs("set format y \"%.4g\"\nplot ", g);
+  int curves = 0;
+  for (int si = 0; si < r->nsim; si++) {
+    const cell *c = &r->cells[ci * r->nsim + si];
+    if (!c->csv || c->state == CELL_NOT_RUN) continue;
+    tb_table *t = tb_table_create();
+    if (t && !tb_table_load(t, c->csv)) {
+      const double *tt = tb_table_column(t, "t"), *x = tb_table_column(t, col);
+      char data[4096];
+      if (tt && x && !write_curve(data_path(r, si, data, sizeof data), tt, x, tb_table_rows(t))) {
+        fputs(curves ? ", " : "", g);
+        put_gp(g, data);
+        fputs(" using 1:2 with lines lw 1.5 title ", g);
+        put_gp(g, r->sims[si].m.name);
+        curves++;
+      }
+    }
+    tb_table_free(t);
+  }
+  fputs("\n", g);
+  if (!curves) {
+    fclose(g);
+    for (int si = 0; si < r->nsim; si++) {
+      char data[4096];
+      remove(data_path(r, si, data, sizeof data));
+    }
+    return NULL;
+  }
+  return run_gnuplot(r, g, r->nsim, plot_id, why);
+}
+
+static bool reference_check(const tb_check_spec *k)
+{
+  return k->measure == TB_MEASURE_MAX_DEVIATION && !strcmp(k->expected, "reference");
+}
+
+/* The plots of case ci into p (room for 3 TB_CASE_MAX_CHECKS): the time
+ * history of each checked column, the spectrum of each column a frequency
+ * check reads, the difference from the reference of each column a
+ * max-deviation check against the reference reads (each column once per
+ * kind, in check order). */
+static int case_plots(const tb_case_spec *s, plot *p)
+{
+  const char *cols[TB_CASE_MAX_CHECKS];
+  int n = 0;
+  const int nc = check_columns(s, cols);
+  for (int k = 0; k < nc; k++) p[n++] = (plot){.kind = PLOT_HISTORY, .column = cols[k], .tolerance = NAN};
+  for (int kind = PLOT_SPECTRUM; kind <= PLOT_DIFFERENCE; kind++)
+    for (int k = 0; k < s->nchecks; k++) {
+      const tb_check_spec *c = &s->checks[k];
+      if (kind == PLOT_SPECTRUM ? c->measure != TB_MEASURE_FREQUENCY : !reference_check(c)) continue;
+      bool seen = false;
+      for (int i = 0; i < n; i++) seen |= p[i].kind == kind && !strcmp(p[i].column, c->column);
+      if (!seen) p[n++] = (plot){.kind = kind, .column = c->column, .tolerance = kind == PLOT_DIFFERENCE ? c->tolerance : NAN};
+    }
+  return n;
+}
+
+static double *nan_array(int n)
+{
+  double *a = malloc((size_t)n * sizeof *a);
+  for (int i = 0; a && i < n; i++) a[i] = NAN;
+  return a;
+}
+
+/* A uniformly sampled record's interval (NAN: not uniform, as the
+ * spectral checks require). */
+static double uniform_dt(const double *t, size_t n)
+{
+  if (n < 16) return NAN;
+  const double dt = (t[n - 1] - t[0]) / (double)(n - 1);
+  for (size_t i = 1; i < n; i++)
+    if (fabs(t[i] - t[i - 1] - dt) > 1e-6 * dt) return NAN;
+  return dt;
+}
+
+/* The predicted lines of a spectrum plot: the expected values of the
+ * frequency checks on its column, every simulator's (a bead-model
+ * expectation is the record's), equal ones (1e-6) merged, in check order. */
+static void predicted_lines(const tb_report *r, int ci, plot *p)
+{
+  const tb_case_spec *cs = tb_case_get(r->cases[ci]);
+  p->nlines = 0;
+  for (int k = 0; k < cs->nchecks; k++) {
+    const tb_check_spec *ck = &cs->checks[k];
+    if (ck->measure != TB_MEASURE_FREQUENCY || strcmp(ck->column, p->column)) continue;
+    for (int si = 0; si < r->nsim; si++) {
+      const tb_check_result *x = find_result(&r->cells[ci * r->nsim + si], ck->name);
+      if (!x || !x->applicable || !(isfinite(x->expected) && x->expected > 0)) continue;
+      int j = 0;
+      while (j < p->nlines && fabs(p->line[j] - x->expected) > 1e-6 * x->expected) j++;
+      if (j == p->nlines && j < MAX_LINES) {
+        p->line[j] = x->expected;
+        snprintf(p->line_names[j], sizeof p->line_names[j], "%s", ck->name);
+        p->nlines++;
+      } else if (j < p->nlines && !strstr(p->line_names[j], ck->name)) {
+        const size_t l = strlen(p->line_names[j]);
+        snprintf(p->line_names[j] + l, sizeof p->line_names[j] - l, ", %s", ck->name);
+      }
+    }
+  }
+}
+
+/* The amplitude spectrum of the column in every simulator's record (the
+ * compare library's, tb_spectrum_amplitude), log amplitude, the predicted
+ * lines dashed; fills p's numbers; draws when gnuplot is there. */
+static void plot_spectrum(tb_report *r, int ci, plot *p, int plot_id)
+{
+  const tb_case_spec *cs = tb_case_get(r->cases[ci]);
+  p->why = "no record has this column, uniformly sampled";
+  predicted_lines(r, ci, p);
+  double top = 0;
+  for (int j = 0; j < p->nlines; j++) top = fmax(top, p->line[j]);
+  double *om[64] = {0}, *am[64] = {0};
+  size_t nb[64] = {0};
+  double xmax = INFINITY, ymax = 0;
+  for (int si = 0; si < r->nsim && si < 64; si++) {
+    const cell *c = &r->cells[ci * r->nsim + si];
+    if (!c->csv || c->state == CELL_NOT_RUN) continue;
+    tb_table *t = tb_table_create();
+    if (t && !tb_table_load(t, c->csv)) {
+      const double *tt = tb_table_column(t, "t"), *x = tb_table_column(t, p->column);
+      const size_t n = tt && x ? rows_to_end(cs, t) : 0;
+      const double dt = n ? uniform_dt(tt, n) : NAN;
+      bool finite = isfinite(dt);
+      for (size_t i = 0; finite && i < n; i++) finite = isfinite(x[i]);
+      const size_t bins = finite ? tb_spectrum_amplitude_bins(n, SPECTRUM_PAD) : 0;
+      if (bins && (om[si] = malloc(bins * sizeof(double))) && (am[si] = malloc(bins * sizeof(double))) &&
+          !tb_spectrum_amplitude(x, n, dt, SPECTRUM_PAD, om[si], am[si])) {
+        nb[si] = bins;
+        p->bin[si] = 2 * M_PI / ((double)n * dt);
+        /* the plot: up to twice the highest predicted line, within Nyquist */
+        xmax = fmin(xmax, top > 0 ? fmin(2 * top, om[si][bins - 1]) : om[si][bins - 1]);
+      }
+    }
+    tb_table_free(t);
+  }
+  /* each record's strongest line in the plot's band (above DC) */
+  for (int si = 0; si < r->nsim && si < 64; si++) {
+    size_t best = 0;
+    for (size_t k = 1; k < nb[si] && om[si][k] <= xmax; k++)
+      if (!best || am[si][k] > am[si][best]) best = k;
+    if (!best) continue;
+    p->peak[si] = om[si][best];
+    ymax = fmax(ymax, am[si][best]);
+    for (int j = 0; j < p->nlines; j++)
+      if (isnan(p->nearest[si]) || fabs(p->line[j] - p->peak[si]) < fabs(p->nearest[si] - p->peak[si]))
+        p->nearest[si] = p->line[j];
+  }
+  FILE *g = NULL;
+  int curves = 0;
+  if (r->gnuplot[0] && ymax > 0) {
+    char title[512];
+    snprintf(title, sizeof title, "amplitude spectrum of %s", p->column);
+    g = plot_script(r, 340, title, "omega (rad/s)", "amplitude");
+  }
+  if (g) {
+    const double ylo = ymax * 1e-7, yhi = ymax * 3;
+    fprintf(g, "set key below\nset logscale y\nset format y \"%%.0e\"\nset format x \"%%.4g\"\nset xrange [0:%.9g]\n"
+               "set yrange [%.9g:%.9g]\nplot ", xmax, ylo, yhi);
+    for (int si = 0; si < r->nsim && si < 64; si++) {
+      if (!nb[si] || isnan(p->peak[si])) continue;
+      char data[4096];
+      FILE *d = fopen(data_path(r, si, data, sizeof data), "w");
+      if (!d) continue;
+      /* at most PLOT_POINTS points: each bucket's largest (the lines are the peaks) */
+      size_t last = 1;
+      while (last < nb[si] && om[si][last] <= xmax) last++;
+      const size_t step = last > PLOT_POINTS ? (last + PLOT_POINTS - 1) / PLOT_POINTS : 1;
+      for (size_t b = 1; b < last; b += step) {
+        size_t hi = b;
+        for (size_t k = b; k < b + step && k < last; k++)
+          if (am[si][k] > am[si][hi]) hi = k;
+        fprintf(d, "%.9g %.9g\n", om[si][hi], fmax(am[si][hi], ylo));
+      }
+      if (fclose(d)) continue;
+      fputs(curves ? ", " : "", g);
+      put_gp(g, data);
+      fputs(" using 1:2 with lines lw 1.5 title ", g);
+      put_gp(g, r->sims[si].m.name);
+      curves++;
+    }
+    for (int j = 0; j < p->nlines; j++) {
+      char data[4096];
+      FILE *d = fopen(data_path(r, r->nsim + j, data, sizeof data), "w");
+      if (!d) continue;
+      fprintf(d, "%.9g %.9g\n%.9g %.9g\n", p->line[j], ylo, p->line[j], yhi);
+      if (fclose(d)) continue;
+      char title[300];
+      snprintf(title, sizeof title, "predicted: %s", p->line_names[j]);
+      fputs(curves ? ", " : "", g);
+      put_gp(g, data);
+      fputs(" using 1:2 with lines dt 2 lw 1.5 lc rgb \"#333333\" title ", g);
+      put_gp(g, title);
+      curves++;
+    }
+    fputs("\n", g);
+    p->svg = run_gnuplot(r, g, r->nsim + p->nlines, plot_id, &p->why);
+  }
+  for (int si = 0; si < 64; si++) free(om[si]), free(am[si]);
+}
+
+/* Each simulator's departure from the case's reference in the column
+ * (tb_reference_difference), with the check's tolerance as a band. */
+static void plot_difference(tb_report *r, int ci, plot *p, int plot_id)
+{
+  const tb_case_spec *cs = tb_case_get(r->cases[ci]);
+  p->why = "no record has this column";
+  FILE *g = NULL;
+  if (r->gnuplot[0]) {
+    char title[512];
+    snprintf(title, sizeof title, "%s: difference from the reference", p->column);
+    g = plot_script(r, 340, title, "t (s)", "(x - reference) / max |reference|");
+    if (g) fputs("set format y \"%.2g\"\n", g);
+  }
+  char *cmd = NULL;
+  size_t cmdlen = 0;
+  FILE *pc = g ? open_memstream(&cmd, &cmdlen) : NULL;
+  int curves = 0;
+  double t_last = 0;
+  for (int si = 0; si < r->nsim; si++) {
+    const cell *c = &r->cells[ci * r->nsim + si];
+    if (!c->csv || c->state == CELL_NOT_RUN) continue;
+    tb_table *t = tb_table_create();
+    if (t && !tb_table_load(t, c->csv)) {
+      const double *tt = tb_table_column(t, "t"), *x = tb_table_column(t, p->column);
+      const size_t n = tt && x ? rows_to_end(cs, t) : 0;
+      double *d = n ? malloc(n * sizeof *d) : NULL;
+      if (d && !tb_reference_difference(cs->id, p->column, tt, x, n, d)) {
+        double dev = 0;
+        for (size_t i = 0; i < n; i++)
+          if (!isnan(d[i])) dev = fmax(dev, fabs(d[i]));
+        p->deviation[si] = dev;
+        t_last = fmax(t_last, tt[n - 1]);
+        char data[4096];
+        if (pc && !write_curve(data_path(r, si, data, sizeof data), tt, d, n)) {
+          fputs(", ", pc);
+          put_gp(pc, data);
+          fputs(" using 1:2 with lines lw 1.5 title ", pc);
+          put_gp(pc, r->sims[si].m.name);
+          curves++;
+        }
+      }
+      free(d);
+    }
+    tb_table_free(t);
+  }
+  if (pc) fclose(pc);
+  if (g && curves) {
+    /* the band first, under the curves */
+    char band[4096];
+    FILE *b = fopen(data_path(r, r->nsim, band, sizeof band), "w");
+    if (b) fprintf(b, "0 %.9g %.9g\n%.9g %.9g %.9g\n", -p->tolerance, p->tolerance, t_last, -p->tolerance,
+                   p->tolerance), fclose(b);
+    char title[128];
+    snprintf(title, sizeof title, "tolerance +-%.3g", p->tolerance);
+    fputs("plot ", g), put_gp(g, band);
+    fputs(" using 1:2:3 with filledcurves fc rgb \"#c8dcf0\" fs solid 0.6 title ", g), put_gp(g, title);
+    fputs(cmd, g), fputs("\n", g);
+    p->svg = run_gnuplot(r, g, r->nsim + 1, plot_id, &p->why);
+  } else if (g) {
+    fclose(g);
+    for (int si = 0; si <= r->nsim; si++) {
+      char data[4096];
+      remove(data_path(r, si, data, sizeof data));
+    }
+  }
+  free(cmd);
+}
+
+/* ---- convergence studies and work-precision (tb_report_options.no_studies) ---- */
+
+/* Quick studies (1.3 s and 0.2 s on one core): the node chain's order in
+ * beads over wg2's first 600 s (as the ctest converge_wg2_beads, at levels
+ * a factor sqrt(2) apart: four differences, so the order has a standard
+ * error), and the integration's order in rtol on wg3-massless (as
+ * converge_wg3_massless_rtol). */
+typedef struct {
+  const char *id;
+  tb_study_axis axis;
+  int count;
+  double levels[5];
+  double t_end;             /* NAN: the case's */
+  int ncolumns;
+  const char *columns[4];   /* none: the reference checks' columns */
+  double expect_order, order_tolerance;
+} study_spec;
+
+static const study_spec study_specs[] = {
+  {"wg2-bowed-tether", TB_STUDY_IN_BEADS, 5, {16, 23, 32, 45, 64}, 600, 4,
+   {"line.theta", "line.phi", "subsatellite.x", "subsatellite.z"}, 2, 0.25},
+  {"wg3-massless", TB_STUDY_IN_RTOL, 4, {1e-7, 1e-9, 1e-11, 1e-13}, NAN, 0, {NULL}, 0.85, 0.15},
+};
+#define NSTUDIES (int)(sizeof study_specs / sizeof study_specs[0])
+
+struct study_result {
+  tb_study *st;             /* NULL: skipped or failed (message) */
+  char message[512];
+  char *svg;
+  const char *why;
+  double cpu;
+};
+
+static void run_studies(tb_report *r, tb_runner *runner)
+{
+  for (int k = 0; k < NSTUDIES; k++) {
+    const study_spec *sp = &study_specs[k];
+    study_result *sr = &r->studies[k];
+    tb_case *c = tb_case_create();
+    tb_study *st = tb_study_create();
+    const clock_t c0 = clock();
+    if (!c || !st) {
+      snprintf(sr->message, sizeof sr->message, "out of memory");
+    } else if (tb_case_load(c, sp->id) || tb_case_set_run(c, NULL, NAN, sp->t_end, NAN)) {
+      snprintf(sr->message, sizeof sr->message, "%s", tb_case_error(c));
+    } else if (tb_study_run_histories(st, c, sp->axis, sp->levels, sp->count, sp->ncolumns ? sp->columns : NULL,
+                                      sp->ncolumns, sp->expect_order, sp->order_tolerance, tb_runner_provide_record,
+                                      runner, NULL, NULL)) {
+      snprintf(sr->message, sizeof sr->message, "%s", tb_study_error(st));
+    } else {
+      sr->st = st;
+      st = NULL;
+    }
+    sr->cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
+    tb_study_free(st);
+    tb_case_free(c);
+  }
+}
+
+/* The fitted line through a column's successive differences: log d =
+ * log C - p log N, C the least-squares intercept at the fitted slope (the
+ * fit's own: the intercept is mean(log d) + p mean(log N)). */
+static double fit_constant(const tb_study_history *h, tb_study_axis axis)
+{
+  double s = 0;
+  const int m = h->count - 1;
+  for (int i = 0; i < m; i++) {
+    const double N = axis == TB_STUDY_IN_BEADS ? h->level[i] : 1 / h->level[i];
+    s += log(h->difference[i]) + h->fit.order * log(N);
+  }
+  return exp(s / m);
+}
+
+static bool history_plotted(const tb_study_history *h)
+{
+  bool ok = h->fitted && isfinite(h->fit.order);
+  for (int i = 0; ok && i + 1 < h->count; i++) ok = h->difference[i] > 0;
+  return ok;
+}
+
+/* Successive differences (over each column's max |x|) against the
+ * resolution, log-log, each with its fitted line; the order in the key. */
+static void plot_study(tb_report *r, int k, int plot_id)
+{
+  const study_spec *sp = &study_specs[k];
+  study_result *sr = &r->studies[k];
+  sr->why = sr->st ? "no column has an order to draw" : sr->message;
+  if (!sr->st) return;
+  if (!r->gnuplot[0]) {
+    sr->why = "gnuplot was not found on PATH (install gnuplot-nox)";
+    return;
+  }
+  char title[256];
+  snprintf(title, sizeof title, "%s: self-convergence in %s", sp->id, sp->axis == TB_STUDY_IN_BEADS ? "beads" : "rtol");
+  FILE *g = plot_script(r, 380, title, sp->axis == TB_STUDY_IN_BEADS ? "beads N" : "rtol",
+                        "max |x - x previous| / max |x|");
+  if (!g) return;
+  fputs("set logscale xy\nset format y \"%.0e\"\nset key below\n", g);
+  if (sp->axis == TB_STUDY_IN_RTOL) fputs("set xrange [*:*] reverse\nset format x \"%.0e\"\n", g);
+  else fputs("set xtics (", g);
+  for (int i = 0; sp->axis == TB_STUDY_IN_BEADS && i < sp->count; i++)
+    fprintf(g, "%s\"%g\" %g", i ? ", " : "", sp->levels[i], sp->levels[i]);
+  if (sp->axis == TB_STUDY_IN_BEADS)
+    fprintf(g, ")\nset xrange [%g:%g]\n", sp->levels[0] / 1.3, sp->levels[sp->count - 1] * 1.3);
+  fputs("plot ", g);
+  int curves = 0, nd = 0;
+  for (int h = 0; h < tb_study_history_count(sr->st); h++) {
+    const tb_study_history *sh = tb_study_history_at(sr->st, h);
+    if (!history_plotted(sh)) continue;
+    const double scale = sh->scale > 0 ? sh->scale : 1;
+    char data[4096], fit[4096];
+    FILE *d = fopen(data_path(r, nd++, data, sizeof data), "w");
+    FILE *f = fopen(data_path(r, nd++, fit, sizeof fit), "w");
+    if (d && f) {
+      const double C = fit_constant(sh, sp->axis);
+      for (int i = 0; i + 1 < sh->count; i++) {
+        const double N = sp->axis == TB_STUDY_IN_BEADS ? sh->level[i] : 1 / sh->level[i];
+        fprintf(d, "%.9g %.9g\n", sh->level[i], sh->difference[i] / scale);
+        fprintf(f, "%.9g %.9g\n", sh->level[i], C * pow(N, -sh->fit.order) / scale);
+      }
+    }
+    if (d) fclose(d);
+    if (f) fclose(f);
+    if (!d || !f) continue;
+    char key[256];
+    if (isnan(sh->fit.order_stderr)) snprintf(key, sizeof key, "%s: order %.3f", sh->column, sh->fit.order);
+    else snprintf(key, sizeof key, "%s: order %.3f +- %.3f", sh->column, sh->fit.order, sh->fit.order_stderr);
+    fprintf(g, "%s", curves ? ", " : "");
+    put_gp(g, data);
+    fprintf(g, " using 1:2 with points pt 7 ps 1 lc %d title ", h + 1);
+    put_gp(g, key);
+    fputs(", ", g);
+    put_gp(g, fit);
+    fprintf(g, " using 1:2 with lines dt 2 lw 1.5 lc %d notitle", h + 1);
+    curves++;
+  }
+  fputs("\n", g);
+  if (!curves) {
+    fclose(g);
+    for (int i = 0; i < nd; i++) {
+      char data[4096];
+      remove(data_path(r, i, data, sizeof data));
+    }
+    return;
+  }
+  sr->svg = run_gnuplot(r, g, nd, plot_id, &sr->why);
+}
+
+/* Work-precision: one small case (wg3-massless, one orbit) with each
+ * integrator at a few rtols, the error against a bdf run at 1e-13: the
+ * largest over its reference checks' columns of max_t |x - x tight| /
+ * max |x tight|. */
+static const char *const wp_integrators[] = {"bdf", "adams", "erk", "dirk"};
+static const double wp_rtols[] = {1e-6, 1e-8, 1e-10};
+#define WP_CASE "wg3-massless"
+#define WP_TIGHT 1e-13
+#define WP_NI (int)(sizeof wp_integrators / sizeof wp_integrators[0])
+#define WP_NR (int)(sizeof wp_rtols / sizeof wp_rtols[0])
+
+struct work_precision {
+  double error[WP_NI][WP_NR], cpu[WP_NI][WP_NR];
+  long steps[WP_NI][WP_NR];
+  char message[512];        /* "" when measured */
+  char *svg;
+  const char *why;
+};
+
+static int wp_run(tb_report *r, tb_runner *runner, const tb_case *base, const char *integrator, double rtol,
+                  tb_table *out, tb_run_stats *stats)
+{
+  char path[4096];
+  snprintf(path, sizeof path, "%s/work-precision.csv", r->tmpdir);
+  tb_case *c = tb_case_create();
+  int s = !c || tb_case_copy(c, base) || tb_case_set_run(c, integrator, rtol, NAN, NAN);
+  if (!s) s = tb_runner_simulate(runner, c, path, stats);
+  if (s) snprintf(r->wp->message, sizeof r->wp->message, "%s %s rtol %g: %s", WP_CASE, integrator, rtol,
+                  c ? tb_runner_error(runner) : "out of memory");
+  if (!s && tb_table_load(out, path)) {
+    s = 1;
+    snprintf(r->wp->message, sizeof r->wp->message, "%s", tb_table_error(out));
+  }
+  remove(path);
+  tb_case_free(c);
+  return s;
+}
+
+static void run_work_precision(tb_report *r, tb_runner *runner)
+{
+  work_precision *wp = r->wp;
+  tb_case *c = tb_case_create();
+  tb_table *tight = tb_table_create(), *t = tb_table_create();
+  tb_run_stats st = {0};
+  if (!c || !tight || !t) snprintf(wp->message, sizeof wp->message, "out of memory");
+  else if (tb_case_load(c, WP_CASE)) snprintf(wp->message, sizeof wp->message, "%s", tb_case_error(c));
+  else if (!wp_run(r, runner, c, "bdf", WP_TIGHT, tight, &st)) {
+    const tb_case_spec *cs = tb_case_get(c);
+    for (int i = 0; i < WP_NI && !wp->message[0]; i++)
+      for (int k = 0; k < WP_NR && !wp->message[0]; k++) {
+        if (wp_run(r, runner, c, wp_integrators[i], wp_rtols[k], t, &st)) break;
+        double err = 0;
+        for (int q = 0; q < cs->nchecks; q++) {
+          if (!reference_check(&cs->checks[q])) continue;
+          const double *a = tb_table_column(t, cs->checks[q].column), *b = tb_table_column(tight, cs->checks[q].column);
+          const size_t n = tb_table_rows(t) < tb_table_rows(tight) ? tb_table_rows(t) : tb_table_rows(tight);
+          double d = 0, scale = 0;
+          for (size_t j = 0; a && b && j < n; j++) d = fmax(d, fabs(a[j] - b[j])), scale = fmax(scale, fabs(b[j]));
+          err = fmax(err, scale > 0 ? d / scale : d);
+        }
+        wp->error[i][k] = err;
+        wp->cpu[i][k] = st.cpu_seconds;
+        wp->steps[i][k] = st.steps;
+      }
+  }
+  tb_table_free(t);
+  tb_table_free(tight);
+  tb_case_free(c);
+}
+
+static void plot_work_precision(tb_report *r, int plot_id)
+{
+  work_precision *wp = r->wp;
+  wp->why = wp->message[0] ? wp->message : "gnuplot was not found on PATH (install gnuplot-nox)";
+  if (wp->message[0] || !r->gnuplot[0]) return;
+  FILE *g = plot_script(r, 380, "work-precision: " WP_CASE ", one orbit", "CPU seconds",
+                        "error against bdf at rtol 1e-13");
+  if (!g) return;
+  fputs("set key below\nset logscale xy\nset format y \"%.0e\"\nset format x \"%.2g\"\nplot ", g);
+  int nd = 0;
+  for (int i = 0; i < WP_NI; i++) {
+    char data[4096];
+    FILE *d = fopen(data_path(r, nd++, data, sizeof data), "w");
+    if (!d) continue;
+    for (int k = 0; k < WP_NR; k++)
+      if (wp->error[i][k] > 0 && wp->cpu[i][k] > 0) fprintf(d, "%.9g %.9g\n", wp->cpu[i][k], wp->error[i][k]);
+    fclose(d);
+    fputs(i ? ", " : "", g);
+    put_gp(g, data);
+    fputs(" using 1:2 with linespoints pt 7 lw 1.5 title ", g);
+    put_gp(g, wp_integrators[i]);
+  }
+  fputs("\n", g);
+  wp->svg = run_gnuplot(r, g, nd, plot_id, &wp->why);
 }
 
 /* ---- the documents ---- */
@@ -588,7 +1150,347 @@ static const char *attribute_mark(const tb_manifest *m, int a)
   return v ? "x" : "";
 }
 
-static void write_html(tb_report *r, FILE *f, char **plots, const char **plot_why, const int *plot_base)
+/* ---- the new sections, in the three documents ---- */
+
+static const char *study_axis_word(const study_spec *sp) { return sp->axis == TB_STUDY_IN_BEADS ? "beads" : "rtol"; }
+
+/* "16, 32, 64" or "1e-07, 1e-09, ..." */
+static void study_levels(const study_spec *sp, char *buf, size_t n)
+{
+  size_t o = 0;
+  buf[0] = 0;
+  for (int i = 0; i < sp->count && o < n; i++) o += (size_t)snprintf(buf + o, n - o, "%s%g", i ? ", " : "", sp->levels[i]);
+}
+
+static void html_plot(const tb_report *r, FILE *f, const plot *p)
+{
+  char b1[64], b2[64], b3[64], b4[64];
+  fprintf(f, "<figure class=\"plot %s\">\n", plot_kinds[p->kind]);
+  if (p->svg) fputs(p->svg, f);
+  else
+    fputs("<p class=\"noplot\">plot of ", f), put_html(f, p->column),
+      fputs(p->kind == PLOT_HISTORY ? "" : p->kind == PLOT_SPECTRUM ? " (spectrum)" : " (difference)", f),
+      fputs(" not drawn: ", f), put_html(f, p->why), fputs("</p>", f);
+  fputs("\n<figcaption>", f), put_html(f, p->column);
+  if (p->kind == PLOT_HISTORY) fputs(" against t, every simulator", f);
+  else if (p->kind == PLOT_SPECTRUM)
+    fputs(": amplitude spectrum (Hann window, zero-padded), every simulator; dashed: the lines the frequency checks "
+          "predict", f);
+  else fputs(" minus the reference output, over the reference's largest |value|, every simulator; the band: the "
+             "check's tolerance", f);
+  fputs("</figcaption>\n</figure>\n", f);
+  if (p->kind == PLOT_SPECTRUM) {
+    fputs("<p class=\"lines\">predicted lines (rad/s):", f);
+    for (int j = 0; j < p->nlines; j++)
+      fputs(j ? "; " : " ", f), put_html(f, p->line_names[j]), fprintf(f, " %s", num(b1, sizeof b1, p->line[j]));
+    fputs(p->nlines ? "</p>\n" : " none</p>\n", f);
+    fputs("<table class=\"spectrum\">\n<tr><th>simulator</th><th>strongest line (rad/s)</th><th>nearest predicted "
+          "(rad/s)</th><th>offset (record bins)</th><th>record bin 2&pi;/T (rad/s)</th></tr>\n", f);
+    for (int s = 0; s < r->nsim; s++) {
+      if (isnan(p->peak[s])) continue;
+      fputs("<tr><td>", f), put_html(f, r->sims[s].m.name);
+      fprintf(f, "</td><td class=\"n\">%s</td><td class=\"n\">%s</td><td class=\"n\">%s</td><td class=\"n\">%s</td></tr>\n",
+              num(b1, sizeof b1, p->peak[s]), num(b2, sizeof b2, p->nearest[s]),
+              num(b3, sizeof b3, (p->peak[s] - p->nearest[s]) / p->bin[s]), num(b4, sizeof b4, p->bin[s]));
+    }
+    fputs("</table>\n", f);
+  } else if (p->kind == PLOT_DIFFERENCE) {
+    fputs("<table class=\"difference\">\n<tr><th>simulator</th><th>max |x - reference| / max |reference|</th>"
+          "<th>tolerance</th><th>band</th></tr>\n", f);
+    for (int s = 0; s < r->nsim; s++) {
+      if (isnan(p->deviation[s])) continue;
+      const bool in = p->deviation[s] <= p->tolerance;
+      fputs("<tr><td>", f), put_html(f, r->sims[s].m.name);
+      fprintf(f, "</td><td class=\"n\">%s</td><td class=\"n\">%s</td><td class=\"%s\">%s</td></tr>\n",
+              num(b1, sizeof b1, p->deviation[s]), num(b2, sizeof b2, p->tolerance), in ? "pass" : "fail",
+              in ? "within" : "exceeds");
+    }
+    fputs("</table>\n", f);
+  }
+}
+
+static void html_studies(const tb_report *r, FILE *f)
+{
+  char b1[64], b2[64], b3[64], levels[256];
+  fputs("<h2 id=\"studies\">Convergence studies</h2>\n", f);
+  if (!r->studies) {
+    fputs("<p>Not run (<code>--no-studies</code>).</p>\n", f);
+    return;
+  }
+  fputs("<p>Self-convergence of the suite's simulator (<code>tetherbench converge</code>): each column's largest "
+        "difference between successive resolutions, d, over its largest |value|, and the order p fitted to d ~ N^-p "
+        "(N: beads, or 1/rtol) with its standard error.</p>\n", f);
+  for (int k = 0; k < NSTUDIES; k++) {
+    const study_spec *sp = &study_specs[k];
+    const study_result *sr = &r->studies[k];
+    study_levels(sp, levels, sizeof levels);
+    fprintf(f, "<h3 id=\"study-%s-%s\">%s in %s</h3>\n<p>%s: %s", sp->id, study_axis_word(sp), sp->id,
+            study_axis_word(sp), study_axis_word(sp), levels);
+    if (isfinite(sp->t_end)) fprintf(f, "; t_end %g s", sp->t_end);
+    fprintf(f, "; expected order %g &plusmn; %g.</p>\n", sp->expect_order, sp->order_tolerance);
+    if (!sr->st) {
+      fputs("<p class=\"error\">the study could not be made: ", f), put_html(f, sr->message), fputs("</p>\n", f);
+      continue;
+    }
+    fputs("<table class=\"study\">\n<tr><th>column</th>", f);
+    for (int i = 0; i + 1 < sp->count; i++) fprintf(f, "<th>d(%g, %g)</th>", sp->levels[i], sp->levels[i + 1]);
+    fputs("<th>order</th><th>&plusmn;</th><th>finest error (Richardson)</th><th>result</th></tr>\n", f);
+    for (int h = 0; h < tb_study_history_count(sr->st); h++) {
+      const tb_study_history *sh = tb_study_history_at(sr->st, h);
+      const double scale = sh->scale > 0 ? sh->scale : 1;
+      fputs("<tr><td>", f), put_html(f, sh->column), fputs("</td>", f);
+      for (int i = 0; i + 1 < sh->count; i++) fprintf(f, "<td class=\"n\">%s</td>", num(b1, sizeof b1, sh->difference[i] / scale));
+      fprintf(f, "<td class=\"n\">%s</td><td class=\"n\">%s</td><td class=\"n\">%s</td><td class=\"%s\">%s</td></tr>\n",
+              sh->fitted ? num(b1, sizeof b1, sh->fit.order) : "-", sh->fitted ? num(b2, sizeof b2, sh->fit.order_stderr) : "-",
+              sh->fitted ? num(b3, sizeof b3, sh->fit.extrap_error / scale) : "-", sh->order_ok ? "pass" : "fail",
+              sh->order_ok ? "as expected" : "NOT as expected");
+    }
+    fputs("</table>\n<figure class=\"plot convergence\">\n", f);
+    if (sr->svg) fputs(sr->svg, f);
+    else fputs("<p class=\"noplot\">plot of the study not drawn: ", f), put_html(f, sr->why), fputs("</p>", f);
+    fputs("\n<figcaption>successive differences against the resolution, log-log; dashed: the fitted order</figcaption>\n"
+          "</figure>\n", f);
+  }
+}
+
+static void html_work_precision(const tb_report *r, FILE *f)
+{
+  char b1[64], b2[64];
+  if (!r->wp) {
+    fputs("<p>Work-precision: not run (<code>--no-studies</code>).</p>\n", f);
+    return;
+  }
+  const work_precision *wp = r->wp;
+  fputs("<h3 id=\"work-precision\">Work-precision</h3>\n<p>" WP_CASE " (one orbit) with each integrator at a few "
+        "rtols: the error is the largest over the reference checks' columns of max |x - x tight| / max |x tight|, x "
+        "tight from bdf at rtol 1e-13; CPU seconds of one run.</p>\n", f);
+  if (wp->message[0]) {
+    fputs("<p class=\"error\">not measured: ", f), put_html(f, wp->message), fputs("</p>\n", f);
+    return;
+  }
+  fputs("<table class=\"work-precision\">\n<tr><th>integrator</th><th>rtol</th><th>error</th><th>CPU s</th>"
+        "<th>steps</th></tr>\n", f);
+  for (int i = 0; i < WP_NI; i++)
+    for (int k = 0; k < WP_NR; k++)
+      fprintf(f, "<tr><td>%s</td><td class=\"n\">%g</td><td class=\"n\">%s</td><td class=\"n\">%s</td>"
+              "<td class=\"n\">%ld</td></tr>\n", wp_integrators[i], wp_rtols[k], num(b1, sizeof b1, wp->error[i][k]),
+              num(b2, sizeof b2, wp->cpu[i][k]), wp->steps[i][k]);
+  fputs("</table>\n<figure class=\"plot work-precision\">\n", f);
+  if (wp->svg) fputs(wp->svg, f);
+  else fputs("<p class=\"noplot\">plot of work-precision not drawn: ", f), put_html(f, wp->why), fputs("</p>", f);
+  fputs("\n<figcaption>error against CPU seconds, log-log, one curve per integrator</figcaption>\n</figure>\n", f);
+}
+
+static void md_plot(const tb_report *r, FILE *f, const plot *p)
+{
+  char b1[64], b2[64], b3[64], b4[64];
+  if (!p->svg)
+    fputs("\nplot of ", f), put_md(f, p->column),
+      fputs(p->kind == PLOT_HISTORY ? "" : p->kind == PLOT_SPECTRUM ? " (spectrum)" : " (difference)", f),
+      fputs(" not drawn: ", f), put_md(f, p->why), fputs("\n", f);
+  if (p->kind == PLOT_SPECTRUM) {
+    fputs("\nSpectrum of ", f), put_md(f, p->column), fputs(", predicted lines (rad/s):", f);
+    for (int j = 0; j < p->nlines; j++)
+      fputs(j ? "; " : " ", f), put_md(f, p->line_names[j]), fprintf(f, " %s", num(b1, sizeof b1, p->line[j]));
+    fputs(p->nlines ? "\n" : " none\n", f);
+    fputs("\n| simulator | strongest line (rad/s) | nearest predicted (rad/s) | offset (record bins) | record bin (rad/s) |\n"
+          "|---|---|---|---|---|\n", f);
+    for (int s = 0; s < r->nsim; s++) {
+      if (isnan(p->peak[s])) continue;
+      fputs("| ", f), put_md(f, r->sims[s].m.name);
+      fprintf(f, " | %s | %s | %s | %s |\n", num(b1, sizeof b1, p->peak[s]), num(b2, sizeof b2, p->nearest[s]),
+              num(b3, sizeof b3, (p->peak[s] - p->nearest[s]) / p->bin[s]), num(b4, sizeof b4, p->bin[s]));
+    }
+  } else if (p->kind == PLOT_DIFFERENCE) {
+    fputs("\nDifference of ", f), put_md(f, p->column), fputs(" from the reference:\n\n| simulator | max \\|x - "
+                                                            "reference\\| / max \\|reference\\| | tolerance | band |\n|---|---|---|---|\n", f);
+    for (int s = 0; s < r->nsim; s++) {
+      if (isnan(p->deviation[s])) continue;
+      fputs("| ", f), put_md(f, r->sims[s].m.name);
+      fprintf(f, " | %s | %s | %s |\n", num(b1, sizeof b1, p->deviation[s]), num(b2, sizeof b2, p->tolerance),
+              p->deviation[s] <= p->tolerance ? "within" : "exceeds");
+    }
+  }
+}
+
+static void md_studies(const tb_report *r, FILE *f)
+{
+  char b1[64], b2[64], b3[64], levels[256];
+  fputs("\n## Convergence studies\n", f);
+  if (!r->studies) {
+    fputs("\nNot run (--no-studies).\n", f);
+    return;
+  }
+  for (int k = 0; k < NSTUDIES; k++) {
+    const study_spec *sp = &study_specs[k];
+    const study_result *sr = &r->studies[k];
+    study_levels(sp, levels, sizeof levels);
+    fprintf(f, "\n### %s in %s\n\n%s: %s", sp->id, study_axis_word(sp), study_axis_word(sp), levels);
+    if (isfinite(sp->t_end)) fprintf(f, "; t\\_end %g s", sp->t_end);
+    fprintf(f, "; expected order %g +- %g.\n", sp->expect_order, sp->order_tolerance);
+    if (!sr->st) {
+      fputs("\nthe study could not be made: ", f), put_md(f, sr->message), fputs("\n", f);
+      continue;
+    }
+    fputs("\n| column |", f);
+    for (int i = 0; i + 1 < sp->count; i++) fprintf(f, " d(%g, %g) |", sp->levels[i], sp->levels[i + 1]);
+    fputs(" order | +- | finest error (Richardson) | result |\n|---|", f);
+    for (int i = 0; i + 1 < sp->count; i++) fputs("---|", f);
+    fputs("---|---|---|---|\n", f);
+    for (int h = 0; h < tb_study_history_count(sr->st); h++) {
+      const tb_study_history *sh = tb_study_history_at(sr->st, h);
+      const double scale = sh->scale > 0 ? sh->scale : 1;
+      fputs("| ", f), put_md(f, sh->column), fputs(" |", f);
+      for (int i = 0; i + 1 < sh->count; i++) fprintf(f, " %s |", num(b1, sizeof b1, sh->difference[i] / scale));
+      fprintf(f, " %s | %s | %s | %s |\n", sh->fitted ? num(b1, sizeof b1, sh->fit.order) : "-",
+              sh->fitted ? num(b2, sizeof b2, sh->fit.order_stderr) : "-",
+              sh->fitted ? num(b3, sizeof b3, sh->fit.extrap_error / scale) : "-",
+              sh->order_ok ? "as expected" : "NOT as expected");
+    }
+    if (!sr->svg) fputs("\nplot of the study not drawn: ", f), put_md(f, sr->why), fputs("\n", f);
+  }
+}
+
+static void md_work_precision(const tb_report *r, FILE *f)
+{
+  char b1[64], b2[64];
+  if (!r->wp) {
+    fputs("\nWork-precision: not run (--no-studies).\n", f);
+    return;
+  }
+  const work_precision *wp = r->wp;
+  fputs("\n### Work-precision\n\n" WP_CASE " (one orbit); error against bdf at rtol 1e-13.\n", f);
+  if (wp->message[0]) {
+    fputs("\nnot measured: ", f), put_md(f, wp->message), fputs("\n", f);
+    return;
+  }
+  fputs("\n| integrator | rtol | error | CPU s | steps |\n|---|---|---|---|---|\n", f);
+  for (int i = 0; i < WP_NI; i++)
+    for (int k = 0; k < WP_NR; k++)
+      fprintf(f, "| %s | %g | %s | %s | %ld |\n", wp_integrators[i], wp_rtols[k], num(b1, sizeof b1, wp->error[i][k]),
+              num(b2, sizeof b2, wp->cpu[i][k]), wp->steps[i][k]);
+  if (!wp->svg) fputs("\nplot of work-precision not drawn: ", f), put_md(f, wp->why), fputs("\n", f);
+}
+
+static void json_plot(const tb_report *r, FILE *f, const plot *p)
+{
+  fputs("{\"column\":", f), put_json(f, p->column);
+  fprintf(f, ",\"kind\":\"%s\",\"drawn\":%s", plot_kinds[p->kind], p->svg ? "true" : "false");
+  if (p->kind == PLOT_SPECTRUM) {
+    fputs(",\"lines\":[", f);
+    for (int j = 0; j < p->nlines; j++)
+      fputs(j ? ",{\"checks\":" : "{\"checks\":", f), put_json(f, p->line_names[j]), fputs(",\"omega\":", f),
+        json_number(f, p->line[j]), fputc('}', f);
+    fputs("],\"simulators\":[", f);
+    for (int s = 0, n = 0; s < r->nsim; s++) {
+      if (isnan(p->peak[s])) continue;
+      fputs(n++ ? ",{\"simulator\":" : "{\"simulator\":", f), put_json(f, r->sims[s].m.name);
+      fputs(",\"peak_omega\":", f), json_number(f, p->peak[s]);
+      fputs(",\"nearest_line\":", f), json_number(f, p->nearest[s]);
+      fputs(",\"record_bin\":", f), json_number(f, p->bin[s]);
+      fputs(",\"offset_bins\":", f), json_number(f, (p->peak[s] - p->nearest[s]) / p->bin[s]);
+      fputc('}', f);
+    }
+    fputc(']', f);
+  } else if (p->kind == PLOT_DIFFERENCE) {
+    fputs(",\"tolerance\":", f), json_number(f, p->tolerance);
+    fputs(",\"simulators\":[", f);
+    for (int s = 0, n = 0; s < r->nsim; s++) {
+      if (isnan(p->deviation[s])) continue;
+      fputs(n++ ? ",{\"simulator\":" : "{\"simulator\":", f), put_json(f, r->sims[s].m.name);
+      fputs(",\"max_deviation\":", f), json_number(f, p->deviation[s]);
+      fprintf(f, ",\"within\":%s}", p->deviation[s] <= p->tolerance ? "true" : "false");
+    }
+    fputc(']', f);
+  }
+  fputc('}', f);
+}
+
+static void json_studies(const tb_report *r, FILE *f)
+{
+  fputs(",\n\"studies\":[", f);
+  for (int k = 0; r->studies && k < NSTUDIES; k++) {
+    const study_spec *sp = &study_specs[k];
+    const study_result *sr = &r->studies[k];
+    fputs(k ? ",\n{\"case\":" : "\n{\"case\":", f), put_json(f, sp->id);
+    fprintf(f, ",\"axis\":\"%s\",\"levels\":[", study_axis_word(sp));
+    for (int i = 0; i < sp->count; i++) fputs(i ? "," : "", f), json_number(f, sp->levels[i]);
+    fputs("],\"t_end\":", f), json_number(f, sp->t_end);
+    fputs(",\"expected_order\":", f), json_number(f, sp->expect_order);
+    fputs(",\"order_tolerance\":", f), json_number(f, sp->order_tolerance);
+    fprintf(f, ",\"drawn\":%s", sr->svg ? "true" : "false");
+    if (!sr->st) {
+      fputs(",\"message\":", f), put_json(f, sr->message), fputs(",\"columns\":[]}", f);
+      continue;
+    }
+    fputs(",\"columns\":[", f);
+    for (int h = 0; h < tb_study_history_count(sr->st); h++) {
+      const tb_study_history *sh = tb_study_history_at(sr->st, h);
+      fputs(h ? ",{\"column\":" : "{\"column\":", f), put_json(f, sh->column);
+      fputs(",\"differences\":[", f);
+      for (int i = 0; i + 1 < sh->count; i++) fputs(i ? "," : "", f), json_number(f, sh->difference[i]);
+      fputs("],\"scale\":", f), json_number(f, sh->scale);
+      fputs(",\"order\":", f), json_number(f, sh->fitted ? sh->fit.order : NAN);
+      fputs(",\"order_stderr\":", f), json_number(f, sh->fitted ? sh->fit.order_stderr : NAN);
+      fputs(",\"error_estimate\":", f), json_number(f, sh->fitted ? sh->fit.extrap_error : NAN);
+      fprintf(f, ",\"passed\":%s}", sh->order_ok ? "true" : "false");
+    }
+    fputs("]}", f);
+  }
+  fputs("]", f);
+}
+
+/* Part of the timing line of the JSON. */
+static void json_work_precision(const tb_report *r, FILE *f)
+{
+  fputs(",\"studies_cpu_seconds\":", f);
+  if (!r->studies) fputs("null", f);
+  else {
+    double cpu = 0;
+    for (int k = 0; k < NSTUDIES; k++) cpu += r->studies[k].cpu;
+    json_number(f, cpu);
+  }
+  fputs(",\"work_precision\":", f);
+  if (!r->wp) {
+    fputs("null", f);
+    return;
+  }
+  const work_precision *wp = r->wp;
+  fputs("{\"case\":\"" WP_CASE "\",\"tight_rtol\":", f), json_number(f, WP_TIGHT);
+  fprintf(f, ",\"drawn\":%s", wp->svg ? "true" : "false");
+  if (wp->message[0]) fputs(",\"message\":", f), put_json(f, wp->message);
+  fputs(",\"runs\":[", f);
+  for (int i = 0; !wp->message[0] && i < WP_NI; i++)
+    for (int k = 0; k < WP_NR; k++) {
+      fprintf(f, "%s{\"integrator\":\"%s\",\"rtol\":", i || k ? "," : "", wp_integrators[i]);
+      json_number(f, wp_rtols[k]);
+      fputs(",\"error\":", f), json_number(f, wp->error[i][k]);
+      fputs(",\"cpu_seconds\":", f), json_number(f, wp->cpu[i][k]);
+      fprintf(f, ",\"steps\":%ld}", wp->steps[i][k]);
+    }
+  fputs("]}", f);
+}
+
+static void free_extras(tb_report *r)
+{
+  for (int k = 0; r->plots && k < r->nplots; k++) {
+    plot *p = &r->plots[k];
+    free(p->svg), free(p->peak), free(p->nearest), free(p->bin), free(p->deviation);
+  }
+  free(r->plots);
+  free(r->plot_base);
+  for (int k = 0; r->studies && k < NSTUDIES; k++) tb_study_free(r->studies[k].st), free(r->studies[k].svg);
+  free(r->studies);
+  if (r->wp) free(r->wp->svg);
+  free(r->wp);
+  r->plots = NULL;
+  r->plot_base = NULL;
+  r->nplots = 0;
+  r->studies = NULL;
+  r->wp = NULL;
+}
+
+static void write_html(tb_report *r, FILE *f)
 {
   char b1[64], b2[64], b3[64], b4[64];
   fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>tetherbench report</title>\n"
@@ -695,19 +1597,10 @@ static void write_html(tb_report *r, FILE *f, char **plots, const char **plot_wh
             put_html(f, c->results[j].name), fputs(" failed; likely cause: ", f), put_html(f, c->results[j].hint),
             fputs("</p>\n", f);
     }
-    const char *cols[TB_CASE_MAX_CHECKS];
-    const int nc = check_columns(cs, cols);
-    for (int k = 0; k < nc; k++) {
-      const int p = plot_base[i] + k;
-      fputs("<figure class=\"plot\">\n", f);
-      if (plots[p]) fputs(plots[p], f);
-      else
-        fputs("<p class=\"noplot\">plot of ", f), put_html(f, cols[k]), fputs(" not drawn: ", f),
-          put_html(f, plot_why[p]), fputs("</p>", f);
-      fputs("\n<figcaption>", f), put_html(f, cols[k]), fputs(" against t, every simulator</figcaption>\n</figure>\n", f);
-    }
+    for (int k = r->plot_base[i]; k < r->plot_base[i + 1]; k++) html_plot(r, f, &r->plots[k]);
     fputs("</section>\n", f);
   }
+  html_studies(r, f);
   if (r->nunknown) {
     fputs("<h2 id=\"unused\">Files not checked</h2>\n<ul>\n", f);
     for (int k = 0; k < r->nunknown; k++)
@@ -722,10 +1615,12 @@ static void write_html(tb_report *r, FILE *f, char **plots, const char **plot_wh
   for (int i = 0; i < r->ncases; i++)
     fputs("<tr><td>", f), put_html(f, tb_case_get(r->cases[i])->id),
       fprintf(f, "</td><td class=\"n\">%.3f</td></tr>\n", r->cells[i * r->nsim].cpu);
-  fprintf(f, "</table>\n<p>report made in %.1f s (wall)</p>\n</div>\n<!-- timing:end -->\n</body>\n</html>\n", r->wall);
+  fputs("</table>\n", f);
+  html_work_precision(r, f);
+  fprintf(f, "<p>report made in %.1f s (wall)</p>\n</div>\n<!-- timing:end -->\n</body>\n</html>\n", r->wall);
 }
 
-static void write_md(tb_report *r, FILE *f, const char **plot_why, char **plots, const int *plot_base)
+static void write_md(tb_report *r, FILE *f)
 {
   char b1[64], b2[64], b3[64], b4[64];
   fprintf(f, "# tetherbench report\n\ntetherbench %s: %d case%s, %d simulator%s. The plots are in the HTML report.\n\n",
@@ -776,13 +1671,9 @@ static void write_md(tb_report *r, FILE *f, const char **plot_why, char **plots,
         fputs("\n", f), put_md(f, r->sims[s].m.name), fputs(": could not be checked: ", f), put_md(f, c->message),
           fputs("\n", f);
     }
-    const char *cols[TB_CASE_MAX_CHECKS];
-    const int nc = check_columns(cs, cols);
-    for (int k = 0; k < nc; k++)
-      if (!plots[plot_base[i] + k])
-        fputs("\nplot of ", f), put_md(f, cols[k]), fputs(" not drawn: ", f), put_md(f, plot_why[plot_base[i] + k]),
-          fputs("\n", f);
+    for (int k = r->plot_base[i]; k < r->plot_base[i + 1]; k++) md_plot(r, f, &r->plots[k]);
   }
+  md_studies(r, f);
   if (r->nunknown) {
     fputs("\n## Files not checked\n\n", f);
     for (int k = 0; k < r->nunknown; k++) fputs("- ", f), put_md(f, r->unknown[k]), fputs("\n", f);
@@ -790,10 +1681,11 @@ static void write_md(tb_report *r, FILE *f, const char **plot_why, char **plots,
   fputs("\n<!-- timing:begin -->\n## Timing\n\nThis section alone changes from one report to the next.\n\n", f);
   fprintf(f, "tetherbench, CPU seconds per orbit with 10 masses: %s; report made in %.1f s (wall).\n",
           num(b1, sizeof b1, r->cpu_per_orbit), r->wall);
+  md_work_precision(r, f);
   fputs("<!-- timing:end -->\n", f);
 }
 
-static void write_json(tb_report *r, FILE *f, char **plots, const int *plot_base)
+static void write_json(tb_report *r, FILE *f)
 {
   fputs("{\"tetherbench\":", f), put_json(f, tb_version());
   fputs(",\n\"simulators\":[", f);
@@ -850,15 +1742,13 @@ static void write_json(tb_report *r, FILE *f, char **plots, const int *plot_base
       fputs("]}", f);
     }
     fputs("],\"plots\":[", f);
-    const char *cols[TB_CASE_MAX_CHECKS];
-    const int nc = check_columns(cs, cols);
-    for (int k = 0; k < nc; k++) {
-      fputs(k ? ",{\"column\":" : "{\"column\":", f), put_json(f, cols[k]);
-      fprintf(f, ",\"drawn\":%s}", plots[plot_base[i] + k] ? "true" : "false");
-    }
+    for (int k = r->plot_base[i]; k < r->plot_base[i + 1]; k++)
+      fputs(k > r->plot_base[i] ? "," : "", f), json_plot(r, f, &r->plots[k]);
     fputs("]}", f);
   }
-  fputs("],\n\"not_checked\":[", f);
+  fputs("]", f);
+  json_studies(r, f);
+  fputs(",\n\"not_checked\":[", f);
   for (int k = 0; k < r->nunknown; k++) fputs(k ? "," : "", f), put_json(f, r->unknown[k]);
   fprintf(f, "],\n\"gnuplot\":%s,\n", r->gnuplot[0] ? "true" : "false");
   fputs("\"timing\":{\"cpu_per_orbit_10_masses\":", f);
@@ -867,7 +1757,9 @@ static void write_json(tb_report *r, FILE *f, char **plots, const int *plot_base
   for (int i = 0; i < r->ncases; i++)
     fputs(i ? "," : "", f), put_json(f, tb_case_get(r->cases[i])->id), fputc(':', f),
       json_number(f, r->cells[i * r->nsim].cpu);
-  fprintf(f, "},\"wall_seconds\":%.3f}\n}\n", r->wall);
+  fputs("}", f);
+  json_work_precision(r, f);
+  fprintf(f, ",\"wall_seconds\":%.3f}\n}\n", r->wall);
 }
 
 /* PATH, and PATH with .html replaced by ext (or followed by it). */
@@ -985,6 +1877,16 @@ static int make(tb_report *r, const tb_report_options *o, const char *html_path,
   r->cpu_per_orbit = measure_cpu_per_orbit(settings, r->tmpdir);
   for (int i = 0; i < r->ncases; i++)
     for (int s = 0; s < r->nsim; s++) check_record(r, settings, i, s);
+  if (!o->no_studies) {
+    r->studies = calloc(NSTUDIES, sizeof *r->studies);
+    r->wp = calloc(1, sizeof *r->wp);
+    if (!r->studies || !r->wp) {
+      tb_runner_free(settings);
+      return fail(r, TB_RUNNER_ENOMEM, "out of memory");
+    }
+    run_studies(r, settings);
+    run_work_precision(r, settings);
+  }
   tb_runner_free(settings);
   r->worst = 0;
   for (int i = 0; i < r->ncases; i++)
@@ -997,32 +1899,35 @@ static int make(tb_report *r, const tb_report_options *o, const char *html_path,
   find_program(o->gnuplot ? o->gnuplot : "gnuplot", r->gnuplot, sizeof r->gnuplot);
   if (!r->gnuplot[0])
     note(r, "gnuplot was not found on PATH: the report has no plots (install gnuplot-nox, scripts/install-deps)");
-  int nplots = 0;
-  int *plot_base = calloc((size_t)r->ncases + 1, sizeof *plot_base);
-  if (!plot_base) return fail(r, TB_RUNNER_ENOMEM, "out of memory");
-  for (int i = 0; i < r->ncases; i++) {
-    const char *cols[TB_CASE_MAX_CHECKS];
-    plot_base[i] = nplots;
-    nplots += check_columns(tb_case_get(r->cases[i]), cols);
-  }
-  char **plots = calloc((size_t)nplots + 1, sizeof *plots);
-  const char **why = calloc((size_t)nplots + 1, sizeof *why);
   int status = TB_RUNNER_OK;
-  if (!plots || !why) status = fail(r, TB_RUNNER_ENOMEM, "out of memory");
-  for (int i = 0; !status && i < r->ncases; i++) {
-    const char *cols[TB_CASE_MAX_CHECKS];
-    const int nc = check_columns(tb_case_get(r->cases[i]), cols);
-    for (int k = 0; k < nc; k++) {
-      const int p = plot_base[i] + k;
-      if (!r->gnuplot[0]) {
-        why[p] = "gnuplot was not found on PATH (install gnuplot-nox)";
-        continue;
-      }
-      plots[p] = plot_column(r, i, cols[k], p, &why[p]);
-      if (!plots[p] && !strcmp(why[p], "gnuplot failed"))
-        note(r, "%s: plot of %s: gnuplot failed", tb_case_get(r->cases[i])->id, cols[k]);
+  r->plot_base = calloc((size_t)r->ncases + 1, sizeof *r->plot_base);
+  r->plots = calloc((size_t)r->ncases * 3 * TB_CASE_MAX_CHECKS + 1, sizeof *r->plots);
+  if (!r->plot_base || !r->plots) return fail(r, TB_RUNNER_ENOMEM, "out of memory");
+  for (int i = 0; i < r->ncases; i++) {
+    r->plot_base[i] = r->nplots;
+    const int n = case_plots(tb_case_get(r->cases[i]), r->plots + r->nplots);
+    for (int k = 0; k < n; k++) {
+      plot *p = &r->plots[r->nplots + k];
+      p->peak = nan_array(r->nsim), p->nearest = nan_array(r->nsim), p->bin = nan_array(r->nsim);
+      p->deviation = nan_array(r->nsim);
+      if (!p->peak || !p->nearest || !p->bin || !p->deviation) status = fail(r, TB_RUNNER_ENOMEM, "out of memory");
     }
+    r->nplots += n;
   }
+  r->plot_base[r->ncases] = r->nplots;
+  for (int i = 0; !status && i < r->ncases; i++)
+    for (int k = r->plot_base[i]; k < r->plot_base[i + 1]; k++) {
+      plot *p = &r->plots[k];
+      /* the numbers of spectra and differences are made without gnuplot too */
+      if (p->kind == PLOT_SPECTRUM) plot_spectrum(r, i, p, k);
+      else if (p->kind == PLOT_DIFFERENCE) plot_difference(r, i, p, k);
+      else if (r->gnuplot[0]) p->svg = plot_column(r, i, p->column, k, &p->why);
+      if (!r->gnuplot[0]) p->why = "gnuplot was not found on PATH (install gnuplot-nox)";
+      else if (!p->svg && p->why && !strcmp(p->why, "gnuplot failed"))
+        note(r, "%s: plot of %s (%s): gnuplot failed", tb_case_get(r->cases[i])->id, p->column, plot_kinds[p->kind]);
+    }
+  for (int k = 0; !status && r->studies && k < NSTUDIES; k++) plot_study(r, k, r->nplots + k);
+  if (!status && r->wp) plot_work_precision(r, r->nplots + NSTUDIES);
   r->wall = now_seconds() - w0;
   for (int k = 0; !status && k < 3; k++) {
     tb_atomic_file a;
@@ -1030,15 +1935,11 @@ static int make(tb_report *r, const tb_report_options *o, const char *html_path,
       status = fail(r, TB_RUNNER_EIO, "%s", message);
       break;
     }
-    if (k == 0) write_html(r, a.f, plots, why, plot_base);
-    else if (k == 1) write_json(r, a.f, plots, plot_base);
-    else write_md(r, a.f, why, plots, plot_base);
+    if (k == 0) write_html(r, a.f);
+    else if (k == 1) write_json(r, a.f);
+    else write_md(r, a.f);
     if (tb_atomic_commit(&a, message, sizeof message)) status = fail(r, TB_RUNNER_EIO, "%s", message);
   }
-  for (int p = 0; plots && p < nplots; p++) free(plots[p]);
-  free(plots);
-  free(why);
-  free(plot_base);
   return status;
 }
 

@@ -227,6 +227,7 @@ typedef struct {
                                      temporary directory, removed */
   int jobs;                       /* worker threads; 0: tb_runner_default_threads() */
   const char *gnuplot;            /* the gnuplot program; NULL: "gnuplot" looked up on PATH */
+  int no_studies;                 /* leave out the convergence studies and the work-precision runs */
 } tb_report_options;
 
 typedef struct tb_report tb_report;

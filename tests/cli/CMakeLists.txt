@@ -654,7 +654,7 @@ tb_cli_test(report_not_a_directory ARGS "report|libration-in-1km|-o|r.html|--sim
 tb_cli_test(report_unknown_case ARGS "report|no-such-case|-o|r.html" RC 2 STDOUT EMPTY NO_FILE r.html
   STDERR "tetherbench: report: no-such-case: no built-in case of that id and no such file (see 'tetherbench list')")
 # --results keeps the suite's own records, a result set of CASE-ID.csv.
-tb_cli_test(report_results SETUP "mkdir rec" ARGS "report|libration-in-1km|-o|r.html|--results|rec" RC 0
+tb_cli_test(report_results SETUP "mkdir rec" ARGS "report|libration-in-1km|-o|r.html|--results|rec|--no-studies" RC 0
   STDERR EMPTY STDOUT "tetherbench: 1 passed, 0 failed, 0 could not be checked, 0 not run\nwrote r.html, r.json, r.md"
   FILE rec/libration-in-1km.csv FILE_REGEX "^# tetherbench-csv: 1\n# case: libration-in-1km\n")
 # The report on three quick cases, the suite's simulator alone and with two
@@ -662,7 +662,7 @@ tb_cli_test(report_results SETUP "mkdir rec" ARGS "report|libration-in-1km|-o|r.
 # identical bytes outside the timing section, and rendered by headless
 # Chromium (skipped without it): report_test.py says what each asserts.
 find_program(TB_CHROMIUM chromium DOC "Chromium: the report test renders the page headless")
-foreach(t basic third-party no-gnuplot deterministic chromium)
+foreach(t basic third-party no-gnuplot deterministic sections chromium)
   add_test(NAME cli_report_${t}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py ${t} $<TARGET_FILE:tetherbench>
             ${CMAKE_CURRENT_BINARY_DIR}/work/report_${t} ${cli_data}/report ${cli_data}/csv-edit.awk "${TB_CHROMIUM}")

@@ -11,13 +11,20 @@ suite's own records (tetherbench run, tests/cli/data/csv-edit.awk):
   loose/    synthetic-loose: libration-in-1km from erk at rtol 1e-3, 2.2e-6
             off the libration frequency (omega_libration must fail)
 
+  detuned/  synthetic-detuned (test sections): libration-in-1km flown 2000 km
+            up (tests/cli/data/report/detuned-1km.yaml: its libration line
+            26 % slow, the spectral peak away from the predicted line) and
+            wg3-massless from erk at rtol 1e-5 (its difference from the
+            reference outside the tolerance band)
+
 usage: report_test.py TEST EXE WORKDIR DATA AWK [CHROMIUM]
 (DATA: tests/cli/data/report, the manifests; AWK: tests/cli/data/csv-edit.awk)
-TEST: basic, third-party, no-gnuplot, deterministic, chromium.
+TEST: basic, third-party, no-gnuplot, deterministic, sections, chromium.
 The working directory is emptied first. Exit 0: passed; a message and exit 1:
 failed; "SKIPPED: ..." and exit 0 when chromium is not installed.
 """
 import json
+import math
 import os
 import re
 import shutil
@@ -31,6 +38,18 @@ CASES = ["libration-in-1km", "libration-out-tss", "modes-longitudinal-fixed"]
 # the column each case's checks read, in check order: one plot each
 PLOTS = {"libration-in-1km": ["line.theta"], "libration-out-tss": ["line.phi"],
          "modes-longitudinal-fixed": ["upper.x"]}
+# and the spectrum of each column a frequency check reads (no case here has a reference)
+SPECTRA = PLOTS
+# the report's own plots: two convergence studies, the work-precision figure
+STUDY_PLOTS = 2
+WP_PLOTS = 1
+ALL_PLOTS = 3 + 3 + STUDY_PLOTS + WP_PLOTS
+STUDIES = [("wg2-bowed-tether", "beads", [16, 23, 32, 45, 64],
+            ["--beads", "16,23,32,45,64", "--t-end", "600", "--columns",
+             "line.theta,line.phi,subsatellite.x,subsatellite.z"]),
+           ("wg3-massless", "rtol", [1e-7, 1e-9, 1e-11, 1e-13], ["--rtols", "1e-7,1e-9,1e-11,1e-13"])]
+INTEGRATORS = ["bdf", "adams", "erk", "dirk"]
+WP_RTOLS = [1e-6, 1e-8, 1e-10]
 
 
 def fail(msg):
@@ -66,10 +85,12 @@ def make_sets(exe, data, awk):
          "loose/libration-in-1km.csv"])
 
 
-def report(exe, out, sets=True, jobs=None, env=None, rc=None):
-    args = [exe, "report"] + CASES + ["-o", out]
-    if sets:
+def report(exe, out, sets=True, jobs=None, env=None, rc=None, cases=CASES):
+    args = [exe, "report"] + cases + ["-o", out]
+    if sets is True:
         args += ["--simulator", "edited", "--simulator", "loose"]
+    elif sets:
+        args += sets
     if jobs:
         args += ["--jobs", str(jobs)]
     return run(args, rc=rc, env=env)
@@ -109,14 +130,31 @@ def test_basic(exe, data, awk):
     # one orbit of 10 masses takes about 0.2 s here; 0 or a minute would be a wrong measurement
     expect(t is not None and 1e-3 < t < 60, "CPU per orbit %r" % t)
     for c in js["cases"]:
-        expect([p["column"] for p in c["plots"]] == PLOTS[c["case"]], "plots of %s" % c["case"])
+        kinds = {k: [p["column"] for p in c["plots"] if p["kind"] == k] for k in ["history", "spectrum", "difference"]}
+        expect(kinds == {"history": PLOTS[c["case"]], "spectrum": SPECTRA[c["case"]], "difference": []},
+               "plots of %s: %s" % (c["case"], kinds))
+        expect(len(c["plots"]) == 2, "no other plot kinds")
         expect(all(p["drawn"] for p in c["plots"]), "every plot drawn")
+        # the suite's record's strongest line is on a predicted one (zero-padding x16: 1/32 bin)
+        for sp in (p for p in c["plots"] if p["kind"] == "spectrum"):
+            own = sp["simulators"][0]
+            expect(own["simulator"] == "tetherbench" and abs(own["offset_bins"]) < 0.05,
+                   "%s: spectral peak %s" % (c["case"], own))
+            expect(own["nearest_line"] in [l["omega"] for l in sp["lines"]], "the nearest line is a predicted one")
+            checks = {k["name"]: k for k in c["results"][0]["checks"]}
+            for l in sp["lines"]:
+                names = l["checks"].split(", ")
+                expect(all(abs(checks[n]["expected"] - l["omega"]) <= 1e-6 * l["omega"] for n in names),
+                       "line %s is the checks' expected value" % l)
         r = c["results"][0]
         expect(r["result"] == "pass" and r["checks"] and all(k["passed"] for k in r["checks"]), "%s passes" % c["case"])
     expect(js["gnuplot"] is True, "gnuplot found")
-    expect(svg_count(html) == 3, "%d svg elements, 3 plots" % svg_count(html))
+    expect(svg_count(html) == ALL_PLOTS, "%d svg elements, %d plots" % (svg_count(html), ALL_PLOTS))
+    expect(len(js["studies"]) == STUDY_PLOTS and all(st["drawn"] for st in js["studies"]), "the studies drawn")
+    expect(js["timing"]["work_precision"]["drawn"] is True, "work-precision drawn")
     # the sections
-    for h in ['id="summary"', 'id="simulators"', 'id="attributes"', 'id="cases"', 'id="timing"',
+    for h in ['id="summary"', 'id="simulators"', 'id="attributes"', 'id="cases"', 'id="timing"', 'id="studies"',
+              'id="study-wg2-bowed-tether-beads"', 'id="study-wg3-massless-rtol"', 'id="work-precision"',
               'id="case-libration-in-1km"', 'id="case-libration-out-tss"', 'id="case-modes-longitudinal-fixed"']:
         expect(h in html, "no %s in the page" % h)
     expect(html.count('<td class="pass">pass</td>') == 3 + sum(len(r["checks"]) for c in js["cases"]
@@ -177,7 +215,7 @@ def test_third_party(exe, data, awk):
     expect(html.count('<td class="fail">FAIL</td>') == 3, "metadata (edited), omega_libration and "
            "omega_linearised (loose): %d FAIL cells" % html.count('<td class="fail">FAIL</td>'))
     expect("edited/no-such-case.csv: named after no case of this report" in html, "the unused file")
-    expect(svg_count(html) == 3, "%d svg elements" % svg_count(html))
+    expect(svg_count(html) == ALL_PLOTS, "%d svg elements" % svg_count(html))
     # libration-in-1km's plot overlays the three simulators
     first = html[html.index('id="case-libration-in-1km"'):html.index('id="case-libration-out-tss"')]
     for name in ["tetherbench", "synthetic-edited", "synthetic-loose"]:
@@ -193,9 +231,18 @@ def test_no_gnuplot(exe, data, awk):
     html, md, js = read("r.html"), read("r.md"), json.loads(read("r.json"))
     expect(js["gnuplot"] is False, "gnuplot reported found")
     expect(svg_count(html) == 0, "svg without gnuplot")
-    expect(html.count("not drawn: gnuplot was not found on PATH (install gnuplot-nox)") == 3, "a message per plot")
-    expect(md.count("not drawn: gnuplot was not found on PATH") == 3, "the Markdown says so too")
+    expect(html.count("not drawn: gnuplot was not found on PATH (install gnuplot-nox)") == ALL_PLOTS,
+           "a message per plot")
+    expect(md.count("not drawn: gnuplot was not found on PATH") == ALL_PLOTS, "the Markdown says so too")
     expect(all(not p["drawn"] for c in js["cases"] for p in c["plots"]), "plots drawn without gnuplot")
+    expect(not any(st["drawn"] for st in js["studies"]) and not js["timing"]["work_precision"]["drawn"],
+           "study plots drawn without gnuplot")
+    # the numbers do not need gnuplot
+    spectra = [p for c in js["cases"] for p in c["plots"] if p["kind"] == "spectrum"]
+    expect(len(spectra) == 3 and all(abs(p["simulators"][0]["offset_bins"]) < 0.05 for p in spectra),
+           "the spectral peaks without gnuplot")
+    expect(all(col["order"] is not None for st in js["studies"] for col in st["columns"]), "the orders")
+    expect(len(js["timing"]["work_precision"]["runs"]) == 12, "the work-precision runs")
     expect(js["simulators"][0]["passed"] == 3, "the checks do not need gnuplot")
 
 
@@ -217,8 +264,137 @@ def test_deterministic(exe, data, awk):
         x, y = read("a." + ext), read("b." + ext)
         sx, sy = strip_timing(x, ext), strip_timing(y, ext)
         expect(sx == sy, "a.%s and b.%s differ outside the timing section" % (ext, ext))
-        # the timing section is small: the rest of the report is compared
-        expect(len(x) - len(sx) < 2000, "the timing section of a.%s is %d bytes" % (ext, len(x) - len(sx)))
+        # the timing section is small (but for its work-precision plot): the rest of the report is compared
+        timing = len(re.sub(r"<svg\b.*?</svg>", "", x, flags=re.S)) - len(sx)
+        expect(timing < 5000, "the timing section of a.%s is %d bytes" % (ext, timing))
+        # the new sections are among the compared bytes
+        needles = {"html": ['<figure class="plot spectrum">', 'id="studies"', '<figure class="plot convergence">',
+                            '<table class="spectrum">'],
+                   "json": ['"kind":"spectrum"', '"peak_omega":', '"studies":[', '"order":'],
+                   "md": ["## Convergence studies", "| simulator | strongest line (rad/s)", "| column | d(16, 23)"]}
+        for n in needles[ext]:
+            expect(n in sx, "%r not in the compared part of a.%s" % (n, ext))
+
+
+def least_squares_order(levels, d, axis):
+    """-slope of log d against log N (N = beads or 1/rtol), d[i] attributed to levels[i]."""
+    xs = [math.log(l if axis == "beads" else 1 / l) for l in levels[:len(d)]]
+    ys = [math.log(v) for v in d]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    return -sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+
+
+def test_sections(exe, data, awk):
+    os.makedirs("detuned")
+    shutil.copy(os.path.join(data, "detuned.yaml"), "detuned/manifest.yaml")
+    run([exe, "run", os.path.join(data, "detuned-1km.yaml"), "--quiet", "-o", "detuned/libration-in-1km.csv"])
+    run([exe, "run", "wg3-massless", "--quiet", "--integrator", "erk", "--rtol", "1e-5", "-o",
+         "detuned/wg3-massless.csv"])
+    p = report(exe, "r.html", sets=["--simulator", "detuned"], cases=["libration-in-1km", "wg3-massless"], rc=1)
+    expect(p.stdout == "tetherbench: 2 passed, 0 failed, 0 could not be checked, 0 not run\n"
+           "synthetic-detuned: 0 passed, 2 failed, 0 could not be checked, 0 not run\n"
+           "wrote r.html, r.json, r.md\n", "stdout:\n" + p.stdout)
+    html, md, js = read("r.html"), read("r.md"), json.loads(read("r.json"))
+    cases = {c["case"]: c for c in js["cases"]}
+    checks = {c["case"]: {r["simulator"]: {k["name"]: k for k in r["checks"]} for r in c["results"]}
+              for c in js["cases"]}
+    # spectra: the suite's peak on the line, the detuned record's far from it (and its checks fail)
+    sp = [p for p in cases["libration-in-1km"]["plots"] if p["kind"] == "spectrum"]
+    expect(len(sp) == 1 and sp[0]["column"] == "line.theta" and sp[0]["drawn"], "one spectrum: %s" % sp)
+    sims = {x["simulator"]: x for x in sp[0]["simulators"]}
+    own, bad = sims["tetherbench"], sims["synthetic-detuned"]
+    expect(abs(own["offset_bins"]) < 0.05, "own peak %s" % own)
+    expect(abs(own["peak_omega"] - checks["libration-in-1km"]["tetherbench"]["omega_libration"]["expected"]) <
+           0.05 * own["record_bin"], "own peak at the expected frequency")
+    # 2000 km up: n and the libration (sqrt 3 n) 26 % slower, 4.4 record bins of 10 orbits at 300 km
+    expect(bad["offset_bins"] < -3, "detuned peak %s" % bad)
+    expect(abs(bad["peak_omega"] / own["peak_omega"] - (6678137.0 / 8378137.0) ** 1.5) < 0.01,
+           "detuned peak at the 2000 km libration: %r" % (bad["peak_omega"] / own["peak_omega"]))
+    expect(not checks["libration-in-1km"]["synthetic-detuned"]["omega_libration"]["passed"],
+           "the detuned frequency check fails")
+    # differences from the reference: one plot per reference column; the band's verdict is the check's
+    diffs = [p for p in cases["wg3-massless"]["plots"] if p["kind"] == "difference"]
+    ref_checks = [k for k in checks["wg3-massless"]["tetherbench"].values() if k["name"].endswith("_history")]
+    expect(len(diffs) == len(ref_checks) and len(diffs) >= 3 and all(p["drawn"] for p in diffs),
+           "%d difference plots for %d reference checks" % (len(diffs), len(ref_checks)))
+    exceeded = 0
+    for d in diffs:
+        sims = {x["simulator"]: x for x in d["simulators"]}
+        expect(set(sims) == {"tetherbench", "synthetic-detuned"}, "simulators of %s" % d["column"])
+        for sim, x in sims.items():
+            k = [k for k in checks["wg3-massless"][sim].values()
+                 if k["name"].endswith("_history") and k["tolerance"] == d["tolerance"] and k["measured"] == x["max_deviation"]]
+            # the plot's largest departure is the check's measured value, to the last digit
+            expect(len(k) >= 1, "%s %s: max deviation %r is no check's measured" % (d["column"], sim, x["max_deviation"]))
+            expect(x["within"] == k[0]["passed"], "%s %s: band and check disagree" % (d["column"], sim))
+        expect(sims["tetherbench"]["within"] and sims["tetherbench"]["max_deviation"] <= d["tolerance"],
+               "the suite's record within the band")
+        exceeded += not sims["synthetic-detuned"]["within"]
+        expect(sims["synthetic-detuned"]["max_deviation"] > 10 * sims["tetherbench"]["max_deviation"],
+               "erk at 1e-5 departs more: %s" % sims)
+    expect(exceeded >= 2, "the loose record exceeds %d bands" % exceeded)
+    expect(html.count('<td class="fail">exceeds</td>') == exceeded, "the page's exceeding cells")
+    expect(html.count('<td class="pass">within</td>') == 2 * len(diffs) - exceeded, "the page's within cells")
+    expect(md.count(" | exceeds |") == exceeded, "the Markdown's exceeding rows")
+    for d in diffs:
+        x = [x for x in d["simulators"] if x["simulator"] == "synthetic-detuned"][0]
+        row = "| synthetic-detuned | %.6g | %.6g | %s |" % (x["max_deviation"], d["tolerance"],
+                                                           "within" if x["within"] else "exceeds")
+        expect(row in md, "no Markdown row %r" % row)
+    row = "| synthetic-detuned | %.6g | %.6g | %.6g | %.6g |" % (bad["peak_omega"], bad["nearest_line"],
+                                                               bad["offset_bins"], bad["record_bin"])
+    expect(row in md, "no Markdown row %r" % row)
+    expect('<td class="n">%.6g</td>' % bad["offset_bins"] in html, "the page's offset")
+    # convergence studies: the orders are converge --json's, to the last digit
+    expect([(st["case"], st["axis"], st["levels"]) for st in js["studies"]] == [s[:3] for s in STUDIES],
+           "the studies %s" % [(st["case"], st["axis"]) for st in js["studies"]])
+    for st, (case, axis, levels, args) in zip(js["studies"], STUDIES):
+        v = json.loads(run([exe, "converge", case, "--quiet", "--json"] + args, rc=None).stdout)
+        got = [(c["column"], c["order"], c["order_stderr"], c["differences"], c["passed"]) for c in st["columns"]]
+        want = [(c["column"], c["order"], c["order_stderr"], c["differences"], c["passed"]) for c in v["columns"]]
+        expect(got == want, "%s: report %s, converge %s" % (case, got, want))
+        expect(all(c["passed"] for c in st["columns"]) and len(st["columns"]) >= 3, "%s: orders as expected" % case)
+        for c in st["columns"]:
+            expect(abs(c["order"] - st["expected_order"]) <= st["order_tolerance"], "%s order %r" % (case, c["order"]))
+            expect(c["order_stderr"] is not None and 0 < c["order_stderr"] < 0.1, "%s stderr %r" % (case, c["order_stderr"]))
+            # the order is the slope of the plotted points; a point 10 % off moves it by more than 1e-9
+            expect(abs(least_squares_order(levels, c["differences"], axis) - c["order"]) < 1e-9,
+                   "%s %s: slope of the points" % (case, c["column"]))
+            off = list(c["differences"])
+            off[-1] *= 1.1
+            expect(abs(least_squares_order(levels, off, axis) - c["order"]) > 1e-3, "the slope check detects a change")
+            cell = '<td class="n">%.6g</td><td class="n">%.6g</td>' % (c["order"], c["order_stderr"])
+            expect(cell in html, "%s %s: no order cells %s in the page" % (case, c["column"], cell))
+            expect("| %.6g | %.6g |" % (c["order"], c["order_stderr"]) in md, "the Markdown's order")
+            expect("%s: order %.3f +- %.3f" % (c["column"], c["order"], c["order_stderr"]) in html,
+                   "the order in the plot's key")
+    # work-precision: a row per integrator and rtol; bdf's error falls with rtol
+    wp = js["timing"]["work_precision"]
+    expect(wp["case"] == "wg3-massless" and wp["drawn"], "work-precision %s" % wp.get("message"))
+    expect([(r["integrator"], r["rtol"]) for r in wp["runs"]] == [(i, t) for i in INTEGRATORS for t in WP_RTOLS],
+           "runs %s" % [(r["integrator"], r["rtol"]) for r in wp["runs"]])
+    err = {(r["integrator"], r["rtol"]): r["error"] for r in wp["runs"]}
+    bdf = [err[("bdf", t)] for t in WP_RTOLS]
+    expect(bdf[0] > bdf[1] > bdf[2] > 0, "bdf errors %s" % bdf)
+    for i in INTEGRATORS:
+        # tighter is more accurate: a factor 10 over 1e-6 .. 1e-10 at least (a tolerance not followed fails)
+        expect(err[(i, 1e-6)] > 10 * err[(i, 1e-10)] > 0 and err[(i, 1e-6)] < 0.1, "%s errors %s" % (
+            i, [err[(i, t)] for t in WP_RTOLS]))
+        expect(all(r["cpu_seconds"] > 0 and r["steps"] > 0 for r in wp["runs"] if r["integrator"] == i), "CPU of " + i)
+    timing = html[html.index("<!-- timing:begin -->"):html.index("<!-- timing:end -->")]
+    table = timing[timing.index('<table class="work-precision">'):]
+    table = table[:table.index("</table>")]
+    expect(table.count("<tr><td>") == len(INTEGRATORS) * len(WP_RTOLS), "the page's work-precision rows")
+    for r in wp["runs"]:
+        expect('<tr><td>%s</td><td class="n">%g</td><td class="n">%.6g</td>' % (r["integrator"], r["rtol"], r["error"])
+               in table, "no row for %s %g" % (r["integrator"], r["rtol"]))
+        expect("| %s | %g | %.6g |" % (r["integrator"], r["rtol"], r["error"]) in md, "Markdown row %s" % r["integrator"])
+    # --no-studies leaves them out and says so
+    p = report(exe, "n.html", sets=False, cases=["libration-in-1km", "--no-studies"], rc=0)
+    n = json.loads(read("n.json"))
+    expect(n["studies"] == [] and n["timing"]["work_precision"] is None, "--no-studies ran studies")
+    expect("Not run (<code>--no-studies</code>)" in read("n.html") and svg_count(read("n.html")) == 2,
+           "the page without studies")
 
 
 def png_pixels(path):
@@ -269,7 +445,9 @@ def test_chromium(exe, data, awk, chromium):
     report(exe, "r.html", rc=1)
     js = json.loads(read("r.json"))
     drawn = sum(p["drawn"] for c in js["cases"] for p in c["plots"])
-    expect(drawn == 3, "%d plots drawn" % drawn)
+    expect(drawn == 6, "%d case plots drawn" % drawn)
+    drawn += sum(st["drawn"] for st in js["studies"]) + js["timing"]["work_precision"]["drawn"]
+    expect(drawn == ALL_PLOTS, "%d plots drawn" % drawn)
     url = "file://" + os.path.abspath("r.html")
     base = [chromium, "--headless", "--no-sandbox", "--disable-gpu", "--user-data-dir=" + os.path.abspath("profile"),
             "--no-first-run", "--hide-scrollbars"]
@@ -280,10 +458,20 @@ def test_chromium(exe, data, awk, chromium):
     expect("<h1>tetherbench report</h1>" in page, "the rendered DOM has no title")
     svgs = re.findall(r"<svg\b.*?</svg>", page, flags=re.S)
     expect(len(svgs) == drawn, "%d svg elements in the DOM, %d plots" % (len(svgs), drawn))
-    for k, s in enumerate(svgs):
-        # a drawn curve: a path with at least 10 points (each plot has one per simulator with the column)
+    figures = re.findall(r'<figure class="plot ([a-z-]+)">\s*(<svg\b.*?</svg>)?', page, flags=re.S)
+    kinds = {}
+    for kind, s in figures:
+        kinds[kind] = kinds.get(kind, 0) + (1 if s else 0)
+    # the number of plots of each kind, each drawn
+    expect(kinds == {"history": 3, "spectrum": 3, "convergence": STUDY_PLOTS, "work-precision": WP_PLOTS},
+           "plots per kind %s" % kinds)
+    for k, (kind, s) in enumerate(figures):
+        # a drawn curve: a path with at least 10 points (each plot has one per simulator with the column);
+        # the studies' and work-precision's a point symbol per measurement (16 and 12)
         curves = [d for d in re.findall(r"<path\b[^>]*\bd=\"([^\"]*)\"", s) if len(re.findall(r"[ML]", d)) >= 10]
-        expect(curves, "svg %d has no drawn curve" % k)
+        points = len(re.findall(r"<use\b", s))
+        expect(points >= 12 if kind in ("convergence", "work-precision") else curves,
+               "svg %d (%s) has no drawn curve (%d points)" % (k, kind, points))
     shot = os.path.abspath("shot.png")
     p = subprocess.run(base + ["--screenshot=" + shot, "--window-size=1200,3000", url], capture_output=True,
                        text=True, timeout=120)
@@ -322,7 +510,7 @@ def main():
     os.makedirs(work)
     os.chdir(work)
     tests = {"basic": test_basic, "third-party": test_third_party, "no-gnuplot": test_no_gnuplot,
-             "deterministic": test_deterministic}
+             "deterministic": test_deterministic, "sections": test_sections}
     if test == "chromium":
         test_chromium(exe, data, awk, chromium)
     elif test in tests:
