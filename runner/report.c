@@ -823,7 +823,8 @@ static void plot_difference(tb_report *r, int ci, plot *p, int plot_id)
         if (pc && !write_curve(data_path(r, si, data, sizeof data), tt, d, n)) {
           fputs(", ", pc);
           put_gp(pc, data);
-          fputs(" using 1:2 with lines lw 1.5 title ", pc);
+          /* the simulator's colour of the other plots (the band is not a curve of theirs) */
+          fprintf(pc, " using 1:2 with lines lw 1.5 lc %d title ", curves + 1);
           put_gp(pc, r->sims[si].m.name);
           curves++;
         }
@@ -841,7 +842,7 @@ static void plot_difference(tb_report *r, int ci, plot *p, int plot_id)
                    p->tolerance), fclose(b);
     char title[128];
     snprintf(title, sizeof title, "tolerance +-%.3g", p->tolerance);
-    fputs("plot ", g), put_gp(g, band);
+    fprintf(g, "set xrange [0:%.9g]\nplot ", t_last), put_gp(g, band);
     fputs(" using 1:2:3 with filledcurves fc rgb \"#c8dcf0\" fs solid 0.6 title ", g), put_gp(g, title);
     fputs(cmd, g), fputs("\n", g);
     p->svg = run_gnuplot(r, g, r->nsim + 1, plot_id, &p->why);

@@ -204,14 +204,28 @@ int tb_runner_run_many(tb_runner *settings, int count, const tb_jobs *jobs);
  * Sections: a summary (cases passed per simulator), the simulators'
  * manifests and attribute matrix with the abbreviation key, per case its
  * description and a table of every check per simulator (measured,
- * expected, error, tolerance, result) and the time history of each checked
- * column overlaid across the simulators (SVG drawn by gnuplot; without
- * gnuplot the page says so in place of each plot), and a timing section
- * (the only part that changes between runs on the same inputs; between
+ * expected, error, tolerance, result) and plots overlaid across the
+ * simulators (SVG drawn by gnuplot; without gnuplot the page says so in
+ * place of each plot, and every number is still given): the time history
+ * of each checked column; the amplitude spectrum (tb_spectrum_amplitude)
+ * of each column a frequency check reads, the checks' expected
+ * frequencies as vertical lines, with each record's strongest line and
+ * its offset from the nearest predicted one; the difference from the
+ * reference output (tb_reference_difference) of each column a
+ * max-deviation check against the reference reads, its tolerance as a
+ * band, with each record's largest departure. Then, unless no_studies,
+ * convergence studies of the suite's simulator (tb_study_run_histories:
+ * wg2-bowed-tether in beads, wg3-massless in rtol; differences, fitted
+ * orders with standard errors, log-log plots). Last a timing section (the
+ * only part that changes between runs on the same inputs; between
  * "<!-- timing:begin -->" and "<!-- timing:end -->" in HTML and Markdown,
  * the last member "timing" on a line of its own in JSON) holding the CPU
  * seconds per orbit of the suite's simulator with 10 masses, measured
- * (one orbit of the data base's tss1 system with 8 beads), and each run's.
+ * (one orbit of the data base's tss1 system with 8 beads), each run's,
+ * and unless no_studies work-precision: wg3-massless with each integrator
+ * (bdf, adams, erk, dirk) at rtol 1e-6, 1e-8, 1e-10, error against a bdf
+ * run at 1e-13 and CPU seconds, table and log-log plot. The studies'
+ * verdicts are shown; they do not count in tb_report_worst.
  *
  * Statuses: TB_RUNNER_OK when the files are written (whatever the checks
  * found: tb_report_worst); TB_RUNNER_ECASE (a case, a manifest or a result
