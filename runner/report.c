@@ -858,7 +858,9 @@ static void plot_difference(tb_report *r, int ci, plot *p, int plot_id)
 
 /* ---- convergence studies and work-precision (tb_report_options.no_studies) ---- */
 
-/* Quick studies (1.3 s and 0.2 s on one core): the node chain's order in
+/* Quick studies (2.7 s, 1.3 s and 0.2 s of CPU): the bead model's
+ * frequencies against the continuum's, error against beads (as the ctest
+ * converge_longitudinal_fixed, its runs on the pool); the node chain's order in
  * beads over wg2's first 600 s (as the ctest converge_wg2_beads, at levels
  * a factor sqrt(2) apart: four differences, so the order has a standard
  * error), and the integration's order in rtol on wg3-massless (as
@@ -872,12 +874,15 @@ typedef struct {
   int ncolumns;
   const char *columns[4];   /* none: the reference checks' columns */
   double expect_order, order_tolerance;
+  int modes;                /* 1: the frequency checks' study in beads (tb_study_run), their errors
+                               against the continuum's frequencies; 0: histories */
 } study_spec;
 
 static const study_spec study_specs[] = {
+  {"modes-longitudinal-fixed", TB_STUDY_IN_BEADS, 3, {8, 16, 32}, NAN, 0, {NULL}, 2, 0.25, 1},
   {"wg2-bowed-tether", TB_STUDY_IN_BEADS, 5, {16, 23, 32, 45, 64}, 600, 4,
-   {"line.theta", "line.phi", "subsatellite.x", "subsatellite.z"}, 2, 0.25},
-  {"wg3-massless", TB_STUDY_IN_RTOL, 4, {1e-7, 1e-9, 1e-11, 1e-13}, NAN, 0, {NULL}, 0.85, 0.15},
+   {"line.theta", "line.phi", "subsatellite.x", "subsatellite.z"}, 2, 0.25, 0},
+  {"wg3-massless", TB_STUDY_IN_RTOL, 4, {1e-7, 1e-9, 1e-11, 1e-13}, NAN, 0, {NULL}, 0.85, 0.15, 0},
 };
 #define NSTUDIES (int)(sizeof study_specs / sizeof study_specs[0])
 
@@ -889,7 +894,32 @@ struct study_result {
   double cpu;
 };
 
-static void run_studies(tb_report *r, tb_runner *runner)
+typedef struct {
+  tb_study *st;
+  const tb_case *c;
+} modes_job;
+
+static int modes_job_run(int index, tb_runner *runner, void *user)
+{
+  const modes_job *x = user;
+  return tb_study_resolution(x->st, x->c, index, tb_runner_provide_record, tb_runner_provide_modes, runner) != 0;
+}
+
+/* The frequency study, its bead counts on the pool (the largest first);
+ * whatever the threads, tb_study_end's results are tb_study_run's. */
+static int run_modes_study(tb_study *st, const tb_case *c, const study_spec *sp, tb_runner *runner, int jobs)
+{
+  int beads[TB_STUDY_MAX_RESOLUTIONS], order[TB_STUDY_MAX_RESOLUTIONS];
+  for (int q = 0; q < sp->count; q++) beads[q] = (int)sp->levels[q], order[q] = sp->count - 1 - q;
+  modes_job x = {st, c};
+  const tb_jobs pool = {.threads = jobs, .run = modes_job_run, .user = &x, .start_order = order};
+  int rs = tb_study_begin(st, c, beads, sp->count);
+  if (!rs && tb_runner_run_many(runner, sp->count, &pool)) return -1;
+  if (!rs) rs = tb_study_end(st, sp->expect_order, sp->order_tolerance);
+  return rs;
+}
+
+static void run_studies(tb_report *r, tb_runner *runner, int jobs)
 {
   for (int k = 0; k < NSTUDIES; k++) {
     const study_spec *sp = &study_specs[k];
@@ -901,7 +931,9 @@ static void run_studies(tb_report *r, tb_runner *runner)
       snprintf(sr->message, sizeof sr->message, "out of memory");
     } else if (tb_case_load(c, sp->id) || tb_case_set_run(c, NULL, NAN, sp->t_end, NAN)) {
       snprintf(sr->message, sizeof sr->message, "%s", tb_case_error(c));
-    } else if (tb_study_run_histories(st, c, sp->axis, sp->levels, sp->count, sp->ncolumns ? sp->columns : NULL,
+    } else if (sp->modes && run_modes_study(st, c, sp, runner, jobs)) {
+      snprintf(sr->message, sizeof sr->message, "%s", tb_study_error(st)[0] ? tb_study_error(st) : tb_runner_error(runner));
+    } else if (!sp->modes && tb_study_run_histories(st, c, sp->axis, sp->levels, sp->count, sp->ncolumns ? sp->columns : NULL,
                                       sp->ncolumns, sp->expect_order, sp->order_tolerance, tb_runner_provide_record,
                                       runner, NULL, NULL)) {
       snprintf(sr->message, sizeof sr->message, "%s", tb_study_error(st));
@@ -936,6 +968,73 @@ static bool history_plotted(const tb_study_history *h)
   return ok;
 }
 
+/* A frequency check of the study fitted against a value that does not
+ * depend on N (the continuum's): its errors are plotted. */
+static bool mode_plotted(const tb_study_mode *m)
+{
+  bool ok = m->fitted && isfinite(m->fit.order) && m->count > 1 && m->expected[0] == m->expected[m->count - 1];
+  for (int i = 0; ok && i < m->count; i++) ok = m->measured[i] != m->expected[i];
+  return ok;
+}
+
+static double mode_error(const tb_study_mode *m, int i) { return fabs(m->measured[i] - m->expected[i]) / fabs(m->expected[i]); }
+
+/* Relative errors against beads, log-log, each with its fitted line. */
+static void plot_modes_study(tb_report *r, int k, int plot_id)
+{
+  const study_spec *sp = &study_specs[k];
+  study_result *sr = &r->studies[k];
+  char title[256];
+  snprintf(title, sizeof title, "%s: frequencies against beads", sp->id);
+  FILE *g = plot_script(r, 380, title, "beads N", "|omega - omega continuum| / omega continuum");
+  if (!g) return;
+  fputs("set logscale xy\nset format y \"%.0e\"\nset key below\nset xtics (", g);
+  for (int i = 0; i < sp->count; i++) fprintf(g, "%s\"%g\" %g", i ? ", " : "", sp->levels[i], sp->levels[i]);
+  fprintf(g, ")\nset xrange [%g:%g]\nplot ", sp->levels[0] / 1.3, sp->levels[sp->count - 1] * 1.3);
+  int curves = 0, nd = 0;
+  for (int m = 0; m < tb_study_mode_count(sr->st); m++) {
+    const tb_study_mode *sm = tb_study_mode_at(sr->st, m);
+    if (!mode_plotted(sm)) continue;
+    char data[4096], fit[4096];
+    FILE *d = fopen(data_path(r, nd++, data, sizeof data), "w");
+    FILE *f = fopen(data_path(r, nd++, fit, sizeof fit), "w");
+    if (d && f) {
+      /* log e = log C - p log N, C the least-squares intercept at the fitted slope */
+      double lc = 0;
+      for (int i = 0; i < sm->count; i++) lc += log(mode_error(sm, i)) + sm->fit.order * log((double)sm->beads[i]);
+      lc /= sm->count;
+      for (int i = 0; i < sm->count; i++) {
+        fprintf(d, "%d %.9g\n", sm->beads[i], mode_error(sm, i));
+        fprintf(f, "%d %.9g\n", sm->beads[i], exp(lc) * pow(sm->beads[i], -sm->fit.order));
+      }
+    }
+    if (d) fclose(d);
+    if (f) fclose(f);
+    if (!d || !f) continue;
+    char key[256];
+    if (isnan(sm->fit.order_stderr)) snprintf(key, sizeof key, "%s: order %.3f", sm->name, sm->fit.order);
+    else snprintf(key, sizeof key, "%s: order %.3f +- %.3f", sm->name, sm->fit.order, sm->fit.order_stderr);
+    fprintf(g, "%s", curves ? ", " : "");
+    put_gp(g, data);
+    fprintf(g, " using 1:2 with points pt 7 ps 1 lc %d title ", m + 1);
+    put_gp(g, key);
+    fputs(", ", g);
+    put_gp(g, fit);
+    fprintf(g, " using 1:2 with lines dt 2 lw 1.5 lc %d notitle", m + 1);
+    curves++;
+  }
+  fputs("\n", g);
+  if (!curves) {
+    fclose(g);
+    for (int i = 0; i < nd; i++) {
+      char data[4096];
+      remove(data_path(r, i, data, sizeof data));
+    }
+    return;
+  }
+  sr->svg = run_gnuplot(r, g, nd, plot_id, &sr->why);
+}
+
 /* Successive differences (over each column's max |x|) against the
  * resolution, log-log, each with its fitted line; the order in the key. */
 static void plot_study(tb_report *r, int k, int plot_id)
@@ -948,13 +1047,18 @@ static void plot_study(tb_report *r, int k, int plot_id)
     sr->why = "gnuplot was not found on PATH (install gnuplot-nox)";
     return;
   }
+  if (sp->modes) {
+    plot_modes_study(r, k, plot_id);
+    return;
+  }
   char title[256];
   snprintf(title, sizeof title, "%s: self-convergence in %s", sp->id, sp->axis == TB_STUDY_IN_BEADS ? "beads" : "rtol");
   FILE *g = plot_script(r, 380, title, sp->axis == TB_STUDY_IN_BEADS ? "beads N" : "rtol",
                         "max |x - x previous| / max |x|");
   if (!g) return;
   fputs("set logscale xy\nset format y \"%.0e\"\nset key below\n", g);
-  if (sp->axis == TB_STUDY_IN_RTOL) fputs("set xrange [*:*] reverse\nset format x \"%.0e\"\n", g);
+  if (sp->axis == TB_STUDY_IN_RTOL) /* finer to the right, as in beads; the differences at levels 0 .. count - 2 */
+    fprintf(g, "set xrange [%g:%g]\nset format x \"%%.0e\"\n", sp->levels[0] * 3, sp->levels[sp->count - 2] / 3);
   else fputs("set xtics (", g);
   for (int i = 0; sp->axis == TB_STUDY_IN_BEADS && i < sp->count; i++)
     fprintf(g, "%s\"%g\" %g", i ? ", " : "", sp->levels[i], sp->levels[i]);
@@ -1210,6 +1314,27 @@ static void html_plot(const tb_report *r, FILE *f, const plot *p)
   }
 }
 
+/* A frequency study's table: each check's relative error per bead count,
+ * the order and the Richardson value (as converge prints them). */
+static void html_modes_study(FILE *f, const study_spec *sp, const study_result *sr)
+{
+  char b1[64], b2[64], b3[64];
+  fputs("<table class=\"study\">\n<tr><th>check</th><th>expected from</th>", f);
+  for (int i = 0; i < sp->count; i++) fprintf(f, "<th>error, N = %g</th>", sp->levels[i]);
+  fputs("<th>order</th><th>&plusmn;</th><th>Richardson (rad/s)</th><th>result</th></tr>\n", f);
+  for (int m = 0; m < tb_study_mode_count(sr->st); m++) {
+    const tb_study_mode *sm = tb_study_mode_at(sr->st, m);
+    fputs("<tr><td>", f), put_html(f, sm->name), fputs("</td><td>", f), put_html(f, sm->expected_from), fputs("</td>", f);
+    for (int i = 0; i < sm->count; i++) fprintf(f, "<td class=\"n\">%s</td>", num(b1, sizeof b1, mode_error(sm, i)));
+    fprintf(f, "<td class=\"n\">%s</td><td class=\"n\">%s</td><td class=\"n\">%s</td><td class=\"%s\">%s</td></tr>\n",
+            sm->fitted ? num(b1, sizeof b1, sm->fit.order) : "-", sm->fitted ? num(b2, sizeof b2, sm->fit.order_stderr) : "-",
+            sm->fitted ? num(b3, sizeof b3, sm->fit.extrapolated) : "-", sm->order_ok ? "pass" : "fail",
+            sm->every_n ? (sm->order_ok ? "passes at every N" : "FAILS at some N")
+                        : sm->order_ok ? "as expected" : "NOT as expected");
+  }
+  fputs("</table>\n", f);
+}
+
 static void html_studies(const tb_report *r, FILE *f)
 {
   char b1[64], b2[64], b3[64], levels[256];
@@ -1220,7 +1345,8 @@ static void html_studies(const tb_report *r, FILE *f)
   }
   fputs("<p>Self-convergence of the suite's simulator (<code>tetherbench converge</code>): each column's largest "
         "difference between successive resolutions, d, over its largest |value|, and the order p fitted to d ~ N^-p "
-        "(N: beads, or 1/rtol) with its standard error.</p>\n", f);
+        "(N: beads, or 1/rtol) with its standard error; for the frequency checks, each check's error against the "
+        "continuum's frequency (a bead-model check, exact at every N, must pass at every N instead).</p>\n", f);
   for (int k = 0; k < NSTUDIES; k++) {
     const study_spec *sp = &study_specs[k];
     const study_result *sr = &r->studies[k];
@@ -1233,6 +1359,8 @@ static void html_studies(const tb_report *r, FILE *f)
       fputs("<p class=\"error\">the study could not be made: ", f), put_html(f, sr->message), fputs("</p>\n", f);
       continue;
     }
+    if (sp->modes) html_modes_study(f, sp, sr);
+    else {
     fputs("<table class=\"study\">\n<tr><th>column</th>", f);
     for (int i = 0; i + 1 < sp->count; i++) fprintf(f, "<th>d(%g, %g)</th>", sp->levels[i], sp->levels[i + 1]);
     fputs("<th>order</th><th>&plusmn;</th><th>finest error (Richardson)</th><th>result</th></tr>\n", f);
@@ -1246,11 +1374,15 @@ static void html_studies(const tb_report *r, FILE *f)
               sh->fitted ? num(b3, sizeof b3, sh->fit.extrap_error / scale) : "-", sh->order_ok ? "pass" : "fail",
               sh->order_ok ? "as expected" : "NOT as expected");
     }
-    fputs("</table>\n<figure class=\"plot convergence\">\n", f);
+    fputs("</table>\n", f);
+    }
+    fputs("<figure class=\"plot convergence\">\n", f);
     if (sr->svg) fputs(sr->svg, f);
     else fputs("<p class=\"noplot\">plot of the study not drawn: ", f), put_html(f, sr->why), fputs("</p>", f);
-    fputs("\n<figcaption>successive differences against the resolution, log-log; dashed: the fitted order</figcaption>\n"
-          "</figure>\n", f);
+    fputs(sp->modes ? "\n<figcaption>each frequency's error against beads, log-log; dashed: the fitted order</figcaption>\n"
+                      "</figure>\n"
+                    : "\n<figcaption>successive differences against the resolution, log-log; dashed: the fitted order"
+                      "</figcaption>\n</figure>\n", f);
   }
 }
 
@@ -1331,6 +1463,25 @@ static void md_studies(const tb_report *r, FILE *f)
     fprintf(f, "; expected order %g +- %g.\n", sp->expect_order, sp->order_tolerance);
     if (!sr->st) {
       fputs("\nthe study could not be made: ", f), put_md(f, sr->message), fputs("\n", f);
+      continue;
+    }
+    if (sp->modes) {
+      fputs("\n| check | expected from |", f);
+      for (int i = 0; i < sp->count; i++) fprintf(f, " error, N = %g |", sp->levels[i]);
+      fputs(" order | +- | Richardson (rad/s) | result |\n|---|---|", f);
+      for (int i = 0; i < sp->count; i++) fputs("---|", f);
+      fputs("---|---|---|---|\n", f);
+      for (int m = 0; m < tb_study_mode_count(sr->st); m++) {
+        const tb_study_mode *sm = tb_study_mode_at(sr->st, m);
+        fputs("| ", f), put_md(f, sm->name), fputs(" | ", f), put_md(f, sm->expected_from), fputs(" |", f);
+        for (int i = 0; i < sm->count; i++) fprintf(f, " %s |", num(b1, sizeof b1, mode_error(sm, i)));
+        fprintf(f, " %s | %s | %s | %s |\n", sm->fitted ? num(b1, sizeof b1, sm->fit.order) : "-",
+                sm->fitted ? num(b2, sizeof b2, sm->fit.order_stderr) : "-",
+                sm->fitted ? num(b3, sizeof b3, sm->fit.extrapolated) : "-",
+                sm->every_n ? (sm->order_ok ? "passes at every N" : "FAILS at some N")
+                            : sm->order_ok ? "as expected" : "NOT as expected");
+      }
+      if (!sr->svg) fputs("\nplot of the study not drawn: ", f), put_md(f, sr->why), fputs("\n", f);
       continue;
     }
     fputs("\n| column |", f);
@@ -1421,7 +1572,31 @@ static void json_studies(const tb_report *r, FILE *f)
     fputs(",\"order_tolerance\":", f), json_number(f, sp->order_tolerance);
     fprintf(f, ",\"drawn\":%s", sr->svg ? "true" : "false");
     if (!sr->st) {
-      fputs(",\"message\":", f), put_json(f, sr->message), fputs(",\"columns\":[]}", f);
+      fputs(",\"message\":", f), put_json(f, sr->message), fputs(sp->modes ? ",\"modes\":[]}" : ",\"columns\":[]}", f);
+      continue;
+    }
+    if (sp->modes) {
+      /* converge --json's members */
+      fputs(",\"modes\":[", f);
+      for (int m = 0; m < tb_study_mode_count(sr->st); m++) {
+        const tb_study_mode *sm = tb_study_mode_at(sr->st, m);
+        fputs(m ? ",{\"name\":" : "{\"name\":", f), put_json(f, sm->name);
+        fputs(",\"expected_from\":", f), put_json(f, sm->expected_from);
+        fputs(",\"per_beads\":[", f);
+        for (int i = 0; i < sm->count; i++) {
+          fprintf(f, "%s{\"beads\":%d,\"measured\":", i ? "," : "", sm->beads[i]);
+          json_number(f, sm->measured[i]);
+          fputs(",\"expected\":", f), json_number(f, sm->expected[i]);
+          fputs(",\"error\":", f), json_number(f, mode_error(sm, i));
+          fprintf(f, ",\"passed\":%s}", sm->passed[i] ? "true" : "false");
+        }
+        fputs("],\"order\":", f), json_number(f, sm->fitted ? sm->fit.order : NAN);
+        fputs(",\"order_stderr\":", f), json_number(f, sm->fitted ? sm->fit.order_stderr : NAN);
+        fputs(",\"extrapolated\":", f), json_number(f, sm->fitted ? sm->fit.extrapolated : NAN);
+        fputs(",\"extrapolation_error\":", f), json_number(f, sm->fitted ? sm->fit.extrap_error : NAN);
+        fprintf(f, ",\"plotted\":%s,\"passed\":%s}", mode_plotted(sm) ? "true" : "false", sm->order_ok ? "true" : "false");
+      }
+      fputs("]}", f);
       continue;
     }
     fputs(",\"columns\":[", f);
@@ -1885,7 +2060,7 @@ static int make(tb_report *r, const tb_report_options *o, const char *html_path,
       tb_runner_free(settings);
       return fail(r, TB_RUNNER_ENOMEM, "out of memory");
     }
-    run_studies(r, settings);
+    run_studies(r, settings, o->jobs);
     run_work_precision(r, settings);
   }
   tb_runner_free(settings);

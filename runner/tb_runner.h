@@ -214,9 +214,11 @@ int tb_runner_run_many(tb_runner *settings, int count, const tb_jobs *jobs);
  * reference output (tb_reference_difference) of each column a
  * max-deviation check against the reference reads, its tolerance as a
  * band, with each record's largest departure. Then, unless no_studies,
- * convergence studies of the suite's simulator (tb_study_run_histories:
- * wg2-bowed-tether in beads, wg3-massless in rtol; differences, fitted
- * orders with standard errors, log-log plots). Last a timing section (the
+ * convergence studies of the suite's simulator: modes-longitudinal-fixed's
+ * frequencies in beads (tb_study_run: errors against the continuum, their
+ * runs on the pool), and self-convergence of histories
+ * (tb_study_run_histories: wg2-bowed-tether in beads, wg3-massless in
+ * rtol); fitted orders with standard errors, log-log plots. Last a timing section (the
  * only part that changes between runs on the same inputs; between
  * "<!-- timing:begin -->" and "<!-- timing:end -->" in HTML and Markdown,
  * the last member "timing" on a line of its own in JSON) holding the CPU

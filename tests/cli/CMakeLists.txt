@@ -666,7 +666,7 @@ foreach(t basic third-party no-gnuplot deterministic sections chromium)
   add_test(NAME cli_report_${t}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py ${t} $<TARGET_FILE:tetherbench>
             ${CMAKE_CURRENT_BINARY_DIR}/work/report_${t} ${cli_data}/report ${cli_data}/csv-edit.awk "${TB_CHROMIUM}")
-  set_tests_properties(cli_report_${t} PROPERTIES LABELS unit TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIPPED: ")
+  set_tests_properties(cli_report_${t} PROPERTIES LABELS unit TIMEOUT 300 SKIP_REGULAR_EXPRESSION "SKIPPED: ")
 endforeach()
 # The suite's own manifest (testcases/simulators/tetherbench.yaml) is not
 # read as a case: testcases/*.yaml are, a subfolder's files are not.

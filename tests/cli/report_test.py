@@ -40,10 +40,11 @@ PLOTS = {"libration-in-1km": ["line.theta"], "libration-out-tss": ["line.phi"],
          "modes-longitudinal-fixed": ["upper.x"]}
 # and the spectrum of each column a frequency check reads (no case here has a reference)
 SPECTRA = PLOTS
-# the report's own plots: two convergence studies, the work-precision figure
-STUDY_PLOTS = 2
+# the report's own plots: three convergence studies, the work-precision figure
+STUDY_PLOTS = 3
 WP_PLOTS = 1
 ALL_PLOTS = 3 + 3 + STUDY_PLOTS + WP_PLOTS
+MODES_STUDY = ("modes-longitudinal-fixed", "beads", [8, 16, 32], ["--beads", "8,16,32"])
 STUDIES = [("wg2-bowed-tether", "beads", [16, 23, 32, 45, 64],
             ["--beads", "16,23,32,45,64", "--t-end", "600", "--columns",
              "line.theta,line.phi,subsatellite.x,subsatellite.z"]),
@@ -241,7 +242,8 @@ def test_no_gnuplot(exe, data, awk):
     spectra = [p for c in js["cases"] for p in c["plots"] if p["kind"] == "spectrum"]
     expect(len(spectra) == 3 and all(abs(p["simulators"][0]["offset_bins"]) < 0.05 for p in spectra),
            "the spectral peaks without gnuplot")
-    expect(all(col["order"] is not None for st in js["studies"] for col in st["columns"]), "the orders")
+    expect(all(col["order"] is not None for st in js["studies"] for col in st.get("columns", st.get("modes"))),
+           "the orders")
     expect(len(js["timing"]["work_precision"]["runs"]) == 12, "the work-precision runs")
     expect(js["simulators"][0]["passed"] == 3, "the checks do not need gnuplot")
 
@@ -346,9 +348,26 @@ def test_sections(exe, data, awk):
     expect(row in md, "no Markdown row %r" % row)
     expect('<td class="n">%.6g</td>' % bad["offset_bins"] in html, "the page's offset")
     # convergence studies: the orders are converge --json's, to the last digit
-    expect([(st["case"], st["axis"], st["levels"]) for st in js["studies"]] == [s[:3] for s in STUDIES],
+    expect([(st["case"], st["axis"], st["levels"]) for st in js["studies"]] == [s[:3] for s in [MODES_STUDY] + STUDIES],
            "the studies %s" % [(st["case"], st["axis"]) for st in js["studies"]])
-    for st, (case, axis, levels, args) in zip(js["studies"], STUDIES):
+    # the frequencies' study in beads: converge --json's numbers; the continuum-fitted ones plotted, order 2 +- 0.25
+    st = js["studies"][0]
+    v = json.loads(run([exe, "converge", MODES_STUDY[0], "--quiet", "--json"] + MODES_STUDY[3], rc=None).stdout)
+    keys = ["name", "expected_from", "per_beads", "order", "order_stderr", "extrapolated", "extrapolation_error", "passed"]
+    expect([{k: m[k] for k in keys} for m in st["modes"]] == [{k: m.get(k) for k in keys} for m in v["modes"]],
+           "the frequency study differs from converge --json's")
+    plotted = [m for m in st["modes"] if m["plotted"]]
+    expect([m["name"] for m in plotted] == ["omega1", "omega2"], "plotted modes %s" % [m["name"] for m in plotted])
+    for m in plotted:
+        errs = [b["error"] for b in m["per_beads"]]
+        # error falls as N^-p: the order is the slope of the plotted errors (exact expected: one value for every N)
+        expect(errs[0] > errs[1] > errs[2] > 0 and abs(m["order"] - 2) < 0.25, "%s: %s, order %r" % (m["name"], errs,
+                                                                                                m["order"]))
+        expect(abs(least_squares_order([8, 16, 32], errs, "beads") - m["order"]) < 1e-9, "slope of %s" % m["name"])
+        expect("%s: order %.3f +- %.3f" % (m["name"], m["order"], m["order_stderr"]) in html, "the key of " + m["name"])
+    # a bead-model check (exact at every N) is not plotted: its error is round-off
+    expect(all(not m["plotted"] and m["name"].endswith("_bead_model") for m in st["modes"][2:]), "bead-model modes")
+    for st, (case, axis, levels, args) in zip(js["studies"][1:], STUDIES):
         v = json.loads(run([exe, "converge", case, "--quiet", "--json"] + args, rc=None).stdout)
         got = [(c["column"], c["order"], c["order_stderr"], c["differences"], c["passed"]) for c in st["columns"]]
         want = [(c["column"], c["order"], c["order_stderr"], c["differences"], c["passed"]) for c in v["columns"]]
@@ -467,10 +486,10 @@ def test_chromium(exe, data, awk, chromium):
            "plots per kind %s" % kinds)
     for k, (kind, s) in enumerate(figures):
         # a drawn curve: a path with at least 10 points (each plot has one per simulator with the column);
-        # the studies' and work-precision's a point symbol per measurement (16 and 12)
+        # the studies' and work-precision's a point symbol per measurement (6, 16, 18 and 12)
         curves = [d for d in re.findall(r"<path\b[^>]*\bd=\"([^\"]*)\"", s) if len(re.findall(r"[ML]", d)) >= 10]
         points = len(re.findall(r"<use\b", s))
-        expect(points >= 12 if kind in ("convergence", "work-precision") else curves,
+        expect(points >= 6 if kind in ("convergence", "work-precision") else curves,
                "svg %d (%s) has no drawn curve (%d points)" % (k, kind, points))
     shot = os.path.abspath("shot.png")
     p = subprocess.run(base + ["--screenshot=" + shot, "--window-size=1200,3000", url], capture_output=True,
