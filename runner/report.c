@@ -210,15 +210,6 @@ static int run_job(int index, tb_runner *runner, void *user)
   return 0;
 }
 
-/* A rough cost of a run: the simulated time times the point masses. */
-static double run_cost(const tb_case *c)
-{
-  const tb_case_spec *s = tb_case_get(c);
-  int masses = s->nbodies;
-  for (int k = 0; k < s->nsegments; k++) masses += s->segments[k].mass > 0 ? s->segments[k].beads : 0;
-  return s->run.t_end * masses;
-}
-
 /* The CPU seconds per orbit of the suite's simulator with 10 masses: the
  * data base's tss1 system, 8 beads between its two end bodies, one orbit. */
 static double measure_cpu_per_orbit(tb_runner *runner, const char *dir)
@@ -2030,15 +2021,11 @@ static int make(tb_report *r, const tb_report_options *o, const char *html_path,
   /* the suite's own runs */
   run_state x = {r, records};
   /* the longest runs first (as suite does): one started last would run on alone */
-  int *order = malloc((size_t)r->ncases * sizeof *order);
-  if (!order) return fail(r, TB_RUNNER_ENOMEM, "out of memory");
-  for (int i = 0; i < r->ncases; i++) order[i] = i;
-  for (int i = 1; i < r->ncases; i++)
-    for (int k = i; k > 0 && run_cost(r->cases[order[k]]) > run_cost(r->cases[order[k - 1]]); k--) {
-      const int t = order[k];
-      order[k] = order[k - 1];
-      order[k - 1] = t;
-    }
+  double *costs = malloc((size_t)(r->ncases > 0 ? r->ncases : 1) * sizeof *costs);
+  if (!costs) return fail(r, TB_RUNNER_ENOMEM, "out of memory");
+  for (int i = 0; i < r->ncases; i++) costs[i] = tb_runner_cost_estimate(r->cases[i]);
+  int *order = tb_runner_longest_first(costs, r->ncases); /* NULL: index order */
+  free(costs);
   const tb_jobs pool = {.threads = o->jobs, .run = run_job, .user = &x, .start_order = order};
   tb_runner *settings = tb_runner_create();
   if (!settings) return fail(r, TB_RUNNER_ENOMEM, "out of memory");
