@@ -55,11 +55,12 @@ static const char usage[] =
   "                                         Richardson error of the finest run with error bars)\n"
   "  converge CASE --rtols R1,R2,... [--columns A,B,...] [--expect-order P[:TOL]] [...]\n"
   "                                         the same self-convergence in rtol (decreasing)\n"
-  "  report [CASE ...] -o REPORT.html [--simulator DIR ...] [--results DIR] [--jobs N] [--no-studies]\n"
-  "                                         the suite's simulator and third-party result sets\n"
+  "  report [CASE ...] -o REPORT.html [--simulator DIR ...] [--results DIR [--reuse]] [--jobs N]\n"
+  "         [--no-studies]                  the suite's simulator and third-party result sets\n"
   "                                         (DIR: manifest.yaml, CASE-ID.csv) on the cases, as one\n"
   "                                         HTML page with plots, and REPORT.json, REPORT.md\n"
-  "                                         (docs/reports.md); --results: keep the suite's records;\n"
+  "                                         (docs/reports.md); --results: keep the suite's records\n"
+  "                                         (--reuse: check those already there, not run again);\n"
   "                                         --no-studies: without the convergence studies and\n"
   "                                         the work-precision runs\n"
   "  sweep SPEC.yaml [-o PREFIX] [--jobs N] [--resume] [--quiet] [--mpi]\n"
@@ -2620,13 +2621,13 @@ static int cmd_sweep(int argc, char **argv)
 
 static int dispatch(int argc, char **argv);
 
-/* report [CASE ...] -o FILE.html [--simulator DIR ...] [--results DIR] [--jobs N] [--no-studies]:
+/* report [CASE ...] -o FILE.html [--simulator DIR ...] [--results DIR [--reuse]] [--jobs N] [--no-studies]:
  * tb_report_make (runner/report.c) does the work; this prints its notes
  * and a line per simulator. */
 static int cmd_report(int argc, char **argv)
 {
   const char *out = NULL, *results = NULL;
-  int jobs = 0, ncases = 0, nsets = 0, no_studies = 0;
+  int jobs = 0, ncases = 0, nsets = 0, no_studies = 0, reuse = 0;
   const char **cases = malloc(((size_t)argc + 1) * sizeof *cases);
   const char **sets = malloc(((size_t)argc + 1) * sizeof *sets);
   int status = EXIT_BAD_INPUT;
@@ -2639,6 +2640,7 @@ static int cmd_report(int argc, char **argv)
     else if (!strcmp(argv[i], "--simulator") && i + 1 < argc) sets[nsets++] = argv[++i];
     else if (!strcmp(argv[i], "--results") && i + 1 < argc) results = argv[++i];
     else if (!strcmp(argv[i], "--no-studies")) no_studies = 1;
+    else if (!strcmp(argv[i], "--reuse")) reuse = 1;
     else if (!strcmp(argv[i], "--jobs") && i + 1 < argc) {
       if (parse_jobs("report", argv[++i], &jobs)) goto done;
     } else if (argv[i][0] == '-' && argv[i][1]) {
@@ -2652,13 +2654,17 @@ static int cmd_report(int argc, char **argv)
     status = usage_error("%s", "report: give -o REPORT.html");
     goto done;
   }
+  if (reuse && !results) {
+    status = usage_error("%s", "report: --reuse: give the --results DIR of an earlier report");
+    goto done;
+  }
   tb_report *r = tb_report_create();
   if (!r) {
     fprintf(stderr, "tetherbench: out of memory\n");
     goto done;
   }
   const tb_report_options o = {.cases = cases, .ncases = ncases, .result_sets = sets, .nresult_sets = nsets,
-                               .results_dir = results, .jobs = jobs, .no_studies = no_studies};
+                               .results_dir = results, .jobs = jobs, .no_studies = no_studies, .reuse = reuse};
   const int rs = tb_report_make(r, &o, out);
   fputs(tb_report_notes(r), stderr);
   if (rs) {

@@ -189,7 +189,22 @@ static void find_program(const char *name, char *out, size_t n)
 typedef struct {
   tb_report *r;
   const char *dir;
+  bool reuse;
 } run_state;
+
+/* --reuse: whether path holds this version's record of case id (its
+ * metadata say so; the checks then find whatever else is wrong with it). */
+static bool reusable(const char *path, const char *id)
+{
+  tb_table *t = tb_table_create();
+  char generator[64];
+  snprintf(generator, sizeof generator, "tetherbench %s", tb_version());
+  bool ok = t && access(path, R_OK) == 0 && !tb_table_load(t, path);
+  const char *cid = ok ? tb_table_meta(t, "case") : NULL, *gen = ok ? tb_table_meta(t, "generator") : NULL;
+  ok = ok && cid && gen && !strcmp(cid, id) && !strcmp(gen, generator);
+  tb_table_free(t);
+  return ok;
+}
 
 static int run_job(int index, tb_runner *runner, void *user)
 {
@@ -198,6 +213,11 @@ static int run_job(int index, tb_runner *runner, void *user)
   cell *c = &r->cells[index * r->nsim];
   char path[4096];
   snprintf(path, sizeof path, "%s/%s.csv", x->dir, tb_case_get(r->cases[index])->id);
+  if (x->reuse && reusable(path, tb_case_get(r->cases[index])->id)) {
+    c->cpu = NAN; /* an earlier run's: not timed here */
+    c->csv = strdup(path);
+    return 0;
+  }
   tb_run_stats st = {0};
   const int s = tb_runner_simulate(runner, r->cases[index], path, &st);
   c->cpu = st.cpu_seconds;
@@ -1779,9 +1799,12 @@ static void write_html(tb_report *r, FILE *f)
   fprintf(f, "<p>tetherbench, CPU seconds per orbit with 10 masses (tss1, 8 beads, one orbit, bdf rtol 1e-10): %s</p>\n",
           num(b1, sizeof b1, r->cpu_per_orbit));
   fputs("<table><tr><th>case</th><th>tetherbench CPU s</th></tr>\n", f);
-  for (int i = 0; i < r->ncases; i++)
-    fputs("<tr><td>", f), put_html(f, tb_case_get(r->cases[i])->id),
-      fprintf(f, "</td><td class=\"n\">%.3f</td></tr>\n", r->cells[i * r->nsim].cpu);
+  for (int i = 0; i < r->ncases; i++) {
+    const double case_cpu = r->cells[i * r->nsim].cpu;
+    fputs("<tr><td>", f), put_html(f, tb_case_get(r->cases[i])->id);
+    if (isnan(case_cpu)) fputs("</td><td class=\"n\">reused (--reuse)</td></tr>\n", f);
+    else fprintf(f, "</td><td class=\"n\">%.3f</td></tr>\n", case_cpu);
+  }
   fputs("</table>\n", f);
   html_work_precision(r, f);
   fprintf(f, "<p>report made in %.1f s (wall)</p>\n</div>\n<!-- timing:end -->\n</body>\n</html>\n", r->wall);
@@ -2019,7 +2042,7 @@ static int make(tb_report *r, const tb_report_options *o, const char *html_path,
       return fail(r, TB_RUNNER_EIO, "%s: --results: not a directory that can be written", o->results_dir);
   }
   /* the suite's own runs */
-  run_state x = {r, records};
+  run_state x = {r, records, o->reuse && o->results_dir};
   /* the longest runs first (as suite does): one started last would run on alone */
   double *costs = malloc((size_t)(r->ncases > 0 ? r->ncases : 1) * sizeof *costs);
   if (!costs) return fail(r, TB_RUNNER_ENOMEM, "out of memory");

@@ -289,6 +289,9 @@ typedef struct {
   int jobs;                       /* worker threads; 0: tb_runner_default_threads() */
   const char *gnuplot;            /* the gnuplot program; NULL: "gnuplot" looked up on PATH */
   int no_studies;                 /* leave out the convergence studies and the work-precision runs */
+  int reuse;                      /* with results_dir: a case whose record is there already (written by
+                                     this version for that case id: its "case" and "generator"
+                                     metadata) is checked from it, not run again; its CPU is NAN */
 } tb_report_options;
 
 typedef struct tb_report tb_report;

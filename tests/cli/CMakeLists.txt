@@ -667,7 +667,7 @@ tb_cli_test(report_results SETUP "mkdir rec" ARGS "report|libration-in-1km|-o|r.
 # identical bytes outside the timing section, and rendered by headless
 # Chromium (skipped without it): report_test.py says what each asserts.
 find_program(TB_CHROMIUM chromium DOC "Chromium: the report test renders the page headless")
-foreach(t basic third-party no-gnuplot deterministic sections chromium)
+foreach(t basic third-party no-gnuplot deterministic sections reuse chromium)
   add_test(NAME cli_report_${t}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py ${t} $<TARGET_FILE:tetherbench>
             ${CMAKE_CURRENT_BINARY_DIR}/work/report_${t} ${cli_data}/report ${cli_data}/csv-edit.awk "${TB_CHROMIUM}")

@@ -278,6 +278,40 @@ def test_deterministic(exe, data, awk):
             expect(n in sx, "%r not in the compared part of a.%s" % (n, ext))
 
 
+def test_reuse(exe, data, awk):
+    """--results DIR --reuse checks the records an earlier report kept
+    there instead of running them again: the same report outside the timing
+    section, whose case times say "reused". Negative controls: a record of
+    another case under a case's name is run again (its time is a number);
+    a kept record whose metadata were changed is reused, and its checks fail."""
+    os.makedirs("rec")
+    first = run([exe, "report"] + CASES + ["-o", "a.html", "--results", "rec", "--no-studies"], rc=0)
+    again = run([exe, "report"] + CASES + ["-o", "b.html", "--results", "rec", "--reuse", "--no-studies"], rc=0)
+    expect(first.stdout.replace("a.", "b.") == again.stdout, "the reused report says something else")
+    for ext in ["html", "json", "md"]:
+        expect(strip_timing(read("a." + ext), ext) == strip_timing(read("b." + ext), ext),
+               "a.%s and b.%s differ outside the timing section" % (ext, ext))
+    timing = json.loads(read("b.json"))["timing"]["cases"]
+    expect(sorted(timing) == sorted(CASES) and all(v is None for v in timing.values()),
+           "every case reused (no CPU time): %s" % timing)
+    expect(read("b.html").count("reused (--reuse)") == len(CASES), "the timing table says reused for each case")
+    expect(all(v is not None and v > 0 for v in json.loads(read("a.json"))["timing"]["cases"].values()),
+           "the first report timed each run")
+    # a record of another case under this case's name: run again
+    shutil.copy("rec/libration-in-1km.csv", "rec/modes-longitudinal-fixed.csv")
+    # a record of this case with its metadata changed (501 kg for 500): reused, and its metadata check fails
+    with open("edited-1km.csv", "w") as out:
+        subprocess.run(["awk", "-v", "op=set-meta", "-v", "name=body.subsatellite.mass", "-v", "value=501", "-f", awk,
+                        "rec/libration-in-1km.csv"], stdout=out, check=True)
+    shutil.move("edited-1km.csv", "rec/libration-in-1km.csv")
+    third = run([exe, "report"] + CASES + ["-o", "c.html", "--results", "rec", "--reuse", "--no-studies"], rc=1)
+    timing = json.loads(read("c.json"))["timing"]["cases"]
+    expect(timing["modes-longitudinal-fixed"] is not None, "another case's record was reused: %s" % timing)
+    expect(timing["libration-in-1km"] is None, "the changed record of libration-in-1km was not reused: %s" % timing)
+    expect("tetherbench: 2 passed, 1 failed" in third.stdout, "the changed record fails its checks: %s" % third.stdout)
+    run([exe, "report", "libration-in-1km", "-o", "d.html", "--reuse"], rc=2)
+
+
 def least_squares_order(levels, d, axis):
     """-slope of log d against log N (N = beads or 1/rtol), d[i] attributed to levels[i]."""
     xs = [math.log(l if axis == "beads" else 1 / l) for l in levels[:len(d)]]
@@ -529,7 +563,7 @@ def main():
     os.makedirs(work)
     os.chdir(work)
     tests = {"basic": test_basic, "third-party": test_third_party, "no-gnuplot": test_no_gnuplot,
-             "deterministic": test_deterministic, "sections": test_sections}
+             "deterministic": test_deterministic, "sections": test_sections, "reuse": test_reuse}
     if test == "chromium":
         test_chromium(exe, data, awk, chromium)
     elif test in tests:
