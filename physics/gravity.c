@@ -25,41 +25,40 @@ static const double *pole_of(const tb_gravity *g)
 static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 /* The zonal terms in vector form, a = A(s) r + B(s) p with p the pole and
- * z = r.p, s = z/r: the textbook component formulas rotated to any axis. */
-static void zonal_accel(const tb_gravity *g, const cplx r[3], cplx a[3])
-{
-  const double *p = pole_of(g);
-  const cplx r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-  const cplx rn = csqrt(r2);
-  const cplx z = r[0] * p[0] + r[1] * p[1] + r[2] * p[2];
-  const cplx s2 = z * z / r2; /* sin^2 of latitude */
-  const double mu = g->mu, Re = g->Re;
-  cplx A = 0.0, B = 0.0;
-  if (g->J2 != 0.0) {
-    const cplx f = -1.5 * g->J2 * mu * Re * Re / (r2 * r2 * rn);
-    A += f * (1.0 - 5.0 * s2);
-    B += f * 2.0 * z;
+ * z = r.p, s = z/r: the textbook component formulas rotated to any axis.
+ * Written once for two types: real (the acceleration, on every right-hand
+ * side: complex arithmetic there costs a third of the simulation, mostly in
+ * libgcc's careful complex division) and complex (the complex step). */
+#define ZONAL_ACCEL(NAME, T, SQRT)                                                    \
+  static void NAME(const tb_gravity *g, const T r[3], T a[3])                         \
+  {                                                                                   \
+    const double *p = pole_of(g);                                                     \
+    const T r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];                             \
+    const T rn = SQRT(r2);                                                            \
+    const T z = r[0] * p[0] + r[1] * p[1] + r[2] * p[2];                              \
+    const T s2 = z * z / r2; /* sin^2 of latitude */                                  \
+    const double mu = g->mu, Re = g->Re;                                              \
+    T A = 0.0, B = 0.0;                                                               \
+    if (g->J2 != 0.0) {                                                               \
+      const T f = -1.5 * g->J2 * mu * Re * Re / (r2 * r2 * rn);                       \
+      A += f * (1.0 - 5.0 * s2);                                                      \
+      B += f * 2.0 * z;                                                               \
+    }                                                                                 \
+    if (g->J3 != 0.0) {                                                               \
+      const T f = -2.5 * g->J3 * mu * Re * Re * Re / (r2 * r2 * r2 * rn);             \
+      A += f * (3.0 * z - 7.0 * z * s2);                                              \
+      B += f * (3.0 * z * z - 0.6 * r2);                                              \
+    }                                                                                 \
+    if (g->J4 != 0.0) {                                                               \
+      const T f = 1.875 * g->J4 * mu * Re * Re * Re * Re / (r2 * r2 * r2 * rn);       \
+      A += f * (1.0 - 14.0 * s2 + 21.0 * s2 * s2);                                    \
+      B += f * z * (4.0 - 28.0 / 3.0 * s2);                                           \
+    }                                                                                 \
+    for (int i = 0; i < 3; i++) a[i] = A * r[i] + B * p[i];                           \
   }
-  if (g->J3 != 0.0) {
-    const cplx f = -2.5 * g->J3 * mu * Re * Re * Re / (r2 * r2 * r2 * rn);
-    A += f * (3.0 * z - 7.0 * z * s2);
-    B += f * (3.0 * z * z - 0.6 * r2);
-  }
-  if (g->J4 != 0.0) {
-    const cplx f = 1.875 * g->J4 * mu * Re * Re * Re * Re / (r2 * r2 * r2 * rn);
-    A += f * (1.0 - 14.0 * s2 + 21.0 * s2 * s2);
-    B += f * z * (4.0 - 28.0 / 3.0 * s2);
-  }
-  for (int i = 0; i < 3; i++) a[i] = A * r[i] + B * p[i];
-}
-
-static void zonal_accel_real(const tb_gravity *g, const double r[3], double a[3])
-{
-  const cplx rc[3] = {r[0], r[1], r[2]};
-  cplx ac[3];
-  zonal_accel(g, rc, ac);
-  for (int i = 0; i < 3; i++) a[i] = creal(ac[i]);
-}
+ZONAL_ACCEL(zonal_accel_real, double, sqrt)
+ZONAL_ACCEL(zonal_accel, cplx, csqrt)
+#undef ZONAL_ACCEL
 
 /* The zonal part of U alone: mu/r sum_n J_n (Re/r)^n P_n(s). */
 static double zonal_potential(const tb_gravity *g, const double r[3])
@@ -90,29 +89,45 @@ void tb_gravity_acceleration(const tb_gravity *g, const double r[3], double a[3]
   }
 }
 
-void tb_gravity_tidal(const tb_gravity *g, const double R[3], const double d[3], double a[3])
+void tb_gravity_tidal_prepare(const tb_gravity *g, const double R[3], tb_tidal_point *p)
+{
+  for (int i = 0; i < 3; i++) p->R[i] = R[i];
+  p->R2 = dot3(R, R);
+  p->Rn = sqrt(p->R2);
+  p->inv_R3 = 1.0 / (p->R2 * p->Rn);
+  p->zonal[0] = p->zonal[1] = p->zonal[2] = 0.0;
+  if (tb_gravity_has_zonal(g)) zonal_accel_real(g, R, p->zonal);
+}
+
+void tb_gravity_tidal_at(const tb_gravity *g, const tb_tidal_point *p, const double d[3], double a[3])
 {
   /*
    * Point mass, Encke's way: (R+d)/r^3 - R/R^3 = d/r^3 + R (R^3 - r^3)/(R^3 r^3),
    * with R^2 - r^2 = -(2 R.d + d.d) formed from d alone and
    * R^3 - r^3 = (R^2 - r^2)(R^2 + R r + r^2)/(R + r): no large terms cancel.
    */
+  const double *R = p->R;
   double rr[3];
   for (int i = 0; i < 3; i++) rr[i] = R[i] + d[i];
-  const double R2 = dot3(R, R), r2 = dot3(rr, rr);
-  const double Rn = sqrt(R2), rn = sqrt(r2);
+  const double r2 = dot3(rr, rr), rn = sqrt(r2);
   const double dR2 = -(2.0 * dot3(R, d) + dot3(d, d)); /* R^2 - r^2 */
-  const double dR3 = dR2 * (R2 + Rn * rn + r2) / (Rn + rn);
-  const double r3 = r2 * rn, R3 = R2 * Rn;
-  for (int i = 0; i < 3; i++) a[i] = -g->mu * (d[i] / r3 + R[i] * dR3 / (R3 * r3));
+  const double dR3 = dR2 * (p->R2 + p->Rn * rn + r2) / (p->Rn + rn);
+  const double inv_r3 = 1.0 / (r2 * rn), k = dR3 * p->inv_R3;
+  for (int i = 0; i < 3; i++) a[i] = -g->mu * inv_r3 * (d[i] + R[i] * k);
   if (tb_gravity_has_zonal(g)) {
     /* Zonal terms are ~1e-3 of the central term, so plain differencing keeps
      * about 13 digits of their tidal part. */
-    double a1[3], a0[3];
+    double a1[3];
     zonal_accel_real(g, rr, a1);
-    zonal_accel_real(g, R, a0);
-    for (int i = 0; i < 3; i++) a[i] += a1[i] - a0[i];
+    for (int i = 0; i < 3; i++) a[i] += a1[i] - p->zonal[i];
   }
+}
+
+void tb_gravity_tidal(const tb_gravity *g, const double R[3], const double d[3], double a[3])
+{
+  tb_tidal_point p;
+  tb_gravity_tidal_prepare(g, R, &p);
+  tb_gravity_tidal_at(g, &p, d, a);
 }
 
 double tb_gravity_tidal_potential(const tb_gravity *g, const double R[3], const double d[3])

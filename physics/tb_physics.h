@@ -51,6 +51,17 @@ void tb_gravity_acceleration(const tb_gravity *g, const double r[3], double a[3]
 /* Tidal acceleration a(R + d) - a(R), m/s^2. */
 void tb_gravity_tidal(const tb_gravity *g, const double R[3], const double d[3], double a[3]);
 
+/* The same for many offsets d from one point R (every body of a tether at
+ * one instant): tb_gravity_tidal_prepare computes what depends on R alone
+ * (|R|, 1/|R|^3 and the zonal acceleration at R) into p, once;
+ * tb_gravity_tidal_at then gives a(R + d) - a(R) for each d. */
+typedef struct {
+  double R[3], R2, Rn, inv_R3;
+  double zonal[3];
+} tb_tidal_point;
+void tb_gravity_tidal_prepare(const tb_gravity *g, const double R[3], tb_tidal_point *p);
+void tb_gravity_tidal_at(const tb_gravity *g, const tb_tidal_point *p, const double d[3], double a[3]);
+
 /* Tidal potential U(R + d) - U(R) - grad U(R).d, J/kg: the part of the
  * potential of a body at offset d from R that is second order in d. */
 double tb_gravity_tidal_potential(const tb_gravity *g, const double R[3], const double d[3]);

@@ -52,13 +52,15 @@ void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
   const tb_turn tq = tb_turn_at(m, t);
   tb_reference_point(m, &tq, R, V);
   reference_accel(m, R, a0);
+  tb_tidal_point ref;
+  tb_gravity_tidal_prepare(&m->gravity, R, &ref);
   const double n2 = tq.n * tq.n, c = tq.c, s = tq.s;
   for (int i = 0; i < m->nbodies; i++) {
     const double *q = y + body_offset(i);
     double *dq = ydot + body_offset(i), d[3], v[3];
     tb_body_offset(m, &tq, y, i, d, v);
     memcpy(dq, q + 3, 3 * sizeof *dq);
-    tb_gravity_tidal(&m->gravity, R, d, dq + 3);
+    tb_gravity_tidal_at(&m->gravity, &ref, d, dq + 3);
     const double x = m->eq_offset[i];
     dq[3] += a0[0] + n2 * x * c;
     dq[4] += a0[1] + n2 * x * s;

@@ -8,7 +8,7 @@ suite's own records (tetherbench run, tests/cli/data/csv-edit.awk):
             modes-longitudinal-fixed as run (passes), no libration-out-tss
             record (not run), and no-such-case.csv (a file named after no
             case: noted, not checked)
-  loose/    synthetic-loose: libration-in-1km from erk at rtol 1e-3, 2.2e-6
+  loose/    synthetic-loose: libration-in-1km from adams at rtol 1e-4, 3e-5 to 5e-5
             off the libration frequency (omega_libration must fail)
 
   detuned/  synthetic-detuned (test sections): libration-in-1km flown 2000 km
@@ -82,7 +82,7 @@ def make_sets(exe, data, awk):
                         "own-1km.csv"], stdout=out, check=True)
     run([exe, "run", "modes-longitudinal-fixed", "--quiet", "-o", "edited/modes-longitudinal-fixed.csv"])
     shutil.copy("own-1km.csv", "edited/no-such-case.csv")
-    run([exe, "run", "libration-in-1km", "--quiet", "--integrator", "erk", "--rtol", "1e-3", "-o",
+    run([exe, "run", "libration-in-1km", "--quiet", "--integrator", "adams", "--rtol", "1e-4", "-o",
          "loose/libration-in-1km.csv"])
 
 
@@ -193,7 +193,8 @@ def test_third_party(exe, data, awk):
     expect(meta[0]["measured"] == 501 and meta[0]["expected"] == 500, "metadata %s" % meta[0])
     loose = {k["name"]: k for k in res["libration-in-1km"]["synthetic-loose"]["checks"]}
     expect(not loose["omega_libration"]["passed"], "the loose record fails omega_libration")
-    # erk at rtol 1e-3 is 2.2e-6 off here, the tolerance 1e-7: over 10 tolerances
+    # adams at rtol 1e-4 is 3e-5 to 5e-5 off here (its last bits move that figure by a factor of 2;
+    # erk at rtol 1e-3 moved from 2.2e-6 to 1.4e-7), the tolerance 1e-7: over 10 tolerances
     expect(loose["omega_libration"]["rel_error"] > 10 * loose["omega_libration"]["tolerance"],
            "loose error %r" % loose["omega_libration"]["rel_error"])
     expect(res["modes-longitudinal-fixed"]["synthetic-edited"]["result"] == "pass", "the unedited copy passes")

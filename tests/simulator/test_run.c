@@ -623,7 +623,8 @@ Test(run, progress_inside_one_long_interval)
   char path[PATH_MAX];
   scratch_path(&s, "out.csv", path, sizeof path);
   tb_system *sys = three_bodies();
-  const double t_end = 8000.0;
+  /* about 1.2 s of CPU here: twice the premise's 0.5 s on a machine twice as fast */
+  const double t_end = 24000.0;
   const tb_run_options o = {TB_INTEGRATOR_ADAMS, 1e-11, t_end, t_end, 0};
   progress_log p = new_log(t_end, 0);
   tb_run_stats st;
@@ -660,7 +661,10 @@ static void stop_inside(tb_integrator integ, double rtol)
   char path[PATH_MAX];
   scratch_path(&s, "out.csv", path, sizeof path);
   tb_system *sys = three_bodies();
-  const double t_end = 8000.0;
+  /* Reports from inside an interval come 0.2 s of CPU apart: one interval
+   * so long (a thousand times what 0.4 s simulates on any machine) that the
+   * second report, which stops the run, always comes before its end. */
+  const double t_end = 8.0e6;
   const tb_run_options o = {integ, rtol, t_end, t_end, 0};
   progress_log p = new_log(t_end, 2);
   const int status = tb_system_run(sys, &o, path, progress, &p, NULL);

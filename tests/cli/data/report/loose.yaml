@@ -1,8 +1,8 @@
 # A synthetic third-party simulator whose records are inaccurate: the
-# suite's explicit Runge-Kutta integrator at rtol 1e-3.
+# suite's Adams integrator at rtol 1e-4.
 name: synthetic-loose
 institute: tetherbench tests
-features: explicit Runge-Kutta at a loose tolerance
+features: Adams-Moulton at a loose tolerance
 derived_from: tetherbench
 stage: planned
 end_masses: [point, attitude]
