@@ -115,6 +115,33 @@ typedef struct {
 } tb_dumbbell_damped_modes;
 int tb_dumbbell_damped(const tb_dumbbell *d, double damping, tb_dumbbell_damped_modes *out);
 
+/* ---- Longitudinal damper: a spring kd (N/m) in series with a dashpot c
+ * (N s/m), in parallel with a segment of stiffness k = EA/l0 (N/m), on the
+ * mode of a reduced mass m (kg) (docs/dampers.md) ---- */
+
+/* The dashpot that damps that mode best, in closed form: with
+ * omega0 = sqrt(k/m), kappa = kd/k, w = (1 + kappa)^(1/4):
+ * c = kd / (w^3 omega0), damping ratio (w^2 - 1)/2, frequency w omega0
+ * (kd = k: c = 2^(-3/4) kd/omega0, zeta = (sqrt 2 - 1)/2 = 0.2071).
+ * TB_ANALYTIC_EDOMAIN: an argument not positive and finite. */
+typedef struct {
+  double omega0;  /* sqrt(k/m): the undamped mode, rad/s */
+  double dashpot; /* optimal c, N s/m */
+  double zeta;    /* its damping ratio */
+  double omega;   /* modulus of its root, rad/s (the mode ~ exp(-zeta omega t)) */
+  double decay;   /* zeta omega, 1/s */
+} tb_damper_tuned;
+int tb_damper_tuning(double k, double kd, double m, tb_damper_tuned *out);
+/* The mode with any dashpot c > 0: roots of m c s^3 + m kd s^2 + c (k + kd) s
+ * + k kd (GSL's polynomial solver); the mode ~ exp(-decay t) cos(omega t)
+ * (omega the imaginary part; damping ratio decay / hypot(decay, omega)).
+ * TB_ANALYTIC_EDOMAIN also where no root oscillates. */
+int tb_damper_mode(double k, double kd, double c, double m, double *decay, double *omega);
+/* The elastic dumbbell in orbit (tb_dumbbell_damped's linear in-plane
+ * problem) with this damper on its tether instead of Kelvin-Voigt damping:
+ * roots of the quintic of docs/dampers.md; its modes as tb_dumbbell_damped's. */
+int tb_dumbbell_maxwell(const tb_dumbbell *d, double kd, double c, tb_dumbbell_damped_modes *out);
+
 /* ---- Massive tether (continuum) and discrete chains ---- */
 
 typedef enum { TB_ENDS_FIXED_FIXED = 0, TB_ENDS_FREE_FREE = 1 } tb_chain_ends;
