@@ -68,7 +68,11 @@ void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
     const tb_segment *sg = &m->segments[k];
     double r[3], w[3], u[3], l, T;
     const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    if (!tb_segment_tension_rw(sg, t, r, w, stretch, u, &l, &T)) continue;
+    const double fd = tb_damper_force(sg, y, stretch);
+    /* The dashpot yields to its spring's force whether or not the segment
+     * pulls (a slack segment's damper relaxes). */
+    if (sg->damper >= 0) ydot[sg->damper] = fd / sg->damper_c;
+    if (!tb_segment_tension_rw(sg, t, r, w, stretch, fd, u, &l, &T)) continue;
     double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
     const double fa = T * m->bodies[sg->lower].inv_mass, fb = T * m->bodies[sg->upper].inv_mass;
     for (int j = 0; j < 3; j++) {
@@ -127,9 +131,19 @@ static int find_block(const tb_pattern *p, int rb, int cb)
   return -1;
 }
 
+/* Damped segments that touch body i (their dashpot rows depend on d_i). */
+static int dampers_at(int i, int nsegments, const tb_segment *segments)
+{
+  int n = 0;
+  for (int k = 0; k < nsegments; k++) n += segments[k].damper >= 0 && (segments[k].lower == i || segments[k].upper == i);
+  return n;
+}
+
 int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *segments)
 {
-  const int n = 6 * nb;
+  int nd = 0;
+  for (int k = 0; k < nsegments; k++) nd += segments[k].damper >= 0;
+  const int n = 6 * nb + nd;
   /* Diagonal blocks are kept (zero where the physics has none) so that
    * I - gamma J never needs new entries. */
   bool ok = true;
@@ -144,16 +158,22 @@ int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *seg
   p->body_blocks = malloc((size_t)nb * sizeof *p->body_blocks);
   p->segment_blocks = malloc((size_t)(nsegments ? nsegments : 1) * sizeof *p->segment_blocks);
   p->colptr = malloc((size_t)(n + 1) * sizeof *p->colptr);
-  p->nnz = 9 * p->nblocks;
+  /* Blocks, then per damper: its row in the 3 + 3 columns of d_a and d_b,
+   * and its own column (v_a, v_b, z). */
+  p->nnz = 9 * p->nblocks + 13 * nd;
   p->rowind = malloc((size_t)p->nnz * sizeof *p->rowind);
   if (!ok || !p->body_blocks || !p->segment_blocks || !p->colptr || !p->rowind) return TB_SIM_ENOMEM;
+  for (int k = 0; k < nsegments; k++) p->segment_blocks[k] = (tb_segment_blocks){.za = -1, .zb = -1, .zcol = -1};
 
   qsort(p->blocks, (size_t)p->nblocks, sizeof *p->blocks, cmp_block);
   int offset = 0;
   for (int first = 0; first < p->nblocks;) {
     int cb = p->blocks[first].col_block, last = first;
     while (last < p->nblocks && p->blocks[last].col_block == cb) last++;
-    const int count = last - first, stride = 3 * count;
+    /* A position column block also holds the rows of the dashpots at that
+     * body, after the blocks' rows (their indices are larger: sorted). */
+    const int count = last - first, extra = cb % 2 == 0 ? dampers_at(cb / 2, nsegments, segments) : 0;
+    const int stride = 3 * count + extra;
     for (int c = 0; c < 3; c++) p->colptr[3 * cb + c] = offset + c * stride;
     for (int b = first; b < last; b++) {
       tb_block *blk = &p->blocks[b];
@@ -162,8 +182,34 @@ int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *seg
       for (int c = 0; c < 3; c++)
         for (int r = 0; r < 3; r++) p->rowind[blk->base + c * stride + r] = 3 * blk->row_block + r;
     }
-    offset += 9 * count;
+    if (extra) {
+      const int i = cb / 2;
+      int j = 0;
+      for (int k = 0; k < nsegments; k++) {
+        const tb_segment *sg = &segments[k];
+        if (sg->damper < 0 || (sg->lower != i && sg->upper != i)) continue;
+        const int at = offset + 3 * count + j++;
+        for (int c = 0; c < 3; c++) p->rowind[at + c * stride] = sg->damper;
+        tb_segment_blocks *sb = &p->segment_blocks[k];
+        if (sg->lower == i) sb->za = at, sb->za_stride = stride;
+        else sb->zb = at, sb->zb_stride = stride;
+      }
+    }
+    offset += 3 * stride;
     first = last;
+  }
+  /* The dashpots' columns, in segment order (= state order). */
+  for (int k = 0; k < nsegments; k++) {
+    const tb_segment *sg = &segments[k];
+    if (sg->damper < 0) continue;
+    p->colptr[sg->damper] = offset;
+    p->segment_blocks[k].zcol = offset;
+    for (int r = 0; r < 3; r++) {
+      p->rowind[offset + r] = 3 * blk_v(sg->lower) + r;
+      p->rowind[offset + 3 + r] = 3 * blk_v(sg->upper) + r;
+    }
+    p->rowind[offset + 6] = sg->damper;
+    offset += 7;
   }
   p->colptr[n] = offset;
 
@@ -173,9 +219,9 @@ int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *seg
       .vd = find_block(p, blk_v(i), blk_d(i)), .vv = find_block(p, blk_v(i), blk_v(i))};
   for (int k = 0; k < nsegments; k++) {
     int a = segments[k].lower, b = segments[k].upper;
-    p->segment_blocks[k] = (tb_segment_blocks){
-      .va_db = find_block(p, blk_v(a), blk_d(b)), .vb_da = find_block(p, blk_v(b), blk_d(a)),
-      .va_vb = find_block(p, blk_v(a), blk_v(b)), .vb_va = find_block(p, blk_v(b), blk_v(a))};
+    tb_segment_blocks *sb = &p->segment_blocks[k];
+    sb->va_db = find_block(p, blk_v(a), blk_d(b)), sb->vb_da = find_block(p, blk_v(b), blk_d(a));
+    sb->va_vb = find_block(p, blk_v(a), blk_v(b)), sb->vb_va = find_block(p, blk_v(b), blk_v(a));
   }
   return TB_SIM_OK;
 }
@@ -210,17 +256,36 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
     const tb_segment *s = &m->segments[k];
     double r[3], w[3], u[3], l, T;
     const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    if (!tb_segment_tension_rw(s, t, r, w, stretch, u, &l, &T)) continue;
+    const double fd = tb_damper_force(s, y, stretch);
+    const tb_segment_blocks *sb = &p->segment_blocks[k];
+    const bool taut = tb_segment_tension_rw(s, t, r, w, stretch, fd, u, &l, &T);
+    if (s->damper >= 0) {
+      /* z' = kd (l - l0 - z)/c: dl/dd_b = u, dl/dd_a = -u, whether or not
+       * the segment pulls; its force kd (l - l0 - z) pulls only when taut. */
+      const double g = s->damper_k / s->damper_c;
+      for (int c = 0; c < 3; c++) {
+        values[sb->zb + c * sb->zb_stride] += g * u[c];
+        values[sb->za + c * sb->za_stride] -= g * u[c];
+      }
+      values[sb->zcol + 6] = -g;
+      if (taut)
+        for (int r3 = 0; r3 < 3; r3++) {
+          values[sb->zcol + r3] = -m->bodies[s->lower].inv_mass * s->damper_k * u[r3];
+          values[sb->zcol + 3 + r3] = m->bodies[s->upper].inv_mass * s->damper_k * u[r3];
+        }
+    }
+    if (!taut) continue;
     /*
      * Force on the lower body T u, with r = d_b - d_a, w = v_b - v_a:
      * d(Tu)/dr = u (dT/dr)^T + (T/l)(I - u u^T), dT/dr = (EA/l0) u + (c/l0)(w - (u.w)u)/l,
      * d(Tu)/dw = (c/l0) u u^T; a crawling segment's l0(t) adds
-     * -(c l0'/l0^2) u to dT/dr (the strain rate's -l l0'/l0^2 term).
+     * -(c l0'/l0^2) u to dT/dr (the strain rate's -l l0'/l0^2 term), a
+     * damper kd u (its force kd (l - l0 - z)).
      */
     double uw = 0, l0_rate;
     for (int j = 0; j < 3; j++) uw += u[j] * w[j];
     const double l0 = tb_segment_l0(s, t, &l0_rate);
-    const double kl = s->EA / l0, cl = s->damping / l0, kc = kl - cl * l0_rate / l0;
+    const double kl = s->EA / l0, cl = s->damping / l0, kc = kl - cl * l0_rate / l0 + (s->damper >= 0 ? s->damper_k : 0.0);
     double dTdr[3], Kr[9], Kw[9];
     for (int j = 0; j < 3; j++) dTdr[j] = kc * u[j] + cl * (w[j] - uw * u[j]) / l;
     for (int a = 0; a < 3; a++)
@@ -229,7 +294,6 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
         Kw[3 * a + b] = cl * u[a] * u[b];
       }
     const double ia = m->bodies[s->lower].inv_mass, ib = m->bodies[s->upper].inv_mass;
-    const tb_segment_blocks *sb = &p->segment_blocks[k];
     put(p, values, p->body_blocks[s->lower].vd, Kr, -ia);
     put(p, values, sb->va_db, Kr, ia);
     put(p, values, p->body_blocks[s->upper].vd, Kr, -ib);
@@ -260,6 +324,6 @@ void tb_slack_functions(const tb_model *m, double t, const double *y, double *g)
     const double elastic = s->EA * (stretch / l0 + SLACK_STRAIN_OFFSET);
     const double viscous = s->damping * ((r[0] * w[0] + r[1] * w[1] + r[2] * w[2]) / l - l * l0_rate / l0) / l0;
     /* continuous, and positive where tb_segment_tension_rw pulls */
-    g[k] = fmin(elastic, elastic + viscous);
+    g[k] = fmin(elastic, elastic + viscous + tb_damper_force(s, y, stretch));
   }
 }

@@ -62,7 +62,7 @@ double tb_segment_vectors(const tb_model *m, const tb_turn *tq, const double *y,
 }
 
 bool tb_segment_tension_rw(const tb_segment *s, double t, const double r[3], const double w[3], double stretch,
-                           double u[3], double *l, double *T)
+                           double damper_force, double u[3], double *l, double *T)
 {
   *l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   for (int i = 0; i < 3; i++) u[i] = r[i] / *l;
@@ -72,7 +72,7 @@ bool tb_segment_tension_rw(const tb_segment *s, double t, const double r[3], con
   const double l0 = tb_segment_l0(s, t, &l0_rate);
   const double strain = stretch / l0;
   const double rate = ((u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) - *l * l0_rate / l0) / l0;
-  const double T_ = s->EA * strain + s->damping * rate;
+  const double T_ = s->EA * strain + s->damping * rate + damper_force;
   if (T_ <= 0) return false;
   *T = T_;
   return true;
@@ -84,5 +84,5 @@ bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
   const double r[3] = {db[0] - da[0], db[1] - da[1], db[2] - da[2]};
   const double w[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
   return tb_segment_tension_rw(s, 0.0, r, w, sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - tb_segment_l0(s, 0.0, NULL),
-                               u, l, T);
+                               0.0, u, l, T);
 }

@@ -54,7 +54,18 @@ static int crawl_columns(const tb_model *m)
   return n ? 2 * n + 3 * m->nbodies + (crawler >= 0 ? 3 : 0) : 0;
 }
 
-static int row_columns(const tb_model *m) { return 1 + 6 + 6 * m->nbodies + 2 * m->nsegments + 4 + crawl_columns(m); }
+/* S.damper_force per damped segment (tb_system_set_damper). */
+static int damper_columns(const tb_model *m)
+{
+  int n = 0;
+  for (int k = 0; k < m->nsegments; k++) n += m->segments[k].damper >= 0;
+  return n;
+}
+
+static int row_columns(const tb_model *m)
+{
+  return 1 + 6 + 6 * m->nbodies + 2 * m->nsegments + 4 + damper_columns(m) + crawl_columns(m);
+}
 
 static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
@@ -131,7 +142,7 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
   for (int k = 0; k < m->nsegments; k++) {
     double r[3], w[3], u[3], l, T;
     const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    tb_segment_tension_rw(&m->segments[k], t, r, w, stretch, u, &l, &T);
+    tb_segment_tension_rw(&m->segments[k], t, r, w, stretch, tb_damper_force(&m->segments[k], y, stretch), u, &l, &T);
     row[c++] = T;
     row[c++] = l;
   }
@@ -156,6 +167,13 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
   }
   row[c++] = bow_in;
   row[c++] = bow_out;
+  /* The damper's force (its spring's, = the dashpot's): signed, what it
+   * adds to the tension while the segment is taut. */
+  for (int k = 0; k < m->nsegments; k++)
+    if (m->segments[k].damper >= 0) {
+      double r[3], w[3];
+      row[c++] = tb_damper_force(&m->segments[k], y, tb_segment_vectors(m, &tq, y, k, r, w));
+    }
   if (!ncrawl) return;
   int crawler;
   crawl_count(m, &crawler);
@@ -177,7 +195,7 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       if (sg->lower != i && sg->upper != i) continue;
       double r[3], w[3], u[3], l, T;
       const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-      tb_segment_tension_rw(sg, t, r, w, stretch, u, &l, &T);
+      tb_segment_tension_rw(sg, t, r, w, stretch, tb_damper_force(sg, y, stretch), u, &l, &T);
       const double sign = sg->lower == i ? 1.0 : -1.0;
       for (int j = 0; j < 3; j++) f[j] += sign * T * m->bodies[i].inv_mass * u[j];
       if (i == crawler && sg->lower == i) memcpy(up, u, sizeof up);
@@ -208,6 +226,8 @@ static void write_header(const tb_system *sys, FILE *f)
     for (int j = 0; j < 6; j++) fprintf(f, ",%s.%s", sys->bodies[i].name, q[j]);
   for (int k = 0; k < sys->nsegments; k++) fprintf(f, ",%s.tension,%s.length", sys->segments[k].name, sys->segments[k].name);
   fputs(",line.theta,line.phi,line.bow_in,line.bow_out", f);
+  for (int k = 0; k < sys->nsegments; k++)
+    if (sys->segments[k].damper >= 0) fprintf(f, ",%s.damper_force", sys->segments[k].name);
   if (crawl_count(&sys->model, NULL)) {
     int crawler;
     crawl_count(&sys->model, &crawler);

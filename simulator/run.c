@@ -277,6 +277,9 @@ static void fill_atol(const tb_system *sys, double rtol, double *atol)
       atol[body_offset(i) + j] = rtol * L;
       atol[body_offset(i) + 3 + j] = rtol * vL;
     }
+  /* a dashpot's elongation is a length like the offsets */
+  for (int k = 0; k < sys->nsegments; k++)
+    if (sys->segments[k].damper >= 0) atol[sys->segments[k].damper] = rtol * L;
 }
 
 /* The Verner 6(5) pair (8 stages; its last node is c = 1 but its last row of
@@ -638,7 +641,7 @@ tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt
 {
   if (!sys || tb_system_prepare(sys) != TB_SIM_OK) return TB_INTEGRATOR_BDF;
   bool damped = false;
-  for (int k = 0; k < sys->nsegments; k++) damped |= sys->segments[k].damping > 0;
+  for (int k = 0; k < sys->nsegments; k++) damped |= sys->segments[k].damping > 0 || sys->segments[k].damper_k > 0;
   const bool stiff = fastest_mode(sys) * dt_out > 100;
   return sys->nbodies > 3 && !damped && stiff && rtol >= 1e-10 ? TB_INTEGRATOR_DIRK : TB_INTEGRATOR_BDF;
 }

@@ -306,7 +306,8 @@ int tb_system_add_segment(tb_system *sys, const char *name, int lower, double le
   char *copy = copy_string(name);
   if (!copy) return tb_fail(sys, TB_SIM_ENOMEM, -1, index, "out of memory");
   unprepare(sys);
-  sys->segments[sys->nsegments] = (tb_segment){copy, lower, lower + 1, length, EA, damping, 0, 0.0, 0.0, {0}};
+  sys->segments[sys->nsegments] = (tb_segment){.name = copy, .lower = lower, .upper = lower + 1, .length = length,
+                                               .EA = EA, .damping = damping, .damper = -1};
   return sys->nsegments++;
 }
 
@@ -340,6 +341,29 @@ int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_cr
     g->crawl_start = start;
     g->law = *law;
   }
+  return TB_SIM_OK;
+}
+
+int tb_system_set_damper(tb_system *sys, int segment, double stiffness, double dashpot)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  if (segment < 0 || segment >= sys->nsegments)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "damper: no segment %d (of %d)", segment, sys->nsegments);
+  tb_segment *g = &sys->segments[segment];
+  if (stiffness == 0) {
+    unprepare(sys);
+    sys->ndampers -= g->damper_k > 0;
+    g->damper_k = g->damper_c = 0;
+    return TB_SIM_OK;
+  }
+  if (!(stiffness > 0) || !isfinite(stiffness) || !(dashpot > 0) || !isfinite(dashpot))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "%s: damper: stiffness and dashpot must be positive and finite",
+                   g->name);
+  unprepare(sys);
+  sys->ndampers += g->damper_k == 0;
+  g->damper_k = stiffness;
+  g->damper_c = dashpot;
   return TB_SIM_OK;
 }
 
@@ -470,6 +494,8 @@ int tb_system_prepare(tb_system *sys)
   if (status != TB_SIM_OK) return prepare_failed(sys, x, NULL, tb_fail_equilibrium(sys, status, &eq, ""));
   m->orbit_rate = sqrt(eq.n2);
   m->n2_excess = eq.n2_excess;
+  /* The dampers' states follow the bodies', in segment order. */
+  for (int k = 0, j = 0; k < ns; k++) sys->segments[k].damper = sys->segments[k].damper_k > 0 ? 6 * nb + j++ : -1;
   if (tb_pattern_build(&m->pattern, nb, ns, sys->segments) != TB_SIM_OK)
     return prepare_failed(sys, x, NULL, tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory"));
   memcpy(x, m->eq_offset, (size_t)nb * sizeof *x);
@@ -555,6 +581,12 @@ int tb_system_prepare(tb_system *sys)
       for (int j = 0; j < 3; j++) q[3 + j] += sys->impulse[3 * i + j];
     dmax = fmax(dmax, fmax(fabs(q[0]), fmax(fabs(q[1]), fabs(q[2]))));
   }
+  /* Each damper starts relaxed in the equilibrium (zero force there): its
+   * dashpot has the equilibrium's stretch, so that a ringing start (a
+   * displacement quicker than the dashpot) meets the damper's spring. */
+  for (int k = 0; k < ns; k++)
+    if (sys->segments[k].damper >= 0)
+      sys->y0[sys->segments[k].damper] = m->eq_length[k] - tb_segment_l0(&sys->segments[k], 0.0, NULL);
   /* Offsets are integrated to rtol of the initial departure, or of 1e-6 of
    * the tether's length when the start is the equilibrium itself. */
   sys->atol_length = fmax(dmax, 1e-6 * sys->length_scale);

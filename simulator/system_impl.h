@@ -63,6 +63,12 @@ typedef struct {
   double crawl_factor;
   double crawl_start;     /* s: the law's t = 0 */
   tb_crawl_law law;
+  /* A longitudinal damper (tb_system_set_damper): a spring damper_k (N/m) in
+   * series with a dashpot damper_c (N s/m), the pair in parallel with the
+   * segment. Its state is the dashpot's elongation z, y[damper] (assigned by
+   * prepare; -1: none): force k (l - l0 - z), z' = k (l - l0 - z) / c. */
+  double damper_k, damper_c;
+  int damper;
 } tb_segment;
 
 /* Unstretched length of segment s at time t and its rate (rate may be NULL). */
@@ -83,6 +89,10 @@ typedef struct {
 } tb_body_blocks;
 typedef struct {
   int va_db, vb_da, va_vb, vb_va;
+  /* A damped segment's scalar entries: row z (its dashpot state) in the
+   * columns of d_a and d_b, entry c at za + c * za_stride (zb likewise), and
+   * column z: rows v_a (3), v_b (3), z (1) from zcol on; -1 without a damper. */
+  int za, za_stride, zb, zb_stride, zcol;
 } tb_segment_blocks;
 
 typedef struct {
@@ -132,6 +142,7 @@ struct tb_system {
   tb_body *bodies;
   int nsegments, cap_segments;
   tb_segment *segments;
+  int ndampers;            /* segments with a damper: one state each */
 
   /* Filled by tb_system_prepare. */
   bool prepared;
@@ -158,8 +169,9 @@ TB_HIDDEN int tb_check_run_options(tb_system *sys, const tb_run_options *options
 TB_HIDDEN long tb_output_last_row(const tb_run_options *options);
 
 /* The state: per body its departure delta from the reference configuration
- * and the rate of that departure (6 numbers a body). */
-static inline int state_size(const tb_system *sys) { return 6 * sys->nbodies; }
+ * and the rate of that departure (6 numbers a body), then one dashpot
+ * elongation per damped segment, in segment order. */
+static inline int state_size(const tb_system *sys) { return 6 * sys->nbodies + sys->ndampers; }
 static inline int body_offset(int i) { return 6 * i; }
 
 /* ---- model.c ---- */
@@ -189,7 +201,13 @@ TB_HIDDEN bool tb_segment_tension(const tb_segment *s, const double *da, const d
  * tb_segment_vectors). Strain e = (l - l0)/l0, its rate
  * e' = (l' l0 - l l0')/l0^2 (a crawling segment's l0 changes). */
 TB_HIDDEN bool tb_segment_tension_rw(const tb_segment *s, double t, const double r[3], const double w[3],
-                           double stretch, double u[3], double *l, double *T);
+                           double stretch, double damper_force, double u[3], double *l, double *T);
+/* The force of segment s's damper, k (stretch - z), at state y (0 without
+ * one): added to the tension, which stays >= 0. */
+static inline double tb_damper_force(const tb_segment *s, const double *y, double stretch)
+{
+  return s->damper >= 0 ? s->damper_k * (stretch - y[s->damper]) : 0.0;
+}
 /* Segment k's vector and rate at (t, y), formed as the turned equilibrium
  * segment plus the difference of the ends' departures, and its stretch
  * l - l0 formed from the small quantities alone (no 100 m lengths are
@@ -202,6 +220,7 @@ TB_HIDDEN double tb_segment_vectors(const tb_model *m, const tb_turn *q, const d
 /* Builds the Jacobian's block pattern of a chain; TB_SIM_OK or
  * TB_SIM_ENOMEM (p is then to be freed). */
 TB_HIDDEN int tb_pattern_build(tb_pattern *p, int nbodies, int nsegments, const tb_segment *segments);
+/* (the dampers' states, segment[k].damper, are assigned before it) */
 TB_HIDDEN void tb_pattern_free(tb_pattern *p);
 /* Fills CSC values (pattern.nnz long) of df/dy at (t, y). */
 TB_HIDDEN void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *values);

@@ -182,6 +182,13 @@ int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_cr
  * (quasi-statically, the stretch's change aside). Its S.l0, S.l0_rate are
  * in the output. */
 int tb_system_set_crawl_balance(tb_system *sys, int segment, double factor);
+/* A longitudinal damper on a segment: a spring of `stiffness` (N/m) in
+ * series with a dashpot (N s/m), the pair in parallel with the segment
+ * (docs/dampers.md). Its state is the dashpot's elongation z: the damper's
+ * force kd (l - l0 - z) adds to the tension (which stays >= 0: the segment
+ * never pushes) and z' = kd (l - l0 - z)/c; it starts relaxed in the
+ * equilibrium. stiffness 0 removes it. The output adds S.damper_force. */
+int tb_system_set_damper(tb_system *sys, int segment, double stiffness, double dashpot);
 /* The crawler body (between the two crawling segments), or -1. */
 int tb_system_crawler(const tb_system *sys);
 

@@ -1,0 +1,342 @@
+/*
+ * test_damper.c - the longitudinal damper (a spring in series with a
+ * dashpot, in parallel with a segment; docs/dampers.md): its Jacobian
+ * entries against differences, the measured decay of a dumbbell's
+ * longitudinal mode against the derived one for dashpots about the tuned
+ * optimum, and the negative controls (no damper, a locked dashpot).
+ */
+#include "sim_test.h"
+
+#include "tb_analytic.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multifit.h>
+#include <gsl/gsl_multimin.h>
+#include <gsl/gsl_poly.h>
+
+/* Three bodies, dampers on both segments (Kelvin-Voigt on the second too),
+ * J2 + J3 + J4, an inclined orbit, tilted with rates. */
+static tb_system *damped_chain(void)
+{
+  tb_system *sys = tb_system_create();
+  cr_assert_not_null(sys);
+  const tb_gravity g = {T_MU, T_RE, T_J2, T_J3, T_J4, {0, 0, 0}};
+  const tb_orbit o = {T_R300, 0.0, 51.6 * M_PI / 180};
+  const tb_attitude at = {.theta = 0.3, .phi = -0.2, .theta_rate = 2e-4, .phi_rate = -1.5e-4};
+  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "lower", 80.0), 0);
+  cr_assert_eq(tb_system_add_body(sys, "middle", 60.0), 1);
+  cr_assert_eq(tb_system_add_body(sys, "upper", 100.0), 2);
+  cr_assert_eq(tb_system_add_segment(sys, "seg1", 0, 400.0, 1e5, 0), 0);
+  cr_assert_eq(tb_system_add_segment(sys, "seg2", 1, 600.0, 2e5, 5e5), 1);
+  assert_sim(sys, tb_system_set_damper(sys, 0, 250.0, 900.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_damper(sys, 1, 333.0, 2500.0), TB_SIM_OK);
+  return sys;
+}
+
+/*
+ * Every column of the Jacobian against central differences of the state
+ * equations, off equilibrium: bodies moved along the line by 1e-3 of their
+ * distance from body 0, sideways by metres, with relative velocities of
+ * cm/s, and each dashpot 5 cm off its segment's stretch (the damper's
+ * force 12-17 N, below the tension: taut). Step 1e-6 of the component's
+ * scale (1000 m for lengths, n 1000 m for speeds); tolerance as in
+ * test_jacobian.c: 1e-7 |J| (truncation) + 64 eps max|f| / h (rounding)
+ * + 8 eps a_zonal / h (the zonal tidal difference).
+ */
+Test(damper, jacobian_matches_differences)
+{
+  tb_system *sys = damped_chain();
+  const int n = tb_system_state_size(sys);
+  cr_assert_eq(n, 6 * 3 + 2, "one state per damper after the bodies'");
+  double y[20], yp[20], ym[20], fp[20], fm[20], J[400];
+  assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+  /* the dampers start relaxed: each dashpot at its segment's equilibrium stretch */
+  assert_rel(y[18], tb_system_equilibrium_length(sys, 0) - 400.0, 1e-12);
+  assert_rel(y[19], tb_system_equilibrium_length(sys, 1) - 600.0, 1e-12);
+  const double e[3] = {cos(-0.2) * cos(0.3), cos(-0.2) * sin(0.3), sin(-0.2)};
+  static const double dp[3][3] = {{0.7, -1.3, 2.1}, {-2.4, 0.9, -0.5}, {1.6, 3.2, -1.1}};
+  static const double dv[3][3] = {{0.03, -0.02, 0.01}, {-0.015, 0.04, -0.025}, {0.02, 0.01, 0.035}};
+  double s = 0;
+  for (int i = 0; i < 3; i++) {
+    if (i > 0) s += tb_system_equilibrium_length(sys, i - 1);
+    const double pe = dp[i][0] * e[0] + dp[i][1] * e[1] + dp[i][2] * e[2];
+    for (int j = 0; j < 3; j++) {
+      y[6 * i + j] += 1e-3 * s * e[j] + (dp[i][j] - pe * e[j]);
+      y[6 * i + 3 + j] += dv[i][j];
+    }
+  }
+  y[18] += 0.05, y[19] -= 0.05;
+  assert_sim(sys, tb_system_jacobian_dense(sys, 1234.5, y, J), TB_SIM_OK);
+  const double zonal = 3 * (fabs(T_J2) + fabs(T_J3) + fabs(T_J4)) * T_MU / (T_R300 * T_R300);
+  int damper_entries = 0;
+  for (int j = 0; j < n; j++) {
+    const double h = 1e-6 * (j >= 18 || j % 6 < 3 ? 1000.0 : 1.2e-3 * 1000.0);
+    memcpy(yp, y, sizeof y);
+    memcpy(ym, y, sizeof y);
+    yp[j] += h, ym[j] -= h;
+    assert_sim(sys, tb_system_rhs(sys, 1234.5, yp, fp), TB_SIM_OK);
+    assert_sim(sys, tb_system_rhs(sys, 1234.5, ym, fm), TB_SIM_OK);
+    const double step = yp[j] - ym[j];
+    for (int i = 0; i < n; i++) {
+      const double fd = (fp[i] - fm[i]) / step, Jij = J[i * n + j];
+      const double tol = 1e-7 * fabs(Jij) + (64 * DBL_EPSILON * fmax(fabs(fp[i]), fabs(fm[i])) + 8 * DBL_EPSILON * zonal) / step;
+      cr_assert(fabs(fd - Jij) <= tol, "J[%d][%d] = %.15e, differences %.15e (diff %.3e > %.3e)", i, j, Jij, fd,
+                fabs(fd - Jij), tol);
+      damper_entries += (i >= 18 || j >= 18) && Jij != 0;
+    }
+  }
+  /* rows z: 3 + 3 positions and z itself, columns z: 3 + 3 velocities and
+   * z itself, the diagonal counted once: 13 per damper */
+  cr_assert_eq(damper_entries, 26, "%d non-zero entries in the dampers' rows and columns", damper_entries);
+  tb_system_free(sys);
+}
+
+Test(damper, builder_refusals_and_removal)
+{
+  tb_system *sys = damped_chain();
+  assert_error_at(sys, tb_system_set_damper(sys, 2, 1.0, 1.0), TB_SIM_EINVAL, "damper: no segment 2 (of 2)", -1, 2);
+  assert_error_at(sys, tb_system_set_damper(sys, 1, 1.0, -1.0), TB_SIM_EINVAL,
+                  "seg2: damper: stiffness and dashpot must be positive and finite", -1, 1);
+  assert_error(sys, tb_system_set_damper(sys, 1, NAN, 1.0), TB_SIM_EINVAL,
+               "seg2: damper: stiffness and dashpot must be positive and finite");
+  cr_assert_eq(tb_system_state_size(sys), 20);
+  assert_sim(sys, tb_system_set_damper(sys, 0, 0.0, 0.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_state_size(sys), 19, "removed: one state fewer");
+  assert_sim(sys, tb_system_set_damper(sys, 0, 0.0, 0.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_state_size(sys), 19, "removing twice removes once");
+  assert_sim(sys, tb_system_set_damper(sys, 1, 400.0, 100.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_state_size(sys), 19, "replacing keeps one state");
+  tb_system_free(sys);
+}
+
+/* The ring-down dumbbell: 2 x 5000 kg on 10 km, EA = 2.5e5 N (k = 25 N/m,
+ * omega0 = sqrt(k/m_r) = 0.1 rad/s), point-mass gravity, 300 km equatorial
+ * circular orbit; the damper's spring kd = k (the segment's stiffness at
+ * the start). */
+#define D_EA 2.5e5
+#define D_L0 1.0e4
+#define D_M 5000.0
+#define D_K (D_EA / D_L0)
+
+typedef struct {
+  double decay, omega, zeta; /* measured: 1/s, rad/s */
+  double real_decay;         /* the damper's non-oscillating root, 1/s */
+  double rms;                /* the fit's residual, m */
+} ringdown;
+
+/* Variable projection: for given (decay, omega, real root), the linear
+ * least squares of x(t) = e^(-decay t) (a cos omega t + b sin omega t)
+ * + c e^(-real t) + d0 + d1 cos w_lib t + d2 sin w_lib t (the libration,
+ * its frequency known); returns its residual sum of squares. */
+enum { NBASIS = 6 };
+typedef struct {
+  const double *t, *x;
+  size_t n;
+  double w_lib;
+} fit_data;
+
+static double fit_residual(const gsl_vector *v, void *p)
+{
+  fit_data *f = p;
+  const double s = gsl_vector_get(v, 0), w = gsl_vector_get(v, 1), lam = gsl_vector_get(v, 2);
+  if (!(s > 0) || !(w > 0) || !(lam > 0)) return 1e300;
+  gsl_matrix *X = gsl_matrix_alloc(f->n, NBASIS), *cov = gsl_matrix_alloc(NBASIS, NBASIS);
+  gsl_vector *y = gsl_vector_alloc(f->n), *c = gsl_vector_alloc(NBASIS);
+  gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(f->n, NBASIS);
+  cr_assert(X && cov && y && c && ws);
+  const double t0 = f->t[0];
+  for (size_t i = 0; i < f->n; i++) {
+    const double tau = f->t[i] - t0, e = exp(-s * tau);
+    gsl_matrix_set(X, i, 0, e * cos(w * tau));
+    gsl_matrix_set(X, i, 1, e * sin(w * tau));
+    gsl_matrix_set(X, i, 2, exp(-lam * tau));
+    gsl_matrix_set(X, i, 3, 1.0);
+    gsl_matrix_set(X, i, 4, cos(f->w_lib * tau));
+    gsl_matrix_set(X, i, 5, sin(f->w_lib * tau));
+    gsl_vector_set(y, i, f->x[i]);
+  }
+  double chisq = 1e300;
+  if (gsl_multifit_linear(X, y, c, cov, &chisq, ws)) chisq = 1e300;
+  gsl_multifit_linear_free(ws);
+  gsl_matrix_free(X), gsl_matrix_free(cov);
+  gsl_vector_free(y), gsl_vector_free(c);
+  return chisq;
+}
+
+/*
+ * Runs the dumbbell stretched by 1 m at t = 0 (the tether's static stretch
+ * is 4.0 m: it stays taut), dashpot c (0: no damper), rows every 0.5 s, and
+ * measures its longitudinal mode by fitting l(t) over [from, to] periods
+ * (of 2 pi/omega0) with the damped pair, the damper's real root (it
+ * decays slower than the pair for dashpots above the optimum) and the
+ * libration at w_lib (the ringing start excites it, and its rate
+ * modulates the static stretch: 2e-4 m over its 3100 s period). The fit
+ * (GSL's simplex over decay, omega and the real root, linear least squares
+ * for the rest) starts from `guess` (decay, omega, real root).
+ */
+static ringdown ring_down(double c, double from, double to, const double guess[3], double w_lib)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "ringdown.csv", path, sizeof path);
+  tb_system *sys = tb_system_create();
+  cr_assert_not_null(sys);
+  const tb_gravity g = {T_MU, T_RE, 0, 0, 0, {0, 0, 0}};
+  const tb_orbit o = {T_R300, 0.0, 0.0};
+  const tb_attitude at = {.stretch = 1.0};
+  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "lower", D_M), 0);
+  cr_assert_eq(tb_system_add_body(sys, "upper", D_M), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "tether", 0, D_L0, D_EA, 0), 0);
+  if (c > 0) assert_sim(sys, tb_system_set_damper(sys, 0, D_K, c), TB_SIM_OK);
+  const double T = 2 * M_PI / 0.1;
+  const tb_run_options opt = {TB_INTEGRATOR_BDF, 1e-12, ceil(to * T), 0.5, 0};
+  assert_sim(sys, tb_system_run(sys, &opt, path, NULL, NULL, NULL), TB_SIM_OK);
+  const double leq = tb_system_equilibrium_length(sys, 0);
+  tb_system_free(sys);
+  tb_table *t = tb_table_create();
+  cr_assert_eq(tb_table_load(t, path), 0, "%s", tb_table_error(t));
+  const double *tt = tb_table_column(t, "t"), *L = tb_table_column(t, "tether.length");
+  cr_assert(tt && L);
+  cr_assert_eq(tb_table_column(t, "tether.damper_force") != NULL, c > 0, "tether.damper_force with the damper only");
+  const size_t rows = tb_table_rows(t);
+  double *ts = malloc(rows * sizeof *ts), *xs = malloc(rows * sizeof *xs);
+  cr_assert(ts && xs);
+  size_t n = 0;
+  for (size_t i = 0; i < rows; i++)
+    if (tt[i] >= from * T) ts[n] = tt[i], xs[n] = L[i] - leq, n++;
+  tb_table_free(t);
+  fit_data f = {ts, xs, n, w_lib};
+  gsl_multimin_function fn = {fit_residual, 3, &f};
+  gsl_vector *x = gsl_vector_alloc(3), *step = gsl_vector_alloc(3);
+  gsl_multimin_fminimizer *m = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, 3);
+  cr_assert(x && step && m);
+  for (int j = 0; j < 3; j++) gsl_vector_set(x, j, guess[j]), gsl_vector_set(step, j, 0.05 * guess[j]);
+  gsl_multimin_fminimizer_set(m, &fn, x, step);
+  int status = GSL_CONTINUE;
+  for (int it = 0; it < 2000 && status == GSL_CONTINUE; it++) {
+    if (gsl_multimin_fminimizer_iterate(m)) break;
+    status = gsl_multimin_test_size(gsl_multimin_fminimizer_size(m), 1e-12);
+  }
+  cr_assert_eq(status, GSL_SUCCESS, "the fit did not converge");
+  ringdown r = {.decay = gsl_vector_get(m->x, 0), .omega = gsl_vector_get(m->x, 1),
+                .real_decay = gsl_vector_get(m->x, 2)};
+  r.rms = sqrt(fit_residual(m->x, &f) / (double)n);
+  r.zeta = r.decay / hypot(r.decay, r.omega);
+  gsl_multimin_fminimizer_free(m);
+  gsl_vector_free(x), gsl_vector_free(step);
+  free(ts), free(xs);
+  return r;
+}
+
+static tb_dumbbell_damped_modes expected_modes(double c)
+{
+  const tb_dumbbell d = {.mu = T_MU, .radius = T_R300, .Re = T_RE, .m1 = D_M, .m2 = D_M, .EA = D_EA, .length = D_L0};
+  tb_dumbbell_damped_modes m;
+  cr_assert_eq(tb_dumbbell_maxwell(&d, D_K, c, &m), TB_ANALYTIC_OK);
+  return m;
+}
+
+/* The element's real root (the dashpot's creep), from its cubic
+ * m c s^3 + m kd s^2 + c (k + kd) s + k kd (m = m_r): 1/s. */
+static double real_root(double c)
+{
+  const double m = D_M / 2, a[4] = {D_K * D_K, c * 2 * D_K, m * D_K, m * c};
+  double z[6];
+  gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc(4);
+  cr_assert_not_null(w);
+  cr_assert_eq(gsl_poly_complex_solve(a, 4, w, z), GSL_SUCCESS);
+  gsl_poly_complex_workspace_free(w);
+  for (int i = 0; i < 3; i++)
+    if (z[2 * i + 1] == 0) return -z[2 * i];
+  cr_assert_fail("no real root");
+  return NAN;
+}
+
+/*
+ * The measured decay and frequency against the derived ones (the in-orbit
+ * quintic, tb_dumbbell_maxwell) for c/c_opt = 1/4, 1/2, 1, 2, 4: the table
+ * of docs/dampers.md. The fit starts 20 % off in decay, 3 % in omega and
+ * 30 % in the real root: it must move to the measurement. Tolerance 1e-6
+ * of omega on decay and omega: measured within 7.7e-8 (the quintic's
+ * neglected O((L/R)^2) and the fit's residual, ~1e-9 m of a 0.1 m
+ * signal); at c/c_opt = 1/4 a dashpot 2e-5 off already fails it. The real
+ * root, a weaker fit parameter (it is not oscillating), to 1 % of its
+ * element value (the orbit's 1/K = 1.3e-4 and the fit) where it has not
+ * died out before the fit's window. The optimum's
+ * measured damping ratio is the largest.
+ */
+Test(damper, measured_decay_matches_the_derivation_and_the_optimum_is_best, .timeout = 120)
+{
+  tb_damper_tuned tuned;
+  cr_assert_eq(tb_damper_tuning(D_K, D_K, D_M / 2, &tuned), TB_ANALYTIC_OK);
+  static const double factor[5] = {0.25, 0.5, 1.0, 2.0, 4.0};
+  double zeta[5];
+  for (int i = 0; i < 5; i++) {
+    const double c = factor[i] * tuned.dashpot, lam = real_root(c);
+    const tb_dumbbell_damped_modes m = expected_modes(c);
+    const double guess[3] = {1.2 * m.decay_longitudinal, 0.97 * m.omega_longitudinal, 0.7 * lam};
+    const ringdown r = ring_down(c, 1.0, 8.0, guess, m.omega_libration);
+    const double zx = m.decay_longitudinal / hypot(m.decay_longitudinal, m.omega_longitudinal);
+    cr_log_info("c/c_opt %.2f (c = %.4f N s/m): zeta measured %.6f, derived %.6f; decay %.6e 1/s (derived %.6e), "
+                "omega %.6f rad/s (%.6f), real root %.5f 1/s (%.5f), fit rms %.1e m; differences / omega: decay %.1e, "
+                "omega %.1e",
+                factor[i], c, r.zeta, zx, r.decay, m.decay_longitudinal, r.omega, m.omega_longitudinal, r.real_decay,
+                lam, r.rms, fabs(r.decay - m.decay_longitudinal) / m.omega_longitudinal,
+                fabs(r.omega - m.omega_longitudinal) / m.omega_longitudinal);
+    cr_assert(fabs(r.decay - m.decay_longitudinal) <= 1e-6 * m.omega_longitudinal,
+              "c/c_opt %g: decay %.8e measured, %.8e derived", factor[i], r.decay, m.decay_longitudinal);
+    cr_assert(fabs(r.omega - m.omega_longitudinal) <= 1e-6 * m.omega_longitudinal,
+              "c/c_opt %g: omega %.8e measured, %.8e derived", factor[i], r.omega, m.omega_longitudinal);
+    /* the real root is measurable where it is still there at the fit's
+     * start (one period, 2 pi/omega0): e^(-lambda t) above e^-8 */
+    if (lam * 2 * M_PI / 0.1 < 8)
+      cr_assert(fabs(r.real_decay - lam) <= 1e-2 * lam, "c/c_opt %g: real root %.6e measured, %.6e", factor[i],
+                r.real_decay, lam);
+    zeta[i] = r.zeta;
+  }
+  /* the tuned dashpot damps best, by more than the tolerance */
+  for (int i = 0; i < 5; i++)
+    if (i != 2)
+      cr_assert_lt(zeta[i], zeta[2] - 1e-3, "c/c_opt %g: zeta %.6f >= the optimum's %.6f", factor[i], zeta[i], zeta[2]);
+  /* and the optimum is the closed form's (the element alone), to the
+   * orbit's 1/K = 1.3e-4 and the tolerance above */
+  cr_assert(fabs(zeta[2] - tuned.zeta) <= 1e-3 * tuned.zeta, "zeta %.6f, closed form %.6f", zeta[2], tuned.zeta);
+}
+
+/* Negative controls: without the damper, and with the dashpot locked (1e6
+ * times the optimum: a parallel spring), the mode does not decay, and the
+ * check above (1e-6 omega) fails by far; so does a dashpot 2e-5 off at c_opt/4. */
+Test(damper, negative_controls_no_damper_or_locked_dashpot_do_not_decay, .timeout = 120)
+{
+  tb_damper_tuned tuned;
+  cr_assert_eq(tb_damper_tuning(D_K, D_K, D_M / 2, &tuned), TB_ANALYTIC_OK);
+  const tb_dumbbell_damped_modes m = expected_modes(tuned.dashpot);
+  const double guess[3] = {m.decay_longitudinal, 0.1, 0.1};
+  const ringdown off = ring_down(0.0, 1.0, 8.0, guess, m.omega_libration);
+  const double guess2[3] = {m.decay_longitudinal, 0.14, 0.1};
+  const ringdown locked = ring_down(1e6 * tuned.dashpot, 1.0, 8.0, guess2, m.omega_libration);
+  cr_log_info("no damper: decay %.3e 1/s, omega %.6f; locked: decay %.3e, omega %.6f (tuned: %.6e)", off.decay,
+              off.omega, locked.decay, locked.omega, m.decay_longitudinal);
+  /* no decay: measured 1.4e-11 1/s without the damper, 4.2e-8 locked (its
+   * damping ratio ~3e-7 at 1e6 c_opt); the tuned one's is 0.21 omega */
+  cr_assert(fabs(off.decay) < 1e-5 * off.omega, "no damper: decay %.3e", off.decay);
+  cr_assert(fabs(locked.decay) < 1e-5 * locked.omega, "locked: decay %.3e", locked.decay);
+  cr_assert_gt(fabs(off.decay - m.decay_longitudinal), 1e4 * 1e-6 * m.omega_longitudinal);
+  /* the locked dashpot is a spring kd in parallel: omega0 sqrt(2) (both
+   * carry the same O(1/K) orbit terms: 1e-4) */
+  assert_rel(locked.omega, sqrt(2.0) * off.omega, 1e-4);
+  /* the smallest error the check exists for: the dashpot 2e-5 off at c_opt/4 (decay ~ c there: 1.5e-6 omega) */
+  const double c = 0.25 * tuned.dashpot;
+  const tb_dumbbell_damped_modes right = expected_modes(c), wrong = expected_modes(c * (1 + 2e-5));
+  const double guess3[3] = {1.2 * wrong.decay_longitudinal, 0.97 * wrong.omega_longitudinal, 0.7 * real_root(c)};
+  const ringdown r = ring_down(c * (1 + 2e-5), 1.0, 8.0, guess3, m.omega_libration);
+  cr_assert_gt(fabs(r.decay - right.decay_longitudinal), 1e-6 * right.omega_longitudinal,
+               "a dashpot 2e-5 off: decay %.10e, the right one's %.10e", r.decay, right.decay_longitudinal);
+}
