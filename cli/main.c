@@ -542,6 +542,12 @@ static int cmd_show(int argc, char **argv)
       tb_json_number(&j, "length", g->length);
       tb_json_number(&j, "EA", g->EA);
       tb_json_number(&j, "damping", g->damping);
+      if (g->damper_stiffness > 0) {
+        tb_json_object(&j, "damper");
+        tb_json_number(&j, "stiffness", g->damper_stiffness);
+        tb_json_number(&j, "dashpot", g->damper_dashpot);
+        tb_json_close_object(&j);
+      }
       tb_json_number(&j, "mass", g->mass);
       if (g->mass > 0) {
         tb_json_number(&j, "beads", g->beads);
@@ -637,6 +643,8 @@ static int cmd_show(int argc, char **argv)
     for (int k = 0; k < s->nsegments; k++) {
       const tb_case_segment *g = &s->segments[k];
       printf("  %-20s length %.17g m, EA %.17g N, damping %.17g N s", g->name, g->length, g->EA, g->damping);
+      if (g->damper_stiffness > 0)
+        printf(", damper: spring %.17g N/m in series with dashpot %.17g N s/m", g->damper_stiffness, g->damper_dashpot);
       if (g->mass > 0)
         printf(", mass %.17g kg in %d %s beads", g->mass, g->beads,
                g->discretisation == TB_DISCRETISATION_NODE ? "node" : "cell");

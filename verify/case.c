@@ -524,7 +524,7 @@ static int parse_tether(parse_ctx *p, map_ref root, tb_case_spec *c)
   if (!seq) return fail(p, root.line, "tether", "missing");
   if (fy_node_get_type(seq) != FYNT_SEQUENCE)
     return fail(p, line, "tether", "must be a list of segments, one per pair of consecutive bodies");
-  static const char *const keys[] = {"name", "length", "EA", "damping", "mass", "beads", "discretisation", NULL};
+  static const char *const keys[] = {"name", "length", "EA", "damping", "damper", "mass", "beads", "discretisation", NULL};
   const int wanted = c->nbodies ? c->nbodies - 1 : 1;
   void *it = NULL;
   struct fy_node *item;
@@ -571,6 +571,27 @@ static int parse_tether(parse_ctx *p, map_ref root, tb_case_spec *c)
                   TB_CASE_MAX_BEADS);
     if (s->mass == 0 && hb) return fail(p, p->value_line, f, "beads need a tether mass");
     s->beads = (int)beads;
+    {
+      /* the longitudinal damper: both numbers, on a massless segment */
+      static const char *const dkeys[] = {"stiffness", "dashpot", NULL};
+      char dw[48];
+      snprintf(dw, sizeof dw, "%s.damper", where);
+      map_ref dm;
+      s->damper_stiffness = s->damper_dashpot = 0;
+      if (get_map(p, m, where, "damper", false, &dm)) return -1;
+      if (dm.map) {
+        if (check_keys(p, dm, dw, dkeys)) return -1;
+        if (s->mass > 0) return fail(p, dm.line, dw, "a damper needs a massless segment");
+        snprintf(f, sizeof f, "%s.stiffness", dw);
+        if (get_number(p, dm, dw, "stiffness", true, &s->damper_stiffness) < 0 ||
+            need_positive(p, p->value_line, f, s->damper_stiffness, false))
+          return -1;
+        snprintf(f, sizeof f, "%s.dashpot", dw);
+        if (get_number(p, dm, dw, "dashpot", true, &s->damper_dashpot) < 0 ||
+            need_positive(p, p->value_line, f, s->damper_dashpot, false))
+          return -1;
+      }
+    }
     if (get_string(p, m, where, "discretisation", false, disc, sizeof disc, &dline) < 0) return -1;
     snprintf(f, sizeof f, "%s.discretisation", where);
     if (!strcmp(disc, "node")) s->discretisation = TB_DISCRETISATION_NODE;

@@ -15,6 +15,7 @@ typedef struct {
   const double *cm[6];                      /* cm.rx .. cm.vz */
   const double *b[TB_CASE_MAX_BODIES][6];   /* B.x .. B.vz */
   const double *len[TB_CASE_MAX_BODIES];    /* S.length */
+  const double *damper[TB_CASE_MAX_BODIES]; /* S.damper_force of a damped segment, else NULL */
   char why[1024];                           /* the last failure */
 } tb_record;
 

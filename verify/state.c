@@ -83,6 +83,11 @@ int tb_record_state_columns(tb_record *r, bool lengths)
   for (int k = 0; lengths && k < c->nsegments; k++) {
     snprintf(name, sizeof name, "%s.length", c->segments[k].name);
     if (!(r->len[k] = tb_table_column(r->table, name))) goto missing;
+    r->damper[k] = NULL;
+    if (c->segments[k].damper_stiffness > 0) {
+      snprintf(name, sizeof name, "%s.damper_force", c->segments[k].name);
+      if (!(r->damper[k] = tb_table_column(r->table, name))) goto missing;
+    }
   }
   /* Every row must define an orbital frame: the CM's position and velocity
    * not parallel (a zero velocity used to give NaN axes that a maximum
@@ -100,7 +105,7 @@ int tb_record_state_columns(tb_record *r, bool lengths)
 missing: {
   char at[600];
   snprintf(r->why, sizeof r->why, "%s: %s: column missing from the header (the case's state checks need cm.*, every "
-           "body's x..vz and each segment's length)", tb_record_at(r->table, tb_table_header_line(r->table), at, sizeof at),
+           "body's x..vz, each segment's length and each damper's force)", tb_record_at(r->table, tb_table_header_line(r->table), at, sizeof at),
            name);
   return -1;
 }
@@ -211,6 +216,8 @@ static void energy_of_row(const tb_record *r, size_t k, row_energy *out)
   for (int s = 0; s < c->nsegments; s++) {
     const double l = r->len[s][k], l0 = c->segments[s].length;
     if (l > l0) E += 0.5 * c->segments[s].EA / l0 * (l - l0) * (l - l0);
+    /* the damper's spring: F^2 / (2 kd) (its dashpot only dissipates) */
+    if (r->damper[s]) E += 0.5 * r->damper[s][k] * r->damper[s][k] / c->segments[s].damper_stiffness;
   }
   double RF[3];
   cross(R, F, RF);
@@ -299,6 +306,7 @@ static double jacobi_change(const tb_record *r, size_t k, const double z[3], dou
   for (int s = 0; s < c->nsegments; s++) {
     const double l = r->len[s][k], l0 = c->segments[s].length;
     if (l > l0) Jr += 0.5 * c->segments[s].EA / l0 * (l - l0) * (l - l0);
+    if (r->damper[s]) Jr += 0.5 * r->damper[s][k] * r->damper[s][k] / c->segments[s].damper_stiffness;
   }
   double zP[3], q[3];
   cross(z, P, zP);

@@ -85,6 +85,9 @@ typedef struct {
 typedef struct {
   char name[TB_NAME_MAX];
   double length, EA, damping;  /* unstretched m, N, Kelvin-Voigt N s */
+  /* damper: {stiffness, dashpot}: a spring (N/m) in series with a dashpot
+   * (N s/m), in parallel with the segment (docs/analytic/longitudinal-damper.md); 0: none */
+  double damper_stiffness, damper_dashpot;
   double mass;                 /* tether mass, kg; 0: massless */
   int beads;                   /* beads the mass is split into (mass > 0) */
   tb_discretisation discretisation;

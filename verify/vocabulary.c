@@ -165,6 +165,28 @@ static int eval_damped(const keyset *ks, tb_solution_result *r)
   return 0;
 }
 
+/* The dumbbell with a longitudinal damper (docs/analytic/longitudinal-damper.md): its modes in
+ * orbit and the tuning rule for the element alone on the reduced mass. */
+static int eval_damper(const keyset *ks, tb_solution_result *r)
+{
+  if (j2_in_range(ks, r)) return TB_VERIFY_EINVAL;
+  const tb_dumbbell d = dumbbell_of(ks);
+  const double kd = K(ks, "damper_stiffness"), c = K(ks, "dashpot");
+  tb_dumbbell_damped_modes m;
+  int s = tb_dumbbell_maxwell(&d, kd, c, &m);
+  tb_damper_tuned t;
+  if (!s) s = tb_damper_tuning(d.EA / d.length, kd, d.m1 / (d.m1 + d.m2) * d.m2, &t);
+  if (s) return failed(r, tb_analytic_strerror(s));
+  put1(r, "decay_longitudinal", "1/s", m.decay_longitudinal);
+  put1(r, "omega_longitudinal", "rad/s", m.omega_longitudinal);
+  put1(r, "zeta_longitudinal", "", m.decay_longitudinal / hypot(m.decay_longitudinal, m.omega_longitudinal));
+  put1(r, "decay_libration", "1/s", m.decay_libration);
+  put1(r, "omega_libration", "rad/s", m.omega_libration);
+  put1(r, "dashpot_tuned", "N s/m", t.dashpot);
+  put1(r, "zeta_tuned", "", t.zeta);
+  return 0;
+}
+
 static int eval_j2(const keyset *ks, tb_solution_result *r)
 {
   if (j2_in_range(ks, r)) return TB_VERIFY_EINVAL;
@@ -360,7 +382,23 @@ static int case_libration(case_keys *ck)
 }
 
 static int case_dumbbell(case_keys *ck) { return dumbbell_keys(ck, true); }
-static int case_damped(case_keys *ck) { return dumbbell_keys(ck, true); }
+static int case_damped(case_keys *ck)
+{
+  if (ck->c->nsegments == 1 && ck->c->segments[0].damper_stiffness > 0)
+    return refuse(ck, "has a damper: compare with damper-dumbbell");
+  return dumbbell_keys(ck, true);
+}
+
+static int case_damper(case_keys *ck)
+{
+  if (dumbbell_keys(ck, true)) return -1;
+  const tb_case_segment *g = &ck->c->segments[0];
+  if (!(g->damper_stiffness > 0) || g->damping != 0)
+    return refuse(ck, "needs a damper: {stiffness, dashpot} on the tether, without Kelvin-Voigt damping");
+  set(ck, "damper_stiffness", g->damper_stiffness);
+  set(ck, "dashpot", g->damper_dashpot);
+  return 0;
+}
 
 static int case_j2(case_keys *ck)
 {
@@ -497,6 +535,19 @@ static const solution_entry solutions[] = {
     {{"decay_longitudinal", "1/s", TB_OUTPUT_RATE, 1}, {"omega_longitudinal", "rad/s", TB_OUTPUT_FREQUENCY, 1},
      {"decay_libration", "1/s", TB_OUTPUT_RATE, 1}, {"omega_libration", "rad/s", TB_OUTPUT_FREQUENCY, 1}}},
    eval_damped, case_damped},
+  {{"damper-dumbbell",
+    "the elastic dumbbell with a longitudinal damper (spring in series with a dashpot): its modes, the tuned dashpot",
+    "docs/analytic/longitudinal-damper.md", N_ORBIT_KEYS + 7,
+    {ORBIT_KEYS, {"m1", 5000, "lower mass, kg", NULL}, {"m2", 5000, "upper mass, kg", NULL},
+     {"EA", 2.5e5, "axial stiffness, N", NULL}, {"length", 1.0e4, "unstretched length, m", NULL},
+     {"J2", 0, "J2 (equatorial orbit); 0: spherical", NULL},
+     {"damper_stiffness", 25, "the damper's spring, N/m", NULL}, {"dashpot", 148.65, "the dashpot, N s/m", NULL}},
+    7,
+    {{"decay_longitudinal", "1/s", TB_OUTPUT_RATE, 1}, {"omega_longitudinal", "rad/s", TB_OUTPUT_FREQUENCY, 1},
+     {"zeta_longitudinal", "", TB_OUTPUT_OTHER, 1}, {"decay_libration", "1/s", TB_OUTPUT_RATE, 1},
+     {"omega_libration", "rad/s", TB_OUTPUT_FREQUENCY, 1}, {"dashpot_tuned", "N s/m", TB_OUTPUT_OTHER, 1},
+     {"zeta_tuned", "", TB_OUTPUT_OTHER, 1}}},
+   eval_damper, case_damper},
   {{"j2-libration", "rigid dumbbell libration in an equatorial circular orbit with J2", "docs/analytic/libration-j2.md",
     N_ORBIT_KEYS + 1, {ORBIT_KEYS, {"J2", TB_EARTH_J2, "J2", NULL}}, 4,
     {{"n", "rad/s", TB_OUTPUT_FREQUENCY, 1}, {"eps", "", TB_OUTPUT_OTHER, 1}, {"omega_in", "rad/s", TB_OUTPUT_FREQUENCY, 1},
@@ -862,6 +913,10 @@ static bool known_column(const tb_case_spec *c, const char *col)
     if (!strcmp(q, bq[i])) return true;
   for (int i = 0; segment && sq[i]; i++)
     if (!strcmp(q, sq[i])) return true;
+  /* a damped segment's damper force (massless: its own name) */
+  for (int k = 0; k < c->nsegments; k++)
+    if (c->segments[k].damper_stiffness > 0 && !strcmp(owner, c->segments[k].name) && !strcmp(q, "damper_force"))
+      return true;
   /* A crawl's columns (docs/output-format.md, "Crawl columns"): every body's
    * specific tether force, the crawler's along its tether, the crawling
    * segments' controlled l0 and its rate. */
@@ -971,7 +1026,7 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
       }
   }
   bool damped = false;
-  for (int s = 0; s < c->nsegments; s++) damped |= c->segments[s].damping > 0;
+  for (int s = 0; s < c->nsegments; s++) damped |= c->segments[s].damping > 0 || c->segments[s].damper_stiffness > 0;
   if ((k->measure == TB_MEASURE_ENERGY_DRIFT || k->measure == TB_MEASURE_JACOBI_DRIFT) && damped) {
     snprintf(why, whylen, "%s: the case is damped, so energy is not conserved (use energy-increase)", m->name);
     return -1;

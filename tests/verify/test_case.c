@@ -2195,3 +2195,59 @@ Test(case_crawl, balance)
   snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s9\n", head);
   expect_parse_error(text, "t.yaml:22: crawl.balances: 's9' is not a segment of the tether");
 }
+
+/* ---- tether[k].damper (docs/analytic/longitudinal-damper.md) ---- */
+
+/* minimal with its tether line (line 9) replaced. */
+static void damper_text(char *text, size_t n, const char *tether_line)
+{
+  const char *at = strstr(minimal, "  - {name: s, length: 1000, EA: 2.0e+4}\n");
+  cr_assert_not_null(at);
+  const int head = (int)(at - minimal);
+  snprintf(text, n, "%.*s%s%s", head, minimal, tether_line, at + strlen("  - {name: s, length: 1000, EA: 2.0e+4}\n"));
+}
+
+Test(case_damper, parsed_and_refused)
+{
+  char text[2048];
+  damper_text(text, sizeof text, "  - {name: s, length: 1000, EA: 2.0e+4, damper: {stiffness: 20, dashpot: 148.5}}\n");
+  tb_case *c = parse_ok(text);
+  cr_assert_eq(tb_case_get(c)->segments[0].damper_stiffness, 20.0);
+  cr_assert_eq(tb_case_get(c)->segments[0].damper_dashpot, 148.5);
+  tb_case_free(c);
+  c = parse_ok(minimal);
+  cr_assert_eq(tb_case_get(c)->segments[0].damper_stiffness, 0.0, "no damper: 0");
+  tb_case_free(c);
+  damper_text(text, sizeof text, "  - {name: s, length: 1000, EA: 2.0e+4, damper: {stiffness: 20}}\n");
+  expect_parse_error(text, "t.yaml:9: tether[0].damper.dashpot: missing");
+  damper_text(text, sizeof text, "  - {name: s, length: 1000, EA: 2.0e+4, damper: {stiffness: -20, dashpot: 1}}\n");
+  expect_parse_error(text, "t.yaml:9: tether[0].damper.stiffness: must be positive and finite");
+  damper_text(text, sizeof text, "  - {name: s, length: 1000, EA: 2.0e+4, damper: {stiffness: 20, dashpot: 1, mass: 2}}\n");
+  expect_parse_error(text, "t.yaml:9: tether[0].damper.mass: unknown key");
+  damper_text(text, sizeof text, "  - {name: s, length: 1000, EA: 2.0e+4, damper: 20}\n");
+  expect_parse_error(text, "t.yaml:9: tether[0].damper: must be a mapping of key: value");
+  damper_text(text, sizeof text,
+              "  - {name: s, length: 1000, EA: 2.0e+4, mass: 1, beads: 2, damper: {stiffness: 20, dashpot: 1}}\n");
+  expect_parse_error(text, "t.yaml:9: tether[0].damper: a damper needs a massless segment");
+}
+
+static const char damper_head[] =
+  "id: t\n" EARTH "orbit: {altitude: 300.0e+3}\n"
+  "bodies: [{name: a, mass: 5000}, {name: b, mass: 5000}]\n"
+  "tether: [{name: s, length: 1.0e+4, EA: 2.5e+5, damper: {stiffness: 25, dashpot: 148.65}}]\nrun: {orbits: 1, dt_out: 10}\n";
+
+Test(case_damper, checks_that_fit_a_damped_case)
+{
+  expect_check_ok(damper_head, "decay-rate", "s.length", "damper-dumbbell.decay_longitudinal", NULL);
+  expect_check_ok(damper_head, "energy-increase", "state", "zero", NULL);
+  /* the damper's force is a column of the record */
+  expect_check_ok(damper_head, "frequency", "s.damper_force", "damper-dumbbell.omega_longitudinal", NULL);
+  expect_check_error(damper_head, "decay-rate", "s.length", "damped-dumbbell.decay_longitudinal", NULL, "expected",
+                     AT_EXPECTED, "damped-dumbbell has a damper: compare with damper-dumbbell");
+  expect_check_error(damper_head, "energy-drift", "state", "zero", NULL, "measure", AT_MEASURE,
+                     "energy-drift: the case is damped, so energy is not conserved (use energy-increase)");
+  /* the damper solution needs a damper */
+  expect_check_error(damped_head, "decay-rate", "s.length", "damper-dumbbell.decay_longitudinal", NULL, "expected",
+                     AT_EXPECTED, "damper-dumbbell needs a damper: {stiffness, dashpot} on the tether, without "
+                                  "Kelvin-Voigt damping");
+}

@@ -154,6 +154,12 @@ static double direct_value(const char *id, const char *expected, double t)
     cr_assert_eq(tb_dumbbell_damped(&d, 2000, &m), TB_ANALYTIC_OK);
     return m.decay_longitudinal;
   }
+  if (!strcmp(id, "damper-ringdown") && !strcmp(expected, "damper-dumbbell.decay_longitudinal")) {
+    const tb_dumbbell d = {MU, R300, 0.0, RE, 5000, 5000, 2.5e+5, 1.0e+4};
+    tb_dumbbell_damped_modes m;
+    cr_assert_eq(tb_dumbbell_maxwell(&d, 25, 148.65088937534014, &m), TB_ANALYTIC_OK);
+    return m.decay_longitudinal;
+  }
   if (!strcmp(id, "planar-equatorial-j3") && !strcmp(expected, "j3-plane-offset.max")) {
     /* docs/analytic/planar-invariance.md: 2 a_z / n^2 = 3 |J3| R (Re/R)^3 */
     const double R = R300, q = RE / R, J3 = -2.53265649e-6;
@@ -462,14 +468,14 @@ Test(vocabulary_solutions, modes_are_the_analytic_solution)
  * from its crawl: refused here, the minimal case has none); the chain's says so. */
 Test(vocabulary_solutions, which_solutions_come_from_cases)
 {
-  static const char *const from_case[] = {"libration", "elastic-dumbbell", "damped-dumbbell", "j2-libration",
+  static const char *const from_case[] = {"libration", "elastic-dumbbell", "damped-dumbbell", "damper-dumbbell", "j2-libration",
                                           "libration-coupling", "eccentric-pitch", "j3-plane-offset",
                                           "longitudinal-modes", "lateral-modes", "re-law", "mht-law", "mimcl-law"};
   tb_case *c = parse_ok(minimal);
   for (int i = 0; i < tb_solution_count(); i++) {
     const tb_solution *s = tb_solution_at(i);
     bool listed = false;
-    for (int j = 0; j < 12; j++) listed |= !strcmp(s->name, from_case[j]);
+    for (int j = 0; j < 13; j++) listed |= !strcmp(s->name, from_case[j]);
     double keys[TB_SOLUTION_MAX_KEYS];
     char why[256] = "";
     const int st = tb_solution_keys_of_case(s, c, keys, why, sizeof why);
@@ -481,7 +487,7 @@ Test(vocabulary_solutions, which_solutions_come_from_cases)
       cr_expect_gt(strlen(why), 0, "%s refuses with a reason", s->name);
     }
   }
-  cr_assert_eq(tb_solution_count(), 13); /* the 10 orbit and tether solutions, the 3 crawl laws */
+  cr_assert_eq(tb_solution_count(), 14); /* the 11 orbit and tether solutions, the 3 crawl laws */
   tb_case_free(c);
 }
 
@@ -648,7 +654,7 @@ Test(vocabulary_evaluate, fallbacks)
 Test(vocabulary_table, find_at_count)
 {
   const int n = tb_solution_count();
-  cr_assert_eq(n, 13);
+  cr_assert_eq(n, 14);
   for (int i = 0; i < n; i++) {
     const tb_solution *s = tb_solution_at(i);
     cr_assert_not_null(s);
