@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
 #include <gsl/gsl_sf_legendre.h>
 
 #include "system_impl.h"
@@ -607,6 +609,114 @@ int tb_system_prepare(tb_system *sys)
   free(x);
   sys->prepared = true;
   return TB_SIM_OK;
+}
+
+/* ---- the crawl's commanded distance for a travelled one ---- */
+
+typedef struct {
+  tb_system *sys;
+  tb_segment *seg; /* scratch copy of the segments */
+  tb_gravity gravity;
+  double *lengths, *offsets;
+  int measured;    /* the segment whose stretched length is the travel */
+  double sign;     /* +1: it lengthens, -1: it shortens */
+  double base;     /* its stretched length with nothing commanded */
+  double target;   /* the travel wanted, m */
+  int status;      /* the first failed equilibrium's */
+} travel_ctx;
+
+/* The measured segment's stretched length in the relative equilibrium with
+ * the crawl's segments at their t = 0 lengths plus factor * d. */
+static double equilibrium_length_at(travel_ctx *c, double d)
+{
+  tb_system *sys = c->sys;
+  for (int k = 0; k < sys->nsegments; k++) {
+    const tb_segment *g = &sys->segments[k];
+    c->seg[k] = *g;
+    c->seg[k].crawl = 0;
+    c->seg[k].length = tb_segment_l0(g, 0.0, NULL) + (g->crawl ? g->crawl_factor * d : 0.0);
+  }
+  tb_equilibrium eq;
+  const int st = tb_equilibrium_solve(sys->nbodies, sys->bodies, sys->nsegments, c->seg, &c->gravity, &sys->orbit,
+                                      &sys->attitude, c->lengths, c->offsets, &eq);
+  if (st != TB_SIM_OK && c->status == TB_SIM_OK) c->status = st;
+  return st == TB_SIM_OK ? c->lengths[c->measured] : NAN;
+}
+
+/* travel(d) - target: the change of the measured segment's stretched length */
+static double travel_residual(double d, void *p)
+{
+  travel_ctx *c = p;
+  return c->sign * (equilibrium_length_at(c, d) - c->base) - c->target;
+}
+
+int tb_system_crawl_distance_for(tb_system *sys, double travelled, double *commanded)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  if (!commanded) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "crawl distance: commanded is NULL");
+  int lengthens = -1, shortens = -1;
+  for (int k = 0; k < sys->nsegments; k++) {
+    if (sys->segments[k].crawl == 1) lengthens = k;
+    if (sys->segments[k].crawl == -1) shortens = k;
+  }
+  if (lengthens < 0 && shortens < 0)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "crawl distance: set the crawl first (tb_system_set_crawl)");
+  if (!(travelled > 0) || !isfinite(travelled))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "crawl distance: the travelled distance must be positive and finite");
+  int status = check_chain(sys);
+  if (status != TB_SIM_OK) return status;
+  travel_ctx c = {.sys = sys, .measured = lengthens >= 0 ? lengthens : shortens, .sign = lengthens >= 0 ? 1.0 : -1.0,
+                  .target = travelled};
+  c.seg = malloc((size_t)sys->nsegments * sizeof *c.seg);
+  c.lengths = malloc((size_t)sys->nsegments * sizeof *c.lengths);
+  c.offsets = malloc((size_t)sys->nbodies * sizeof *c.offsets);
+  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!c.seg || !c.lengths || !c.offsets || !s) {
+    status = tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+    goto done;
+  }
+  /* the equilibrium's gravity as prepare has it: the pole tilted by the inclination */
+  c.gravity = sys->gravity;
+  c.gravity.pole[0] = 0;
+  c.gravity.pole[1] = sin(sys->orbit.inclination);
+  c.gravity.pole[2] = cos(sys->orbit.inclination);
+  c.base = equilibrium_length_at(&c, 0.0);
+  /* The travel is the commanded length times (1 + strain) plus the change
+   * of the strain itself: it lies within half and twice the travel for any
+   * strain below 1 (Kevlar here: 7e-3). */
+  const double lo = 0.5 * travelled, hi = 2.0 * travelled;
+  const double flo = travel_residual(lo, &c), fhi = travel_residual(hi, &c);
+  if (c.status != TB_SIM_OK) {
+    status = tb_fail(sys, c.status, -1, -1, "crawl distance: no relative equilibrium with the crawl's segments changed "
+                     "by %.17g to %.17g m", lo, hi);
+    goto done;
+  }
+  if (!(flo < 0 && fhi > 0)) {
+    status = tb_fail(sys, TB_SIM_EEQUILIBRIUM, -1, c.measured,
+                     "crawl distance: no commanded distance between %.17g and %.17g m travels %.17g m", lo, hi, travelled);
+    goto done;
+  }
+  gsl_function F = {travel_residual, &c};
+  gsl_root_fsolver_set(s, &F, lo, hi);
+  int it = GSL_CONTINUE;
+  /* to 1e-12 of the travel: far below the 1 cm asked of 10 m, and above the
+   * equilibrium's own rounding (1e-15 of 10 km) */
+  for (int i = 0; i < 100 && it == GSL_CONTINUE; i++) {
+    if (gsl_root_fsolver_iterate(s)) break;
+    it = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 1e-12 * travelled, 0);
+  }
+  if (it != GSL_SUCCESS || c.status != TB_SIM_OK) {
+    status = tb_fail(sys, TB_SIM_EEQUILIBRIUM, -1, c.measured, "crawl distance: the root finder did not converge");
+    goto done;
+  }
+  *commanded = gsl_root_fsolver_root(s);
+done:
+  gsl_root_fsolver_free(s);
+  free(c.seg);
+  free(c.lengths);
+  free(c.offsets);
+  return status;
 }
 
 /* ---- run options (shared by run.c and output.c) ---- */

@@ -184,11 +184,20 @@ int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_cr
 int tb_system_set_crawl_balance(tb_system *sys, int segment, double factor);
 /* A longitudinal damper on a segment: a spring of `stiffness` (N/m) in
  * series with a dashpot (N s/m), the pair in parallel with the segment
- * (docs/dampers.md). Its state is the dashpot's elongation z: the damper's
+ * (docs/analytic/longitudinal-damper.md). Its state is the dashpot's elongation z: the damper's
  * force kd (l - l0 - z) adds to the tension (which stays >= 0: the segment
  * never pushes) and z' = kd (l - l0 - z)/c; it starts relaxed in the
  * equilibrium. stiffness 0 removes it. The output adds S.damper_force. */
 int tb_system_set_damper(tb_system *sys, int segment, double stiffness, double dashpot);
+/* The crawl's commanded distance (the law's `distance`) that moves the
+ * crawler by `travelled` metres in the static stretched equilibrium: the
+ * relative equilibrium (tb_system_prepare's) with the crawling segments'
+ * unstretched lengths changed by +-d (and a balance's by f d), the
+ * lengthening segment's stretched length (else the shortening one's)
+ * changed by `travelled`; solved for d with GSL's Brent root finder to
+ * 1e-12 of it (docs/elevator-scenarios.md). Call after tb_system_set_crawl;
+ * the system is not changed (set the law's distance to *commanded). */
+int tb_system_crawl_distance_for(tb_system *sys, double travelled, double *commanded);
 /* The crawler body (between the two crawling segments), or -1. */
 int tb_system_crawler(const tb_system *sys);
 

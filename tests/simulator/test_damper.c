@@ -1,6 +1,6 @@
 /*
  * test_damper.c - the longitudinal damper (a spring in series with a
- * dashpot, in parallel with a segment; docs/dampers.md): its Jacobian
+ * dashpot, in parallel with a segment; docs/analytic/longitudinal-damper.md): its Jacobian
  * entries against differences, the measured decay of a dumbbell's
  * longitudinal mode against the derived one for dashpots about the tuned
  * optimum, and the negative controls (no damper, a locked dashpot).
@@ -262,7 +262,7 @@ static double real_root(double c)
 /*
  * The measured decay and frequency against the derived ones (the in-orbit
  * quintic, tb_dumbbell_maxwell) for c/c_opt = 1/4, 1/2, 1, 2, 4: the table
- * of docs/dampers.md. The fit starts 20 % off in decay, 3 % in omega and
+ * of docs/analytic/longitudinal-damper.md. The fit starts 20 % off in decay, 3 % in omega and
  * 30 % in the real root: it must move to the measurement. Tolerance 1e-6
  * of omega on decay and omega: measured within 7.7e-8 (the quintic's
  * neglected O((L/R)^2) and the fit's residual, ~1e-9 m of a 0.1 m

@@ -242,3 +242,60 @@ Test(elevator, tether_1_balance_holds_the_station_at_the_cm)
                "crawl balance: s1 (10000 m) would be used up by -1000 x 10 m");
   tb_system_free(sys);
 }
+
+/* The static travel of the elevator for a commanded d: the stretched length
+ * of s2 with s2 = 1000 m + d, s3 = 9000 m - d (no crawl), less that at d = 0. */
+static double static_travel(double d)
+{
+  double L[2];
+  for (int j = 0; j < 2; j++) {
+    tb_system *sys = tb_system_create();
+    cr_assert_not_null(sys);
+    const tb_gravity g = {T_MU, T_RE, T_J2, 0, 0, {0, 0, 0}};
+    const tb_orbit o = {E_R, 0.0, 28.5 * M_PI / 180};
+    assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+    assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+    cr_assert_eq(tb_system_add_body(sys, "lower", E_LOWER_MASS), 0);
+    cr_assert_eq(tb_system_add_body(sys, "station", 2.4e5), 1);
+    cr_assert_eq(tb_system_add_body(sys, "elevator", 5000.0), 2);
+    cr_assert_eq(tb_system_add_body(sys, "upper", 1.0e4), 3);
+    const double dd = j ? d : 0.0;
+    cr_assert_eq(tb_system_add_segment(sys, "s1", 0, 10.0e3, E_EA, 0), 0);
+    cr_assert_eq(tb_system_add_segment(sys, "s2", 1, 1.0e3 + dd, E_EA, 0), 1);
+    cr_assert_eq(tb_system_add_segment(sys, "s3", 2, 9.0e3 - dd, E_EA, 0), 2);
+    assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+    L[j] = tb_system_equilibrium_length(sys, 1);
+    tb_system_free(sys);
+  }
+  return L[1] - L[0];
+}
+
+/* The commanded crawl for a travel of 10 m (E_COMMANDED, written to the
+ * cases) and its static travel. */
+#define E_COMMANDED 9.9232863110544312
+
+Test(elevator, commanded_distance_for_10_m_travelled)
+{
+  tb_system *sys = elevator_system(E_LOWER_MASS);
+  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 400.0, 4.0, 1000.0, NAN, 1e-3};
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  double d = NAN;
+  assert_sim(sys, tb_system_crawl_distance_for(sys, 10.0, &d), TB_SIM_OK);
+  cr_log_info("commanded %.17g m for 10 m travelled (static travel of 10 m commanded: %.6f m)", d, static_travel(10.0));
+  /* the issue's bound: within 1 cm; the root finder's own: 1e-12 of 10 m
+   * (the equilibrium's rounding is ~1e-12 m on the 10 km tethers) */
+  const double travel = static_travel(d);
+  cr_assert(fabs(travel - 10.0) < 1e-2, "travel %.12f m", travel);
+  cr_assert(fabs(travel - 10.0) < 1e-10, "travel %.12f m: not the root finder's", travel);
+  /* the value the cases write, to its 17 digits (its rounding: 1e-15 m) */
+  cr_assert(fabs(d - E_COMMANDED) < 1e-12, "commanded %.17g, the cases write %.17g", d, E_COMMANDED);
+  /* negative control: 10 m commanded travels 10.07 m, beyond 1 cm */
+  cr_assert(fabs(static_travel(10.0) - 10.0) > 1e-2, "10 m commanded travels %.6f m", static_travel(10.0));
+  assert_error(sys, tb_system_crawl_distance_for(sys, -1.0, &d), TB_SIM_EINVAL,
+               "crawl distance: the travelled distance must be positive and finite");
+  tb_system_free(sys);
+  sys = elevator_system(E_LOWER_MASS);
+  assert_error(sys, tb_system_crawl_distance_for(sys, 10.0, &d), TB_SIM_EINVAL,
+               "crawl distance: set the crawl first (tb_system_set_crawl)");
+  tb_system_free(sys);
+}
