@@ -1,7 +1,7 @@
 /*
  * damper.c - the longitudinal damper: a spring kd in series with a dashpot
  * c, the pair in parallel with a segment of stiffness k between masses
- * whose reduced mass is m (docs/dampers.md).
+ * whose reduced mass is m (docs/analytic/longitudinal-damper.md).
  *
  * The element's force on an elongation x(t) ~ exp(s t) is
  * k x + kd c s/(kd + c s) x, so the mode of the mass on it solves

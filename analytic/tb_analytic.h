@@ -117,7 +117,7 @@ int tb_dumbbell_damped(const tb_dumbbell *d, double damping, tb_dumbbell_damped_
 
 /* ---- Longitudinal damper: a spring kd (N/m) in series with a dashpot c
  * (N s/m), in parallel with a segment of stiffness k = EA/l0 (N/m), on the
- * mode of a reduced mass m (kg) (docs/dampers.md) ---- */
+ * mode of a reduced mass m (kg) (docs/analytic/longitudinal-damper.md) ---- */
 
 /* The dashpot that damps that mode best, in closed form: with
  * omega0 = sqrt(k/m), kappa = kd/k, w = (1 + kappa)^(1/4):
@@ -139,7 +139,7 @@ int tb_damper_tuning(double k, double kd, double m, tb_damper_tuned *out);
 int tb_damper_mode(double k, double kd, double c, double m, double *decay, double *omega);
 /* The elastic dumbbell in orbit (tb_dumbbell_damped's linear in-plane
  * problem) with this damper on its tether instead of Kelvin-Voigt damping:
- * roots of the quintic of docs/dampers.md; its modes as tb_dumbbell_damped's. */
+ * roots of the quintic of docs/analytic/longitudinal-damper.md; its modes as tb_dumbbell_damped's. */
 int tb_dumbbell_maxwell(const tb_dumbbell *d, double kd, double c, tb_dumbbell_damped_modes *out);
 
 /* ---- Massive tether (continuum) and discrete chains ---- */
