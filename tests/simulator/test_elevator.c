@@ -299,3 +299,69 @@ Test(elevator, commanded_distance_for_10_m_travelled)
                "crawl distance: set the crawl first (tb_system_set_crawl)");
   tb_system_free(sys);
 }
+
+/* The elevator-station distance's change (s2.length less its value at
+ * t = 0) over one orbital period from 500 s after the crawl's end t_F, for
+ * the RE law (1/alpha, Dt) commanded over d metres: its mean and its
+ * ripple (largest less smallest). */
+static void travelled_after(double alpha_inv, double delay, double t_F, double d, double *mean, double *ripple)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "travel.csv", path, sizeof path);
+  tb_system *sys = elevator_system(E_LOWER_MASS);
+  const tb_crawl_law law = {TB_CRAWL_RE, d, alpha_inv, 4.0, delay, NAN, 1e-3};
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  const double T = 2 * M_PI / tb_system_orbit_rate(sys), from = t_F + 500.0;
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-12, ceil((from + T) / 5.0) * 5.0, 5.0, 0};
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
+  tb_system_free(sys);
+  tb_table *t = tb_table_create();
+  cr_assert_eq(tb_table_load(t, path), 0, "%s", tb_table_error(t));
+  const double *tt = col(t, "t"), *L = col(t, "s2.length");
+  double sum = 0, lo = INFINITY, hi = -INFINITY;
+  int n = 0;
+  for (size_t i = 0; i < tb_table_rows(t); i++)
+    if (tt[i] >= from && tt[i] < from + T) {
+      const double x = L[i] - L[0];
+      sum += x, n++, lo = fmin(lo, x), hi = fmax(hi, x);
+    }
+  tb_table_free(t);
+  cr_assert_gt(n, 1000);
+  *mean = sum / n;
+  *ripple = hi - lo;
+}
+
+/*
+ * With the pre-solved commanded distance, the elevator's travel averaged
+ * over one orbit of the steady state after the crawl is within 1 % of 10 m
+ * (the issue's bound) in the three RE runs: the whole period averages the
+ * ripple that J2 drives at 28.5 deg (the libration and the stretch it
+ * modulates at the orbit's period and its harmonics). Measured: 9.988 to
+ * 9.991 m (1 cm below the static equilibrium's 10 m: the vertical is not an
+ * exact equilibrium of the inclined J2 field, and the mean tension of the
+ * librating system is lower), ripple 5.0 to 5.5 cm; 10 m commanded travels
+ * 10.068 m. Negative control: 1.5 % more commanded misses the bound.
+ */
+Test(elevator, travel_after_the_crawl_averages_to_10_m, .timeout = 120)
+{
+  static const struct {
+    double alpha_inv, delay, t_F;
+  } re[3] = {{100, 500, 2329.3}, {200, 500, 3158.7}, {400, 1000, 5317.4}};
+  for (int i = 0; i < 3; i++) {
+    double mean, ripple;
+    travelled_after(re[i].alpha_inv, re[i].delay, re[i].t_F, E_COMMANDED, &mean, &ripple);
+    cr_log_info("RE 1/alpha = %g s: travel averaged over an orbit %.4f m, ripple %.4f m", re[i].alpha_inv, mean, ripple);
+    cr_assert(fabs(mean - 10.0) <= 0.01 * 10.0, "RE %g: travel %.5f m", re[i].alpha_inv, mean);
+    /* the ripple: J2's, 0.05 m peak to peak measured; bounded by 0.1 m */
+    cr_assert(ripple > 0 && ripple < 0.1, "RE %g: ripple %.4f m", re[i].alpha_inv, ripple);
+  }
+  double mean, ripple;
+  travelled_after(400, 1000, 5317.4, 10.0, &mean, &ripple);
+  cr_log_info("RE 1/alpha = 400 s, 10 m commanded: travel %.4f m", mean);
+  cr_assert(mean > 10.05 && mean < 10.1, "10 m commanded: travel %.5f m", mean);
+  travelled_after(400, 1000, 5317.4, 1.015 * E_COMMANDED, &mean, &ripple);
+  cr_assert(fabs(mean - 10.0) > 0.01 * 10.0, "1.5 %% too much commanded: travel %.5f m", mean);
+}
