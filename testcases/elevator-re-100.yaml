@@ -12,7 +12,11 @@ description: "space elevator: a 10 m crawl, RE law 1/alpha = 100 s, Dt = 500 s, 
 # EA = E pi d^2/4 = 54 977.87 N. The orbit: the data base's elevator-orbit
 # (400 km circular, 28.5 deg, J2).
 # The crawl: s2's unstretched length grows by dl(t - 1000 s) of the RE law
-# (10 m, 1/alpha = 100 s, gamma = 4, Dt = 500 s), s3's shrinks by as much;
+# (9.9232863110544312 m: the commanded crawl that moves the elevator 10 m
+# from the station in the static stretched equilibrium, solved with GSL's
+# Brent root finder, tb_system_crawl_distance_for, asserted in
+# tests/simulator/test_elevator.c; 10 m commanded would travel 10.077 m;
+# 1/alpha = 100 s, gamma = 4, Dt = 500 s), s3's shrinks by as much;
 # the law's duration to within tau = 1e-3 of the end is t_c, so t_F = 1000 s
 # + t_c = 2329 s (the report's Fig.: DESIGN.md section 6).
 orbit: elevator-orbit
@@ -25,7 +29,7 @@ tether:
   - {name: s1, length: 10.0e+3, EA: 54977.871437821379}  # m, N: lower tether
   - {name: s2, length: 1000, EA: 54977.871437821379}     # station to elevator: lengthens
   - {name: s3, length: 9000, EA: 54977.871437821379}     # elevator to upper platform: shortens
-crawl: {law: re, distance: 10, alpha_inv: 100, gamma: 4, delay: 500, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
+crawl: {law: re, distance: 9.9232863110544312, alpha_inv: 100, gamma: 4, delay: 500, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
 run:
   t_end: 10000
   dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s (tb_system_linear_modes, equatorial)
@@ -44,26 +48,26 @@ checks:
     column: station.fx
     expected: reference
     tolerance: 9.4e-6
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 4.8e-06; correct simulators reach dirk 1.6e-6, erk 1.4e-6 (rtol 1e-12), dirk 1.5e-6, erk 1.4e-6 (1e-13), 6.9e-10 and 4.6e-7 (rows every 2.5 s, 1 s): the estimate + 3 x 1.5e-06"
-    control: {kind: amplitude, size: 2.9e-5}
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 6.06e-06; correct simulators reach dirk 1.1e-06, erk 1e-06 (rtol 1e-12), dirk 9.9e-07, erk 1e-06 (1e-13), 6e-10 and 2.3e-07 (rows every 2.5 s, 1 s): the estimate + 3 x 1.08e-06"
+    control: {kind: amplitude, size: 2.8e-5}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
-    tolerance: 1.2e-7
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 4e-08; correct simulators reach dirk 2.5e-8, erk 6.1e-9 (rtol 1e-12), dirk 1.3e-8, erk 6.3e-9 (1e-13), 7.8e-11 and 4.1e-9 (rows every 2.5 s, 1 s): the estimate + 3 x 2.5e-08"
-    control: {kind: amplitude, size: 3.6e-7}
+    tolerance: 1.1e-7
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 4.89e-08; correct simulators reach dirk 1.8e-08, erk 5.4e-09 (rtol 1e-12), dirk 7.6e-09, erk 5e-09 (1e-13), 6.8e-11 and 3.5e-09 (rows every 2.5 s, 1 s): the estimate + 3 x 1.81e-08"
+    control: {kind: amplitude, size: 3.3e-7}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
-    tolerance: 3.4e-8
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.8e-08; correct simulators reach dirk 5.4e-9, erk 4.6e-9 (rtol 1e-12), dirk 4.8e-9, erk 4.6e-9 (1e-13), 3.5e-12 and 2.2e-9 (rows every 2.5 s, 1 s): the estimate + 3 x 5.3e-09"
-    control: {kind: amplitude, size: 1.1e-7}
+    tolerance: 3.0e-8
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.64e-08; correct simulators reach dirk 4.5e-09, erk 4e-09 (rtol 1e-12), dirk 4e-09, erk 4e-09 (1e-13), 3e-12 and 2.2e-09 (rows every 2.5 s, 1 s): the estimate + 3 x 4.50e-09"
+    control: {kind: amplitude, size: 9.0e-8}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 1.1e-8
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 6.4e-09; correct simulators reach dirk 1.4e-9, erk 1.4e-9 (rtol 1e-12), dirk 1.4e-9, erk 1.4e-9 (1e-13), 3.6e-13 and 9.1e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 1.4e-09"
-    control: {kind: amplitude, size: 3.3e-8}
+    tolerance: 1.3e-8
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 9.27e-09; correct simulators reach dirk 1.2e-09, erk 1.2e-09 (rtol 1e-12), dirk 1.2e-09, erk 1.2e-09 (1e-13), 3.1e-13 and 9e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 1.20e-09"
+    control: {kind: amplitude, size: 3.9e-8}

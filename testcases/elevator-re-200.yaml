@@ -12,7 +12,11 @@ description: "space elevator: a 10 m crawl, RE law 1/alpha = 200 s, Dt = 500 s, 
 # EA = E pi d^2/4 = 54 977.87 N. The orbit: the data base's elevator-orbit
 # (400 km circular, 28.5 deg, J2).
 # The crawl: s2's unstretched length grows by dl(t - 1000 s) of the RE law
-# (10 m, 1/alpha = 200 s, gamma = 4, Dt = 500 s), s3's shrinks by as much;
+# (9.9232863110544312 m: the commanded crawl that moves the elevator 10 m
+# from the station in the static stretched equilibrium, solved with GSL's
+# Brent root finder, tb_system_crawl_distance_for, asserted in
+# tests/simulator/test_elevator.c; 10 m commanded would travel 10.077 m;
+# 1/alpha = 200 s, gamma = 4, Dt = 500 s), s3's shrinks by as much;
 # the law's duration to within tau = 1e-3 of the end is t_c, so t_F = 1000 s
 # + t_c = 3159 s (the report's Fig.: DESIGN.md section 6).
 orbit: elevator-orbit
@@ -25,7 +29,7 @@ tether:
   - {name: s1, length: 10.0e+3, EA: 54977.871437821379}  # m, N: lower tether
   - {name: s2, length: 1000, EA: 54977.871437821379}     # station to elevator: lengthens
   - {name: s3, length: 9000, EA: 54977.871437821379}     # elevator to upper platform: shortens
-crawl: {law: re, distance: 10, alpha_inv: 200, gamma: 4, delay: 500, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
+crawl: {law: re, distance: 9.9232863110544312, alpha_inv: 200, gamma: 4, delay: 500, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
 run:
   t_end: 10000
   dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s (tb_system_linear_modes, equatorial)
@@ -43,27 +47,27 @@ checks:
     measure: max-deviation
     column: station.fx
     expected: reference
-    tolerance: 8.4e-7
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.4e-07; correct simulators reach dirk 1.6e-7, erk 1.6e-7 (rtol 1e-12), dirk 1.7e-7, erk 1.6e-7 (1e-13), 1.3e-9 and 7.7e-8 (rows every 2.5 s, 1 s): the estimate + 3 x 1.7e-07"
-    control: {kind: amplitude, size: 2.6e-6}
+    tolerance: 1.2e-6
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 7.43e-07; correct simulators reach dirk 1.3e-07, erk 1.3e-07 (rtol 1e-12), dirk 1.2e-07, erk 1.3e-07 (1e-13), 6e-10 and 6.3e-08 (rows every 2.5 s, 1 s): the estimate + 3 x 1.34e-07"
+    control: {kind: amplitude, size: 3.6e-6}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
-    tolerance: 3.7e-8
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.5e-08; correct simulators reach dirk 6.4e-9, erk 6.5e-9 (rtol 1e-12), dirk 7.3e-9, erk 6.5e-9 (1e-13), 9.6e-11 and 4.9e-9 (rows every 2.5 s, 1 s): the estimate + 3 x 7.2e-09"
-    control: {kind: amplitude, size: 1.2e-7}
+    tolerance: 5.3e-8
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.57e-08; correct simulators reach dirk 5.5e-09, erk 5.8e-09 (rtol 1e-12), dirk 4.6e-09, erk 5.2e-09 (1e-13), 4.5e-11 and 4.2e-09 (rows every 2.5 s, 1 s): the estimate + 3 x 5.76e-09"
+    control: {kind: amplitude, size: 1.6e-7}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
-    tolerance: 2.8e-9
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.1e-09; correct simulators reach dirk 5.2e-10, erk 5.3e-10 (rtol 1e-12), dirk 5.6e-10, erk 5.4e-10 (1e-13), 4.2e-12 and 2.4e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 5.6e-10"
-    control: {kind: amplitude, size: 8.4e-9}
+    tolerance: 3.8e-9
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.49e-09; correct simulators reach dirk 4.2e-10, erk 4.1e-10 (rtol 1e-12), dirk 3.7e-10, erk 4.1e-10 (1e-13), 2e-12 and 2e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 4.21e-10"
+    control: {kind: amplitude, size: 1.1e-8}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 5.9e-9
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.4e-09; correct simulators reach dirk 1.2e-9, erk 1.2e-9 (rtol 1e-12), dirk 1.2e-9, erk 1.2e-9 (1e-13), 2.3e-13 and 3.0e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 1.1e-09"
-    control: {kind: amplitude, size: 1.8e-8}
+    tolerance: 8.5e-9
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 5.76e-09; correct simulators reach dirk 8.9e-10, erk 8.6e-10 (rtol 1e-12), dirk 8.9e-10, erk 8.6e-10 (1e-13), 2.7e-13 and 2.8e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 8.93e-10"
+    control: {kind: amplitude, size: 2.6e-8}

@@ -110,11 +110,13 @@ static double direct_value(const char *id, const char *expected, double t)
   /* the elevator cases' crawl laws, as their files give them, from 1000 s */
   if (!strncmp(id, "elevator-", 9) && strstr(expected, "-law.dl_rate")) {
     tb_crawl_law law;
-    if (!strcmp(id, "elevator-re-100") || !strcmp(id, "elevator-balanced-100"))
-      law = (tb_crawl_law){TB_CRAWL_RE, 10, 100, 4, 500, NAN, 1e-3};
-    else if (!strcmp(id, "elevator-re-200")) law = (tb_crawl_law){TB_CRAWL_RE, 10, 200, 4, 500, NAN, 1e-3};
+    /* the RE cases command the crawl that travels 10 m (test_elevator.c) */
+    const double d = 9.9232863110544312;
+    if (!strcmp(id, "elevator-balanced-100")) law = (tb_crawl_law){TB_CRAWL_RE, 10, 100, 4, 500, NAN, 1e-3};
+    else if (!strcmp(id, "elevator-re-100")) law = (tb_crawl_law){TB_CRAWL_RE, d, 100, 4, 500, NAN, 1e-3};
+    else if (!strcmp(id, "elevator-re-200")) law = (tb_crawl_law){TB_CRAWL_RE, d, 200, 4, 500, NAN, 1e-3};
     else if (!strcmp(id, "elevator-re-400") || !strcmp(id, "elevator-damped-400"))
-      law = (tb_crawl_law){TB_CRAWL_RE, 10, 400, 4, 1000, NAN, 1e-3};
+      law = (tb_crawl_law){TB_CRAWL_RE, d, 400, 4, 1000, NAN, 1e-3};
     else if (!strcmp(id, "elevator-mht-400")) law = (tb_crawl_law){TB_CRAWL_MHT, 10, 400, 4, NAN, 0.2, 1e-3};
     else return NAN;
     double rate;
