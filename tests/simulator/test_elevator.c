@@ -9,6 +9,7 @@
 #include "sim_test.h"
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_multifit.h>
 #include <gsl/gsl_roots.h>
 
 /* The representative elevator system (docs/elevator-scenarios.md): Kevlar 29,
@@ -364,4 +365,201 @@ Test(elevator, travel_after_the_crawl_averages_to_10_m, .timeout = 120)
   cr_assert(mean > 10.05 && mean < 10.1, "10 m commanded: travel %.5f m", mean);
   travelled_after(400, 1000, 5317.4, 1.015 * E_COMMANDED, &mean, &ripple);
   cr_assert(fabs(mean - 10.0) > 0.01 * 10.0, "1.5 %% too much commanded: travel %.5f m", mean);
+}
+
+/* ---- RE against MHT, and the RE time constants: the elevator's
+ * longitudinal acceleration ---- */
+
+/* elevator.f_along of the elevator system's run to t_end with `law` from
+ * 1000 s (rows every 5 s, bdf, rtol 1e-12); *rows. Caller frees. */
+static double *f_along_run(const tb_crawl_law *law, double t_end, size_t *rows)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "f_along.csv", path, sizeof path);
+  tb_system *sys = elevator_system(E_LOWER_MASS);
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, law, 1000.0), TB_SIM_OK);
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-12, t_end, 5.0, 0};
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
+  tb_system_free(sys);
+  tb_table *t = tb_table_create();
+  cr_assert_eq(tb_table_load(t, path), 0, "%s", tb_table_error(t));
+  *rows = tb_table_rows(t);
+  double *f = malloc(*rows * sizeof *f);
+  cr_assert_not_null(f);
+  memcpy(f, col(t, "elevator.f_along"), *rows * sizeof *f);
+  tb_table_free(t);
+  return f;
+}
+
+/* The largest amplitude of x's components at periods P0 to P1 over rows
+ * [a, b) (5 s apart), Hann-windowed: the window's leakage from components
+ * outside the band falls as the cube of the frequency gap. The bands used:
+ * 50 to 62 s about the longitudinal mode's 56.2 s (tb_system_linear_modes,
+ * equatorial; J2 and the crawl shift it), 600 to 700 s about the
+ * elevator's in-plane swing (653 s). */
+static double band_amplitude(const double *x, size_t a, size_t b, double P0, double P1)
+{
+  double best = 0;
+  for (double P = P0; P <= P1 + 1e-9; P += 0.001 * P0) {
+    double W = 0, m = 0, c = 0, s = 0;
+    const double n = (double)(b - a - 1);
+    for (size_t i = a; i < b; i++) {
+      const double w = 0.5 - 0.5 * cos(2 * M_PI * (double)(i - a) / n);
+      W += w, m += w * x[i];
+    }
+    m /= W;
+    for (size_t i = a; i < b; i++) {
+      const double w = 0.5 - 0.5 * cos(2 * M_PI * (double)(i - a) / n), ph = 2 * M_PI * 5.0 * (double)i / P;
+      c += w * (x[i] - m) * cos(ph), s += w * (x[i] - m) * sin(ph);
+    }
+    best = fmax(best, 2 * hypot(c, s) / W);
+  }
+  return best;
+}
+
+typedef struct {
+  double law_peak;     /* the law's largest |dl''|, m/s^2 */
+  double overshoot;    /* the largest departure from the quasi-static response over the manoeuvre / law_peak */
+  double ring_after;   /* the longitudinal mode's amplitude (50 to 62 s) after the manoeuvre, m/s^2 */
+  double swing_after;  /* the elevator's in-plane swing's (600 to 700 s) after it, m/s^2 */
+} accel_figures;
+
+/* A perturbation of the record (the negative controls): amplitude A at
+ * period P added to f_along from time t_on on. */
+typedef struct {
+  double A, P, t_on;
+} accel_control;
+
+/*
+ * The elevator's longitudinal acceleration caused by the crawl, a(t) =
+ * f_along(t) less the same system's f_along without it (f0: a 1e-9 m
+ * crawl, so the J2-driven libration and its ripple cancel), against the
+ * quasi-static response g1 dl''(t) + g2 dl(t) + g3 dl'(t) + g0 (least
+ * squares over the manoeuvre [1000 s, t_F]: g1 ~ 1, the station's recoil
+ * and the tilt in it; g2 ~ -3 n^2, the tidal pull's change with height;
+ * g3 the Coriolis tilt). The overshoot is the residual's largest value over
+ * the manoeuvre relative to the law's peak; the ringing and the swing, the
+ * residual's amplitude after the manoeuvre in the band of the longitudinal
+ * mode (56.2 s) and of the elevator's in-plane swing between its two arms
+ * (653 s: (T/l2 + T/l3)/m = (406/1000 + 386/9000)/5000 gives 663 s).
+ */
+static accel_figures accel_figures_of(const tb_crawl_law *law, double t_F, double t_end, const double *f0,
+                                      accel_control ctl)
+{
+  size_t rows;
+  double *f = f_along_run(law, t_end, &rows);
+  const size_t i0 = 200, iF = (size_t)ceil(t_F / 5.0); /* rows at 1000 s and just after t_F */
+  cr_assert_lt(iF, rows);
+  accel_figures r = {0};
+  gsl_matrix *X = gsl_matrix_alloc(iF - i0, 4), *cov = gsl_matrix_alloc(4, 4);
+  gsl_vector *y = gsl_vector_alloc(iF - i0), *g = gsl_vector_alloc(4);
+  gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(iF - i0, 4);
+  cr_assert(X && cov && y && g && ws);
+  double *res = calloc(rows, sizeof *res), *dl = calloc(rows, sizeof *dl), *acc = calloc(rows, sizeof *acc),
+         *vel = calloc(rows, sizeof *vel);
+  cr_assert(res && dl && acc && vel);
+  for (size_t i = i0; i < rows; i++) {
+    const double t = 5.0 * (double)i;
+    cr_assert_eq(tb_crawl_eval(law, t - 1000.0, &dl[i], &vel[i], &acc[i]), TB_ANALYTIC_OK);
+    r.law_peak = fmax(r.law_peak, fabs(acc[i]));
+    res[i] = f[i] - f0[i] + (t >= ctl.t_on && ctl.A != 0 ? ctl.A * sin(2 * M_PI * (t - ctl.t_on) / ctl.P) : 0.0);
+  }
+  for (size_t i = i0; i < iF; i++) {
+    gsl_matrix_set(X, i - i0, 0, acc[i]);
+    gsl_matrix_set(X, i - i0, 1, dl[i]);
+    gsl_matrix_set(X, i - i0, 2, 1.0);
+    gsl_matrix_set(X, i - i0, 3, vel[i]);
+    gsl_vector_set(y, i - i0, res[i]);
+  }
+  double chisq;
+  cr_assert_eq(gsl_multifit_linear(X, y, g, cov, &chisq, ws), 0);
+  const double g1 = gsl_vector_get(g, 0), g2 = gsl_vector_get(g, 1), g0 = gsl_vector_get(g, 2), g3 = gsl_vector_get(g, 3);
+  for (size_t i = i0; i < rows; i++) res[i] -= g1 * acc[i] + g2 * dl[i] + g0 + g3 * vel[i];
+  for (size_t i = i0; i < iF; i++) r.overshoot = fmax(r.overshoot, fabs(res[i]));
+  r.overshoot /= r.law_peak;
+  r.ring_after = band_amplitude(res, iF, rows, 50.0, 62.0);
+  r.swing_after = band_amplitude(res, iF, rows, 600.0, 700.0);
+  gsl_multifit_linear_free(ws);
+  gsl_matrix_free(X), gsl_matrix_free(cov);
+  gsl_vector_free(y), gsl_vector_free(g);
+  free(res), free(dl), free(acc), free(vel), free(f);
+  return r;
+}
+
+/*
+ * The report's findings on the elevator's longitudinal acceleration
+ * (f_along), measured on the elevator cases' system and laws (rtol 1e-12,
+ * rows every 5 s; docs/elevator-scenarios.md):
+ *   RE against MHT at 1/alpha = 400 s: the overshoot (RE 1.4e-2 of its
+ *   law's peak, MHT 1.06: MHT's acceleration steps ring the undamped mode
+ *   by about the step) and the ringing after the manoeuvre (RE 5.1e-12
+ *   m/s^2, MHT 2.9e-5), RE lower in each;
+ *   1/alpha = 100 and 200 s excite the elevator's in-plane swing (653 s)
+ *   that 400 s does not: after the crawl 2.5e-5 and 5.4e-6 m/s^2 against
+ *   1.0e-7 (the ringing after every RE law, 5e-12 to 5e-11 m/s^2, is below
+ *   MHT's by 5e5 or more).
+ * Each check has its negative control: the record perturbed by the
+ * smallest error the check exists for must fail it.
+ */
+Test(elevator, re_against_mht_and_the_re_time_constants, .timeout = 180)
+{
+  /* the crawl-free run (a 1e-9 m crawl), to 12000 s */
+  const tb_crawl_law none = {TB_CRAWL_RE, 1e-9, 400.0, 4.0, 1000.0, NAN, 1e-3};
+  size_t rows0;
+  double *f0 = f_along_run(&none, 12000.0, &rows0);
+  static const struct {
+    const char *name;
+    tb_crawl_law law;
+    double t_F, t_end;
+  } runs[4] = {
+    {"RE 100", {TB_CRAWL_RE, E_COMMANDED, 100.0, 4.0, 500.0, NAN, 1e-3}, 2329.3, 10000.0},
+    {"RE 200", {TB_CRAWL_RE, E_COMMANDED, 200.0, 4.0, 500.0, NAN, 1e-3}, 3158.7, 10000.0},
+    {"RE 400", {TB_CRAWL_RE, E_COMMANDED, 400.0, 4.0, 1000.0, NAN, 1e-3}, 5317.4, 12000.0},
+    {"MHT 400", {TB_CRAWL_MHT, E_COMMANDED, 400.0, 4.0, NAN, 0.2, 1e-3}, 6135.1, 12000.0},
+  };
+  accel_figures a[4];
+  const accel_control none_ctl = {0, 1, 0};
+  for (int i = 0; i < 4; i++) {
+    a[i] = accel_figures_of(&runs[i].law, runs[i].t_F, runs[i].t_end, f0, none_ctl);
+    cr_log_info("%s: law peak %.4e m/s^2, overshoot %.3e of it; after the manoeuvre: ringing %.3e m/s^2, swing %.3e m/s^2",
+                runs[i].name, a[i].law_peak, a[i].overshoot, a[i].ring_after, a[i].swing_after);
+  }
+  const accel_figures *re = &a[2], *mht = &a[3];
+  /* RE lower than MHT in overshoot by 10 times or more (measured 77): a
+   * continuous commanded acceleration leaves only the quasi-static fit's
+   * residual, a step rings the undamped mode by about its size. Control: a
+   * ringing of 12 % of the RE law's peak added over the manoeuvre (what a
+   * start step of that size leaves), the smallest that crosses MHT/10. */
+  cr_assert_lt(re->overshoot, 0.1 * mht->overshoot, "overshoot: RE %.3e, MHT %.3e", re->overshoot, mht->overshoot);
+  accel_figures c = accel_figures_of(&runs[2].law, runs[2].t_F, runs[2].t_end, f0,
+                                     (accel_control){0.12 * re->law_peak, 56.2, 1000.0});
+  cr_assert_geq(c.overshoot, 0.1 * mht->overshoot, "control: overshoot %.3e", c.overshoot);
+  /* RE lower than MHT in the ringing after the manoeuvre by 1000 times or
+   * more (measured 5.7e6: RE's tail is as smooth as its start). Control: a
+   * ringing of 1e-7 m/s^2 (0.8 % of the RE law's peak) left after t_F. */
+  for (int i = 0; i < 3; i++)
+    cr_assert_lt(a[i].ring_after, 1e-3 * mht->ring_after, "ringing: %s %.3e, MHT %.3e", runs[i].name, a[i].ring_after,
+                 mht->ring_after);
+  c = accel_figures_of(&runs[2].law, runs[2].t_F, runs[2].t_end, f0, (accel_control){1e-7, 56.2, runs[2].t_F});
+  cr_assert_geq(c.ring_after, 1e-3 * mht->ring_after, "control: ringing %.3e", c.ring_after);
+  /* The swing after the crawl: above 1e-6 m/s^2 for 1/alpha = 100 and 200 s,
+   * below it for 400 s (1e-6: 10 times the 400 s figure, 5 times below the
+   * 200 s one; the law's time scale near the swing's 653 s period, or
+   * faster, drives it through the Coriolis force of the climb). Controls:
+   * 400 s with a swing of 1.2e-6 m/s^2 added fails; a 200 s law run with
+   * 1/alpha = 400 s is the 400 s figure itself, below. */
+  cr_assert_gt(a[0].swing_after, 1e-6, "RE 100: swing %.3e", a[0].swing_after);
+  cr_assert_gt(a[1].swing_after, 1e-6, "RE 200: swing %.3e", a[1].swing_after);
+  cr_assert_lt(a[2].swing_after, 1e-6, "RE 400: swing %.3e", a[2].swing_after);
+  /* MHT's steps, quicker than the swing, drive it too: 1.6e-6 */
+  cr_assert_gt(mht->swing_after, 1e-6, "MHT 400: swing %.3e", mht->swing_after);
+  /* the swing during the manoeuvre is the faster laws' overshoot: 0.14 and
+   * 0.11 of their peaks against 400 s's 0.014 (5 times: half the measured) */
+  cr_assert_gt(a[0].overshoot, 5 * re->overshoot, "RE 100: overshoot %.3e", a[0].overshoot);
+  cr_assert_gt(a[1].overshoot, 5 * re->overshoot, "RE 200: overshoot %.3e", a[1].overshoot);
+  c = accel_figures_of(&runs[2].law, runs[2].t_F, runs[2].t_end, f0, (accel_control){1.2e-6, 653.0, runs[2].t_F});
+  cr_assert_geq(c.swing_after, 1e-6, "control: swing %.3e", c.swing_after);
+  free(f0);
 }
