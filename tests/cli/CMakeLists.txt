@@ -533,7 +533,7 @@ tb_cli_test(junit_unwritable_directory UNPRIVILEGED SETUP "mkdir ro && chmod 555
 tb_cli_test(junit_twice ARGS "validate|libration-in-1km|x.csv|--junit|a.xml|--junit|b.xml" RC 2 STDOUT EMPTY
   STDERR "tetherbench: --junit: given twice" NO_FILE a.xml)
 tb_cli_test(junit_in_help ARGS "converge|--help" RC 0 STDERR EMPTY
-  STDOUT_REGEX "\n  validate CASE FILE.csv .--json. .--junit FILE.xml.\n.*\n  suite .CASE ....? .--jobs N. .--json. .--quiet. .--junit FILE.xml.\n.*\n +.--json. .--junit FILE.xml. +bead-count convergence[^\n]*\n.*\n--junit FILE.xml .suite, validate, converge.: also write the checks as a JUnit\n")
+  STDOUT_REGEX "\n  validate CASE FILE.csv .--json. .--junit FILE.xml.\n.*\n  suite .CASE ....? .--jobs N. .--json. .--quiet. .--junit FILE.xml.( .--mpi.)?\n.*\n +.--json. .--junit FILE.xml. +bead-count convergence[^\n]*\n.*\n--junit FILE.xml .suite, validate, converge.: also write the checks as a JUnit\n")
 tb_cli_test(junit_missing_value ARGS "suite|--junit" RC 2 STDOUT EMPTY
   STDERR "tetherbench: unknown option or missing value: --junit")
 # The schema check can fail: well-formed JUnit documents that break it (a
