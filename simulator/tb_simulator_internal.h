@@ -5,7 +5,9 @@
  *
  * The state has 6 entries per body: its departure from the reference
  * configuration and that departure's rate, on the axes of the initial orbit
- * plane (x to the ascending node, z along the orbit normal).
+ * plane (x to the ascending node, z along the orbit normal); then one per
+ * damped segment (tb_system_set_damper), in segment order: its dashpot's
+ * elongation, m.
  */
 #ifndef TB_SIMULATOR_INTERNAL_H
 #define TB_SIMULATOR_INTERNAL_H
