@@ -340,3 +340,58 @@ Test(damper, negative_controls_no_damper_or_locked_dashpot_do_not_decay, .timeou
   cr_assert_gt(fabs(r.decay - right.decay_longitudinal), 1e-6 * right.omega_longitudinal,
                "a dashpot 2e-5 off: decay %.10e, the right one's %.10e", r.decay, right.decay_longitudinal);
 }
+
+/* Tension-only with the damper: a ringing start of 10 m, beyond the 4.0 m
+ * static stretch, makes the segment go slack (contracted below its
+ * unstretched length) while the damper's dashpot still carries its own
+ * elongation; the run locates the transitions, the tension is never
+ * negative, and a slack segment pulls with nothing: T = 0 wherever l <= l0. */
+Test(damper, slack_segment_carries_no_damper_force, .timeout = 60)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "slack.csv", path, sizeof path);
+  tb_system *sys = tb_system_create();
+  cr_assert_not_null(sys);
+  const tb_gravity g = {T_MU, T_RE, 0, 0, 0, {0, 0, 0}};
+  const tb_orbit o = {T_R300, 0.0, 0.0};
+  const tb_attitude at = {.stretch = 10.0};
+  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "lower", D_M), 0);
+  cr_assert_eq(tb_system_add_body(sys, "upper", D_M), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "tether", 0, D_L0, D_EA, 0), 0);
+  tb_damper_tuned tuned;
+  cr_assert_eq(tb_damper_tuning(D_K, D_K, D_M / 2, &tuned), TB_ANALYTIC_OK);
+  assert_sim(sys, tb_system_set_damper(sys, 0, D_K, tuned.dashpot), TB_SIM_OK);
+  const tb_run_options opt = {TB_INTEGRATOR_BDF, 1e-10, 400.0, 0.5, 0};
+  tb_run_stats st;
+  assert_sim(sys, tb_system_run(sys, &opt, path, NULL, NULL, &st), TB_SIM_OK);
+  tb_system_free(sys);
+  tb_table *t = tb_table_create();
+  cr_assert_eq(tb_table_load(t, path), 0, "%s", tb_table_error(t));
+  const double *T = tb_table_column(t, "tether.tension"), *L = tb_table_column(t, "tether.length"),
+               *F = tb_table_column(t, "tether.damper_force");
+  cr_assert(T && L && F);
+  int slack_rows = 0;
+  double most_pushing = 0;
+  for (size_t i = 0; i < tb_table_rows(t); i++) {
+    cr_assert_geq(T[i], 0.0, "row %zu: tension %g", i, T[i]);
+    if (L[i] <= D_L0) {
+      slack_rows++;
+      cr_assert_eq(T[i], 0.0, "row %zu: slack (l - l0 = %g m) but pulling %g N", i, L[i] - D_L0, T[i]);
+      most_pushing = fmin(most_pushing, F[i]);
+    }
+  }
+  tb_table_free(t);
+  cr_log_info("%ld slack/taut transitions, %d slack rows, damper force down to %.3f N while slack", st.slack_transitions,
+              slack_rows, most_pushing);
+  /* the 10 m ring swings the length 6 m below the static stretch: slack for a while in the first periods */
+  cr_assert_geq(st.slack_transitions, 2);
+  cr_assert_gt(slack_rows, 0);
+  /* while slack the damper's spring is compressed (it would push: -116 N
+   * measured): what the tension-only rule withholds */
+  cr_assert_lt(most_pushing, -1.0, "damper force while slack %g N", most_pushing);
+}
