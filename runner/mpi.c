@@ -65,6 +65,19 @@ static int hand_out(const tb_jobs *jobs, int count, int *next, int w)
   return 1;
 }
 
+/* Process 0: where the pool stands, to jobs->progress (the time left from
+ * the jobs finished: the others' progress is not sent); the time now. */
+static double show_progress(const tb_jobs *jobs, int count, int done, int active, int failed, double t0)
+{
+  const double now = tb_monotonic_seconds(), elapsed = now - t0;
+  if (jobs->progress) {
+    const tb_jobs_progress p = {count, done, active, failed, elapsed,
+                                done == count ? 0 : done ? elapsed * (count - done) / done : NAN};
+    jobs->progress(&p, jobs->user);
+  }
+  return now;
+}
+
 /* Process 0: hands out the jobs and gathers their results. */
 static int dispatch(tb_runner *settings, int count, const tb_jobs *jobs, int size)
 {
@@ -92,14 +105,7 @@ static int dispatch(tb_runner *settings, int count, const tb_jobs *jobs, int siz
     for (;;) {
       MPI_Iprobe(MPI_ANY_SOURCE, TAG_RESULT, MPI_COMM_WORLD, &arrived, &st);
       if (arrived) break;
-      const double now = tb_monotonic_seconds();
-      if (jobs->progress && now - last >= 0.2) {
-        const double elapsed = now - t0;
-        const tb_jobs_progress p = {count, done, active, failed, elapsed,
-                                    done ? elapsed * (count - done) / done : NAN};
-        jobs->progress(&p, jobs->user);
-        last = now;
-      }
+      if (tb_monotonic_seconds() - last >= 0.2) last = show_progress(jobs, count, done, active, failed, t0);
       nanosleep(&(struct timespec){0, 2000000}, NULL);
     }
     int n = 0;
@@ -107,20 +113,19 @@ static int dispatch(tb_runner *settings, int count, const tb_jobs *jobs, int siz
     char *b = malloc((size_t)(n > 0 ? n : 1));
     const int source = st.MPI_SOURCE;
     if (!b) {
-      /* keep the protocol going (the message must be taken): drop it */
-      MPI_Recv(NULL, 0, MPI_BYTE, source, TAG_RESULT, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    } else {
-      MPI_Recv(b, n, MPI_BYTE, source, TAG_RESULT, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      /* a message cannot be dropped unread, and the job cannot go on
+       * without it: end the MPI job, saying why */
+      fprintf(stderr, "tetherbench: out of memory for a result of %d bytes from process %d\n", n, source);
+      MPI_Abort(MPI_COMM_WORLD, 2);
     }
+    MPI_Recv(b, n, MPI_BYTE, source, TAG_RESULT, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     active--;
     /* a result: its index and run status, then pack's bytes */
     int head[2] = {-1, 0};
-    if (b && (size_t)n >= sizeof head) memcpy(head, b, sizeof head);
+    if ((size_t)n >= sizeof head) memcpy(head, b, sizeof head);
     const int i = head[0];
-    if (!b) {
-      if (!bad) snprintf(why, sizeof why, "out of memory for a result of process %d", source), bad = TB_RUNNER_ENOMEM;
-    } else if (i < 0 || i >= count || finished[i] ||
-               jobs->unpack(i, jobs->user, b + sizeof head, (size_t)n - sizeof head)) {
+    if (i < 0 || i >= count || finished[i] ||
+        jobs->unpack(i, jobs->user, b + sizeof head, (size_t)n - sizeof head)) {
       if (!bad)
         snprintf(why, sizeof why, "process %d sent a result that is not one of these jobs (job %d)", source, i),
             bad = TB_RUNNER_EIO;
@@ -135,12 +140,7 @@ static int dispatch(tb_runner *settings, int count, const tb_jobs *jobs, int siz
     else active += hand_out(jobs, count, &next, source);
     for (; emitted < count && finished[emitted]; emitted++)
       if (jobs->done) jobs->done(emitted, status[emitted], jobs->user);
-    if (jobs->progress) {
-      const double elapsed = tb_monotonic_seconds() - t0;
-      const tb_jobs_progress p = {count, done, active, failed, elapsed,
-                                  done == count ? 0 : done ? elapsed * (count - done) / done : NAN};
-      jobs->progress(&p, jobs->user);
-    }
+    last = show_progress(jobs, count, done, active, failed, t0);
   }
   free(status);
   free(finished);

@@ -1135,7 +1135,9 @@ int tb_sweep_execute(tb_sweep *s, tb_runner *settings, const tb_sweep_options *o
     s->journal_fd = -1;
     return status;
   }
-  int *order = longest_first(s, count);
+  /* on one thread the order does not change the time: the runs go in run order */
+  const int threads = o->threads ? o->threads : tb_runner_default_threads();
+  int *order = threads > 1 ? longest_first(s, count) : NULL;
   const tb_jobs pool = {.threads = o->threads, .run = sweep_job, .done = sweep_done,
                         .progress = o->progress ? sweep_progress : NULL, .user = s, .start_order = order};
   status = count ? tb_runner_run_many(settings, count, &pool) : 0;
