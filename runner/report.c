@@ -990,6 +990,40 @@ static bool mode_plotted(const tb_study_mode *m)
 
 static double mode_error(const tb_study_mode *m, int i) { return fabs(m->measured[i] - m->expected[i]) / fabs(m->expected[i]); }
 
+/* A study plot's curve: points (data) and fitted line (fit) in colour lc,
+ * the key naming the quantity and its order with its standard error. */
+static void put_order_curve(FILE *g, const char *data, const char *fit, const char *name, const tb_convergence *c,
+                            int lc, int *curves)
+{
+  char key[256];
+  if (isnan(c->order_stderr)) snprintf(key, sizeof key, "%s: order %.3f", name, c->order);
+  else snprintf(key, sizeof key, "%s: order %.3f +- %.3f", name, c->order, c->order_stderr);
+  fprintf(g, "%s", *curves ? ", " : "");
+  put_gp(g, data);
+  fprintf(g, " using 1:2 with points pt 7 ps 1 lc %d title ", lc);
+  put_gp(g, key);
+  fputs(", ", g);
+  put_gp(g, fit);
+  fprintf(g, " using 1:2 with lines dt 2 lw 1.5 lc %d notitle", lc);
+  ++*curves;
+}
+
+/* Ends a study plot: draws it, or with no curve drops its script and the
+ * nd data files. */
+static void end_study_plot(tb_report *r, FILE *g, int nd, int curves, int plot_id, study_result *sr)
+{
+  fputs("\n", g);
+  if (!curves) {
+    fclose(g);
+    for (int i = 0; i < nd; i++) {
+      char data[4096];
+      remove(data_path(r, i, data, sizeof data));
+    }
+    return;
+  }
+  sr->svg = run_gnuplot(r, g, nd, plot_id, &sr->why);
+}
+
 /* Relative errors against beads, log-log, each with its fitted line. */
 static void plot_modes_study(tb_report *r, int k, int plot_id)
 {
@@ -1021,29 +1055,9 @@ static void plot_modes_study(tb_report *r, int k, int plot_id)
     }
     if (d) fclose(d);
     if (f) fclose(f);
-    if (!d || !f) continue;
-    char key[256];
-    if (isnan(sm->fit.order_stderr)) snprintf(key, sizeof key, "%s: order %.3f", sm->name, sm->fit.order);
-    else snprintf(key, sizeof key, "%s: order %.3f +- %.3f", sm->name, sm->fit.order, sm->fit.order_stderr);
-    fprintf(g, "%s", curves ? ", " : "");
-    put_gp(g, data);
-    fprintf(g, " using 1:2 with points pt 7 ps 1 lc %d title ", m + 1);
-    put_gp(g, key);
-    fputs(", ", g);
-    put_gp(g, fit);
-    fprintf(g, " using 1:2 with lines dt 2 lw 1.5 lc %d notitle", m + 1);
-    curves++;
+    if (d && f) put_order_curve(g, data, fit, sm->name, &sm->fit, m + 1, &curves);
   }
-  fputs("\n", g);
-  if (!curves) {
-    fclose(g);
-    for (int i = 0; i < nd; i++) {
-      char data[4096];
-      remove(data_path(r, i, data, sizeof data));
-    }
-    return;
-  }
-  sr->svg = run_gnuplot(r, g, nd, plot_id, &sr->why);
+  end_study_plot(r, g, nd, curves, plot_id, sr);
 }
 
 /* Successive differences (over each column's max |x|) against the
@@ -1094,29 +1108,9 @@ static void plot_study(tb_report *r, int k, int plot_id)
     }
     if (d) fclose(d);
     if (f) fclose(f);
-    if (!d || !f) continue;
-    char key[256];
-    if (isnan(sh->fit.order_stderr)) snprintf(key, sizeof key, "%s: order %.3f", sh->column, sh->fit.order);
-    else snprintf(key, sizeof key, "%s: order %.3f +- %.3f", sh->column, sh->fit.order, sh->fit.order_stderr);
-    fprintf(g, "%s", curves ? ", " : "");
-    put_gp(g, data);
-    fprintf(g, " using 1:2 with points pt 7 ps 1 lc %d title ", h + 1);
-    put_gp(g, key);
-    fputs(", ", g);
-    put_gp(g, fit);
-    fprintf(g, " using 1:2 with lines dt 2 lw 1.5 lc %d notitle", h + 1);
-    curves++;
+    if (d && f) put_order_curve(g, data, fit, sh->column, &sh->fit, h + 1, &curves);
   }
-  fputs("\n", g);
-  if (!curves) {
-    fclose(g);
-    for (int i = 0; i < nd; i++) {
-      char data[4096];
-      remove(data_path(r, i, data, sizeof data));
-    }
-    return;
-  }
-  sr->svg = run_gnuplot(r, g, nd, plot_id, &sr->why);
+  end_study_plot(r, g, nd, curves, plot_id, sr);
 }
 
 /* Work-precision: one small case (wg3-massless, one orbit) with each

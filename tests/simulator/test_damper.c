@@ -166,6 +166,25 @@ static double fit_residual(const gsl_vector *v, void *p)
   return chisq;
 }
 
+/* The undamped dumbbell of the ring-down tests: two D_M bodies on a D_L0
+ * segment in a circular equatorial orbit (point-mass gravity), started
+ * radial at `stretch` times its static stretch. */
+static tb_system *ringing_dumbbell(double stretch)
+{
+  tb_system *sys = tb_system_create();
+  cr_assert_not_null(sys);
+  const tb_gravity g = {T_MU, T_RE, 0, 0, 0, {0, 0, 0}};
+  const tb_orbit o = {T_R300, 0.0, 0.0};
+  const tb_attitude at = {.stretch = stretch};
+  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "lower", D_M), 0);
+  cr_assert_eq(tb_system_add_body(sys, "upper", D_M), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "tether", 0, D_L0, D_EA, 0), 0);
+  return sys;
+}
+
 /*
  * Runs the dumbbell stretched by 1 m at t = 0 (the tether's static stretch
  * is 4.0 m: it stays taut), dashpot c (0: no damper), rows every 0.5 s, and
@@ -183,17 +202,7 @@ static ringdown ring_down(double c, double from, double to, const double guess[3
   scratch_make(&s);
   char path[PATH_MAX];
   scratch_path(&s, "ringdown.csv", path, sizeof path);
-  tb_system *sys = tb_system_create();
-  cr_assert_not_null(sys);
-  const tb_gravity g = {T_MU, T_RE, 0, 0, 0, {0, 0, 0}};
-  const tb_orbit o = {T_R300, 0.0, 0.0};
-  const tb_attitude at = {.stretch = 1.0};
-  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
-  cr_assert_eq(tb_system_add_body(sys, "lower", D_M), 0);
-  cr_assert_eq(tb_system_add_body(sys, "upper", D_M), 1);
-  cr_assert_eq(tb_system_add_segment(sys, "tether", 0, D_L0, D_EA, 0), 0);
+  tb_system *sys = ringing_dumbbell(1.0);
   if (c > 0) assert_sim(sys, tb_system_set_damper(sys, 0, D_K, c), TB_SIM_OK);
   const double T = 2 * M_PI / 0.1;
   const tb_run_options opt = {TB_INTEGRATOR_BDF, 1e-12, ceil(to * T), 0.5, 0};
@@ -352,17 +361,7 @@ Test(damper, slack_segment_carries_no_damper_force, .timeout = 60)
   scratch_make(&s);
   char path[PATH_MAX];
   scratch_path(&s, "slack.csv", path, sizeof path);
-  tb_system *sys = tb_system_create();
-  cr_assert_not_null(sys);
-  const tb_gravity g = {T_MU, T_RE, 0, 0, 0, {0, 0, 0}};
-  const tb_orbit o = {T_R300, 0.0, 0.0};
-  const tb_attitude at = {.stretch = 10.0};
-  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
-  cr_assert_eq(tb_system_add_body(sys, "lower", D_M), 0);
-  cr_assert_eq(tb_system_add_body(sys, "upper", D_M), 1);
-  cr_assert_eq(tb_system_add_segment(sys, "tether", 0, D_L0, D_EA, 0), 0);
+  tb_system *sys = ringing_dumbbell(10.0);
   tb_damper_tuned tuned;
   cr_assert_eq(tb_damper_tuning(D_K, D_K, D_M / 2, &tuned), TB_ANALYTIC_OK);
   assert_sim(sys, tb_system_set_damper(sys, 0, D_K, tuned.dashpot), TB_SIM_OK);

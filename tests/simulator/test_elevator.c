@@ -19,7 +19,9 @@
 /* The lower platform's mass the cases write (kg, rounded to 0.1 kg). */
 #define E_LOWER_MASS 10496.6
 
-static tb_system *elevator_system(double lower_mass)
+/* d: the elevator moved d up the tether before the start (s2 = 1000 m + d,
+ * s3 = 9000 m - d), as a crawl leaves it. */
+static tb_system *elevator_system(double lower_mass, double d)
 {
   tb_system *sys = tb_system_create();
   cr_assert_not_null(sys);
@@ -32,8 +34,8 @@ static tb_system *elevator_system(double lower_mass)
   cr_assert_eq(tb_system_add_body(sys, "elevator", 5000.0), 2);
   cr_assert_eq(tb_system_add_body(sys, "upper", 1.0e4), 3);
   cr_assert_eq(tb_system_add_segment(sys, "s1", 0, 10.0e3, E_EA, 0), 0);
-  cr_assert_eq(tb_system_add_segment(sys, "s2", 1, 1.0e3, E_EA, 0), 1);
-  cr_assert_eq(tb_system_add_segment(sys, "s3", 2, 9.0e3, E_EA, 0), 2);
+  cr_assert_eq(tb_system_add_segment(sys, "s2", 1, 1.0e3 + d, E_EA, 0), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "s3", 2, 9.0e3 - d, E_EA, 0), 2);
   return sys;
 }
 
@@ -41,7 +43,7 @@ static tb_system *elevator_system(double lower_mass)
 static double station_offset(double lower_mass, void *unused)
 {
   (void)unused;
-  tb_system *sys = elevator_system(lower_mass);
+  tb_system *sys = elevator_system(lower_mass, 0.0);
   double d[3], v[3];
   assert_sim(sys, tb_system_initial_body_state(sys, 1, d, v), TB_SIM_OK);
   tb_system_free(sys);
@@ -88,7 +90,7 @@ Test(elevator, crawl_columns_and_accelerometers)
   scratch_make(&s);
   char path[PATH_MAX];
   scratch_path(&s, "elevator.csv", path, sizeof path);
-  tb_system *sys = elevator_system(E_LOWER_MASS);
+  tb_system *sys = elevator_system(E_LOWER_MASS, 0.0);
   /* elevator-re-100's law: 10 m, 1/alpha = 100 s, gamma 4, Dt = 500 s, after 1000 s */
   const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3};
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
@@ -161,7 +163,7 @@ Test(elevator, crawl_columns_and_accelerometers)
 
 Test(elevator, bad_crawls_refused)
 {
-  tb_system *sys = elevator_system(E_LOWER_MASS);
+  tb_system *sys = elevator_system(E_LOWER_MASS, 0.0);
   const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3};
   assert_error(sys, tb_system_set_crawl(sys, -1, -1, &law, 0), TB_SIM_EINVAL,
                "crawl: needs one or two distinct segments (given -1 and -1 of 3)");
@@ -199,7 +201,7 @@ static double station_drift(bool balanced, double *s1_l0_end)
   scratch_make(&s);
   char path[PATH_MAX];
   scratch_path(&s, "balance.csv", path, sizeof path);
-  tb_system *sys = elevator_system(E_LOWER_MASS);
+  tb_system *sys = elevator_system(E_LOWER_MASS, 0.0);
   const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3};
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
   if (balanced) assert_sim(sys, tb_system_set_crawl_balance(sys, 0, 5000.0 / E_LOWER_MASS), TB_SIM_OK);
@@ -230,7 +232,7 @@ Test(elevator, tether_1_balance_holds_the_station_at_the_cm)
    * leaves: the tethers' changed stretch and the undamped ringing the
    * balance itself excites, not separated here): within 10 % */
   cr_assert(held < 0.1 * free_drift, "balanced station drifts %.4e m (free %.4f)", held, free_drift);
-  tb_system *sys = elevator_system(E_LOWER_MASS);
+  tb_system *sys = elevator_system(E_LOWER_MASS, 0.0);
   assert_error(sys, tb_system_set_crawl_balance(sys, 0, 0.5), TB_SIM_EINVAL,
                "crawl balance: set the crawl first (tb_system_set_crawl)");
   const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3};
@@ -250,20 +252,7 @@ static double static_travel(double d)
 {
   double L[2];
   for (int j = 0; j < 2; j++) {
-    tb_system *sys = tb_system_create();
-    cr_assert_not_null(sys);
-    const tb_gravity g = {T_MU, T_RE, T_J2, 0, 0, {0, 0, 0}};
-    const tb_orbit o = {E_R, 0.0, 28.5 * M_PI / 180};
-    assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
-    assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
-    cr_assert_eq(tb_system_add_body(sys, "lower", E_LOWER_MASS), 0);
-    cr_assert_eq(tb_system_add_body(sys, "station", 2.4e5), 1);
-    cr_assert_eq(tb_system_add_body(sys, "elevator", 5000.0), 2);
-    cr_assert_eq(tb_system_add_body(sys, "upper", 1.0e4), 3);
-    const double dd = j ? d : 0.0;
-    cr_assert_eq(tb_system_add_segment(sys, "s1", 0, 10.0e3, E_EA, 0), 0);
-    cr_assert_eq(tb_system_add_segment(sys, "s2", 1, 1.0e3 + dd, E_EA, 0), 1);
-    cr_assert_eq(tb_system_add_segment(sys, "s3", 2, 9.0e3 - dd, E_EA, 0), 2);
+    tb_system *sys = elevator_system(E_LOWER_MASS, j ? d : 0.0);
     assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
     L[j] = tb_system_equilibrium_length(sys, 1);
     tb_system_free(sys);
@@ -277,7 +266,7 @@ static double static_travel(double d)
 
 Test(elevator, commanded_distance_for_10_m_travelled)
 {
-  tb_system *sys = elevator_system(E_LOWER_MASS);
+  tb_system *sys = elevator_system(E_LOWER_MASS, 0.0);
   const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 400.0, 4.0, 1000.0, NAN, 1e-3};
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
   double d = NAN;
@@ -295,7 +284,7 @@ Test(elevator, commanded_distance_for_10_m_travelled)
   assert_error(sys, tb_system_crawl_distance_for(sys, -1.0, &d), TB_SIM_EINVAL,
                "crawl distance: the travelled distance must be positive and finite");
   tb_system_free(sys);
-  sys = elevator_system(E_LOWER_MASS);
+  sys = elevator_system(E_LOWER_MASS, 0.0);
   assert_error(sys, tb_system_crawl_distance_for(sys, 10.0, &d), TB_SIM_EINVAL,
                "crawl distance: set the crawl first (tb_system_set_crawl)");
   tb_system_free(sys);
@@ -311,7 +300,7 @@ static void travelled_after(double alpha_inv, double delay, double t_F, double d
   scratch_make(&s);
   char path[PATH_MAX];
   scratch_path(&s, "travel.csv", path, sizeof path);
-  tb_system *sys = elevator_system(E_LOWER_MASS);
+  tb_system *sys = elevator_system(E_LOWER_MASS, 0.0);
   const tb_crawl_law law = {TB_CRAWL_RE, d, alpha_inv, 4.0, delay, NAN, 1e-3};
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
   assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
@@ -378,7 +367,7 @@ static double *f_along_run(const tb_crawl_law *law, double t_end, size_t *rows)
   scratch_make(&s);
   char path[PATH_MAX];
   scratch_path(&s, "f_along.csv", path, sizeof path);
-  tb_system *sys = elevator_system(E_LOWER_MASS);
+  tb_system *sys = elevator_system(E_LOWER_MASS, 0.0);
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, law, 1000.0), TB_SIM_OK);
   const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-12, t_end, 5.0, 0};
   assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
