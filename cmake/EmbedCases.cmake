@@ -6,7 +6,7 @@ set(body "/* Generated from the testcases folder by cmake/EmbedCases.cmake. */\n
 set(table "")
 set(i 0)
 foreach(file IN LISTS CASES)
-  get_filename_component(id "${file}" NAME_WE)
+  get_filename_component(id "${file}" NAME_WLE) # ids may hold a dot (elevator-mimcl-9.75m)
   file(READ "${file}" hex HEX)
   string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," bytes "${hex}")
   string(APPEND body "static const char case_${i}[] = {${bytes}0x00};\n")

@@ -27,7 +27,7 @@ endif()
 file(GLOB case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/testcases/*.yaml)
 list(REMOVE_ITEM case_files ${PROJECT_SOURCE_DIR}/testcases/database.yaml) # the data base, not a case
 foreach(file IN LISTS case_files)
-  get_filename_component(id ${file} NAME_WE)
+  get_filename_component(id ${file} NAME_WLE)
   add_test(NAME check_${id} COMMAND tetherbench check ${id})
   set_tests_properties(check_${id} PROPERTIES LABELS benchmark)
 endforeach()

@@ -283,6 +283,20 @@ Test(elevator, commanded_distance_for_10_m_travelled)
   cr_assert(fabs(static_travel(10.0) - 10.0) > 1e-2, "10 m commanded travels %.6f m", static_travel(10.0));
   assert_error(sys, tb_system_crawl_distance_for(sys, -1.0, &d), TB_SIM_EINVAL,
                "crawl distance: the travelled distance must be positive and finite");
+  /* the MIMCL cases' travels: 4 km, 2 m and 9.75 m (the commanded
+   * distances they write) */
+  static const double travels[] = {4000.0, 2.0, 9.75};
+  static const double written[] = {3964.1096765163793, 1.984662475723177, 9.675204947525188};
+  for (int i = 0; i < 3; i++) {
+    double di = NAN;
+    assert_sim(sys, tb_system_crawl_distance_for(sys, travels[i], &di), TB_SIM_OK);
+    cr_log_info("commanded %.17g m for %g m travelled", di, travels[i]);
+    const double ti = static_travel(di);
+    cr_assert(fabs(ti - travels[i]) < 1e-12 * travels[i] + 1e-11, "travel %.12f m of %g", ti, travels[i]);
+    /* the case files' value, to its rounding (17 digits) */
+    cr_assert(fabs(di - written[i]) < 1e-13 * travels[i] + 1e-14, "commanded %.17g, the case writes %.17g", di,
+              written[i]);
+  }
   tb_system_free(sys);
   sys = elevator_system(E_LOWER_MASS, 0.0);
   assert_error(sys, tb_system_crawl_distance_for(sys, 10.0, &d), TB_SIM_EINVAL,

@@ -1,0 +1,74 @@
+id: elevator-mimcl-4km
+description: "space elevator: a 4 km crawl (travelled), MIMCL law (reconstructed) 1/alpha = 400 s, gamma 4, 80 % at constant speed, after a 1000 s settling lag (t_F = 4427 s), four masses on massless Kevlar tethers"
+# The seed report's four-mass elevator model (docs/elevator-scenarios.md),
+# as elevator-re-400: lower platform, space station, elevator, upper
+# platform on three massless tension-only tethers, undamped. Representative
+# values, the report gives none: station 2.4e+5 kg; elevator 5000 kg, 1 km
+# above the station; upper platform 1.0e+4 kg at the top of the 10 km upper
+# tether (s2 + s3); lower tether s1 10 km; the lower platform's 10 496.6 kg
+# puts the system CM at the station in the stretched equilibrium. Tethers
+# Kevlar 29, 1 mm, E = 70 GPa: EA = E pi d^2/4 = 54 977.87 N. The orbit:
+# the data base's elevator-orbit (400 km circular, 28.5 deg, J2).
+# The crawl: the next report's plan (seed, section 4.0): Swenson's mirror
+# image motion control law over a travelled distance of 4 km. The law is
+# tetherbench's reconstruction (docs/analytic/elevator-control-laws.md):
+# tanh ramps with gamma = 4 over 1/alpha = 400 s, the deceleration the time
+# mirror of the acceleration, the ramps covering chi = 0.2 of the distance.
+# s2's unstretched length grows by dl(t - 1000 s) over 3964.1096765163793 m, the
+# commanded crawl that moves the elevator 4 km from the station in the
+# static stretched equilibrium (tb_system_crawl_distance_for, GSL's Brent
+# root finder; asserted in tests/simulator/test_elevator.c); s3's shrinks by
+# as much. The law's duration to within tau = 1e-3 of its end is 3427.34 s,
+# so t_F = 4427 s.
+orbit: elevator-orbit
+bodies:   # lower end first
+  - {name: lower, mass: 10496.6}      # kg: the CM at the station (above)
+  - {name: station, mass: 2.4e+5}     # kg, representative
+  - {name: elevator, mass: 5000}      # kg, representative
+  - {name: upper, mass: 1.0e+4}       # kg, representative
+tether:
+  - {name: s1, length: 10.0e+3, EA: 54977.871437821379}  # m, N: lower tether
+  - {name: s2, length: 1000, EA: 54977.871437821379}     # station to elevator: lengthens
+  - {name: s3, length: 9000, EA: 54977.871437821379}     # elevator to upper platform: shortens
+crawl: {law: mimcl, distance: 3964.1096765163793, alpha_inv: 400, gamma: 4, chi: 0.2, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
+run:
+  t_end: 10000
+  dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s at the start (tb_system_linear_modes, equatorial)
+  integrator: bdf
+  rtol: 1.0e-13   # as the other elevator cases: their histories differ by 5e-7 of their largest between rtol 1e-13 and 1e-12
+checks:
+  - name: l0_rate_law
+    measure: max-deviation
+    column: s2.l0_rate
+    expected: mimcl-law.dl_rate
+    tolerance: 1.0e-9
+    reason: "the controlled rate of s2's unstretched length against the MIMCL law's closed form dl'(t - 1000 s): the same formula here, deviation 0 (written with 17 digits); 1e-9 allows another evaluation of the closed form (rounding ~1e-15); a law 1e-8 too large fails it (any error of chi, gamma or 1/alpha is far larger)"
+    control: {kind: amplitude, size: 1.0e-8}
+  - name: station_accel_history
+    measure: max-deviation
+    column: station.fx
+    expected: reference
+    tolerance: 0.0092
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.21e-06; correct simulators reach dirk 4.4e-7, erk 1.5e-7 (rtol 1e-12), dirk 1.1e-8, erk 1.5e-7 (1e-13), 0.0028 and 0.0029 (rows every 2.5 s, 1 s): the estimate + 3 x 0.00295"
+    control: {kind: amplitude, size: 0.028}
+  - name: elevator_accel_history
+    measure: max-deviation
+    column: elevator.f_along
+    expected: reference
+    tolerance: 0.0077
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.12e-06; correct simulators reach dirk 7.6e-7, erk 2.6e-7 (rtol 1e-12), dirk 1.9e-8, erk 2.6e-7 (1e-13), 0.0024 and 0.0026 (rows every 2.5 s, 1 s): the estimate + 3 x 0.00256"
+    control: {kind: amplitude, size: 0.023}
+  - name: s2_tension_history
+    measure: max-deviation
+    column: s2.tension
+    expected: reference
+    tolerance: 0.0023
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.1e-07; correct simulators reach dirk 1.1e-7, erk 3.8e-8 (rtol 1e-12), dirk 2.7e-9, erk 3.8e-8 (1e-13), 0.00072 and 0.00076 (rows every 2.5 s, 1 s): the estimate + 3 x 0.000757"
+    control: {kind: amplitude, size: 0.0069}
+  - name: theta_history
+    measure: max-deviation
+    column: line.theta
+    expected: reference
+    tolerance: 2.9e-09
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.13e-09; correct simulators reach dirk 4.8e-10, erk 1.5e-10 (rtol 1e-12), dirk 2.8e-11, erk 1.5e-10 (1e-13), 5.4e-10 and 5.8e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 5.75e-10"
+    control: {kind: amplitude, size: 8.7e-09}
