@@ -72,3 +72,13 @@ checks:
     tolerance: 4.5e-10
     reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.5e-10; correct simulators reach dirk 9.7e-11, erk 3.7e-11 (rtol 1e-12), dirk 2.8e-11, erk 3.9e-11 (1e-13), 4.6e-12 and 2.0e-11 (rows every 2.5 s, 1 s): the estimate + 3 x 9.7e-11"
     control: {kind: amplitude, size: 1.4e-9}
+  - name: ringing_after_crawl
+    measure: band-amplitude
+    column: elevator.f_along
+    window: {from: 6135.1, to: 12000}   # from the crawl's end t_F to the run's end
+    band: {from: 50, to: 62}   # s: the longitudinal mode of the elevator between s2 and s3 (56.2 s)
+    expected: zero
+    tolerance: 1.0e-6
+    bound: lower
+    reason: "the ringing of the longitudinal mode after the crawl (m/s^2, Hann, the largest line with a period of 50 to 62 s): MHT's acceleration steps at its start and end (2.0e-5 and 1.0e-5 m/s^2) ring the undamped mode by about the step (measured 2.9e-5); RE's continuous acceleration leaves 1.5e-11 (elevator-re-400), so the report's finding, RE lower than MHT, is this bound here and the upper bound 1e-9 there; a record with a tenth of that ringing, or a law without the steps, fails it"
+    control: {kind: amplitude, size: -0.97}

@@ -32,7 +32,7 @@ tether:
   - {name: s3, length: 9000, EA: 54977.871437821379}     # elevator to upper platform: shortens
 crawl: {law: mimcl, distance: 1.984662475723177, alpha_inv: 400, gamma: 4, chi: 0.2, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
 run:
-  t_end: 10000
+  t_end: 11000   # one orbital period (5553.6 s) after the crawl's end and 500 s of settling
   dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s at the start (tb_system_linear_modes, equatorial)
   integrator: bdf
   rtol: 1.0e-13   # as the other elevator cases: their histories differ by 5e-7 of their largest between rtol 1e-13 and 1e-12
@@ -48,27 +48,35 @@ checks:
     measure: max-deviation
     column: station.fx
     expected: reference
-    tolerance: 0.00069
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 0.000126; correct simulators reach dirk 5.2e-5, erk 3.4e-5 (rtol 1e-12), dirk 2.1e-5, erk 3.4e-5 (1e-13), 0.00018 and 0.00019 (rows every 2.5 s, 1 s): the estimate + 3 x 0.000188"
-    control: {kind: amplitude, size: 0.0021}
+    tolerance: 0.00072
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 0.000154; correct simulators reach dirk 5.8e-5, erk 4e-5 (rtol 1e-12), dirk 2.5e-5, erk 4e-5 (1e-13), 0.00018 and 0.00019 (rows every 2.5 s, 1 s): the estimate + 3 x 0.000188"
+    control: {kind: amplitude, size: 0.0022}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
     tolerance: 4.6e-05
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 8.04e-06; correct simulators reach dirk 3.3e-6, erk 2.2e-6 (rtol 1e-12), dirk 1.3e-6, erk 2.2e-6 (1e-13), 1.1e-5 and 1.2e-5 (rows every 2.5 s, 1 s): the estimate + 3 x 1.2e-05"
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 9.85e-06; correct simulators reach dirk 3.7e-6, erk 2.6e-6 (rtol 1e-12), dirk 1.6e-6, erk 2.6e-6 (1e-13), 1.1e-5 and 1.2e-5 (rows every 2.5 s, 1 s): the estimate + 3 x 1.2e-05"
     control: {kind: amplitude, size: 0.00014}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
-    tolerance: 1.9e-06
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.45e-07; correct simulators reach dirk 1.4e-7, erk 9.3e-8 (rtol 1e-12), dirk 5.7e-8, erk 9.4e-8 (1e-13), 4.9e-7 and 5.2e-7 (rows every 2.5 s, 1 s): the estimate + 3 x 5.17e-07"
-    control: {kind: amplitude, size: 5.7e-06}
+    tolerance: 2.0e-06
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 4.23e-07; correct simulators reach dirk 1.6e-7, erk 1.1e-7 (rtol 1e-12), dirk 6.8e-8, erk 1.1e-7 (1e-13), 4.9e-7 and 5.2e-7 (rows every 2.5 s, 1 s): the estimate + 3 x 5.17e-07"
+    control: {kind: amplitude, size: 6.0e-06}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
     tolerance: 2.4e-10
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 8.69e-11; correct simulators reach dirk 3.8e-11, erk 4.5e-11 (rtol 1e-12), dirk 3.6e-11, erk 4.8e-11 (1e-13), 6.8e-13 and 2.5e-11 (rows every 2.5 s, 1 s): the estimate + 3 x 4.85e-11"
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 8.69e-11; correct simulators reach dirk 4.9e-11, erk 4.5e-11 (rtol 1e-12), dirk 3.6e-11, erk 4.8e-11 (1e-13), 6.8e-13 and 2.7e-11 (rows every 2.5 s, 1 s): the estimate + 3 x 4.88e-11"
     control: {kind: amplitude, size: 7.2e-10}
+  - name: travel_after_crawl
+    measure: mean-change
+    column: s2.length
+    window: {from: 4927.3, to: 10480.9}   # one orbital period (5553.6 s) from 500 s after the crawl's end
+    expected: 2
+    tolerance: 1.0e-2
+    reason: "the elevator-station distance's change averaged over one orbital period after the crawl against the 2 m the pre-solved command travels in the static equilibrium: the issue's 1 %; the period averages the J2 ripple (5 cm peak to peak), and the mean of the librating system lies 8.4 mm below the static value (1.9916 m measured); a travel 1.5 % long fails it"
+    control: {kind: amplitude, size: 1.5e-2}

@@ -32,7 +32,7 @@ tether:
   - {name: s3, length: 9000, EA: 54977.871437821379}     # elevator to upper platform: shortens
 crawl: {law: mimcl, distance: 3964.1096765163793, alpha_inv: 400, gamma: 4, chi: 0.2, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
 run:
-  t_end: 10000
+  t_end: 11000   # one orbital period (5553.6 s) after the crawl's end and 500 s of settling
   dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s at the start (tb_system_linear_modes, equatorial)
   integrator: bdf
   rtol: 1.0e-13   # as the other elevator cases: their histories differ by 5e-7 of their largest between rtol 1e-13 and 1e-12
@@ -49,26 +49,34 @@ checks:
     column: station.fx
     expected: reference
     tolerance: 0.0092
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.21e-06; correct simulators reach dirk 4.4e-7, erk 1.5e-7 (rtol 1e-12), dirk 1.1e-8, erk 1.5e-7 (1e-13), 0.0028 and 0.0029 (rows every 2.5 s, 1 s): the estimate + 3 x 0.00295"
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.36e-06; correct simulators reach dirk 5.2e-7, erk 1.7e-7 (rtol 1e-12), dirk 1.7e-8, erk 1.7e-7 (1e-13), 0.0028 and 0.0029 (rows every 2.5 s, 1 s): the estimate + 3 x 0.00295"
     control: {kind: amplitude, size: 0.028}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
     tolerance: 0.0077
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.12e-06; correct simulators reach dirk 7.6e-7, erk 2.6e-7 (rtol 1e-12), dirk 1.9e-8, erk 2.6e-7 (1e-13), 0.0024 and 0.0026 (rows every 2.5 s, 1 s): the estimate + 3 x 0.00256"
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.37e-06; correct simulators reach dirk 9.1e-7, erk 3e-7 (rtol 1e-12), dirk 3e-8, erk 3e-7 (1e-13), 0.0024 and 0.0026 (rows every 2.5 s, 1 s): the estimate + 3 x 0.00256"
     control: {kind: amplitude, size: 0.023}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
     tolerance: 0.0023
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.1e-07; correct simulators reach dirk 1.1e-7, erk 3.8e-8 (rtol 1e-12), dirk 2.7e-9, erk 3.8e-8 (1e-13), 0.00072 and 0.00076 (rows every 2.5 s, 1 s): the estimate + 3 x 0.000757"
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.47e-07; correct simulators reach dirk 1.3e-7, erk 4.3e-8 (rtol 1e-12), dirk 4.4e-9, erk 4.3e-8 (1e-13), 0.00072 and 0.00076 (rows every 2.5 s, 1 s): the estimate + 3 x 0.000757"
     control: {kind: amplitude, size: 0.0069}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 2.9e-09
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.13e-09; correct simulators reach dirk 4.8e-10, erk 1.5e-10 (rtol 1e-12), dirk 2.8e-11, erk 1.5e-10 (1e-13), 5.4e-10 and 5.8e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 5.75e-10"
-    control: {kind: amplitude, size: 8.7e-09}
+    tolerance: 3.7e-09
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.37e-09; correct simulators reach dirk 6.1e-10, erk 1.8e-10 (rtol 1e-12), dirk 2.8e-11, erk 1.8e-10 (1e-13), 6e-10 and 7.2e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 7.16e-10"
+    control: {kind: amplitude, size: 1.1e-08}
+  - name: travel_after_crawl
+    measure: mean-change
+    column: s2.length
+    window: {from: 4927.3, to: 10480.9}   # one orbital period (5553.6 s) from 500 s after the crawl's end
+    expected: 4000
+    tolerance: 1.0e-2
+    reason: "the elevator-station distance's change averaged over one orbital period after the crawl against the 4 km the pre-solved command travels in the static equilibrium: the issue's 1 %; the period averages the J2 ripple (5 cm peak to peak), and the mean of the librating system lies 6.1 cm below the static value (3999.939 m measured); a travel 1.5 % long fails it"
+    control: {kind: amplitude, size: 1.5e-2}

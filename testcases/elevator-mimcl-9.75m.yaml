@@ -32,7 +32,7 @@ tether:
   - {name: s3, length: 9000, EA: 54977.871437821379}     # elevator to upper platform: shortens
 crawl: {law: mimcl, distance: 9.675204947525188, alpha_inv: 400, gamma: 4, chi: 0.2, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
 run:
-  t_end: 10000
+  t_end: 11000   # one orbital period (5553.6 s) after the crawl's end and 500 s of settling
   dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s at the start (tb_system_linear_modes, equatorial)
   integrator: bdf
   rtol: 1.0e-13   # as the other elevator cases: their histories differ by 5e-7 of their largest between rtol 1e-13 and 1e-12
@@ -49,26 +49,34 @@ checks:
     column: station.fx
     expected: reference
     tolerance: 0.0026
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 0.000196; correct simulators reach dirk 0.00014, erk 3.5e-5 (rtol 1e-12), dirk 1.1e-5, erk 3.5e-5 (1e-13), 0.00073 and 0.00078 (rows every 2.5 s, 1 s): the estimate + 3 x 0.000777"
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 0.000236; correct simulators reach dirk 0.00017, erk 4.3e-5 (rtol 1e-12), dirk 1.3e-5, erk 4.3e-5 (1e-13), 0.00073 and 0.00078 (rows every 2.5 s, 1 s): the estimate + 3 x 0.000777"
     control: {kind: amplitude, size: 0.0078}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
     tolerance: 0.00019
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.45e-05; correct simulators reach dirk 1.1e-5, erk 2.6e-6 (rtol 1e-12), dirk 7.8e-7, erk 2.6e-6 (1e-13), 5.4e-5 and 5.7e-5 (rows every 2.5 s, 1 s): the estimate + 3 x 5.74e-05"
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.75e-05; correct simulators reach dirk 1.3e-5, erk 3.2e-6 (rtol 1e-12), dirk 9.3e-7, erk 3.2e-6 (1e-13), 5.4e-5 and 5.7e-5 (rows every 2.5 s, 1 s): the estimate + 3 x 5.74e-05"
     control: {kind: amplitude, size: 0.00057}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
-    tolerance: 8.2e-06
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 6.34e-07; correct simulators reach dirk 4.7e-7, erk 1.1e-7 (rtol 1e-12), dirk 3.4e-8, erk 1.1e-7 (1e-13), 2.4e-6 and 2.5e-6 (rows every 2.5 s, 1 s): the estimate + 3 x 2.52e-06"
-    control: {kind: amplitude, size: 2.5e-05}
+    tolerance: 8.7e-06
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 7.64e-07; correct simulators reach dirk 5.6e-7, erk 1.4e-7 (rtol 1e-12), dirk 4.1e-8, erk 1.4e-7 (1e-13), 2.4e-6 and 2.5e-6 (rows every 2.5 s, 1 s): the estimate + 3 x 2.52e-06"
+    control: {kind: amplitude, size: 2.6e-05}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 3.9e-10
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.28e-10; correct simulators reach dirk 8.1e-11, erk 2.5e-11 (rtol 1e-12), dirk 1e-11, erk 2.5e-11 (1e-13), 3.6e-12 and 1.2e-11 (rows every 2.5 s, 1 s): the estimate + 3 x 8.15e-11"
-    control: {kind: amplitude, size: 1.2e-09}
+    tolerance: 4.6e-10
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.66e-10; correct simulators reach dirk 9.8e-11, erk 2.9e-11 (rtol 1e-12), dirk 1.4e-11, erk 3.1e-11 (1e-13), 5e-12 and 1.3e-11 (rows every 2.5 s, 1 s): the estimate + 3 x 9.76e-11"
+    control: {kind: amplitude, size: 1.4e-09}
+  - name: travel_after_crawl
+    measure: mean-change
+    column: s2.length
+    window: {from: 4927.3, to: 10480.9}   # one orbital period (5553.6 s) from 500 s after the crawl's end
+    expected: 9.75
+    tolerance: 1.0e-2
+    reason: "the elevator-station distance's change averaged over one orbital period after the crawl against the 9.75 m the pre-solved command travels in the static equilibrium: the issue's 1 %; the period averages the J2 ripple (5 cm peak to peak), and the mean of the librating system lies 8.4 mm below the static value (9.7416 m measured); a travel 1.5 % long fails it"
+    control: {kind: amplitude, size: 1.5e-2}

@@ -71,3 +71,36 @@ checks:
     tolerance: 1.3e-8
     reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 9.27e-09; correct simulators reach dirk 1.2e-09, erk 1.2e-09 (rtol 1e-12), dirk 1.2e-09, erk 1.2e-09 (1e-13), 3.1e-13 and 9e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 1.20e-09"
     control: {kind: amplitude, size: 3.9e-8}
+  - name: crawl_end_time
+    measure: crossing-time
+    column: s2.l0
+    level: 9.913363024743377   # (1 - tau) x the commanded 9.9232863110544312 m: the law's end as its duration defines it
+    expected: 2329
+    tolerance: 0.0043
+    reason: "the time the controlled length of s2 comes within tau = 1e-3 of its end (t_F: the law's duration + the 1000 s lag) against the report's 2329 s, within the issue's 10 s; linear interpolation between the 5 s rows errs by under 1e-3 s there; a clock or a law 15 s late fails it"
+    control: {kind: frequency, size: 0.0064}
+  - name: travel_after_crawl
+    measure: mean-change
+    column: s2.length
+    window: {from: 2829.3, to: 8382.9}   # one orbital period (5553.6 s) from 500 s after the crawl's end
+    expected: 10
+    tolerance: 1.0e-2
+    reason: "the elevator-station distance's change averaged over one orbital period after the crawl against the 10 m the pre-solved command travels in the static equilibrium: the issue's 1 %; the period averages the J2 ripple (5 cm peak to peak), and the mean of the librating system lies about 1 cm below the static value (9.9903 m measured); a travel 1.5 % long fails it"
+    control: {kind: amplitude, size: 1.5e-2}
+  - name: station_accel_change
+    measure: max-change
+    column: station.fx
+    expected: zero
+    tolerance: 9.80665e-5
+    reason: "the largest change of the station's radial specific force over the run (the crawl's reaction and the J2-driven libration) below the issue's 1e-5 g (9.80665e-5 m/s^2); measured 4.1e-7 g; a station accelerated 31 times as hard fails it"
+    control: {kind: amplitude, size: 30}
+  - name: swing_after_crawl
+    measure: band-amplitude
+    column: elevator.f_along
+    window: {from: 2329.3, to: 10000}   # from the crawl's end t_F to the run's end
+    band: {from: 600, to: 700}   # s: the elevator's in-plane swing between s2 and s3 (653 s, tb_system_linear_modes)
+    expected: zero
+    tolerance: 1.0e-6
+    bound: lower
+    reason: "the swing the crawl leaves in the elevator's along-tether acceleration (m/s^2, Hann, the largest line with a period of 600 to 700 s), at least 1e-6: a law whose time scale is near the swing's period or shorter drives it through the climb's Coriolis force (measured 2.5e-5; 1/alpha = 400 s leaves 1.0e-7, the threshold 10 times that); a simulator without the Coriolis coupling or the crawl's reaction fails it, as does this record with its swing cut to 3 %"
+    control: {kind: amplitude, size: -0.97}

@@ -71,3 +71,44 @@ checks:
     tolerance: 7.6e-9
     reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 5.47e-09; correct simulators reach dirk 6.8e-10, erk 6.6e-10 (rtol 1e-12), dirk 6.9e-10, erk 6.5e-10 (1e-13), 3.1e-13 and 1.3e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 6.87e-10"
     control: {kind: amplitude, size: 2.3e-8}
+  - name: crawl_end_time
+    measure: crossing-time
+    column: s2.l0
+    level: 9.913363024743377   # (1 - tau) x the commanded 9.9232863110544312 m: the law's end as its duration defines it
+    expected: 5317
+    tolerance: 0.0019
+    reason: "the time the controlled length of s2 comes within tau = 1e-3 of its end (t_F: the law's duration + the 1000 s lag) against the report's 5317 s, within the issue's 10 s; linear interpolation between the 5 s rows errs by under 1e-3 s there; a clock or a law 15 s late fails it"
+    control: {kind: frequency, size: 0.0028}
+  - name: travel_after_crawl
+    measure: mean-change
+    column: s2.length
+    window: {from: 5817.4, to: 11371.0}   # one orbital period (5553.6 s) from 500 s after the crawl's end
+    expected: 10
+    tolerance: 1.0e-2
+    reason: "the elevator-station distance's change averaged over one orbital period after the crawl against the 10 m the pre-solved command travels in the static equilibrium: the issue's 1 %; the period averages the J2 ripple (5 cm peak to peak), and the mean of the librating system lies about 1 cm below the static value (9.9909 m measured); a travel 1.5 % long fails it"
+    control: {kind: amplitude, size: 1.5e-2}
+  - name: station_accel_change
+    measure: max-change
+    column: station.fx
+    expected: zero
+    tolerance: 9.80665e-5
+    reason: "the largest change of the station's radial specific force over the run (the crawl's reaction and the J2-driven libration) below the issue's 1e-5 g (9.80665e-5 m/s^2); measured 9.9e-8 g; a station accelerated 111 times as hard fails it"
+    control: {kind: amplitude, size: 110}
+  - name: swing_after_crawl
+    measure: band-amplitude
+    column: elevator.f_along
+    window: {from: 5317.4, to: 12000}   # from the crawl's end t_F to the run's end
+    band: {from: 600, to: 700}   # s: the elevator's in-plane swing between s2 and s3 (653 s, tb_system_linear_modes)
+    expected: zero
+    tolerance: 1.0e-6
+    reason: "the swing the crawl leaves in the elevator's along-tether acceleration (m/s^2, Hann, the largest line with a period of 600 to 700 s), at most 1e-6: 1/alpha = 400 s is slow against the swing's 653 s period (measured 1.0e-7; 1/alpha = 200 s leaves 5.4e-6 and 100 s 2.5e-5, the threshold 5 times below); a record with 11 times its swing fails it"
+    control: {kind: amplitude, size: 11}
+  - name: ringing_after_crawl
+    measure: band-amplitude
+    column: elevator.f_along
+    window: {from: 5317.4, to: 12000}   # from the crawl's end t_F to the run's end
+    band: {from: 50, to: 62}   # s: the longitudinal mode of the elevator between s2 and s3 (56.2 s)
+    expected: zero
+    tolerance: 1.0e-9
+    reason: "the ringing of the longitudinal mode after the crawl (m/s^2, Hann, the largest line with a period of 50 to 62 s), at most 1e-9 (1e-4 of the law's peak acceleration): RE's acceleration is continuous and leaves 1.5e-11; correct simulators at rtol 1e-12 leave under 1e-10 (dirk, erk); MHT's steps leave 2.9e-5 (elevator-mht-400, its lower bound 1e-6): the report's finding, RE lower than MHT; a record with 101 times this ringing fails it"
+    control: {kind: amplitude, size: 100}

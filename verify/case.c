@@ -1430,7 +1430,13 @@ static int parse_control(parse_ctx *p, map_ref check, const char *where, tb_chec
       get_number(p, m, w, "size", true, &k->control_size) < 0)
     return -1;
   snprintf(f, sizeof f, "%s.size", w);
-  if (need_positive(p, p->value_line, f, k->control_size, false)) return -1;
+  /* an amplitude may also be too small (a lower bound's control): a scale
+   * 1 + size above 0 */
+  if (!strcmp(k->control_kind, "amplitude") && k->control_size < 0) {
+    if (!(k->control_size > -1)) return fail(p, p->value_line, f, "an amplitude control scales by 1 + size: above -1");
+  } else if (need_positive(p, p->value_line, f, k->control_size, false)) {
+    return -1;
+  }
   snprintf(f, sizeof f, "%s.kind", w);
   const char *why = tb_control_applies(k->control_kind, k->measure);
   if (!why) return 0;
@@ -1441,6 +1447,69 @@ static int parse_control(parse_ctx *p, map_ref check, const char *where, tb_chec
   return fail(p, kline, f, "'%s': %s", k->control_kind, why);
 }
 
+/* An interval {from: A, to: B}, A < B, both finite; absent: NAN, NAN. */
+static int get_interval(parse_ctx *p, map_ref m, const char *where, const char *key, bool positive, double out[2])
+{
+  map_ref im;
+  char w[64];
+  snprintf(w, sizeof w, "%s.%s", where, key);
+  out[0] = out[1] = NAN;
+  if (get_map(p, m, where, key, false, &im)) return -1;
+  if (!im.map) return 0;
+  static const char *const keys[] = {"from", "to", NULL};
+  if (check_keys(p, im, w, keys) || get_number(p, im, w, "from", true, &out[0]) < 0) return -1;
+  const int fline = p->value_line;
+  if (!isfinite(out[0]) || (positive ? !(out[0] > 0) : !(out[0] >= 0)))
+    return fail(p, fline, w, "from must be %s and finite", positive ? "positive" : ">= 0");
+  if (get_number(p, im, w, "to", true, &out[1]) < 0) return -1;
+  if (!isfinite(out[1]) || !(out[1] > out[0])) return fail(p, p->value_line, w, "to must be finite and above from");
+  return 0;
+}
+
+/* The windowed measures' keys: window, band, level, bound, each where its
+ * measure reads it and nowhere else. */
+static int parse_window_keys(parse_ctx *p, map_ref m, const char *where, tb_check_spec *k, int mline)
+{
+  char f[64];
+  int line = m.line;
+  const tb_measure ms = k->measure;
+  const bool windowed = ms == TB_MEASURE_MEAN_CHANGE || ms == TB_MEASURE_MAX_CHANGE ||
+                        ms == TB_MEASURE_BAND_AMPLITUDE || ms == TB_MEASURE_CROSSING_TIME;
+  if (get_interval(p, m, where, "window", false, k->window) || get_interval(p, m, where, "band", true, k->band))
+    return -1;
+  k->level = NAN;
+  const int hl = get_number(p, m, where, "level", false, &k->level);
+  if (hl < 0) return -1;
+  const int level_line = p->value_line;
+  char bound[16] = "upper";
+  if (get_string(p, m, where, "bound", false, bound, sizeof bound, &line) < 0) return -1;
+  snprintf(f, sizeof f, "%s.bound", where);
+  if (strcmp(bound, "upper") && strcmp(bound, "lower")) return fail(p, line, f, "'%s' is not upper or lower", bound);
+  k->lower_bound = !strcmp(bound, "lower");
+  const char *name = tb_measure_name(ms);
+  if (!windowed && (!isnan(k->window[0]) || !isnan(k->band[0]) || hl || k->lower_bound)) {
+    snprintf(f, sizeof f, "%s.%s", where, !isnan(k->window[0]) ? "window" : !isnan(k->band[0]) ? "band" : hl ? "level" : "bound");
+    return fail(p, mline, f, "%s reads the whole record: window, band, level and bound are for mean-change, "
+                "max-change, band-amplitude and crossing-time", name);
+  }
+  snprintf(f, sizeof f, "%s.window", where);
+  if (ms == TB_MEASURE_MEAN_CHANGE && isnan(k->window[0])) return fail(p, mline, f, "mean-change needs a window: {from: T0, to: T1}");
+  if (ms == TB_MEASURE_BAND_AMPLITUDE && isnan(k->window[0]))
+    return fail(p, mline, f, "band-amplitude needs a window: {from: T0, to: T1}");
+  snprintf(f, sizeof f, "%s.band", where);
+  if (ms == TB_MEASURE_BAND_AMPLITUDE && isnan(k->band[0]))
+    return fail(p, mline, f, "band-amplitude needs a band of periods: {from: P0, to: P1} s");
+  if (ms != TB_MEASURE_BAND_AMPLITUDE && !isnan(k->band[0])) return fail(p, mline, f, "only band-amplitude reads a band");
+  snprintf(f, sizeof f, "%s.level", where);
+  if (ms == TB_MEASURE_CROSSING_TIME && !hl) return fail(p, mline, f, "crossing-time needs a level (the column's change)");
+  if (ms != TB_MEASURE_CROSSING_TIME && hl) return fail(p, level_line, f, "only crossing-time reads a level");
+  if (hl && (!isfinite(k->level) || k->level == 0)) return fail(p, level_line, f, "must be finite and not 0");
+  snprintf(f, sizeof f, "%s.bound", where);
+  if (k->lower_bound && strcmp(k->expected, "zero"))
+    return fail(p, line, f, "a lower bound is the tolerance of a check with expected: zero");
+  return 0;
+}
+
 static int parse_checks(parse_ctx *p, map_ref root, tb_case_spec *c)
 {
   int line;
@@ -1449,8 +1518,10 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case_spec *c)
   c->checks_line = line;
   if (!seq) return 0;
   if (fy_node_get_type(seq) != FYNT_SEQUENCE) return fail(p, line, "checks", "must be a list");
-  static const char *const keys[] = {"name",   "measure", "column",  "expected", "tolerance",
-                                     "reason", "every_n", "control", "amplitude_correction", NULL};
+  static const char *const keys[] = {"name",    "measure", "column",  "expected",
+                                     "tolerance", "reason", "every_n", "control",
+                                     "amplitude_correction", "window", "band", "level",
+                                     "bound",   NULL};
   void *it = NULL;
   struct fy_node *item;
   while ((item = fy_node_sequence_iterate(seq, &it))) {
@@ -1516,6 +1587,7 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case_spec *c)
       snprintf(f, sizeof f, "%s.amplitude_correction", where);
       return fail(p, aline, f, "%s corrects a frequency: the measure is %s", corr, measure);
     }
+    if (parse_window_keys(p, m, where, k, mline)) return -1;
     if (parse_control(p, m, where, k)) return -1;
     /* The vocabulary decides what this measure can read and compare. */
     char why[300];

@@ -65,9 +65,13 @@ typedef enum {
   TB_MEASURE_ENERGY_INCREASE,  /* max (E[k] - min E[j<k]) / (n^2 I0), or 0 */
   TB_MEASURE_DECAY_RATE,       /* decay rate of a column's line, from its two halves */
   TB_MEASURE_PEAK,             /* a column's largest value, between rows too (against the reference's) */
-  TB_MEASURE_PEAK_TIME         /* the time of that value, s (against the reference's) */
+  TB_MEASURE_PEAK_TIME,        /* the time of that value, s (against the reference's) */
+  TB_MEASURE_MEAN_CHANGE,      /* the mean of column - column(t = 0) over the check's window */
+  TB_MEASURE_MAX_CHANGE,       /* max |column - column(t = 0)| over the window (the whole record by default) */
+  TB_MEASURE_BAND_AMPLITUDE,   /* the largest amplitude of the column's spectrum over the window, periods in the band */
+  TB_MEASURE_CROSSING_TIME     /* the first time column - column(t = 0) reaches the check's level, s */
 } tb_measure;
-#define TB_MEASURE_COUNT 11
+#define TB_MEASURE_COUNT 15
 /* The measure's name in case files ("frequency", "max-out-of-plane", ...). */
 const char *tb_measure_name(tb_measure measure);
 
@@ -110,6 +114,14 @@ typedef struct {
   /* Its negative control: the smallest error of this kind the check exists
    * to catch (docs/cases.md, "Checks"): a record perturbed so
    * must fail it. kind "" when none is given. */
+  /* The windowed measures (mean-change, max-change, band-amplitude,
+   * crossing-time): the rows read, t in [window[0], window[1]] s (NAN, NAN:
+   * the whole record); band-amplitude's periods, band[0] < band[1] s;
+   * crossing-time's level, in the column's unit. lower_bound (with expected
+   * zero): the check passes when the measured value is at least the
+   * tolerance, not at most. */
+  double window[2], band[2], level;
+  int lower_bound;
   char control_kind[24];          /* frequency, amplitude, velocity-drift, plane-offset, decay, mu */
   double control_size;
   int line;

@@ -608,6 +608,98 @@ int tb_reference_difference(const char *id, const char *column, const double *t,
   return status;
 }
 
+/* ---- the windowed measures ---- */
+
+/* Zero padding of band-amplitude's spectrum: bins 1/16 of the window's own
+ * 2 pi / T apart, so a line between bins is read within 1 % (Hann). */
+#define BAND_PAD 16
+
+/* mean-change, max-change, band-amplitude, crossing-time of column x over
+ * the check's window (docs/cases.md, "Checks"). The change is from the
+ * record's first row, at t = 0. */
+static int windowed_measure(tb_verification *v, const tb_case_spec *c, const tb_table *t, const tb_check_spec *k,
+                            const double *tt, const double *x, size_t rows, double *measured)
+{
+  size_t lo = 0, hi = rows; /* rows [lo, hi) */
+  if (!isnan(k->window[0])) {
+    while (lo < rows && tt[lo] < k->window[0] - 1e-9 * fmax(1.0, k->window[0])) lo++;
+    while (hi > lo && tt[hi - 1] > k->window[1] + 1e-9 * fmax(1.0, k->window[1])) hi--;
+  }
+  const size_t n = hi - lo;
+  const size_t need = k->measure == TB_MEASURE_BAND_AMPLITUDE ? 16 : 2;
+  if (n < need)
+    return vfail(v, TB_VERIFY_ERECORD, "%s: check '%s': %zu rows in its window (%g to %g s), at least %zu needed",
+                 tb_table_name(t), k->name, n, k->window[0], k->window[1], need);
+  const double base = x[0];
+  for (size_t i = lo; i < hi; i++)
+    if (!isfinite(x[i])) {
+      *measured = NAN; /* never passes */
+      return 0;
+    }
+  switch (k->measure) {
+  case TB_MEASURE_MEAN_CHANGE: {
+    /* trapezoids: the time mean, whatever the sampling */
+    double sum = 0;
+    for (size_t i = lo + 1; i < hi; i++) sum += 0.5 * (x[i] + x[i - 1] - 2 * base) * (tt[i] - tt[i - 1]);
+    *measured = sum / (tt[hi - 1] - tt[lo]);
+    return 0;
+  }
+  case TB_MEASURE_MAX_CHANGE: {
+    double m = 0;
+    for (size_t i = lo; i < hi; i++) m = fmax(m, fabs(x[i] - base));
+    *measured = m;
+    return 0;
+  }
+  case TB_MEASURE_CROSSING_TIME: {
+    /* the first row at or past the level, and the straight line from the
+     * row before it */
+    *measured = NAN;
+    for (size_t i = lo; i < hi; i++) {
+      const double y = (x[i] - base) / k->level;
+      if (y >= 1) {
+        if (i == lo) *measured = tt[i];
+        else {
+          const double y0 = (x[i - 1] - base) / k->level;
+          *measured = tt[i - 1] + (1 - y0) / (y - y0) * (tt[i] - tt[i - 1]);
+        }
+        break;
+      }
+    }
+    return 0;
+  }
+  default: break;
+  }
+  /* band-amplitude: the amplitude spectrum of the window (mean removed,
+   * Hann, zero-padded), its largest bin between the band's frequencies */
+  double dt;
+  int st = uniform_dt(v, c, t, rows, &dt);
+  if (st) return st;
+  const size_t bins = tb_spectrum_amplitude_bins(n, BAND_PAD);
+  double *omega = malloc(bins * sizeof *omega), *amp = malloc(bins * sizeof *amp);
+  if (!omega || !amp) {
+    free(omega);
+    free(amp);
+    return vfail(v, TB_VERIFY_ENOMEM, "out of memory");
+  }
+  st = tb_spectrum_amplitude(x + lo, n, dt, BAND_PAD, omega, amp);
+  if (st) {
+    free(omega);
+    free(amp);
+    return vfail(v, TB_VERIFY_ERECORD, "%s: %s: %s", tb_table_name(t), k->column, tb_compare_strerror(st));
+  }
+  const double wlo = 2 * M_PI / k->band[1], whi = 2 * M_PI / k->band[0];
+  double best = -1;
+  for (size_t i = 0; i < bins; i++)
+    if (omega[i] >= wlo && omega[i] <= whi) best = fmax(best, amp[i]);
+  free(omega);
+  free(amp);
+  if (best < 0)
+    return vfail(v, TB_VERIFY_ERECORD, "%s: check '%s': the band %g to %g s holds no frequency of the window's "
+                 "spectrum (sampled every %g s)", tb_table_name(t), k->name, k->band[0], k->band[1], dt);
+  *measured = best;
+  return 0;
+}
+
 /* ---- one check ---- */
 
 static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const tb_check_spec *k, tb_check_result *r)
@@ -647,6 +739,8 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
   if (x.bead_model) {
     const int s = bead_model_value(v, cs, &x, &expected);
     if (s) return s;
+  } else if (x.constant) {
+    expected = x.value;
   } else if (x.kind != TB_OUTPUT_SERIES && tb_expectation_value(&x, cs, 0, &expected, why, sizeof why)) {
     return vfail(v, TB_VERIFY_ECASE, "%s:%d: expected: %s", c->source, k->line, why);
   }
@@ -709,6 +803,15 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
     r->expected = expected;
     break;
   }
+  case TB_MEASURE_MEAN_CHANGE:
+  case TB_MEASURE_MAX_CHANGE:
+  case TB_MEASURE_BAND_AMPLITUDE:
+  case TB_MEASURE_CROSSING_TIME: {
+    const int st = windowed_measure(v, c, t, k, tt, col, rows, &r->measured);
+    if (st) return st;
+    r->expected = x.zero ? 0 : expected;
+    break;
+  }
   case TB_MEASURE_MAX_OUT_OF_PLANE: {
     if (tb_record_state_columns(rec, false)) return vfail(v, TB_VERIFY_ERECORD, "%s", rec->why);
     double L0;
@@ -724,8 +827,11 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
   }
   /* Invariants expect zero: the measure is already relative to its scale. */
   r->rel_error = r->expected != 0 ? fabs(r->measured - r->expected) / fabs(r->expected) : fabs(r->measured);
-  r->passed = isfinite(r->rel_error) && r->rel_error <= r->tolerance;
-  if (!r->passed) {
+  /* a lower bound (expected zero): the measure itself at least the tolerance */
+  r->passed = isfinite(r->rel_error) && (k->lower_bound ? r->rel_error >= r->tolerance : r->rel_error <= r->tolerance);
+  if (!r->passed && k->lower_bound && isfinite(r->rel_error)) {
+    snprintf(r->hint, sizeof r->hint, "below its lower bound: %s", tb_measure_hint(k->measure));
+  } else if (!r->passed) {
     char diag[256] = "";
     diagnose(c, &x, r->measured, r->expected, diag, sizeof diag);
     if (!isfinite(r->rel_error))

@@ -52,10 +52,12 @@ int tb_measure_parse(const char *name);
 const char *tb_measure_hint(tb_measure m);
 bool tb_measure_reads_state(tb_measure m);
 
-/* A parsed `expected`: "zero", or an output (and entry) of a solution,
- * possibly through the linearised bead model. */
+/* A parsed `expected`: "zero", a number, or an output (and entry) of a
+ * solution, possibly through the linearised bead model. */
 typedef struct {
   bool zero, bead_model;
+  bool constant;       /* a number, in the column's unit (the case's own stated value) */
+  double value;        /* that number */
   bool reference;      /* the case's reference output, column by column */
   const tb_solution *solution;
   int output;          /* index into solution->outputs */

@@ -7,6 +7,7 @@
  */
 #include "verify_impl.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -701,6 +702,15 @@ int tb_expectation_parse(const char *text, tb_expectation *x, char *why, size_t 
     x->kind = TB_OUTPUT_SERIES;
     return 0;
   }
+  /* a number: the case's own stated value (a distance to travel, a time) */
+  char *num_end;
+  const double num = strtod(text, &num_end);
+  if (num_end != text && !*num_end && isfinite(num) && (isdigit((unsigned char)text[0]) || text[0] == '-' || text[0] == '+')) {
+    x->constant = true;
+    x->value = num;
+    x->kind = TB_OUTPUT_OTHER;
+    return 0;
+  }
   const char *t = text;
   if (!strncmp(t, "bead-model:", 11)) {
     x->bead_model = true;
@@ -709,8 +719,8 @@ int tb_expectation_parse(const char *text, tb_expectation *x, char *why, size_t 
   const char *dot = strchr(t, '.');
   char name[64];
   if (!dot || (size_t)(dot - t) >= sizeof name) {
-    snprintf(why, whylen, "'%s' is not SOLUTION.OUTPUT, SOLUTION.OUTPUT[k], bead-model:SOLUTION.OUTPUT[k], reference or zero",
-             text);
+    snprintf(why, whylen, "'%s' is not SOLUTION.OUTPUT, SOLUTION.OUTPUT[k], bead-model:SOLUTION.OUTPUT[k], reference, "
+             "zero or a number", text);
     return -1;
   }
   memcpy(name, t, (size_t)(dot - t));
@@ -769,8 +779,8 @@ int tb_expectation_parse(const char *text, tb_expectation *x, char *why, size_t 
 /* Evaluates a closed-form expectation for case c at time t (for series). */
 int tb_expectation_value(const tb_expectation *x, const tb_case *c, double t, double *value, char *why, size_t whylen)
 {
-  if (x->zero) {
-    *value = 0;
+  if (x->zero || x->constant) {
+    *value = x->zero ? 0 : x->value;
     return 0;
   }
   const tb_solution *s = x->solution;
@@ -810,46 +820,60 @@ typedef struct {
   int column;          /* NEEDS_SIGNAL: a record column; NEEDS_STATE: column "state" */
   unsigned kinds;      /* accepted output kinds (bit per tb_output_kind) */
   bool zero;           /* accepts "zero" */
+  bool constant;       /* accepts a number (and nothing else but zero) */
   const char *hint;    /* what usually makes it fail */
 } measure_entry;
 
 #define KIND(k) (1u << (k))
 
 static const measure_entry measures[TB_MEASURE_COUNT] = {
-  [TB_MEASURE_FREQUENCY] = {"frequency", NEEDS_SIGNAL, KIND(TB_OUTPUT_FREQUENCY), false,
+  [TB_MEASURE_FREQUENCY] = {"frequency", NEEDS_SIGNAL, KIND(TB_OUTPUT_FREQUENCY), false, false,
                             "the simulated restoring forces differ from the case's physics (compare mu, the orbit radius, "
                             "masses and EA with 'tetherbench show CASE'), or the record is too short or too coarse to "
                             "resolve the line"},
-  [TB_MEASURE_AMPLITUDE] = {"amplitude", NEEDS_SIGNAL, KIND(TB_OUTPUT_ANGLE), false,
+  [TB_MEASURE_AMPLITUDE] = {"amplitude", NEEDS_SIGNAL, KIND(TB_OUTPUT_ANGLE), false, false,
                             "the forcing or the initial state differs from the case's (initial angles and rates, the "
                             "CM's starting velocity: docs/cases.md, 'Initial state')"},
-  [TB_MEASURE_MAX_DEVIATION] = {"max-deviation", NEEDS_SIGNAL, KIND(TB_OUTPUT_SERIES), false,
+  [TB_MEASURE_MAX_DEVIATION] = {"max-deviation", NEEDS_SIGNAL, KIND(TB_OUTPUT_SERIES), false, false,
                                 "the history departs from the analytic one: a different initial state (docs/cases.md, "
                                 "'Initial state') or coupling terms missing from the dynamics"},
-  [TB_MEASURE_MAX_OUT_OF_PLANE] = {"max-out-of-plane", NEEDS_STATE, KIND(TB_OUTPUT_LENGTH), true,
+  [TB_MEASURE_MAX_OUT_OF_PLANE] = {"max-out-of-plane", NEEDS_STATE, KIND(TB_OUTPUT_LENGTH), true, false,
                                    "a force across the invariant plane: a zonal term with the wrong symmetry, a pole or "
                                    "frame tilted by rounding, or out-of-plane velocity in the initial state"},
-  [TB_MEASURE_ENERGY_DRIFT] = {"energy-drift", NEEDS_STATE, 0, true,
+  [TB_MEASURE_ENERGY_DRIFT] = {"energy-drift", NEEDS_STATE, 0, true, false,
                                "energy is not conserved beyond integration error: forces not derived from the case's "
                                "potential (mu, J2 as written in the case), dissipation, or too loose a tolerance"},
-  [TB_MEASURE_AXIAL_MOMENTUM_DRIFT] = {"axial-momentum-drift", NEEDS_STATE, 0, true,
+  [TB_MEASURE_AXIAL_MOMENTUM_DRIFT] = {"axial-momentum-drift", NEEDS_STATE, 0, true, false,
                                        "a torque about the planet's axis: a non-axisymmetric force, tether forces that "
                                        "are not equal, opposite and along the line, or too loose a tolerance"},
-  [TB_MEASURE_JACOBI_DRIFT] = {"jacobi-drift", NEEDS_STATE, 0, true,
+  [TB_MEASURE_JACOBI_DRIFT] = {"jacobi-drift", NEEDS_STATE, 0, true, false,
                                "the tether's own dynamics do not conserve the Jacobi integral: a wrong gravity-gradient, "
                                "centrifugal or Coriolis term, or relative velocities integrated inaccurately"},
-  [TB_MEASURE_ENERGY_INCREASE] = {"energy-increase", NEEDS_STATE, 0, true,
+  [TB_MEASURE_ENERGY_INCREASE] = {"energy-increase", NEEDS_STATE, 0, true, false,
                                   "energy rose between rows of a dissipative run: negative damping, or integration error "
                                   "above the dissipation per row"},
-  [TB_MEASURE_DECAY_RATE] = {"decay-rate", NEEDS_SIGNAL, KIND(TB_OUTPUT_RATE), false,
+  [TB_MEASURE_DECAY_RATE] = {"decay-rate", NEEDS_SIGNAL, KIND(TB_OUTPUT_RATE), false, false,
                              "the damping differs from the case's Kelvin-Voigt law T = EA e + c e' (c in N s), or the "
                              "record's two halves do not show the same line"},
-  [TB_MEASURE_PEAK] = {"peak", NEEDS_SIGNAL, KIND(TB_OUTPUT_SERIES), false,
+  [TB_MEASURE_PEAK] = {"peak", NEEDS_SIGNAL, KIND(TB_OUTPUT_SERIES), false, false,
                        "the largest value differs from the reference's: the energy exchanged between the modes (a "
                        "tension peak: EA, the masses, the initial stretch) differs from the case's"},
-  [TB_MEASURE_PEAK_TIME] = {"peak-time", NEEDS_SIGNAL, KIND(TB_OUTPUT_SERIES), false,
+  [TB_MEASURE_PEAK_TIME] = {"peak-time", NEEDS_SIGNAL, KIND(TB_OUTPUT_SERIES), false, false,
                             "the largest value comes at another time than the reference's: the phases of the modes "
                             "drift (frequencies: mu, EA, the masses), or another peak of nearly the same height won"},
+  [TB_MEASURE_MEAN_CHANGE] = {"mean-change", NEEDS_SIGNAL, 0, false, true,
+                              "the column's settled change differs from the case's stated value: the command, the "
+                              "elastic stretch (EA, the masses) or the mean motion over the window differ"},
+  [TB_MEASURE_MAX_CHANGE] = {"max-change", NEEDS_SIGNAL, 0, true, false,
+                             "the column changed by more than the bound: the disturbance (the crawl's reaction, the "
+                             "masses, EA) is larger than the case's physics gives"},
+  [TB_MEASURE_BAND_AMPLITUDE] = {"band-amplitude", NEEDS_SIGNAL, 0, true, false,
+                                 "the oscillation in the band is not of the size the case's physics gives: a mode "
+                                 "excited (or not) by the control law, its frequency (EA, the masses) or its coupling "
+                                 "(Coriolis, the crawl's reaction) differs"},
+  [TB_MEASURE_CROSSING_TIME] = {"crossing-time", NEEDS_SIGNAL, 0, false, true,
+                                "the column reaches its level at another time: the control law's timing (its delay, "
+                                "time constant or start) differs from the case's"},
 };
 
 const char *tb_measure_name(tb_measure m)
@@ -980,7 +1004,7 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
   *field = "expected";
   tb_expectation x;
   if (tb_expectation_parse(k->expected, &x, why, whylen)) return -1;
-  if (x.zero ? !m->zero : !(m->kinds & KIND(x.kind))) {
+  if (x.zero ? !m->zero : x.constant ? !m->constant : !(m->kinds & KIND(x.kind))) {
     snprintf(why, whylen, "%s cannot compare with '%s'%s", m->name, k->expected,
              m->zero && !m->kinds ? " (it expects zero)" : "");
     return -1;
@@ -989,7 +1013,11 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
     snprintf(why, whylen, "%s compares with the case's reference output: write expected: reference", m->name);
     return -1;
   }
-  if (x.reference) {
+  if (x.constant && x.value == 0) {
+    snprintf(why, whylen, "%s against the number 0: write expected: zero (and the bound as the tolerance)", m->name);
+    return -1;
+  }
+  if (x.reference || x.constant) {
     /* The reference itself is looked up when the check runs: `tetherbench
      * reference` must load the case to make it. */
   } else if (!x.zero) {
@@ -1008,6 +1036,12 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
       snprintf(why, whylen, "bead-model: needs a system to linearise");
       return -1;
     }
+  }
+  /* A window within the run (the record need not go on past t_end). */
+  if (!isnan(k->window[1]) && k->window[1] > c->run.t_end * (1 + 1e-12)) {
+    *field = "window";
+    snprintf(why, whylen, "the window ends at %g s, after the run's end (%g s)", k->window[1], c->run.t_end);
+    return -1;
   }
   /* What the state measures need of the case. */
   *field = "measure";
@@ -1057,8 +1091,9 @@ const char *tb_control_applies(const char *kind, tb_measure m)
     const char *kind;
     unsigned measures;
   } controls[] = {
-    {"frequency", 1u << TB_MEASURE_FREQUENCY | 1u << TB_MEASURE_PEAK_TIME},
-    {"amplitude", 1u << TB_MEASURE_AMPLITUDE | 1u << TB_MEASURE_MAX_DEVIATION | 1u << TB_MEASURE_PEAK},
+    {"frequency", 1u << TB_MEASURE_FREQUENCY | 1u << TB_MEASURE_PEAK_TIME | 1u << TB_MEASURE_CROSSING_TIME},
+    {"amplitude", 1u << TB_MEASURE_AMPLITUDE | 1u << TB_MEASURE_MAX_DEVIATION | 1u << TB_MEASURE_PEAK |
+                      1u << TB_MEASURE_MEAN_CHANGE | 1u << TB_MEASURE_MAX_CHANGE | 1u << TB_MEASURE_BAND_AMPLITUDE},
     {"velocity-drift", 1u << TB_MEASURE_ENERGY_DRIFT | 1u << TB_MEASURE_AXIAL_MOMENTUM_DRIFT |
                          1u << TB_MEASURE_JACOBI_DRIFT | 1u << TB_MEASURE_ENERGY_INCREASE},
     {"plane-offset", 1u << TB_MEASURE_MAX_OUT_OF_PLANE},

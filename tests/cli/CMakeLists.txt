@@ -111,7 +111,7 @@ list(REMOVE_ITEM builtin_cases ${PROJECT_SOURCE_DIR}/testcases/database.yaml) # 
 list(LENGTH builtin_cases ncases)
 # Every built-in case on a line of its own with its description: none
 # "(invalid: ...)".
-string(REPEAT "  [a-z0-9-]+ +[^ (\n][^\n]*\n" ${ncases} case_lines)
+string(REPEAT "  [a-z0-9.-]+ +[^ (\n][^\n]*\n" ${ncases} case_lines)
 tb_cli_test(list ARGS "list" RC 0 STDERR EMPTY
   STDOUT_REGEX "^built-in cases \\(tetherbench show ID prints one in full\\):\n${case_lines}\nanalytic solutions [^\n]+\n  libration +[a-z]")
 tb_cli_test(list_has_1km ARGS "list" RC 0 STDERR EMPTY

@@ -186,7 +186,8 @@ Test(case_parse, every_check_field)
   /* every measure's name in case files */
   static const char *const names[TB_MEASURE_COUNT] = {"frequency", "amplitude", "max-deviation", "max-out-of-plane",
                                                       "energy-drift", "axial-momentum-drift", "jacobi-drift",
-                                                      "energy-increase", "decay-rate", "peak", "peak-time"};
+                                                      "energy-increase", "decay-rate", "peak", "peak-time",
+                                                      "mean-change", "max-change", "band-amplitude", "crossing-time"};
   for (int i = 0; i < TB_MEASURE_COUNT; i++) {
     cr_assert_str_eq(tb_measure_name((tb_measure)i), names[i]);
     cr_assert_eq(tb_measure_parse(names[i]), i);
@@ -441,7 +442,7 @@ Test(case_errors, bad_measure)
   /* The field carries its item, as every other message does. */
   assert_parse_error(text, "t.yaml:15: checks[0].measure: 'freq' is not one of frequency, amplitude, max-deviation, "
                            "max-out-of-plane, energy-drift, axial-momentum-drift, jacobi-drift, energy-increase, "
-                           "decay-rate, peak, peak-time");
+                           "decay-rate, peak, peak-time, mean-change, max-change, band-amplitude, crossing-time");
 }
 
 Test(case_errors, check_without_reason)
@@ -1027,7 +1028,8 @@ Test(case_rules, messages_escape_bytes)
              "  - {name: c, measure: \"\\x9b2J\", column: line.theta, expected: zero, tolerance: 1, reason: r}\n");
   expect_parse_error(text, "t.yaml:14: checks[0].measure: '\\xc2\\x9b2J' is not one of frequency, amplitude, "
                            "max-deviation, max-out-of-plane, energy-drift, axial-momentum-drift, jacobi-drift, "
-                           "energy-increase, decay-rate, peak, peak-time");
+                           "energy-increase, decay-rate, peak, peak-time, mean-change, max-change, band-amplitude, "
+                   "crossing-time");
 }
 
 Test(case_rules, infinite_masses)
@@ -1280,9 +1282,9 @@ Test(case_checks, expected_names)
   } bad[] = {
     {minimal, "frequency", "no-such.thing", "'no-such' is not an analytic solution (see 'tetherbench list')"},
     {minimal, "frequency", "omega", "'omega' is not SOLUTION.OUTPUT, SOLUTION.OUTPUT[k], bead-model:SOLUTION.OUTPUT[k], "
-                                    "reference or zero"},
+                                    "reference, zero or a number"},
     {minimal, "frequency", "\"\"", "'' is not SOLUTION.OUTPUT, SOLUTION.OUTPUT[k], bead-model:SOLUTION.OUTPUT[k], "
-                                "reference or zero"},
+                                "reference, zero or a number"},
     /* a reference history takes max-deviation only */
     {minimal, "frequency", "reference", "frequency cannot compare with 'reference'"},
     {minimal, "frequency", "elastic-dumbbell.omega_bogus",

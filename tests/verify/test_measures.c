@@ -795,3 +795,188 @@ Test(peak_measures, the_highest_peak_between_rows_is_found)
   cr_assert_eq(tb_column_peak(t, x, 7, &value, &when), TB_VERIFY_EINVAL);
 }
 
+
+/* ---- the windowed measures: mean-change, max-change, band-amplitude, crossing-time ---- */
+
+typedef struct {
+  double step, step_time;   /* a change of `step` m from step_time on */
+  double A, P;              /* a ripple A cos(2 pi t / P) from the start */
+  double B, Q;              /* and another, B cos(2 pi t / Q) */
+  double ramp, ramp_end;    /* a ramp of `ramp` m over [0, ramp_end] */
+} changes;
+
+static double changes_at(double t, const void *p)
+{
+  const changes *q = p;
+  double x = 1000.0 + (t >= q->step_time ? q->step : 0);
+  if (q->P > 0) x += q->A * (cos(2 * M_PI * t / q->P) - 1);
+  if (q->Q > 0) x += q->B * (cos(2 * M_PI * t / q->Q) - 1);
+  if (q->ramp_end > 0) x += q->ramp * fmin(t, q->ramp_end) / q->ramp_end;
+  return x;
+}
+
+static const tb_check_result *windowed(const char *check, const changes *q, tb_verification **v, tb_case **c)
+{
+  *c = line_case(check, 6000, 5);
+  tb_table *t = line_record(6000, 5, changes_at, q, "tether.length");
+  *v = run(*c, t);
+  tb_table_free(t);
+  return tb_verification_result(*v, 0);
+}
+
+Test(windowed_measures, mean_change_of_a_step_with_a_ripple_and_its_control)
+{
+  const char *check = "{name: travel, measure: mean-change, column: tether.length, window: {from: 2000, to: 2600}, "
+                      "expected: 10, tolerance: 1.0e-2, reason: r}";
+  /* 10 m from t = 1000 s, a 5 cm ripple of 600 s: one whole period in the window averages to its offset -A */
+  changes q = {.step = 10, .step_time = 1000, .A = 0.05, .P = 600};
+  tb_verification *v;
+  tb_case *c;
+  const tb_check_result *r = windowed(check, &q, &v, &c);
+  /* trapezoids over whole periods of uniform samples: exact to rounding */
+  cr_assert(fabs(r->measured - (10 - 0.05)) < 1e-10, "mean %.15g", r->measured);
+  cr_assert_float_eq(r->expected, 10.0, 0);
+  cr_assert(r->passed, "rel %.3g", r->rel_error);
+  tb_verification_free(v);
+  tb_case_free(c);
+  /* control: the step 1.5 % long */
+  q.step = 10.15 + 0.05;
+  r = windowed(check, &q, &v, &c);
+  cr_assert(!r->passed, "a travel 1.5 %% long passes: rel %.3g", r->rel_error);
+  tb_verification_free(v);
+  tb_case_free(c);
+}
+
+Test(windowed_measures, max_change_against_a_bound_and_its_control)
+{
+  const char *check = "{name: calm, measure: max-change, column: tether.length, expected: zero, tolerance: 1.0e-3, "
+                      "reason: r}";
+  /* A (cos - 1) swings from 0 to -2A: its largest change 2A, reached on a row (P a multiple of 2 dt) */
+  changes q = {.A = 4.0e-4, .P = 500};
+  tb_verification *v;
+  tb_case *c;
+  const tb_check_result *r = windowed(check, &q, &v, &c);
+  cr_assert(fabs(r->measured - 8.0e-4) < 1e-12, "max change %.15g", r->measured);
+  cr_assert(r->passed);
+  tb_verification_free(v);
+  tb_case_free(c);
+  q.A = 5.5e-4; /* 1.1e-3: over the bound */
+  r = windowed(check, &q, &v, &c);
+  cr_assert(!r->passed, "max change %.3g passes a bound of 1e-3", r->measured);
+  tb_verification_free(v);
+  tb_case_free(c);
+}
+
+Test(windowed_measures, band_amplitude_upper_and_lower_bounds_and_their_controls)
+{
+  /* a 56 s line of 1e-6 beside a 650 s line of 1e-4: the band 50 to 62 s sees
+   * the first only (Hann: the 650 s line's leakage there is ~1e-9 of it) */
+  const char *upper = "{name: ring, measure: band-amplitude, column: tether.length, window: {from: 1000, to: 6000}, "
+                      "band: {from: 50, to: 62}, expected: zero, tolerance: 1.2e-6, reason: r}";
+  const char *lower = "{name: ring, measure: band-amplitude, column: tether.length, window: {from: 1000, to: 6000}, "
+                      "band: {from: 50, to: 62}, expected: zero, tolerance: 0.8e-6, bound: lower, reason: r}";
+  changes q = {.A = 1.0e-6, .P = 56, .B = 1.0e-4, .Q = 650};
+  tb_verification *v;
+  tb_case *c;
+  const tb_check_result *r = windowed(upper, &q, &v, &c);
+  /* zero-padded 16 times: a line between bins is read within 1 % */
+  cr_assert(fabs(r->measured - 1.0e-6) < 1e-8, "amplitude %.6g of a 1e-6 line", r->measured);
+  cr_assert(r->passed);
+  tb_verification_free(v);
+  tb_case_free(c);
+  r = windowed(lower, &q, &v, &c);
+  cr_assert(r->passed, "a 1e-6 line fails a lower bound of 8e-7: %.3g", r->measured);
+  tb_verification_free(v);
+  tb_case_free(c);
+  /* controls: the line 1.3 times larger fails the upper bound, 0.7 times the lower */
+  q.A = 1.3e-6;
+  r = windowed(upper, &q, &v, &c);
+  cr_assert(!r->passed, "amplitude %.3g passes 1.2e-6", r->measured);
+  tb_verification_free(v);
+  tb_case_free(c);
+  q.A = 0.7e-6;
+  r = windowed(lower, &q, &v, &c);
+  cr_assert(!r->passed, "amplitude %.3g passes the lower bound 8e-7", r->measured);
+  cr_assert(strstr(r->hint, "below its lower bound"), "%s", r->hint);
+  tb_verification_free(v);
+  tb_case_free(c);
+}
+
+Test(windowed_measures, crossing_time_of_a_ramp_and_its_control)
+{
+  const char *check = "{name: end, measure: crossing-time, column: tether.length, level: 9.99, expected: 3997, "
+                      "tolerance: 2.5e-3, reason: r}";
+  /* 10 m over 4000 s: 9.99 m at 3996 s (between rows: the straight line is exact) */
+  changes q = {.ramp = 10, .ramp_end = 4000};
+  tb_verification *v;
+  tb_case *c;
+  const tb_check_result *r = windowed(check, &q, &v, &c);
+  cr_assert(fabs(r->measured - 3996.0) < 1e-9, "crossing at %.12g s", r->measured);
+  cr_assert(r->passed);
+  tb_verification_free(v);
+  tb_case_free(c);
+  /* control: a law 0.5 % slow crosses 19 s late, beyond the 10 s allowed */
+  q.ramp_end = 4020;
+  r = windowed(check, &q, &v, &c);
+  cr_assert(!r->passed, "crossing at %.6g s passes", r->measured);
+  tb_verification_free(v);
+  tb_case_free(c);
+  /* a level never reached: not finite, never passes */
+  q.ramp = 5;
+  r = windowed(check, &q, &v, &c);
+  cr_assert(isnan(r->measured) && !r->passed);
+  tb_verification_free(v);
+  tb_case_free(c);
+}
+
+static void refused(const char *check, const char *message)
+{
+  char text[2048];
+  snprintf(text, sizeof text,
+           "id: lines\ngravity: {mu: 3.986004418e+14, Re: 6378137.0}\norbit: {radius: 6678137}\n"
+           "bodies: [{name: lower, mass: 1000}, {name: upper, mass: 1000}]\n"
+           "tether: [{name: tether, length: 1000, EA: 6.69e+6}]\nrun: {t_end: 6000, dt_out: 5}\n"
+           "checks:\n  - %s\n", check);
+  tb_case *c = tb_case_create();
+  cr_assert_eq(tb_case_parse(c, "w.yaml", text, strlen(text)), TB_VERIFY_ECASE, "accepted: %s", check);
+  cr_assert_str_eq(tb_case_error(c), message);
+  tb_case_free(c);
+}
+
+Test(windowed_measures, bad_windows_bands_levels_and_bounds_are_refused)
+{
+  refused("{name: a, measure: mean-change, column: tether.length, expected: 10, tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].window: mean-change needs a window: {from: T0, to: T1}");
+  refused("{name: a, measure: mean-change, column: tether.length, window: {from: 10, to: 5}, expected: 10, "
+          "tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].window: to must be finite and above from");
+  refused("{name: a, measure: mean-change, column: tether.length, window: {from: 10, to: 7000}, expected: 10, "
+          "tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].window: the window ends at 7000 s, after the run's end (6000 s)");
+  refused("{name: a, measure: band-amplitude, column: tether.length, window: {from: 0, to: 6000}, expected: zero, "
+          "tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].band: band-amplitude needs a band of periods: {from: P0, to: P1} s");
+  refused("{name: a, measure: max-change, column: tether.length, band: {from: 50, to: 60}, expected: zero, "
+          "tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].band: only band-amplitude reads a band");
+  refused("{name: a, measure: crossing-time, column: tether.length, expected: 100, tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].level: crossing-time needs a level (the column's change)");
+  refused("{name: a, measure: max-deviation, column: line.theta, window: {from: 0, to: 10}, "
+          "expected: elastic-dumbbell.omega_in, tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].window: max-deviation reads the whole record: window, band, level and bound are for "
+          "mean-change, max-change, band-amplitude and crossing-time");
+  refused("{name: a, measure: max-change, column: tether.length, expected: 5, tolerance: 0.01, bound: lower, reason: r}",
+          "w.yaml:8: checks[0].bound: a lower bound is the tolerance of a check with expected: zero");
+  refused("{name: a, measure: max-change, column: tether.length, expected: zero, tolerance: 0.01, bound: sideways, "
+          "reason: r}",
+          "w.yaml:8: checks[0].bound: 'sideways' is not upper or lower");
+  refused("{name: a, measure: mean-change, column: tether.length, window: {from: 0, to: 10}, expected: 0, "
+          "tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].expected: mean-change against the number 0: write expected: zero (and the bound as the "
+          "tolerance)");
+  refused("{name: a, measure: max-change, column: tether.length, expected: 3, tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].expected: max-change cannot compare with '3' (it expects zero)");
+  refused("{name: a, measure: max-change, column: tether.length, expected: zero, tolerance: 0.01, reason: r, "
+          "control: {kind: amplitude, size: -1}}",
+          "w.yaml:8: checks[0].control.size: an amplitude control scales by 1 + size: above -1");
+}

@@ -69,7 +69,7 @@ static double engine_value(const tb_case *c, const char *expected, double t)
   tb_expectation x;
   char why[512] = "";
   cr_assert_eq(tb_expectation_parse(expected, &x, why, sizeof why), 0);
-  if (x.zero) return via_expectation;
+  if (x.zero || x.constant) return via_expectation;
   const tb_solution *s = x.solution;
   double keys[TB_SOLUTION_MAX_KEYS];
   unsigned char given[TB_SOLUTION_MAX_KEYS];
@@ -107,6 +107,10 @@ static tb_case *load(const char *id)
 static double direct_value(const char *id, const char *expected, double t)
 {
   if (!strcmp(expected, "zero")) return 0.0;
+  /* a number: the case's own stated value (a distance travelled, a time) */
+  char *end;
+  const double number = strtod(expected, &end);
+  if (end != expected && !*end) return number;
   /* the elevator cases' crawl laws, as their files give them, from 1000 s */
   if (!strncmp(id, "elevator-", 9) && strstr(expected, "-law.dl_rate")) {
     tb_crawl_law law;
@@ -118,6 +122,13 @@ static double direct_value(const char *id, const char *expected, double t)
     else if (!strcmp(id, "elevator-re-400") || !strcmp(id, "elevator-damped-400"))
       law = (tb_crawl_law){TB_CRAWL_RE, d, 400, 4, 1000, NAN, 1e-3};
     else if (!strcmp(id, "elevator-mht-400")) law = (tb_crawl_law){TB_CRAWL_MHT, 10, 400, 4, NAN, 0.2, 1e-3};
+    /* the MIMCL cases command the crawls that travel 4 km, 2 m and 9.75 m (test_elevator.c) */
+    else if (!strcmp(id, "elevator-mimcl-4km"))
+      law = (tb_crawl_law){TB_CRAWL_MIMCL, 3964.1096765163793, 400, 4, NAN, 0.2, 1e-3};
+    else if (!strcmp(id, "elevator-mimcl-2m"))
+      law = (tb_crawl_law){TB_CRAWL_MIMCL, 1.984662475723177, 400, 4, NAN, 0.2, 1e-3};
+    else if (!strcmp(id, "elevator-mimcl-9.75m"))
+      law = (tb_crawl_law){TB_CRAWL_MIMCL, 9.675204947525188, 400, 4, NAN, 0.2, 1e-3};
     else return NAN;
     double rate;
     cr_assert_eq(tb_crawl_eval(&law, t - 1000.0, NULL, &rate, NULL), TB_ANALYTIC_OK);
