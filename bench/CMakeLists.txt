@@ -10,3 +10,6 @@ target_link_libraries(bench_wg PRIVATE tb_runner m)
 # test negative_controls.
 add_executable(check_power check_power.c)
 target_link_libraries(check_power PRIVATE tb_runner m)
+# Each case as its file specifies (the elevator scenarios by default).
+add_executable(bench_cases bench_cases.c)
+target_link_libraries(bench_cases PRIVATE tb_runner)
