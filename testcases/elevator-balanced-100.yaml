@@ -71,3 +71,10 @@ checks:
     tolerance: 1.5e-8
     reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.1e-08; correct simulators reach dirk 8.5e-10, erk 1.0e-9 (rtol 1e-12), dirk 9.5e-10, erk 1.0e-9 (1e-13), 4.2e-13 and 3.6e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 1e-09"
     control: {kind: amplitude, size: 4.5e-8}
+  - name: cm_held
+    measure: max-change
+    column: station.x
+    expected: zero
+    tolerance: 0.02
+    reason: "the station's largest radial departure from where it started relative to the system CM (m), at most 2 cm: tether 1's feed-forward lowers the lower platform as the elevator climbs, and the station stays within 1.21 cm (measured); without it the station drifts 0.19 m (elevator-re-100: 5000 kg x 10 m / 2.6e+5 kg); a station that drifts twice as far fails it"
+    control: {kind: amplitude, size: 1.0}
