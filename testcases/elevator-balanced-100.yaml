@@ -47,30 +47,30 @@ checks:
     measure: max-deviation
     column: station.x
     expected: reference
-    tolerance: 1.1e-5
-    reason: "the station's radial offset from the CM: the reference (bdf, rtol 1.0e-13) has an error estimate of 8.1e-06; correct simulators reach dirk 6.0e-7, erk 8.2e-7 (rtol 1e-12), dirk 7.5e-7, erk 8.2e-7 (1e-13), 9.1e-10 and 1.4e-7 (rows every 2.5 s, 1 s): the estimate + 3 x 8.2e-07"
-    control: {kind: amplitude, size: 3.3e-5}
+    tolerance: 1.1e-05
+    reason: "the station's radial offset from the CM: the reference (bdf, rtol 1.0e-13) has an error estimate of 8.13e-06; correct simulators reach dirk 6e-07, erk 8.2e-07 (rtol 1e-12), dirk 7.4e-07, erk 8.2e-07 (1e-13), 3.7e-07 and 1.2e-07 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 8.18e-07"
+    control: {kind: amplitude, size: 3.3e-05}
   - name: station_accel_history
     measure: max-deviation
     column: station.fx
     expected: reference
-    tolerance: 7.4e-6
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 5.6e-06; correct simulators reach dirk 5.4e-7, erk 5.7e-7 (rtol 1e-12), dirk 5.3e-7, erk 5.7e-7 (1e-13), 5.8e-10 and 1.1e-7 (rows every 2.5 s, 1 s): the estimate + 3 x 5.7e-07"
-    control: {kind: amplitude, size: 2.3e-5}
+    tolerance: 7.4e-06
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 5.64e-06; correct simulators reach dirk 4.3e-07, erk 5.7e-07 (rtol 1e-12), dirk 5.2e-07, erk 5.7e-07 (1e-13), 2.7e-07 and 9.9e-08 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3.1 x 5.69e-07 (the rule's 3 x would give 7.3e-06; not loosened)"
+    control: {kind: amplitude, size: 2.2e-05}
   - name: s1_tension_history
     measure: max-deviation
     column: s1.tension
     expected: reference
-    tolerance: 4.5e-8
-    reason: "s1's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.4e-08; correct simulators reach dirk 2.6e-9, erk 3.5e-9 (rtol 1e-12), dirk 3.2e-9, erk 3.5e-9 (1e-13), 4.3e-13 and 8.3e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 3.5e-09"
-    control: {kind: amplitude, size: 1.4e-7}
+    tolerance: 4.5e-08
+    reason: "s1's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.43e-08; correct simulators reach dirk 2.5e-09, erk 3.5e-09 (rtol 1e-12), dirk 3.1e-09, erk 3.5e-09 (1e-13), 1.6e-09 and 5.1e-10 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 3.46e-09"
+    control: {kind: amplitude, size: 1.4e-07}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 1.5e-8
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.1e-08; correct simulators reach dirk 8.5e-10, erk 1.0e-9 (rtol 1e-12), dirk 9.5e-10, erk 1.0e-9 (1e-13), 4.2e-13 and 3.6e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 1e-09"
-    control: {kind: amplitude, size: 4.5e-8}
+    tolerance: 1.5e-08
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.14e-08; correct simulators reach dirk 8.5e-10, erk 1e-09 (rtol 1e-12), dirk 9.4e-10, erk 1e-09 (1e-13), 7.2e-10 and 4.5e-10 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 1e-09"
+    control: {kind: amplitude, size: 4.5e-08}
   - name: cm_held
     measure: max-change
     column: station.x

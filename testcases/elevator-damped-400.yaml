@@ -59,27 +59,27 @@ checks:
     measure: max-deviation
     column: station.fx
     expected: reference
-    tolerance: 4.5e-8
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.02e-08; correct simulators reach dirk 8.1e-09, erk 3.7e-09 (rtol 1e-12), dirk 8.3e-09, erk 4.7e-09 (1e-13), 9.3e-10 and 3.8e-09 (rows every 2.5 s, 1 s): the estimate + 3 x 8.25e-09"
-    control: {kind: amplitude, size: 1.4e-7}
+    tolerance: 4.5e-08
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.02e-08; correct simulators reach dirk 8.7e-09, erk 3.6e-09 (rtol 1e-12), dirk 8e-09, erk 4e-09 (1e-13), 3.3e-09 and 3.8e-09 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 2.8 x 8.7e-09 (the rule's 3 x would give 4.6e-08; not loosened)"
+    control: {kind: amplitude, size: 1.4e-07}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
-    tolerance: 2.8e-9
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.33e-09; correct simulators reach dirk 4.8e-10, erk 2.4e-10 (rtol 1e-12), dirk 4.8e-10, erk 2.6e-10 (1e-13), 4.9e-11 and 2.5e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 4.82e-10"
-    control: {kind: amplitude, size: 8.4e-9}
+    tolerance: 2.8e-09
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.33e-09; correct simulators reach dirk 4.9e-10, erk 2.3e-10 (rtol 1e-12), dirk 4.8e-10, erk 2.3e-10 (1e-13), 2.2e-10 and 2.4e-10 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 4.93e-10"
+    control: {kind: amplitude, size: 8.4e-09}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
     tolerance: 1.6e-10
-    reason: "s2's tension (the damper's force included): the reference (bdf, rtol 1.0e-13) has an error estimate of 7.78e-11; correct simulators reach dirk 2.4e-11, erk 1.4e-11 (rtol 1e-12), dirk 2.7e-11, erk 1.5e-11 (1e-13), 2.3e-12 and 1.3e-11 (rows every 2.5 s, 1 s): the estimate + 3 x 2.71e-11"
+    reason: "s2's tension (the damper's force included): the reference (bdf, rtol 1.0e-13) has an error estimate of 7.78e-11; correct simulators reach dirk 2.6e-11, erk 1.4e-11 (rtol 1e-12), dirk 2.7e-11, erk 1.3e-11 (1e-13), 7.8e-12 and 1.3e-11 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 2.66e-11"
     control: {kind: amplitude, size: 4.8e-10}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 1.5e-8
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 8.37e-09; correct simulators reach dirk 2e-09, erk 1.9e-09 (rtol 1e-12), dirk 2e-09, erk 1.9e-09 (1e-13), 3.8e-13 and 8.5e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 1.96e-09"
-    control: {kind: amplitude, size: 4.5e-8}
+    tolerance: 1.5e-08
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 8.37e-09; correct simulators reach dirk 2e-09, erk 1.9e-09 (rtol 1e-12), dirk 2e-09, erk 1.9e-09 (1e-13), 1.6e-11 and 1.2e-09 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 1.96e-09"
+    control: {kind: amplitude, size: 4.5e-08}

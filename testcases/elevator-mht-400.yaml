@@ -48,30 +48,30 @@ checks:
     measure: max-deviation
     column: station.fx
     expected: reference
-    tolerance: 2.1e-3
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 0.0003; correct simulators reach dirk 1.8e-4, erk 5.2e-5 (rtol 1e-12), dirk 1.8e-5, erk 5.2e-5 (1e-13), 5.4e-4 and 5.7e-4 (rows every 2.5 s, 1 s): the estimate + 3 x 0.00057"
-    control: {kind: amplitude, size: 6.3e-3}
+    tolerance: 0.00084
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 0.000305; correct simulators reach dirk 0.00018, erk 5.2e-05 (rtol 1e-12), dirk 1.8e-05, erk 5.2e-05 (1e-13), 1.5e-06 and 9.7e-07 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 0.000178"
+    control: {kind: amplitude, size: 0.0025}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
-    tolerance: 1.5e-4
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.1e-05; correct simulators reach dirk 1.3e-5, erk 3.7e-6 (rtol 1e-12), dirk 1.3e-6, erk 3.7e-6 (1e-13), 3.8e-5 and 4.0e-5 (rows every 2.5 s, 1 s): the estimate + 3 x 4e-05"
-    control: {kind: amplitude, size: 4.5e-4}
+    tolerance: 5.9e-05
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.13e-05; correct simulators reach dirk 1.2e-05, erk 3.6e-06 (rtol 1e-12), dirk 1.3e-06, erk 3.6e-06 (1e-13), 1.1e-07 and 6.8e-08 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 1.24e-05"
+    control: {kind: amplitude, size: 0.00018}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
-    tolerance: 6.2e-6
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 9.3e-07; correct simulators reach dirk 5.4e-7, erk 1.6e-7 (rtol 1e-12), dirk 5.3e-8, erk 1.6e-7 (1e-13), 1.7e-6 and 1.8e-6 (rows every 2.5 s, 1 s): the estimate + 3 x 1.7e-06"
-    control: {kind: amplitude, size: 1.9e-5}
+    tolerance: 2.6e-06
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 9.28e-07; correct simulators reach dirk 5.4e-07, erk 1.6e-07 (rtol 1e-12), dirk 5.5e-08, erk 1.6e-07 (1e-13), 4.7e-09 and 3e-09 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 5.41e-07"
+    control: {kind: amplitude, size: 7.8e-06}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 4.5e-10
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.5e-10; correct simulators reach dirk 9.7e-11, erk 3.7e-11 (rtol 1e-12), dirk 2.8e-11, erk 3.9e-11 (1e-13), 4.6e-12 and 2.0e-11 (rows every 2.5 s, 1 s): the estimate + 3 x 9.7e-11"
-    control: {kind: amplitude, size: 1.4e-9}
+    tolerance: 4.4e-10
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.5e-10; correct simulators reach dirk 9e-11, erk 3.9e-11 (rtol 1e-12), dirk 2.7e-11, erk 3.4e-11 (1e-13), 1.9e-11 and 6.4e-12 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 9.03e-11"
+    control: {kind: amplitude, size: 1.3e-09}
   - name: ringing_after_crawl
     measure: band-amplitude
     column: elevator.f_along

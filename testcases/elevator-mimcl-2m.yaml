@@ -48,29 +48,29 @@ checks:
     measure: max-deviation
     column: station.fx
     expected: reference
-    tolerance: 0.00072
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 0.000154; correct simulators reach dirk 5.8e-5, erk 4e-5 (rtol 1e-12), dirk 2.5e-5, erk 4e-5 (1e-13), 0.00018 and 0.00019 (rows every 2.5 s, 1 s): the estimate + 3 x 0.000188"
-    control: {kind: amplitude, size: 0.0022}
+    tolerance: 0.00033
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 0.000154; correct simulators reach dirk 5.8e-05, erk 4e-05 (rtol 1e-12), dirk 2.5e-05, erk 4e-05 (1e-13), 0 and 4.6e-06 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 5.83e-05"
+    control: {kind: amplitude, size: 0.00099}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
-    tolerance: 4.6e-05
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 9.85e-06; correct simulators reach dirk 3.7e-6, erk 2.6e-6 (rtol 1e-12), dirk 1.6e-6, erk 2.6e-6 (1e-13), 1.1e-5 and 1.2e-5 (rows every 2.5 s, 1 s): the estimate + 3 x 1.2e-05"
-    control: {kind: amplitude, size: 0.00014}
+    tolerance: 2.2e-05
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 9.85e-06; correct simulators reach dirk 3.7e-06, erk 2.6e-06 (rtol 1e-12), dirk 1.6e-06, erk 2.6e-06 (1e-13), 0 and 3e-07 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 3.73e-06"
+    control: {kind: amplitude, size: 6.6e-05}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
-    tolerance: 2.0e-06
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 4.23e-07; correct simulators reach dirk 1.6e-7, erk 1.1e-7 (rtol 1e-12), dirk 6.8e-8, erk 1.1e-7 (1e-13), 4.9e-7 and 5.2e-7 (rows every 2.5 s, 1 s): the estimate + 3 x 5.17e-07"
-    control: {kind: amplitude, size: 6.0e-06}
+    tolerance: 9.4e-07
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 4.23e-07; correct simulators reach dirk 1.6e-07, erk 1.1e-07 (rtol 1e-12), dirk 6.8e-08, erk 1.1e-07 (1e-13), 0 and 1.3e-08 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 1.6e-07"
+    control: {kind: amplitude, size: 2.8e-06}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
     tolerance: 2.4e-10
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 8.69e-11; correct simulators reach dirk 4.9e-11, erk 4.5e-11 (rtol 1e-12), dirk 3.6e-11, erk 4.8e-11 (1e-13), 6.8e-13 and 2.7e-11 (rows every 2.5 s, 1 s): the estimate + 3 x 4.88e-11"
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 8.69e-11; correct simulators reach dirk 4.9e-11, erk 4.5e-11 (rtol 1e-12), dirk 3.6e-11, erk 4.8e-11 (1e-13), 0 and 2.7e-11 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 4.88e-11"
     control: {kind: amplitude, size: 7.2e-10}
   - name: travel_after_crawl
     measure: mean-change

@@ -48,30 +48,30 @@ checks:
     measure: max-deviation
     column: station.fx
     expected: reference
-    tolerance: 0.0092
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.36e-06; correct simulators reach dirk 5.2e-7, erk 1.7e-7 (rtol 1e-12), dirk 1.7e-8, erk 1.7e-7 (1e-13), 0.0028 and 0.0029 (rows every 2.5 s, 1 s): the estimate + 3 x 0.00295"
-    control: {kind: amplitude, size: 0.028}
+    tolerance: 3.0e-06
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.36e-06; correct simulators reach dirk 5.2e-07, erk 1.7e-07 (rtol 1e-12), dirk 1.7e-08, erk 1.7e-07 (1e-13), 0 and 2.1e-08 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 5.2e-07"
+    control: {kind: amplitude, size: 9.0e-06}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
-    tolerance: 0.0077
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.37e-06; correct simulators reach dirk 9.1e-7, erk 3e-7 (rtol 1e-12), dirk 3e-8, erk 3e-7 (1e-13), 0.0024 and 0.0026 (rows every 2.5 s, 1 s): the estimate + 3 x 0.00256"
-    control: {kind: amplitude, size: 0.023}
+    tolerance: 5.1e-06
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.37e-06; correct simulators reach dirk 9.1e-07, erk 3e-07 (rtol 1e-12), dirk 3e-08, erk 3e-07 (1e-13), 0 and 3.7e-08 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 9.1e-07"
+    control: {kind: amplitude, size: 1.5e-05}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
-    tolerance: 0.0023
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.47e-07; correct simulators reach dirk 1.3e-7, erk 4.3e-8 (rtol 1e-12), dirk 4.4e-9, erk 4.3e-8 (1e-13), 0.00072 and 0.00076 (rows every 2.5 s, 1 s): the estimate + 3 x 0.000757"
-    control: {kind: amplitude, size: 0.0069}
+    tolerance: 7.5e-07
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.47e-07; correct simulators reach dirk 1.3e-07, erk 4.3e-08 (rtol 1e-12), dirk 4.4e-09, erk 4.3e-08 (1e-13), 0 and 5.4e-09 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 1.33e-07"
+    control: {kind: amplitude, size: 2.3e-06}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 3.7e-09
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.37e-09; correct simulators reach dirk 6.1e-10, erk 1.8e-10 (rtol 1e-12), dirk 2.8e-11, erk 1.8e-10 (1e-13), 6e-10 and 7.2e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 7.16e-10"
-    control: {kind: amplitude, size: 1.1e-08}
+    tolerance: 3.2e-09
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.37e-09; correct simulators reach dirk 6.1e-10, erk 1.8e-10 (rtol 1e-12), dirk 2.8e-11, erk 1.8e-10 (1e-13), 0 and 3.9e-11 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 6.07e-10"
+    control: {kind: amplitude, size: 9.6e-09}
   - name: travel_after_crawl
     measure: mean-change
     column: s2.length

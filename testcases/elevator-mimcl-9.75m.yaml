@@ -48,29 +48,29 @@ checks:
     measure: max-deviation
     column: station.fx
     expected: reference
-    tolerance: 0.0026
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 0.000236; correct simulators reach dirk 0.00017, erk 4.3e-5 (rtol 1e-12), dirk 1.3e-5, erk 4.3e-5 (1e-13), 0.00073 and 0.00078 (rows every 2.5 s, 1 s): the estimate + 3 x 0.000777"
-    control: {kind: amplitude, size: 0.0078}
+    tolerance: 0.00079
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 0.000236; correct simulators reach dirk 0.00017, erk 4.3e-05 (rtol 1e-12), dirk 1.3e-05, erk 4.3e-05 (1e-13), 0 and 1.7e-06 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 0.000172"
+    control: {kind: amplitude, size: 0.0024}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
-    tolerance: 0.00019
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.75e-05; correct simulators reach dirk 1.3e-5, erk 3.2e-6 (rtol 1e-12), dirk 9.3e-7, erk 3.2e-6 (1e-13), 5.4e-5 and 5.7e-5 (rows every 2.5 s, 1 s): the estimate + 3 x 5.74e-05"
-    control: {kind: amplitude, size: 0.00057}
+    tolerance: 5.6e-05
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.75e-05; correct simulators reach dirk 1.3e-05, erk 3.2e-06 (rtol 1e-12), dirk 9.3e-07, erk 3.2e-06 (1e-13), 0 and 1.3e-07 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 1.27e-05"
+    control: {kind: amplitude, size: 0.00017}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
-    tolerance: 8.7e-06
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 7.64e-07; correct simulators reach dirk 5.6e-7, erk 1.4e-7 (rtol 1e-12), dirk 4.1e-8, erk 1.4e-7 (1e-13), 2.4e-6 and 2.5e-6 (rows every 2.5 s, 1 s): the estimate + 3 x 2.52e-06"
-    control: {kind: amplitude, size: 2.6e-05}
+    tolerance: 2.5e-06
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 7.64e-07; correct simulators reach dirk 5.6e-07, erk 1.4e-07 (rtol 1e-12), dirk 4.1e-08, erk 1.4e-07 (1e-13), 0 and 5.5e-09 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 5.56e-07"
+    control: {kind: amplitude, size: 7.5e-06}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
     tolerance: 4.6e-10
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.66e-10; correct simulators reach dirk 9.8e-11, erk 2.9e-11 (rtol 1e-12), dirk 1.4e-11, erk 3.1e-11 (1e-13), 5e-12 and 1.3e-11 (rows every 2.5 s, 1 s): the estimate + 3 x 9.76e-11"
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.66e-10; correct simulators reach dirk 9.8e-11, erk 2.9e-11 (rtol 1e-12), dirk 1.4e-11, erk 3.1e-11 (1e-13), 0 and 1.3e-11 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 9.76e-11"
     control: {kind: amplitude, size: 1.4e-09}
   - name: travel_after_crawl
     measure: mean-change

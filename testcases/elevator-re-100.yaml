@@ -47,30 +47,30 @@ checks:
     measure: max-deviation
     column: station.fx
     expected: reference
-    tolerance: 9.4e-6
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 6.06e-06; correct simulators reach dirk 1.1e-06, erk 1e-06 (rtol 1e-12), dirk 9.9e-07, erk 1e-06 (1e-13), 6e-10 and 2.3e-07 (rows every 2.5 s, 1 s): the estimate + 3 x 1.08e-06"
-    control: {kind: amplitude, size: 2.8e-5}
+    tolerance: 9.1e-06
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 6.06e-06; correct simulators reach dirk 9.8e-07, erk 1e-06 (rtol 1e-12), dirk 1e-06, erk 1e-06 (1e-13), 2.6e-07 and 4.2e-07 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 1.01e-06"
+    control: {kind: amplitude, size: 2.7e-05}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
-    tolerance: 1.1e-7
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 4.89e-08; correct simulators reach dirk 1.8e-08, erk 5.4e-09 (rtol 1e-12), dirk 7.6e-09, erk 5e-09 (1e-13), 6.8e-11 and 3.5e-09 (rows every 2.5 s, 1 s): the estimate + 3 x 1.81e-08"
-    control: {kind: amplitude, size: 3.3e-7}
+    tolerance: 7.1e-08
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 4.89e-08; correct simulators reach dirk 6.5e-09, erk 4.9e-09 (rtol 1e-12), dirk 7.3e-09, erk 4.8e-09 (1e-13), 2.3e-09 and 3.2e-09 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 7.28e-09"
+    control: {kind: amplitude, size: 2.1e-07}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
-    tolerance: 3.0e-8
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.64e-08; correct simulators reach dirk 4.5e-09, erk 4e-09 (rtol 1e-12), dirk 4e-09, erk 4e-09 (1e-13), 3e-12 and 2.2e-09 (rows every 2.5 s, 1 s): the estimate + 3 x 4.50e-09"
-    control: {kind: amplitude, size: 9.0e-8}
+    tolerance: 2.9e-08
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.64e-08; correct simulators reach dirk 4e-09, erk 4e-09 (rtol 1e-12), dirk 4e-09, erk 4e-09 (1e-13), 4.7e-10 and 2.1e-09 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 4.04e-09"
+    control: {kind: amplitude, size: 8.7e-08}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 1.3e-8
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 9.27e-09; correct simulators reach dirk 1.2e-09, erk 1.2e-09 (rtol 1e-12), dirk 1.2e-09, erk 1.2e-09 (1e-13), 3.1e-13 and 9e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 1.20e-09"
-    control: {kind: amplitude, size: 3.9e-8}
+    tolerance: 1.3e-08
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 9.27e-09; correct simulators reach dirk 1.2e-09, erk 1.2e-09 (rtol 1e-12), dirk 1.2e-09, erk 1.2e-09 (1e-13), 4.5e-10 and 7.5e-10 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 1.2e-09"
+    control: {kind: amplitude, size: 3.9e-08}
   - name: crawl_end_time
     measure: crossing-time
     column: s2.l0

@@ -47,30 +47,30 @@ checks:
     measure: max-deviation
     column: station.fx
     expected: reference
-    tolerance: 1.2e-6
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 7.43e-07; correct simulators reach dirk 1.3e-07, erk 1.3e-07 (rtol 1e-12), dirk 1.2e-07, erk 1.3e-07 (1e-13), 6e-10 and 6.3e-08 (rows every 2.5 s, 1 s): the estimate + 3 x 1.34e-07"
-    control: {kind: amplitude, size: 3.6e-6}
+    tolerance: 1.2e-06
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 7.43e-07; correct simulators reach dirk 1.2e-07, erk 1.2e-07 (rtol 1e-12), dirk 1.2e-07, erk 1.3e-07 (1e-13), 1.3e-07 and 6.9e-08 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 1.33e-07"
+    control: {kind: amplitude, size: 3.6e-06}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
-    tolerance: 5.3e-8
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.57e-08; correct simulators reach dirk 5.5e-09, erk 5.8e-09 (rtol 1e-12), dirk 4.6e-09, erk 5.2e-09 (1e-13), 4.5e-11 and 4.2e-09 (rows every 2.5 s, 1 s): the estimate + 3 x 5.76e-09"
-    control: {kind: amplitude, size: 1.6e-7}
+    tolerance: 5.3e-08
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.57e-08; correct simulators reach dirk 4.5e-09, erk 5.1e-09 (rtol 1e-12), dirk 4.7e-09, erk 5.2e-09 (1e-13), 9.3e-09 and 4.1e-09 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 1.9 x 9.29e-09 (the rule's 3 x would give 6.4e-08; not loosened)"
+    control: {kind: amplitude, size: 1.6e-07}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
-    tolerance: 3.8e-9
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.49e-09; correct simulators reach dirk 4.2e-10, erk 4.1e-10 (rtol 1e-12), dirk 3.7e-10, erk 4.1e-10 (1e-13), 2e-12 and 2e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 4.21e-10"
-    control: {kind: amplitude, size: 1.1e-8}
+    tolerance: 3.8e-09
+    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.49e-09; correct simulators reach dirk 3.7e-10, erk 4.1e-10 (rtol 1e-12), dirk 3.8e-10, erk 4.1e-10 (1e-13), 4.5e-10 and 2.1e-10 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 2.9 x 4.52e-10 (the rule's 3 x would give 3.8e-09; not loosened)"
+    control: {kind: amplitude, size: 1.1e-08}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 8.5e-9
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 5.76e-09; correct simulators reach dirk 8.9e-10, erk 8.6e-10 (rtol 1e-12), dirk 8.9e-10, erk 8.6e-10 (1e-13), 2.7e-13 and 2.8e-10 (rows every 2.5 s, 1 s): the estimate + 3 x 8.93e-10"
-    control: {kind: amplitude, size: 2.6e-8}
+    tolerance: 8.5e-09
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 5.76e-09; correct simulators reach dirk 8.9e-10, erk 8.6e-10 (rtol 1e-12), dirk 8.9e-10, erk 8.6e-10 (1e-13), 5.3e-10 and 5.1e-10 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3.1 x 8.9e-10 (the rule's 3 x would give 8.4e-09; not loosened)"
+    control: {kind: amplitude, size: 2.6e-08}
   - name: crawl_end_time
     measure: crossing-time
     column: s2.l0

@@ -256,7 +256,8 @@ int tb_reference_agree(const tb_table *a, const tb_table *b, char *report, size_
  * id's reference output, as the max-deviation checks against "reference"
  * measure it (the reference's local interpolating polynomial at each t):
  * diff[i] = (x[i] - reference(t[i])) / max |reference|, signed, NAN for a t
- * outside the reference's rows; so max |diff| is such a check's measured
+ * outside the reference's rows, and, when t holds every reference row in its
+ * span, NAN between them (those rows alone are compared); so max |diff| is such a check's measured
  * value. For the report's plots. TB_VERIFY_ECASE: no reference output for
  * id, or it has no such column; TB_VERIFY_EINVAL, TB_VERIFY_ENOMEM. */
 int tb_reference_difference(const char *id, const char *column, const double *t, const double *x, size_t rows,

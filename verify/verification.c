@@ -436,6 +436,39 @@ static double reference_at(const double *rt, const double *rv, size_t n, double 
   return gsl_interp_eval(poly, rt + first, rv + first, x, NULL);
 }
 
+/* Whether t (times of a record, increasing) holds every reference row
+ * time in its span: then a history is compared at those rows only. Between
+ * them the reference is known only through its polynomial, which across a
+ * control law's acceleration step (MHT, MIMCL) errs by up to 3e-3 of the
+ * largest value, far more than the integration: a record every 1 s of
+ * elevator-mimcl-4km is within 2.1e-8 of the reference at its rows and
+ * 2.9e-3 between them. */
+static bool holds_reference_rows(const double *rt, size_t n, const double *t, size_t rows)
+{
+  if (!rows) return false;
+  size_t j = 0;
+  for (size_t i = 0; i < n; i++) {
+    if (rt[i] < t[0] || rt[i] > t[rows - 1]) continue;
+    const double tol = 1e-9 * fmax(1.0, fabs(rt[i]));
+    while (j < rows && t[j] < rt[i] - tol) j++;
+    if (j == rows || fabs(t[j] - rt[i]) > tol) return false;
+  }
+  return true;
+}
+
+/* Whether x is one of the reference's row times (rt increasing). */
+static bool is_reference_time(const double *rt, size_t n, double x)
+{
+  size_t lo = 0, hi = n;
+  while (hi - lo > 1) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (rt[mid] <= x) lo = mid;
+    else hi = mid;
+  }
+  const double tol = 1e-9 * fmax(1.0, fabs(x));
+  return fabs(x - rt[lo]) <= tol || (lo + 1 < n && fabs(x - rt[lo + 1]) <= tol);
+}
+
 typedef struct {
   const double *t, *x;
   size_t n;
@@ -560,7 +593,9 @@ static int reference_deviation(tb_verification *v, const tb_case_spec *c, const 
         } else {
           double dev = 0, amp = 0;
           for (size_t i = 0; i < n; i++) amp = fmax(amp, fabs(rv[i]));
+          const bool at_rows = holds_reference_rows(rt, n, tt, rows);
           for (size_t i = 0; i < rows; i++) {
+            if (at_rows && !is_reference_time(rt, n, tt[i])) continue;
             const double d = fabs(col[i] - reference_at(rt, rv, n, tt[i], poly));
             dev = isnan(d) || isnan(dev) ? NAN : fmax(dev, d);
           }
@@ -594,8 +629,10 @@ int tb_reference_difference(const char *id, const char *column, const double *t,
        * largest |diff| is a max-deviation check's measured value exactly */
       double amp = 0;
       for (size_t i = 0; i < n; i++) amp = fmax(amp, fabs(rv[i]));
+      const bool at_rows = holds_reference_rows(rt, n, t, rows);
       for (size_t i = 0; i < rows; i++) {
-        const double d = t[i] < rt[0] || t[i] > rt[n - 1] ? NAN : x[i] - reference_at(rt, rv, n, t[i], poly);
+        const bool compared = t[i] >= rt[0] && t[i] <= rt[n - 1] && (!at_rows || is_reference_time(rt, n, t[i]));
+        const double d = !compared ? NAN : x[i] - reference_at(rt, rv, n, t[i], poly);
         diff[i] = amp > 0 ? d / amp : d;
       }
       gsl_interp_free(poly);

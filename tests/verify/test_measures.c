@@ -980,3 +980,92 @@ Test(windowed_measures, bad_windows_bands_levels_and_bounds_are_refused)
           "control: {kind: amplitude, size: -1}}",
           "w.yaml:8: checks[0].control.size: an amplitude control scales by 1 + size: above -1");
 }
+
+/* A record that holds every reference row is compared at those rows only;
+ * one that lacks a row is compared everywhere through the reference's
+ * polynomial (verification.c, holds_reference_rows). */
+Test(series_measures, a_finer_record_is_compared_at_the_reference_rows)
+{
+  const char *text = tb_case_reference("wg1-out-of-plane");
+  cr_assert_not_null(text);
+  tb_table *ref = tb_table_create();
+  cr_assert_eq(tb_table_parse(ref, "ref.csv", text, strlen(text)), TB_COMPARE_OK, "%s", tb_table_error(ref));
+  const size_t n = tb_table_rows(ref);
+  const double *t = tb_table_column(ref, "t"), *theta = tb_table_column(ref, "line.theta");
+  const double t_end = t[n - 1], dt = t[1] - t[0];
+  double amp = 0;
+  for (size_t i = 0; i < n; i++) amp = fmax(amp, fabs(theta[i]));
+  char yaml[2048];
+  snprintf(yaml, sizeof yaml,
+           "id: wg1-out-of-plane\n"
+           "gravity: {mu: 3.986004418e+14, Re: 6378137.0, J2: 1.08262668e-3}\n"
+           "orbit: {altitude: 300.0e+3, inclination_deg: 28.5}\n"
+           "bodies: [{name: orbiter, mass: 1.0e+5}, {name: subsatellite, mass: 500}]\n"
+           "tether: [{name: tether, length: 20.0e+3, EA: 6.0e+4}]\n"
+           "initial: {out_of_plane_deg: 30, unstretched: true}\n"
+           "run: {t_end: %.17g, dt_out: %.17g}\n"
+           "checks:\n  - {name: theta_history, measure: max-deviation, column: line.theta, expected: reference, "
+           "tolerance: 1.7e-8, reason: r}\n",
+           t_end, dt);
+  tb_case *c = parse(yaml);
+  /* every 2.5 s: the reference's rows, and between them the mean of the
+   * neighbours put 1e-3 of the largest value off */
+  cr_assert_gt(n, 8);
+  const size_t rows = n > 8 ? 2 * n - 1 : 1;
+  double *tt = malloc(rows * sizeof *tt), *x = malloc(rows * sizeof *x), *diff = malloc(rows * sizeof *diff);
+  for (size_t i = 0; i < n; i++) {
+    tt[2 * i] = t[i], x[2 * i] = theta[i];
+    if (i + 1 < n) tt[2 * i + 1] = 0.5 * (t[i] + t[i + 1]), x[2 * i + 1] = 0.5 * (theta[i] + theta[i + 1]) + 1e-3 * amp;
+  }
+  for (int drop = 0; drop < 2; drop++) {
+    /* drop = 1: the row at t[100] left out, so the record no longer holds every reference row */
+    size_t m = 0;
+    double *t2 = malloc(rows * sizeof *t2), *x2 = malloc(rows * sizeof *x2);
+    for (size_t i = 0; i < rows; i++)
+      if (!(drop && i == 200)) t2[m] = tt[i], x2[m++] = x[i];
+    tb_table *rec = tb_table_create();
+    tb_table_add_column(rec, "t", t2, m);
+    tb_table_add_column(rec, "line.theta", x2, m);
+    tb_table_set_meta(rec, "case", "wg1-out-of-plane");
+    tb_verification *v = run(c, rec);
+    const tb_check_result *r = result(v, "theta_history");
+    cr_assert_eq(tb_reference_difference("wg1-out-of-plane", "line.theta", t2, x2, m, diff), TB_VERIFY_OK);
+    double dmax = 0;
+    size_t compared = 0;
+    for (size_t i = 0; i < m; i++)
+      if (!isnan(diff[i])) dmax = fmax(dmax, fabs(diff[i])), compared++;
+    /* the plot's departures are the check's */
+    cr_assert_eq(dmax, r->measured);
+    if (!drop) {
+      /* the rows between are not compared: the reference's own values remain */
+      assert_le("deviation at the reference rows", r->measured, 1e-15);
+      cr_assert(r->passed);
+      cr_assert_eq(compared, n);
+    } else {
+      /* every row compared: the midpoints' 1e-3 (less the polynomial's own curvature, ~1e-4 at most) */
+      cr_assert(r->measured > 0.8e-3 && r->measured < 1.2e-3, "deviation %.3g", r->measured);
+      cr_assert(!r->passed);
+      cr_assert_eq(compared, m);
+    }
+    tb_verification_free(v);
+    tb_table_free(rec);
+    free(t2);
+    free(x2);
+  }
+  /* the negative control: 1e-7 off at one reference row is still seen */
+  x[400] += 1e-7 * amp;
+  tb_table *rec = tb_table_create();
+  tb_table_add_column(rec, "t", tt, rows);
+  tb_table_add_column(rec, "line.theta", x, rows);
+  tb_table_set_meta(rec, "case", "wg1-out-of-plane");
+  tb_verification *v = run(c, rec);
+  const tb_check_result *r = result(v, "theta_history");
+  cr_assert(fabs(r->measured - 1e-7) < 1e-12 && !r->passed, "deviation %.6e", r->measured);
+  tb_verification_free(v);
+  tb_table_free(rec);
+  free(tt);
+  free(x);
+  free(diff);
+  tb_table_free(ref);
+  tb_case_free(c);
+}
