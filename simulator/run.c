@@ -263,19 +263,28 @@ static void solver_free(tb_solver *s)
 
 /* Absolute tolerances: rtol times the scale of the departure from the
  * reference configuration (tb_system_prepare) and the speed at which the
- * frame sweeps it. */
+ * frame sweeps it; the out-of-plane components on their own scale. */
 static void fill_atol(const tb_system *sys, double rtol, double *atol)
 {
-  /* Never below 64 ulps of the longest segment: tensions are formed from
-   * segment vectors, and asking for less makes the steps chase round-off. */
+  /* In the orbit plane never below 64 ulps of the longest segment: there the
+   * reference configuration turns, so segment vectors carry the round-off
+   * of their length, and asking for less makes the steps chase it. Out of
+   * the plane it has no component: segment vectors are differences of the
+   * offsets themselves, and only their own 64 ulps bound the tolerance. */
   double longest = 0;
   for (int k = 0; k < sys->nsegments; k++) longest = fmax(longest, sys->model.eq_length[k]);
   const double L = fmax(rtol * sys->atol_length, 64 * DBL_EPSILON * longest) / rtol;
-  const double vL = sys->model.frame_rate * L;
+  /* A start without out-of-plane offsets gives no scale for the motion the
+   * plane's may drive there: the in-plane one. */
+  const double Lz = sys->atol_normal == 0 || sys->normal_atol_floored
+                      ? L
+                      : fmax(rtol, 64 * DBL_EPSILON) * sys->atol_normal / rtol;
+  const double w = sys->model.frame_rate;
   for (int i = 0; i < sys->nbodies; i++)
     for (int j = 0; j < 3; j++) {
-      atol[body_offset(i) + j] = rtol * L;
-      atol[body_offset(i) + 3 + j] = rtol * vL;
+      const double s = j == 2 ? Lz : L;
+      atol[body_offset(i) + j] = rtol * s;
+      atol[body_offset(i) + 3 + j] = rtol * w * s;
     }
   /* a dashpot's elongation is a length like the offsets */
   for (int k = 0; k < sys->nsegments; k++)

@@ -560,7 +560,7 @@ int tb_system_prepare(tb_system *sys)
   /* Each body's offset from the reference point and its velocity (the CM's
    * departure from the reference circle's speed, the attitude rates, the
    * frame's rotation), less the reference configuration at t = 0. */
-  double dmax = 0;
+  double dmax = 0, zmax = 0;
   for (int i = 0; i < nb; i++) {
     double *q = sys->y0 + body_offset(i);
     double d[3], v[3];
@@ -582,6 +582,7 @@ int tb_system_prepare(tb_system *sys)
     if (sys->impulse)
       for (int j = 0; j < 3; j++) q[3 + j] += sys->impulse[3 * i + j];
     dmax = fmax(dmax, fmax(fabs(q[0]), fmax(fabs(q[1]), fabs(q[2]))));
+    zmax = fmax(zmax, fabs(q[2]));
   }
   /* Each damper starts relaxed in the equilibrium (zero force there): its
    * dashpot has the equilibrium's stretch, so that a ringing start (a
@@ -592,6 +593,9 @@ int tb_system_prepare(tb_system *sys)
   /* Offsets are integrated to rtol of the initial departure, or of 1e-6 of
    * the tether's length when the start is the equilibrium itself. */
   sys->atol_length = fmax(dmax, 1e-6 * sys->length_scale);
+  /* The out-of-plane offsets on their own scale where the start has them;
+   * 0: none, and they take the in-plane one (fill_atol in run.c). */
+  sys->atol_normal = zmax > 0 ? fmax(zmax, 1e-6 * sys->length_scale) : 0;
 
   /* Every body starts outside the planet: |r| > Re. (A chain reaching into
    * the planet has no meaning, and its start would be a hidden error.) */
@@ -794,6 +798,14 @@ int tb_system_set_slack_roots_off(tb_system *sys, int on)
   if (!sys) return TB_SIM_EINVAL;
   tb_clear_error(sys);
   sys->no_slack_roots = on != 0;
+  return TB_SIM_OK;
+}
+
+int tb_system_set_normal_atol_floored(tb_system *sys, int on)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  sys->normal_atol_floored = on != 0;
   return TB_SIM_OK;
 }
 

@@ -137,6 +137,7 @@ struct tb_system {
   bool named_temporary;    /* output through mkstemp even where O_TMPFILE works (tests) */
   bool erk_table_as_shipped; /* erk without the FSAL workaround (tests) */
   bool no_slack_roots;       /* runs step over slack/taut transitions (tests) */
+  bool normal_atol_floored;  /* out-of-plane atol floored as the in-plane (tests) */
 
   int nbodies, cap_bodies;
   tb_body *bodies;
@@ -149,6 +150,7 @@ struct tb_system {
   tb_model model;
   double length_scale;     /* stretched end-to-end length, for tolerances */
   double atol_length;      /* absolute tolerance scale of the offsets, m (before rtol) */
+  double atol_normal;      /* the same for the out-of-plane (z) offsets, m; 0: as in plane */
   double *y0;              /* initial state */
 };
 

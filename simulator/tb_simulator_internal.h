@@ -35,6 +35,11 @@ int tb_system_erk_workaround_compiled(void);
  * locating them and restarting there (on: non-zero), so that a test and
  * bench/ can show what locating them is worth. */
 int tb_system_set_slack_roots_off(tb_system *sys, int on);
+/* Makes the system's runs floor the out-of-plane absolute tolerances at 64
+ * ulps of the longest segment, as the in-plane ones (on: non-zero): the rule
+ * before each direction had its own, so that a test can show what the
+ * out-of-plane scale is worth (docs/simulator.md, 'Tolerances'). */
+int tb_system_set_normal_atol_floored(tb_system *sys, int on);
 int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot);
 /* Dense copy of the analytic Jacobian (n*n, row-major) at (t, y). */
 int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *J);

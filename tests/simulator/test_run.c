@@ -1245,3 +1245,84 @@ Test(run, unstretched_start_has_zero_tension)
   unlink(path);
   rmdir(s.dir);
 }
+
+/* ---- the out-of-plane tolerance ---- */
+
+/* The line.phi frequency of an out-of-plane run of sys (t = 0 .. t_end,
+ * 20 s rows): the spectral line nearest hint, as the frequency checks pick
+ * it (verify/verification.c: up to 8 lines). */
+static double phi_frequency(tb_system *sys, tb_integrator integ, double rtol, double t_end, double hint,
+                            long *steps)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "run.csv", path, sizeof path);
+  const tb_run_options o = {integ, rtol, t_end, 20.0, 0};
+  tb_run_stats st;
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, &st), TB_SIM_OK);
+  *steps = st.steps;
+  tb_table *t = load_table(path);
+  const double *phi = column(t, "line.phi");
+  tb_spectrum *sp = tb_spectrum_create();
+  cr_assert_not_null(sp);
+  tb_peak peaks[8];
+  const int np = tb_spectrum_analyse(sp, phi, tb_table_rows(t), 20.0, 0.0, 8, peaks);
+  cr_assert_gt(np, 0, "%s", tb_spectrum_error(sp));
+  int best = 0;
+  for (int i = 1; i < np; i++)
+    if (peaks[i].amplitude >= 1e-6 * peaks[0].amplitude && fabs(peaks[i].omega - hint) < fabs(peaks[best].omega - hint))
+      best = i;
+  tb_spectrum_free(sp);
+  tb_table_free(t);
+  unlink(path);
+  rmdir(s.dir);
+  return peaks[best].omega;
+}
+
+/* libration-out-3km-small (testcases/): 1e5 kg and 1e4 kg, 3 km, EA 2e4 N,
+ * 0.001 deg out of plane, 10 orbits. Its out-of-plane offsets (5 cm and
+ * 5 mm) are far below 64 ulps of the 3 km segment over rtol: with that
+ * floor (the rule before the out-of-plane scale) bdf's steps are fixed by
+ * the output rows, not by rtol, and the frequency is 1.5e-9 off the
+ * linearised model with the 9 A^2/52 correction; on the offsets' own scale
+ * it is within 1e-12 of it, as in plane. */
+Test(run, small_out_of_plane_motion_on_its_own_tolerance_scale)
+{
+  tb_system *sys = tb_system_create();
+  const tb_orbit o = {T_R300, 0, 28.5 * M_PI / 180};
+  const double phi0 = 1e-3 * M_PI / 180;
+  const tb_attitude at = {.phi = phi0};
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "orbiter", 1e5), 0);
+  cr_assert_eq(tb_system_add_body(sys, "subsatellite", 1e4), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "tether", 0, 3000.0, 2e4, 0.0), 0);
+  double w[16];
+  const int count = tb_system_linear_modes(sys, 16, w);
+  cr_assert_eq(count, 5, "count %d (%s)", count, tb_system_error(sys));
+  const double n = tb_system_orbit_rate(sys), t_end = 10 * 2 * M_PI / n;
+  /* the out-of-plane libration: the mode nearest 2n */
+  int k = 0;
+  for (int i = 1; i < count; i++)
+    if (fabs(w[i] - 2 * n) < fabs(w[k] - 2 * n)) k = i;
+  const double expected = w[k] * (1.0 - 9.0 / 52.0 * phi0 * phi0);
+  long steps_new, steps_old, steps_old_tight;
+  const double e_new = fabs(phi_frequency(sys, TB_INTEGRATOR_BDF, 1e-12, t_end, expected, &steps_new) / expected - 1);
+  assert_sim(sys, tb_system_set_normal_atol_floored(sys, 1), TB_SIM_OK);
+  const double e_old = fabs(phi_frequency(sys, TB_INTEGRATOR_BDF, 1e-12, t_end, expected, &steps_old) / expected - 1);
+  const double e_old_tight =
+    fabs(phi_frequency(sys, TB_INTEGRATOR_BDF, 1e-14, t_end, expected, &steps_old_tight) / expected - 1);
+  cr_log_info("bdf rtol 1e-12: %.3e (%ld steps); floored as in plane: %.3e (%ld steps), at rtol 1e-14 %.3e (%ld steps)",
+              e_new, steps_new, e_old, steps_old, e_old_tight, steps_old_tight);
+  /* the case's check: 1e-10 */
+  assert_le("error, own scale", e_new, 1e-11);
+  /* the old rule misses the check by more than 10 times its tolerance, and
+   * a tighter rtol buys nothing: the floor, not rtol, sets the steps */
+  assert_ge("error, floored", e_old, 1e-9);
+  assert_ge("error, floored, rtol 1e-14", e_old_tight, 1e-9);
+  cr_assert_lt(labs(steps_old_tight - steps_old), steps_old / 100, "floored: %ld and %ld steps", steps_old,
+               steps_old_tight);
+  cr_assert_gt(steps_new, 2 * steps_old, "own scale: %ld steps, floored %ld", steps_new, steps_old);
+  tb_system_free(sys);
+}
