@@ -32,5 +32,5 @@ checks:
     expected: bead-model:elastic-dumbbell.omega_out
     amplitude_correction: out-of-plane
     tolerance: 1.0e-8
-    reason: "the linearised model's out-of-plane mode (exact at zero amplitude, finite length and stretch included) lowered by 9 A^2/52 = 5.3e-9 for the 0.01 deg amplitude (the roll pendulum's A^2/4 less the in-plane pitch it drives: docs/analytic/libration-coupling.md); measured 4.1e-11 (this suite), 3.0e-12 (adams), 4.4e-13 (erk), 3.7e-13 (dirk), 1.4e-13 (independent DOP853 peer, offsets from the CM) and 7.9e-11 (the peer in inertial axes)"
+    reason: "the linearised model's out-of-plane mode (exact at zero amplitude, finite length and stretch included) lowered by 9 A^2/52 = 5.3e-9 for the 0.01 deg amplitude (the roll pendulum's A^2/4 less the in-plane pitch it drives: docs/analytic/libration-coupling.md); measured 6.6e-13 (this suite; 3.2e-11 with the out-of-plane tolerance floored as in plane), 3.9e-12 (adams), 4.5e-13 (erk), 3.8e-13 (dirk), 1.4e-13 (independent DOP853 peer, offsets from the CM) and 7.9e-11 (the peer in inertial axes)"
     control: {kind: frequency, size: 3.0e-8}

@@ -131,6 +131,8 @@ static double direct_value(const char *id, const char *expected, double t)
       d = (tb_dumbbell){MU, R300, 0.0, RE, 1.0e+5, 500, 2.0e+4, 1000};
     else if (!strcmp(id, "libration-in-tss") || !strcmp(id, "libration-out-tss"))
       d = (tb_dumbbell){MU, R300, 0.0, RE, 1.0e+5, 500, 6.0e+4, 20.0e+3};
+    else if (!strcmp(id, "libration-out-small"))
+      d = (tb_dumbbell){MU, R300, 0.0, RE, 1.0e+5, 1.0e+4, 2.0e+4, 3000};
     else
       return NAN;
     tb_dumbbell_modes m;
