@@ -767,6 +767,38 @@ static void json_system(tb_json *j, const tb_database_system *s, const tb_databa
     tb_json_close_object(j);
   }
   tb_json_close_array(j);
+  if (s->nsegments > 1) {
+    /* a chain: its segments, and what the rigid chain gives each */
+    tb_json_array(j, "tether");
+    for (int k = 0; k < s->nsegments; k++) {
+      tb_json_object(j, NULL);
+      tb_json_string(j, "name", s->segments[k].name);
+      tb_json_number(j, "length", s->segments[k].length);
+      tb_json_number(j, "diameter", s->diameters[k]);
+      tb_json_number(j, "EA", s->segments[k].EA);
+      tb_json_number(j, "mass", s->segments[k].mass);
+      tb_json_number(j, "damping", s->segments[k].damping);
+      tb_json_close_object(j);
+    }
+    tb_json_close_array(j);
+    tb_json_object(j, "derived");
+    tb_json_number(j, "n", d->n);
+    tb_json_number(j, "period", d->period);
+    tb_json_array(j, "segments");
+    for (int k = 0; k < d->nsegments; k++) {
+      tb_json_object(j, NULL);
+      tb_json_string(j, "name", s->segments[k].name);
+      tb_json_number(j, "area", d->segments[k].area);
+      tb_json_number(j, "modulus", d->segments[k].modulus);
+      tb_json_number(j, "tension", d->segments[k].tension);
+      tb_json_number(j, "strain", d->segments[k].strain);
+      tb_json_close_object(j);
+    }
+    tb_json_close_array(j);
+    tb_json_close_object(j);
+    tb_json_close_object(j);
+    return;
+  }
   tb_json_object(j, "tether");
   tb_json_string(j, "name", s->tether.name);
   tb_json_number(j, "length", s->tether.length);
@@ -814,6 +846,19 @@ static void print_system(const tb_database_system *s, const tb_database_derived 
   printf("system %s (testcases/database.yaml:%d)\n  %s\n  source: %s\n", s->name, s->line, s->description, s->source);
   printf("  bodies, lower end first\n");
   for (int i = 0; i < s->nbodies; i++) printf("    %-20s %.17g kg\n", s->bodies[i].name, s->bodies[i].mass);
+  if (s->nsegments > 1) {
+    printf("  tether: %d massless segments, lower end first\n", s->nsegments);
+    for (int k = 0; k < s->nsegments; k++)
+      printf("    %-20s length %.17g m, diameter %.17g m, EA %.17g N, damping %.17g N s\n", s->segments[k].name,
+             s->segments[k].length, s->diameters[k], s->segments[k].EA, s->segments[k].damping);
+    printf("  derived, on orbit %s (spherical gravity, the chain rigid on the local vertical):\n", s->orbit);
+    printf("    %-44s %.17g rad/s\n", "orbit rate n = sqrt(mu/R^3)", d->n);
+    printf("    %-44s %.17g s\n", "Kepler period 2 pi sqrt(a^3/mu)", d->period);
+    for (int k = 0; k < d->nsegments; k++)
+      printf("    %-20s modulus %.6g Pa, tension 3 n^2 sum m_j (x_j - x_cm) %.6g N, strain %.4g\n",
+             s->segments[k].name, d->segments[k].modulus, d->segments[k].tension, d->segments[k].strain);
+    return;
+  }
   printf("  tether %s: length %.17g m, diameter %.17g m, EA %.17g N, mass %.17g kg, damping %.17g N s\n",
          s->tether.name, s->tether.length, s->diameter, s->tether.EA, s->tether.mass, s->tether.damping);
   printf("  derived, on orbit %s (spherical gravity, the tether on the local vertical):\n", s->orbit);

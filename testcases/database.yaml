@@ -44,3 +44,16 @@ systems:
       EA: 6.0e+4            # N: testcases/libration-*-tss.yaml (effective modulus 1.18e+10 Pa)
       mass: 146             # kg, 7.3e-3 kg/m over 20 km: bench/bench_beads.c
       damping: 0            # N s, Kelvin-Voigt: a choice (undamped, as the standard cases)
+  - name: elevator1
+    description: "the space elevator scenarios' four-mass system: lower platform, space station 2.4e+5 kg, elevator 5000 kg 1 km above it, upper platform 1.0e+4 kg, on three massless Kevlar 29 tethers of 1 mm (10 km below the station, 1 km + 9 km above)"
+    source: "representative values (the seed report, SAO Quarterly Report #9, 1987, gives no numbers for its elevator system; DESIGN.md section 6): the masses and lengths are choices; the lower platform's 10496.6 kg puts the system CM at the station in the stretched equilibrium (GSL's Brent root finder on the simulator's relative equilibrium, tests/simulator/test_elevator.c, to 0.1 kg); Kevlar 29: diameter 1 mm, density 1440 kg/m^3, E = 70 GPa, so EA = E pi d^2/4 = 54977.871437821379 N; the segments are massless (the report's four-mass model; the material's 1.13e-3 kg/m is 11.3 kg over 10 km); undamped; docs/elevator-scenarios.md"
+    orbit: elevator-orbit
+    bodies:                 # lower end first
+      - {name: lower, mass: 10496.6}      # kg: the CM at the station (above)
+      - {name: station, mass: 2.4e+5}     # kg, representative
+      - {name: elevator, mass: 5000}      # kg, representative
+      - {name: upper, mass: 1.0e+4}       # kg, representative
+    tether:                 # one segment between each two bodies, lower end first
+      - {name: s1, length: 10.0e+3, diameter: 1.0e-3, EA: 54977.871437821379}  # m, m, N: lower tether
+      - {name: s2, length: 1000, diameter: 1.0e-3, EA: 54977.871437821379}     # station to elevator: a crawl lengthens it
+      - {name: s3, length: 9000, diameter: 1.0e-3, EA: 54977.871437821379}     # elevator to upper platform: a crawl shortens it

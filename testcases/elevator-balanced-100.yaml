@@ -20,15 +20,7 @@ description: "space elevator: a 10 m crawl, RE law 1/alpha = 100 s, Dt = 500 s, 
 # the station (the station ends 1.2 cm from it, not 0.19 m as in
 # elevator-re-100): the issue's CM control, open loop.
 orbit: elevator-orbit
-bodies:   # lower end first
-  - {name: lower, mass: 10496.6}      # kg: the CM at the station (above)
-  - {name: station, mass: 2.4e+5}     # kg, representative
-  - {name: elevator, mass: 5000}      # kg, representative
-  - {name: upper, mass: 1.0e+4}       # kg, representative
-tether:
-  - {name: s1, length: 10.0e+3, EA: 54977.871437821379}  # m, N: lower tether
-  - {name: s2, length: 1000, EA: 54977.871437821379}     # station to elevator: lengthens
-  - {name: s3, length: 9000, EA: 54977.871437821379}     # elevator to upper platform: shortens
+system: elevator1   # the data base's four masses on massless tethers s1, s2, s3 (testcases/database.yaml; tetherbench database elevator1)
 crawl: {law: re, distance: 10, alpha_inv: 100, gamma: 4, delay: 500, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3, balances: s1}
 run:
   t_end: 10000

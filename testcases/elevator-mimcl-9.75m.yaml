@@ -21,15 +21,7 @@ description: "space elevator: a 9.75 m crawl (travelled), MIMCL law (reconstruct
 # as much. The law's duration to within tau = 1e-3 of its end is 3427.34 s,
 # so t_F = 4427 s.
 orbit: elevator-orbit
-bodies:   # lower end first
-  - {name: lower, mass: 10496.6}      # kg: the CM at the station (above)
-  - {name: station, mass: 2.4e+5}     # kg, representative
-  - {name: elevator, mass: 5000}      # kg, representative
-  - {name: upper, mass: 1.0e+4}       # kg, representative
-tether:
-  - {name: s1, length: 10.0e+3, EA: 54977.871437821379}  # m, N: lower tether
-  - {name: s2, length: 1000, EA: 54977.871437821379}     # station to elevator: lengthens
-  - {name: s3, length: 9000, EA: 54977.871437821379}     # elevator to upper platform: shortens
+system: elevator1   # the data base's four masses on massless tethers s1, s2, s3 (testcases/database.yaml; tetherbench database elevator1)
 crawl: {law: mimcl, distance: 9.675204947525188, alpha_inv: 400, gamma: 4, chi: 0.2, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
 run:
   t_end: 11000   # one orbital period (5553.6 s) after the crawl's end and 500 s of settling

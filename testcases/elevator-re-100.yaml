@@ -20,15 +20,7 @@ description: "space elevator: a 10 m crawl, RE law 1/alpha = 100 s, Dt = 500 s, 
 # the law's duration to within tau = 1e-3 of the end is t_c, so t_F = 1000 s
 # + t_c = 2329 s (the report's Fig.: DESIGN.md section 6).
 orbit: elevator-orbit
-bodies:   # lower end first
-  - {name: lower, mass: 10496.6}      # kg: the CM at the station (above)
-  - {name: station, mass: 2.4e+5}     # kg, representative
-  - {name: elevator, mass: 5000}      # kg, representative
-  - {name: upper, mass: 1.0e+4}       # kg, representative
-tether:
-  - {name: s1, length: 10.0e+3, EA: 54977.871437821379}  # m, N: lower tether
-  - {name: s2, length: 1000, EA: 54977.871437821379}     # station to elevator: lengthens
-  - {name: s3, length: 9000, EA: 54977.871437821379}     # elevator to upper platform: shortens
+system: elevator1   # the data base's four masses on massless tethers s1, s2, s3 (testcases/database.yaml; tetherbench database elevator1)
 crawl: {law: re, distance: 9.9232863110544312, alpha_inv: 100, gamma: 4, delay: 500, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
 run:
   t_end: 10000

@@ -1125,17 +1125,23 @@ static int parse_system_reference(parse_ctx *p, map_ref root, tb_case_spec *c)
     c->bodies[i] = sys->bodies[i];
     c->bodies[i].line = sline;
   }
-  c->nsegments = 1;
+  c->nsegments = sys->nsegments;
+  for (int k = 0; k < sys->nsegments; k++) {
+    c->segments[k] = sys->segments[k];
+    c->segments[k].mass = 0; /* massless, unless the case gives beads (or a mass) */
+    c->segments[k].beads = 0;
+    c->segments[k].discretisation = TB_DISCRETISATION_NODE;
+    c->segments[k].line = sline;
+  }
   tb_case_segment *s = &c->segments[0];
-  *s = sys->tether;
-  s->mass = 0; /* the dumbbell, unless the case gives beads (or a mass) */
-  s->beads = 0;
-  s->discretisation = TB_DISCRETISATION_NODE;
-  s->line = sline;
   const double db_mass = sys->tether.mass;
+  const int chain = sys->nsegments > 1;
   tb_database_free(db);
   c->from_database |= TB_FROM_DATABASE_BODIES | TB_FROM_DATABASE_LENGTH | TB_FROM_DATABASE_EA |
                       TB_FROM_DATABASE_DAMPING;
+  if (chain && lookup(root, "tether_overrides", &line))
+    return fail(p, line, "tether_overrides", "'%s' is a chain of massless segments: write bodies: and tether: in the "
+                "case to change them", name);
 
   static const char *const keys[] = {"mass", "beads", "discretisation", "damping", NULL};
   static const char *const W = "tether_overrides";
@@ -1255,31 +1261,79 @@ static int db_orbits(parse_ctx *p, map_ref root, tb_database *db, tb_case_spec *
   return 0;
 }
 
-static int db_tether(parse_ctx *p, map_ref entry, tb_database_system *s)
+/* One segment of a data base system: {name, length, diameter, EA, mass,
+ * damping} (w names it in messages: tether, tether[k]). */
+static int db_segment(parse_ctx *p, map_ref m, const char *w, const tb_database_system *s, int k, tb_case_segment *t,
+                      double *diameter)
 {
   static const char *const keys[] = {"name", "length", "diameter", "EA", "mass", "damping", NULL};
-  map_ref m;
-  tb_case_segment *t = &s->tether;
+  char f[64];
   int nline;
   memset(t, 0, sizeof *t);
-  if (get_map(p, entry, "", "tether", true, &m) || check_keys(p, m, "tether", keys) ||
-      get_string(p, m, "tether", "name", true, t->name, sizeof t->name, &nline) < 0 ||
-      check_name(p, nline, "tether.name", t->name))
+  snprintf(f, sizeof f, "%s.name", w);
+  if (check_keys(p, m, w, keys) || get_string(p, m, w, "name", true, t->name, sizeof t->name, &nline) < 0 ||
+      check_name(p, nline, f, t->name))
     return -1;
   t->line = nline;
   for (int i = 0; i < s->nbodies; i++)
     if (!strcmp(s->bodies[i].name, t->name))
-      return fail(p, nline, "tether.name", "'%s' is the name of bodies[%d] too", t->name, i);
-  if (get_number(p, m, "tether", "length", true, &t->length) < 0 ||
-      need_positive(p, p->value_line, "tether.length", t->length, false) ||
-      get_number(p, m, "tether", "diameter", true, &s->diameter) < 0 ||
-      need_positive(p, p->value_line, "tether.diameter", s->diameter, false) ||
-      get_number(p, m, "tether", "EA", true, &t->EA) < 0 || need_positive(p, p->value_line, "tether.EA", t->EA, false))
+      return fail(p, nline, f, "'%s' is the name of bodies[%d] too", t->name, i);
+  for (int i = 0; i < k; i++)
+    if (!strcmp(s->segments[i].name, t->name)) return fail(p, nline, f, "'%s' is the name of tether[%d] too", t->name, i);
+  char fl[64], fd[64], fe[64], fm[64], fdp[64];
+  snprintf(fl, sizeof fl, "%s.length", w);
+  snprintf(fd, sizeof fd, "%s.diameter", w);
+  snprintf(fe, sizeof fe, "%s.EA", w);
+  snprintf(fm, sizeof fm, "%s.mass", w);
+  snprintf(fdp, sizeof fdp, "%s.damping", w);
+  if (get_number(p, m, w, "length", true, &t->length) < 0 || need_positive(p, p->value_line, fl, t->length, false) ||
+      get_number(p, m, w, "diameter", true, diameter) < 0 || need_positive(p, p->value_line, fd, *diameter, false) ||
+      get_number(p, m, w, "EA", true, &t->EA) < 0 || need_positive(p, p->value_line, fe, t->EA, false))
     return -1;
-  if (get_number(p, m, "tether", "mass", false, &t->mass) < 0) return -1;
-  if (!(t->mass >= 0) || isinf(t->mass)) return fail(p, p->value_line, "tether.mass", "must be >= 0 and finite");
-  if (get_number(p, m, "tether", "damping", false, &t->damping) < 0) return -1;
-  if (!(t->damping >= 0) || isinf(t->damping)) return fail(p, p->value_line, "tether.damping", "must be >= 0 and finite");
+  if (get_number(p, m, w, "mass", false, &t->mass) < 0) return -1;
+  if (!(t->mass >= 0) || isinf(t->mass)) return fail(p, p->value_line, fm, "must be >= 0 and finite");
+  if (get_number(p, m, w, "damping", false, &t->damping) < 0) return -1;
+  if (!(t->damping >= 0) || isinf(t->damping)) return fail(p, p->value_line, fdp, "must be >= 0 and finite");
+  return 0;
+}
+
+/* A dumbbell's tether (a mapping), or a chain's segments (a list, one
+ * between each two consecutive bodies). */
+static int db_tether(parse_ctx *p, map_ref entry, tb_database_system *s)
+{
+  int line;
+  struct fy_node *n = lookup(entry, "tether", &line);
+  if (n && fy_node_get_type(n) == FYNT_SEQUENCE) {
+    void *it = NULL;
+    struct fy_node *item;
+    s->nsegments = 0;
+    while ((item = fy_node_sequence_iterate(n, &it))) {
+      char w[32];
+      snprintf(w, sizeof w, "tether[%d]", s->nsegments);
+      const int iline = item_line(item, line);
+      if (s->nsegments == s->nbodies - 1)
+        return fail(p, iline, "tether", "a chain of %d bodies has %d segments", s->nbodies, s->nbodies - 1);
+      if (fy_node_get_type(item) != FYNT_MAPPING) return fail(p, iline, w, "must be a mapping");
+      map_ref m = {item, iline};
+      if (db_segment(p, m, w, s, s->nsegments, &s->segments[s->nsegments], &s->diameters[s->nsegments])) return -1;
+      s->nsegments++;
+    }
+    if (s->nsegments != s->nbodies - 1)
+      return fail(p, line, "tether", "a chain of %d bodies has %d segments, not %d", s->nbodies, s->nbodies - 1,
+                  s->nsegments);
+    for (int k = 0; k < s->nsegments; k++)
+      if (s->segments[k].mass > 0)
+        return fail(p, s->segments[k].line, "tether", "a chain's segments are massless (the elevator system's)");
+  } else {
+    map_ref m;
+    if (get_map(p, entry, "", "tether", true, &m)) return -1;
+    if (s->nbodies != 2) return fail(p, m.line, "tether", "%d bodies: a chain's tether is a list of %d segments",
+                                     s->nbodies, s->nbodies - 1);
+    s->nsegments = 1;
+    if (db_segment(p, m, "tether", s, 0, &s->segments[0], &s->diameters[0])) return -1;
+  }
+  s->tether = s->segments[0];
+  s->diameter = s->diameters[0];
   return 0;
 }
 
@@ -1317,8 +1371,9 @@ static int db_systems(parse_ctx *p, map_ref root, tb_database *db, tb_case_spec 
     }
     memset(scratch, 0, sizeof *scratch);
     if (parse_bodies(p, m, scratch)) return -1;
-    if (scratch->nbodies != 2) return fail(p, scratch->bodies_line, "bodies", "a system is two bodies and a tether");
-    for (int i = 0; i < 2; i++)
+    if (scratch->nbodies < 2)
+      return fail(p, scratch->bodies_line, "bodies", "a system is two bodies and a tether, or a chain of bodies");
+    for (int i = 0; i < scratch->nbodies; i++)
       if (isinf(scratch->bodies[i].mass))
         return fail(p, scratch->bodies[i].line, "bodies", "a system's masses are finite");
     s->nbodies = scratch->nbodies;

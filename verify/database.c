@@ -103,6 +103,47 @@ static void massive_vertical(double n, double m1, double m2, double mt, double L
   d->stretch_massive = g * (m2 * x2 * x2 + lambda * x2 * x2 * x2 / 3 + m1 * x1 * x1 + lambda * x1 * x1 * x1 / 3) / EA;
 }
 
+/*
+ * A chain of massless segments on the local vertical, rigid at its
+ * unstretched lengths (bodies at x_0 = 0, x_k = x_{k-1} + l_k): the tension
+ * of segment k holds the bodies above it against the tidal pull 3 n^2 (x -
+ * x_cm), T_k = 3 n^2 sum_{j > k} m_j (x_j - x_cm), the strain T_k / EA_k.
+ * The stretch moves the bodies by about the strain (7e-3 for the elevator
+ * system): these estimate the simulator's relative equilibrium to that.
+ */
+static int derive_chain(tb_database *db, const tb_database_system *s, const tb_database_orbit *o,
+                        tb_database_derived *out)
+{
+  const double mu = o->gravity.mu, R = o->radius, a = R / (1 - o->eccentricity);
+  out->n = tb_orbit_rate(mu, R);
+  out->period = 2 * M_PI * sqrt(a * a * a / mu);
+  /* the dumbbell's quantities do not apply */
+  out->reduced_mass = out->area = out->linear_density = out->material_density = out->modulus = NAN;
+  out->tension = out->stretch = out->strain = out->tension_massive = out->tension_upper = out->tension_lower = NAN;
+  out->stretch_massive = out->K = out->stretched_length = out->omega_in = out->omega_out = NAN;
+  out->omega_libration = out->omega_out_finite = out->omega_bobbing = out->bobbing_period = NAN;
+  out->omega_longitudinal = out->omega_longitudinal_massive = NAN;
+  double x[TB_CASE_MAX_BODIES], M = 0, cm = 0;
+  x[0] = 0;
+  for (int k = 0; k < s->nsegments; k++) x[k + 1] = x[k] + s->segments[k].length;
+  for (int i = 0; i < s->nbodies; i++) M += s->bodies[i].mass, cm += s->bodies[i].mass * x[i];
+  cm /= M;
+  const double g = 3 * out->n * out->n;
+  out->nsegments = s->nsegments;
+  for (int k = 0; k < s->nsegments; k++) {
+    double T = 0;
+    for (int j = k + 1; j < s->nbodies; j++) T += g * s->bodies[j].mass * (x[j] - cm);
+    const double area = M_PI * s->diameters[k] * s->diameters[k] / 4;
+    out->segments[k].area = area;
+    out->segments[k].linear_density = s->segments[k].mass / s->segments[k].length;
+    out->segments[k].modulus = s->segments[k].EA / area;
+    out->segments[k].tension = T;
+    out->segments[k].strain = T / s->segments[k].EA;
+  }
+  db->error[0] = 0;
+  return TB_VERIFY_OK;
+}
+
 int tb_database_derive(tb_database *db, const char *system, const char *orbit, tb_database_derived *out)
 {
   if (!db) return TB_VERIFY_EINVAL;
@@ -120,6 +161,8 @@ int tb_database_derive(tb_database *db, const char *system, const char *orbit, t
     return db_fail(db, "'%s' is not an orbit of the data base (known: %s)", orbit ? orbit : s->orbit, known);
   }
   memset(out, 0, sizeof *out);
+  if (s->nsegments > 1) return derive_chain(db, s, o, out);
+  out->nsegments = 1;
   const double m1 = s->bodies[0].mass, m2 = s->bodies[1].mass, L = s->tether.length, EA = s->tether.EA;
   const double mt = s->tether.mass, mu = o->gravity.mu, R = o->radius;
   const double a = R / (1 - o->eccentricity);

@@ -295,8 +295,14 @@ typedef struct {
   tb_case_body bodies[TB_CASE_MAX_BODIES];
   tb_case_segment tether;      /* name, length, EA, damping; mass: the tether's (beads 0: a
                                   case that refers to the system gets a massless segment unless it
-                                  gives beads) */
+                                  gives beads); a chain's first segment */
   double diameter;             /* m */
+  /* Every segment, lower end first: 1 for a dumbbell (tether), nbodies - 1
+   * for a chain (the data base's `tether:` a list; massless segments
+   * joining consecutive bodies, e.g. the elevator system). */
+  int nsegments;
+  tb_case_segment segments[TB_CASE_MAX_BODIES];
+  double diameters[TB_CASE_MAX_BODIES]; /* m */
 } tb_database_system;
 
 typedef struct tb_database tb_database;
@@ -345,6 +351,15 @@ typedef struct {
   double bobbing_period;       /* 2 pi / omega_bobbing, s */
   double omega_longitudinal;   /* elastic-dumbbell longitudinal root (with the orbit's terms), rad/s */
   double omega_longitudinal_massive; /* longitudinal-modes omega[1] with the tether's mass, rad/s */
+  /* A chain (nsegments > 1): the dumbbell's quantities above are NAN but n
+   * and period; per segment, lower end first, the material's and the rigid
+   * chain's on the local vertical (bodies at the unstretched lengths): the
+   * tension 3 n^2 sum over the bodies above of m_j (x_j - x_cm) and its
+   * strain. */
+  int nsegments;
+  struct {
+    double area, linear_density, modulus, tension, strain;
+  } segments[TB_CASE_MAX_BODIES];
 } tb_database_derived;
 /* orbit NULL: the system's own. TB_VERIFY_EINVAL with the message in
  * tb_database_error when a name is unknown or the analytic library

@@ -572,10 +572,16 @@ tb_cli_test(database_all ARGS "database" RC 0 STDERR EMPTY
 tb_cli_test(database_json ARGS "database|tss1|--json" RC 0 STDERR EMPTY
   JSON_EQ "systems.0.name=tss1|systems.0.tether.mass=146|systems.0.derived.n=0.0011568735759804173|systems.0.derived.linear_density=0.0073000000000000001"
   JSON_LENGTH "orbits=0|systems=1")
+# a chain system: its segments and the rigid chain's tensions
+tb_cli_test(database_elevator1 ARGS "database|elevator1" RC 0 STDERR EMPTY
+  STDOUT_REGEX "\n  tether: 3 massless segments, lower end first\n    s1 +length 10000 m, diameter 0\\.001 m, EA 54977\\.87143782137[0-9]* N, damping 0 N s\n.*\n    s1 +modulus 7e\\+10 Pa, tension [^\n]* 403\\.072 N, strain 0\\.007332\n    s2 [^\n]* 403\\.19 N, strain 0\\.007334\n    s3 [^\n]* 383\\.992 N, strain 0\\.006984\n$")
+tb_cli_test(database_elevator1_json ARGS "database|elevator1|--json" RC 0 STDERR EMPTY
+  JSON_EQ "systems.0.name=elevator1|systems.0.tether.2.name=s3|systems.0.tether.2.length=9000|systems.0.bodies.1.mass=240000"
+  JSON_LENGTH "systems.0.tether=3|systems.0.derived.segments=3|systems.0.bodies=4")
 tb_cli_test(database_unknown ARGS "database|tss2" RC 2 STDOUT EMPTY
-  STDERR "tetherbench database: 'tss2' is not in the data base (known: tss1-orbit, elevator-orbit, tss1)")
+  STDERR "tetherbench database: 'tss2' is not in the data base (known: tss1-orbit, elevator-orbit, tss1, elevator1)")
 tb_cli_test(database_unknown_in_case IN_DATA ARGS "show|db-unknown-system.yaml" RC 2 STDOUT EMPTY
-  STDERR "db-unknown-system.yaml:2: system: 'tss2' is not a system of the data base (known: tss1$<SEMICOLON> see 'tetherbench database')")
+  STDERR "db-unknown-system.yaml:2: system: 'tss2' is not a system of the data base (known: tss1, elevator1$<SEMICOLON> see 'tetherbench database')")
 tb_cli_test(show_from_database ARGS "show|wg1-out-of-plane" RC 0 STDERR EMPTY
   STDOUT_REGEX "\ndata base \\(tetherbench database NAME\\): orbit tss1-orbit \\(gravity and orbit\\), system tss1 \\(bodies and tether\\)[^\n]*\ngravity\n  mu 398600441800000 m\\^3/s\\^2  \\(data base tss1-orbit\\)\n.*\n  orbiter              100000 kg  \\(data base tss1\\)\n.*\n  tether               length 20000 m, EA 60000 N, damping 0 N s  \\(data base tss1: name, length, EA, damping\\)\n")
 tb_cli_test(show_from_database_json ARGS "show|wg1-out-of-plane|--json" RC 0 STDERR EMPTY

@@ -35,7 +35,7 @@ Test(database, builtin_values)
 {
   tb_database *db = load_builtin();
   cr_assert_eq(tb_database_orbit_count(db), 2);
-  cr_assert_eq(tb_database_system_count(db), 1);
+  cr_assert_eq(tb_database_system_count(db), 2); /* tss1, elevator1 */
   const tb_database_orbit *o = tb_database_find_orbit(db, "tss1-orbit");
   cr_assert_not_null(o);
   cr_assert_eq(o, tb_database_orbit_at(db, 0));
@@ -85,7 +85,7 @@ Test(database, builtin_values)
 
   char names[256];
   tb_database_names(db, names, sizeof names);
-  cr_assert_str_eq(names, "tss1-orbit, elevator-orbit, tss1");
+  cr_assert_str_eq(names, "tss1-orbit, elevator-orbit, tss1, elevator1");
   cr_assert_null(tb_database_find_orbit(db, "tss1"), "a system is not an orbit");
   cr_assert_null(tb_database_find_system(db, "tss1-orbit"));
   cr_assert_null(tb_database_orbit_at(db, 2));
@@ -159,9 +159,9 @@ Test(database, derived_quantities)
 
   /* an unknown name lists the known ones */
   cr_assert_eq(tb_database_derive(db, "tss2", NULL, &d), TB_VERIFY_EINVAL);
-  cr_assert_str_eq(tb_database_error(db), "'tss2' is not a system of the data base (known: tss1-orbit, elevator-orbit, tss1)");
+  cr_assert_str_eq(tb_database_error(db), "'tss2' is not a system of the data base (known: tss1-orbit, elevator-orbit, tss1, elevator1)");
   cr_assert_eq(tb_database_derive(db, "tss1", "leo", &d), TB_VERIFY_EINVAL);
-  cr_assert_str_eq(tb_database_error(db), "'leo' is not an orbit of the data base (known: tss1-orbit, elevator-orbit, tss1)");
+  cr_assert_str_eq(tb_database_error(db), "'leo' is not an orbit of the data base (known: tss1-orbit, elevator-orbit, tss1, elevator1)");
   tb_database_free(db);
 }
 
@@ -390,16 +390,16 @@ Test(database_case, errors)
   char text[1024];
   /* unknown names list the known ones */
   expect_parse_error("id: t\nsystem: tss2\norbit: tss1-orbit\nrun: {orbits: 1, dt_out: 10}\n",
-                     "t.yaml:2: system: 'tss2' is not a system of the data base (known: tss1; see 'tetherbench "
+                     "t.yaml:2: system: 'tss2' is not a system of the data base (known: tss1, elevator1; see 'tetherbench "
                      "database')");
   expect_parse_error("id: t\nsystem: tss1\norbit: leo\nrun: {orbits: 1, dt_out: 10}\n",
                      "t.yaml:3: orbit: 'leo' is not an orbit of the data base (known: tss1-orbit, elevator-orbit; see 'tetherbench "
                      "database')");
   /* wrong types */
   expect_parse_error("id: t\nsystem: [tss1]\norbit: tss1-orbit\nrun: {orbits: 1, dt_out: 10}\n",
-                     "t.yaml:2: system: must be the name of a system of the data base (known: tss1)");
+                     "t.yaml:2: system: must be the name of a system of the data base (known: tss1, elevator1)");
   expect_parse_error("id: t\nsystem:\n  name: tss1\norbit: tss1-orbit\nrun: {orbits: 1, dt_out: 10}\n",
-                     "t.yaml:3: system: must be the name of a system of the data base (known: tss1)");
+                     "t.yaml:3: system: must be the name of a system of the data base (known: tss1, elevator1)");
   expect_parse_error("id: t\nsystem: tss1\norbit: [tss1-orbit]\nrun: {orbits: 1, dt_out: 10}\n",
                      "t.yaml:3: orbit: must be a mapping of key: value or the name of an orbit of the data base");
   snprintf(text, sizeof text, "%stether_overrides: 8\n", ref_case);
@@ -444,4 +444,138 @@ Test(database_case, errors)
   expect_parse_error(text, "t.yaml:13: orbit_overrides: only with orbit: NAME (an orbit of the data base)");
   /* a case still needs its orbit */
   expect_parse_error("id: t\nsystem: tss1\nrun: {orbits: 1, dt_out: 10}\n", "t.yaml:1: gravity: missing");
+}
+
+/* ---- a chain system: the elevator scenarios' four masses ---- */
+
+#define E_EA 54977.871437821379 /* Kevlar 29, 1 mm, E = 70 GPa: E pi d^2/4 */
+
+Test(database, the_elevator_chain)
+{
+  tb_database *db = load_builtin();
+  const tb_database_system *s = tb_database_find_system(db, "elevator1");
+  cr_assert_not_null(s);
+  cr_assert_str_eq(s->orbit, "elevator-orbit");
+  cr_assert_eq(s->nbodies, 4);
+  cr_assert_eq(s->nsegments, 3);
+  static const char *const bodies[] = {"lower", "station", "elevator", "upper"};
+  static const double masses[] = {10496.6, 2.4e5, 5000, 1.0e4};
+  static const char *const segs[] = {"s1", "s2", "s3"};
+  static const double lengths[] = {10.0e3, 1000, 9000};
+  for (int i = 0; i < 4; i++) {
+    cr_assert_str_eq(s->bodies[i].name, bodies[i]);
+    cr_assert_eq(s->bodies[i].mass, masses[i]);
+  }
+  for (int k = 0; k < 3; k++) {
+    cr_assert_str_eq(s->segments[k].name, segs[k]);
+    cr_assert_eq(s->segments[k].length, lengths[k]);
+    cr_assert_eq(s->segments[k].EA, E_EA);
+    cr_assert_eq(s->segments[k].mass, 0.0);
+    cr_assert_eq(s->diameters[k], 1.0e-3);
+  }
+  /* EA is E pi d^2 / 4 with E = 70 GPa, to its 17 digits */
+  assert_rel(E_EA, 70.0e9 * M_PI * 1.0e-6 / 4, 2 * DBL_EPSILON);
+  /* the first segment stands for the dumbbell's tether */
+  cr_assert_str_eq(s->tether.name, "s1");
+  tb_database_derived d;
+  cr_assert_eq(tb_database_derive(db, "elevator1", NULL, &d), TB_VERIFY_OK, "%s", tb_database_error(db));
+  cr_assert_eq(d.nsegments, 3);
+  const double R = 6378137.0 + 400.0e3, n = sqrt(3.986004418e14 / (R * R * R));
+  assert_rel(d.n, n, 4 * DBL_EPSILON);
+  /* the rigid chain, written out: bodies at 0, 10, 11, 20 km; the tension of
+   * a segment holds the bodies above it against 3 n^2 (x - x_cm) */
+  const double x[4] = {0, 10.0e3, 11.0e3, 20.0e3};
+  double M = 0, cm = 0;
+  for (int i = 0; i < 4; i++) M += masses[i], cm += masses[i] * x[i];
+  cm /= M;
+  for (int k = 0; k < 3; k++) {
+    double T = 0;
+    for (int j = k + 1; j < 4; j++) T += 3 * n * n * masses[j] * (x[j] - cm);
+    assert_rel(d.segments[k].tension, T, 1e-13);
+    assert_rel(d.segments[k].strain, T / E_EA, 1e-13);
+    assert_rel(d.segments[k].modulus, 70.0e9, 1e-15);
+  }
+  /* near the simulator's stretched equilibrium (406, 406, 386 N: the
+   * stretch moves the bodies by the strain, 7e-3) */
+  cr_assert(fabs(d.segments[0].tension - 406) < 0.01 * 406 && fabs(d.segments[2].tension - 386) < 0.01 * 386);
+  /* the dumbbell's quantities do not apply to a chain */
+  cr_assert(isnan(d.K) && isnan(d.tension) && isnan(d.omega_libration) && isnan(d.reduced_mass));
+  tb_database_free(db);
+}
+
+Test(database, chain_errors)
+{
+  static const char head[] = "orbits:\n"
+                             "  - name: o\n"
+                             "    source: a test\n"
+                             "    gravity: {mu: 3.986004418e+14, Re: 6378137.0}\n"
+                             "    orbit: {altitude: 300.0e+3}\n"
+                             "systems:\n"
+                             "  - name: s\n"
+                             "    source: a test\n"
+                             "    orbit: o\n"
+                             "    bodies: [{name: a, mass: 1000}, {name: b, mass: 500}, {name: c, mass: 200}]\n";
+  static const struct {
+    const char *tether, *message;
+  } bad[] = {
+    {"    tether: [{name: t1, length: 10, diameter: 1.0e-3, EA: 100}]\n",
+     "db.yaml:11: systems[0].tether: a chain of 3 bodies has 2 segments, not 1"},
+    {"    tether: [{name: t1, length: 10, diameter: 1.0e-3, EA: 100}, {name: t1, length: 10, diameter: 1.0e-3, EA: 100}]\n",
+     "db.yaml:11: systems[0].tether[1].name: 't1' is the name of tether[0] too"},
+    {"    tether: [{name: t1, length: 10, diameter: 1.0e-3, EA: 100}, {name: t2, length: 10, diameter: 1.0e-3, EA: 100, "
+     "mass: 1}]\n",
+     "db.yaml:11: systems[0].tether: a chain's segments are massless (the elevator system's)"},
+    {"    tether: [{name: t1, length: 10, diameter: 1.0e-3, EA: 100}, {name: t2, length: -10, diameter: 1.0e-3, EA: 100}]\n",
+     "db.yaml:11: systems[0].tether[1].length: must be positive and finite"},
+    {"    tether: {name: t1, length: 10, diameter: 1.0e-3, EA: 100}\n",
+     "db.yaml:11: systems[0].tether: 3 bodies: a chain's tether is a list of 2 segments"},
+  };
+  tb_database *db = tb_database_create();
+  char text[2048];
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    snprintf(text, sizeof text, "%s%s", head, bad[i].tether);
+    cr_expect_eq(tb_database_parse(db, "db.yaml", text, strlen(text)), TB_VERIFY_ECASE, "%s", bad[i].message);
+    cr_expect_str_eq(tb_database_error(db), bad[i].message);
+  }
+  /* a good chain */
+  snprintf(text, sizeof text, "%s%s", head,
+           "    tether: [{name: t1, length: 10, diameter: 1.0e-3, EA: 100}, {name: t2, length: 20, diameter: 2.0e-3, "
+           "EA: 300}]\n");
+  cr_assert_eq(tb_database_parse(db, "db.yaml", text, strlen(text)), TB_VERIFY_OK, "%s", tb_database_error(db));
+  const tb_database_system *s = tb_database_find_system(db, "s");
+  cr_assert_eq(s->nsegments, 2);
+  cr_assert_eq(s->segments[1].EA, 300.0);
+  cr_assert_eq(s->diameters[1], 2.0e-3);
+  tb_database_free(db);
+}
+
+Test(database_case, a_chain_system)
+{
+  tb_case *c = tb_case_create();
+  static const char text[] = "id: t\nsystem: elevator1\norbit: elevator-orbit\nrun: {t_end: 100, dt_out: 10}\n";
+  cr_assert_eq(tb_case_parse(c, "t.yaml", text, strlen(text)), TB_VERIFY_OK, "%s", tb_case_error(c));
+  const tb_case_spec *s = tb_case_get(c);
+  cr_assert_eq(s->nbodies, 4);
+  cr_assert_eq(s->nsegments, 3);
+  cr_assert_str_eq(s->segments[2].name, "s3");
+  cr_assert_eq(s->segments[2].length, 9000.0);
+  cr_assert_eq(s->segments[1].EA, E_EA);
+  cr_assert(s->from_database & TB_FROM_DATABASE_BODIES);
+  tb_case_free(c);
+  /* a shipped case refers to it, and resolves to the values the damped case writes out */
+  tb_case *re = tb_case_create(), *damped = tb_case_create();
+  cr_assert_eq(tb_case_load(re, "elevator-re-400"), TB_VERIFY_OK, "%s", tb_case_error(re));
+  cr_assert_eq(tb_case_load(damped, "elevator-damped-400"), TB_VERIFY_OK, "%s", tb_case_error(damped));
+  const tb_case_spec *a = tb_case_get(re), *b = tb_case_get(damped);
+  cr_assert_str_eq(a->system, "elevator1");
+  cr_assert_eq(a->nbodies, b->nbodies);
+  for (int i = 0; i < a->nbodies; i++) cr_assert_eq(a->bodies[i].mass, b->bodies[i].mass);
+  for (int k = 0; k < a->nsegments; k++)
+    cr_assert(a->segments[k].length == b->segments[k].length && a->segments[k].EA == b->segments[k].EA);
+  tb_case_free(re);
+  tb_case_free(damped);
+  expect_parse_error("id: t\nsystem: elevator1\norbit: elevator-orbit\ntether_overrides: {mass: 1, beads: 2}\n"
+                     "run: {t_end: 100, dt_out: 10}\n",
+                     "t.yaml:4: tether_overrides: 'elevator1' is a chain of massless segments: write bodies: and "
+                     "tether: in the case to change them");
 }
