@@ -45,13 +45,14 @@ static int crawl_count(const tb_model *m, int *crawler)
   return n;
 }
 
-/* The crawl's columns: S.l0, S.l0_rate per crawling segment, B.fx, B.fy, B.fz
- * per body, and the crawler's B.f_along, B.f_across, B.f_normal. */
+/* The crawl's columns: S.l0, S.l0_rate, S.length_rate per crawling segment,
+ * B.fx, B.fy, B.fz per body, the crawler's B.f_along, B.f_across,
+ * B.f_normal, and B.dev_in, B.dev_out, B.dev per interior body. */
 static int crawl_columns(const tb_model *m)
 {
   int crawler;
   const int n = crawl_count(m, &crawler);
-  return n ? 2 * n + 3 * m->nbodies + (crawler >= 0 ? 3 : 0) : 0;
+  return n ? 3 * n + 3 * m->nbodies + (crawler >= 0 ? 3 : 0) + 3 * (m->nbodies > 2 ? m->nbodies - 2 : 0) : 0;
 }
 
 /* S.damper_force per damped segment (tb_system_set_damper). */
@@ -182,6 +183,10 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       double rate;
       row[c++] = tb_segment_l0(&m->segments[k], t, &rate);
       row[c++] = rate;
+      /* the actual length's rate: the ends' relative velocity along the segment */
+      double r[3], w[3];
+      tb_segment_vectors(m, &tq, y, k, r, w);
+      row[c++] = dot3(r, w) / sqrt(dot3(r, r));
     }
   /* What an accelerometer on each body reads: the specific force of the
    * tethers (tension / mass; gravity is not felt), on the ORF axes; the
@@ -211,6 +216,16 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       row[c++] = dot3(fo, ue), row[c++] = dot3(fo, ua), row[c++] = dot3(fo, un);
     }
   }
+  /* Each interior body's lateral deflection from the line through the end
+   * bodies (the seed report's epsilon of the station and the elevator):
+   * signed across it in the orbit plane (a, as for line.bow_in), along the
+   * normal nrm, and its modulus. */
+  for (int i = 1; i + 1 < m->nbodies; i++) {
+    const double *p = row + 7 + 6 * i;
+    const double d[3] = {p[0] - first[0], p[1] - first[1], p[2] - first[2]};
+    const double din = dot3(d, a), dout = dot3(d, nrm);
+    row[c++] = din, row[c++] = dout, row[c++] = hypot(din, dout);
+  }
 }
 
 static void write_header(const tb_system *sys, FILE *f)
@@ -232,12 +247,16 @@ static void write_header(const tb_system *sys, FILE *f)
     int crawler;
     crawl_count(&sys->model, &crawler);
     for (int k = 0; k < sys->nsegments; k++)
-      if (sys->segments[k].crawl) fprintf(f, ",%s.l0,%s.l0_rate", sys->segments[k].name, sys->segments[k].name);
+      if (sys->segments[k].crawl)
+        fprintf(f, ",%s.l0,%s.l0_rate,%s.length_rate", sys->segments[k].name, sys->segments[k].name,
+                sys->segments[k].name);
     for (int i = 0; i < sys->nbodies; i++) {
       fprintf(f, ",%s.fx,%s.fy,%s.fz", sys->bodies[i].name, sys->bodies[i].name, sys->bodies[i].name);
       if (i == crawler)
         fprintf(f, ",%s.f_along,%s.f_across,%s.f_normal", sys->bodies[i].name, sys->bodies[i].name, sys->bodies[i].name);
     }
+    for (int i = 1; i + 1 < sys->nbodies; i++)
+      fprintf(f, ",%s.dev_in,%s.dev_out,%s.dev", sys->bodies[i].name, sys->bodies[i].name, sys->bodies[i].name);
   }
   fputc('\n', f);
 }

@@ -957,8 +957,13 @@ static bool known_column(const tb_case_spec *c, const char *col)
     }
     for (int k = 0; k < c->nsegments; k++)
       if ((k == a || k == b || k == c->crawl.balances) && !strcmp(owner, c->segments[k].name) &&
-          (!strcmp(q, "l0") || !strcmp(q, "l0_rate")))
+          (!strcmp(q, "l0") || !strcmp(q, "l0_rate") || !strcmp(q, "length_rate")))
         return true;
+    /* the interior bodies' deflections from the line through the end bodies */
+    static const char *const dq[] = {"dev_in", "dev_out", "dev", NULL};
+    for (int i = 1; i + 1 < c->nbodies; i++)
+      for (int j = 0; dq[j]; j++)
+        if (!strcmp(owner, c->bodies[i].name) && !strcmp(q, dq[j])) return true;
   }
   return false;
 }
@@ -997,7 +1002,7 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
       snprintf(why, whylen, "'%s' is not a column of this case's record (line.theta, line.phi, cm.rx.., BODY.x.., "
                "SEGMENT.length, SEGMENT.tension%s)", k->column,
                c->crawl.active ? "; with its crawl BODY.fx.., the crawler's BODY.f_along.., the crawling SEGMENT.l0, "
-                                 "SEGMENT.l0_rate" : "");
+                                 "SEGMENT.l0_rate, SEGMENT.length_rate, an interior BODY.dev_in.." : "");
       return -1;
     }
   }

@@ -158,6 +158,37 @@ Test(elevator, crawl_columns_and_accelerometers)
   double drift = 0;
   for (size_t i = 0; tt[i] <= 900.0; i++) drift = fmax(drift, fabs(fa[i] - fa[0]) / fabs(fa[0]));
   cr_assert(drift < 1e-3, "f_along drifts by %.3e before the crawl", drift);
+  /* The actual length's rate against the length's own derivative (the
+   * 5 s rows' central differences err by h^2 L'''/6: the 56 s mode's
+   * (2 pi / 56 s)^2 x 25 s^2 / 6 = 5 % of its part; measured 4e-4 of the
+   * largest rate), and the interior bodies' deflections: the modulus of the
+   * two parts, the largest in plane and out of plane line.bow_in, bow_out. */
+  const double *lr = col(t, "s2.length_rate"), *bi = col(t, "line.bow_in"), *bo = col(t, "line.bow_out");
+  double worst_rate = 0, largest_rate = 0, worst_dev = 0, worst_bow = 0;
+  for (size_t i = 1; i + 1 < rows; i++) {
+    const double num = (L2[i + 1] - L2[i - 1]) / (tt[i + 1] - tt[i - 1]);
+    worst_rate = fmax(worst_rate, fabs(lr[i] - num));
+    largest_rate = fmax(largest_rate, fabs(lr[i]));
+  }
+  for (size_t i = 0; i < rows; i++) {
+    double in = 0, out = 0;
+    for (int b = 1; b <= 2; b++) {
+      char ni[32], no[32], nm[32];
+      snprintf(ni, sizeof ni, "%s.dev_in", bodies[b]);
+      snprintf(no, sizeof no, "%s.dev_out", bodies[b]);
+      snprintf(nm, sizeof nm, "%s.dev", bodies[b]);
+      const double di = col(t, ni)[i], dout = col(t, no)[i];
+      worst_dev = fmax(worst_dev, fabs(col(t, nm)[i] - hypot(di, dout)));
+      in = fmax(in, fabs(di)), out = fmax(out, fabs(dout));
+    }
+    worst_bow = fmax(worst_bow, fmax(fabs(in - bi[i]), fabs(out - bo[i])));
+  }
+  cr_assert(largest_rate > 0.01, "the crawl's largest rate %.3e m/s", largest_rate);
+  cr_assert(worst_rate < 1e-3 * largest_rate, "s2.length_rate off the length's derivative by %.3e m/s", worst_rate);
+  /* the same numbers: equal to the bit (hypot and the same dot products) */
+  cr_assert_eq(worst_dev, 0.0);
+  cr_assert_eq(worst_bow, 0.0);
+  cr_assert_null(tb_table_column(t, "lower.dev_in"), "the end bodies are on the line");
   tb_table_free(t);
 }
 
