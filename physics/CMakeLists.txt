@@ -1,1 +1,1 @@
-tb_library(physics SOURCES gravity.c version.c HEADER tb_physics.h)
+tb_library(physics SOURCES gravity.c environment.c version.c HEADER tb_physics.h)

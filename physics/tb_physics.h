@@ -69,6 +69,33 @@ double tb_gravity_tidal_potential(const tb_gravity *g, const double R[3], const 
 /* Gradient of the acceleration, G[3 i + j] = d a_i / d r_j, 1/s^2. */
 void tb_gravity_gradient(const tb_gravity *g, const double r[3], double G[9]);
 
+
+/* ---- The environment's simple models (docs/environment.md) ---- */
+
+#define TB_SOLAR_CONSTANT 1361.0            /* W/m^2 at 1 AU (Kopp and Lean 2011) */
+#define TB_STEFAN_BOLTZMANN 5.670374419e-8  /* W/(m^2 K^4), CODATA 2018 (exact) */
+#define TB_JD_J2000 2451545.0               /* Julian date of 2000-01-01 12:00 */
+
+/* Exponential atmosphere: rho0 exp(-(h - h0)/H), kg/m^3, h the altitude (m). */
+double tb_exponential_density(double h, double rho0, double h0, double H);
+
+/* Julian date of a calendar date and time (proleptic Gregorian, the time
+ * scale the caller's: the Sun's formula below wants TT). */
+double tb_julian_date(int year, int month, int day, int hour, int minute, double second);
+
+/* The Sun's direction from the Earth (unit vector u on the axes of the mean
+ * equator and equinox of date) and distance (AU) at Julian date jd: the
+ * Astronomical Almanac's low-precision formula (0.01 deg from 1950 to 2050).
+ * ra_dec, if not NULL, gets the right ascension in [0, 2 pi) and the
+ * declination, rad. */
+void tb_sun_position(double jd, double u[3], double *au, double ra_dec[2]);
+
+/* Sunlit fraction at r of a cylindrical Earth shadow of radius Re along
+ * -sun (sun a unit vector): 1 in sunlight, 0 in the shadow; width 0 is the
+ * abrupt edge, width > 0 (m) a smooth step of that width across the edge
+ * (not a penumbra: a test's gradual shadow). */
+double tb_cylindrical_shadow(const double r[3], const double sun[3], double Re, double width);
+
 #ifdef __cplusplus
 }
 #endif

@@ -281,6 +281,33 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
       if (r->origin->segment_of[q] == c->crawl.balances) balance = q;
     if (!status && balance >= 0) status = tb_system_set_crawl_balance(sys, balance, c->crawl.balance_factor);
   }
+  if (!status && c->environment.active) {
+    const tb_environment env = {.drag = c->environment.drag,
+                                .density = c->environment.density,
+                                .altitude = c->environment.altitude,
+                                .scale_height = c->environment.scale_height,
+                                .earth_rate = c->environment.earth_rate,
+                                .tether_cd = c->environment.tether_cd,
+                                .tether_diameter = c->environment.tether_diameter,
+                                .thermal = c->environment.thermal,
+                                .tether_density = c->environment.tether_density,
+                                .heat_capacity = c->environment.heat_capacity,
+                                .absorptivity = c->environment.absorptivity,
+                                .emissivity = c->environment.emissivity,
+                                .expansion = c->environment.expansion,
+                                .temperature0 = c->environment.temperature0,
+                                .solar_constant = c->environment.solar_constant,
+                                .earth_ir = c->environment.earth_ir,
+                                .albedo = c->environment.albedo,
+                                .epoch_jd = c->environment.epoch_jd,
+                                .raan = c->environment.raan};
+    status = tb_system_set_environment(sys, &env);
+    /* the case's bodies: every simulator body of that name (beads have none) */
+    for (int q = 0; !status && env.drag && q < tb_system_body_count(sys); q++) {
+      const int i = r->origin->body_of[q];
+      if (i >= 0 && c->bodies[i].cd > 0) status = tb_system_set_body_drag(sys, q, c->bodies[i].cd, c->bodies[i].area);
+    }
+  }
   if (!status) status = tb_system_prepare(sys);
   if (status) {
     const int rs = sim_fail(r, c, sys, status);

@@ -46,6 +46,132 @@ static void reference_accel(const tb_model *m, const double R[3], double a[3])
   for (int j = 0; j < 3; j++) a[j] = az[j] + k * R[j];
 }
 
+/* ---- the environment (docs/environment.md) ---- */
+
+void tb_env_sun(const tb_model *m, double t, double sun[3], double *flux)
+{
+  double u[3], au;
+  tb_sun_position(m->env->epoch_jd + t / 86400.0, u, &au, NULL);
+  const double *M = m->eq_to_comp;
+  for (int j = 0; j < 3; j++) sun[j] = M[3 * j] * u[0] + M[3 * j + 1] * u[1] + M[3 * j + 2] * u[2];
+  *flux = m->env->solar_constant / (au * au);
+}
+
+/* The air's velocity relative to a point at r moving at v: v - w p x r. */
+static void relative_air(const tb_model *m, const double r[3], const double v[3], double out[3])
+{
+  const double w = m->env->earth_rate, *p = m->gravity.pole;
+  out[0] = v[0] - w * (p[1] * r[2] - p[2] * r[1]);
+  out[1] = v[1] - w * (p[2] * r[0] - p[0] * r[2]);
+  out[2] = v[2] - w * (p[0] * r[1] - p[1] * r[0]);
+}
+
+static double density_at(const tb_model *m, const double r[3])
+{
+  const tb_environment *e = m->env;
+  const double h = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - m->gravity.Re;
+  return tb_exponential_density(h, e->density, e->altitude, e->scale_height);
+}
+
+void tb_env_body_drag(const tb_model *m, const tb_turn *q, const double *y, int i, double F[3])
+{
+  F[0] = F[1] = F[2] = 0;
+  const double cda = m->bodies[i].cd_area;
+  if (!m->env || !m->env->drag || cda == 0) return;
+  double R[3], V[3], d[3], v[3], r[3], vi[3], vr[3];
+  tb_reference_point(m, q, R, V);
+  tb_body_offset(m, q, y, i, d, v);
+  for (int j = 0; j < 3; j++) r[j] = R[j] + d[j], vi[j] = V[j] + v[j];
+  relative_air(m, r, vi, vr);
+  const double k = -0.5 * density_at(m, r) * cda * sqrt(vr[0] * vr[0] + vr[1] * vr[1] + vr[2] * vr[2]);
+  for (int j = 0; j < 3; j++) F[j] = k * vr[j];
+}
+
+/* Segment k's midpoint (position, inertial velocity), unit vector and length. */
+static void segment_midpoint(const tb_model *m, const tb_turn *q, const double *y, int k, double rm[3],
+                             double vm[3], double u[3], double *l)
+{
+  const tb_segment *sg = &m->segments[k];
+  double R[3], V[3], da[3], va[3], db[3], vb[3], r[3], w[3];
+  tb_reference_point(m, q, R, V);
+  tb_body_offset(m, q, y, sg->lower, da, va);
+  tb_body_offset(m, q, y, sg->upper, db, vb);
+  tb_segment_vectors(m, q, y, k, r, w);
+  *l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  for (int j = 0; j < 3; j++) {
+    rm[j] = R[j] + 0.5 * (da[j] + db[j]);
+    vm[j] = V[j] + 0.5 * (va[j] + vb[j]);
+    u[j] = r[j] / *l;
+  }
+}
+
+void tb_env_segment_drag(const tb_model *m, const tb_turn *q, const double *y, int k, double F[3])
+{
+  F[0] = F[1] = F[2] = 0;
+  const tb_environment *e = m->env;
+  if (!e || !e->drag || e->tether_cd == 0) return;
+  double rm[3], vm[3], u[3], l, vr[3];
+  segment_midpoint(m, q, y, k, rm, vm, u, &l);
+  relative_air(m, rm, vm, vr);
+  const double along = vr[0] * u[0] + vr[1] * u[1] + vr[2] * u[2];
+  double vn[3];
+  for (int j = 0; j < 3; j++) vn[j] = vr[j] - along * u[j];
+  const double c = -0.5 * density_at(m, rm) * e->tether_cd * e->tether_diameter * l *
+                   sqrt(vn[0] * vn[0] + vn[1] * vn[1] + vn[2] * vn[2]);
+  for (int j = 0; j < 3; j++) F[j] = c * vn[j];
+}
+
+/* Segment k's heat balance: T' (K/s) at (t, y), the Sun's direction and flux given. */
+static double segment_heating(const tb_model *m, const tb_turn *q, const double *y, int k, const double sun[3],
+                              double flux)
+{
+  const tb_environment *e = m->env;
+  const tb_segment *sg = &m->segments[k];
+  double rm[3], vm[3], u[3], l;
+  segment_midpoint(m, q, y, k, rm, vm, u, &l);
+  const double lit = tb_cylindrical_shadow(rm, sun, m->gravity.Re, e->shadow_width);
+  const double us = u[0] * sun[0] + u[1] * sun[1] + u[2] * sun[2];
+  const double rn = sqrt(rm[0] * rm[0] + rm[1] * rm[1] + rm[2] * rm[2]);
+  const double f = m->gravity.Re * m->gravity.Re / (rn * rn);
+  const double zenith = (rm[0] * sun[0] + rm[1] * sun[1] + rm[2] * sun[2]) / rn;
+  const double dl = e->tether_diameter * l, T = y[sg->thermal], T2 = T * T;
+  /* the Sun on the projected area d l sin(angle), the Earth's infrared and
+   * albedo on d l (docs/environment.md), emission from the whole surface */
+  const double in = e->absorptivity * flux * dl * (sqrt(fmax(0.0, 1.0 - us * us)) + e->albedo * f * fmax(0.0, zenith)) * lit +
+                    e->emissivity * e->earth_ir * f * dl;
+  const double out = e->emissivity * TB_STEFAN_BOLTZMANN * M_PI * dl * T2 * T2;
+  const double C = e->heat_capacity * e->tether_density * 0.25 * M_PI * e->tether_diameter * e->tether_diameter *
+                   tb_segment_l0(sg, q->t, NULL);
+  return (in - out) / C;
+}
+
+/* The environment's part of the state equations: drag accelerations, the
+ * temperatures' rates. */
+static void environment_rhs(const tb_model *m, const tb_turn *q, const double *y, double *ydot)
+{
+  const tb_environment *e = m->env;
+  if (e->drag) {
+    double F[3];
+    for (int i = 0; i < m->nbodies; i++) {
+      tb_env_body_drag(m, q, y, i, F);
+      double *a = ydot + body_offset(i) + 3;
+      for (int j = 0; j < 3; j++) a[j] += F[j] * m->bodies[i].inv_mass;
+    }
+    for (int k = 0; k < m->nsegments; k++) {
+      const tb_segment *sg = &m->segments[k];
+      tb_env_segment_drag(m, q, y, k, F);
+      double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
+      const double ha = 0.5 * m->bodies[sg->lower].inv_mass, hb = 0.5 * m->bodies[sg->upper].inv_mass;
+      for (int j = 0; j < 3; j++) aa[j] += ha * F[j], ab[j] += hb * F[j];
+    }
+  }
+  if (e->thermal) {
+    double sun[3], flux;
+    tb_env_sun(m, q->t, sun, &flux);
+    for (int k = 0; k < m->nsegments; k++) ydot[m->segments[k].thermal] = segment_heating(m, q, y, k, sun, flux);
+  }
+}
+
 void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
 {
   double R[3], V[3], a0[3];
@@ -82,6 +208,7 @@ void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
       ab[j] -= fb * u[j];
     }
   }
+  if (m->env) environment_rhs(m, &tq, y, ydot);
 }
 
 /* ---- pattern ---- */
@@ -143,9 +270,13 @@ static int dampers_at(int i, int nsegments, const tb_segment *segments)
 
 int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *segments)
 {
-  int nd = 0;
-  for (int k = 0; k < nsegments; k++) nd += segments[k].damper >= 0;
-  const int n = 6 * nb + nd;
+  int nd = 0, nt = 0, ntd = 0;
+  for (int k = 0; k < nsegments; k++) {
+    nd += segments[k].damper >= 0;
+    nt += segments[k].thermal >= 0;
+    ntd += segments[k].thermal >= 0 && segments[k].damper >= 0;
+  }
+  const int n = 6 * nb + nd + nt;
   /* Diagonal blocks are kept (zero where the physics has none) so that
    * I - gamma J never needs new entries. */
   bool ok = true;
@@ -162,10 +293,10 @@ int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *seg
   p->colptr = malloc((size_t)(n + 1) * sizeof *p->colptr);
   /* Blocks, then per damper: its row in the 3 + 3 columns of d_a and d_b,
    * and its own column (v_a, v_b, z). */
-  p->nnz = 9 * p->nblocks + 13 * nd;
+  p->nnz = 9 * p->nblocks + 13 * nd + 7 * nt + ntd;
   p->rowind = malloc((size_t)p->nnz * sizeof *p->rowind);
   if (!ok || !p->body_blocks || !p->segment_blocks || !p->colptr || !p->rowind) return TB_SIM_ENOMEM;
-  for (int k = 0; k < nsegments; k++) p->segment_blocks[k] = (tb_segment_blocks){.za = -1, .zb = -1, .zcol = -1};
+  for (int k = 0; k < nsegments; k++) p->segment_blocks[k] = (tb_segment_blocks){.za = -1, .zb = -1, .zcol = -1, .tcol = -1};
 
   qsort(p->blocks, (size_t)p->nblocks, sizeof *p->blocks, cmp_block);
   int offset = 0;
@@ -212,6 +343,24 @@ int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *seg
     }
     p->rowind[offset + 6] = sg->damper;
     offset += 7;
+  }
+  /* The temperatures' columns, in segment order (= state order): the
+   * thermal strain's pull on both ends, the dashpot's, and the cooling. The
+   * temperature's own row has no entries in the bodies' columns (the
+   * heating's dependence on the geometry is left out of the iteration
+   * matrix: docs/environment.md). */
+  for (int k = 0; k < nsegments; k++) {
+    const tb_segment *sg = &segments[k];
+    if (sg->thermal < 0) continue;
+    p->colptr[sg->thermal] = offset;
+    p->segment_blocks[k].tcol = offset;
+    for (int r = 0; r < 3; r++) {
+      p->rowind[offset + r] = 3 * blk_v(sg->lower) + r;
+      p->rowind[offset + 3 + r] = 3 * blk_v(sg->upper) + r;
+    }
+    offset += 6;
+    if (sg->damper >= 0) p->rowind[offset++] = sg->damper;
+    p->rowind[offset++] = sg->thermal;
   }
   p->colptr[n] = offset;
 
@@ -275,6 +424,26 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
           values[sb->zcol + r3] = -m->bodies[s->lower].inv_mass * s->damper_k * u[r3];
           values[sb->zcol + 3 + r3] = m->bodies[s->upper].inv_mass * s->damper_k * u[r3];
         }
+    }
+    if (s->thermal >= 0) {
+      /* T' = (in - eps sigma pi d l T^4)/C: the cooling's derivative; the
+       * thermal strain: d(stretch)/dT = -l0 alpha, so the tension changes
+       * by -(EA/l0 + kd) l0 alpha per kelvin (while taut), the dashpot's
+       * rate by -(kd/c) l0 alpha. */
+      const tb_environment *e = m->env;
+      const double l0T = tb_segment_l0(s, t, NULL), Tk = y[s->thermal];
+      const double C = e->heat_capacity * e->tether_density * 0.25 * M_PI * e->tether_diameter * e->tether_diameter * l0T;
+      const double dstretch = -l0T * e->expansion;
+      int at = sb->tcol + 6;
+      if (s->damper >= 0) values[at++] = s->damper_k / s->damper_c * dstretch;
+      values[at] = -4.0 * e->emissivity * TB_STEFAN_BOLTZMANN * M_PI * e->tether_diameter * l * Tk * Tk * Tk / C;
+      if (taut) {
+        const double dT = (s->EA / l0T + (s->damper >= 0 ? s->damper_k : 0.0)) * dstretch;
+        for (int r3 = 0; r3 < 3; r3++) {
+          values[sb->tcol + r3] = m->bodies[s->lower].inv_mass * dT * u[r3];
+          values[sb->tcol + 3 + r3] = -m->bodies[s->upper].inv_mass * dT * u[r3];
+        }
+      }
     }
     if (!taut) continue;
     /*

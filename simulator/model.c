@@ -58,7 +58,10 @@ double tb_segment_vectors(const tb_model *m, const tb_turn *tq, const double *y,
   /* A crawling segment: l0(t) - l0(0) is the law's dl, formed apart. */
   const double l00 = sg->crawl ? tb_segment_l0(sg, 0.0, NULL) : sg->length;
   const double dl0 = sg->crawl ? tb_segment_l0(sg, tq->t, NULL) - l00 : 0.0;
-  return (dx - l00) - dl0 + (2.0 * dx * p + ee) / (l + dx);
+  const double stretch = (dx - l00) - dl0 + (2.0 * dx * p + ee) / (l + dx);
+  if (sg->thermal < 0) return stretch;
+  /* the thermal strain lengthens the unstretched segment by l0 alpha (T - T0) */
+  return stretch - (l00 + dl0) * m->env->expansion * (y[sg->thermal] - m->env->temperature0);
 }
 
 bool tb_segment_tension_rw(const tb_segment *s, double t, const double r[3], const double w[3], double stretch,

@@ -62,9 +62,17 @@ static int damper_columns(const tb_model *m)
   return n;
 }
 
+/* The environment's: B.drag per body and S.drag per segment (drag),
+ * S.temperature per segment (thermal). */
+static int environment_columns(const tb_model *m)
+{
+  if (!m->env) return 0;
+  return (m->env->drag ? m->nbodies + m->nsegments : 0) + (m->env->thermal ? m->nsegments : 0);
+}
+
 static int row_columns(const tb_model *m)
 {
-  return 1 + 6 + 6 * m->nbodies + 2 * m->nsegments + 4 + damper_columns(m) + crawl_columns(m);
+  return 1 + 6 + 6 * m->nbodies + 2 * m->nsegments + 4 + damper_columns(m) + crawl_columns(m) + environment_columns(m);
 }
 
 static double dot3(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -147,6 +155,23 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
     row[c++] = l;
   }
   const int ncrawl = crawl_count(m, NULL);
+  double *env_row = row + row_columns(m) - environment_columns(m);
+  if (m->env) {
+    double F[3];
+    int e = 0;
+    if (m->env->drag) {
+      for (int i = 0; i < m->nbodies; i++) {
+        tb_env_body_drag(m, &tq, y, i, F);
+        env_row[e++] = sqrt(dot3(F, F));
+      }
+      for (int k = 0; k < m->nsegments; k++) {
+        tb_env_segment_drag(m, &tq, y, k, F);
+        env_row[e++] = sqrt(dot3(F, F));
+      }
+    }
+    if (m->env->thermal)
+      for (int k = 0; k < m->nsegments; k++) env_row[e++] = y[m->segments[k].thermal];
+  }
   const double line[3] = {last[0] - first[0], last[1] - first[1], last[2] - first[2]};
   row[c++] = atan2(line[1], line[0]);
   row[c++] = asin(line[2] / sqrt(dot3(line, line)));
@@ -184,7 +209,8 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       row[c++] = rate;
     }
   /* What an accelerometer on each body reads: the specific force of the
-   * tethers (tension / mass; gravity is not felt), on the ORF axes; the
+   * tethers (tension / mass; gravity is not felt) and, with drag, of the
+   * air (the body's own and half of each of its segments'), on the ORF axes; the
    * crawler's also along the segment above it (lower to upper end), across
    * it in the orbit plane (a = n x e as for the bow) and normal to it. */
   double up[3] = {1, 0, 0};
@@ -199,6 +225,16 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       const double sign = sg->lower == i ? 1.0 : -1.0;
       for (int j = 0; j < 3; j++) f[j] += sign * T * m->bodies[i].inv_mass * u[j];
       if (i == crawler && sg->lower == i) memcpy(up, u, sizeof up);
+      if (m->env && m->env->drag) {
+        double F[3];
+        tb_env_segment_drag(m, &tq, y, k, F);
+        for (int j = 0; j < 3; j++) f[j] += 0.5 * F[j] * m->bodies[i].inv_mass;
+      }
+    }
+    if (m->env && m->env->drag) {
+      double F[3];
+      tb_env_body_drag(m, &tq, y, i, F);
+      for (int j = 0; j < 3; j++) f[j] += F[j] * m->bodies[i].inv_mass;
     }
     const double fo[3] = {dot3(f, ex), dot3(f, ey), dot3(f, ez)};
     row[c++] = fo[0], row[c++] = fo[1], row[c++] = fo[2];
@@ -239,6 +275,12 @@ static void write_header(const tb_system *sys, FILE *f)
         fprintf(f, ",%s.f_along,%s.f_across,%s.f_normal", sys->bodies[i].name, sys->bodies[i].name, sys->bodies[i].name);
     }
   }
+  if (sys->model.env && sys->model.env->drag) {
+    for (int i = 0; i < sys->nbodies; i++) fprintf(f, ",%s.drag", sys->bodies[i].name);
+    for (int k = 0; k < sys->nsegments; k++) fprintf(f, ",%s.drag", sys->segments[k].name);
+  }
+  if (sys->model.env && sys->model.env->thermal)
+    for (int k = 0; k < sys->nsegments; k++) fprintf(f, ",%s.temperature", sys->segments[k].name);
   fputc('\n', f);
 }
 

@@ -280,6 +280,9 @@ static void fill_atol(const tb_system *sys, double rtol, double *atol)
   /* a dashpot's elongation is a length like the offsets */
   for (int k = 0; k < sys->nsegments; k++)
     if (sys->segments[k].damper >= 0) atol[sys->segments[k].damper] = rtol * L;
+  /* a temperature to rtol of the initial one */
+  for (int k = 0; k < sys->nsegments; k++)
+    if (sys->segments[k].thermal >= 0) atol[sys->segments[k].thermal] = rtol * sys->env.temperature0;
 }
 
 /* The Verner 6(5) pair (8 stages; its last node is c = 1 but its last row of

@@ -275,7 +275,7 @@ int tb_system_add_body(tb_system *sys, const char *name, double mass)
   char *copy = copy_string(name);
   if (!copy) return tb_fail(sys, TB_SIM_ENOMEM, index, -1, "out of memory");
   unprepare(sys);
-  sys->bodies[sys->nbodies] = (tb_body){copy, mass, isinf(mass) ? 0.0 : 1.0 / mass};
+  sys->bodies[sys->nbodies] = (tb_body){copy, mass, isinf(mass) ? 0.0 : 1.0 / mass, 0.0};
   return sys->nbodies++;
 }
 
@@ -309,7 +309,8 @@ int tb_system_add_segment(tb_system *sys, const char *name, int lower, double le
   if (!copy) return tb_fail(sys, TB_SIM_ENOMEM, -1, index, "out of memory");
   unprepare(sys);
   sys->segments[sys->nsegments] = (tb_segment){.name = copy, .lower = lower, .upper = lower + 1, .length = length,
-                                               .EA = EA, .damping = damping, .damper = -1};
+                                               .EA = EA, .damping = damping, .damper = -1,
+                                               .thermal = -1};
   return sys->nsegments++;
 }
 
@@ -366,6 +367,65 @@ int tb_system_set_damper(tb_system *sys, int segment, double stiffness, double d
   sys->ndampers += g->damper_k == 0;
   g->damper_k = stiffness;
   g->damper_c = dashpot;
+  return TB_SIM_OK;
+}
+
+static bool finite_nonneg(double x) { return x >= 0 && isfinite(x); }
+static bool finite_pos(double x) { return x > 0 && isfinite(x); }
+
+int tb_system_set_environment(tb_system *sys, const tb_environment *e)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  if (!e) {
+    unprepare(sys);
+    sys->has_env = false;
+    return TB_SIM_OK;
+  }
+  if (!isfinite(e->epoch_jd) || !isfinite(e->raan))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "environment: epoch and raan must be finite");
+  if (e->drag && (!finite_pos(e->density) || !isfinite(e->altitude) || !finite_pos(e->scale_height) ||
+                  !isfinite(e->earth_rate) || !finite_nonneg(e->tether_cd)))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "environment: drag needs a positive density and scale height, a finite "
+                   "base altitude and earth rate, a tether cd >= 0");
+  if ((e->drag || e->thermal) && !finite_pos(e->tether_diameter))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "environment: the tether's diameter must be positive");
+  if (e->thermal &&
+      (!finite_pos(e->tether_density) || !finite_pos(e->heat_capacity) || !finite_nonneg(e->absorptivity) ||
+       !(e->absorptivity <= 1) || !finite_pos(e->emissivity) || !(e->emissivity <= 1) || !isfinite(e->expansion) ||
+       !finite_pos(e->temperature0) || !finite_nonneg(e->solar_constant) || !finite_nonneg(e->earth_ir) ||
+       !finite_nonneg(e->albedo) || !(e->albedo <= 1) || !finite_nonneg(e->shadow_width)))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "environment: thermal needs a positive density, heat capacity and "
+                   "initial temperature, absorptivity and albedo in [0, 1], emissivity in (0, 1], a finite expansion, "
+                   "fluxes and shadow width >= 0");
+  unprepare(sys);
+  sys->env = *e;
+  sys->has_env = true;
+  return TB_SIM_OK;
+}
+
+int tb_system_set_body_drag(tb_system *sys, int body, double cd, double area)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  if (body < 0 || body >= sys->nbodies) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "drag: no body %d", body);
+  if (!finite_nonneg(cd) || !finite_nonneg(area))
+    return tb_fail(sys, TB_SIM_EINVAL, body, -1, "%s: drag: cd and area must be >= 0 and finite", sys->bodies[body].name);
+  unprepare(sys);
+  sys->bodies[body].cd_area = cd * area;
+  return TB_SIM_OK;
+}
+
+int tb_system_sun_direction(tb_system *sys, double t, double sun[3])
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  if (!sun || !isfinite(t)) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "sun direction: no output or t not finite");
+  if (!sys->has_env) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "sun direction: no environment set");
+  int status = tb_system_prepare(sys);
+  if (status != TB_SIM_OK) return status;
+  double flux;
+  tb_env_sun(&sys->model, t, sun, &flux);
   return TB_SIM_OK;
 }
 
@@ -496,8 +556,26 @@ int tb_system_prepare(tb_system *sys)
   if (status != TB_SIM_OK) return prepare_failed(sys, x, NULL, tb_fail_equilibrium(sys, status, &eq, ""));
   m->orbit_rate = sqrt(eq.n2);
   m->n2_excess = eq.n2_excess;
-  /* The dampers' states follow the bodies', in segment order. */
+  /* The dampers' states follow the bodies', in segment order, then the
+   * temperatures. */
   for (int k = 0, j = 0; k < ns; k++) sys->segments[k].damper = sys->segments[k].damper_k > 0 ? 6 * nb + j++ : -1;
+  const bool thermal = sys->has_env && sys->env.thermal;
+  for (int k = 0; k < ns; k++) sys->segments[k].thermal = thermal ? 6 * nb + sys->ndampers + k : -1;
+  if (thermal)
+    for (int k = 0; k < ns; k++)
+      if (sys->segments[k].damping > 0)
+        return prepare_failed(sys, x, NULL,
+                              tb_fail(sys, TB_SIM_EINVAL, -1, k, "%s: the thermal strain's rate with Kelvin-Voigt "
+                                      "damping is not modelled (give damping 0 or no thermal model)",
+                                      sys->segments[k].name));
+  m->env = sys->has_env ? &sys->env : NULL;
+  if (m->env) {
+    /* equatorial -> computation: Rx(-inclination) Rz(-raan) (x to the node,
+     * z along the orbit normal) */
+    const double co = cos(sys->env.raan), so = sin(sys->env.raan), ci = cos(inc), si = sin(inc);
+    const double M[9] = {co, so, 0, -ci * so, ci * co, si, si * so, -si * co, ci};
+    memcpy(m->eq_to_comp, M, sizeof M);
+  }
   if (tb_pattern_build(&m->pattern, nb, ns, sys->segments) != TB_SIM_OK)
     return prepare_failed(sys, x, NULL, tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory"));
   memcpy(x, m->eq_offset, (size_t)nb * sizeof *x);
@@ -589,6 +667,9 @@ int tb_system_prepare(tb_system *sys)
   for (int k = 0; k < ns; k++)
     if (sys->segments[k].damper >= 0)
       sys->y0[sys->segments[k].damper] = m->eq_length[k] - tb_segment_l0(&sys->segments[k], 0.0, NULL);
+  /* the tethers start at the thermal strain's reference temperature */
+  for (int k = 0; k < ns; k++)
+    if (sys->segments[k].thermal >= 0) sys->y0[sys->segments[k].thermal] = sys->env.temperature0;
   /* Offsets are integrated to rtol of the initial departure, or of 1e-6 of
    * the tether's length when the start is the equilibrium itself. */
   sys->atol_length = fmax(dmax, 1e-6 * sys->length_scale);

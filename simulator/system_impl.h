@@ -48,6 +48,7 @@ typedef struct {
   char *name;
   double mass;
   double inv_mass; /* 0 for an infinite mass */
+  double cd_area;  /* drag coefficient times area, m^2 (tb_system_set_body_drag) */
 } tb_body;
 
 typedef struct {
@@ -69,6 +70,9 @@ typedef struct {
    * prepare; -1: none): force k (l - l0 - z), z' = k (l - l0 - z) / c. */
   double damper_k, damper_c;
   int damper;
+  /* Its temperature's state y[thermal] (the environment's thermal model;
+   * assigned by prepare, after the dampers'; -1: none). */
+  int thermal;
 } tb_segment;
 
 /* Unstretched length of segment s at time t and its rate (rate may be NULL). */
@@ -93,6 +97,9 @@ typedef struct {
    * columns of d_a and d_b, entry c at za + c * za_stride (zb likewise), and
    * column z: rows v_a (3), v_b (3), z (1) from zcol on; -1 without a damper. */
   int za, za_stride, zb, zb_stride, zcol;
+  /* Its temperature's column: rows v_a (3), v_b (3), z (1, with a damper),
+   * T (1) from tcol on; -1 without the thermal model. */
+  int tcol;
 } tb_segment_blocks;
 
 typedef struct {
@@ -121,6 +128,8 @@ typedef struct {
   double *eq_length;       /* per segment: stretched length at equilibrium, m */
   double *eq_offset;       /* per body: equilibrium offset from the CM along x, m */
   tb_pattern pattern;
+  const tb_environment *env; /* NULL: none (the system's copy) */
+  double eq_to_comp[9];    /* the equatorial axes to the computation's (row-major) */
 } tb_model;
 
 struct tb_system {
@@ -143,6 +152,8 @@ struct tb_system {
   int nsegments, cap_segments;
   tb_segment *segments;
   int ndampers;            /* segments with a damper: one state each */
+  bool has_env;
+  tb_environment env;
 
   /* Filled by tb_system_prepare. */
   bool prepared;
@@ -170,8 +181,12 @@ TB_HIDDEN long tb_output_last_row(const tb_run_options *options);
 
 /* The state: per body its departure delta from the reference configuration
  * and the rate of that departure (6 numbers a body), then one dashpot
- * elongation per damped segment, in segment order. */
-static inline int state_size(const tb_system *sys) { return 6 * sys->nbodies + sys->ndampers; }
+ * elongation per damped segment, in segment order, then with the thermal
+ * model every segment's temperature, in segment order. */
+static inline int state_size(const tb_system *sys)
+{
+  return 6 * sys->nbodies + sys->ndampers + (sys->has_env && sys->env.thermal ? sys->nsegments : 0);
+}
 static inline int body_offset(int i) { return 6 * i; }
 
 /* ---- model.c ---- */
@@ -211,7 +226,9 @@ static inline double tb_damper_force(const tb_segment *s, const double *y, doubl
 /* Segment k's vector and rate at (t, y), formed as the turned equilibrium
  * segment plus the difference of the ends' departures, and its stretch
  * l - l0 formed from the small quantities alone (no 100 m lengths are
- * subtracted): the tension keeps the precision of the stretch. Returns it. */
+ * subtracted): the tension keeps the precision of the stretch. Returns it;
+ * with the thermal model less the thermal strain's l0(t) expansion (T - T0),
+ * so that EA stretch / l0 is the thermo-elastic tension. */
 TB_HIDDEN double tb_segment_vectors(const tb_model *m, const tb_turn *q, const double *y, int k, double r[3],
                           double w[3]);
 
@@ -230,6 +247,16 @@ TB_HIDDEN void tb_rhs_eval(const tb_model *m, double t, const double *y, double 
  * zero); continuous, so that CVODE's root finding reports every slack/taut
  * transition. */
 TB_HIDDEN void tb_slack_functions(const tb_model *m, double t, const double *y, double *g);
+
+/* ---- environment (dynamics.c) ---- */
+
+/* The Sun's unit vector on the computation's axes at t, and the solar flux
+ * there (W/m^2). */
+TB_HIDDEN void tb_env_sun(const tb_model *m, double t, double sun[3], double *flux);
+/* The aerodynamic force (N, computation axes) on body i itself, and on
+ * segment k (all of it: half goes to each end body), at (t, y). */
+TB_HIDDEN void tb_env_body_drag(const tb_model *m, const tb_turn *q, const double *y, int i, double F[3]);
+TB_HIDDEN void tb_env_segment_drag(const tb_model *m, const tb_turn *q, const double *y, int k, double F[3]);
 
 /* ---- equilibrium.c ---- */
 

@@ -189,6 +189,46 @@ int tb_system_set_crawl_balance(tb_system *sys, int segment, double factor);
  * never pushes) and z' = kd (l - l0 - z)/c; it starts relaxed in the
  * equilibrium. stiffness 0 removes it. The output adds S.damper_force. */
 int tb_system_set_damper(tb_system *sys, int segment, double stiffness, double dashpot);
+/* The environment's "simple" models (docs/environment.md): aerodynamic
+ * drag in an exponential atmosphere co-rotating with the planet, and the
+ * tethers' temperature with its thermal strain. */
+typedef struct {
+  /* Drag (on: drag non-zero). rho(h) = density exp(-(h - altitude) /
+   * scale_height) (kg/m^3, m, m), h = |r| - Re (a spherical Earth); the air
+   * moves with earth_rate (rad/s) about the pole. Bodies: -1/2 rho cd area
+   * |v| v (tb_system_set_body_drag), v relative to the air; every segment:
+   * cross-flow drag -1/2 rho tether_cd tether_diameter l |v_n| v_n at its
+   * midpoint (v_n: the relative velocity's part normal to it), half on each
+   * end body. */
+  int drag;
+  double density, altitude, scale_height, earth_rate;
+  double tether_cd, tether_diameter; /* -, m (the thermal model's diameter too) */
+  /* Thermal (on: thermal non-zero): every segment's temperature is a state,
+   * C T' = alpha_s S d l sin(angle to the Sun) lit + eps q_ir (Re/r)^2 d l
+   * + alpha_s albedo S (Re/r)^2 max(0, r.sun/r) d l lit - eps sigma pi d l T^4,
+   * C = heat_capacity tether_density (pi d^2/4) l0(t); the tension is
+   * EA ((l - l0)/l0 - expansion (T - temperature0)) (a massless segment
+   * keeps its material's heat capacity). S = solar_constant / (distance in
+   * AU)^2; lit: the cylindrical shadow (tb_cylindrical_shadow, shadow_width
+   * 0: abrupt). Not with Kelvin-Voigt damping (refused by prepare). */
+  int thermal;
+  double tether_density, heat_capacity, absorptivity, emissivity, expansion, temperature0;
+  double solar_constant, earth_ir, albedo, shadow_width;
+  /* Where the Sun is: t = 0 at Julian date epoch_jd (TT); the computation's
+   * axes are the equatorial ones (mean equator and equinox of date) turned
+   * by raan about the pole and then by the inclination about the node. */
+  double epoch_jd, raan;
+} tb_environment;
+/* Sets (a copy of) the environment; NULL removes it. The output adds
+ * B.drag and S.drag (drag) and S.temperature (thermal) after every other
+ * column (docs/output-format.md), and the accelerometer columns feel drag. */
+int tb_system_set_environment(tb_system *sys, const tb_environment *env);
+/* A body's drag coefficient and reference area (m^2): 0 and 0 for none. */
+int tb_system_set_body_drag(tb_system *sys, int body, double cd, double area);
+/* The Sun's unit vector on the computation's axes at time t (after
+ * tb_system_set_environment; prepares the system). */
+int tb_system_sun_direction(tb_system *sys, double t, double sun[3]);
+
 /* The crawl's commanded distance (the law's `distance`) that moves the
  * crawler by `travelled` metres in the static stretched equilibrium: the
  * relative equilibrium (tb_system_prepare's) with the crawling segments'

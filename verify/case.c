@@ -472,7 +472,7 @@ static int parse_bodies(parse_ctx *p, map_ref root, tb_case_spec *c)
   c->bodies_line = line;
   if (!seq) return fail(p, root.line, "bodies", "missing");
   if (fy_node_get_type(seq) != FYNT_SEQUENCE) return fail(p, line, "bodies", "must be a list, lower end first");
-  static const char *const keys[] = {"name", "mass", NULL};
+  static const char *const keys[] = {"name", "mass", "drag", NULL};
   void *it = NULL;
   struct fy_node *item;
   c->nbodies = 0;
@@ -499,6 +499,24 @@ static int parse_bodies(parse_ctx *p, map_ref root, tb_case_spec *c)
     if (get_number(p, m, where, "mass", true, &b->mass) < 0 || need_positive(p, p->value_line, f, b->mass, true))
       return -1;
     mass_line[c->nbodies] = p->value_line;
+    {
+      /* its ballistic data, for the environment's drag (both numbers) */
+      static const char *const dkeys[] = {"cd", "area", NULL};
+      char dw[40], df[64];
+      snprintf(dw, sizeof dw, "%s.drag", where);
+      map_ref dm;
+      b->cd = b->area = 0;
+      if (get_map(p, m, where, "drag", false, &dm)) return -1;
+      if (dm.map) {
+        if (check_keys(p, dm, dw, dkeys)) return -1;
+        snprintf(df, sizeof df, "%s.cd", dw);
+        if (get_number(p, dm, dw, "cd", true, &b->cd) < 0 || need_positive(p, p->value_line, df, b->cd, false)) return -1;
+        snprintf(df, sizeof df, "%s.area", dw);
+        if (get_number(p, dm, dw, "area", true, &b->area) < 0 || need_positive(p, p->value_line, df, b->area, false))
+          return -1;
+        if (isinf(b->mass)) return fail(p, dm.line, dw, "an infinite mass feels no drag");
+      }
+    }
     if (isinf(b->mass)) {
       if (infinite >= 0)
         return fail(p, p->value_line, f, "bodies[%d] is infinite already: at most one infinite mass", infinite);
@@ -869,6 +887,124 @@ static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
     c->crawl.balance_factor = crawler / below;
   }
   c->crawl.active = 1;
+  return 0;
+}
+
+/* A positive finite number of map m (required). */
+static int env_positive(parse_ctx *p, map_ref m, const char *where, const char *key, double *v)
+{
+  char f[96];
+  snprintf(f, sizeof f, "%s.%s", where, key);
+  return get_number(p, m, where, key, true, v) < 0 || need_positive(p, p->value_line, f, *v, false) ? -1 : 0;
+}
+
+/* A number in [lo, hi] of map m (required). */
+static int env_range(parse_ctx *p, map_ref m, const char *where, const char *key, double lo, double hi, double *v)
+{
+  char f[96];
+  snprintf(f, sizeof f, "%s.%s", where, key);
+  if (get_number(p, m, where, key, true, v) < 0) return -1;
+  if (!(*v >= lo && *v <= hi)) return fail(p, p->value_line, f, "must be in [%g, %g]", lo, hi);
+  return 0;
+}
+
+/* environment: the Sun's epoch, the orbit's node, drag, the thermal model
+ * (docs/cases.md, "Environment"). */
+static int parse_environment(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  static const char *const keys[] = {"epoch", "raan_deg", "raan", "earth_rate", "atmosphere", "tether", "thermal", NULL};
+  static const char *const akeys[] = {"model", "density", "altitude", "scale_height", NULL};
+  static const char *const tkeys[] = {"diameter", "cd", "density", NULL};
+  static const char *const hkeys[] = {"absorptivity", "emissivity", "heat_capacity", "expansion", "temperature",
+                                      "solar_constant", "earth_ir", "albedo", NULL};
+  memset(&c->environment, 0, sizeof c->environment);
+  map_ref m;
+  if (get_map(p, root, "", "environment", false, &m)) return -1;
+  if (!m.map) return 0;
+  if (check_keys(p, m, "environment", keys)) return -1;
+  c->environment.line = m.line;
+  char epoch[40];
+  int eline;
+  if (get_string(p, m, "environment", "epoch", true, epoch, sizeof epoch, &eline) < 0) return -1;
+  int Y, Mo, D, h, mi, n = 0;
+  double sec;
+  if (sscanf(epoch, "%4d-%2d-%2dT%2d:%2d:%lf%n", &Y, &Mo, &D, &h, &mi, &sec, &n) != 6 || epoch[n] != 0 ||
+      Mo < 1 || Mo > 12 || D < 1 || D > 31 || h < 0 || h > 23 || mi < 0 || mi > 59 || !(sec >= 0 && sec < 60))
+    return fail(p, eline, "environment.epoch", "'%s' is not a date and time YYYY-MM-DDThh:mm:ss (TT)", epoch);
+  if (Y < 1950 || Y > 2050)
+    return fail(p, eline, "environment.epoch", "year %d: the Sun's low-precision formula holds from 1950 to 2050", Y);
+  c->environment.epoch_jd = tb_julian_date(Y, Mo, D, h, mi, sec);
+  c->environment.raan = 0;
+  if (get_angle(p, m, "environment", "raan", &c->environment.raan)) return -1;
+  c->environment.earth_rate = TB_EARTH_ROTATION;
+  if (get_number(p, m, "environment", "earth_rate", false, &c->environment.earth_rate) < 0) return -1;
+  if (!isfinite(c->environment.earth_rate)) return fail(p, p->value_line, "environment.earth_rate", "must be finite");
+  map_ref a, t, th;
+  if (get_map(p, m, "environment", "atmosphere", false, &a) || get_map(p, m, "environment", "tether", false, &t) ||
+      get_map(p, m, "environment", "thermal", false, &th))
+    return -1;
+  if (!a.map && !th.map) return fail(p, m.line, "environment", "give atmosphere:, thermal: or both");
+  if (!t.map) return fail(p, m.line, "environment.tether", "missing (the tether's diameter, cd and density)");
+  if (check_keys(p, t, "environment.tether", tkeys) ||
+      env_positive(p, t, "environment.tether", "diameter", &c->environment.tether_diameter) ||
+      env_positive(p, t, "environment.tether", "density", &c->environment.tether_density))
+    return -1;
+  if (get_number(p, t, "environment.tether", "cd", a.map != NULL, &c->environment.tether_cd) < 0) return -1;
+  if (!(c->environment.tether_cd >= 0) || isinf(c->environment.tether_cd))
+    return fail(p, p->value_line, "environment.tether.cd", "must be >= 0 and finite");
+  if (a.map) {
+    char model[24];
+    int mline;
+    if (check_keys(p, a, "environment.atmosphere", akeys) ||
+        get_string(p, a, "environment.atmosphere", "model", true, model, sizeof model, &mline) < 0)
+      return -1;
+    if (strcmp(model, "exponential"))
+      return fail(p, mline, "environment.atmosphere.model", "'%s' is not exponential (the one model there is)", model);
+    if (env_positive(p, a, "environment.atmosphere", "density", &c->environment.density) ||
+        get_number(p, a, "environment.atmosphere", "altitude", true, &c->environment.altitude) < 0)
+      return -1;
+    if (!isfinite(c->environment.altitude))
+      return fail(p, p->value_line, "environment.atmosphere.altitude", "must be finite");
+    if (env_positive(p, a, "environment.atmosphere", "scale_height", &c->environment.scale_height)) return -1;
+    c->environment.drag = 1;
+  } else {
+    for (int i = 0; i < c->nbodies; i++)
+      if (c->bodies[i].cd > 0) {
+        char f[48];
+        snprintf(f, sizeof f, "bodies[%d].drag", i);
+        return fail(p, c->bodies[i].line, f, "drag needs environment.atmosphere");
+      }
+  }
+  if (th.map) {
+    const char *w = "environment.thermal";
+    if (check_keys(p, th, w, hkeys) || env_range(p, th, w, "absorptivity", 0, 1, &c->environment.absorptivity) ||
+        env_range(p, th, w, "emissivity", 1e-6, 1, &c->environment.emissivity) ||
+        env_positive(p, th, w, "heat_capacity", &c->environment.heat_capacity) ||
+        get_number(p, th, w, "expansion", true, &c->environment.expansion) < 0)
+      return -1;
+    if (!(fabs(c->environment.expansion) < 1e-3))
+      return fail(p, p->value_line, "environment.thermal.expansion", "must be finite and below 1e-3 /K in size");
+    if (env_positive(p, th, w, "temperature", &c->environment.temperature0) ||
+        env_range(p, th, w, "solar_constant", 0, 1e5, &c->environment.solar_constant) ||
+        env_range(p, th, w, "earth_ir", 0, 1e4, &c->environment.earth_ir) ||
+        env_range(p, th, w, "albedo", 0, 1, &c->environment.albedo))
+      return -1;
+    for (int k = 0; k < c->nsegments; k++) {
+      char f[48];
+      snprintf(f, sizeof f, "tether[%d]", k);
+      if (c->segments[k].mass > 0) return fail(p, c->segments[k].line, f, "the thermal model needs massless segments");
+      if (c->segments[k].damping > 0)
+        return fail(p, c->segments[k].line, f, "the thermal model does not take Kelvin-Voigt damping");
+    }
+    c->environment.thermal = 1;
+  }
+  for (int k = 0; c->environment.drag && k < c->nsegments; k++)
+    if (c->segments[k].mass > 0) {
+      char f[48];
+      snprintf(f, sizeof f, "tether[%d]", k);
+      return fail(p, c->segments[k].line, f, "drag needs massless segments (beads are not done)");
+    }
+  c->environment.active = 1;
   return 0;
 }
 
@@ -1640,7 +1776,7 @@ static int parse_document(parse_ctx *p, struct fy_document *doc, tb_case_spec *c
   map_ref r = {root, 1};
   static const char *const keys[] = {"id",      "description", "gravity", "orbit",           "orbit_overrides",
                                      "system",  "bodies",      "tether",  "tether_overrides", "initial",
-                                     "run",     "checks",      "crawl",   NULL};
+                                     "run",     "checks",      "crawl",   "environment", NULL};
   int idline;
   if (!root || fy_node_get_type(root) != FYNT_MAPPING)
     return fail(p, 1, "case", "the document must be a mapping (id:, gravity:, orbit:, bodies:, ...)");
@@ -1648,7 +1784,7 @@ static int parse_document(parse_ctx *p, struct fy_document *doc, tb_case_spec *c
       check_id(p, idline, c->id) ||
       get_string(p, r, "", "description", false, c->description, sizeof c->description, NULL) < 0 ||
       parse_gravity(p, r, c) || parse_orbit(p, r, c) || parse_bodies(p, r, c) || parse_tether(p, r, c) ||
-      parse_initial(p, r, c) || parse_crawl(p, r, c) || parse_run(p, r, c) || check_generated_names(p, c) ||
+      parse_initial(p, r, c) || parse_crawl(p, r, c) || parse_environment(p, r, c) || parse_run(p, r, c) || check_generated_names(p, c) ||
       check_above_surface(p, c) || parse_checks(p, r, c))
     return -1;
   return 0;

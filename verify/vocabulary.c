@@ -936,6 +936,16 @@ static bool known_column(const tb_case_spec *c, const char *col)
           (!strcmp(q, "l0") || !strcmp(q, "l0_rate")))
         return true;
   }
+  /* The environment's columns: B.drag, S.drag with drag, S.temperature
+   * with the thermal model (massless segments: their own names). */
+  if (c->environment.active) {
+    for (int i = 0; c->environment.drag && i < c->nbodies; i++)
+      if (!strcmp(owner, c->bodies[i].name) && !strcmp(q, "drag")) return true;
+    for (int k = 0; k < c->nsegments; k++)
+      if (!strcmp(owner, c->segments[k].name) &&
+          ((c->environment.drag && !strcmp(q, "drag")) || (c->environment.thermal && !strcmp(q, "temperature"))))
+        return true;
+  }
   return false;
 }
 

@@ -1,0 +1,58 @@
+id: elevator-re-400-aero-thermal
+description: "space elevator: elevator-re-400 (a 10 m RE crawl, 1/alpha = 400 s, after a 1000 s lag) with aerodynamic drag in an exponential co-rotating atmosphere and the tethers' thermal model (Sun, cylindrical Earth shadow, Earth infrared and albedo, radiative cooling, thermal strain)"
+# The seed report's four-mass elevator model as in elevator-re-400
+# (docs/elevator-scenarios.md): lower platform, space station, elevator,
+# upper platform on three massless tension-only Kevlar tethers, undamped,
+# the same RE crawl. Added: the Working Group's "simple" environment models
+# (docs/environment.md).
+# Drag: the exponential atmosphere's 400-450 km band of Vallado,
+# Fundamentals of Astrodynamics and Applications (4th ed., 2013), Table 8-4
+# (from CIRA-72): rho0 = 3.725e-12 kg/m^3 at h0 = 400 km, H = 58.515 km,
+# h = |r| - Re; the air co-rotates with the Earth (7.292115e-5 rad/s, IERS).
+# Every body's ballistic data are representative (the report gives none):
+# cd 2.2 (the free-molecular value of a compact satellite, Montenbruck and
+# Gill, Satellite Orbits, sec. 3.5), areas 10, 1000, 20, 10 m^2. The tether:
+# Kevlar 29, d = 1 mm, 1440 kg/m^3, cross-flow cd 2.2 on its diameter.
+# Thermal: alpha_s 0.6, eps 0.85 (representative of a yellow aramid fibre),
+# c 1420 J/(kg K) (DuPont's Kevlar data sheet), axial expansion -2e-6 /K
+# (the issue's Kevlar 29), 290 K at t = 0 (the thermal strain's reference);
+# solar constant 1361 W/m^2 (Kopp and Lean 2011) over the ephemeris'
+# distance squared; Earth infrared 237 W/m^2 at the surface, albedo 0.3,
+# both times (Re/r)^2 on the segment's diametral area d l.
+# The Sun: the Astronomical Almanac's low-precision formula at the epoch
+# 2026-03-20T12:00:00 TT (2.8 h before the March equinox: the Sun at RA
+# 359.90 deg, Dec -0.043 deg), the orbit's ascending node at RA 0 at t = 0:
+# the orbit nearly contains the Sun; the system starts at the node under the
+# Sun and enters the cylindrical shadow at t = 1693 s, leaves it at 3857 s,
+# again 7242 s and 9406 s (docs/elevator-scenarios.md).
+orbit: elevator-orbit
+environment:
+  epoch: 2026-03-20T12:00:00   # TT
+  raan_deg: 0                  # the ascending node's right ascension at t = 0
+  earth_rate: 7.292115e-5      # rad/s, the atmosphere's rotation (IERS Conventions 2010)
+  atmosphere: {model: exponential, density: 3.725e-12, altitude: 400.0e+3, scale_height: 58.515e+3}
+  tether: {diameter: 1.0e-3, cd: 2.2, density: 1440}
+  thermal: {absorptivity: 0.6, emissivity: 0.85, heat_capacity: 1420, expansion: -2.0e-6, temperature: 290, solar_constant: 1361, earth_ir: 237, albedo: 0.3}
+bodies:   # lower end first
+  - {name: lower, mass: 10496.6, drag: {cd: 2.2, area: 10}}      # kg: the CM at the station
+  - {name: station, mass: 2.4e+5, drag: {cd: 2.2, area: 1000}}   # kg, representative
+  - {name: elevator, mass: 5000, drag: {cd: 2.2, area: 20}}      # kg, representative
+  - {name: upper, mass: 1.0e+4, drag: {cd: 2.2, area: 10}}       # kg, representative
+tether:
+  - {name: s1, length: 10.0e+3, EA: 54977.871437821379}  # m, N: lower tether
+  - {name: s2, length: 1000, EA: 54977.871437821379}     # station to elevator: lengthens
+  - {name: s3, length: 9000, EA: 54977.871437821379}     # elevator to upper platform: shortens
+crawl: {law: re, distance: 9.9232863110544312, alpha_inv: 400, gamma: 4, delay: 1000, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
+run:
+  t_end: 12000
+  dt_out: 5
+  integrator: bdf
+  rtol: 1.0e-13
+checks:
+  - name: l0_rate_law
+    measure: max-deviation
+    column: s2.l0_rate
+    expected: re-law.dl_rate
+    tolerance: 1.0e-9
+    reason: "the controlled rate of s2's unstretched length against the RE law's closed form dl'(t - 1000 s), as in elevator-re-400 (the thermal strain is not in l0_rate); a law 1e-8 too large fails it"
+    control: {kind: amplitude, size: 1.0e-8}
