@@ -2251,3 +2251,135 @@ Test(case_damper, checks_that_fit_a_damped_case)
                      AT_EXPECTED, "damper-dumbbell needs a damper: {stiffness, dashpot} on the tether, without "
                                   "Kelvin-Voigt damping");
 }
+
+/* ---- environment: and bodies[i].drag (docs/cases.md, "Environment") ---- */
+
+/* minimal, its body a (line 6) replaced by body_a if given, and then env
+ * (its first line is line 13). */
+static void env_text(char *text, size_t n, const char *body_a, const char *env)
+{
+  const char *a = "  - {name: a, mass: 1000}\n", *at = strstr(minimal, a);
+  cr_assert_not_null(at);
+  snprintf(text, n, "%.*s%s%s%s", (int)(at - minimal), minimal, body_a ? body_a : a, at + strlen(a), env);
+}
+
+#define ENV_HEAD "environment:\n  epoch: 2026-03-20T12:00:00\n" /* 13, 14 */
+#define ENV_TETHER "  tether: {diameter: 1.0e-3, cd: 2.2, density: 1440}\n"
+#define ENV_ATM "  atmosphere: {model: exponential, density: 3.725e-12, altitude: 400.0e+3, scale_height: 58.515e+3}\n"
+#define ENV_THERMAL                                                                                                    \
+  "  thermal: {absorptivity: 0.6, emissivity: 0.85, heat_capacity: 1420, expansion: -2.0e-6, temperature: 290, "     \
+  "solar_constant: 1361, earth_ir: 237, albedo: 0.3}\n"
+
+Test(case_environment, parsed)
+{
+  char text[4096];
+  env_text(text, sizeof text, "  - {name: a, mass: 1000, drag: {cd: 2.2, area: 20}}\n",
+           ENV_HEAD "  raan_deg: 30\n" ENV_ATM ENV_TETHER ENV_THERMAL);
+  tb_case *c = parse_ok(text);
+  const tb_case_spec *s = tb_case_get(c);
+  cr_assert_eq(s->environment.active, 1);
+  cr_assert_eq(s->environment.drag, 1);
+  cr_assert_eq(s->environment.thermal, 1);
+  /* 2026-03-20 12:00 is JD 2461120.0 */
+  cr_assert_eq(s->environment.epoch_jd, 2461120.0);
+  cr_assert(fabs(s->environment.raan - M_PI / 6) < 1e-15);
+  cr_assert_eq(s->environment.earth_rate, TB_EARTH_ROTATION, "the default rotation");
+  cr_assert_eq(s->environment.density, 3.725e-12);
+  cr_assert_eq(s->environment.altitude, 400e3);
+  cr_assert_eq(s->environment.scale_height, 58.515e3);
+  cr_assert_eq(s->environment.tether_diameter, 1e-3);
+  cr_assert_eq(s->environment.tether_cd, 2.2);
+  cr_assert_eq(s->environment.tether_density, 1440);
+  cr_assert_eq(s->environment.absorptivity, 0.6);
+  cr_assert_eq(s->environment.emissivity, 0.85);
+  cr_assert_eq(s->environment.heat_capacity, 1420);
+  cr_assert_eq(s->environment.expansion, -2e-6);
+  cr_assert_eq(s->environment.temperature0, 290);
+  cr_assert_eq(s->environment.solar_constant, 1361);
+  cr_assert_eq(s->environment.earth_ir, 237);
+  cr_assert_eq(s->environment.albedo, 0.3);
+  cr_assert_eq(s->bodies[0].cd, 2.2);
+  cr_assert_eq(s->bodies[0].area, 20);
+  cr_assert_eq(s->bodies[1].cd, 0, "no drag: 0");
+  tb_case_free(c);
+  /* thermal alone needs no cd */
+  env_text(text, sizeof text, NULL, ENV_HEAD "  tether: {diameter: 1.0e-3, density: 1440}\n" ENV_THERMAL);
+  c = parse_ok(text);
+  cr_assert_eq(tb_case_get(c)->environment.drag, 0);
+  cr_assert_eq(tb_case_get(c)->environment.thermal, 1);
+  tb_case_free(c);
+  c = parse_ok(minimal);
+  cr_assert_eq(tb_case_get(c)->environment.active, 0, "no environment");
+  tb_case_free(c);
+}
+
+Test(case_environment, refused)
+{
+  char text[4096];
+  env_text(text, sizeof text, NULL, "environment:\n" ENV_ATM ENV_TETHER);
+  expect_parse_error(text, "t.yaml:13: environment.epoch: missing");
+  env_text(text, sizeof text, NULL, "environment:\n  epoch: 2026-03-20 12:00\n" ENV_ATM ENV_TETHER);
+  expect_parse_error(text, "t.yaml:14: environment.epoch: '2026-03-20 12:00' is not a date and time "
+                           "YYYY-MM-DDThh:mm:ss (TT)");
+  env_text(text, sizeof text, NULL, "environment:\n  epoch: 2026-13-20T12:00:00\n" ENV_ATM ENV_TETHER);
+  expect_parse_error(text, "t.yaml:14: environment.epoch: '2026-13-20T12:00:00' is not a date and time "
+                           "YYYY-MM-DDThh:mm:ss (TT)");
+  env_text(text, sizeof text, NULL, "environment:\n  epoch: 2080-03-20T12:00:00\n" ENV_ATM ENV_TETHER);
+  expect_parse_error(text, "t.yaml:14: environment.epoch: year 2080: the Sun's low-precision formula holds from "
+                           "1950 to 2050");
+  env_text(text, sizeof text, NULL, ENV_HEAD ENV_TETHER);
+  expect_parse_error(text, "t.yaml:13: environment: give atmosphere:, thermal: or both");
+  env_text(text, sizeof text, NULL, ENV_HEAD ENV_ATM);
+  expect_parse_error(text, "t.yaml:13: environment.tether: missing (the tether's diameter, cd and density)");
+  env_text(text, sizeof text, NULL, ENV_HEAD "  wind: 3\n" ENV_ATM ENV_TETHER);
+  expect_parse_error(text, "t.yaml:15: environment.wind: unknown key");
+  env_text(text, sizeof text, NULL,
+           ENV_HEAD "  atmosphere: {model: harris-priester, density: 1.0e-12, altitude: 0, scale_height: 1}\n" ENV_TETHER);
+  expect_parse_error(text, "t.yaml:15: environment.atmosphere.model: 'harris-priester' is not exponential (the one "
+                           "model there is)");
+  env_text(text, sizeof text, NULL,
+           ENV_HEAD "  atmosphere: {model: exponential, density: 3.7e-12, altitude: 4.0e+5, scale_height: -1}\n" ENV_TETHER);
+  expect_parse_error(text, "t.yaml:15: environment.atmosphere.scale_height: must be positive and finite");
+  env_text(text, sizeof text, NULL, ENV_HEAD ENV_ATM "  tether: {diameter: 1.0e-3, density: 1440}\n");
+  expect_parse_error(text, "t.yaml:16: environment.tether.cd: missing");
+  env_text(text, sizeof text, NULL, ENV_HEAD ENV_ATM "  tether: {diameter: 0, cd: 2.2, density: 1440}\n");
+  expect_parse_error(text, "t.yaml:16: environment.tether.diameter: must be positive and finite");
+  env_text(text, sizeof text, NULL,
+           ENV_HEAD ENV_TETHER "  thermal: {absorptivity: 1.5, emissivity: 0.85, heat_capacity: 1420, expansion: "
+                               "-2.0e-6, temperature: 290, solar_constant: 1361, earth_ir: 237, albedo: 0.3}\n");
+  expect_parse_error(text, "t.yaml:16: environment.thermal.absorptivity: must be in [0, 1]");
+  env_text(text, sizeof text, NULL,
+           ENV_HEAD ENV_TETHER "  thermal: {absorptivity: 0.6, emissivity: 0.85, heat_capacity: 1420, expansion: "
+                               "-2.0e-6, solar_constant: 1361, earth_ir: 237, albedo: 0.3}\n");
+  expect_parse_error(text, "t.yaml:16: environment.thermal.temperature: missing");
+  env_text(text, sizeof text, NULL,
+           ENV_HEAD ENV_TETHER "  thermal: {absorptivity: 0.6, emissivity: 0.85, heat_capacity: 1420, expansion: "
+                               "-2.0e-2, temperature: 290, solar_constant: 1361, earth_ir: 237, albedo: 0.3}\n");
+  expect_parse_error(text, "t.yaml:16: environment.thermal.expansion: must be finite and below 1e-3 /K in size");
+  /* a body's drag: both numbers, and an atmosphere to feel */
+  env_text(text, sizeof text, "  - {name: a, mass: 1000, drag: {cd: 2.2}}\n", "");
+  expect_parse_error(text, "t.yaml:6: bodies[0].drag.area: missing");
+  env_text(text, sizeof text, "  - {name: a, mass: 1000, drag: {cd: 2.2, area: -1}}\n", "");
+  expect_parse_error(text, "t.yaml:6: bodies[0].drag.area: must be positive and finite");
+  env_text(text, sizeof text, "  - {name: a, mass: 1000, drag: {cd: 2.2, area: 1, shape: box}}\n", "");
+  expect_parse_error(text, "t.yaml:6: bodies[0].drag.shape: unknown key");
+  env_text(text, sizeof text, "  - {name: a, mass: 1000, drag: {cd: 2.2, area: 1}}\n", ENV_HEAD ENV_TETHER ENV_THERMAL);
+  expect_parse_error(text, "t.yaml:6: bodies[0].drag: drag needs environment.atmosphere");
+}
+
+static const char env_head[] =
+  "id: t\n" EARTH "orbit: {altitude: 400.0e+3}\n"
+  "bodies: [{name: a, mass: 5000, drag: {cd: 2.2, area: 20}}, {name: b, mass: 5000}]\n"
+  "tether: [{name: s, length: 1.0e+4, EA: 2.5e+5}]\nrun: {orbits: 1, dt_out: 10}\n" ENV_HEAD ENV_ATM ENV_TETHER
+  ENV_THERMAL;
+
+Test(case_environment, its_columns)
+{
+  expect_check_ok(env_head, "max-deviation", "s.temperature", "reference", NULL);
+  expect_check_ok(env_head, "max-deviation", "a.drag", "reference", NULL);
+  expect_check_ok(env_head, "max-deviation", "s.drag", "reference", NULL);
+  /* without the environment they are not columns */
+  expect_check_error(damper_head, "max-deviation", "s.temperature", "reference", NULL, "column", AT_COLUMN,
+                     "'s.temperature' is not a column of this case's record (line.theta, line.phi, cm.rx.., BODY.x.., "
+                     "SEGMENT.length, SEGMENT.tension)");
+}
