@@ -145,6 +145,20 @@ static double segment_heating(const tb_model *m, const tb_turn *q, const double 
   return (in - out) / C;
 }
 
+void tb_shadow_functions(const tb_model *m, double t, const double *y, double *g)
+{
+  const tb_turn q = tb_turn_at(m, t);
+  double sun[3], flux;
+  tb_env_sun(m, t, sun, &flux);
+  for (int k = 0; k < m->nsegments; k++) {
+    double rm[3], vm[3], u[3], l;
+    segment_midpoint(m, &q, y, k, rm, vm, u, &l);
+    const double along = rm[0] * sun[0] + rm[1] * sun[1] + rm[2] * sun[2];
+    const double r2 = rm[0] * rm[0] + rm[1] * rm[1] + rm[2] * rm[2];
+    g[k] = along < 0 ? sqrt(fmax(r2 - along * along, 0.0)) - m->gravity.Re : sqrt(r2) - m->gravity.Re + along;
+  }
+}
+
 /* The environment's part of the state equations: drag accelerations, the
  * temperatures' rates. */
 static void environment_rhs(const tb_model *m, const tb_turn *q, const double *y, double *ydot)

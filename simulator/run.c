@@ -45,6 +45,10 @@ typedef struct {
   char sundials_message[256]; /* SUNDIALS' last error or warning text */
   double rhs_s, jac_s, factor_s, solve_s; /* time spent in each part (tb_run_stats) */
   long transitions;         /* slack/taut transitions located */
+  int nslack, nshadow;      /* root functions: slack/taut per segment, then terminators per segment */
+  int *roots_found;         /* nslack + nshadow (CVodeGetRootInfo) */
+  long restarts;            /* restarts at a terminator */
+  long steps0, rhs0, jac0;  /* CVODE's counts before the last restart */
 } tb_run_ctx;
 
 /* Wall-clock seconds: the monotonic clock reads in tens of nanoseconds (the
@@ -157,7 +161,8 @@ static int jac_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *use
 static int slack_cb(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
 {
   const tb_run_ctx *c = user;
-  tb_slack_functions(c->model, t, N_VGetArrayPointer(y), g);
+  if (c->nslack) tb_slack_functions(c->model, t, N_VGetArrayPointer(y), g);
+  if (c->nshadow) tb_shadow_functions(c->model, t, N_VGetArrayPointer(y), g + c->nslack);
   return 0;
 }
 
@@ -400,8 +405,15 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
   }
   if (flag)
     return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "CVODE linear/nonlinear solver set-up failed: %s", c->sundials_message);
-  if (slack_roots(sys) && CVodeRootInit(s->cvode, sys->nsegments, slack_cb))
-    return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "CVODE root finding set-up failed: %s", c->sundials_message);
+  /* The terminators: the thermal model's heating jumps there (an abrupt
+   * shadow), so the run stops at each and restarts from it. */
+  c->nslack = slack_roots(sys) ? sys->nsegments : 0;
+  c->nshadow = sys->has_env && sys->env.thermal && sys->env.shadow_width == 0 ? sys->nsegments : 0;
+  if (c->nslack + c->nshadow) {
+    c->roots_found = malloc((size_t)(c->nslack + c->nshadow) * sizeof *c->roots_found);
+    if (!c->roots_found || CVodeRootInit(s->cvode, c->nslack + c->nshadow, slack_cb))
+      return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "CVODE root finding set-up failed: %s", c->sundials_message);
+  }
   c->mem = s->cvode;
   return TB_SIM_OK;
 }
@@ -529,13 +541,26 @@ static int advance(tb_system *sys, const tb_run_options *o, tb_solver *s, tb_run
   } else {
     do {
       flag = CVode(s->cvode, tout, s->y, &t, CV_NORMAL);
-      if (flag == CV_ROOT_RETURN) c->transitions++;
-    } while (flag == CV_ROOT_RETURN && t < tout);
+      if (flag != CV_ROOT_RETURN) break;
+      bool terminator = false;
+      CVodeGetRootInfo(s->cvode, c->roots_found);
+      for (int k = 0; k < c->nslack; k++) c->transitions += c->roots_found[k] != 0;
+      for (int k = 0; k < c->nshadow; k++) terminator |= c->roots_found[c->nslack + k] != 0;
+      if (terminator) {
+        /* a restart at order 1 from the state there: no history across the jump */
+        long v = 0;
+        CVodeGetNumSteps(s->cvode, &v), c->steps0 += v;
+        CVodeGetNumRhsEvals(s->cvode, &v), c->rhs0 += v;
+        if (o->integrator == TB_INTEGRATOR_BDF && CVodeGetNumJacEvals(s->cvode, &v) == 0) c->jac0 += v;
+        if (CVodeReInit(s->cvode, t, s->y)) return integration_failed(sys, o, c, CV_ILL_INPUT, t);
+        c->restarts++;
+      }
+    } while (t < tout);
   }
   return flag < 0 ? integration_failed(sys, o, c, flag, t) : TB_SIM_OK;
 }
 
-static void collect_stats(const tb_run_options *o, const tb_solver *s, tb_run_stats *st)
+static void collect_stats(const tb_run_options *o, const tb_solver *s, const tb_run_ctx *c, tb_run_stats *st)
 {
   long v = 0;
   if (o->integrator == TB_INTEGRATOR_ERK) {
@@ -561,6 +586,8 @@ static void collect_stats(const tb_run_options *o, const tb_solver *s, tb_run_st
   CVodeGetLastOrder(s->cvode, &st->last_order);
   st->jac_evals = 0;
   if (o->integrator == TB_INTEGRATOR_BDF && CVodeGetNumJacEvals(s->cvode, &v) == 0) st->jac_evals = v;
+  /* and the counts before the terminators' restarts */
+  st->steps += c->steps0, st->rhs_evals += c->rhs0, st->jac_evals += c->jac0;
 }
 
 int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv_path, tb_progress_fn progress,
@@ -607,9 +634,10 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
     stats->factor_seconds = c.factor_s;
     stats->solve_seconds = c.solve_s;
     stats->slack_transitions = c.transitions;
-    collect_stats(o, &s, stats);
+    collect_stats(o, &s, &c, stats);
   }
   solver_free(&s);
+  free(c.roots_found);
   const int close_status = tb_output_close(sys, &out, status == TB_SIM_OK);
   return status != TB_SIM_OK ? status : close_status;
 }

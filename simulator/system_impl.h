@@ -250,6 +250,12 @@ TB_HIDDEN void tb_slack_functions(const tb_model *m, double t, const double *y, 
 
 /* ---- environment (dynamics.c) ---- */
 
+/* g[k] for each segment with the thermal model: changes sign where its
+ * midpoint crosses the cylindrical shadow's edge (positive in sunlight),
+ * continuous: rho - Re behind the terminator plane (rho the distance from
+ * the shadow's axis), |r| - Re + r.sun in front of it. */
+TB_HIDDEN void tb_shadow_functions(const tb_model *m, double t, const double *y, double *g);
+
 /* The Sun's unit vector on the computation's axes at t, and the solar flux
  * there (W/m^2). */
 TB_HIDDEN void tb_env_sun(const tb_model *m, double t, double sun[3], double *flux);
