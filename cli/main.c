@@ -537,6 +537,12 @@ static int cmd_show(int argc, char **argv)
       tb_json_string(&j, "name", s->bodies[i].name);
       if (isinf(s->bodies[i].mass)) tb_json_string(&j, "mass", "inf");
       else tb_json_number(&j, "mass", s->bodies[i].mass);
+      if (s->bodies[i].cd > 0) {
+        tb_json_object(&j, "drag");
+        tb_json_number(&j, "cd", s->bodies[i].cd);
+        tb_json_number(&j, "area", s->bodies[i].area);
+        tb_json_close_object(&j);
+      }
       tb_json_close_object(&j);
     }
     tb_json_close_array(&j);
@@ -562,6 +568,39 @@ static int cmd_show(int argc, char **argv)
       tb_json_close_object(&j);
     }
     tb_json_close_array(&j);
+    if (s->environment.active) {
+      /* docs/cases.md, "Environment" */
+      tb_json_object(&j, "environment");
+      tb_json_number(&j, "epoch_jd", s->environment.epoch_jd);
+      tb_json_number(&j, "raan", s->environment.raan);
+      tb_json_number(&j, "earth_rate", s->environment.earth_rate);
+      if (s->environment.drag) {
+        tb_json_object(&j, "atmosphere");
+        tb_json_string(&j, "model", "exponential");
+        tb_json_number(&j, "density", s->environment.density);
+        tb_json_number(&j, "altitude", s->environment.altitude);
+        tb_json_number(&j, "scale_height", s->environment.scale_height);
+        tb_json_close_object(&j);
+      }
+      tb_json_object(&j, "tether");
+      tb_json_number(&j, "diameter", s->environment.tether_diameter);
+      tb_json_number(&j, "cd", s->environment.tether_cd);
+      tb_json_number(&j, "density", s->environment.tether_density);
+      tb_json_close_object(&j);
+      if (s->environment.thermal) {
+        tb_json_object(&j, "thermal");
+        tb_json_number(&j, "absorptivity", s->environment.absorptivity);
+        tb_json_number(&j, "emissivity", s->environment.emissivity);
+        tb_json_number(&j, "heat_capacity", s->environment.heat_capacity);
+        tb_json_number(&j, "expansion", s->environment.expansion);
+        tb_json_number(&j, "temperature", s->environment.temperature0);
+        tb_json_number(&j, "solar_constant", s->environment.solar_constant);
+        tb_json_number(&j, "earth_ir", s->environment.earth_ir);
+        tb_json_number(&j, "albedo", s->environment.albedo);
+        tb_json_close_object(&j);
+      }
+      tb_json_close_object(&j);
+    }
     tb_json_object(&j, "initial");
     tb_json_number(&j, "in_plane", s->initial.theta);
     tb_json_number(&j, "out_of_plane", s->initial.phi);
@@ -643,8 +682,11 @@ static int cmd_show(int argc, char **argv)
            from_db(s, TB_FROM_DATABASE_INCLINATION));
     printf("  n0 = sqrt(mu/R^3) %.17g rad/s\n", n0);
     printf("bodies, lower end first\n");
-    for (int i = 0; i < s->nbodies; i++)
-      printf("  %-20s %.17g kg%s\n", s->bodies[i].name, s->bodies[i].mass, from_db(s, TB_FROM_DATABASE_BODIES));
+    for (int i = 0; i < s->nbodies; i++) {
+      printf("  %-20s %.17g kg%s", s->bodies[i].name, s->bodies[i].mass, from_db(s, TB_FROM_DATABASE_BODIES));
+      if (s->bodies[i].cd > 0) printf(", drag cd %.17g, area %.17g m^2", s->bodies[i].cd, s->bodies[i].area);
+      printf("\n");
+    }
     printf("tether segments\n");
     for (int k = 0; k < s->nsegments; k++) {
       const tb_case_segment *g = &s->segments[k];
@@ -669,6 +711,21 @@ static int cmd_show(int argc, char **argv)
         printf(")");
       }
       printf("\n");
+    }
+    if (s->environment.active) {
+      const tb_case_environment *e = &s->environment;
+      printf("environment (docs/cases.md, 'Environment'; docs/environment.md)\n");
+      printf("  epoch JD %.17g (TT), raan %.17g rad, earth rate %.17g rad/s\n", e->epoch_jd, e->raan, e->earth_rate);
+      if (e->drag)
+        printf("  atmosphere: exponential, %.17g kg/m^3 at %.17g m, scale height %.17g m\n", e->density, e->altitude,
+               e->scale_height);
+      printf("  tether: diameter %.17g m, cd %.17g, density %.17g kg/m^3\n", e->tether_diameter, e->tether_cd,
+             e->tether_density);
+      if (e->thermal)
+        printf("  thermal: absorptivity %.17g, emissivity %.17g, heat capacity %.17g J/(kg K), expansion %.17g /K, "
+               "%.17g K at t = 0, solar constant %.17g W/m^2, Earth infrared %.17g W/m^2, albedo %.17g\n",
+               e->absorptivity, e->emissivity, e->heat_capacity, e->expansion, e->temperature0, e->solar_constant,
+               e->earth_ir, e->albedo);
     }
     printf("initial state (docs/cases.md, 'Initial state')\n  in-plane %.17g rad, out-of-plane %.17g rad\n"
            "  rates %.17g, %.17g rad/s\n  stretch %.17g m\n",

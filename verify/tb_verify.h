@@ -116,6 +116,23 @@ typedef struct {
   int line;
 } tb_check_spec;
 
+/* The environment's "simple" models (docs/cases.md, "Environment";
+ * docs/environment.md): the Sun's epoch and the orbit's node, drag in an
+ * exponential atmosphere, the tethers' thermal model. */
+typedef struct {
+  int active;              /* 0: no environment: key */
+  double epoch_jd;         /* Julian date of t = 0 (TT) */
+  double raan;             /* rad: the right ascension of the ascending node at t = 0 */
+  double earth_rate;       /* rad/s: the atmosphere's rotation */
+  int drag;                /* atmosphere: given */
+  double density, altitude, scale_height; /* kg/m^3, m, m: the exponential model */
+  double tether_diameter, tether_cd, tether_density; /* m, -, kg/m^3 */
+  int thermal;             /* thermal: given */
+  double absorptivity, emissivity, heat_capacity, expansion, temperature0;
+  double solar_constant, earth_ir, albedo;
+  int line;
+} tb_case_environment;
+
 /* Everything a case says, resolved: units are SI, angles radians, rates
  * rad/s, the run length in seconds (docs/cases.md says how each is derived). */
 typedef struct {
@@ -164,22 +181,7 @@ typedef struct {
     double balance_factor;   /* its l0 + factor dl: m_crawler / (the masses below it) */
     int line;
   } crawl;
-  /* The environment's "simple" models (docs/cases.md, "Environment";
-   * docs/environment.md): the Sun's epoch and the orbit's node, drag in an
-   * exponential atmosphere, the tethers' thermal model. */
-  struct {
-    int active;              /* 0: no environment: key */
-    double epoch_jd;         /* Julian date of t = 0 (TT) */
-    double raan;             /* rad: the right ascension of the ascending node at t = 0 */
-    double earth_rate;       /* rad/s: the atmosphere's rotation */
-    int drag;                /* atmosphere: given */
-    double density, altitude, scale_height; /* kg/m^3, m, m: the exponential model */
-    double tether_diameter, tether_cd, tether_density; /* m, -, kg/m^3 */
-    int thermal;             /* thermal: given */
-    double absorptivity, emissivity, heat_capacity, expansion, temperature0;
-    double solar_constant, earth_ir, albedo;
-    int line;
-  } environment;
+  tb_case_environment environment;
   int nchecks;
   tb_check_spec checks[TB_CASE_MAX_CHECKS];
   /* Lines of the sections, for messages. */
