@@ -520,3 +520,81 @@ Test(environment, orbit_decay_against_the_closed_form)
   free(ra), free(rb);
   tb_table_free(a), tb_table_free(b);
 }
+
+Test(environment, builder_refusals)
+{
+  tb_environment env = case_environment(1, 1);
+  tb_system *sys = env_system(NULL);
+  cr_assert_eq(tb_system_state_size(sys), 24, "no environment: no temperatures");
+  double sun[3];
+  assert_error(sys, tb_system_sun_direction(sys, 0, sun), TB_SIM_EINVAL, "sun direction: no environment set");
+  env.scale_height = 0;
+  assert_error(sys, tb_system_set_environment(sys, &env), TB_SIM_EINVAL,
+               "environment: drag needs a positive density and scale height, a finite base altitude and earth rate, a "
+               "tether cd >= 0");
+  env = case_environment(0, 1);
+  env.emissivity = 0;
+  assert_error(sys, tb_system_set_environment(sys, &env), TB_SIM_EINVAL,
+               "environment: thermal needs a positive density, heat capacity and initial temperature, absorptivity and "
+               "albedo in [0, 1], emissivity in (0, 1], a finite expansion, fluxes and shadow width >= 0");
+  env = case_environment(1, 0);
+  env.tether_diameter = -1;
+  assert_error(sys, tb_system_set_environment(sys, &env), TB_SIM_EINVAL,
+               "environment: the tether's diameter must be positive");
+  assert_error_at(sys, tb_system_set_body_drag(sys, 1, -2.2, 1), TB_SIM_EINVAL,
+                  "station: drag: cd and area must be >= 0 and finite", 1, -1);
+  assert_error(sys, tb_system_set_body_drag(sys, 7, 2.2, 1), TB_SIM_EINVAL, "drag: no body 7");
+  /* with thermal: one temperature per segment; the Sun on the computation's axes */
+  env = case_environment(1, 1);
+  assert_sim(sys, tb_system_set_environment(sys, &env), TB_SIM_OK);
+  cr_assert_eq(tb_system_state_size(sys), 27);
+  assert_sim(sys, tb_system_sun_direction(sys, 0, sun), TB_SIM_OK);
+  /* the Sun at RA 359.90 deg, Dec -0.043 deg; raan 0: the computation's
+   * x is the equinox, its y the equator's y turned by 28.5 deg */
+  double u[3], au;
+  tb_sun_position(env.epoch_jd, u, &au, NULL);
+  const double ci = cos(E_INC), si = sin(E_INC), want[3] = {u[0], ci * u[1] + si * u[2], -si * u[1] + ci * u[2]};
+  cr_assert(diff3(sun, want) < 1e-15, "sun (%g %g %g)", sun[0], sun[1], sun[2]);
+  /* removed: the state loses them */
+  assert_sim(sys, tb_system_set_environment(sys, NULL), TB_SIM_OK);
+  cr_assert_eq(tb_system_state_size(sys), 24);
+  tb_system_free(sys);
+  /* Kelvin-Voigt damping with the thermal strain: refused by prepare */
+  sys = tb_system_create();
+  cr_assert_eq(tb_system_add_body(sys, "a", 1000), 0);
+  cr_assert_eq(tb_system_add_body(sys, "b", 500), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "s", 0, 1000, 2e4, 10), 0);
+  assert_sim(sys, tb_system_set_environment(sys, &env), TB_SIM_OK);
+  assert_error_at(sys, tb_system_prepare(sys), TB_SIM_EINVAL,
+                  "s: the thermal strain's rate with Kelvin-Voigt damping is not modelled (give damping 0 or no thermal "
+                  "model)", -1, 0);
+  tb_system_free(sys);
+}
+
+Test(environment, no_environment_changes_nothing)
+{
+  /* The same system with an environment of neither drag nor heat (a
+   * thermal model with alpha_T = 0 and no drag keeps the mechanics): the
+   * accelerations of the state equations are bit-identical to none. */
+  tb_environment env = case_environment(0, 1);
+  env.expansion = 0;
+  tb_system *a = env_system(NULL), *b = env_system(&env);
+  double ya[27], yb[27], fa[27], fb[27];
+  assert_sim(a, tb_system_initial_state(a, ya), TB_SIM_OK);
+  assert_sim(b, tb_system_initial_state(b, yb), TB_SIM_OK);
+  for (int j = 0; j < 24; j++) cr_assert_eq(ya[j], yb[j]);
+  for (int j = 0; j < 24; j++) ya[j] += 1e-3 * (j % 5), yb[j] = ya[j];
+  assert_sim(a, tb_system_rhs(a, 1234.5, ya, fa), TB_SIM_OK);
+  assert_sim(b, tb_system_rhs(b, 1234.5, yb, fb), TB_SIM_OK);
+  for (int j = 0; j < 24; j++) cr_assert_eq(fa[j], fb[j], "component %d: %.17g against %.17g", j, fb[j], fa[j]);
+  /* control: the case's alpha_T moves them (the temperature 290 K is the
+   * reference, so a colder one) */
+  env.expansion = -2e-6;
+  tb_system *c = env_system(&env);
+  yb[25] = 200;
+  assert_sim(c, tb_system_rhs(c, 1234.5, yb, fb), TB_SIM_OK);
+  bool differs = false;
+  for (int j = 0; j < 24; j++) differs |= fa[j] != fb[j];
+  cr_assert(differs);
+  tb_system_free(a), tb_system_free(b), tb_system_free(c);
+}
