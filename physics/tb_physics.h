@@ -79,6 +79,16 @@ void tb_gravity_gradient(const tb_gravity *g, const double r[3], double G[9]);
 /* Exponential atmosphere: rho0 exp(-(h - h0)/H), kg/m^3, h the altitude (m). */
 double tb_exponential_density(double h, double rho0, double h0, double H);
 
+/* The Harris-Priester atmosphere (Montenbruck and Gill, Satellite Orbits,
+ * 2000, section 3.5.2, table 3.8: mean solar activity, 100 to 1000 km):
+ * kg/m^3 at altitude h (m) and unit position r (equatorial axes of the
+ * Sun's), the Sun at right ascension ra and declination dec (rad): the
+ * table's minimum and maximum, each interpolated exponentially in h, mixed
+ * by cos^n(psi/2), psi the angle from the bulge's apex (the Sun's RA + 30
+ * deg, its declination); n 2 (low inclinations) to 6 (polar). 0 outside
+ * 100 to 1000 km. */
+double tb_harris_priester_density(double h, const double r[3], double ra, double dec, double n);
+
 /* Julian date of a calendar date and time (proleptic Gregorian, the time
  * scale the caller's: the Sun's formula below wants TT). */
 double tb_julian_date(int year, int month, int day, int hour, int minute, double second);

@@ -286,6 +286,8 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
                                 .density = c->environment.density,
                                 .altitude = c->environment.altitude,
                                 .scale_height = c->environment.scale_height,
+                                .harris_priester = c->environment.harris_priester,
+                                .hp_exponent = c->environment.hp_exponent,
                                 .earth_rate = c->environment.earth_rate,
                                 .tether_cd = c->environment.tether_cd,
                                 .tether_diameter = c->environment.tether_diameter,

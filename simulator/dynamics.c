@@ -66,11 +66,18 @@ static void relative_air(const tb_model *m, const double r[3], const double v[3]
   out[2] = v[2] - w * (p[0] * r[1] - p[1] * r[0]);
 }
 
-static double density_at(const tb_model *m, const double r[3])
+static double density_at(const tb_model *m, double t, const double r[3])
 {
   const tb_environment *e = m->env;
   const double h = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - m->gravity.Re;
-  return tb_exponential_density(h, e->density, e->altitude, e->scale_height);
+  if (!e->harris_priester) return tb_exponential_density(h, e->density, e->altitude, e->scale_height);
+  /* the bulge follows the Sun: r on the equatorial axes (the transpose of eq_to_comp) */
+  double u[3], au, rd[2];
+  tb_sun_position(e->epoch_jd + t / 86400.0, u, &au, rd);
+  const double *M = m->eq_to_comp;
+  const double re[3] = {M[0] * r[0] + M[3] * r[1] + M[6] * r[2], M[1] * r[0] + M[4] * r[1] + M[7] * r[2],
+                        M[2] * r[0] + M[5] * r[1] + M[8] * r[2]};
+  return tb_harris_priester_density(h, re, rd[0], rd[1], e->hp_exponent);
 }
 
 void tb_env_body_drag(const tb_model *m, const tb_turn *q, const double *y, int i, double F[3])
@@ -83,7 +90,7 @@ void tb_env_body_drag(const tb_model *m, const tb_turn *q, const double *y, int 
   tb_body_offset(m, q, y, i, d, v);
   for (int j = 0; j < 3; j++) r[j] = R[j] + d[j], vi[j] = V[j] + v[j];
   relative_air(m, r, vi, vr);
-  const double k = -0.5 * density_at(m, r) * cda * sqrt(vr[0] * vr[0] + vr[1] * vr[1] + vr[2] * vr[2]);
+  const double k = -0.5 * density_at(m, q->t, r) * cda * sqrt(vr[0] * vr[0] + vr[1] * vr[1] + vr[2] * vr[2]);
   for (int j = 0; j < 3; j++) F[j] = k * vr[j];
 }
 
@@ -116,7 +123,7 @@ void tb_env_segment_drag(const tb_model *m, const tb_turn *q, const double *y, i
   const double along = vr[0] * u[0] + vr[1] * u[1] + vr[2] * u[2];
   double vn[3];
   for (int j = 0; j < 3; j++) vn[j] = vr[j] - along * u[j];
-  const double c = -0.5 * density_at(m, rm) * e->tether_cd * e->tether_diameter * l *
+  const double c = -0.5 * density_at(m, q->t, rm) * e->tether_cd * e->tether_diameter * l *
                    sqrt(vn[0] * vn[0] + vn[1] * vn[1] + vn[2] * vn[2]);
   for (int j = 0; j < 3; j++) F[j] = c * vn[j];
 }

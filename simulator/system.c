@@ -384,7 +384,10 @@ int tb_system_set_environment(tb_system *sys, const tb_environment *e)
   }
   if (!isfinite(e->epoch_jd) || !isfinite(e->raan))
     return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "environment: epoch and raan must be finite");
-  if (e->drag && (!finite_pos(e->density) || !isfinite(e->altitude) || !finite_pos(e->scale_height) ||
+  if (e->drag && e->harris_priester && !(e->hp_exponent >= 2 && e->hp_exponent <= 6))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "environment: the Harris-Priester exponent must be in [2, 6]");
+  if (e->drag && ((!e->harris_priester && (!finite_pos(e->density) || !isfinite(e->altitude) ||
+                                           !finite_pos(e->scale_height))) ||
                   !isfinite(e->earth_rate) || !finite_nonneg(e->tether_cd)))
     return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "environment: drag needs a positive density and scale height, a finite "
                    "base altitude and earth rate, a tether cd >= 0");

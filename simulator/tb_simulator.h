@@ -202,6 +202,11 @@ typedef struct {
    * end body. */
   int drag;
   double density, altitude, scale_height, earth_rate;
+  /* harris_priester non-zero: the Harris-Priester density
+   * (tb_harris_priester_density, its exponent n) instead of the
+   * exponential one (density, altitude, scale_height unused) */
+  int harris_priester;
+  double hp_exponent;
   double tether_cd, tether_diameter; /* -, m (the thermal model's diameter too) */
   /* Thermal (on: thermal non-zero): every segment's temperature is a state,
    * C T' = alpha_s S d l sin(angle to the Sun) lit + eps q_ir (Re/r)^2 d l

@@ -913,7 +913,7 @@ static int env_range(parse_ctx *p, map_ref m, const char *where, const char *key
 static int parse_environment(parse_ctx *p, map_ref root, tb_case_spec *c)
 {
   static const char *const keys[] = {"epoch", "raan_deg", "raan", "earth_rate", "atmosphere", "tether", "thermal", NULL};
-  static const char *const akeys[] = {"model", "density", "altitude", "scale_height", NULL};
+  static const char *const akeys[] = {"model", "density", "altitude", "scale_height", "exponent", NULL};
   static const char *const tkeys[] = {"diameter", "cd", "density", NULL};
   static const char *const hkeys[] = {"absorptivity", "emissivity", "heat_capacity", "expansion", "temperature",
                                       "solar_constant", "earth_ir", "albedo", NULL};
@@ -958,8 +958,28 @@ static int parse_environment(parse_ctx *p, map_ref root, tb_case_spec *c)
     if (check_keys(p, a, "environment.atmosphere", akeys) ||
         get_string(p, a, "environment.atmosphere", "model", true, model, sizeof model, &mline) < 0)
       return -1;
-    if (strcmp(model, "exponential"))
-      return fail(p, mline, "environment.atmosphere.model", "'%s' is not exponential (the one model there is)", model);
+    const char *wa = "environment.atmosphere";
+    if (!strcmp(model, "harris-priester")) {
+      /* the table is the model's own: no exponential keys; its exponent n */
+      static const char *const own[] = {"density", "altitude", "scale_height", NULL};
+      for (int q = 0; own[q]; q++) {
+        int kl;
+        if (lookup(a, own[q], &kl)) {
+          char f[64];
+          snprintf(f, sizeof f, "%s.%s", wa, own[q]);
+          return fail(p, kl, f, "the Harris-Priester model takes its densities from its table (give exponent only)");
+        }
+      }
+      if (env_range(p, a, wa, "exponent", 2, 6, &c->environment.hp_exponent)) return -1;
+      c->environment.harris_priester = 1;
+      c->environment.drag = 1;
+    } else if (strcmp(model, "exponential")) {
+      return fail(p, mline, "environment.atmosphere.model", "'%s' is not exponential or harris-priester", model);
+    } else if (lookup(a, "exponent", &mline)) {
+      return fail(p, mline, "environment.atmosphere.exponent", "the exponential model has no exponent (Harris-Priester's)");
+    }
+  }
+  if (a.map && !c->environment.harris_priester) {
     if (env_positive(p, a, "environment.atmosphere", "density", &c->environment.density) ||
         get_number(p, a, "environment.atmosphere", "altitude", true, &c->environment.altitude) < 0)
       return -1;
@@ -967,7 +987,7 @@ static int parse_environment(parse_ctx *p, map_ref root, tb_case_spec *c)
       return fail(p, p->value_line, "environment.atmosphere.altitude", "must be finite");
     if (env_positive(p, a, "environment.atmosphere", "scale_height", &c->environment.scale_height)) return -1;
     c->environment.drag = 1;
-  } else {
+  } else if (!a.map) {
     for (int i = 0; i < c->nbodies; i++)
       if (c->bodies[i].cd > 0) {
         char f[48];

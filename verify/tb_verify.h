@@ -126,6 +126,8 @@ typedef struct {
   double earth_rate;       /* rad/s: the atmosphere's rotation */
   int drag;                /* atmosphere: given */
   double density, altitude, scale_height; /* kg/m^3, m, m: the exponential model */
+  int harris_priester;     /* model: harris-priester (its exponent n) instead */
+  double hp_exponent;
   double tether_diameter, tether_cd, tether_density; /* m, -, kg/m^3 */
   int thermal;             /* thermal: given */
   double absorptivity, emissivity, heat_capacity, expansion, temperature0;

@@ -598,3 +598,54 @@ Test(environment, no_environment_changes_nothing)
   cr_assert(differs);
   tb_system_free(a), tb_system_free(b), tb_system_free(c);
 }
+
+Test(environment, harris_priester_density)
+{
+  /* Montenbruck and Gill, table 3.8 at 400 km: 2.249 and 7.492 g/km^3 */
+  const double ra = 0.3, dec = 0.2, lag = 30 * M_PI / 180;
+  const double apex[3] = {cos(dec) * cos(ra + lag), cos(dec) * sin(ra + lag), sin(dec)};
+  const double anti[3] = {-apex[0], -apex[1], -apex[2]};
+  const double side[3] = {-sin(ra + lag), cos(ra + lag), 0}; /* 90 deg from the apex */
+  cr_assert(fabs(tb_harris_priester_density(400e3, anti, ra, dec, 2) / 2.249e-12 - 1) < 1e-14);
+  cr_assert(fabs(tb_harris_priester_density(400e3, apex, ra, dec, 2) / 7.492e-12 - 1) < 1e-14);
+  /* 90 deg from the apex: cos^n(45 deg) of the difference */
+  cr_assert(fabs(tb_harris_priester_density(400e3, side, ra, dec, 2) / (2.249e-12 + 0.5 * 5.243e-12) - 1) < 1e-14);
+  cr_assert(fabs(tb_harris_priester_density(400e3, side, ra, dec, 6) / (2.249e-12 + 0.125 * 5.243e-12) - 1) < 1e-14);
+  /* between the table's heights: exponential, the geometric mean halfway */
+  const double mid = tb_harris_priester_density(410e3, anti, ra, dec, 2), geo = sqrt(2.249 * 1.558) * 1e-12;
+  cr_log_info("Harris-Priester at 410 km, night: %.6e (geometric mean %.6e)", mid, geo);
+  cr_assert(fabs(mid / geo - 1) < 1e-14, "%.9e", mid);
+  /* control: a linear interpolation is 1.7 % higher */
+  cr_assert(fabs(0.5 * (2.249 + 1.558) * 1e-12 / geo - 1) > 1e-2);
+  /* outside 100 to 1000 km: none */
+  cr_assert_eq(tb_harris_priester_density(1001e3, anti, ra, dec, 2), 0.0);
+  cr_assert_eq(tb_harris_priester_density(99e3, anti, ra, dec, 2), 0.0);
+}
+
+/* The station's largest over smallest drag over the first orbit. */
+static double station_drag_swing(int harris_priester)
+{
+  tb_environment env = case_environment(1, 0);
+  env.harris_priester = harris_priester;
+  env.hp_exponent = 2;
+  tb_table *t = run_table(env_system(&env), 5550.0, 5.0, 1e-10);
+  const double *F = col(t, "station.drag");
+  double lo = INFINITY, hi = 0;
+  for (size_t i = 0; i < tb_table_rows(t); i++) lo = fmin(lo, F[i]), hi = fmax(hi, F[i]);
+  tb_table_free(t);
+  cr_log_info("%s: station drag %.4f to %.4f N", harris_priester ? "Harris-Priester" : "exponential", lo, hi);
+  return hi / lo;
+}
+
+Test(environment, harris_priester_bulge_in_a_run)
+{
+  /* The Sun nearly in the orbit plane: the orbit passes near the bulge's
+   * apex and its antipode; the table's maximum over its minimum is 3.33 at
+   * 400 km (measured: 0.1278 to 0.4278 N, 3.35 with the altitude's change
+   * along the orbit); asserted above 2 */
+  const double hp = station_drag_swing(1);
+  cr_assert(hp > 2.0, "swing %.3f", hp);
+  /* control: the exponential model (altitude alone: J2's few km) */
+  const double ex = station_drag_swing(0);
+  cr_assert(ex < 1.1, "control: swing %.3f", ex);
+}

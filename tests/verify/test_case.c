@@ -2308,6 +2308,15 @@ Test(case_environment, parsed)
   cr_assert_eq(tb_case_get(c)->environment.drag, 0);
   cr_assert_eq(tb_case_get(c)->environment.thermal, 1);
   tb_case_free(c);
+  /* Harris-Priester: its exponent, the bodies' drag */
+  env_text(text, sizeof text, "  - {name: a, mass: 1000, drag: {cd: 2.2, area: 20}}\n",
+           ENV_HEAD "  atmosphere: {model: harris-priester, exponent: 2}\n" ENV_TETHER);
+  c = parse_ok(text);
+  cr_assert_eq(tb_case_get(c)->environment.drag, 1);
+  cr_assert_eq(tb_case_get(c)->environment.harris_priester, 1);
+  cr_assert_eq(tb_case_get(c)->environment.hp_exponent, 2);
+  cr_assert_eq(tb_case_get(c)->bodies[0].area, 20);
+  tb_case_free(c);
   c = parse_ok(minimal);
   cr_assert_eq(tb_case_get(c)->environment.active, 0, "no environment");
   tb_case_free(c);
@@ -2334,9 +2343,19 @@ Test(case_environment, refused)
   env_text(text, sizeof text, NULL, ENV_HEAD "  wind: 3\n" ENV_ATM ENV_TETHER);
   expect_parse_error(text, "t.yaml:15: environment.wind: unknown key");
   env_text(text, sizeof text, NULL,
-           ENV_HEAD "  atmosphere: {model: harris-priester, density: 1.0e-12, altitude: 0, scale_height: 1}\n" ENV_TETHER);
-  expect_parse_error(text, "t.yaml:15: environment.atmosphere.model: 'harris-priester' is not exponential (the one "
-                           "model there is)");
+           ENV_HEAD "  atmosphere: {model: jacchia, density: 1.0e-12, altitude: 0, scale_height: 1}\n" ENV_TETHER);
+  expect_parse_error(text, "t.yaml:15: environment.atmosphere.model: 'jacchia' is not exponential or harris-priester");
+  env_text(text, sizeof text, NULL,
+           ENV_HEAD "  atmosphere: {model: harris-priester, density: 1.0e-12, exponent: 2}\n" ENV_TETHER);
+  expect_parse_error(text, "t.yaml:15: environment.atmosphere.density: the Harris-Priester model takes its densities "
+                           "from its table (give exponent only)");
+  env_text(text, sizeof text, NULL, ENV_HEAD "  atmosphere: {model: harris-priester, exponent: 8}\n" ENV_TETHER);
+  expect_parse_error(text, "t.yaml:15: environment.atmosphere.exponent: must be in [2, 6]");
+  env_text(text, sizeof text, NULL,
+           ENV_HEAD "  atmosphere: {model: exponential, density: 3.7e-12, altitude: 4.0e+5, scale_height: 5.8e+4, "
+                    "exponent: 2}\n" ENV_TETHER);
+  expect_parse_error(text, "t.yaml:15: environment.atmosphere.exponent: the exponential model has no exponent "
+                           "(Harris-Priester's)");
   env_text(text, sizeof text, NULL,
            ENV_HEAD "  atmosphere: {model: exponential, density: 3.7e-12, altitude: 4.0e+5, scale_height: -1}\n" ENV_TETHER);
   expect_parse_error(text, "t.yaml:15: environment.atmosphere.scale_height: must be positive and finite");
