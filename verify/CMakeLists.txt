@@ -4,7 +4,18 @@
 set(database_file ${PROJECT_SOURCE_DIR}/testcases/database.yaml)
 file(GLOB case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/testcases/*.yaml)
 list(REMOVE_ITEM case_files ${database_file})
-list(SORT case_files)
+# Sorted by id, the file name less ".yaml" (as paths "a-b.yaml" comes before
+# "a.yaml"; as ids "a" comes before "a-b").
+set(case_ids "")
+foreach(f ${case_files})
+  get_filename_component(id ${f} NAME_WLE)
+  list(APPEND case_ids ${id})
+endforeach()
+list(SORT case_ids)
+set(case_files "")
+foreach(id ${case_ids})
+  list(APPEND case_files ${PROJECT_SOURCE_DIR}/testcases/${id}.yaml)
+endforeach()
 set(builtin_c ${CMAKE_CURRENT_BINARY_DIR}/builtin_cases.c)
 add_custom_command(
   OUTPUT ${builtin_c}

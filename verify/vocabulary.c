@@ -974,6 +974,15 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
     snprintf(why, whylen, "%s needs fixed unstretched lengths: the case's crawl does work on the system", m->name);
     return -1;
   }
+  /* Drag and the thermal strain do work on the system too. */
+  if (c->environment.active && (k->measure == TB_MEASURE_ENERGY_DRIFT || k->measure == TB_MEASURE_JACOBI_DRIFT ||
+                                k->measure == TB_MEASURE_ENERGY_INCREASE ||
+                                k->measure == TB_MEASURE_AXIAL_MOMENTUM_DRIFT)) {
+    *field = "measure";
+    snprintf(why, whylen, "%s needs a conservative system: the case's environment (drag, thermal strain) does work on "
+             "it", m->name);
+    return -1;
+  }
   if (m->column == NEEDS_SIGNAL) {
     if (!strcmp(k->column, "state")) {
       snprintf(why, whylen, "%s reads one column of the record (e.g. line.theta), not the state", m->name);

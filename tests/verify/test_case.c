@@ -2397,6 +2397,13 @@ Test(case_environment, its_columns)
   expect_check_ok(env_head, "max-deviation", "s.temperature", "reference", NULL);
   expect_check_ok(env_head, "max-deviation", "a.drag", "reference", NULL);
   expect_check_ok(env_head, "max-deviation", "s.drag", "reference", NULL);
+  /* drag and the thermal strain do work: no conservation measures */
+  expect_check_error(env_head, "energy-drift", "state", "zero", NULL, "measure", AT_MEASURE,
+                     "energy-drift needs a conservative system: the case's environment (drag, thermal strain) does "
+                     "work on it");
+  expect_check_error(env_head, "axial-momentum-drift", "state", "zero", NULL, "measure", AT_MEASURE,
+                     "axial-momentum-drift needs a conservative system: the case's environment (drag, thermal strain) "
+                     "does work on it");
   /* without the environment they are not columns */
   expect_check_error(damper_head, "max-deviation", "s.temperature", "reference", NULL, "column", AT_COLUMN,
                      "'s.temperature' is not a column of this case's record (line.theta, line.phi, cm.rx.., BODY.x.., "

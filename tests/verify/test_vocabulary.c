@@ -115,7 +115,8 @@ static double direct_value(const char *id, const char *expected, double t)
     if (!strcmp(id, "elevator-balanced-100")) law = (tb_crawl_law){TB_CRAWL_RE, 10, 100, 4, 500, NAN, 1e-3};
     else if (!strcmp(id, "elevator-re-100")) law = (tb_crawl_law){TB_CRAWL_RE, d, 100, 4, 500, NAN, 1e-3};
     else if (!strcmp(id, "elevator-re-200")) law = (tb_crawl_law){TB_CRAWL_RE, d, 200, 4, 500, NAN, 1e-3};
-    else if (!strcmp(id, "elevator-re-400") || !strcmp(id, "elevator-damped-400"))
+    else if (!strcmp(id, "elevator-re-400") || !strcmp(id, "elevator-damped-400") ||
+             !strcmp(id, "elevator-re-400-aero-thermal"))
       law = (tb_crawl_law){TB_CRAWL_RE, d, 400, 4, 1000, NAN, 1e-3};
     else if (!strcmp(id, "elevator-mht-400")) law = (tb_crawl_law){TB_CRAWL_MHT, 10, 400, 4, NAN, 0.2, 1e-3};
     else return NAN;
