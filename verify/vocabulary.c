@@ -965,6 +965,16 @@ static bool known_column(const tb_case_spec *c, const char *col)
       for (int j = 0; dq[j]; j++)
         if (!strcmp(owner, c->bodies[i].name) && !strcmp(q, dq[j])) return true;
   }
+  /* The environment's columns: B.drag, S.drag with drag, S.temperature
+   * with the thermal model (massless segments: their own names). */
+  if (c->environment.active) {
+    for (int i = 0; c->environment.drag && i < c->nbodies; i++)
+      if (!strcmp(owner, c->bodies[i].name) && !strcmp(q, "drag")) return true;
+    for (int k = 0; k < c->nsegments; k++)
+      if (!strcmp(owner, c->segments[k].name) &&
+          ((c->environment.drag && !strcmp(q, "drag")) || (c->environment.thermal && !strcmp(q, "temperature"))))
+        return true;
+  }
   return false;
 }
 
@@ -991,6 +1001,15 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
                           k->measure == TB_MEASURE_ENERGY_INCREASE)) {
     *field = "measure";
     snprintf(why, whylen, "%s needs fixed unstretched lengths: the case's crawl does work on the system", m->name);
+    return -1;
+  }
+  /* Drag and the thermal strain do work on the system too. */
+  if (c->environment.active && (k->measure == TB_MEASURE_ENERGY_DRIFT || k->measure == TB_MEASURE_JACOBI_DRIFT ||
+                                k->measure == TB_MEASURE_ENERGY_INCREASE ||
+                                k->measure == TB_MEASURE_AXIAL_MOMENTUM_DRIFT)) {
+    *field = "measure";
+    snprintf(why, whylen, "%s needs a conservative system: the case's environment (drag, thermal strain) does work on "
+             "it", m->name);
     return -1;
   }
   if (m->column == NEEDS_SIGNAL) {
