@@ -61,40 +61,40 @@ checks:
     column: station.fx
     expected: reference
     tolerance: 1.6e-4
-    reason: "the station's radial specific force (tethers and drag): the reference (bdf, rtol 1.0e-14) has an error estimate of 1.12e-05; correct simulators reach dirk 4.8e-05, erk 4.6e-06 (rtol 1e-12), dirk 7.7e-06, erk 4.7e-06 (1e-13), at the case's 5 s rows: the estimate + 3 x 4.77e-05"
+    reason: "the station's radial specific force (tethers and drag): the reference (bdf, rtol 1.0e-14) has an error estimate of 1.12e-05; correct simulators reach dirk 4.8e-05, erk 4.6e-06 (rtol 1e-12), dirk 7.7e-06, erk 4.7e-06 (1e-13), at the case's 5 s rows; rows every 2.5 s and 1 s (bdf, 1e-14), compared at the reference's rows: 9.1e-07 and 1.2e-06: the estimate + 3 x 4.77e-05"
     control: {kind: amplitude, size: 4.8e-4}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
     tolerance: 2.4e-5
-    reason: "the elevator's specific force along s3 (tethers and drag): the reference (bdf, rtol 1.0e-14) has an error estimate of 1.69e-06; correct simulators reach dirk 7.3e-06, erk 7e-07 (rtol 1e-12), dirk 1.2e-06, erk 7.1e-07 (1e-13), at the case's 5 s rows: the estimate + 3 x 7.27e-06"
+    reason: "the elevator's specific force along s3 (tethers and drag): the reference (bdf, rtol 1.0e-14) has an error estimate of 1.69e-06; correct simulators reach dirk 7.3e-06, erk 7e-07 (rtol 1e-12), dirk 1.2e-06, erk 7.1e-07 (1e-13), at the case's 5 s rows; rows every 2.5 s and 1 s (bdf, 1e-14), compared at the reference's rows: 1.4e-07 and 1.8e-07: the estimate + 3 x 7.27e-06"
     control: {kind: amplitude, size: 7.2e-5}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
     tolerance: 1.1e-6
-    reason: "s2's tension (the thermal strain in it): the reference (bdf, rtol 1.0e-14) has an error estimate of 7.34e-08; correct simulators reach dirk 3.2e-07, erk 3e-08 (rtol 1e-12), dirk 5.1e-08, erk 3.1e-08 (1e-13), at the case's 5 s rows: the estimate + 3 x 3.16e-07"
+    reason: "s2's tension (the thermal strain in it): the reference (bdf, rtol 1.0e-14) has an error estimate of 7.34e-08; correct simulators reach dirk 3.2e-07, erk 3e-08 (rtol 1e-12), dirk 5.1e-08, erk 3.1e-08 (1e-13), at the case's 5 s rows; rows every 2.5 s and 1 s (bdf, 1e-14), compared at the reference's rows: 6e-09 and 7.8e-09: the estimate + 3 x 3.16e-07"
     control: {kind: amplitude, size: 3.3e-6}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
     tolerance: 1.4e-9
-    reason: "the line's in-plane angle (differential drag tilts it): the reference (bdf, rtol 1.0e-14) has an error estimate of 1.84e-10; correct simulators reach dirk 3.9e-10, erk 1.1e-10 (rtol 1e-12), dirk 5.6e-11, erk 5e-11 (1e-13), at the case's 5 s rows: the estimate + 3 x 3.86e-10"
+    reason: "the line's in-plane angle (differential drag tilts it): the reference (bdf, rtol 1.0e-14) has an error estimate of 1.84e-10; correct simulators reach dirk 3.9e-10, erk 1.1e-10 (rtol 1e-12), dirk 5.6e-11, erk 5e-11 (1e-13), at the case's 5 s rows; rows every 2.5 s and 1 s (bdf, 1e-14), compared at the reference's rows: 2.9e-11 and 1.9e-11: the estimate + 3 x 3.86e-10"
     control: {kind: amplitude, size: 4.2e-9}
   - name: s2_temperature_history
     measure: max-deviation
     column: s2.temperature
     expected: reference
     tolerance: 6.8e-9
-    reason: "s2's temperature: the reference (bdf, rtol 1.0e-14) has an error estimate of 2.55e-11; correct simulators reach dirk 3.6e-10, erk 2.2e-09 (rtol 1e-12), dirk 3.6e-11, erk 5.1e-11 (1e-13), at the case's 5 s rows: the estimate + 3 x 2.23e-09"
+    reason: "s2's temperature: the reference (bdf, rtol 1.0e-14) has an error estimate of 2.55e-11; correct simulators reach dirk 3.6e-10, erk 2.2e-09 (rtol 1e-12), dirk 3.6e-11, erk 5.1e-11 (1e-13), at the case's 5 s rows; rows every 2.5 s and 1 s (bdf, 1e-14), compared at the reference's rows: 8.3e-13 and 7.6e-13: the estimate + 3 x 2.23e-09"
     control: {kind: amplitude, size: 2.1e-8}
   - name: s2_length_history
     measure: max-deviation
     column: s2.length
     expected: reference
     tolerance: 7.6e-9
-    reason: "s2's actual length (its thermal strain: 0.18 m between shadow and sunlight): the reference (bdf, rtol 1.0e-14) has an error estimate of 5.43e-10; correct simulators reach dirk 2.3e-09, erk 2.2e-10 (rtol 1e-12), dirk 3.8e-10, erk 2.3e-10 (1e-13), at the case's 5 s rows: the estimate + 3 x 2.34e-09"
+    reason: "s2's actual length (its thermal strain: 0.18 m between shadow and sunlight): the reference (bdf, rtol 1.0e-14) has an error estimate of 5.43e-10; correct simulators reach dirk 2.3e-09, erk 2.2e-10 (rtol 1e-12), dirk 3.8e-10, erk 2.3e-10 (1e-13), at the case's 5 s rows; rows every 2.5 s and 1 s (bdf, 1e-14), compared at the reference's rows: 4.4e-11 and 5.7e-11: the estimate + 3 x 2.34e-09"
     control: {kind: amplitude, size: 2.3e-8}
