@@ -181,6 +181,72 @@ def resolve_database(doc, path):
     return used
 
 
+class CrawlLaw:
+    """The crawl laws of docs/analytic/elevator-control-laws.md: dl(t) and
+    dl'(t) in closed form. RE is its formula for every t (it is not 0 at
+    t <= 0); MHT and MIMCL are 0 before t = 0 and D after their end."""
+
+    def __init__(self, cr):
+        self.law = str(cr.get("law", ""))
+        if self.law not in ("re", "mht", "mimcl"):
+            raise CaseError(f"crawl.law: re, mht or mimcl, not {self.law!r}")
+        self.D = num(cr.get("distance"), "crawl.distance")
+        self.T1 = num(cr.get("alpha_inv"), "crawl.alpha_inv")
+        self.gamma = num(cr.get("gamma"), "crawl.gamma")
+        if not (self.D > 0 and self.T1 > 0 and self.gamma > 0):
+            raise CaseError("crawl: distance, alpha_inv, gamma must be positive")
+        if self.law == "re":
+            if cr.get("chi") is not None:
+                raise CaseError("crawl.chi: not a key of the RE law")
+            self.Dt = num(cr.get("delay", 0.0), "crawl.delay")
+            return
+        if cr.get("delay") is not None:
+            raise CaseError(f"crawl.delay: not a key of the {self.law.upper()} law")
+        k = self.gamma
+        if k < 0.5:
+            raise CaseError("crawl.gamma: at least 0.5 for MHT and MIMCL")
+        chi = num(cr.get("chi"), "crawl.chi")
+        if not (0 < chi <= 1):
+            raise CaseError("crawl.chi: in (0, 1]")
+        sech2 = 1.0 / math.cosh(k)**2
+        self.N = math.tanh(k) - k * sech2
+        self.sech2 = sech2
+        H = (math.log(math.cosh(k)) / k - k * sech2 / 2) / self.N
+        self.T3 = 2 * self.T1 if self.law == "mht" else self.T1
+        self.V = chi * self.D / ((self.T1 + self.T3) * H)
+        self.T2 = (1 - chi) * self.D / self.V
+        self.t_end = self.T1 + self.T2 + self.T3
+        self.H = H
+
+    def _h(self, x):
+        k = self.gamma
+        return (math.tanh(k * x) - k * x * self.sech2) / self.N
+
+    def _G(self, x):
+        k = self.gamma
+        return (math.log(math.cosh(k * x)) / k - k * x * x * self.sech2 / 2) / self.N
+
+    def eval(self, t):
+        """(dl, dl') at the law's time t."""
+        if self.law == "re":
+            a = 1.0 / self.T1
+            s = 1.0 / (1.0 + math.exp(a * (self.Dt - t)))
+            c = 1.0 / (1.0 + math.exp(a * (t - self.Dt)))
+            sg = s**self.gamma
+            return self.D * sg, self.D * a * self.gamma * sg * c
+        V, T1, T2, T3 = self.V, self.T1, self.T2, self.T3
+        if t <= 0.0:
+            return 0.0, 0.0
+        if t <= T1:
+            return V * T1 * self._G(t / T1), V * self._h(t / T1)
+        if t <= T1 + T2:
+            return V * T1 * self.H + V * (t - T1), V
+        if t < self.t_end:
+            x = (self.t_end - t) / T3
+            return self.D - V * T3 * self._G(x), V * self._h(x)
+        return self.D, 0.0
+
+
 class Case:
     """The physical situation of a case file, plus the chain of point masses
     and pieces it turns into."""
@@ -271,6 +337,8 @@ class Case:
         self.case_rtol = pick(run, ["rtol"], "run", 1e-10)
 
         self._build_chain(doc.get("bodies") or [], doc.get("tether") or [], beads_override)
+        if doc.get("crawl") is not None:
+            self._build_crawl(doc["crawl"])
         if self.impulse is not None and self.impulse[0] not in self.names:
             raise CaseError(f"initial.impulse.body: {self.impulse[0]!r} is not a body of the chain")
         if self.impulse is not None and self.inf[self.names.index(self.impulse[0])]:
@@ -279,6 +347,7 @@ class Case:
     def _build_chain(self, bodies, tether, beads_override):
         names, masses = [], []
         pieces = []  # (name, l0, EA, c)
+        dampers = {}  # segment name: (kd, cd)
         if not bodies:
             if len(tether) != 1 or tether[0].get("mass") is None:
                 raise CaseError("bodies: []: needs exactly one massive tether segment (a free tether)")
@@ -312,6 +381,17 @@ class Case:
                     raise CaseError(f"tether.{name}.discretisation: node or cell, not {disc!r}")
                 if N < 1:
                     raise CaseError(f"tether.{name}.beads: at least 1")
+            dmp = s.get("damper")
+            if dmp is not None:
+                if mt > 0:
+                    raise CaseError(f"tether.{name}.damper: only on a massless segment")
+                if not isinstance(dmp, dict) or "stiffness" not in dmp or "dashpot" not in dmp:
+                    raise CaseError(f"tether.{name}.damper: {{stiffness: N/m, dashpot: N s/m}}")
+                kd = num(dmp["stiffness"], f"tether.{name}.damper.stiffness")
+                cd = num(dmp["dashpot"], f"tether.{name}.damper.dashpot")
+                if not (kd > 0 and cd > 0):
+                    raise CaseError(f"tether.{name}.damper: stiffness and dashpot must be positive")
+                dampers[name] = (kd, cd)
             return name, L, EA, c, mt, N, disc
 
         if not bodies:  # free tether
@@ -360,12 +440,72 @@ class Case:
         self.l0 = np.array([p[1] for p in pieces], dtype=float)
         self.EA = np.array([p[2] for p in pieces], dtype=float)
         self.damp = np.array([p[3] for p in pieces], dtype=float)
+        # longitudinal dampers: one state z per damped segment, after the bodies
+        self.kd = np.array([dampers.get(p[0], (0.0, 0.0))[0] for p in pieces])
+        self.cd = np.array([dampers.get(p[0], (0.0, 1.0))[1] for p in pieces])
+        self.damped = [k for k, p in enumerate(pieces) if p[0] in dampers]
+        self.zidx = np.full(len(pieces), -1, dtype=np.int64)
+        self.l0_base = self.l0.copy()
+        self.crawl = None
+        self.crawl_coef = np.zeros(len(pieces))
         if len(names) < 2:
             raise CaseError("the chain needs at least two bodies")
         if len(set(names)) != len(names) or len(set(self.piece_names)) != len(self.piece_names):
             raise CaseError("body, bead or segment names are not unique")
         # inverse masses for the tether forces; an infinite body feels gravity only
         self.invm = np.where(self.inf, 0.0, 1.0 / np.where(self.inf, 1.0, self.mass))
+
+    def _build_crawl(self, cr):
+        """`crawl:` (docs/cases.md, "Crawl"): the law, and the coefficient of
+        dl(t - start) in each segment's unstretched length."""
+        if not isinstance(cr, dict):
+            raise CaseError("crawl: a mapping")
+        known = ("law", "distance", "alpha_inv", "gamma", "delay", "chi", "tau", "start",
+                 "lengthens", "shortens", "balances")
+        for k in cr:
+            if k not in known:
+                raise CaseError(f"crawl: unknown key {k!r}")
+        self.crawl = CrawlLaw(cr)
+        self.crawl_start = num(cr.get("start", 0.0), "crawl.start")
+        segs = {}
+        for role, sign in (("lengthens", 1.0), ("shortens", -1.0)):
+            if cr.get(role) is not None:
+                nm = str(cr[role])
+                if nm not in self.piece_names or any(n.startswith(nm + ".") for n in self.piece_names):
+                    raise CaseError(f"crawl.{role}: {nm!r} is not a massless segment")
+                segs[role] = self.piece_names.index(nm)
+                self.crawl_coef[segs[role]] = sign
+        if not segs:
+            raise CaseError("crawl: needs lengthens or shortens")
+        if "shortens" in segs and self.l0_base[segs["shortens"]] <= self.crawl.D:
+            raise CaseError("crawl.shortens: must be longer than distance")
+        self.crawler = None
+        if len(segs) == 2:
+            a, b = sorted(segs.values())
+            if b != a + 1:
+                raise CaseError("crawl: lengthens and shortens must meet at one body")
+            self.crawler = a + 1  # body index: segment k joins bodies k and k + 1
+        if cr.get("balances") is not None:
+            if self.crawler is None:
+                raise CaseError("crawl.balances: only with both lengthens and shortens")
+            nm = str(cr["balances"])
+            if nm not in self.piece_names:
+                raise CaseError(f"crawl.balances: {nm!r} is not a massless segment")
+            k = self.piece_names.index(nm)
+            if k >= self.crawler:
+                raise CaseError("crawl.balances: a segment below the crawler")
+            # f = m_crawler / (m_0 + .. m_k): the masses below segment k
+            self.crawl_coef[k] = self.mass[self.crawler] / np.sum(self.mass[:k + 1])
+        self.crawl_segs = [k for k in range(len(self.piece_names)) if self.crawl_coef[k] != 0.0]
+        # the initial state is the relative equilibrium with l0(0)
+        self.l0 = self.l0_at(0.0)[0]
+
+    def l0_at(self, t):
+        """Unstretched lengths and their rates at time t."""
+        if self.crawl is None:
+            return self.l0, np.zeros_like(self.l0)
+        dl, dlr = self.crawl.eval(t - self.crawl_start)
+        return self.l0_base + self.crawl_coef * dl, self.crawl_coef * dlr
 
     def ref_mean(self, q):
         """Mass-weighted mean over the finite bodies, or the infinite body's value."""
@@ -441,10 +581,16 @@ def _zonal_accel(x, yy, z, mu, Re, J2, J3, J4):
     return arad * x, arad * yy, arad * z + az
 
 
-def _add_tensions(y, dy, base, invm, l0, EA, damp):
+def _add_tensions(y, dy, base, invm, l0, l0dot, EA, damp, kd, cd, zidx):
     """Add each taut segment's tension to the accelerations of the bodies it
     joins. Body i's position is y[base+6i : base+6i+3], its velocity the next
-    three; segment k joins bodies k and k+1 (tension-only, Kelvin-Voigt)."""
+    three; segment k joins bodies k and k+1 (tension-only, Kelvin-Voigt).
+    l0, l0dot: the unstretched lengths now and their rates (a crawl,
+    docs/cases.md "Crawl": e = (l - l0)/l0, e' = (l' l0 - l l0')/l0^2).
+    A segment with zidx[k] >= 0 carries a longitudinal damper (spring kd in
+    series with dashpot cd, its elongation z = y[zidx[k]]): F = kd (l - l0 - z)
+    adds to the tension, z' = F/cd also while slack
+    (docs/analytic/longitudinal-damper.md)."""
     for kk in range(invm.shape[0] - 1):
         i = base + 6 * kk
         j = i + 6
@@ -453,11 +599,17 @@ def _add_tensions(y, dy, base, invm, l0, EA, damp):
         dz = y[j + 2] - y[i + 2]
         l = math.sqrt(dx * dx + dyy * dyy + dz * dz)
         L0 = l0[kk]
+        F = 0.0
+        zk = zidx[kk]
+        if zk >= 0:
+            F = kd[kk] * (l - L0 - y[zk])
+            dy[zk] = F / cd[kk]
         if l > L0:
             ux, uy, uz = dx / l, dyy / l, dz / l
-            rate = (ux * (y[j + 3] - y[i + 3]) + uy * (y[j + 4] - y[i + 4])
-                    + uz * (y[j + 5] - y[i + 5])) / L0
-            T = EA[kk] * (l - L0) / L0 + damp[kk] * rate
+            ldot = (ux * (y[j + 3] - y[i + 3]) + uy * (y[j + 4] - y[i + 4])
+                    + uz * (y[j + 5] - y[i + 5]))
+            rate = (ldot * L0 - l * l0dot[kk]) / (L0 * L0)
+            T = EA[kk] * (l - L0) / L0 + damp[kk] * rate + F
             if T > 0:
                 fi = T * invm[kk]
                 fj = T * invm[kk + 1]
@@ -469,7 +621,7 @@ def _add_tensions(y, dy, base, invm, l0, EA, damp):
                 dy[j + 5] -= fj * uz
 
 
-def _rhs_loops(y, dy, invm, l0, EA, damp, mu, Re, J2, J3, J4):
+def _rhs_loops(y, dy, invm, l0, l0dot, EA, damp, kd, cd, zidx, mu, Re, J2, J3, J4):
     """Right-hand side, explicit loops (compiled by numba when available).
     State layout: body i at y[6i:6i+3] (position), y[6i+3:6i+6] (velocity);
     piece k joins bodies k and k+1."""
@@ -486,28 +638,33 @@ def _rhs_loops(y, dy, invm, l0, EA, damp, mu, Re, J2, J3, J4):
         dy[b + 3] = g * x + zx
         dy[b + 4] = g * yy + zy
         dy[b + 5] = g * z + zz
-    _add_tensions(y, dy, 0, invm, l0, EA, damp)
+    _add_tensions(y, dy, 0, invm, l0, l0dot, EA, damp, kd, cd, zidx)
     return dy
 
 
-def _rhs_numpy(y, invm, l0, EA, damp, mu, Re, J2, J3, J4):
+def _rhs_numpy(y, invm, l0, l0dot, EA, damp, kd, cd, zidx, mu, Re, J2, J3, J4):
     """The same right-hand side, vectorised with numpy (no numba)."""
-    st = y.reshape(-1, 6)
+    nb = invm.shape[0]
+    st = y[:6 * nb].reshape(-1, 6)
     r, v = st[:, :3], st[:, 3:]
     acc = accel_np(r, mu, Re, J2, J3, J4)
     d = r[1:] - r[:-1]
     l = np.sqrt(np.sum(d * d, axis=1))
     u = d / l[:, None]
-    rate = np.sum(u * (v[1:] - v[:-1]), axis=1) / l0
-    T = EA * (l - l0) / l0 + damp * rate
+    rate = (np.sum(u * (v[1:] - v[:-1]), axis=1) * l0 - l * l0dot) / (l0 * l0)
+    has = zidx >= 0
+    F = np.where(has, kd * (l - l0 - y[np.where(has, zidx, 0)]), 0.0)
+    T = EA * (l - l0) / l0 + damp * rate + F
     T = np.where((l > l0) & (T > 0), T, 0.0)
-    F = T[:, None] * u
-    acc[:-1] += F * invm[:-1, None]
-    acc[1:] -= F * invm[1:, None]
-    return np.concatenate((v, acc), axis=1).ravel()
+    Fv = T[:, None] * u
+    acc[:-1] += Fv * invm[:-1, None]
+    acc[1:] -= Fv * invm[1:, None]
+    out = np.concatenate((np.concatenate((v, acc), axis=1).ravel(), np.zeros(y.size - 6 * nb)))
+    out[zidx[has]] = F[has] / cd[has]
+    return out
 
 
-def _rhs_rel_loops(y, dy, mass, invm, iinf, l0, EA, damp, mu, Re, J2, J3, J4):
+def _rhs_rel_loops(y, dy, mass, invm, iinf, l0, l0dot, EA, damp, kd, cd, zidx, mu, Re, J2, J3, J4):
     """Right-hand side of the relative formulation: y[0:6] the CM's inertial
     position and velocity (or the infinite body's), then per body its offset
     from it and that offset's rate. The tidal difference g(R + d) - g(R) is
@@ -563,7 +720,7 @@ def _rhs_rel_loops(y, dy, mass, invm, iinf, l0, EA, damp, mu, Re, J2, J3, J4):
         b = 6 + 6 * iinf
         for q in range(6):
             dy[b + q] = 0.0
-    _add_tensions(y, dy, 6, invm, l0, EA, damp)
+    _add_tensions(y, dy, 6, invm, l0, l0dot, EA, damp, kd, cd, zidx)
     return dy
 
 
@@ -575,30 +732,62 @@ if HAVE_NUMBA:
     _rhs_rel_jit = numba.njit(cache=False, fastmath=False)(_rhs_rel_loops)
 
 
+def zindex(case, base):
+    """State index of each segment's damper elongation (-1: none): after
+    the `base` numbers of the bodies, in segment order."""
+    z = np.full(len(case.piece_names), -1, dtype=np.int64)
+    for j, k in enumerate(case.damped):
+        z[k] = base + j
+    return z
+
+
+def seg_args(case, zidx):
+    """A function of t giving the segment arguments of the kernels
+    (l0, l0dot, EA, damp, kd, cd, zidx) at t: constant without a crawl."""
+    if case.crawl is None:
+        fixed = (case.l0, np.zeros_like(case.l0), case.EA, case.damp, case.kd, case.cd, zidx)
+        return lambda t: fixed
+    def at(t):
+        l0, l0d = case.l0_at(t)
+        return (l0, l0d, case.EA, case.damp, case.kd, case.cd, zidx)
+    return at
+
+
 def make_rhs(case, y0, use_numba=HAVE_NUMBA):
-    args = (case.invm, case.l0, case.EA, case.damp, case.mu, case.Re, case.J2, case.J3, case.J4)
+    segs = seg_args(case, zindex(case, 6 * len(case.names)))
+    grav = (case.mu, case.Re, case.J2, case.J3, case.J4)
     counter = {"n": 0}
     if use_numba:
         def fun(t, y):
             counter["n"] += 1
-            return _rhs_jit(y, np.empty_like(y), *args)
+            return _rhs_jit(y, np.empty_like(y), case.invm, *segs(t), *grav)
         fun(0.0, y0)  # compile now, not inside the timed run
         counter["n"] = 0
     else:
         def fun(t, y):
             counter["n"] += 1
-            return _rhs_numpy(y, *args)
+            return _rhs_numpy(y, case.invm, *segs(t), *grav)
     return fun, counter
 
 
-def tensions(case, r, v):
-    """Tension and stretched length of every piece; r, v: (..., nb, 3)."""
+def tensions(case, r, v, t=None, z=None):
+    """Tension and stretched length of every piece, and the dampers' forces
+    (nt, npieces; 0 where none); r, v: (nt, nb, 3), t: (nt,), z: (nt, nd)."""
     d = r[..., 1:, :] - r[..., :-1, :]
     l = np.sqrt(np.sum(d * d, axis=-1))
     u = d / l[..., None]
-    rate = np.sum(u * (v[..., 1:, :] - v[..., :-1, :]), axis=-1) / case.l0
-    T = case.EA * (l - case.l0) / case.l0 + case.damp * rate
-    return np.where((l > case.l0) & (T > 0), T, 0.0), l
+    if t is None or case.crawl is None:
+        l0 = np.broadcast_to(case.l0, l.shape)
+        l0d = np.zeros_like(l)
+    else:
+        l0 = np.array([case.l0_at(tt)[0] for tt in t])
+        l0d = np.array([case.l0_at(tt)[1] for tt in t])
+    rate = (np.sum(u * (v[..., 1:, :] - v[..., :-1, :]), axis=-1) * l0 - l * l0d) / (l0 * l0)
+    F = np.zeros_like(l)
+    for j, k in enumerate(case.damped):
+        F[..., k] = case.kd[k] * (l[..., k] - l0[..., k] - z[..., j])
+    T = case.EA * (l - l0) / l0 + case.damp * rate + F
+    return np.where((l > l0) & (T > 0), T, 0.0), l, F, l0, l0d
 
 
 # --------------------------------------------------------------------------
@@ -717,6 +906,14 @@ def initial_state(case, verbose=False, relative=False):
     return pos @ rot.T, vel @ rot.T
 
 
+def damper_start(case, d):
+    """Each damper's dashpot elongation at t = 0: the segment's stretch l - l0
+    in the initial (equilibrium) state, so that the damper starts relaxed
+    (docs/cases.md, "Bodies and tether"). d: (nb, 3) positions or offsets."""
+    l = np.linalg.norm(d[1:] - d[:-1], axis=1)
+    return np.array([l[k] - case.l0[k] for k in case.damped])
+
+
 def cm_state(case, r, v):
     if case.iinf is not None:
         return r[..., case.iinf, :], v[..., case.iinf, :]
@@ -790,7 +987,7 @@ def bows(off):
             np.max(np.abs(np.einsum("tij,tj->ti", p, nz)), axis=1))
 
 
-def write_csv(case, path, t, r, v, rel=None):
+def write_csv(case, path, t, r, v, rel=None, z=None):
     """Uniform CSV (docs/output-format.md), written atomically.  r, v: (nt,
     nb, 3) inertial; or rel = (rc, vc, dr, dv): the CM state (nt, 3) and the
     bodies' inertial offsets from it (nt, nb, 3)."""
@@ -802,7 +999,7 @@ def write_csv(case, path, t, r, v, rel=None):
     Q = orf_axes(rc, vc)                           # (nt, 3, 3)
     off = np.einsum("tab,tib->tia", Q, dr)
     voff = np.einsum("tab,tib->tia", Q, dv)
-    T, l = tensions(case, dr, dv)
+    T, l, Fd, l0t, l0dt = tensions(case, dr, dv, t, z)
     line = off[:, -1, :] - off[:, 0, :]
     theta = np.arctan2(line[:, 1], line[:, 0])
     phi = np.arcsin(line[:, 2] / np.linalg.norm(line, axis=1))
@@ -817,6 +1014,38 @@ def write_csv(case, path, t, r, v, rel=None):
     cols += ["line.theta", "line.phi", "line.bow_in", "line.bow_out"]
     bow_in, bow_out = bows(off)
     blocks += [theta[:, None], phi[:, None], bow_in[:, None], bow_out[:, None]]
+    for k in case.damped:
+        cols.append(f"{case.piece_names[k]}.damper_force")
+        blocks.append(Fd[:, k:k + 1])
+    if case.crawl is not None:
+        # docs/output-format.md, "Crawl columns"
+        for k in case.crawl_segs:
+            cols += [f"{case.piece_names[k]}.l0", f"{case.piece_names[k]}.l0_rate"]
+            blocks += [l0t[:, k:k + 1], l0dt[:, k:k + 1]]
+        # specific force: the tether forces on each body over its mass, ORF axes
+        seg = off[:, 1:, :] - off[:, :-1, :]
+        u = seg / np.linalg.norm(seg, axis=-1, keepdims=True)
+        Fv = T[:, :, None] * u
+        f = np.zeros_like(off)
+        f[:, :-1, :] += Fv
+        f[:, 1:, :] -= Fv
+        f = f / case.mass[None, :, None]
+        for i, b in enumerate(case.names):
+            if case.inf[i]:
+                continue
+            cols += [f"{b}.fx", f"{b}.fy", f"{b}.fz"]
+            blocks.append(f[:, i, :])
+        if case.crawler is not None:
+            c = case.crawler
+            e = u[:, c, :]                     # the segment above the crawler, lower to upper end
+            nz = np.array([0.0, 0.0, 1.0])[None, :] - e[:, 2:3] * e
+            nz = nz / np.linalg.norm(nz, axis=1)[:, None]
+            a = np.cross(nz, e)
+            fc = f[:, c, :]
+            b = case.names[c]
+            cols += [f"{b}.f_along", f"{b}.f_across", f"{b}.f_normal"]
+            blocks += [np.sum(fc * e, axis=1)[:, None], np.sum(fc * a, axis=1)[:, None],
+                       np.sum(fc * nz, axis=1)[:, None]]
     data = np.concatenate(blocks, axis=1)
     if not np.all(np.isfinite(data)):
         raise CaseError("non-finite values in the result")
@@ -871,20 +1100,22 @@ def simulate_relative(case, out, rtol, method, t_end, dt_out, initial_from, use_
     else:
         _, _, (rc, vc, dr, dv) = initial_state(case, relative=True)
     nb = len(case.names)
-    y0 = np.concatenate((rc, vc, np.concatenate((dr, dv), axis=1).ravel()))
+    z0 = damper_start(case, dr)
+    y0 = np.concatenate((rc, vc, np.concatenate((dr, dv), axis=1).ravel(), z0))
     # offsets: rtol of the tether's size unless given (--atol-pos), rates that over 1/n
     ao = rtol * max(np.max(np.abs(dr)), 1.0) if atol_offset is None else atol_offset
     atol = np.concatenate(([rtol * np.linalg.norm(rc)] * 3, [rtol * np.linalg.norm(vc)] * 3,
-                           np.tile([ao] * 3 + [ao * 1.2e-3] * 3, nb)))
+                           np.tile([ao] * 3 + [ao * 1.2e-3] * 3, nb), [ao] * len(z0)))
     iinf = -1 if case.iinf is None else int(case.iinf)
     mass = np.where(case.inf, 0.0, case.mass)
-    args = (mass, case.invm, iinf, case.l0, case.EA, case.damp, case.mu, case.Re, case.J2, case.J3, case.J4)
+    segs = seg_args(case, zindex(case, 6 + 6 * nb))
+    grav = (case.mu, case.Re, case.J2, case.J3, case.J4)
     counter = {"n": 0, "steps": 0}
     kernel = _rhs_rel_jit if (use_numba and _rhs_rel_jit is not None) else _rhs_rel_loops
 
     def fun(t, y):
         counter["n"] += 1
-        return kernel(y, np.empty_like(y), *args)
+        return kernel(y, np.empty_like(y), mass, case.invm, iinf, *segs(t), *grav)
     fun(0.0, y0)
     counter["n"] = 0
     classes = {"DOP853": DOP853, "Radau": Radau, "LSODA": LSODA}
@@ -896,7 +1127,8 @@ def simulate_relative(case, out, rtol, method, t_end, dt_out, initial_from, use_
         raise CaseError(f"integration failed: {sol.message}")
     Y = sol.y.T
     rc, vc = Y[:, 0:3], Y[:, 3:6]
-    B = Y[:, 6:].reshape(len(t_eval), nb, 6)
+    B = Y[:, 6:6 + 6 * nb].reshape(len(t_eval), nb, 6)
+    Z = Y[:, 6 + 6 * nb:]
     dr, dv = B[:, :, :3], B[:, :, 3:]
     if iinf < 0:
         # recentre on the bodies' own mass centre (the integration keeps it to rounding)
@@ -904,7 +1136,7 @@ def simulate_relative(case, out, rtol, method, t_end, dt_out, initial_from, use_
         cr = np.einsum("i,tij->tj", w, dr)
         cv = np.einsum("i,tij->tj", w, dv)
         rc, vc, dr, dv = rc + cr, vc + cv, dr - cr[:, None, :], dv - cv[:, None, :]
-    write_csv(case, out, sol.t, None, None, (rc, vc, dr, dv))
+    write_csv(case, out, sol.t, None, None, (rc, vc, dr, dv), Z)
     cpu3 = time.process_time()
     print(f"inertial-peer (relative formulation): {case.id}: {method} rtol {rtol:g}: rhs evaluations "
           f"{sol.nfev}, steps {counter['steps']}; cpu {cpu2 - cpu1:.2f} s integrating, {cpu3 - cpu0:.2f} s total",
@@ -920,7 +1152,8 @@ def simulate(case, out, rtol, atol_pos=None, atol_vel=None, method="DOP853",
         # the t = 0 row alone, offsets formed without the rounding of the
         # inertial coordinates (for cross-checks of the initial state)
         _, _, (rc, vc, dr, dv) = initial_state(case, relative=True)
-        write_csv(case, out, np.zeros(1), None, None, (rc[None], vc[None], dr[None], dv[None]))
+        write_csv(case, out, np.zeros(1), None, None, (rc[None], vc[None], dr[None], dv[None]),
+                  damper_start(case, dr)[None])
         return 0.0, time.process_time() - cpu0
     t_end = case.t_end if t_end is None else t_end
     dt_out = case.dt_out if dt_out is None else dt_out
@@ -930,22 +1163,26 @@ def simulate(case, out, rtol, atol_pos=None, atol_vel=None, method="DOP853",
     t_eval = np.arange(K + 1) * dt_out
     if initial_from:
         r0, v0 = state_from_csv(case, initial_from)
+        z0 = damper_start(case, r0)
     else:
-        r0, v0 = initial_state(case)
-    y0 = np.concatenate((r0, v0), axis=1).ravel()
+        r0, v0, (_, _, d0, _) = initial_state(case, relative=True)
+        z0 = damper_start(case, d0)
+    y0 = np.concatenate((np.concatenate((r0, v0), axis=1).ravel(), z0))
     nb = len(case.names)
     # default absolute tolerances: rtol times the position scale (the CM's
     # orbit radius) and rtol times the orbital speed
     rc0, vc0 = cm_state(case, r0, v0)
     atol_pos = rtol * np.linalg.norm(rc0) if atol_pos is None else atol_pos
     atol_vel = rtol * np.linalg.norm(vc0) if atol_vel is None else atol_vel
-    atol = np.tile([atol_pos] * 3 + [atol_vel] * 3, nb)
+    atol = np.concatenate((np.tile([atol_pos] * 3 + [atol_vel] * 3, nb), [atol_pos] * len(z0)))
     fun, counter = make_rhs(case, y0, use_numba)
     counter["steps"] = 0
     classes = {"DOP853": DOP853, "Radau": Radau, "LSODA": LSODA}
     if method not in classes:
         raise CaseError(f"--method: one of {', '.join(classes)}")
     extra = {}
+    if method != "DOP853" and case.damped:
+        raise CaseError("--method: DOP853 only with dampers (the Jacobian pattern is the bodies')")
     if method == "Radau":
         # body i's acceleration depends on bodies i-1, i, i+1 only
         blk = np.zeros((nb, nb), dtype=bool)
@@ -961,8 +1198,8 @@ def simulate(case, out, rtol, atol_pos=None, atol_vel=None, method="DOP853",
     cpu2 = time.process_time()
     if sol.status != 0 or sol.y.shape[1] != len(t_eval):
         raise CaseError(f"integration failed: {sol.message}")
-    Y = sol.y.T.reshape(len(t_eval), nb, 6)
-    write_csv(case, out, sol.t, Y[:, :, :3], Y[:, :, 3:])
+    Y = sol.y.T[:, :6 * nb].reshape(len(t_eval), nb, 6)
+    write_csv(case, out, sol.t, Y[:, :, :3], Y[:, :, 3:], z=sol.y.T[:, 6 * nb:])
     cpu3 = time.process_time()
     print(f"inertial-peer: {case.id}: {method} rtol {rtol:g} atol {atol_pos:.3g} m, "
           f"{atol_vel:.3g} m/s, {'numba' if use_numba else 'numpy'} rhs: "
@@ -1012,7 +1249,8 @@ def self_test():
     r0, v0 = initial_state(case)
     y = np.concatenate((r0, v0), axis=1).ravel()
     y = y + rng.normal(size=y.size) * 1e-3
-    args = (case.invm, case.l0, case.EA, case.damp, case.mu, case.Re, case.J2, case.J3, case.J4)
+    args = (case.invm, *seg_args(case, zindex(case, 6 * len(case.names)))(0.0),
+            case.mu, case.Re, case.J2, case.J3, case.J4)
     a1 = _rhs_numpy(y, *args)
     a2 = _rhs_loops(y, np.empty_like(y), *args)
     d = np.max(np.abs(a1 - a2) / (np.abs(a1) + 1e-30))
@@ -1028,8 +1266,9 @@ def self_test():
     # body's acceleration is the centripetal -n^2 r of the common rotation
     case = _test_case(J2=0.0, J4=0.0, theta=0.0)
     r0, v0 = initial_state(case)
-    acc = _rhs_numpy(np.concatenate((r0, v0), axis=1).ravel(), *(
-        case.invm, case.l0, case.EA, case.damp, case.mu, case.Re, 0.0, 0.0, 0.0)).reshape(-1, 6)[:, 3:]
+    acc = _rhs_numpy(np.concatenate((r0, v0), axis=1).ravel(), case.invm,
+                     *seg_args(case, zindex(case, 6 * len(case.names)))(0.0),
+                     case.mu, case.Re, 0.0, 0.0, 0.0).reshape(-1, 6)[:, 3:]
     rc, vc = cm_state(case, r0, v0)
     n2 = (np.linalg.norm(vc) / np.linalg.norm(rc))**2
     res = np.max(np.abs(acc + n2 * r0))
@@ -1038,8 +1277,74 @@ def self_test():
     print(f"self-test: vertical equilibrium residual {res:.2e} m/s^2 "
           f"({res / floor:.2f} x the rounding floor eps R EA/(l0 m))")
     ok &= res < 4 * floor
+    ok &= _self_test_crawl(rng)
     print("self-test:", "passed" if ok else "FAILED")
     return 0 if ok else 1
+
+
+def _self_test_crawl(rng):
+    """The crawl laws against the figures of docs/analytic/elevator-control-laws.md,
+    dl' against a difference of dl, and the right-hand side with a crawl and
+    dampers: loop kernel vs numpy."""
+    ok = True
+    re = CrawlLaw({"law": "re", "distance": 10, "alpha_inv": 400, "gamma": 4, "delay": 1000})
+    a, g = 1 / 400.0, 4.0
+    peak = re.eval(1000 + math.log(g) / a)[1]
+    want = 10 * a * (g / (g + 1))**(g + 1)            # 0.008192 m/s
+    d1 = abs(peak / want - 1)
+    t_c = 1000 - 400 * math.log(math.expm1(-math.log1p(-1e-3) / g))
+    d2 = abs(re.eval(t_c)[0] / (10 * (1 - 1e-3)) - 1)
+    print(f"self-test: RE peak speed {peak:.8g} m/s (docs 0.008192): {d1:.1e}; dl(t_c) = (1 - tau) D: {d2:.1e}")
+    ok &= d1 < 1e-12 and d2 < 1e-12 and abs(t_c - 4317.36975) < 1e-5
+    worst = 0.0
+    for law, D, V in (("mht", 10, 2.0101671e-3), ("mimcl", 4000, 1.2061003), ("mimcl", 9.75, 2.9398694e-3)):
+        L = CrawlLaw({"law": law, "distance": D, "alpha_inv": 400, "gamma": 4, "chi": 0.2})
+        dv = abs(L.V / V - 1)
+        # dl continuous at the phase joins and D at the end; dl' = d(dl)/dt
+        joins = [L.T1, L.T1 + L.T2, L.t_end]
+        jump = max(abs(L.eval(tj - 1e-9)[0] - L.eval(tj + 1e-9)[0]) for tj in joins) / D
+        h = 1e-3
+        der = max(abs((L.eval(t + h)[0] - L.eval(t - h)[0]) / (2 * h) - L.eval(t)[1]) / L.V
+                  for t in rng.uniform(0, L.t_end, 200))
+        end = abs(L.eval(L.t_end)[0] - D) / D
+        print(f"self-test: {law} D = {D} m: V {L.V:.8g} m/s (docs {V}) {dv:.1e}; join jump {jump:.1e} D, "
+              f"dl' vs difference {der:.1e} V, end {end:.1e} D")
+        worst = max(worst, dv / 1e-7, jump / 1e-9, der / 1e-6, end / 1e-14)
+    ok &= worst < 1
+    text = f"""
+id: self-test-crawl
+gravity: {{mu: {EARTH['mu']!r}, Re: {EARTH['Re']!r}, J2: {EARTH['J2']!r}}}
+orbit: {{altitude: 400.0e+3, inclination_deg: 28.5}}
+bodies: [{{name: a, mass: 1.0e+4}}, {{name: b, mass: 2.0e+5}}, {{name: c, mass: 5.0e+3}}, {{name: d, mass: 1.0e+4}}]
+tether:
+  - {{name: s1, length: 1.0e+4, EA: 5.5e+4, damper: {{stiffness: 5.5, dashpot: 140.0}}}}
+  - {{name: s2, length: 1000.0, EA: 5.5e+4, damping: 20.0}}
+  - {{name: s3, length: 9000.0, EA: 5.5e+4, damper: {{stiffness: 6.1, dashpot: 85.0}}}}
+crawl: {{law: re, distance: 10, alpha_inv: 100, gamma: 4, delay: 500, start: 100, lengthens: s2, shortens: s3, balances: s1}}
+run: {{t_end: 1000, dt_out: 5}}
+"""
+    path = os.path.join(tempfile.gettempdir(), f"peer-self-test-crawl-{os.getpid()}.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    try:
+        case = Case(path)
+    finally:
+        os.unlink(path)
+    fb = case.crawl_coef[0]
+    print(f"self-test: balances: f = {fb!r} (m_c / m_0 = {5e3 / 1e4!r})")
+    ok &= fb == 0.5
+    r0, v0, (_, _, d0, _) = initial_state(case, relative=True)
+    z0 = damper_start(case, d0)
+    y = np.concatenate((np.concatenate((r0, v0), axis=1).ravel(), z0))
+    y = y + rng.normal(size=y.size) * 1e-3
+    zi = zindex(case, 6 * len(case.names))
+    args = (case.invm, *seg_args(case, zi)(640.0), case.mu, case.Re, case.J2, case.J3, case.J4)
+    a1 = _rhs_numpy(y, *args)
+    a2 = _rhs_loops(y, np.zeros_like(y), *args)
+    d = np.max(np.abs(a1 - a2) / (np.abs(a1) + 1e-30))
+    print(f"self-test: crawl and dampers, loop vs numpy right-hand side: worst relative {d:.2e}")
+    ok &= d < 1e-12
+    return ok
 
 
 def _test_case(J2=EARTH["J2"], J4=EARTH["J4"], theta=0.1):

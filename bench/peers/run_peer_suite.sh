@@ -10,8 +10,14 @@
 #   TETHERBENCH   the tetherbench binary (default /tmp/peer-base/build/cli/tetherbench,
 #                 a private build of a snapshot of the tree)
 #   PEER_TIMEOUT  seconds allowed per peer run (default 600)
-#   PEER_CASES    space-separated case ids (default: every testcases/*.yaml)
+#   PEER_CASES    space-separated case ids (default: every testcases/*.yaml);
+#                 `elevator` stands for the elevator (crawler) cases,
+#                 testcases/elevator-*.yaml
 #   PEER_ARGS     extra arguments for the peer (e.g. "--method Radau")
+#   PEER_ELEVATOR_ARGS  arguments for the elevator cases only, before
+#                 PEER_ARGS (default "--formulation relative": the inertial
+#                 formulation's rounding of the 6.8e6 m coordinates fails
+#                 their history checks, bench/peers/README.md)
 #
 #   TETHERBENCH_CASES  the case sources that binary was built from (default
 #                 BINARY/../../testcases, i.e. the snapshot's testcases/)
@@ -35,6 +41,7 @@ tb_cases=${TETHERBENCH_CASES:-$(cd "$(dirname "$tb")/../.." 2>/dev/null && pwd)/
 out=${PEER_OUT:-/tmp/peer-out}
 limit=${PEER_TIMEOUT:-600}
 read -r -a extra <<<"${PEER_ARGS:-}"
+read -r -a elev_extra <<<"${PEER_ELEVATOR_ARGS---formulation relative}"
 rtols=("$@")
 [ ${#rtols[@]} -gt 0 ] || rtols=(1e-10 1e-12)
 
@@ -42,7 +49,15 @@ rtols=("$@")
 mkdir -p "$out/cases"
 
 if [ -n "${PEER_CASES:-}" ]; then
-  read -r -a ids <<<"$PEER_CASES"
+  read -r -a given <<<"$PEER_CASES"
+  ids=()
+  for id in "${given[@]}"; do
+    if [ "$id" = elevator ]; then
+      for f in "$root"/testcases/elevator-*.yaml; do ids+=("$(basename "$f" .yaml)"); done
+    else
+      ids+=("$id")
+    fi
+  done
 else
   ids=()
   for f in "$root"/testcases/*.yaml; do ids+=("$(basename "$f" .yaml)"); done
@@ -91,11 +106,13 @@ printf '%-30s %-6s %-22s %-24s %-9s %-8s %-5s %8s\n' case rtol check measured re
 status=0
 for id in "${ids[@]}"; do
   yaml="$root/testcases/$id.yaml"
+  case_args=()
+  case "$id" in elevator-*) case_args=("${elev_extra[@]}") ;; esac
   for rtol in "${rtols[@]}"; do
     csv="$out/$id.r$rtol.csv"
     log="$out/$id.r$rtol.log"
     rc=0
-    timeout "$limit" "$py" "$here/inertial_peer.py" "$yaml" -o "$csv" --rtol "$rtol" "${extra[@]}" \
+    timeout "$limit" "$py" "$here/inertial_peer.py" "$yaml" -o "$csv" --rtol "$rtol" "${case_args[@]}" "${extra[@]}" \
       >"$log" 2>&1 || rc=$?
     cpu=$(sed -n 's/.*cpu \([0-9.]*\) s integrating.*/\1/p' "$log" | tail -1)
     if [ $rc -ne 0 ]; then
