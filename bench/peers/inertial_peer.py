@@ -157,6 +157,16 @@ def resolve_database(doc, path):
             raise CaseError(f"system: {sysname!r} is not a system of the data base (known: {', '.join(known)})")
         ent = db["systems"][known.index(sysname)]
         t = ent["tether"]
+        if isinstance(t, list):
+            # a chain (docs/cases.md, "The data base": elevator1): massless
+            # segments, one between each two bodies; no overrides
+            if doc.get("tether_overrides") is not None:
+                raise CaseError(f"tether_overrides: {sysname!r} is a chain of massless segments")
+            doc["bodies"] = [{"name": b["name"], "mass": b["mass"]} for b in ent["bodies"]]
+            doc["tether"] = [{"name": x["name"], "length": x["length"], "EA": x["EA"],
+                              "damping": x.get("damping", 0)} for x in t]
+            used["system"] = sysname
+            return used
         seg = {"name": t["name"], "length": t["length"], "EA": t["EA"], "damping": t.get("damping", 0)}
         ov = doc.get("tether_overrides") or {}
         if not isinstance(ov, dict):
@@ -323,6 +333,12 @@ class Case:
             if not isinstance(dv, list) or len(dv) != 3:
                 raise CaseError("initial.impulse.dv: three numbers (m/s: radial, along-track, orbit normal)")
             self.impulse = (str(imp["body"]), np.array([num(c, "initial.impulse.dv") for c in dv]))
+
+        # the environment (docs/environment.md: drag, the thermal model) is
+        # not modelled here: refuse the case rather than simulate another one
+        if doc.get("environment") is not None or any(isinstance(b, dict) and "drag" in b
+                                                       for b in doc.get("bodies") or []):
+            raise CaseError("environment:, drag: not supported by this peer (docs/environment.md)")
 
         # run
         run = doc.get("run") or {}
