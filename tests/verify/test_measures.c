@@ -650,17 +650,10 @@ Test(record_rules, a_runaway_record_fails)
  * by 1 + 1e-7 (their control); a record sampled between the reference's
  * rows is compared through the spline; one running past the reference is
  * refused. */
-Test(series_measures, reference_history_and_its_control)
+/* wg1-out-of-plane as written out, with one check: line.theta against its
+ * reference to 1.7e-8 (the reference's rows: t_end, dt). */
+static tb_case *wg1_theta_case(double t_end, double dt)
 {
-  const char *text = tb_case_reference("wg1-out-of-plane");
-  cr_assert_not_null(text, "wg1-out-of-plane has no compiled-in reference");
-  cr_assert_null(tb_case_reference("libration-in-1km"));
-  tb_table *ref = tb_table_create();
-  cr_assert_eq(tb_table_parse(ref, "ref.csv", text, strlen(text)), TB_COMPARE_OK, "%s", tb_table_error(ref));
-  const size_t rows = tb_table_rows(ref);
-  const double *t = tb_table_column(ref, "t"), *theta = tb_table_column(ref, "line.theta");
-  cr_assert(t && theta && rows > 1000);
-  const double t_end = t[rows - 1], dt = t[1] - t[0];
   char yaml[2048];
   snprintf(yaml, sizeof yaml,
            "id: wg1-out-of-plane\n"
@@ -674,6 +667,21 @@ Test(series_measures, reference_history_and_its_control)
            "tolerance: 1.7e-8, reason: r}\n",
            t_end, dt);
   tb_case *c = parse(yaml);
+  return c;
+}
+
+Test(series_measures, reference_history_and_its_control)
+{
+  const char *text = tb_case_reference("wg1-out-of-plane");
+  cr_assert_not_null(text, "wg1-out-of-plane has no compiled-in reference");
+  cr_assert_null(tb_case_reference("libration-in-1km"));
+  tb_table *ref = tb_table_create();
+  cr_assert_eq(tb_table_parse(ref, "ref.csv", text, strlen(text)), TB_COMPARE_OK, "%s", tb_table_error(ref));
+  const size_t rows = tb_table_rows(ref);
+  const double *t = tb_table_column(ref, "t"), *theta = tb_table_column(ref, "line.theta");
+  cr_assert(t && theta && rows > 1000);
+  const double t_end = t[rows - 1], dt = t[1] - t[0];
+  tb_case *c = wg1_theta_case(t_end, dt);
   tb_table *rec = tb_table_create();
   tb_table_add_column(rec, "t", t, rows);
   tb_table_add_column(rec, "line.theta", theta, rows);
@@ -995,19 +1003,7 @@ Test(series_measures, a_finer_record_is_compared_at_the_reference_rows)
   const double t_end = t[n - 1], dt = t[1] - t[0];
   double amp = 0;
   for (size_t i = 0; i < n; i++) amp = fmax(amp, fabs(theta[i]));
-  char yaml[2048];
-  snprintf(yaml, sizeof yaml,
-           "id: wg1-out-of-plane\n"
-           "gravity: {mu: 3.986004418e+14, Re: 6378137.0, J2: 1.08262668e-3}\n"
-           "orbit: {altitude: 300.0e+3, inclination_deg: 28.5}\n"
-           "bodies: [{name: orbiter, mass: 1.0e+5}, {name: subsatellite, mass: 500}]\n"
-           "tether: [{name: tether, length: 20.0e+3, EA: 6.0e+4}]\n"
-           "initial: {out_of_plane_deg: 30, unstretched: true}\n"
-           "run: {t_end: %.17g, dt_out: %.17g}\n"
-           "checks:\n  - {name: theta_history, measure: max-deviation, column: line.theta, expected: reference, "
-           "tolerance: 1.7e-8, reason: r}\n",
-           t_end, dt);
-  tb_case *c = parse(yaml);
+  tb_case *c = wg1_theta_case(t_end, dt);
   /* every 2.5 s: the reference's rows, and between them the mean of the
    * neighbours put 1e-3 of the largest value off */
   cr_assert_gt(n, 8);
