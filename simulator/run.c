@@ -19,6 +19,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "fast_ops.h"
+#include "tb_simulator_internal.h"
 #include "system_impl.h"
 
 /* Progress inside an output interval: the CPU clock is read every this many RHS
@@ -45,6 +46,7 @@ typedef struct {
   char sundials_message[256]; /* SUNDIALS' last error or warning text */
   double rhs_s, jac_s, factor_s, solve_s; /* time spent in each part (tb_run_stats) */
   long transitions;         /* slack/taut transitions located */
+  struct vel_solver *vel;   /* the velocity-system solver, or NULL (the full matrix) */
 } tb_run_ctx;
 
 /* Wall-clock seconds: the monotonic clock reads in tens of nanoseconds (the
@@ -237,6 +239,246 @@ static SUNLinearSolver timed_klu_create(N_Vector y, SUNMatrix A, SUNContext ctx,
   return S;
 }
 
+/* ---- the Newton matrix through the velocity system ---- */
+
+/*
+ * The state is second order: the position rows of f are each body's
+ * velocity states (tb_rhs_eval copies them), so without dampers the
+ * Jacobian is, body by body, J = [[0, I], [K, D]] (K the position coupling,
+ * D the velocity coupling of internal damping). Eliminating the positions
+ * from (I - gamma J) (x, v) = (bx, bv) leaves
+ *   (I - gamma D - gamma^2 K) v = bv + gamma K bx,   x = bx + gamma v,
+ * exact in exact arithmetic: KLU factors and solves a matrix of half the
+ * rows and 3/8 of the entries (a chain), and the full I - gamma J is never
+ * formed. The linear-system
+ * function (ARKStepSetLinSysFn, CVodeSetLinSysFn: they hand over gamma)
+ * keeps the Jacobian itself and fills the velocity matrix; the solver below
+ * is the back-substitution around KLU.
+ */
+typedef struct vel_solver {
+  SUNLinearSolver klu;  /* on the velocity matrix */
+  SUNMatrix V;          /* I - gamma D - gamma^2 K: 3 rows a body; ARKODE's or CVODE's A */
+  N_Vector bv, xv;      /* 3 entries a body */
+  int n;                /* full state size (6 a body) */
+  const tb_pattern *p;  /* the Jacobian's pattern */
+  double *J;            /* the last Jacobian's values on it */
+  int *to;              /* per Jacobian entry: its entry of V, or -1 (a position row: 0 or I) */
+  int *diag;            /* per row of V: its diagonal entry */
+  double gamma;         /* that of the matrix set up */
+  double k_sign;        /* 1; -1 only for the tests' negative control */
+  tb_run_ctx *c;
+} vel_solver;
+
+static vel_solver *vs(SUNLinearSolver S) { return S->content; }
+static SUNLinearSolver_Type vs_type(SUNLinearSolver S) { (void)S; return SUNLINEARSOLVER_DIRECT; }
+static SUNLinearSolver_ID vs_id(SUNLinearSolver S) { (void)S; return SUNLINEARSOLVER_CUSTOM; }
+static int vs_initialize(SUNLinearSolver S) { return SUNLinSolInitialize(vs(S)->klu); }
+static sunindextype vs_lastflag(SUNLinearSolver S) { return SUNLinSolLastFlag(vs(S)->klu); }
+
+/* Position columns (the first 3 of a body's 6) hold K, velocity columns D. */
+static bool position_index(int j) { return j % 6 < 3; }
+
+/* Fills V = I - gamma D - gamma^2 K from the kept Jacobian. */
+static void vs_fill(vel_solver *v, double gamma)
+{
+  double *a = SUNSparseMatrix_Data(v->V);
+  memset(a, 0, (size_t)SUNSparseMatrix_NNZ(v->V) * sizeof *a);
+  const double gk = -v->k_sign * gamma * gamma, gd = -gamma;
+  for (int j = 0; j < v->n; j++) {
+    const double g = position_index(j) ? gk : gd;
+    for (int q = v->p->colptr[j]; q < v->p->colptr[j + 1]; q++)
+      if (v->to[q] >= 0) a[v->to[q]] += g * v->J[q];
+  }
+  for (sunindextype r = 0; r < SUNSparseMatrix_Rows(v->V); r++) a[v->diag[r]] += 1.0;
+  v->gamma = gamma;
+}
+
+/* ARKODE's and CVODE's linear-system function: a fresh Jacobian unless jok,
+ * then the velocity matrix for this gamma. */
+static int vs_linsys(tb_run_ctx *c, double t, N_Vector y, int jok, int *jcur, double gamma)
+{
+  vel_solver *v = c->vel;
+  const double t0 = now_seconds();
+  if (!jok) tb_jacobian_fill(c->model, t, N_VGetArrayPointer(y), v->J);
+  *jcur = !jok;
+  vs_fill(v, gamma);
+  c->jac_s += now_seconds() - t0;
+  return 0;
+}
+
+static int ark_linsys_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, SUNMatrix M, sunbooleantype jok,
+                         sunbooleantype *jcur, sunrealtype gamma, void *user, N_Vector t1, N_Vector t2, N_Vector t3)
+{
+  (void)fy, (void)A, (void)M, (void)t1, (void)t2, (void)t3;
+  int cur = 0;
+  const int r = vs_linsys(user, t, y, jok, &cur, gamma);
+  *jcur = cur ? SUNTRUE : SUNFALSE;
+  return r;
+}
+
+static int cv_linsys_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sunbooleantype jok, sunbooleantype *jcur,
+                        sunrealtype gamma, void *user, N_Vector t1, N_Vector t2, N_Vector t3)
+{
+  (void)fy, (void)A, (void)t1, (void)t2, (void)t3;
+  int cur = 0;
+  const int r = vs_linsys(user, t, y, jok, &cur, gamma);
+  *jcur = cur ? SUNTRUE : SUNFALSE;
+  return r;
+}
+
+static int vs_setup(SUNLinearSolver S, SUNMatrix A)
+{
+  (void)A; /* it is vs(S)->V */
+  const double t0 = now_seconds();
+  const int r = SUNLinSolSetup(vs(S)->klu, vs(S)->V);
+  vs(S)->c->factor_s += now_seconds() - t0;
+  return r;
+}
+
+/* (I - gamma J) x = b with gamma that of the last set-up. */
+static int vs_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
+{
+  (void)A;
+  vel_solver *v = vs(S);
+  const double t0 = now_seconds();
+  const double *bb = N_VGetArrayPointer(b), g = v->gamma;
+  double *xx = N_VGetArrayPointer(x), *bv = N_VGetArrayPointer(v->bv);
+  const double *xv = N_VGetArrayPointer(v->xv);
+  const sunindextype *vrow = SUNSparseMatrix_IndexValues(v->V);
+  const int nv = v->n / 2;
+  /* bv + gamma K bx */
+  for (int r = 0; r < nv; r++) bv[r] = bb[6 * (r / 3) + 3 + r % 3];
+  for (int j = 0; j < v->n; j++) {
+    if (!position_index(j)) continue;
+    const double gb = g * bb[j];
+    for (int q = v->p->colptr[j]; q < v->p->colptr[j + 1]; q++)
+      if (v->to[q] >= 0) bv[vrow[v->to[q]]] += v->J[q] * gb;
+  }
+  const int r = SUNLinSolSolve(v->klu, v->V, v->xv, v->bv, tol);
+  for (int i = 0; i < nv / 3; i++)
+    for (int k = 0; k < 3; k++) {
+      xx[6 * i + k] = bb[6 * i + k] + g * xv[3 * i + k];
+      xx[6 * i + 3 + k] = xv[3 * i + k];
+    }
+  v->c->solve_s += now_seconds() - t0;
+  return r;
+}
+
+static int vs_free(SUNLinearSolver S)
+{
+  if (!S) return 0;
+  vel_solver *v = S->content;
+  if (v) {
+    if (v->klu) SUNLinSolFree(v->klu);
+    if (v->bv) N_VDestroy(v->bv);
+    if (v->xv) N_VDestroy(v->xv);
+    free(v->J);
+    free(v->to);
+    free(v->diag);
+    free(v);
+    S->content = NULL;
+  }
+  SUNLinSolFreeEmpty(S);
+  return 0;
+}
+
+static int cmp_index(const void *a, const void *b)
+{
+  const sunindextype x = *(const sunindextype *)a, y = *(const sunindextype *)b;
+  return (x > y) - (x < y);
+}
+
+/* The velocity matrix's pattern from the Jacobian's: entry (3 i + r, 3 k + c)
+ * wherever the velocity row 6 i + 3 + r meets column 6 k + c or 6 k + 3 + c
+ * (the same blocks: a body and its chain neighbours), and the map of each
+ * Jacobian entry onto it. NULL: out of memory. */
+static SUNMatrix vs_pattern(const tb_pattern *p, int n, int *to, int *diag, SUNContext ctx)
+{
+  const int nv = n / 2;
+  int *mark = malloc((size_t)nv * sizeof *mark), *at = malloc((size_t)nv * sizeof *at);
+  sunindextype *rows = malloc((size_t)p->nnz * sizeof *rows), *colptr = malloc((size_t)(nv + 1) * sizeof *colptr);
+  SUNMatrix V = NULL;
+  if (!mark || !at || !rows || !colptr) goto done;
+  for (int r = 0; r < nv; r++) mark[r] = -1;
+  sunindextype nnz = 0;
+  for (int cv = 0; cv < nv; cv++) {
+    colptr[cv] = nnz;
+    const int cols[2] = {6 * (cv / 3) + cv % 3, 6 * (cv / 3) + 3 + cv % 3};
+    for (int h = 0; h < 2; h++)
+      for (int q = p->colptr[cols[h]]; q < p->colptr[cols[h] + 1]; q++) {
+        const int r = p->rowind[q];
+        if (position_index(r)) continue;
+        const int rv = 3 * (r / 6) + r % 6 - 3;
+        if (mark[rv] != cv) mark[rv] = cv, rows[nnz++] = rv;
+      }
+    if (mark[cv] != cv) mark[cv] = cv, rows[nnz++] = cv; /* the identity's diagonal */
+    qsort(rows + colptr[cv], (size_t)(nnz - colptr[cv]), sizeof *rows, cmp_index);
+  }
+  colptr[nv] = nnz;
+  V = SUNSparseMatrix(nv, nv, nnz, CSC_MAT, ctx);
+  if (!V) goto done;
+  memcpy(SUNSparseMatrix_IndexPointers(V), colptr, (size_t)(nv + 1) * sizeof *colptr);
+  memcpy(SUNSparseMatrix_IndexValues(V), rows, (size_t)nnz * sizeof *rows);
+  for (int cv = 0; cv < nv; cv++) {
+    for (sunindextype e = colptr[cv]; e < colptr[cv + 1]; e++) at[rows[e]] = (int)e;
+    diag[cv] = at[cv];
+    const int cols[2] = {6 * (cv / 3) + cv % 3, 6 * (cv / 3) + 3 + cv % 3};
+    for (int h = 0; h < 2; h++)
+      for (int q = p->colptr[cols[h]]; q < p->colptr[cols[h] + 1]; q++) {
+        const int r = p->rowind[q];
+        to[q] = position_index(r) ? -1 : at[3 * (r / 6) + r % 6 - 3];
+      }
+  }
+done:
+  free(mark);
+  free(at);
+  free(rows);
+  free(colptr);
+  return V;
+}
+
+/* The velocity-system solver and its matrix (*V, for the integrator's
+ * SetLinearSolver); NULL: out of memory. */
+static SUNLinearSolver vel_solver_create(const tb_system *sys, SUNContext ctx, tb_run_ctx *c, SUNMatrix *V)
+{
+  const tb_pattern *p = &sys->model.pattern;
+  const int n = state_size(sys), nv = n / 2;
+  SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+  vel_solver *v = S ? calloc(1, sizeof *v) : NULL;
+  if (!v) {
+    if (S) SUNLinSolFreeEmpty(S);
+    return NULL;
+  }
+  S->content = v;
+  S->ops->gettype = vs_type;
+  S->ops->getid = vs_id;
+  S->ops->initialize = vs_initialize;
+  S->ops->setup = vs_setup;
+  S->ops->solve = vs_solve;
+  S->ops->lastflag = vs_lastflag;
+  S->ops->free = vs_free;
+  *v = (vel_solver){.n = n, .p = p, .k_sign = sys->newton_matrix < 0 ? -1.0 : 1.0, .c = c};
+  v->J = calloc((size_t)p->nnz, sizeof *v->J);
+  v->to = malloc((size_t)p->nnz * sizeof *v->to);
+  v->diag = malloc((size_t)nv * sizeof *v->diag);
+  v->bv = N_VNew_Serial(nv, ctx);
+  v->xv = N_VNew_Serial(nv, ctx);
+  if (v->J && v->to && v->diag && v->bv && v->xv) v->V = vs_pattern(p, n, v->to, v->diag, ctx);
+  if (v->V) v->klu = SUNLinSol_KLU(v->bv, v->V, ctx);
+  if (!v->klu) {
+    if (v->V) SUNMatDestroy(v->V);
+    vs_free(S);
+    return NULL;
+  }
+  *V = v->V;
+  c->vel = v;
+  return S;
+}
+
+/* The velocity system applies where the state is 6 numbers a body (a
+ * damper's elongation is a first-order state outside the structure). */
+static bool use_velocity_system(const tb_system *sys) { return sys->ndampers == 0 && sys->newton_matrix != 1; }
+
 /* ---- the solver ---- */
 
 typedef struct {
@@ -318,9 +560,28 @@ static int set_erk_table(const tb_system *sys, void *erk)
  * tb_slack_functions) unless a test turned it off; see advance(). */
 static bool slack_roots(const tb_system *sys) { return sys->nsegments > 0 && !sys->no_slack_roots; }
 
+/* The Newton matrix and its solver: the velocity system where it applies,
+ * else I - gamma J itself with KLU. */
+static int newton_solver_create(tb_system *sys, tb_solver *s, tb_run_ctx *c)
+{
+  if (use_velocity_system(sys)) {
+    s->LS = vel_solver_create(sys, s->ctx, c, &s->A);
+    if (!s->LS) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "the velocity-system solver: out of memory");
+    return TB_SIM_OK;
+  }
+  const int n = state_size(sys);
+  s->A = SUNSparseMatrix(n, n, sys->model.pattern.nnz, CSC_MAT, s->ctx);
+  if (!s->A) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+  tb_fast_sparse_ops(s->A);
+  s->LS = timed_klu_create(s->y, s->A, s->ctx, c);
+  if (!s->LS) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "SUNLinSol_KLU failed (out of memory)");
+  return TB_SIM_OK;
+}
+
 static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, tb_run_ctx *c)
 {
   const int n = state_size(sys);
+  int status;
   if (SUNContext_Create(NULL, &s->ctx)) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "SUNDIALS context: out of memory");
   s->y = N_VNew_Serial(n, s->ctx);
   s->atol = N_VNew_Serial(n, s->ctx);
@@ -347,18 +608,14 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
      * stiffly accurate; Newton iterations with the analytic Jacobian. */
     s->ark = ARKStepCreate(NULL, rhs_cb, 0.0, s->y, s->ctx);
     if (!s->ark) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "ARKStepCreate failed (out of memory)");
-    s->A = SUNSparseMatrix(n, n, sys->model.pattern.nnz, CSC_MAT, s->ctx);
-    if (!s->A) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
-    tb_fast_sparse_ops(s->A);
-    s->LS = timed_klu_create(s->y, s->A, s->ctx, c);
-    if (!s->LS) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "SUNLinSol_KLU failed (out of memory)");
+    if ((status = newton_solver_create(sys, s, c)) != TB_SIM_OK) return status;
     flag = ARKStepSetErrHandlerFn(s->ark, err_cb, c);
     flag |= ARKStepSetUserData(s->ark, c);
     flag |= ARKStepSVtolerances(s->ark, o->rtol, s->atol);
     flag |= ARKStepSetTableNum(s->ark, ARKODE_ARK548L2SA_DIRK_8_4_5, ARKODE_ERK_NONE);
     flag |= ARKStepSetMaxNumSteps(s->ark, -1);
     flag |= ARKStepSetLinearSolver(s->ark, s->LS, s->A);
-    flag |= ARKStepSetJacFn(s->ark, jac_cb);
+    flag |= c->vel ? ARKStepSetLinSysFn(s->ark, ark_linsys_cb) : ARKStepSetJacFn(s->ark, jac_cb);
     /* Stage equations solved to 0.003 of the error weights, not ARKODE's
      * 0.1: the embedded error estimate differences the stage values, so a
      * looser Newton residual enters it as noise and holds the steps small
@@ -382,13 +639,9 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
   if (o->max_order > 0) flag |= CVodeSetMaxOrd(s->cvode, o->max_order);
   if (flag) return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "CVODE set-up failed: %s", c->sundials_message);
   if (o->integrator == TB_INTEGRATOR_BDF) {
-    s->A = SUNSparseMatrix(n, n, sys->model.pattern.nnz, CSC_MAT, s->ctx);
-    if (!s->A) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
-    tb_fast_sparse_ops(s->A);
-    s->LS = timed_klu_create(s->y, s->A, s->ctx, c);
-    if (!s->LS) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "SUNLinSol_KLU failed (out of memory)");
+    if ((status = newton_solver_create(sys, s, c)) != TB_SIM_OK) return status;
     flag = CVodeSetLinearSolver(s->cvode, s->LS, s->A);
-    flag |= CVodeSetJacFn(s->cvode, jac_cb);
+    flag |= c->vel ? CVodeSetLinSysFn(s->cvode, cv_linsys_cb) : CVodeSetJacFn(s->cvode, jac_cb);
   } else {
     /* Adams on a non-stiff problem: fixed-point iteration, no Jacobian. */
     s->NLS = SUNNonlinSol_FixedPoint(s->y, 0, s->ctx);
@@ -644,4 +897,38 @@ tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt
   for (int k = 0; k < sys->nsegments; k++) damped |= sys->segments[k].damping > 0 || sys->segments[k].damper_k > 0;
   const bool stiff = fastest_mode(sys) * dt_out > 100;
   return sys->nbodies > 3 && !damped && stiff && rtol >= 1e-10 ? TB_INTEGRATOR_DIRK : TB_INTEGRATOR_BDF;
+}
+
+/* ---- tests ---- */
+
+int tb_system_velocity_solve(tb_system *sys, double t, const double *y, double gamma, const double *b, double *x)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  int status = tb_system_prepare(sys);
+  if (status != TB_SIM_OK) return status;
+  if (!y || !b || !x) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "velocity solve: y, b or x is NULL");
+  if (sys->ndampers) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "velocity solve: the system has dampers");
+  const int n = state_size(sys);
+  tb_run_ctx c = {.model = &sys->model, .n = n};
+  tb_solver s = {0};
+  if (SUNContext_Create(NULL, &s.ctx)) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+  s.y = N_VNew_Serial(n, s.ctx);
+  s.atol = N_VNew_Serial(n, s.ctx); /* the right-hand side b */
+  N_Vector xv = N_VNew_Serial(n, s.ctx);
+  if (s.y && s.atol && xv) s.LS = vel_solver_create(sys, s.ctx, &c, &s.A);
+  status = s.LS ? TB_SIM_OK : tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+  if (status == TB_SIM_OK) {
+    memcpy(N_VGetArrayPointer(s.y), y, (size_t)n * sizeof *y);
+    memcpy(N_VGetArrayPointer(s.atol), b, (size_t)n * sizeof *b);
+    int jcur = 0;
+    if (SUNLinSolInitialize(s.LS) || vs_linsys(&c, t, s.y, 0, &jcur, gamma) || SUNLinSolSetup(s.LS, s.A) ||
+        SUNLinSolSolve(s.LS, s.A, xv, s.atol, 0.0))
+      status = tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "velocity solve: KLU failed");
+    else
+      memcpy(x, N_VGetArrayPointer(xv), (size_t)n * sizeof *x);
+  }
+  if (xv) N_VDestroy(xv);
+  solver_free(&s);
+  return status;
 }

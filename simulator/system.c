@@ -797,6 +797,15 @@ int tb_system_set_slack_roots_off(tb_system *sys, int on)
   return TB_SIM_OK;
 }
 
+int tb_system_set_newton_matrix(tb_system *sys, int how)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  if (how < -1 || how > 1) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "newton matrix %d: not -1, 0 or 1", how);
+  sys->newton_matrix = how;
+  return TB_SIM_OK;
+}
+
 int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot)
 {
   if (!sys) return TB_SIM_EINVAL;

@@ -137,6 +137,7 @@ struct tb_system {
   bool named_temporary;    /* output through mkstemp even where O_TMPFILE works (tests) */
   bool erk_table_as_shipped; /* erk without the FSAL workaround (tests) */
   bool no_slack_roots;       /* runs step over slack/taut transitions (tests) */
+  int newton_matrix;         /* tb_system_set_newton_matrix (tests): 0 reduced where it applies, 1 full, -1 reduced with a sign error */
 
   int nbodies, cap_bodies;
   tb_body *bodies;

@@ -35,6 +35,17 @@ int tb_system_erk_workaround_compiled(void);
  * locating them and restarting there (on: non-zero), so that a test and
  * bench/ can show what locating them is worth. */
 int tb_system_set_slack_roots_off(tb_system *sys, int on);
+/* Which Newton matrix bdf and dirk factor: 0 (the default) the velocity
+ * system of half the size where the state is second order (no dampers),
+ * 1 the full I - gamma J always, -1 the velocity system with the sign of
+ * its gamma^2 K term wrong, the negative control of the test that shows the
+ * two paths give the same records. */
+int tb_system_set_newton_matrix(tb_system *sys, int how);
+/* x solving (I - gamma J(t, y)) x = b through the velocity system, as bdf
+ * and dirk do (n = state size; a system without dampers), for the test that
+ * compares it with the full matrix; tb_system_set_newton_matrix(sys, -1)
+ * makes it the negative control's. */
+int tb_system_velocity_solve(tb_system *sys, double t, const double *y, double gamma, const double *b, double *x);
 int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot);
 /* Dense copy of the analytic Jacobian (n*n, row-major) at (t, y). */
 int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *J);

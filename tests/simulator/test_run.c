@@ -961,7 +961,7 @@ Test(run, equatorial_j3_breaks_planarity)
  * the plane and ringing longitudinally (0.5 m), so every mode is excited. */
 enum { RING_BEADS = 8 };
 
-static tb_system *ringing_chain(void)
+static tb_system *ringing_chain_damped(double damping)
 {
   const int beads = RING_BEADS;
   const double L = 20e3, mt = 146.0, EA = 6e4;
@@ -981,10 +981,12 @@ static tb_system *ringing_chain(void)
   for (int k = 0; k < beads; k++) {
     char name[16];
     snprintf(name, sizeof name, "s%d", k);
-    cr_assert_eq(tb_system_add_segment(sys, name, k, L / beads, EA, 0.0), k);
+    cr_assert_eq(tb_system_add_segment(sys, name, k, L / beads, EA, damping), k);
   }
   return sys;
 }
+
+static tb_system *ringing_chain(void) { return ringing_chain_damped(0.0); }
 
 /* The largest distance of body `name` between two loaded records, over all
  * rows, / L. */
@@ -1063,6 +1065,106 @@ Test(run, every_integrator_meets_its_tolerance_on_a_ringing_chain)
   tb_system_free(sys);
   unlink(ref);
   unlink(run_path);
+  rmdir(s.dir);
+}
+
+/* The largest entry of (I - gamma J) x - b over the largest of b, J dense. */
+static double newton_residual(int n, const double *J, double gamma, const double *x, const double *b)
+{
+  double worst = 0, scale = 0;
+  for (int i = 0; i < n; i++) {
+    double r = x[i] - b[i];
+    for (int k = 0; k < n; k++) r -= gamma * J[(size_t)i * n + k] * x[k];
+    worst = fmax(worst, fabs(r));
+    scale = fmax(scale, fabs(b[i]));
+  }
+  return worst / scale;
+}
+
+/* One Newton system (I - gamma J) x = b solved through the velocity system
+ * (run.c) solves the full one to rounding, on the damped ringing chain (K
+ * and D both non-zero) at gamma = 5 s, where gamma^2 K outweighs I by about
+ * 30 (h omega_max ~ 10 to 15 of dirk's steps on a chain). Bound 1e-12: the
+ * velocity matrix's condition (~30) times 2^-52 with room for the sums of a
+ * row. Negative control: the sign of the gamma^2 K term wrong. */
+Test(run, velocity_system_solves_the_newton_system)
+{
+  tb_system *sys = ringing_chain_damped(2e4);
+  const int n = tb_system_state_size(sys);
+  cr_assert_gt(n, 0);
+  double *y = malloc((size_t)n * sizeof *y), *b = malloc((size_t)n * sizeof *b), *x = malloc((size_t)n * sizeof *x);
+  double *J = malloc((size_t)n * (size_t)n * sizeof *J);
+  cr_assert(y && b && x && J);
+  assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+  for (int i = 0; i < n; i++) {
+    y[i] += (i % 6 < 3 ? 1.0 : 1e-3) * cos(0.7 * i); /* off the start: every segment's K differs */
+    b[i] = (i % 6 < 3 ? 1.0 : 1e-2) * sin(1.3 * i + 0.4);
+  }
+  const double t = 1234.5, gamma = 5.0;
+  assert_sim(sys, tb_system_jacobian_dense(sys, t, y, J), TB_SIM_OK);
+  assert_sim(sys, tb_system_velocity_solve(sys, t, y, gamma, b, x), TB_SIM_OK);
+  const double r = newton_residual(n, J, gamma, x, b);
+  assert_sim(sys, tb_system_set_newton_matrix(sys, -1), TB_SIM_OK);
+  assert_sim(sys, tb_system_velocity_solve(sys, t, y, gamma, b, x), TB_SIM_OK);
+  const double bad = newton_residual(n, J, gamma, x, b);
+  cr_log_info("residual / |b|: %.3e; with the wrong sign %.3e", r, bad);
+  assert_le("residual / |b|", r, 1e-12);
+  assert_ge("wrong sign's residual / |b|", bad, 1e-12);
+  free(y), free(b), free(x), free(J);
+  tb_system_free(sys);
+}
+
+/* bdf and dirk solve their Newton systems through the velocity system of
+ * half the size (the state is second order: run.c); the same runs with the
+ * full I - gamma J give the same records, on the ringing chain undamped and
+ * with Kelvin-Voigt damping (its velocity coupling D enters the reduced
+ * matrix). The paths differ by rounding in the linear solves
+ * (velocity_system_solves_the_newton_system), which the step control turns
+ * into a slightly different sequence of steps: bounds 2 rtol on the records'
+ * difference (each run's global error is of order rtol; measured 0.16 to
+ * 1.1 rtol) and 5 % on the step counts (measured 0 to 1.8 %). Negative
+ * control: the sign of the gamma^2 K term wrong must fail the run or break
+ * a bound (dirk takes 6 times the steps, bdf 12 % fewer). */
+Test(run, velocity_system_gives_the_full_newton_systems_records)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char full[PATH_MAX], half[PATH_MAX];
+  scratch_path(&s, "full.csv", full, sizeof full);
+  scratch_path(&s, "half.csv", half, sizeof half);
+  const double rtol = 1e-8, bound = 2 * rtol, steps_bound = 0.05, t_end = 2400.0, dt = 20.0;
+  const double dampings[] = {0.0, 2e4};
+  const tb_integrator integrators[] = {TB_INTEGRATOR_DIRK, TB_INTEGRATOR_BDF};
+  for (int d = 0; d < 2; d++) {
+    tb_system *sys = ringing_chain_damped(dampings[d]);
+    for (int m = 0; m < 2; m++) {
+      const tb_run_options o = {integrators[m], rtol, t_end, dt, 0};
+      tb_run_stats sf, sh;
+      assert_sim(sys, tb_system_set_newton_matrix(sys, 1), TB_SIM_OK);
+      assert_sim(sys, tb_system_run(sys, &o, full, NULL, NULL, &sf), TB_SIM_OK);
+      assert_sim(sys, tb_system_set_newton_matrix(sys, 0), TB_SIM_OK);
+      assert_sim(sys, tb_system_run(sys, &o, half, NULL, NULL, &sh), TB_SIM_OK);
+      const double e = largest_body_difference(full, half, 20e3);
+      cr_log_info("%s, damping %g N s: full %ld steps %ld rhs, velocity system %ld steps %ld rhs, difference %.3e of L",
+                  tb_integrator_name(o.integrator), dampings[d], sf.steps, sf.rhs_evals, sh.steps, sh.rhs_evals, e);
+      assert_le("difference / L", e, bound);
+      const double steps = fabs((double)sh.steps - (double)sf.steps) / (double)sf.steps;
+      assert_le("relative step-count difference", steps, steps_bound);
+      assert_sim(sys, tb_system_set_newton_matrix(sys, -1), TB_SIM_OK);
+      tb_run_stats sw;
+      const int status = tb_system_run(sys, &o, half, NULL, NULL, &sw);
+      const double bad = status == TB_SIM_OK ? largest_body_difference(full, half, 20e3) : INFINITY;
+      const double bad_steps = fabs((double)sw.steps - (double)sf.steps) / (double)sf.steps;
+      cr_log_info("%s, damping %g N s, wrong sign: status %d, %ld steps %ld rhs, difference %.3e of L",
+                  tb_integrator_name(o.integrator), dampings[d], status, sw.steps, sw.rhs_evals, bad);
+      cr_assert(bad > bound || bad_steps > steps_bound, "the wrong sign passes: difference %.3e of L, steps %+.1f %%", bad,
+                100 * bad_steps);
+      assert_sim(sys, tb_system_set_newton_matrix(sys, 0), TB_SIM_OK);
+    }
+    tb_system_free(sys);
+  }
+  unlink(full);
+  unlink(half);
   rmdir(s.dir);
 }
 
