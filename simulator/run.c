@@ -260,9 +260,16 @@ typedef struct vel_solver {
   SUNMatrix V;          /* I - gamma D - gamma^2 K: 3 rows a body; ARKODE's or CVODE's A */
   N_Vector bv, xv;      /* 3 entries a body */
   int n;                /* full state size (6 a body) */
-  const tb_pattern *p;  /* the Jacobian's pattern */
-  double *J;            /* the last Jacobian's values on it */
-  int *to;              /* per Jacobian entry: its entry of V, or -1 (a position row: 0 or I) */
+  double *J;            /* the last Jacobian's values on the model's pattern */
+  /* The Jacobian's velocity rows: entry e is J[vq[e]], added into V's entry
+   * vto[e]; the first nk are K (position columns), the rest D. The position
+   * rows hold only 0 and I (tb_jacobian_fill). */
+  int nvel, nk, *vq, *vto;
+  /* K's 3x3 blocks by body rows, for K bx: blocks krow[i] .. krow[i + 1] - 1
+   * of body i's rows, block e in the columns of body kcol[e], its entry (r, c)
+   * kval[9 e + 3 r + c] (copied from J[kq[...]]). */
+  int nkb, *krow, *kcol, *kq;
+  double *kval;
   int *diag;            /* per row of V: its diagonal entry */
   double gamma;         /* that of the matrix set up */
   double k_sign;        /* 1; -1 only for the tests' negative control */
@@ -275,8 +282,10 @@ static SUNLinearSolver_ID vs_id(SUNLinearSolver S) { (void)S; return SUNLINEARSO
 static int vs_initialize(SUNLinearSolver S) { return SUNLinSolInitialize(vs(S)->klu); }
 static sunindextype vs_lastflag(SUNLinearSolver S) { return SUNLinSolLastFlag(vs(S)->klu); }
 
-/* Position columns (the first 3 of a body's 6) hold K, velocity columns D. */
+/* Position states (the first 3 of a body's 6) and their columns, which hold K. */
 static bool position_index(int j) { return j % 6 < 3; }
+/* Row 6 i + 3 + r of the full state as row 3 i + r of V. */
+static int velocity_row(int r) { return 3 * (r / 6) + r % 6 - 3; }
 
 /* Fills V = I - gamma D - gamma^2 K from the kept Jacobian. */
 static void vs_fill(vel_solver *v, double gamma)
@@ -284,12 +293,9 @@ static void vs_fill(vel_solver *v, double gamma)
   double *a = SUNSparseMatrix_Data(v->V);
   memset(a, 0, (size_t)SUNSparseMatrix_NNZ(v->V) * sizeof *a);
   const double gk = -v->k_sign * gamma * gamma, gd = -gamma;
-  for (int j = 0; j < v->n; j++) {
-    const double g = position_index(j) ? gk : gd;
-    for (int q = v->p->colptr[j]; q < v->p->colptr[j + 1]; q++)
-      if (v->to[q] >= 0) a[v->to[q]] += g * v->J[q];
-  }
-  for (sunindextype r = 0; r < SUNSparseMatrix_Rows(v->V); r++) a[v->diag[r]] += 1.0;
+  for (int e = 0; e < v->nk; e++) a[v->vto[e]] += gk * v->J[v->vq[e]];
+  for (int e = v->nk; e < v->nvel; e++) a[v->vto[e]] += gd * v->J[v->vq[e]];
+  for (int r = 0; r < v->n / 2; r++) a[v->diag[r]] += 1.0;
   v->gamma = gamma;
 }
 
@@ -299,7 +305,10 @@ static int vs_linsys(tb_run_ctx *c, double t, N_Vector y, int jok, int *jcur, do
 {
   vel_solver *v = c->vel;
   const double t0 = now_seconds();
-  if (!jok) tb_jacobian_fill(c->model, t, N_VGetArrayPointer(y), v->J);
+  if (!jok) {
+    tb_jacobian_fill(c->model, t, N_VGetArrayPointer(y), v->J);
+    for (int e = 0; e < 9 * v->nkb; e++) v->kval[e] = v->J[v->kq[e]];
+  }
   *jcur = !jok;
   vs_fill(v, gamma);
   c->jac_s += now_seconds() - t0;
@@ -344,18 +353,22 @@ static int vs_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
   const double *bb = N_VGetArrayPointer(b), g = v->gamma;
   double *xx = N_VGetArrayPointer(x), *bv = N_VGetArrayPointer(v->bv);
   const double *xv = N_VGetArrayPointer(v->xv);
-  const sunindextype *vrow = SUNSparseMatrix_IndexValues(v->V);
-  const int nv = v->n / 2;
+  const int nb = v->n / 6;
   /* bv + gamma K bx */
-  for (int r = 0; r < nv; r++) bv[r] = bb[6 * (r / 3) + 3 + r % 3];
-  for (int j = 0; j < v->n; j++) {
-    if (!position_index(j)) continue;
-    const double gb = g * bb[j];
-    for (int q = v->p->colptr[j]; q < v->p->colptr[j + 1]; q++)
-      if (v->to[q] >= 0) bv[vrow[v->to[q]]] += v->J[q] * gb;
+  for (int i = 0; i < nb; i++) {
+    double s0 = 0, s1 = 0, s2 = 0;
+    for (int e = v->krow[i]; e < v->krow[i + 1]; e++) {
+      const double *k = v->kval + 9 * e, *bx = bb + 6 * v->kcol[e];
+      s0 += k[0] * bx[0] + k[1] * bx[1] + k[2] * bx[2];
+      s1 += k[3] * bx[0] + k[4] * bx[1] + k[5] * bx[2];
+      s2 += k[6] * bx[0] + k[7] * bx[1] + k[8] * bx[2];
+    }
+    bv[3 * i] = bb[6 * i + 3] + g * s0;
+    bv[3 * i + 1] = bb[6 * i + 4] + g * s1;
+    bv[3 * i + 2] = bb[6 * i + 5] + g * s2;
   }
   const int r = SUNLinSolSolve(v->klu, v->V, v->xv, v->bv, tol);
-  for (int i = 0; i < nv / 3; i++)
+  for (int i = 0; i < nb; i++)
     for (int k = 0; k < 3; k++) {
       xx[6 * i + k] = bb[6 * i + k] + g * xv[3 * i + k];
       xx[6 * i + 3 + k] = xv[3 * i + k];
@@ -373,7 +386,12 @@ static int vs_free(SUNLinearSolver S)
     if (v->bv) N_VDestroy(v->bv);
     if (v->xv) N_VDestroy(v->xv);
     free(v->J);
-    free(v->to);
+    free(v->vq);
+    free(v->vto);
+    free(v->krow);
+    free(v->kcol);
+    free(v->kq);
+    free(v->kval);
     free(v->diag);
     free(v);
     S->content = NULL;
@@ -390,13 +408,13 @@ static int cmp_index(const void *a, const void *b)
 
 /* The velocity matrix's pattern from the Jacobian's: entry (3 i + r, 3 k + c)
  * wherever the velocity row 6 i + 3 + r meets column 6 k + c or 6 k + 3 + c
- * (the same blocks: a body and its chain neighbours), and the map of each
- * Jacobian entry onto it. NULL: out of memory. */
+ * (the same blocks: a body and its chain neighbours); to[q]: Jacobian entry
+ * q's entry of V, -1 in a position row. NULL: out of memory. */
 static SUNMatrix vs_pattern(const tb_pattern *p, int n, int *to, int *diag, SUNContext ctx)
 {
   const int nv = n / 2;
   int *mark = malloc((size_t)nv * sizeof *mark), *at = malloc((size_t)nv * sizeof *at);
-  sunindextype *rows = malloc((size_t)p->nnz * sizeof *rows), *colptr = malloc((size_t)(nv + 1) * sizeof *colptr);
+  sunindextype *rows = malloc((size_t)(p->nnz + nv) * sizeof *rows), *colptr = malloc((size_t)(nv + 1) * sizeof *colptr);
   SUNMatrix V = NULL;
   if (!mark || !at || !rows || !colptr) goto done;
   for (int r = 0; r < nv; r++) mark[r] = -1;
@@ -408,7 +426,7 @@ static SUNMatrix vs_pattern(const tb_pattern *p, int n, int *to, int *diag, SUNC
       for (int q = p->colptr[cols[h]]; q < p->colptr[cols[h] + 1]; q++) {
         const int r = p->rowind[q];
         if (position_index(r)) continue;
-        const int rv = 3 * (r / 6) + r % 6 - 3;
+        const int rv = velocity_row(r);
         if (mark[rv] != cv) mark[rv] = cv, rows[nnz++] = rv;
       }
     if (mark[cv] != cv) mark[cv] = cv, rows[nnz++] = cv; /* the identity's diagonal */
@@ -426,7 +444,7 @@ static SUNMatrix vs_pattern(const tb_pattern *p, int n, int *to, int *diag, SUNC
     for (int h = 0; h < 2; h++)
       for (int q = p->colptr[cols[h]]; q < p->colptr[cols[h] + 1]; q++) {
         const int r = p->rowind[q];
-        to[q] = position_index(r) ? -1 : at[3 * (r / 6) + r % 6 - 3];
+        to[q] = position_index(r) ? -1 : at[velocity_row(r)];
       }
   }
 done:
@@ -435,6 +453,51 @@ done:
   free(rows);
   free(colptr);
   return V;
+}
+
+/* The lists of the Jacobian's velocity rows (vel_solver) from to[]. */
+static int vs_lists(vel_solver *v, const tb_pattern *p, const int *to)
+{
+  int nvel = 0, nk = 0;
+  for (int j = 0; j < v->n; j++)
+    for (int q = p->colptr[j]; q < p->colptr[j + 1]; q++)
+      if (to[q] >= 0) nvel++, nk += position_index(j);
+  v->nvel = nvel, v->nk = nk;
+  v->vq = malloc((size_t)nvel * sizeof *v->vq);
+  v->vto = malloc((size_t)nvel * sizeof *v->vto);
+  const int nb = v->n / 6;
+  int nkb = 0;
+  for (int b = 0; b < p->nblocks; b++) nkb += p->blocks[b].row_block % 2 == 1 && p->blocks[b].col_block % 2 == 0;
+  v->nkb = nkb;
+  v->krow = calloc((size_t)nb + 1, sizeof *v->krow);
+  v->kcol = malloc((size_t)(nkb ? nkb : 1) * sizeof *v->kcol);
+  v->kq = malloc((size_t)(9 * nkb + 1) * sizeof *v->kq);
+  v->kval = calloc((size_t)(9 * nkb + 1), sizeof *v->kval);
+  if (!v->vq || !v->vto || !v->krow || !v->kcol || !v->kq || !v->kval) return TB_SIM_ENOMEM;
+  int ek = 0, ed = nk;
+  for (int j = 0; j < v->n; j++)
+    for (int q = p->colptr[j]; q < p->colptr[j + 1]; q++) {
+      if (to[q] < 0) continue;
+      const int e = position_index(j) ? ek++ : ed++;
+      v->vq[e] = q, v->vto[e] = to[q];
+    }
+  /* K's blocks: a velocity row block (odd) in a position column block (even) */
+  for (int b = 0; b < p->nblocks; b++)
+    if (p->blocks[b].row_block % 2 == 1 && p->blocks[b].col_block % 2 == 0) v->krow[p->blocks[b].row_block / 2 + 1]++;
+  for (int i = 0; i < nb; i++) v->krow[i + 1] += v->krow[i];
+  int *fill = malloc((size_t)nb * sizeof *fill);
+  if (!fill) return TB_SIM_ENOMEM;
+  memcpy(fill, v->krow, (size_t)nb * sizeof *fill);
+  for (int b = 0; b < p->nblocks; b++) {
+    const tb_block *blk = &p->blocks[b];
+    if (blk->row_block % 2 != 1 || blk->col_block % 2 != 0) continue;
+    const int e = fill[blk->row_block / 2]++;
+    v->kcol[e] = blk->col_block / 2;
+    for (int r = 0; r < 3; r++)
+      for (int c = 0; c < 3; c++) v->kq[9 * e + 3 * r + c] = blk->base + c * blk->stride + r;
+  }
+  free(fill);
+  return TB_SIM_OK;
 }
 
 /* The velocity-system solver and its matrix (*V, for the integrator's
@@ -457,14 +520,15 @@ static SUNLinearSolver vel_solver_create(const tb_system *sys, SUNContext ctx, t
   S->ops->solve = vs_solve;
   S->ops->lastflag = vs_lastflag;
   S->ops->free = vs_free;
-  *v = (vel_solver){.n = n, .p = p, .k_sign = sys->newton_matrix < 0 ? -1.0 : 1.0, .c = c};
+  *v = (vel_solver){.n = n, .k_sign = sys->newton_matrix < 0 ? -1.0 : 1.0, .c = c};
+  int *to = malloc((size_t)p->nnz * sizeof *to);
   v->J = calloc((size_t)p->nnz, sizeof *v->J);
-  v->to = malloc((size_t)p->nnz * sizeof *v->to);
   v->diag = malloc((size_t)nv * sizeof *v->diag);
   v->bv = N_VNew_Serial(nv, ctx);
   v->xv = N_VNew_Serial(nv, ctx);
-  if (v->J && v->to && v->diag && v->bv && v->xv) v->V = vs_pattern(p, n, v->to, v->diag, ctx);
-  if (v->V) v->klu = SUNLinSol_KLU(v->bv, v->V, ctx);
+  if (to && v->J && v->diag && v->bv && v->xv) v->V = vs_pattern(p, n, to, v->diag, ctx);
+  if (v->V && vs_lists(v, p, to) == TB_SIM_OK) v->klu = SUNLinSol_KLU(v->bv, v->V, ctx);
+  free(to);
   if (!v->klu) {
     if (v->V) SUNMatDestroy(v->V);
     vs_free(S);
@@ -625,6 +689,12 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
      * solution, so Newton needs fewer iterations for that accuracy. */
     flag |= ARKStepSetNonlinConvCoef(s->ark, 0.003);
     flag |= ARKStepSetPredictorMethod(s->ark, 2);
+    /* Each stage's f(z) deduced from the converged Newton iterate, not
+     * evaluated again: one evaluation of the state equations fewer per
+     * stage, exact to the Newton tolerance, which is tight here (0.003). On
+     * the chain of bench/work_precision.py 8 to 15 % less CPU at matched
+     * error (N = 10 to 100; docs/simulator.md). */
+    flag |= ARKStepSetDeduceImplicitRhs(s->ark, SUNTRUE);
     if (flag) return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "ARKODE set-up failed: %s", c->sundials_message);
     c->mem = s->ark;
     return TB_SIM_OK;
