@@ -680,21 +680,24 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
     flag |= ARKStepSetMaxNumSteps(s->ark, -1);
     flag |= ARKStepSetLinearSolver(s->ark, s->LS, s->A);
     flag |= c->vel ? ARKStepSetLinSysFn(s->ark, ark_linsys_cb) : ARKStepSetJacFn(s->ark, jac_cb);
-    /* Stage equations solved to 0.003 of the error weights, not ARKODE's
-     * 0.1: the embedded error estimate differences the stage values, so a
-     * looser Newton residual enters it as noise and holds the steps small
-     * (the 100-bead chain of bench/work_precision.py at rtol 1e-7: 4980
-     * steps an orbit at 0.1, 931 at 0.003, 3.3 times less CPU). The
+    /* Each stage's f deduced from its converged Newton iterate z_i,
+     * (z_i - data) / (h gamma), not evaluated again as f(z_i): one
+     * evaluation of the state equations fewer per stage, and a Newton error
+     * d enters the stage derivative as d / (h gamma) instead of J d, which
+     * on the chain's stiff modes (h omega_max ~ 10 and more) is far
+     * smaller. The embedded error estimate differences those derivatives,
+     * so it is no longer held up by that noise: on the 100-bead chain of
+     * bench/work_precision.py at rtol 1e-6, 366 steps an orbit instead of
+     * 794, at the same error front (docs/simulator.md, "Integrators").
+     * With f(z_i) the stage equations had to be solved to 0.003 of the
+     * error weights (4980 steps an orbit at ARKODE's 0.1 on that chain at
+     * rtol 1e-7, 931 at 0.003); with it deduced, 0.03 is 8 to 18 % cheaper
+     * at matched error 1e-8 than 0.003 (N = 10 to 100), 0.1 dearer. The
      * variable-order interpolant predicts each stage closer to its
      * solution, so Newton needs fewer iterations for that accuracy. */
-    flag |= ARKStepSetNonlinConvCoef(s->ark, 0.003);
-    flag |= ARKStepSetPredictorMethod(s->ark, 2);
-    /* Each stage's f(z) deduced from the converged Newton iterate, not
-     * evaluated again: one evaluation of the state equations fewer per
-     * stage, exact to the Newton tolerance, which is tight here (0.003). On
-     * the chain of bench/work_precision.py 8 to 15 % less CPU at matched
-     * error (N = 10 to 100; docs/simulator.md). */
     flag |= ARKStepSetDeduceImplicitRhs(s->ark, SUNTRUE);
+    flag |= ARKStepSetNonlinConvCoef(s->ark, 0.03);
+    flag |= ARKStepSetPredictorMethod(s->ark, 2);
     if (flag) return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "ARKODE set-up failed: %s", c->sundials_message);
     c->mem = s->ark;
     return TB_SIM_OK;
