@@ -250,10 +250,9 @@ static SUNLinearSolver timed_klu_create(N_Vector y, SUNMatrix A, SUNContext ctx,
  *   (I - gamma D - gamma^2 K) v = bv + gamma K bx,   x = bx + gamma v,
  * exact in exact arithmetic: KLU factors and solves a matrix of half the
  * rows and 3/8 of the entries (a chain), and the full I - gamma J is never
- * formed. The linear-system
- * function (ARKStepSetLinSysFn, CVodeSetLinSysFn: they hand over gamma)
- * keeps the Jacobian itself and fills the velocity matrix; the solver below
- * is the back-substitution around KLU.
+ * formed. The linear-system function (ARKStepSetLinSysFn, CVodeSetLinSysFn:
+ * they hand over gamma) keeps the Jacobian itself and fills the velocity
+ * matrix; the solver below is the elimination around KLU.
  */
 typedef struct vel_solver {
   SUNLinearSolver klu;  /* on the velocity matrix */

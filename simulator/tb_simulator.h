@@ -86,9 +86,11 @@ typedef struct {
   long jac_evals;
   int last_order;       /* the method's order at the last step (bdf, adams: variable) */
   /* Where the time went (wall-clock seconds, monotonic clock): evaluating
-   * the state equations, filling the Jacobian, and KLU's factorisations
-   * (symbolic once, then numeric refactorisations) and solves; the rest of
-   * cpu_seconds is the integrator's own work (vector operations, norms,
+   * the state equations, filling the Jacobian (and the velocity system's
+   * Newton matrix from it: docs/simulator.md), and KLU's factorisations
+   * (symbolic once, then numeric refactorisations) and the Newton solves
+   * (KLU's, with the velocity system's elimination around them); the rest
+   * of cpu_seconds is the integrator's own work (vector operations, norms,
    * step control) and the output. */
   double rhs_seconds, jacobian_seconds, factor_seconds, solve_seconds;
   /* Slack/taut transitions (a segment's tension reaching or leaving zero)
