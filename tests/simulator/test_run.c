@@ -1121,11 +1121,11 @@ Test(run, velocity_system_solves_the_newton_system)
  * matrix). The paths differ by rounding in the linear solves
  * (velocity_system_solves_the_newton_system), which the step control turns
  * into a slightly different sequence of steps: bounds 2 rtol on the records'
- * difference (each run's global error is of order rtol; measured 0.14 to
- * 1.7 rtol) and 25 % on the step counts (measured 0 to 7 %: bdf's order
+ * difference (each run's global error is of order rtol; measured 1e-4 to
+ * 1.7 rtol) and 25 % on the step counts (measured 0 to 7.5 %: bdf's order
  * selection on the damped chain). Negative control: the sign of the
- * gamma^2 K term wrong must fail the run or break a bound (dirk takes 6.5
- * times the steps, bdf on the damped chain 2.6 times); not on the undamped
+ * gamma^2 K term wrong must fail the run or break a bound (dirk takes 5 to
+ * 7.5 times the steps, bdf on the damped chain 2.6 times); not on the undamped
  * chain with bdf, whose steps (h omega_max ~ 0.6) keep gamma^2 K small
  * beside I, so the wrong matrix still converges (12 % fewer steps, 1.3 rtol):
  * the sign is checked there by velocity_system_solves_the_newton_system. */
