@@ -709,14 +709,17 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
      * so it is no longer held up by that noise: on the 100-bead chain of
      * bench/work_precision.py at rtol 1e-6, 366 steps an orbit instead of
      * 794, at the same error front (docs/simulator.md, "Integrators").
-     * With f(z_i) the stage equations had to be solved to 0.003 of the
-     * error weights (4980 steps an orbit at ARKODE's 0.1 on that chain at
-     * rtol 1e-7, 931 at 0.003); with it deduced, 0.03 is 8 to 18 % cheaper
-     * at matched error 1e-8 than 0.003 (N = 10 to 100), 0.1 dearer. The
-     * variable-order interpolant predicts each stage closer to its
-     * solution, so Newton needs fewer iterations for that accuracy. */
+     * The stage equations are solved to 0.003 of the error weights (4980
+     * steps an orbit at ARKODE's 0.1 on that chain at rtol 1e-7, 931 at
+     * 0.003, with f(z_i)). With f deduced, 0.03 was 8 to 18 % cheaper at
+     * matched error 1e-8 on that chain, but it makes the error stop
+     * following rtol elsewhere: on wg2-bowed-tether at rtol 1e-10, line.bow_out departs
+     * from the reference by 6.3e-7 at 0.03 against 3.6e-8 at 0.003 (bdf:
+     * 1.4e-8 at rtol 1e-9), so 0.003 stays. The variable-order
+     * interpolant predicts each stage closer to its solution, so Newton
+     * needs fewer iterations for that accuracy. */
     flag |= ARKStepSetDeduceImplicitRhs(s->ark, SUNTRUE);
-    flag |= ARKStepSetNonlinConvCoef(s->ark, 0.03);
+    flag |= ARKStepSetNonlinConvCoef(s->ark, 0.003);
     flag |= ARKStepSetPredictorMethod(s->ark, 2);
     if (flag) return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "ARKODE set-up failed: %s", c->sundials_message);
     c->mem = s->ark;
