@@ -700,25 +700,19 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
     flag |= ARKStepSetMaxNumSteps(s->ark, -1);
     flag |= ARKStepSetLinearSolver(s->ark, s->LS, s->A);
     flag |= c->vel ? ARKStepSetLinSysFn(s->ark, ark_linsys_cb) : ARKStepSetJacFn(s->ark, jac_cb);
-    /* Each stage's f deduced from its converged Newton iterate z_i,
-     * (z_i - data) / (h gamma), not evaluated again as f(z_i): one
-     * evaluation of the state equations fewer per stage, and a Newton error
-     * d enters the stage derivative as d / (h gamma) instead of J d, which
-     * on the chain's stiff modes (h omega_max ~ 10 and more) is far
-     * smaller. The embedded error estimate differences those derivatives,
-     * so it is no longer held up by that noise: on the 100-bead chain of
-     * bench/work_precision.py at rtol 1e-6, 366 steps an orbit instead of
-     * 794, at the same error front (docs/simulator.md, "Integrators").
-     * The stage equations are solved to 0.003 of the error weights (4980
-     * steps an orbit at ARKODE's 0.1 on that chain at rtol 1e-7, 931 at
-     * 0.003, with f(z_i)). With f deduced, 0.03 was 8 to 18 % cheaper at
-     * matched error 1e-8 on that chain, but it makes the error stop
-     * following rtol elsewhere: on wg2-bowed-tether at rtol 1e-10, line.bow_out departs
-     * from the reference by 6.3e-7 at 0.03 against 3.6e-8 at 0.003 (bdf:
-     * 1.4e-8 at rtol 1e-9), so 0.003 stays. The variable-order
+    /* Stage equations solved to 0.003 of the error weights, not ARKODE's
+     * 0.1: the embedded error estimate differences the stage values, so a
+     * looser Newton residual enters it as noise and holds the steps small
+     * (the 100-bead chain of bench/work_precision.py at rtol 1e-7: 4980
+     * steps an orbit at 0.1, 931 at 0.003). Each stage's f is evaluated,
+     * not deduced from the Newton iterate (ARKStepSetDeduceImplicitRhs):
+     * deduced, it was 14 % cheaper at matched error on that chain, but the
+     * error stopped following rtol on the cases: with 0.03, wg2-bowed-tether's
+     * line.bow_out 6.3e-7 from the reference at rtol 1e-10 (3.6e-8
+     * evaluated); with 0.003, wg3-massless 1.05e-4 at both rtol 1e-6 and
+     * 1e-8 (the report's work-precision test). The variable-order
      * interpolant predicts each stage closer to its solution, so Newton
      * needs fewer iterations for that accuracy. */
-    flag |= ARKStepSetDeduceImplicitRhs(s->ark, SUNTRUE);
     flag |= ARKStepSetNonlinConvCoef(s->ark, 0.003);
     flag |= ARKStepSetPredictorMethod(s->ark, 2);
     if (flag) return tb_fail(sys, TB_SIM_EINTEGRATE, -1, -1, "ARKODE set-up failed: %s", c->sundials_message);
