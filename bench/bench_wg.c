@@ -1,13 +1,14 @@
 /* CPU seconds and steps per orbit of the Working Group's massive cases
- * (wg2-bowed-tether, wg3-impulse) at N node beads, against the chain's
+ * (wg1-out-of-plane-massive, wg2-bowed-tether, wg3-impulse) at N node
+ * beads, against the chain's
  * fastest mode: with a piece's stiffness k = EA / l and a bead's mass m
  * the top longitudinal mode of the chain is below 2 sqrt(k / m); h
  * omega_max, the mean step times it, says
  * whether a method follows that mode (h omega_max < 1, resolved) or steps
  * over it (A-stable methods only). Prints figures; no pass/fail.
- * usage: bench_wg [--beads N] [--rtol X] [--orbits X] [CASE ...]
- *   defaults: 64 beads, rtol 1e-8, 1 orbit, wg2-bowed-tether and
- *   wg3-impulse, each with bdf and dirk */
+ * usage: bench_wg [--beads N] [--rtol X] [--orbits X] [--integrators A,B,...] [CASE ...]
+ *   defaults: 64 beads, rtol 1e-8, 1 orbit, the three massive cases, each
+ *   with bdf, adams, erk and dirk */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -34,23 +35,27 @@ int main(int argc, char **argv)
 {
   int beads = 64;
   double rtol = 1e-8, orbits = 1;
-  const char *cases[16];
-  int ncases = 0;
+  const char *cases[16], *integrators[8];
+  int ncases = 0, nintegrators = 0;
+  char list[128] = "bdf,adams,erk,dirk";
   for (int i = 1; i < argc; i++) {
     if (!strcmp(argv[i], "--beads") && i + 1 < argc) beads = atoi(argv[++i]);
     else if (!strcmp(argv[i], "--rtol") && i + 1 < argc) rtol = atof(argv[++i]);
     else if (!strcmp(argv[i], "--orbits") && i + 1 < argc) orbits = atof(argv[++i]);
+    else if (!strcmp(argv[i], "--integrators") && i + 1 < argc) snprintf(list, sizeof list, "%s", argv[++i]);
     else if (argv[i][0] != '-' && ncases < 16) cases[ncases++] = argv[i];
     else {
-      fprintf(stderr, "usage: bench_wg [--beads N] [--rtol X] [--orbits X] [CASE ...]\n");
+      fprintf(stderr, "usage: bench_wg [--beads N] [--rtol X] [--orbits X] [--integrators A,B,...] [CASE ...]\n");
       return 2;
     }
   }
   if (!ncases) {
+    cases[ncases++] = "wg1-out-of-plane-massive";
     cases[ncases++] = "wg2-bowed-tether";
     cases[ncases++] = "wg3-impulse";
   }
-  static const char *const integrators[] = {"bdf", "dirk"};
+  for (char *save = NULL, *tok = strtok_r(list, ",", &save); tok && nintegrators < 8; tok = strtok_r(NULL, ",", &save))
+    integrators[nintegrators++] = tok;
   char path[] = "/tmp/bench-wg-XXXXXX";
   const int fd = mkstemp(path);
   if (fd < 0) return perror("mkstemp"), 2;
@@ -59,7 +64,7 @@ int main(int argc, char **argv)
   printf("|---|---|---|---|---|---|---|---|---|\n");
   int status = 0;
   for (int c = 0; c < ncases; c++)
-    for (int k = 0; k < 2; k++) {
+    for (int k = 0; k < nintegrators; k++) {
       tb_case *cs = tb_case_create();
       tb_runner *r = tb_runner_create();
       tb_run_stats st = {0};

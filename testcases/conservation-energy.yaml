@@ -20,7 +20,7 @@ initial:
 run:
   orbits: 10
   dt_out: 5   # the tethers ring at ~40 s: the energy balance integrates the tidal work over it
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-12
 checks:
   - name: energy

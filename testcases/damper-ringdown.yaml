@@ -23,7 +23,7 @@ initial:
 run:
   t_end: 400
   dt_out: 0.5
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-12
 checks:
   - name: energy_never_increases

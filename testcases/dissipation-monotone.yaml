@@ -17,7 +17,7 @@ initial:
 run:
   orbits: 4
   dt_out: 10
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-12
 checks:
   - name: energy_never_increases

@@ -26,7 +26,7 @@ crawl: {law: mimcl, distance: 1.984662475723177, alpha_inv: 400, gamma: 4, chi: 
 run:
   t_end: 11000   # one orbital period (5553.6 s) after the crawl's end and 500 s of settling
   dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s at the start (tb_system_linear_modes, equatorial)
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-13   # as the other elevator cases: their histories differ by 5e-7 of their largest between rtol 1e-13 and 1e-12
 checks:
   - name: l0_rate_law

@@ -25,7 +25,7 @@ crawl: {law: re, distance: 9.9232863110544312, alpha_inv: 200, gamma: 4, delay: 
 run:
   t_end: 10000
   dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s (tb_system_linear_modes, equatorial)
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-13   # the station's acceleration differs by 2.4e-2 of its largest between rtol 1e-10 and 1e-9, 5.4e-7 between 1e-13 and 1e-12
 checks:
   - name: l0_rate_law

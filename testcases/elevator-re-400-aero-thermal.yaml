@@ -46,7 +46,7 @@ crawl: {law: re, distance: 9.9232863110544312, alpha_inv: 400, gamma: 4, delay: 
 run:
   t_end: 12000
   dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s, as in elevator-re-400
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-14   # the terminators ring the undamped 56 s mode (2e-5 m/s^2 a crossing) and its phase error grows over the run: the elevator's acceleration differs by 1.1e-5 of its largest between rtol 1e-13 and 1e-12, 1.7e-6 between 1e-14 and 1e-13
 checks:
   - name: l0_rate_law

@@ -16,7 +16,7 @@ initial:
 run:
   orbits: 5
   dt_out: 10
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-12
 checks:
   - name: theta_history

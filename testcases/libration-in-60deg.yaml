@@ -17,7 +17,7 @@ initial:
 run:
   orbits: 10
   dt_out: 10
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-10
 checks:
   - name: omega_at_60deg

@@ -18,7 +18,7 @@ initial:
 run:
   orbits: 10
   dt_out: 20
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-12
 checks:
   - name: omega_in

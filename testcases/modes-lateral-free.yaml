@@ -19,8 +19,13 @@ initial:
 run:
   orbits: 10
   dt_out: 20
-  integrator: bdf
-  rtol: 1.0e-10
+  integrator: auto
+  # rtol 1e-8: the frequency errors (2.06e-8, 8.9e-10, 6.3e-9) are within
+  # 2.6e-9 of rtol 1e-10's (2.05e-8, 7.9e-10, 3.7e-9), below the 2e-8 + 5e-8
+  # the model itself leaves and 150 times below the tolerance, at 0.63 of
+  # rtol 1e-10's CPU; at 1e-7 the largest error is 1.9e-8 (1.1e-8 for
+  # omega_in2), at 1e-6 1.2e-7, where the integration starts to show.
+  rtol: 1.0e-8
 checks:
   - name: omega_in1
     measure: frequency

@@ -20,7 +20,7 @@ initial:
 run:
   t_end: 20
   dt_out: 0.01
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-8       # the ring is resolved to 1.0e-8 of 2.5e-5 m; bead-model agreement 3.5e-12
 checks:
   - name: omega1

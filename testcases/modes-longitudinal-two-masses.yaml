@@ -19,7 +19,7 @@ initial:
 run:
   t_end: 20
   dt_out: 0.01
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-8
 checks:
   - name: omega1

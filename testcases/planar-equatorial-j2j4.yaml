@@ -24,7 +24,7 @@ initial:
 run:
   orbits: 10
   dt_out: 20
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-10
 checks:
   - name: max_out_of_plane

@@ -23,7 +23,7 @@ initial:
 run:
   orbits: 10
   dt_out: 20
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-10
 checks:
   - name: j3_plane_offset

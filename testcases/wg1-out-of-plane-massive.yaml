@@ -28,7 +28,7 @@ initial:
 run:
   orbits: 1
   dt_out: 5
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-13   # 0.9 CPU s; the reference's run
 checks:
   - name: theta_history

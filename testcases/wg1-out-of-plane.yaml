@@ -18,7 +18,7 @@ initial:
 run:
   orbits: 10
   dt_out: 5   # the tether bobs at 81 s: the energy balance integrates the tidal work over it
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-13   # the 30 deg swing's energy error at rtol 1.0e-12 is 3.6e-8 of S
 checks:
   - name: energy

@@ -13,7 +13,7 @@ initial:
 run:
   orbits: 1
   dt_out: 5
-  integrator: bdf
+  integrator: auto
   rtol: 1.0e-12
 checks:
   - name: energy

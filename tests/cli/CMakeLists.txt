@@ -86,7 +86,7 @@ tb_cli_test(bad_integrator ARGS "run|libration-in-1km|--integrator|rk4" RC 2
   STDERR "tetherbench: --integrator: 'rk4' is not one of bdf, adams, erk, dirk, auto")
 tb_cli_test(max_order_not_an_order ARGS "run|libration-in-1km|--max-order|2.5" RC 2
   STDERR "tetherbench: --max-order: '2.5' is not an order (1 to 5 for bdf, 1 to 12 for adams)")
-tb_cli_test(max_order_too_high ARGS "run|libration-in-1km|--max-order|6|-o|-" RC 2 STDOUT EMPTY
+tb_cli_test(max_order_too_high ARGS "run|libration-in-1km|--integrator|bdf|--max-order|6|-o|-" RC 2 STDOUT EMPTY
   STDERR "tetherbench: max order 6: bdf takes 1 to 5")
 tb_cli_test(max_order_of_erk ARGS "check|libration-in-1km|--integrator|erk|--max-order|3" RC 2 STDOUT EMPTY
   STDERR "tetherbench: max order 3: only bdf and adams take a max order")

@@ -310,7 +310,7 @@ Test(database_case, wg1_as_written_out)
     "bodies:\n  - {name: orbiter, mass: 1.0e+5}\n  - {name: subsatellite, mass: 500}\n"
     "tether:\n  - {name: tether, length: 20.0e+3, EA: 6.0e+4}\n"
     "initial:\n  out_of_plane_deg: 30\n  unstretched: true\n"
-    "run:\n  orbits: 10\n  dt_out: 5\n  integrator: bdf\n  rtol: 1.0e-13\n";
+    "run:\n  orbits: 10\n  dt_out: 5\n  integrator: auto\n  rtol: 1.0e-13\n";
   tb_case *a = parse_ok(explicit_form), *b = tb_case_create();
   cr_assert_eq(tb_case_load(b, "wg1-out-of-plane"), TB_VERIFY_OK, "%s", tb_case_error(b));
   const tb_case_spec *x = tb_case_get(a), *y = tb_case_get(b);
