@@ -104,3 +104,32 @@ checks:
     tolerance: 1.0e-9
     reason: "the ringing of the longitudinal mode after the crawl (m/s^2, Hann, the largest line with a period of 50 to 62 s), at most 1e-9 (1e-4 of the law's peak acceleration): RE's acceleration is continuous and leaves 1.5e-11; correct simulators at rtol 1e-12 leave under 1e-10 (dirk, erk); MHT's steps leave 2.9e-5 (elevator-mht-400, its lower bound 1e-6): the report's finding, RE lower than MHT; a record with 101 times this ringing fails it"
     control: {kind: amplitude, size: 100}
+  - name: rest_gravity_gradient
+    measure: mean
+    column: elevator.f_along
+    window: {from: 0, to: 500}   # before the crawl (RE's dl'' is under 1e-10 m/s^2 there)
+    # -f_e of the relative equilibrium (docs/cases.md, "Initial state", step 1):
+    # -(t_e + n^2 d - <t>) with g_X(r) = -mu/r^2 (1 + 1.5 J2 (Re/r)^2) on the
+    # equator, t_e = g_X(R + d) - g_X(R) = 2.5857448115811366e-3 m/s^2,
+    # n^2 = 1.2818316978560005e-6 1/s^2, d = 1007.3925602318577 m (the
+    # elevator's offset from the CM), <t> = -4.4696357451981734e-6 m/s^2
+    # (tetherbench show elevator-re-400 --initial-state); that is 3 n^2 d
+    # (3.8739231e-3) times 1 + eps + <x^2>/(R d) - d/R + ... = 1.00196
+    # (eps = J2 (Re/R)^2 = 9.586e-4: 3 n^2 (1 + eps) at the equator; the
+    # tidal field's curvature over the 20 km system, <x^2>/(R d) = 1.150e-3
+    # and d/R = 1.49e-4)
+    expected: -3.8815221632158402e-3
+    tolerance: 1.0e-4
+    # The J2-driven libration from rest (the vertical is not an equilibrium of
+    # the inclined J2 field) makes the reading drift as t^2: 1.5e-4 of it by
+    # 500 s, 7.6e-4 by 1000 s, so the window ends at 500 s.
+    reason: "the elevator's accelerometer at rest along its tether against the gravity gradient at its distance from the CM (J2 and the field's curvature included): measured -3.88133857e-3 m/s^2, 4.7e-5 above it, the J2-driven libration; 1e-4 is twice that and a tenth of J2's eps (9.6e-4) or the curvature's 1.15e-3, so 3 n^2 d (1 + eps) without the curvature, or without J2, fails; a reading 2e-4 high fails it"
+    control: {kind: amplitude, size: 2.0e-4}
+  - name: rest_libration_ripple
+    measure: max-change
+    column: elevator.f_along
+    window: {from: 0, to: 500}   # before the crawl, as rest_gravity_gradient
+    expected: zero
+    tolerance: 1.0e-6
+    reason: "the at-rest reading's largest change over the window (m/s^2): the libration J2 drives from rest at 28.5 deg, measured 6.0e-7 (1.5e-4 of the reading; the longitudinal and swing modes start at rest in the relative equilibrium); 1e-6 leaves 1.7 times that, and a longitudinal ring of 0.04 mm (the 56 s mode at 5e-7 m/s^2, 1e-6 peak to peak) reaches it; a ripple twice as large fails it"
+    control: {kind: amplitude, size: 1.0}

@@ -1684,7 +1684,7 @@ static int parse_window_keys(parse_ctx *p, map_ref m, const char *where, tb_chec
   char f[64];
   int line = m.line;
   const tb_measure ms = k->measure;
-  const bool windowed = ms == TB_MEASURE_MEAN_CHANGE || ms == TB_MEASURE_MAX_CHANGE ||
+  const bool windowed = ms == TB_MEASURE_MEAN || ms == TB_MEASURE_MEAN_CHANGE || ms == TB_MEASURE_MAX_CHANGE ||
                         ms == TB_MEASURE_BAND_AMPLITUDE || ms == TB_MEASURE_CROSSING_TIME;
   if (get_interval(p, m, where, "window", false, k->window) || get_interval(p, m, where, "band", true, k->band))
     return -1;
@@ -1700,11 +1700,12 @@ static int parse_window_keys(parse_ctx *p, map_ref m, const char *where, tb_chec
   const char *name = tb_measure_name(ms);
   if (!windowed && (!isnan(k->window[0]) || !isnan(k->band[0]) || hl || k->lower_bound)) {
     snprintf(f, sizeof f, "%s.%s", where, !isnan(k->window[0]) ? "window" : !isnan(k->band[0]) ? "band" : hl ? "level" : "bound");
-    return fail(p, mline, f, "%s reads the whole record: window, band, level and bound are for mean-change, "
+    return fail(p, mline, f, "%s reads the whole record: window, band, level and bound are for mean, mean-change, "
                 "max-change, band-amplitude and crossing-time", name);
   }
   snprintf(f, sizeof f, "%s.window", where);
   if (ms == TB_MEASURE_MEAN_CHANGE && isnan(k->window[0])) return fail(p, mline, f, "mean-change needs a window: {from: T0, to: T1}");
+  if (ms == TB_MEASURE_MEAN && isnan(k->window[0])) return fail(p, mline, f, "mean needs a window: {from: T0, to: T1}");
   if (ms == TB_MEASURE_BAND_AMPLITUDE && isnan(k->window[0]))
     return fail(p, mline, f, "band-amplitude needs a window: {from: T0, to: T1}");
   snprintf(f, sizeof f, "%s.band", where);

@@ -69,9 +69,10 @@ typedef enum {
   TB_MEASURE_MEAN_CHANGE,      /* the mean of column - column(t = 0) over the check's window */
   TB_MEASURE_MAX_CHANGE,       /* max |column - column(t = 0)| over the window (the whole record by default) */
   TB_MEASURE_BAND_AMPLITUDE,   /* the largest amplitude of the column's spectrum over the window, periods in the band */
-  TB_MEASURE_CROSSING_TIME     /* the first time column - column(t = 0) reaches the check's level, s */
+  TB_MEASURE_CROSSING_TIME,    /* the first time column - column(t = 0) reaches the check's level, s */
+  TB_MEASURE_MEAN              /* the plain time mean of the column over the check's window */
 } tb_measure;
-#define TB_MEASURE_COUNT 15
+#define TB_MEASURE_COUNT 16
 /* The measure's name in case files ("frequency", "max-out-of-plane", ...). */
 const char *tb_measure_name(tb_measure measure);
 
@@ -115,7 +116,7 @@ typedef struct {
   /* Its negative control: the smallest error of this kind the check exists
    * to catch (docs/cases.md, "Checks"): a record perturbed so
    * must fail it. kind "" when none is given. */
-  /* The windowed measures (mean-change, max-change, band-amplitude,
+  /* The windowed measures (mean, mean-change, max-change, band-amplitude,
    * crossing-time): the rows read, t in [window[0], window[1]] s (NAN, NAN:
    * the whole record); band-amplitude's periods, band[0] < band[1] s;
    * crossing-time's level, in the column's unit. lower_bound (with expected

@@ -651,9 +651,9 @@ int tb_reference_difference(const char *id, const char *column, const double *t,
  * 2 pi / T apart, so a line between bins is read within 1 % (Hann). */
 #define BAND_PAD 16
 
-/* mean-change, max-change, band-amplitude, crossing-time of column x over
- * the check's window (docs/cases.md, "Checks"). The change is from the
- * record's first row, at t = 0. */
+/* mean, mean-change, max-change, band-amplitude, crossing-time of column x
+ * over the check's window (docs/cases.md, "Checks"). The change is from the
+ * record's first row, at t = 0; mean subtracts nothing. */
 static int windowed_measure(tb_verification *v, const tb_case_spec *c, const tb_table *t, const tb_check_spec *k,
                             const double *tt, const double *x, size_t rows, double *measured)
 {
@@ -674,10 +674,12 @@ static int windowed_measure(tb_verification *v, const tb_case_spec *c, const tb_
       return 0;
     }
   switch (k->measure) {
+  case TB_MEASURE_MEAN:
   case TB_MEASURE_MEAN_CHANGE: {
     /* trapezoids: the time mean, whatever the sampling */
+    const double b = k->measure == TB_MEASURE_MEAN ? 0 : base;
     double sum = 0;
-    for (size_t i = lo + 1; i < hi; i++) sum += 0.5 * (x[i] + x[i - 1] - 2 * base) * (tt[i] - tt[i - 1]);
+    for (size_t i = lo + 1; i < hi; i++) sum += 0.5 * (x[i] + x[i - 1] - 2 * b) * (tt[i] - tt[i - 1]);
     *measured = sum / (tt[hi - 1] - tt[lo]);
     return 0;
   }
@@ -840,6 +842,7 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
     r->expected = expected;
     break;
   }
+  case TB_MEASURE_MEAN:
   case TB_MEASURE_MEAN_CHANGE:
   case TB_MEASURE_MAX_CHANGE:
   case TB_MEASURE_BAND_AMPLITUDE:

@@ -874,6 +874,9 @@ static const measure_entry measures[TB_MEASURE_COUNT] = {
   [TB_MEASURE_CROSSING_TIME] = {"crossing-time", NEEDS_SIGNAL, 0, false, true,
                                 "the column reaches its level at another time: the control law's timing (its delay, "
                                 "time constant or start) differs from the case's"},
+  [TB_MEASURE_MEAN] = {"mean", NEEDS_SIGNAL, 0, false, true,
+                       "the column's time mean over the window differs from the case's stated value: the forces "
+                       "that set it (the gravity gradient with J2, the equilibrium's stretch, the masses) differ"},
 };
 
 const char *tb_measure_name(tb_measure m)
@@ -1038,7 +1041,8 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
     return -1;
   }
   if (x.constant && x.value == 0) {
-    snprintf(why, whylen, "%s against the number 0: write expected: zero (and the bound as the tolerance)", m->name);
+    if (k->measure == TB_MEASURE_MEAN) snprintf(why, whylen, "%s against the number 0: its relative error is undefined", m->name);
+    else snprintf(why, whylen, "%s against the number 0: write expected: zero (and the bound as the tolerance)", m->name);
     return -1;
   }
   if (x.reference || x.constant) {
@@ -1117,7 +1121,8 @@ const char *tb_control_applies(const char *kind, tb_measure m)
   } controls[] = {
     {"frequency", 1u << TB_MEASURE_FREQUENCY | 1u << TB_MEASURE_PEAK_TIME | 1u << TB_MEASURE_CROSSING_TIME},
     {"amplitude", 1u << TB_MEASURE_AMPLITUDE | 1u << TB_MEASURE_MAX_DEVIATION | 1u << TB_MEASURE_PEAK |
-                      1u << TB_MEASURE_MEAN_CHANGE | 1u << TB_MEASURE_MAX_CHANGE | 1u << TB_MEASURE_BAND_AMPLITUDE},
+                      1u << TB_MEASURE_MEAN_CHANGE | 1u << TB_MEASURE_MAX_CHANGE | 1u << TB_MEASURE_BAND_AMPLITUDE |
+                      1u << TB_MEASURE_MEAN},
     {"velocity-drift", 1u << TB_MEASURE_ENERGY_DRIFT | 1u << TB_MEASURE_AXIAL_MOMENTUM_DRIFT |
                          1u << TB_MEASURE_JACOBI_DRIFT | 1u << TB_MEASURE_ENERGY_INCREASE},
     {"plane-offset", 1u << TB_MEASURE_MAX_OUT_OF_PLANE},

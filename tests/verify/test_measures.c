@@ -804,7 +804,7 @@ Test(peak_measures, the_highest_peak_between_rows_is_found)
 }
 
 
-/* ---- the windowed measures: mean-change, max-change, band-amplitude, crossing-time ---- */
+/* ---- the windowed measures: mean, mean-change, max-change, band-amplitude, crossing-time ---- */
 
 typedef struct {
   double step, step_time;   /* a change of `step` m from step_time on */
@@ -851,6 +851,43 @@ Test(windowed_measures, mean_change_of_a_step_with_a_ripple_and_its_control)
   q.step = 10.15 + 0.05;
   r = windowed(check, &q, &v, &c);
   cr_assert(!r->passed, "a travel 1.5 %% long passes: rel %.3g", r->rel_error);
+  tb_verification_free(v);
+  tb_case_free(c);
+}
+
+Test(windowed_measures, mean_of_a_column_with_a_ripple_and_its_control)
+{
+  /* the column itself (1000 m + 10 m from 1000 s), not its change: mean subtracts nothing */
+  const char *check = "{name: level, measure: mean, column: tether.length, window: {from: 2000, to: 2600}, "
+                      "expected: 1010, tolerance: 1.0e-4, reason: r}";
+  changes q = {.step = 10, .step_time = 1000, .A = 0.05, .P = 600};
+  tb_verification *v;
+  tb_case *c;
+  const tb_check_result *r = windowed(check, &q, &v, &c);
+  /* whole periods of uniform samples: the ripple averages to its offset -A, exactly to rounding */
+  cr_assert(fabs(r->measured - (1010 - 0.05)) < 1e-10, "mean %.15g", r->measured);
+  cr_assert_float_eq(r->expected, 1010.0, 0);
+  cr_assert(r->passed, "rel %.3g", r->rel_error);
+  tb_verification_free(v);
+  tb_case_free(c);
+  /* control: the level 0.2 m (2e-4) higher: 1.5e-4 off with the ripple's offset -0.05 m */
+  q.step = 10.2;
+  r = windowed(check, &q, &v, &c);
+  cr_assert(!r->passed, "a level 0.2 m high passes: rel %.3g", r->rel_error);
+  tb_verification_free(v);
+  tb_case_free(c);
+  /* a window from t = 0 reads the same as mean-change plus column(0) */
+  const char *whole = "{name: level, measure: mean, column: tether.length, window: {from: 0, to: 6000}, "
+                      "expected: 1000, tolerance: 1.0, reason: r}";
+  const char *change = "{name: level, measure: mean-change, column: tether.length, window: {from: 0, to: 6000}, "
+                       "expected: 1, tolerance: 1.0e+3, reason: r}";
+  q.step = 10;
+  r = windowed(whole, &q, &v, &c);
+  const double m = r->measured;
+  tb_verification_free(v);
+  tb_case_free(c);
+  r = windowed(change, &q, &v, &c);
+  cr_assert(fabs(m - 1000 - r->measured) < 1e-9, "mean %.15g, mean-change %.15g", m, r->measured);
   tb_verification_free(v);
   tb_case_free(c);
 }
@@ -955,6 +992,14 @@ Test(windowed_measures, bad_windows_bands_levels_and_bounds_are_refused)
 {
   refused("{name: a, measure: mean-change, column: tether.length, expected: 10, tolerance: 0.01, reason: r}",
           "w.yaml:8: checks[0].window: mean-change needs a window: {from: T0, to: T1}");
+  refused("{name: a, measure: mean, column: tether.length, expected: 10, tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].window: mean needs a window: {from: T0, to: T1}");
+  refused("{name: a, measure: mean, column: tether.length, window: {from: 0, to: 10}, expected: zero, "
+          "tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].expected: mean cannot compare with 'zero'");
+  refused("{name: a, measure: mean, column: tether.length, window: {from: 0, to: 10}, expected: 0, "
+          "tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].expected: mean against the number 0: its relative error is undefined");
   refused("{name: a, measure: mean-change, column: tether.length, window: {from: 10, to: 5}, expected: 10, "
           "tolerance: 0.01, reason: r}",
           "w.yaml:8: checks[0].window: to must be finite and above from");
@@ -972,7 +1017,7 @@ Test(windowed_measures, bad_windows_bands_levels_and_bounds_are_refused)
   refused("{name: a, measure: max-deviation, column: line.theta, window: {from: 0, to: 10}, "
           "expected: elastic-dumbbell.omega_in, tolerance: 0.01, reason: r}",
           "w.yaml:8: checks[0].window: max-deviation reads the whole record: window, band, level and bound are for "
-          "mean-change, max-change, band-amplitude and crossing-time");
+          "mean, mean-change, max-change, band-amplitude and crossing-time");
   refused("{name: a, measure: max-change, column: tether.length, expected: 5, tolerance: 0.01, bound: lower, reason: r}",
           "w.yaml:8: checks[0].bound: a lower bound is the tolerance of a check with expected: zero");
   refused("{name: a, measure: max-change, column: tether.length, expected: zero, tolerance: 0.01, bound: sideways, "
