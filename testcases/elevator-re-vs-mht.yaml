@@ -1,5 +1,5 @@
-id: elevator-mht-400
-description: "space elevator: a 10 m crawl, MHT law (reconstructed) 1/alpha = 400 s, gamma 4, 80 % at constant speed, after a 1000 s settling lag (t_F = 6135 s), four masses on massless Kevlar tethers"
+id: elevator-re-vs-mht
+description: "space elevator, RE against MHT: a 10 m crawl, MHT law (reconstructed) 1/alpha = 400 s, gamma 4, 80 % at constant speed, after a 1000 s settling lag (t_F = 6135 s), four masses on massless Kevlar tethers; its overshoot and ringing bounded below by RE's (elevator-re-400)"
 # The seed report's four-mass elevator model (docs/elevator-scenarios.md):
 # lower platform, space station, elevator, upper platform on three massless
 # tension-only tethers, undamped (the report's series dampers are not
@@ -13,8 +13,10 @@ description: "space elevator: a 10 m crawl, MHT law (reconstructed) 1/alpha = 40
 # (400 km circular, 28.5 deg, J2).
 # The crawl: s2's unstretched length grows by dl(t - 1000 s) of the MHT law
 # as the analytic library reconstructs it (10 m, 1/alpha = 400 s, gamma = 4,
-# chi = 0.2: 80 % of the distance at constant speed; the report's RE-vs-MHT
-# run, whose RE half is elevator-re-400), s3's shrinks by as much; the
+# chi = 0.2: 80 % of the distance at constant speed), s3's shrinks by as
+# much. The report's RE-vs-MHT run: its RE half (1/alpha = 400 s, gamma 4,
+# Dt = 1000 s, the same lag) is elevator-re-400, whose measured overshoot
+# and ringing this case's lower bounds are stated against; the
 # law's duration to within tau = 1e-3 of the end is t_c = 5135 s, so
 # t_F = 1000 s + t_c = 6135 s. The law's acceleration steps at its start
 # and end ring the undamped longitudinal modes far harder than RE does, and
@@ -64,6 +66,16 @@ checks:
     tolerance: 4.4e-10
     reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.5e-10; correct simulators reach dirk 9e-11, erk 3.9e-11 (rtol 1e-12), dirk 2.7e-11, erk 3.4e-11 (1e-13), 1.9e-11 and 6.4e-12 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 9.03e-11"
     control: {kind: amplitude, size: 1.3e-09}
+  - name: overshoot_during_crawl
+    measure: band-amplitude
+    column: elevator.f_along
+    window: {from: 1000, to: 6135.1}   # the manoeuvre: the law's start to t_F
+    band: {from: 50, to: 62}   # s: the longitudinal mode of the elevator between s2 and s3 (56.2 s)
+    expected: zero
+    tolerance: 1.0e-6
+    bound: lower
+    reason: "the elevator's longitudinal acceleration overshooting the law's during the manoeuvre (m/s^2, Hann, the largest line of 50 to 62 s): MHT's start step (2.0e-5 m/s^2) rings the undamped 56 s mode by about the step, measured 2.01e-5 (dirk, erk 2.01e-5); RE's continuous start leaves 4.2e-11 (elevator-re-400's overshoot_during_crawl, at most 1e-9): RE lower than MHT; a record with 3 % of that overshoot (6e-7), or a law without the step, fails it"
+    control: {kind: amplitude, size: -0.97}
   - name: ringing_after_crawl
     measure: band-amplitude
     column: elevator.f_along
@@ -72,5 +84,5 @@ checks:
     expected: zero
     tolerance: 1.0e-6
     bound: lower
-    reason: "the ringing of the longitudinal mode after the crawl (m/s^2, Hann, the largest line with a period of 50 to 62 s): MHT's acceleration steps at its start and end (2.0e-5 and 1.0e-5 m/s^2) ring the undamped mode by about the step (measured 2.9e-5); RE's continuous acceleration leaves 1.5e-11 (elevator-re-400), so the report's finding, RE lower than MHT, is this bound here and the upper bound 1e-9 there; a record with a tenth of that ringing, or a law without the steps, fails it"
+    reason: "the ringing of the longitudinal mode after the crawl (m/s^2, Hann, the largest line with a period of 50 to 62 s): MHT's acceleration steps at its start and end (2.0e-5 and 1.0e-5 m/s^2) ring the undamped mode by about the step (measured 2.92e-5); RE's continuous acceleration leaves 1.3e-11 (elevator-re-400's ringing_after_crawl, at most 1e-9): RE lower than MHT; a record with 3 % of that ringing (8.8e-7), or a law without the steps, fails it"
     control: {kind: amplitude, size: -0.97}
