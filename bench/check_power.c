@@ -48,7 +48,7 @@ static bool sees(tb_measure m, kind k)
   case AMPLITUDE:
     return m == TB_MEASURE_AMPLITUDE || m == TB_MEASURE_MAX_DEVIATION || m == TB_MEASURE_PEAK ||
            m == TB_MEASURE_MEAN_CHANGE || m == TB_MEASURE_MAX_CHANGE || m == TB_MEASURE_BAND_AMPLITUDE ||
-           m == TB_MEASURE_MEAN;
+           m == TB_MEASURE_MEAN || m == TB_MEASURE_SLOPE || m == TB_MEASURE_BAND_JUMP;
   case VELOCITY_DRIFT:
     return m == TB_MEASURE_ENERGY_DRIFT || m == TB_MEASURE_AXIAL_MOMENTUM_DRIFT || m == TB_MEASURE_JACOBI_DRIFT ||
            m == TB_MEASURE_ENERGY_INCREASE;

@@ -23,8 +23,17 @@ description: "space elevator: elevator-re-400 (a 10 m RE crawl, 1/alpha = 400 s,
 # 2026-03-20T12:00:00 TT (2.8 h before the March equinox: the Sun at RA
 # 359.90 deg, Dec -0.043 deg), the orbit's ascending node at RA 0 at t = 0:
 # the orbit nearly contains the Sun; the system starts at the node under the
-# Sun and enters the cylindrical shadow at t = 1693 s, leaves it at 3857 s,
-# again 7242 s and 9406 s (docs/elevator-scenarios.md).
+# Sun and its CM enters the cylindrical shadow (radius Re) at t = 1691.0 s,
+# leaves it at 3856.3 s, again 7241.6 s and 9406.9 s: the shadow condition
+# r.s < 0 and |r - (r.s) s| < Re on the circle R = Re + 400 km, i = 28.5 deg,
+# node fixed at RA 0, argument of latitude n t with the equilibrium's rate
+# n = 1.1321800642371338e-3 rad/s (docs/environment.md: the Sun, the
+# shadow); J2's nodal regression (-1.43e-6 rad/s) moves them to 1692.9,
+# 3860.6, 7249.7, 9417.3 s, and the record's CM crosses at 1692, 3859, 7246
+# and 9412 s (rows every 1 s: tests/simulator/test_environment.c). The
+# crossing checks' windows are centred on the record's times, +-400 s: a
+# few seconds either way leave their measures unchanged
+# (docs/elevator-scenarios.md).
 orbit: elevator-orbit
 environment:
   epoch: 2026-03-20T12:00:00   # TT
@@ -98,3 +107,68 @@ checks:
     tolerance: 7.6e-9
     reason: "s2's actual length (its thermal strain: 0.18 m between shadow and sunlight): the reference (bdf, rtol 1.0e-14) has an error estimate of 5.43e-10; correct simulators reach dirk 2.3e-09, erk 2.2e-10 (rtol 1e-12), dirk 3.8e-10, erk 2.3e-10 (1e-13), at the case's 5 s rows; rows every 2.5 s and 1 s (bdf, 1e-14), compared at the reference's rows: 4.4e-11 and 5.7e-11: the estimate + 3 x 2.34e-09"
     control: {kind: amplitude, size: 2.3e-8}
+  - name: terminator_kick_1
+    measure: band-jump
+    column: elevator.f_along
+    window: {from: 1292, to: 2092}   # the crossing at 1692 s (into the shadow, during the crawl) in the middle
+    band: {from: 50, to: 62}   # s: the longitudinal mode of the elevator between s2 and s3 (56.2 s)
+    expected: zero
+    tolerance: 5.0e-6
+    bound: lower
+    reason: "the kick the terminator gives the undamped 56 s mode (m/s^2: its phasor's change across the crossing): the Sun's heating of every segment starts or stops at once (0.51 K/s: alpha_s S / (c rho_t pi d/4)), so each strain rate jumps; measured 1.95e-5 (dirk, erk alike); windows without a crossing 4.4e-8 to 3.0e-7, elevator-re-400 without the thermal model 1.1e-9: 5e-6 is a quarter of the kick, 17 times the largest quiet figure; a kick a fifth as large fails it"
+    control: {kind: amplitude, size: -0.8}
+  - name: terminator_kick_2
+    measure: band-jump
+    column: elevator.f_along
+    window: {from: 3459, to: 4259}   # the crossing at 3859 s (out of it, during the crawl) in the middle
+    band: {from: 50, to: 62}   # s: the longitudinal mode of the elevator between s2 and s3 (56.2 s)
+    expected: zero
+    tolerance: 5.0e-6
+    bound: lower
+    reason: "the kick the terminator gives the undamped 56 s mode (m/s^2: its phasor's change across the crossing): the Sun's heating of every segment starts or stops at once (0.51 K/s: alpha_s S / (c rho_t pi d/4)), so each strain rate jumps; measured 1.96e-5 (dirk, erk alike); windows without a crossing 4.4e-8 to 3.0e-7, elevator-re-400 without the thermal model 1.0e-10: 5e-6 is a quarter of the kick, 17 times the largest quiet figure; a kick a fifth as large fails it"
+    control: {kind: amplitude, size: -0.8}
+  - name: terminator_kick_3
+    measure: band-jump
+    column: elevator.f_along
+    window: {from: 6846, to: 7646}   # the crossing at 7246 s (into it, after the crawl) in the middle
+    band: {from: 50, to: 62}   # s: the longitudinal mode of the elevator between s2 and s3 (56.2 s)
+    expected: zero
+    tolerance: 5.0e-6
+    bound: lower
+    reason: "the kick the terminator gives the undamped 56 s mode (m/s^2: its phasor's change across the crossing): the Sun's heating of every segment starts or stops at once (0.51 K/s: alpha_s S / (c rho_t pi d/4)), so each strain rate jumps; measured 1.94e-5 (dirk, erk alike); windows without a crossing 4.4e-8 to 3.0e-7, elevator-re-400 without the thermal model 2.2e-10: 5e-6 is a quarter of the kick, 17 times the largest quiet figure; a kick a fifth as large fails it"
+    control: {kind: amplitude, size: -0.8}
+  - name: terminator_kick_4
+    measure: band-jump
+    column: elevator.f_along
+    window: {from: 9012, to: 9812}   # the crossing at 9412 s (out of it) in the middle
+    band: {from: 50, to: 62}   # s: the longitudinal mode of the elevator between s2 and s3 (56.2 s)
+    expected: zero
+    tolerance: 5.0e-6
+    bound: lower
+    reason: "the kick the terminator gives the undamped 56 s mode (m/s^2: its phasor's change across the crossing): the Sun's heating of every segment starts or stops at once (0.51 K/s: alpha_s S / (c rho_t pi d/4)), so each strain rate jumps; measured 1.97e-5 (dirk, erk alike); windows without a crossing 4.4e-8 to 3.0e-7, elevator-re-400 without the thermal model 1.3e-10: 5e-6 is a quarter of the kick, 17 times the largest quiet figure; a kick a fifth as large fails it"
+    control: {kind: amplitude, size: -0.8}
+  - name: no_kick_without_crossing
+    measure: band-jump
+    column: elevator.f_along
+    window: {from: 5600, to: 6400}   # after the crawl, 2141 s from the last crossing and 846 s before the next
+    band: {from: 50, to: 62}   # s: the longitudinal mode (56.2 s)
+    expected: zero
+    tolerance: 5.0e-6
+    reason: "the same phasor change across a window's middle with no crossing (m/s^2): the ringing goes on unchanged (measured 1.49e-7, dirk and erk alike; other quiet windows 4.4e-8 to 3.0e-7, below the kicks' 1.94e-5 by 65 times or more), so the kicks are the crossings' and not any window's; the bound of the kicks' checks, 5e-6, 34 times this; a kick of 5.2e-6 here fails it"
+    control: {kind: amplitude, size: 34}
+  - name: thermal_length_sign
+    measure: slope
+    column: s2.length
+    against: s2.temperature
+    window: {from: 5317.4, to: 12000}   # after the crawl (t_F): sunlit, the shadow from 7246 to 9412 s, sunlit
+    # At a constant tension T = EA ((l - l0)/l0 - alpha_T (T_s - T0)) gives
+    # dl/dT_s = l0 alpha_T: l0 = 1000 + 9.9232863110544312 m after the crawl,
+    # alpha_T = -2e-6 /K
+    expected: -2.0198465726221088e-3
+    tolerance: 0.5
+    # The tension is not constant (404.9 to 409.5 N, 8 cm of stretch: the
+    # J2-driven libration) nor is the J2 ripple of the length (5 cm); both
+    # follow the orbit as the temperature does, so they bias the slope: 13 %
+    # over this window, 15 to 24 % over others after the crawl.
+    reason: "s2's actual length against its temperature (m/K, least squares): heated it shortens, as the negative coefficient says; measured -1.755e-3 (dirk, erk alike), 13 % short of l0 alpha_T, the tension's and the J2 ripple's share (comment); 0.5 keeps the sign and a factor 2: the opposite coefficient is 2.0 off, no thermal strain 1.0; a record with 0.4 of this slope fails it"
+    control: {kind: amplitude, size: -0.6}

@@ -1684,8 +1684,10 @@ static int parse_window_keys(parse_ctx *p, map_ref m, const char *where, tb_chec
   char f[64];
   int line = m.line;
   const tb_measure ms = k->measure;
-  const bool windowed = ms == TB_MEASURE_MEAN || ms == TB_MEASURE_MEAN_CHANGE || ms == TB_MEASURE_MAX_CHANGE ||
-                        ms == TB_MEASURE_BAND_AMPLITUDE || ms == TB_MEASURE_CROSSING_TIME;
+  const bool windowed = ms == TB_MEASURE_MEAN || ms == TB_MEASURE_SLOPE || ms == TB_MEASURE_MEAN_CHANGE ||
+                        ms == TB_MEASURE_MAX_CHANGE || ms == TB_MEASURE_BAND_AMPLITUDE || ms == TB_MEASURE_BAND_JUMP ||
+                        ms == TB_MEASURE_CROSSING_TIME;
+  const bool banded = ms == TB_MEASURE_BAND_AMPLITUDE || ms == TB_MEASURE_BAND_JUMP;
   if (get_interval(p, m, where, "window", false, k->window) || get_interval(p, m, where, "band", true, k->band))
     return -1;
   k->level = NAN;
@@ -1700,18 +1702,24 @@ static int parse_window_keys(parse_ctx *p, map_ref m, const char *where, tb_chec
   const char *name = tb_measure_name(ms);
   if (!windowed && (!isnan(k->window[0]) || !isnan(k->band[0]) || hl || k->lower_bound)) {
     snprintf(f, sizeof f, "%s.%s", where, !isnan(k->window[0]) ? "window" : !isnan(k->band[0]) ? "band" : hl ? "level" : "bound");
-    return fail(p, mline, f, "%s reads the whole record: window, band, level and bound are for mean, mean-change, "
-                "max-change, band-amplitude and crossing-time", name);
+    return fail(p, mline, f, "%s reads the whole record: window, band, level and bound are for mean, slope, "
+                "mean-change, max-change, band-amplitude, band-jump and crossing-time", name);
   }
   snprintf(f, sizeof f, "%s.window", where);
   if (ms == TB_MEASURE_MEAN_CHANGE && isnan(k->window[0])) return fail(p, mline, f, "mean-change needs a window: {from: T0, to: T1}");
   if (ms == TB_MEASURE_MEAN && isnan(k->window[0])) return fail(p, mline, f, "mean needs a window: {from: T0, to: T1}");
-  if (ms == TB_MEASURE_BAND_AMPLITUDE && isnan(k->window[0]))
-    return fail(p, mline, f, "band-amplitude needs a window: {from: T0, to: T1}");
+  k->against[0] = 0;
+  int against_line = mline;
+  const int ha = get_string(p, m, where, "against", false, k->against, sizeof k->against, &against_line);
+  if (ha < 0) return -1;
+  snprintf(f, sizeof f, "%s.against", where);
+  if (ms == TB_MEASURE_SLOPE && !ha) return fail(p, mline, f, "slope needs the column it is regressed on: against: COLUMN");
+  if (ms != TB_MEASURE_SLOPE && ha) return fail(p, against_line, f, "only slope reads against");
+  snprintf(f, sizeof f, "%s.window", where);
+  if (banded && isnan(k->window[0])) return fail(p, mline, f, "%s needs a window: {from: T0, to: T1}", name);
   snprintf(f, sizeof f, "%s.band", where);
-  if (ms == TB_MEASURE_BAND_AMPLITUDE && isnan(k->band[0]))
-    return fail(p, mline, f, "band-amplitude needs a band of periods: {from: P0, to: P1} s");
-  if (ms != TB_MEASURE_BAND_AMPLITUDE && !isnan(k->band[0])) return fail(p, mline, f, "only band-amplitude reads a band");
+  if (banded && isnan(k->band[0])) return fail(p, mline, f, "%s needs a band of periods: {from: P0, to: P1} s", name);
+  if (!banded && !isnan(k->band[0])) return fail(p, mline, f, "only band-amplitude and band-jump read a band");
   snprintf(f, sizeof f, "%s.level", where);
   if (ms == TB_MEASURE_CROSSING_TIME && !hl) return fail(p, mline, f, "crossing-time needs a level (the column's change)");
   if (ms != TB_MEASURE_CROSSING_TIME && hl) return fail(p, level_line, f, "only crossing-time reads a level");
@@ -1733,7 +1741,7 @@ static int parse_checks(parse_ctx *p, map_ref root, tb_case_spec *c)
   static const char *const keys[] = {"name",    "measure", "column",  "expected",
                                      "tolerance", "reason", "every_n", "control",
                                      "amplitude_correction", "window", "band", "level",
-                                     "bound",   NULL};
+                                     "bound",   "against", NULL};
   void *it = NULL;
   struct fy_node *item;
   while ((item = fy_node_sequence_iterate(seq, &it))) {

@@ -70,9 +70,11 @@ typedef enum {
   TB_MEASURE_MAX_CHANGE,       /* max |column - column(t = 0)| over the window (the whole record by default) */
   TB_MEASURE_BAND_AMPLITUDE,   /* the largest amplitude of the column's spectrum over the window, periods in the band */
   TB_MEASURE_CROSSING_TIME,    /* the first time column - column(t = 0) reaches the check's level, s */
-  TB_MEASURE_MEAN              /* the plain time mean of the column over the check's window */
+  TB_MEASURE_MEAN,             /* the plain time mean of the column over the check's window */
+  TB_MEASURE_SLOPE,            /* the least-squares slope of the column against another (`against`) over the window */
+  TB_MEASURE_BAND_JUMP         /* the change of the band's line's phasor from the window's first half to its second */
 } tb_measure;
-#define TB_MEASURE_COUNT 16
+#define TB_MEASURE_COUNT 18
 /* The measure's name in case files ("frequency", "max-out-of-plane", ...). */
 const char *tb_measure_name(tb_measure measure);
 
@@ -116,14 +118,15 @@ typedef struct {
   /* Its negative control: the smallest error of this kind the check exists
    * to catch (docs/cases.md, "Checks"): a record perturbed so
    * must fail it. kind "" when none is given. */
-  /* The windowed measures (mean, mean-change, max-change, band-amplitude,
-   * crossing-time): the rows read, t in [window[0], window[1]] s (NAN, NAN:
-   * the whole record); band-amplitude's periods, band[0] < band[1] s;
+  /* The windowed measures (mean, slope, mean-change, max-change,
+   * band-amplitude, band-jump, crossing-time): the rows read, t in [window[0], window[1]] s (NAN, NAN:
+   * the whole record); band-amplitude's and band-jump's periods, band[0] < band[1] s;
    * crossing-time's level, in the column's unit. lower_bound (with expected
    * zero): the check passes when the measured value is at least the
    * tolerance, not at most. */
   double window[2], band[2], level;
   int lower_bound;
+  char against[2 * TB_NAME_MAX];  /* slope: the column the checked one is regressed on */
   char control_kind[24];          /* frequency, amplitude, velocity-drift, plane-offset, decay, mu */
   double control_size;
   int line;

@@ -5,6 +5,7 @@
 #include "verify_impl.h"
 #include "record.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -14,6 +15,7 @@
 #include <gsl/gsl_interp.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_min.h>
+#include <gsl/gsl_multifit.h>
 
 /* Metadata is compared with the case to this relative precision: the file
  * should carry the case's constants as written (17 digits round-trip them). */
@@ -651,9 +653,120 @@ int tb_reference_difference(const char *id, const char *column, const double *t,
  * 2 pi / T apart, so a line between bins is read within 1 % (Hann). */
 #define BAND_PAD 16
 
-/* mean, mean-change, max-change, band-amplitude, crossing-time of column x
- * over the check's window (docs/cases.md, "Checks"). The change is from the
- * record's first row, at t = 0; mean subtracts nothing. */
+/* x over rows [a, b) less its least-squares quadratic in time (GSL), into
+ * r[0 .. b - a): the slow part (a quasi-static response, a thermal
+ * relaxation) would leak into the band through the window. */
+static int detrend(const double *tt, const double *x, size_t a, size_t b, double *r)
+{
+  const size_t n = b - a;
+  const double tm = 0.5 * (tt[a] + tt[b - 1]), h = 0.5 * (tt[b - 1] - tt[a]);
+  gsl_matrix *X = gsl_matrix_alloc(n, 3), *cov = gsl_matrix_alloc(3, 3);
+  gsl_vector *y = gsl_vector_alloc(n), *c = gsl_vector_alloc(3);
+  gsl_multifit_linear_workspace *w = gsl_multifit_linear_alloc(n, 3);
+  int st = X && cov && y && c && w ? 0 : -1;
+  if (!st) {
+    for (size_t i = 0; i < n; i++) {
+      const double u = (tt[a + i] - tm) / h; /* in [-1, 1]: a well-conditioned design */
+      gsl_matrix_set(X, i, 0, 1.0);
+      gsl_matrix_set(X, i, 1, u);
+      gsl_matrix_set(X, i, 2, u * u);
+      gsl_vector_set(y, i, x[a + i]);
+    }
+    double chisq;
+    st = gsl_multifit_linear(X, y, c, cov, &chisq, w);
+    for (size_t i = 0; !st && i < n; i++) {
+      const double u = (tt[a + i] - tm) / h;
+      r[i] = x[a + i] - (gsl_vector_get(c, 0) + gsl_vector_get(c, 1) * u + gsl_vector_get(c, 2) * u * u);
+    }
+  }
+  gsl_multifit_linear_free(w);
+  gsl_vector_free(c);
+  gsl_vector_free(y);
+  gsl_matrix_free(cov);
+  gsl_matrix_free(X);
+  return st;
+}
+
+/* The phasor (cos, sin parts) of the detrended r over rows [a, b) at
+ * angular frequency w, Hann-weighted, on the record's own time, so that an
+ * undisturbed line has the same phasor in any window. */
+typedef struct {
+  const double *tt, *r; /* r[0] is row a */
+  size_t a, b;
+} phasor_window;
+
+static void window_phasor(const phasor_window *q, double w, double z[2])
+{
+  const double T = q->tt[q->b - 1] - q->tt[q->a];
+  double W = 0, cs = 0, sn = 0;
+  for (size_t i = q->a; i < q->b; i++) {
+    const double h = 0.5 - 0.5 * cos(2 * M_PI * (q->tt[i] - q->tt[q->a]) / T), r = q->r[i - q->a];
+    W += h;
+    cs += h * r * cos(w * q->tt[i]);
+    sn += h * r * sin(w * q->tt[i]);
+  }
+  z[0] = 2 * cs / W;
+  z[1] = 2 * sn / W;
+}
+
+static double minus_phasor_amplitude(double w, void *p)
+{
+  double z[2];
+  window_phasor(p, w, z);
+  return -hypot(z[0], z[1]);
+}
+
+/* band-jump: the line's frequency is the strongest in the band over the
+ * window's second half (scanned at an eighth of its bin, then GSL's Brent
+ * minimiser), and the measure the change of its phasor from the first half
+ * to the second: an undamped mode keeps ringing, so a kick shows in its
+ * phasor, not in its amplitude. NAN when out of memory. */
+static double band_jump(const double *tt, const double *x, size_t lo, size_t split_before, size_t split_after, size_t hi,
+                        const double band[2])
+{
+  double *rb = malloc((split_before - lo) * sizeof *rb), *ra = malloc((hi - split_after) * sizeof *ra);
+  if (!rb || !ra || detrend(tt, x, lo, split_before, rb) || detrend(tt, x, split_after, hi, ra)) {
+    free(rb);
+    free(ra);
+    return NAN;
+  }
+  phasor_window before = {tt, rb, lo, split_before}, after = {tt, ra, split_after, hi};
+  const double T = tt[hi - 1] - tt[split_after], wlo = 2 * M_PI / band[1], whi = 2 * M_PI / band[0];
+  const int nw = (int)ceil((whi - wlo) / (2 * M_PI / T / 8));
+  double best = wlo, fbest = INFINITY;
+  int ibest = 0;
+  for (int i = 0; i <= nw; i++) {
+    const double w = wlo + (whi - wlo) * i / (nw > 0 ? nw : 1), f = minus_phasor_amplitude(w, &after);
+    if (f < fbest) fbest = f, best = w, ibest = i;
+  }
+  if (ibest > 0 && ibest < nw) {
+    const double w0 = wlo + (whi - wlo) * (ibest - 1) / nw, w1 = wlo + (whi - wlo) * (ibest + 1) / nw;
+    gsl_function f = {minus_phasor_amplitude, &after};
+    gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+    if (m && gsl_min_fminimizer_set_with_values(m, &f, best, fbest, w0, minus_phasor_amplitude(w0, &after), w1,
+                                                minus_phasor_amplitude(w1, &after)) == GSL_SUCCESS) {
+      /* 1e-9 of the frequency: its phase error over the window far below 1e-4 rad */
+      for (int it = 0; it < 100; it++) {
+        if (gsl_min_fminimizer_iterate(m) != GSL_SUCCESS) break;
+        if (gsl_min_test_interval(gsl_min_fminimizer_x_lower(m), gsl_min_fminimizer_x_upper(m), 1e-9 * best, 0.0) ==
+            GSL_SUCCESS)
+          break;
+      }
+      best = gsl_min_fminimizer_x_minimum(m);
+    }
+    gsl_min_fminimizer_free(m);
+  }
+  double zb[2], za[2];
+  window_phasor(&before, best, zb);
+  window_phasor(&after, best, za);
+  free(rb);
+  free(ra);
+  return hypot(za[0] - zb[0], za[1] - zb[1]);
+}
+
+/* mean, slope, mean-change, max-change, band-amplitude, band-jump,
+ * crossing-time of column x over the check's window (docs/cases.md, "Checks"). The change is
+ * from the record's first row, at t = 0; mean and slope subtract nothing. */
 static int windowed_measure(tb_verification *v, const tb_case_spec *c, const tb_table *t, const tb_check_spec *k,
                             const double *tt, const double *x, size_t rows, double *measured)
 {
@@ -681,6 +794,46 @@ static int windowed_measure(tb_verification *v, const tb_case_spec *c, const tb_
     double sum = 0;
     for (size_t i = lo + 1; i < hi; i++) sum += 0.5 * (x[i] + x[i - 1] - 2 * b) * (tt[i] - tt[i - 1]);
     *measured = sum / (tt[hi - 1] - tt[lo]);
+    return 0;
+  }
+  case TB_MEASURE_SLOPE: {
+    /* least squares of x on the other column y over the window's rows:
+     * sum (y - <y>)(x - <x>) / sum (y - <y>)^2, means first (no cancellation) */
+    const double *y = tb_table_column(t, k->against);
+    if (!y) {
+      char at[600];
+      return vfail(v, TB_VERIFY_ERECORD, "%s: %s: column missing from the header (needed by check '%s')",
+                   tb_record_at(t, tb_table_header_line(t), at, sizeof at), k->against, k->name);
+    }
+    double mx = 0, my = 0;
+    for (size_t i = lo; i < hi; i++) {
+      if (!isfinite(y[i])) {
+        *measured = NAN;
+        return 0;
+      }
+      mx += x[i] / (double)n;
+      my += y[i] / (double)n;
+    }
+    double sxy = 0, syy = 0;
+    for (size_t i = lo; i < hi; i++) {
+      sxy += (y[i] - my) * (x[i] - mx);
+      syy += (y[i] - my) * (y[i] - my);
+    }
+    /* an `against` constant to rounding defines no slope */
+    const double floor = 1e-12 * fmax(fabs(my), DBL_MIN);
+    *measured = syy > (double)n * floor * floor ? sxy / syy : NAN;
+    return 0;
+  }
+  case TB_MEASURE_BAND_JUMP: {
+    /* the halves meet at the window's middle, each holding the row there */
+    const double mid = 0.5 * (k->window[0] + k->window[1]), tiny = 1e-9 * fmax(1.0, mid);
+    size_t sb = lo, sa = lo;
+    while (sb < hi && tt[sb] <= mid + tiny) sb++;
+    while (sa < hi && tt[sa] < mid - tiny) sa++;
+    if (sb - lo < 16 || hi - sa < 16)
+      return vfail(v, TB_VERIFY_ERECORD, "%s: check '%s': %zu and %zu rows in the halves of its window (%g to %g s), "
+                   "at least 16 each needed", tb_table_name(t), k->name, sb - lo, hi - sa, k->window[0], k->window[1]);
+    *measured = band_jump(tt, x, lo, sb, sa, hi, k->band);
     return 0;
   }
   case TB_MEASURE_MAX_CHANGE: {
@@ -843,9 +996,11 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
     break;
   }
   case TB_MEASURE_MEAN:
+  case TB_MEASURE_SLOPE:
   case TB_MEASURE_MEAN_CHANGE:
   case TB_MEASURE_MAX_CHANGE:
   case TB_MEASURE_BAND_AMPLITUDE:
+  case TB_MEASURE_BAND_JUMP:
   case TB_MEASURE_CROSSING_TIME: {
     const int st = windowed_measure(v, c, t, k, tt, col, rows, &r->measured);
     if (st) return st;

@@ -877,6 +877,13 @@ static const measure_entry measures[TB_MEASURE_COUNT] = {
   [TB_MEASURE_MEAN] = {"mean", NEEDS_SIGNAL, 0, false, true,
                        "the column's time mean over the window differs from the case's stated value: the forces "
                        "that set it (the gravity gradient with J2, the equilibrium's stretch, the masses) differ"},
+  [TB_MEASURE_SLOPE] = {"slope", NEEDS_SIGNAL, 0, false, true,
+                        "the column does not follow the other as the case's physics says: the coefficient that "
+                        "couples them (e.g. the thermal expansion, its sign) differs"},
+  [TB_MEASURE_BAND_JUMP] = {"band-jump", NEEDS_SIGNAL, 0, true, false,
+                            "the oscillation in the band is not kicked as the case's physics says at the window's "
+                            "middle: an abrupt change of the forcing there (a terminator crossing) missing, smoothed, "
+                            "or one where there is none"},
 };
 
 const char *tb_measure_name(tb_measure m)
@@ -1020,6 +1027,11 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
       snprintf(why, whylen, "%s reads one column of the record (e.g. line.theta), not the state", m->name);
       return -1;
     }
+    if (k->measure == TB_MEASURE_SLOPE && !known_column(c, k->against)) {
+      *field = "against";
+      snprintf(why, whylen, "'%s' is not a column of this case's record", k->against);
+      return -1;
+    }
     if (!known_column(c, k->column)) {
       snprintf(why, whylen, "'%s' is not a column of this case's record (line.theta, line.phi, cm.rx.., BODY.x.., "
                "SEGMENT.length, SEGMENT.tension%s)", k->column,
@@ -1122,7 +1134,7 @@ const char *tb_control_applies(const char *kind, tb_measure m)
     {"frequency", 1u << TB_MEASURE_FREQUENCY | 1u << TB_MEASURE_PEAK_TIME | 1u << TB_MEASURE_CROSSING_TIME},
     {"amplitude", 1u << TB_MEASURE_AMPLITUDE | 1u << TB_MEASURE_MAX_DEVIATION | 1u << TB_MEASURE_PEAK |
                       1u << TB_MEASURE_MEAN_CHANGE | 1u << TB_MEASURE_MAX_CHANGE | 1u << TB_MEASURE_BAND_AMPLITUDE |
-                      1u << TB_MEASURE_MEAN},
+                      1u << TB_MEASURE_MEAN | 1u << TB_MEASURE_SLOPE | 1u << TB_MEASURE_BAND_JUMP},
     {"velocity-drift", 1u << TB_MEASURE_ENERGY_DRIFT | 1u << TB_MEASURE_AXIAL_MOMENTUM_DRIFT |
                          1u << TB_MEASURE_JACOBI_DRIFT | 1u << TB_MEASURE_ENERGY_INCREASE},
     {"plane-offset", 1u << TB_MEASURE_MAX_OUT_OF_PLANE},

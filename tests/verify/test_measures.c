@@ -804,7 +804,7 @@ Test(peak_measures, the_highest_peak_between_rows_is_found)
 }
 
 
-/* ---- the windowed measures: mean, mean-change, max-change, band-amplitude, crossing-time ---- */
+/* ---- the windowed measures: mean, slope, mean-change, max-change, band-amplitude, band-jump, crossing-time ---- */
 
 typedef struct {
   double step, step_time;   /* a change of `step` m from step_time on */
@@ -974,6 +974,134 @@ Test(windowed_measures, crossing_time_of_a_ramp_and_its_control)
   tb_case_free(c);
 }
 
+/* slope: tether.length regressed on tether.tension, a record of both */
+typedef struct {
+  double k;       /* m per N: the length's dependence on the tension */
+  double ripple;  /* m: a ripple of 600 s uncorrelated with the tension's 3000 s swing */
+  double swing;   /* N: the tension's swing (0: constant) */
+} coupled;
+
+static tb_table *coupled_record(const coupled *q)
+{
+  const size_t rows = 1201; /* 6000 s every 5 s */
+  double t[1201], T[1201], L[1201];
+  for (size_t i = 0; i < rows; i++) {
+    t[i] = 5.0 * (double)i;
+    T[i] = 100 + q->swing * sin(2 * M_PI * t[i] / 3000);
+    L[i] = 1000 + q->k * T[i] + q->ripple * cos(2 * M_PI * t[i] / 600);
+  }
+  tb_table *tab = tb_table_create();
+  cr_assert_eq(tb_table_add_column(tab, "t", t, rows), TB_COMPARE_OK);
+  cr_assert_eq(tb_table_add_column(tab, "tether.length", L, rows), TB_COMPARE_OK);
+  cr_assert_eq(tb_table_add_column(tab, "tether.tension", T, rows), TB_COMPARE_OK);
+  tb_table_set_meta(tab, "case", "lines");
+  return tab;
+}
+
+static const tb_check_result *slope_of(const char *check, const coupled *q, tb_verification **v, tb_case **c)
+{
+  *c = line_case(check, 6000, 5);
+  tb_table *t = coupled_record(q);
+  *v = run(*c, t);
+  tb_table_free(t);
+  return tb_verification_result(*v, 0);
+}
+
+Test(windowed_measures, slope_against_another_column_its_sign_and_its_control)
+{
+  const char *check = "{name: follows, measure: slope, column: tether.length, against: tether.tension, "
+                      "window: {from: 0, to: 5995}, expected: -2.0e-3, tolerance: 0.1, reason: r}";
+  coupled q = {.k = -2.0e-3, .ripple = 0.01, .swing = 50};
+  tb_verification *v;
+  tb_case *c;
+  const tb_check_result *r = slope_of(check, &q, &v, &c);
+  /* 1200 rows, whole periods of both: the ripple is orthogonal to the swing, the slope exact to rounding */
+  cr_assert(fabs(r->measured + 2.0e-3) < 1e-12, "slope %.15g", r->measured);
+  cr_assert(r->passed, "rel %.3g", r->rel_error);
+  tb_verification_free(v);
+  tb_case_free(c);
+  /* the opposite sign is 2 off; the control: a dependence 0.8 as strong (0.2 off) */
+  q.k = 2.0e-3;
+  r = slope_of(check, &q, &v, &c);
+  cr_assert(!r->passed && fabs(r->rel_error - 2) < 1e-9, "the opposite sign: rel %.3g", r->rel_error);
+  tb_verification_free(v);
+  tb_case_free(c);
+  q.k = -1.6e-3;
+  r = slope_of(check, &q, &v, &c);
+  cr_assert(!r->passed, "0.8 of the slope passes: rel %.3g", r->rel_error);
+  tb_verification_free(v);
+  tb_case_free(c);
+  /* a constant `against` defines no slope: never passes */
+  q.k = -2.0e-3, q.swing = 0;
+  r = slope_of(check, &q, &v, &c);
+  cr_assert(isnan(r->measured) && !r->passed);
+  tb_verification_free(v);
+  tb_case_free(c);
+}
+
+/* band-jump: a 56 s line whose phase steps at 3000 s, beside a 650 s line as strong and a trend */
+typedef struct {
+  double A, shift; /* the 56 s line's amplitude; its phase step at 3000 s, rad */
+} kicked;
+
+static double kicked_at(double t, const void *p)
+{
+  const kicked *q = p;
+  const double ph = 2 * M_PI * t / 56.2 + (t >= 3000 ? q->shift : 0);
+  return 1.0e-3 + 1.0e-9 * t + 1.0e-6 * cos(2 * M_PI * t / 650) + q->A * cos(ph);
+}
+
+static const tb_check_result *jump_of(const char *check, const kicked *q, tb_verification **v, tb_case **c)
+{
+  *c = line_case(check, 6000, 1);
+  tb_table *t = line_record(6000, 1, kicked_at, q, "tether.length");
+  *v = run(*c, t);
+  tb_table_free(t);
+  return tb_verification_result(*v, 0);
+}
+
+Test(windowed_measures, band_jump_sees_a_kick_that_band_amplitude_does_not)
+{
+  const char *at = "{name: kick, measure: band-jump, column: tether.length, window: {from: 2600, to: 3400}, "
+                   "band: {from: 50, to: 62}, expected: zero, tolerance: 1.0e-6, bound: lower, reason: r}";
+  const char *quiet = "{name: calm, measure: band-jump, column: tether.length, window: {from: 1000, to: 1800}, "
+                      "band: {from: 50, to: 62}, expected: zero, tolerance: 1.0e-6, reason: r}";
+  const char *amp_before = "{name: a, measure: band-amplitude, column: tether.length, window: {from: 2600, to: 3000}, "
+                           "band: {from: 50, to: 62}, expected: zero, tolerance: 1, reason: r}";
+  const char *amp_after = "{name: a, measure: band-amplitude, column: tether.length, window: {from: 3000, to: 3400}, "
+                          "band: {from: 50, to: 62}, expected: zero, tolerance: 1, reason: r}";
+  /* a quarter turn: the phasor moves by sqrt(2) A, the amplitude not at all */
+  kicked q = {.A = 1.0e-6, .shift = M_PI / 2};
+  tb_verification *v;
+  tb_case *c;
+  const tb_check_result *r = jump_of(at, &q, &v, &c);
+  /* the 650 s line leaks into each 400 s half: within 1 % */
+  cr_assert(fabs(r->measured - sqrt(2) * 1.0e-6) < 0.014e-6, "jump %.6g of sqrt(2) 1e-6", r->measured);
+  cr_assert(r->passed);
+  tb_verification_free(v);
+  tb_case_free(c);
+  r = jump_of(amp_before, &q, &v, &c);
+  const double before = r->measured;
+  tb_verification_free(v);
+  tb_case_free(c);
+  r = jump_of(amp_after, &q, &v, &c);
+  cr_assert(fabs(r->measured - before) < 0.02e-6, "amplitudes %.4g and %.4g", before, r->measured);
+  tb_verification_free(v);
+  tb_case_free(c);
+  /* no kick in the middle of the window: the phasor holds (the trend and the 650 s line removed) */
+  r = jump_of(quiet, &q, &v, &c);
+  cr_assert(r->measured < 1e-8 && r->passed, "quiet window: %.3g", r->measured);
+  tb_verification_free(v);
+  tb_case_free(c);
+  /* control: a step of pi/8 moves the phasor by 2 sin(pi/16) A = 0.39 A: below the bound */
+  q.shift = M_PI / 8;
+  r = jump_of(at, &q, &v, &c);
+  cr_assert(!r->passed, "a pi/8 step passes: %.3g", r->measured);
+  cr_assert(strstr(r->hint, "below its lower bound"), "%s", r->hint);
+  tb_verification_free(v);
+  tb_case_free(c);
+}
+
 static void refused(const char *check, const char *message)
 {
   char text[2048];
@@ -1000,6 +1128,18 @@ Test(windowed_measures, bad_windows_bands_levels_and_bounds_are_refused)
   refused("{name: a, measure: mean, column: tether.length, window: {from: 0, to: 10}, expected: 0, "
           "tolerance: 0.01, reason: r}",
           "w.yaml:8: checks[0].expected: mean against the number 0: its relative error is undefined");
+  refused("{name: a, measure: slope, column: tether.length, window: {from: 0, to: 10}, expected: 1, "
+          "tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].against: slope needs the column it is regressed on: against: COLUMN");
+  refused("{name: a, measure: mean, column: tether.length, against: tether.tension, window: {from: 0, to: 10}, "
+          "expected: 1, tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].against: only slope reads against");
+  refused("{name: a, measure: slope, column: tether.length, against: tether.temperature, window: {from: 0, to: 10}, "
+          "expected: 1, tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].against: 'tether.temperature' is not a column of this case's record");
+  refused("{name: a, measure: band-jump, column: tether.length, window: {from: 0, to: 6000}, expected: zero, "
+          "tolerance: 0.01, reason: r}",
+          "w.yaml:8: checks[0].band: band-jump needs a band of periods: {from: P0, to: P1} s");
   refused("{name: a, measure: mean-change, column: tether.length, window: {from: 10, to: 5}, expected: 10, "
           "tolerance: 0.01, reason: r}",
           "w.yaml:8: checks[0].window: to must be finite and above from");
@@ -1011,13 +1151,13 @@ Test(windowed_measures, bad_windows_bands_levels_and_bounds_are_refused)
           "w.yaml:8: checks[0].band: band-amplitude needs a band of periods: {from: P0, to: P1} s");
   refused("{name: a, measure: max-change, column: tether.length, band: {from: 50, to: 60}, expected: zero, "
           "tolerance: 0.01, reason: r}",
-          "w.yaml:8: checks[0].band: only band-amplitude reads a band");
+          "w.yaml:8: checks[0].band: only band-amplitude and band-jump read a band");
   refused("{name: a, measure: crossing-time, column: tether.length, expected: 100, tolerance: 0.01, reason: r}",
           "w.yaml:8: checks[0].level: crossing-time needs a level (the column's change)");
   refused("{name: a, measure: max-deviation, column: line.theta, window: {from: 0, to: 10}, "
           "expected: elastic-dumbbell.omega_in, tolerance: 0.01, reason: r}",
           "w.yaml:8: checks[0].window: max-deviation reads the whole record: window, band, level and bound are for "
-          "mean, mean-change, max-change, band-amplitude and crossing-time");
+          "mean, slope, mean-change, max-change, band-amplitude, band-jump and crossing-time");
   refused("{name: a, measure: max-change, column: tether.length, expected: 5, tolerance: 0.01, bound: lower, reason: r}",
           "w.yaml:8: checks[0].bound: a lower bound is the tolerance of a check with expected: zero");
   refused("{name: a, measure: max-change, column: tether.length, expected: zero, tolerance: 0.01, bound: sideways, "
