@@ -102,6 +102,16 @@ add_test(NAME reference_elevator_off_rows
          COMMAND sh -c "\"$1\" run elevator-re-100 --dt-out 1 --quiet -o \"$2\" && \"$1\" validate elevator-re-100 \"$2\""
                  sh $<TARGET_FILE:tetherbench> ${CMAKE_CURRENT_BINARY_DIR}/elevator-1s.csv)
 set_tests_properties(reference_elevator_off_rows PROPERTIES LABELS benchmark)
+# The Harris-Priester case's negative control in full: the same case with the
+# exponential atmosphere in its place (the aero-thermal case's, Vallado's
+# 400 km band) fails both its checks (drag 0.215 N against 0.412 N; a swing
+# of 0.011 N against at least 0.1 N) and exits 1.
+add_test(NAME check_harris_priester_control_exponential
+         COMMAND sh -c "sed 's/atmosphere: {model: harris-priester, exponent: 2}/atmosphere: {model: exponential, density: 3.725e-12, altitude: 400.0e+3, scale_height: 58.515e+3}/' \"$1\" > \"$3\" && grep -q 'model: exponential' \"$3\" && \"$2\" check \"$3\"; echo \"exit status $?\""
+                 sh ${PROJECT_SOURCE_DIR}/testcases/elevator-harris-priester.yaml $<TARGET_FILE:tetherbench>
+                 ${CMAKE_CURRENT_BINARY_DIR}/harris-priester-exponential.yaml)
+set_tests_properties(check_harris_priester_control_exponential PROPERTIES LABELS benchmark
+                     PASS_REGULAR_EXPRESSION "drag_at_start +FAIL[^\n]*\n[^\n]*bulge_swing +FAIL.*exit status 1")
 if(TB_LONG_TESTS)
   tb_convergence_test(converge_longitudinal_fixed_long modes-longitudinal-fixed 8,16,32,64,128 --expect-order 2:0.25)
   tb_convergence_test(converge_longitudinal_two_masses_long modes-longitudinal-two-masses 8,16,32,64,128 --expect-order 2:0.25)
