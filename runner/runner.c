@@ -269,17 +269,29 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
   }
   if (!status && impulse_index >= 0) status = tb_system_set_impulse(sys, impulse_index, c->initial.impulse);
   if (!status && c->crawl.active) {
-    /* massless segments only (case.c): case segment k is the simulator's segment of that name */
-    int sim[2] = {-1, -1};
-    const int ks[2] = {c->crawl.lengthens, c->crawl.shortens};
-    for (int j = 0; j < 2; j++)
-      for (int q = 0; ks[j] >= 0 && q < tb_system_segment_count(sys); q++)
-        if (r->origin->segment_of[q] == ks[j]) sim[j] = q;
+    /* Case segment k is the simulator's segments first[k] .. last[k] (one
+     * when massless). A massive segment's beads stay at their material
+     * coordinates: only its piece next to the crawler crawls (the lengthening
+     * segment's and the shortening one's on the crawler's side), and a
+     * balancing segment's next to the body above it (docs/elevator-scenarios.md). */
+    const int ns = tb_system_segment_count(sys);
+    const int kl = c->crawl.lengthens, ksh = c->crawl.shortens, kb = c->crawl.balances;
+    int first[3] = {-1, -1, -1}, last[3] = {-1, -1, -1};
+    const int ks[3] = {kl, ksh, kb};
+    for (int j = 0; j < 3; j++)
+      for (int q = 0; ks[j] >= 0 && q < ns; q++)
+        if (r->origin->segment_of[q] == ks[j]) {
+          if (first[j] < 0) first[j] = q;
+          last[j] = q;
+        }
+    /* lengthens below shortens: the crawler is the top of one and the bottom of the other */
+    const bool up = kl >= 0 && ksh >= 0 && kl < ksh;
+    const int sim[3] = {kl < 0 ? -1 : up ? last[0] : first[0], ksh < 0 ? -1 : up ? first[1] : last[1], last[2]};
     status = tb_system_set_crawl(sys, sim[0], sim[1], &c->crawl.law, c->crawl.start);
-    int balance = -1;
-    for (int q = 0; c->crawl.balances >= 0 && q < tb_system_segment_count(sys); q++)
-      if (r->origin->segment_of[q] == c->crawl.balances) balance = q;
-    if (!status && balance >= 0) status = tb_system_set_crawl_balance(sys, balance, c->crawl.balance_factor);
+    if (!status && kb >= 0) status = tb_system_set_crawl_balance(sys, sim[2], c->crawl.balance_factor);
+    for (int j = 0; !status && j < 3; j++)
+      if (ks[j] >= 0 && last[j] > first[j])
+        status = tb_system_set_crawl_tether(sys, sim[j], first[j], last[j], c->segments[ks[j]].name);
   }
   if (!status && c->environment.active) {
     const tb_environment env = {.drag = c->environment.drag,

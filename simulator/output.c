@@ -45,14 +45,23 @@ static int crawl_count(const tb_model *m, int *crawler)
   return n;
 }
 
-/* The crawl's columns: S.l0, S.l0_rate, S.length_rate per crawling segment,
+/* Crawling segments that are pieces of a longer tether (tb_system_set_crawl_tether). */
+static int span_count(const tb_model *m)
+{
+  int n = 0;
+  for (int k = 0; k < m->nsegments; k++) n += m->segments[k].crawl && m->segments[k].span_name;
+  return n;
+}
+
+/* The crawl's columns: S.l0, S.l0_rate, S.length_rate per crawling segment
+ * (S.length, S.tension too for a piece's whole tether),
  * B.fx, B.fy, B.fz per body, the crawler's B.f_along, B.f_across,
  * B.f_normal, and B.dev_in, B.dev_out, B.dev per interior body. */
 static int crawl_columns(const tb_model *m)
 {
   int crawler;
   const int n = crawl_count(m, &crawler);
-  return n ? 3 * n + 3 * m->nbodies + (crawler >= 0 ? 3 : 0) + 3 * (m->nbodies > 2 ? m->nbodies - 2 : 0) : 0;
+  return n ? 3 * n + 2 * span_count(m) + 3 * m->nbodies + (crawler >= 0 ? 3 : 0) + 3 * (m->nbodies > 2 ? m->nbodies - 2 : 0) : 0;
 }
 
 /* S.damper_force per damped segment (tb_system_set_damper). */
@@ -205,13 +214,26 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
   crawl_count(m, &crawler);
   for (int k = 0; k < m->nsegments; k++)
     if (m->segments[k].crawl) {
-      double rate;
-      row[c++] = tb_segment_l0(&m->segments[k], t, &rate);
+      /* a piece's whole tether: its pieces summed (only the crawling one's l0 moves) */
+      const tb_segment *sg = &m->segments[k];
+      const int q0 = sg->span_name ? sg->span_first : k, q1 = sg->span_name ? sg->span_last : k;
+      double l0 = 0, rate = 0, length = 0, length_rate = 0, tension = 0;
+      for (int q = q0; q <= q1; q++) {
+        double r[3], w[3], u[3], l, T, lr;
+        l0 += tb_segment_l0(&m->segments[q], t, &lr);
+        rate += lr;
+        const double stretch = tb_segment_vectors(m, &tq, y, q, r, w);
+        tb_segment_tension_rw(&m->segments[q], t, r, w, stretch, tb_damper_force(&m->segments[q], y, stretch), u, &l,
+                              &T);
+        length += l;
+        /* the actual length's rate: the ends' relative velocity along the segment */
+        length_rate += dot3(r, w) / sqrt(dot3(r, r));
+        if (q == k) tension = T;
+      }
+      row[c++] = l0;
       row[c++] = rate;
-      /* the actual length's rate: the ends' relative velocity along the segment */
-      double r[3], w[3];
-      tb_segment_vectors(m, &tq, y, k, r, w);
-      row[c++] = dot3(r, w) / sqrt(dot3(r, r));
+      row[c++] = length_rate;
+      if (sg->span_name) row[c++] = length, row[c++] = tension;
     }
   /* What an accelerometer on each body reads: the specific force of the
    * tethers (tension / mass; gravity is not felt) and, with drag, of the
@@ -283,9 +305,11 @@ static void write_header(const tb_system *sys, FILE *f)
     int crawler;
     crawl_count(&sys->model, &crawler);
     for (int k = 0; k < sys->nsegments; k++)
-      if (sys->segments[k].crawl)
-        fprintf(f, ",%s.l0,%s.l0_rate,%s.length_rate", sys->segments[k].name, sys->segments[k].name,
-                sys->segments[k].name);
+      if (sys->segments[k].crawl) {
+        const char *name = sys->segments[k].span_name ? sys->segments[k].span_name : sys->segments[k].name;
+        fprintf(f, ",%s.l0,%s.l0_rate,%s.length_rate", name, name, name);
+        if (sys->segments[k].span_name) fprintf(f, ",%s.length,%s.tension", name, name);
+      }
     for (int i = 0; i < sys->nbodies; i++) {
       fprintf(f, ",%s.fx,%s.fy,%s.fz", sys->bodies[i].name, sys->bodies[i].name, sys->bodies[i].name);
       if (i == crawler)

@@ -151,7 +151,7 @@ void tb_system_free(tb_system *sys)
   if (!sys) return;
   unprepare(sys);
   for (int i = 0; i < sys->nbodies; i++) free(sys->bodies[i].name);
-  for (int i = 0; i < sys->nsegments; i++) free(sys->segments[i].name);
+  for (int i = 0; i < sys->nsegments; i++) free(sys->segments[i].name), free(sys->segments[i].span_name);
   free(sys->bodies);
   free(sys->segments);
   free(sys->impulse);
@@ -319,7 +319,11 @@ int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_cr
   if (!sys) return TB_SIM_EINVAL;
   tb_clear_error(sys);
   unprepare(sys);
-  for (int k = 0; k < sys->nsegments; k++) sys->segments[k].crawl = 0;
+  for (int k = 0; k < sys->nsegments; k++) {
+    sys->segments[k].crawl = 0;
+    free(sys->segments[k].span_name);
+    sys->segments[k].span_name = NULL;
+  }
   if (!law) return TB_SIM_OK;
   const int ns = sys->nsegments;
   if ((lengthens < -1 || lengthens >= ns) || (shortens < -1 || shortens >= ns) || (lengthens < 0 && shortens < 0) ||
@@ -455,6 +459,38 @@ int tb_system_set_crawl_balance(tb_system *sys, int segment, double factor)
   g->crawl_factor = factor;
   g->crawl_start = c->crawl_start;
   g->law = c->law;
+  return TB_SIM_OK;
+}
+
+int tb_system_set_crawl_tether(tb_system *sys, int segment, int first, int last, const char *name)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  const int ns = sys->nsegments;
+  if (segment < 0 || segment >= ns || !sys->segments[segment].crawl)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl tether: needs a crawling segment (given %d of %d)", segment, ns);
+  if (first < 0 || last >= ns || first > segment || last < segment || first == last)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl tether: %d .. %d must be two or more segments around %d (of %d)",
+                   first, last, segment, ns);
+  if (!valid_chars(name) || reserved_name(name))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl tether: a name of letters, digits, '_', '-' or '.', "
+                   "not t, cm or line");
+  for (int k = first; k <= last; k++)
+    if (k != segment && sys->segments[k].crawl)
+      return tb_fail(sys, TB_SIM_EINVAL, -1, k, "crawl tether: %s crawls too: one crawling piece per tether",
+                     sys->segments[k].name);
+  for (int k = 0; k < ns; k++)
+    if (!strcmp(sys->segments[k].name, name) ||
+        (k != segment && sys->segments[k].span_name && !strcmp(sys->segments[k].span_name, name)))
+      return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl tether: the name '%s' is taken", name);
+  char *copy = copy_string(name);
+  if (!copy) return tb_fail(sys, TB_SIM_ENOMEM, -1, segment, "out of memory");
+  unprepare(sys);
+  tb_segment *g = &sys->segments[segment];
+  free(g->span_name);
+  g->span_name = copy;
+  g->span_first = first;
+  g->span_last = last;
   return TB_SIM_OK;
 }
 

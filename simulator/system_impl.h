@@ -64,6 +64,11 @@ typedef struct {
   double crawl_factor;
   double crawl_start;     /* s: the law's t = 0 */
   tb_crawl_law law;
+  /* A crawling piece of a longer tether (tb_system_set_crawl_tether):
+   * segments span_first .. span_last, named span_name, whose crawl columns
+   * describe the whole tether; span_name NULL: the segment is the tether. */
+  int span_first, span_last;
+  char *span_name;
   /* A longitudinal damper (tb_system_set_damper): a spring damper_k (N/m) in
    * series with a dashpot damper_c (N s/m), the pair in parallel with the
    * segment. Its state is the dashpot's elongation z, y[damper] (assigned by

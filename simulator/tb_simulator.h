@@ -176,6 +176,16 @@ int tb_system_set_impulse(tb_system *sys, int body, const double dv[3]);
  * body, the specific tether force (docs/output-format.md, "Crawl columns").
  * Segments added later do not crawl. */
 int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_crawl_law *law, double start);
+/* A crawling segment that is one piece of a longer tether split by beads
+ * (the piece next to the crawler, or a balancing tether's next to the body
+ * above it): segments first .. last (consecutive, two or more, `segment`
+ * among them and the only one that crawls) are the tether `name`. Its crawl
+ * columns then describe the whole tether: name.l0 (the pieces' unstretched
+ * lengths summed), name.l0_rate, name.length_rate, and also name.length
+ * (the pieces' lengths summed: the distance along the beads) and
+ * name.tension (the crawling piece's: the tension at the crawler). Call
+ * after tb_system_set_crawl (which removes it) and _balance. */
+int tb_system_set_crawl_tether(tb_system *sys, int segment, int first, int last, const char *name);
 /* Tether 1's balance of the crawl (a feedforward, not a feedback): segment's
  * unstretched length l0 + factor dl(t - start) with the crawl's law and
  * start (call after tb_system_set_crawl, which removes it). A factor of

@@ -797,9 +797,66 @@ static int crawl_segment(parse_ctx *p, map_ref m, const char *key, const tb_case
   for (int k = 0; k < c->nsegments; k++)
     if (!strcmp(c->segments[k].name, name)) *index = k;
   if (*index < 0) return fail(p, line, field, "'%s' is not a segment of the tether", name);
-  if (c->segments[*index].mass > 0)
-    return fail(p, line, field, "'%s' is massive: a crawl controls massless segments only", name);
   return 1;
+}
+
+/* Unstretched length of segment k's piece next to body k (lower) or k + 1
+ * (upper end): the whole segment when massless (runner.c builds the pieces). */
+static double end_piece(const tb_case_segment *s)
+{
+  /* both end pieces are the same length in either discretisation */
+  if (!(s->mass > 0)) return s->length;
+  return s->discretisation == TB_DISCRETISATION_NODE ? s->length / (s->beads + 1) : 0.5 * s->length / s->beads;
+}
+
+/* Mass of segment k that rides on body k + 1 (node-based: the half piece lumped into it). */
+static double lumped_above(const tb_case_segment *s)
+{
+  return s->mass > 0 && s->discretisation == TB_DISCRETISATION_NODE ? 0.5 * s->mass / (s->beads + 1) : 0.0;
+}
+
+/* What a crawl needs of the segments at their bead counts (parse time and
+ * tb_case_set_beads): the shortening segment's piece next to the crawler
+ * longer than the distance (massive: the beads stay at their material
+ * coordinates, and passing one is not done), and tether 1's balance factor
+ * m_crawler / m_below, each the mass that moves: the crawler with the half
+ * pieces lumped into it, and everything below the balancing piece (the
+ * bodies, every bead, the half pieces lumped into those bodies). Returns 0
+ * or a message in why. */
+static int crawl_fit(tb_case_spec *c, char *why, size_t n, const char **field)
+{
+  const int a = c->crawl.lengthens, b = c->crawl.shortens, k = c->crawl.balances;
+  const tb_crawl_law *L = &c->crawl.law;
+  if (b >= 0) {
+    const tb_case_segment *s = &c->segments[b];
+    const double piece = end_piece(s);
+    if (!(piece > L->distance)) {
+      *field = "distance";
+      if (s->mass > 0)
+        snprintf(why, n, "%.17g m would pass a bead of '%s' (its piece next to the crawler is %.17g m at %d beads): "
+                 "a crawl does not pass beads", L->distance, s->name, piece, s->beads);
+      else snprintf(why, n, "%.17g m would use up '%s' (%.17g m unstretched)", L->distance, s->name, s->length);
+      return -1;
+    }
+  }
+  if (k >= 0) {
+    const int low = a < b ? a : b; /* the crawler is body low + 1 */
+    double crawler = c->bodies[low + 1].mass + lumped_above(&c->segments[low]);
+    if (low + 1 < c->nsegments && c->segments[low + 1].mass > 0 &&
+        c->segments[low + 1].discretisation == TB_DISCRETISATION_NODE)
+      crawler += 0.5 * c->segments[low + 1].mass / (c->segments[low + 1].beads + 1);
+    double below = 0;
+    for (int i = 0; i <= k; i++) below += c->bodies[i].mass;
+    for (int j = 0; j <= k; j++) below += c->segments[j].mass;
+    below -= lumped_above(&c->segments[k]); /* rides on body k + 1, above the balancing piece */
+    if (isinf(crawler) || isinf(below)) {
+      *field = "balances";
+      snprintf(why, n, "a balance needs finite masses");
+      return -1;
+    }
+    c->crawl.balance_factor = crawler / below;
+  }
+  return 0;
 }
 
 static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
@@ -862,9 +919,10 @@ static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
   if (a >= 0 && b >= 0 && abs(a - b) != 1)
     return fail(p, sline, "crawl.shortens", "'%s' and '%s' must meet at a body (the crawler)",
                 c->segments[a].name, c->segments[b].name);
-  if (b >= 0 && !(c->segments[b].length > L->distance))
-    return fail(p, m.line, "crawl.distance", "%.17g m would use up '%s' (%.17g m unstretched)", L->distance,
-                c->segments[b].name, c->segments[b].length);
+  if ((a < 0 || b < 0) && c->segments[a >= 0 ? a : b].mass > 0)
+    return fail(p, sline, a >= 0 ? "crawl.lengthens" : "crawl.shortens",
+                "'%s' is massive: it crawls only beside a crawler (give lengthens and shortens), whose side fixes the "
+                "piece that changes", c->segments[a >= 0 ? a : b].name);
   /* Tether 1's balance: a segment k below the crawler lengthens by
    * m_crawler / (m_0 + .. m_k) dl, so that the CM stays where it was among
    * the bodies between (docs/cases.md, "Crawl"). */
@@ -879,12 +937,13 @@ static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
       return fail(p, bline, "crawl.balances", "'%s' already crawls", c->segments[k].name);
     if (k > (a < b ? a : b))
       return fail(p, bline, "crawl.balances", "'%s' must be below the crawler", c->segments[k].name);
-    const double crawler = c->bodies[(a < b ? a : b) + 1].mass;
-    double below = 0;
-    for (int i = 0; i <= k; i++) below += c->bodies[i].mass;
-    if (isinf(crawler) || isinf(below))
-      return fail(p, bline, "crawl.balances", "a balance needs finite masses");
-    c->crawl.balance_factor = crawler / below;
+  }
+  char why[300];
+  const char *field = "";
+  if (crawl_fit(c, why, sizeof why, &field)) {
+    char f[32];
+    snprintf(f, sizeof f, "crawl.%s", field);
+    return fail(p, field[0] == 'b' ? bline : m.line, f, "%s", why);
   }
   c->crawl.active = 1;
   return 0;
@@ -2075,6 +2134,15 @@ int tb_case_set_beads(tb_case *c, int beads)
   tb_case_spec saved = c->spec;
   for (int k = 0; k < c->spec.nsegments; k++)
     if (c->spec.segments[k].mass > 0) c->spec.segments[k].beads = beads;
+  /* the crawl must still fit its pieces, and its balance moves other masses */
+  if (c->spec.crawl.active) {
+    char why[300];
+    const char *field = "";
+    if (crawl_fit(&c->spec, why, sizeof why, &field)) {
+      c->spec = saved;
+      return tb_case_fail(c, TB_VERIFY_EINVAL, "beads: with %d, crawl.%s: %s", beads, field, why);
+    }
+  }
   /* the checks must still apply: a bead or piece column may be gone */
   for (int i = 0; i < c->spec.nchecks; i++) {
     char why[300];

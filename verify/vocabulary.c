@@ -957,7 +957,9 @@ static bool known_column(const tb_case_spec *c, const char *col)
     }
     for (int k = 0; k < c->nsegments; k++)
       if ((k == a || k == b || k == c->crawl.balances) && !strcmp(owner, c->segments[k].name) &&
-          (!strcmp(q, "l0") || !strcmp(q, "l0_rate") || !strcmp(q, "length_rate")))
+          (!strcmp(q, "l0") || !strcmp(q, "l0_rate") || !strcmp(q, "length_rate") ||
+           /* a massive one's whole length and its tension at the crawler (its pieces have their own) */
+           (c->segments[k].mass > 0 && (!strcmp(q, "length") || !strcmp(q, "tension")))))
         return true;
     /* the interior bodies' deflections from the line through the end bodies */
     static const char *const dq[] = {"dev_in", "dev_out", "dev", NULL};

@@ -597,3 +597,131 @@ Test(elevator, re_against_mht_and_the_re_time_constants, .timeout = 180)
   cr_assert_geq(c.swing_after, 1e-6, "control: swing %.3e", c.swing_after);
   free(f0);
 }
+
+/* The elevator system with beads in s2 and s3 (nb each, node-based: nb + 1
+ * equal pieces, Kevlar's 1.131e-3 kg/m), the pieces next to the elevator
+ * crawling (docs/elevator-scenarios.md, "Massive tethers"). Bodies: lower,
+ * station, s2.b1 .. nb, elevator, s3.b1 .. nb, upper. */
+static tb_system *beaded_elevator(int nb, int *elevator)
+{
+  tb_system *sys = tb_system_create();
+  cr_assert_not_null(sys);
+  const tb_gravity g = {T_MU, T_RE, T_J2, 0, 0, {0, 0, 0}};
+  const tb_orbit o = {E_R, 0.0, 28.5 * M_PI / 180};
+  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  const double lambda = 1440.0 * M_PI * 1e-6 / 4.0, L[2] = {1000.0, 9000.0};
+  const char *const tn[2] = {"s2", "s3"};
+  cr_assert_eq(tb_system_add_body(sys, "lower", E_LOWER_MASS), 0);
+  cr_assert_eq(tb_system_add_body(sys, "station", 2.4e5), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "s1", 0, 10.0e3, E_EA, 0), 0);
+  int prev = 1;
+  for (int k = 0; k < 2; k++) {
+    const double piece = L[k] / (nb + 1), m = lambda * piece;
+    for (int b = 1; b <= nb + 1; b++) {
+      char name[32];
+      int idx;
+      if (b <= nb) {
+        snprintf(name, sizeof name, "%s.b%d", tn[k], b);
+        idx = tb_system_add_body(sys, name, m);
+      } else if (k == 0) {
+        idx = tb_system_add_body(sys, "elevator", 5000.0);
+        *elevator = idx;
+      } else {
+        idx = tb_system_add_body(sys, "upper", 1.0e4);
+      }
+      cr_assert_geq(idx, 0);
+      snprintf(name, sizeof name, "%s.s%d", tn[k], b);
+      cr_assert_geq(tb_system_add_segment(sys, name, prev, piece, E_EA, 0), 0);
+      prev = idx;
+    }
+  }
+  return sys;
+}
+
+Test(elevator, crawl_on_beaded_tethers)
+{
+  /* Two beads in s2 and s3: s2's pieces 1..3 are segments 1..3, s3's 4..6.
+   * The crawl moves s2.s3 (next to the elevator) and s3.s1. */
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "beads.csv", path, sizeof path);
+  int elevator = -1;
+  tb_system *sys = beaded_elevator(2, &elevator);
+  cr_assert_eq(elevator, 4);
+  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3};
+  assert_sim(sys, tb_system_set_crawl(sys, 3, 4, &law, 1000.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_crawler(sys), elevator);
+  assert_error(sys, tb_system_set_crawl_tether(sys, 2, 1, 3, "s2"), TB_SIM_EINVAL,
+               "crawl tether: needs a crawling segment (given 2 of 7)");
+  assert_error(sys, tb_system_set_crawl_tether(sys, 3, 3, 3, "s2"), TB_SIM_EINVAL,
+               "crawl tether: 3 .. 3 must be two or more segments around 3 (of 7)");
+  assert_error(sys, tb_system_set_crawl_tether(sys, 3, 1, 4, "s2"), TB_SIM_EINVAL,
+               "crawl tether: s3.s1 crawls too: one crawling piece per tether");
+  assert_error(sys, tb_system_set_crawl_tether(sys, 3, 1, 3, "s1"), TB_SIM_EINVAL,
+               "crawl tether: the name 's1' is taken");
+  assert_sim(sys, tb_system_set_crawl_tether(sys, 3, 1, 3, "s2"), TB_SIM_OK);
+  assert_error(sys, tb_system_set_crawl_tether(sys, 4, 4, 6, "s2"), TB_SIM_EINVAL,
+               "crawl tether: the name 's2' is taken");
+  assert_sim(sys, tb_system_set_crawl_tether(sys, 4, 4, 6, "s3"), TB_SIM_OK);
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-10, 3000.0, 5.0, 0};
+  tb_run_stats st;
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, &st), TB_SIM_OK);
+  tb_system_free(sys);
+  tb_table *t = tb_table_create();
+  cr_assert_eq(tb_table_load(t, path), 0, "%s", tb_table_error(t));
+  const size_t rows = tb_table_rows(t);
+  cr_assert_eq(rows, 601);
+  const double *tt = col(t, "t"), *l02 = col(t, "s2.l0"), *r02 = col(t, "s2.l0_rate"), *l03 = col(t, "s3.l0"),
+               *r03 = col(t, "s3.l0_rate"), *T2 = col(t, "s2.tension"), *L2 = col(t, "s2.length"),
+               *T3 = col(t, "s3.tension"), *L3 = col(t, "s3.length");
+  const double *p2[3] = {col(t, "s2.s1.length"), col(t, "s2.s2.length"), col(t, "s2.s3.length")};
+  const double *q2[3] = {col(t, "s2.s1.tension"), col(t, "s2.s2.tension"), col(t, "s2.s3.tension")};
+  const double *p3[3] = {col(t, "s3.s1.length"), col(t, "s3.s2.length"), col(t, "s3.s3.length")};
+  const double *q3 = col(t, "s3.s1.tension"), *lr2 = col(t, "s2.length_rate");
+  const double a2 = 1000.0 / 3, a3 = 9000.0 / 3;
+  double max_law = 0, max_sum = 0, max_piece = 0, max_fixed = 0, wrong = 0, worst_rate = 0, largest_rate = 0;
+  for (size_t i = 0; i < rows; i++) {
+    double dl, rate;
+    cr_assert_eq(tb_crawl_eval(&law, tt[i] - 1000.0, &dl, &rate, NULL), 0);
+    /* the whole tethers' controlled lengths: the pieces' summed */
+    max_law = fmax(max_law, fmax(fabs(l02[i] - (1000.0 + dl)), fabs(l03[i] - (9000.0 - dl))));
+    max_law = fmax(max_law, fmax(fabs(r02[i] - rate), fabs(r03[i] + rate)));
+    max_sum = fmax(max_sum, fmax(fabs(L2[i] - (p2[0][i] + p2[1][i] + p2[2][i])),
+                                 fabs(L3[i] - (p3[0][i] + p3[1][i] + p3[2][i]))));
+    /* the tether's tension is its piece's beside the elevator, the same number */
+    cr_assert_eq(T2[i], q2[2][i]);
+    cr_assert_eq(T3[i], q3[i]);
+    /* that piece carries the crawl: EA (l - l0(t))/l0(t), l0 = L/3 +- dl ... */
+    max_piece = fmax(max_piece, fmax(fabs(q2[2][i] - E_EA * (p2[2][i] - (a2 + dl)) / (a2 + dl)),
+                                     fabs(q3[i] - E_EA * (p3[0][i] - (a3 - dl)) / (a3 - dl))));
+    /* ... and the others keep L/3 (the beads stay at their material coordinates) */
+    for (int j = 0; j < 2; j++) max_fixed = fmax(max_fixed, fabs(q2[j][i] - E_EA * (p2[j][i] - a2) / a2));
+    /* negative control: s2's piece next to the station with the crawl's l0 */
+    wrong = fmax(wrong, fabs(q2[0][i] - E_EA * (p2[0][i] - (a2 + dl)) / (a2 + dl)));
+  }
+  for (size_t i = 1; i + 1 < rows; i++) {
+    worst_rate = fmax(worst_rate, fabs(lr2[i] - (L2[i + 1] - L2[i - 1]) / (tt[i + 1] - tt[i - 1])));
+    largest_rate = fmax(largest_rate, fabs(lr2[i]));
+  }
+  cr_log_info("beaded crawl: law %.2e m, sums %.2e m, crawling piece %.2e N, fixed %.2e N, wrong piece %.3g N, "
+              "length rate %.2e of %.3e m/s (%ld steps)", max_law, max_sum, max_piece, max_fixed, wrong, worst_rate,
+              largest_rate, st.steps);
+  /* l0 = L/3 summed thrice + dl, 17 digits: rounding of 1 km and 9 km (1e-12 m) */
+  cr_assert(max_law < 1e-11, "controlled lengths off the law by %.3e", max_law);
+  /* three lengths of 1e3 m summed after their 17-digit round trip: a few ulp of 9 km (2e-12 m each) */
+  cr_assert(max_sum < 1e-11, "the tether's length is not its pieces' sum: %.3e m", max_sum);
+  /* as for the massless crawl: rounding of l (1e-13 m) x EA/l0 (170 N/m) */
+  cr_assert(max_piece < 1e-8 && max_fixed < 1e-8, "piece tensions off EA e by %.3e, %.3e N", max_piece, max_fixed);
+  /* EA dl/l0 = 5.5e4 x 10 / 333 = 1650 N at the crawl's end */
+  cr_assert(wrong > 1e3, "the crawl's l0 on the piece next to the station fits too (%.3e N)", wrong);
+  /* the length's rate: the pieces' rates summed, against the sum's central
+   * differences (5 s rows: h^2 L'''/6 of the 56 s mode, as for the massless
+   * crawl; measured 3.6e-4 of the largest rate) */
+  cr_assert(largest_rate > 0.01, "the crawl's largest rate %.3e m/s", largest_rate);
+  cr_assert(worst_rate < 1e-3 * largest_rate, "s2.length_rate off the length's derivative by %.3e m/s", worst_rate);
+  tb_table_free(t);
+  unlink(path);
+  rmdir(s.dir);
+}

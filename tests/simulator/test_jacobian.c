@@ -291,3 +291,54 @@ Test(jacobian, crawling_segments_match_differences)
   cr_assert_gt(diff, 1e-3, "the crawl changes no acceleration (max change %g m/s^2)", diff);
   tb_system_free(sys);
 }
+
+Test(jacobian, crawling_pieces_of_beaded_tethers_match_differences)
+{
+  /* A massive tether's crawl (docs/elevator-scenarios.md, "Massive
+   * tethers"): two tethers of two damped pieces each, one bead in each, the
+   * crawler between them; only the pieces next to the crawler crawl (pieces
+   * 1 and 2), so their l0(t) and l0'(t) enter the Jacobian's blocks of the
+   * crawler and the two beads, and the other pieces' stay fixed. Mid-crawl
+   * as for the massless crawl (650 s, l0' ~ 2e-2 m/s). */
+  tb_system *sys = tb_system_create();
+  cr_assert_not_null(sys);
+  const tb_gravity g = {T_MU, T_RE, T_J2, T_J3, T_J4, {0, 0, 0}};
+  const tb_orbit o = {T_R300, 0.0, 51.6 * M_PI / 180};
+  const tb_attitude at = {.theta = 0.3, .phi = -0.2, .theta_rate = 2e-4, .phi_rate = -1.5e-4};
+  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  static const char *const names[5] = {"lower", "seg1.b1", "middle", "seg2.b1", "upper"};
+  static const double mass[5] = {80.0, 2.0, 60.0, 3.0, 100.0};
+  for (int i = 0; i < 5; i++) cr_assert_eq(tb_system_add_body(sys, names[i], mass[i]), i);
+  cr_assert_eq(tb_system_add_segment(sys, "seg1.s1", 0, 200.0, 1e5, 2e5), 0);
+  cr_assert_eq(tb_system_add_segment(sys, "seg1.s2", 1, 200.0, 1e5, 2e5), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "seg2.s1", 2, 300.0, 2e5, 5e5), 2);
+  cr_assert_eq(tb_system_add_segment(sys, "seg2.s2", 3, 300.0, 2e5, 5e5), 3);
+  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, 0.0, 1e-3};
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 100.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl_tether(sys, 1, 0, 1, "seg1"), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl_tether(sys, 2, 2, 3, "seg2"), TB_SIM_OK);
+  cr_assert_eq(tb_system_crawler(sys), 2);
+  double y[36], e[3];
+  line_direction(attitude_theta, attitude_phi, e);
+  assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+  perturb(sys, y, e);
+  assert_taut(sys, y, e);
+  compare_columns(sys, 650.0, y, 1000.0, 0, true, "crawling pieces, mid-crawl");
+  compare_columns(sys, 3000.0, y, 1000.0, 0, true, "crawling pieces, after the crawl");
+  /* Negative control: the crawl is in the equations of the crawler and of
+   * the beads beside it, and of no other body (the end bodies' pieces keep
+   * their lengths). */
+  double f1[36], f0[36];
+  assert_sim(sys, tb_system_rhs(sys, 650.0, y, f1), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, NULL, 0.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_rhs(sys, 650.0, y, f0), TB_SIM_OK);
+  for (int i = 0; i < 5; i++) {
+    double diff = 0;
+    for (int j = 3; j < 6; j++) diff = fmax(diff, fabs(f1[body_base(sys, i) + j] - f0[body_base(sys, i) + j]));
+    if (i >= 1 && i <= 3) cr_assert_gt(diff, 1e-4, "%s: the crawl changes no acceleration (%g m/s^2)", names[i], diff);
+    else cr_assert_eq(diff, 0.0, "%s: the crawl reaches past the pieces beside the crawler (%g m/s^2)", names[i], diff);
+  }
+  tb_system_free(sys);
+}

@@ -2161,16 +2161,59 @@ Test(case_crawl, energy_measures_refused)
   tb_case_free(parse_ok(text));
 }
 
-Test(case_crawl, massive_segment_refused)
+Test(case_crawl, massive_segments)
 {
   char text[2048];
+  /* alone, a massive segment has no crawler to say which piece changes */
   snprintf(text, sizeof text,
            "id: t\n" EARTH "orbit: {altitude: 400.0e+3}\n"
            "bodies:\n  - {name: a, mass: 1000}\n  - {name: b, mass: 500}\n"
            "tether:\n  - {name: s, length: 1000, EA: 2.0e+4, mass: 5, beads: 2}\n"
            "run: {t_end: 100}\n"
            "crawl: {law: re, distance: 1, alpha_inv: 10, gamma: 4, delay: 0, lengthens: s}\n");
-  expect_parse_error(text, "t.yaml:10: crawl.lengthens: 's' is massive: a crawl controls massless segments only");
+  expect_parse_error(text, "t.yaml:10: crawl.lengthens: 's' is massive: it crawls only beside a crawler (give lengthens "
+                           "and shortens), whose side fixes the piece that changes");
+  /* Beside the crawler: s3's piece next to it is 9000/(N + 1) m (node) or
+   * half a cell (cell), which the distance must not use up: passing a bead
+   * is refused, at parse time and when converge sets the bead count. */
+  static const char head[] = "id: t\n" EARTH "orbit: {altitude: 400.0e+3}\n"                 /* 1-3 */
+                             "bodies:\n  - {name: p, mass: 2000}\n  - {name: a, mass: 1000}\n" /* 4-6 */
+                             "  - {name: e, mass: 500}\n  - {name: b, mass: 800}\n"           /* 7-8 */
+                             "tether:\n  - {name: s1, length: 1000, EA: 2.0e+4, mass: 3, beads: 2}\n" /* 9-10 */
+                             "  - {name: s2, length: 1000, EA: 2.0e+4, mass: 1, beads: 1}\n"  /* 11 */
+                             "  - {name: s3, length: 9000, EA: 2.0e+4, mass: 9, beads: 2%s}\n" /* 12 */
+                             "run: {t_end: 100, dt_out: 10}\n"                                /* 13 */
+                             "crawl: {law: re, distance: %s, alpha_inv: 400, gamma: 4, delay: 1000, "
+                             "lengthens: s2, shortens: s3%s}\n";                             /* 14 */
+  snprintf(text, sizeof text, head, "", "2999", ", balances: s1");
+  tb_case *c = parse_ok(text);
+  const tb_case_spec *sp = tb_case_get(c);
+  cr_assert_eq(sp->crawl.lengthens, 1);
+  cr_assert_eq(sp->crawl.shortens, 2);
+  /* The balance moves everything below s1's piece next to the station: p
+   * and s1's beads, 2000 + 3 - 3/6 kg (the half piece lumped into a stays);
+   * the crawler carries the half pieces of s2 and s3 lumped into it: 500 +
+   * 1/4 + 9/6 kg. Negative control: the bodies' masses alone give 0.25. */
+  const double f = (500.0 + 0.25 + 1.5) / (2000.0 + 3.0 - 0.5);
+  cr_assert(fabs(sp->crawl.balance_factor - f) <= 1e-15 * f, "balance factor %.17g, expected %.17g",
+            sp->crawl.balance_factor, f);
+  cr_assert(fabs(sp->crawl.balance_factor - 0.25) > 1e-4);
+  /* 4 beads: s3's piece next to the crawler is 1800 m, too short for 2999 m */
+  cr_assert_eq(tb_case_set_beads(c, 4), TB_VERIFY_EINVAL);
+  cr_assert_str_eq(tb_case_error(c), "beads: with 4, crawl.distance: 2999 m would pass a bead of 's3' (its piece next "
+                                     "to the crawler is 1800 m at 4 beads): a crawl does not pass beads");
+  cr_assert_eq(tb_case_get(c)->segments[2].beads, 2, "a refused bead count leaves the case as it was");
+  cr_assert_eq(tb_case_set_beads(c, 1), TB_VERIFY_OK, "%s", tb_case_error(c));
+  cr_assert(fabs(tb_case_get(c)->crawl.balance_factor - (500.0 + 0.25 + 2.25) / (2000.0 + 3.0 - 0.75)) <= 1e-15,
+            "the balance factor follows the bead count: %.17g", tb_case_get(c)->crawl.balance_factor);
+  tb_case_free(c);
+  snprintf(text, sizeof text, head, "", "3000", "");
+  expect_parse_error(text, "t.yaml:14: crawl.distance: 3000 m would pass a bead of 's3' (its piece next to the crawler "
+                           "is 3000 m at 2 beads): a crawl does not pass beads");
+  /* cell-centred: the end pieces are half a cell, 9000/4 m */
+  snprintf(text, sizeof text, head, ", discretisation: cell", "2250", "");
+  expect_parse_error(text, "t.yaml:14: crawl.distance: 2250 m would pass a bead of 's3' (its piece next to the crawler "
+                           "is 2250 m at 2 beads): a crawl does not pass beads");
 }
 
 Test(case_crawl, balance)
