@@ -68,6 +68,26 @@ tb_convergence_test(converge_wg3_massless_rtol wg3-massless "" --rtols 1e-7,1e-9
 # N = 16, 32, 64 (1 s); the bows are slower (1.36 and 1.64 over 16..128).
 tb_convergence_test(converge_wg2_beads wg2-bowed-tether 16,32,64 --t-end 600 --expect-order 2:0.25
                     --columns line.theta,line.phi,subsatellite.x,subsatellite.z)
+# The elevator's crawl on massive tethers in beads per segment (1, 2, 4;
+# the first 3000 s): end tensions first order in the piece length, the
+# station's reading and lengths second order, each order within its law's
+# window and outside the other's; the 4-bead chain's s2 tension above the
+# massless one's by s3's tidal weight (tests/cli/converge_elevator_beads.py,
+# docs/elevator-scenarios.md, "Convergence in beads"; 5 s).
+add_test(NAME converge_elevator_beads
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/converge_elevator_beads.py $<TARGET_FILE:tetherbench>
+                 ${PROJECT_SOURCE_DIR}/testcases/elevator-re-400-beads.yaml ${CMAKE_CURRENT_BINARY_DIR}/converge-elevator-beads)
+set_tests_properties(converge_elevator_beads PROPERTIES LABELS convergence)
+# The built-in 2-bead case in rtol over its first 6000 s (the crawl ends at
+# 5317 s): 1.017, 1.016, 1.016 for the station's and the elevator's
+# readings and s2's tension over 1e-7 .. 1e-13 (1.004 to 1.006 over the
+# whole 12 000 s; 0.948 at 1 bead): BDF's error follows rtol, as
+# rtol^(q/(q+1)) at its higher orders; 0.9 +- 0.15 takes 0.75 to 1.05, and
+# an integrator whose error does not follow its tolerance (order near 0)
+# fails. (s2.length and line.theta reach their rounding floor, 9e-10 m and
+# 5e-13 rad, at 1e-11: not studied.) 12 s.
+tb_convergence_test(converge_elevator_beads_rtol elevator-re-400-beads "" --rtols 1e-7,1e-9,1e-11,1e-13 --t-end 6000
+                    --expect-order 0.9:0.15 --columns station.fx,elevator.f_along,s2.tension)
 # Reference outputs (reference/README.md), regenerated and compared with the
 # file here within the two error estimates: at 10 times the reference's
 # rtol (label "convergence", half a second) and in full (label "reference").
