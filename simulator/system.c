@@ -742,15 +742,17 @@ typedef struct {
   tb_segment *seg; /* scratch copy of the segments */
   tb_gravity gravity;
   double *lengths, *offsets;
-  int measured;    /* the segment whose stretched length is the travel */
+  int measured;    /* the segment whose stretched length is the travel ... */
+  int first, last; /* ... summed over its tether's pieces (tb_system_set_crawl_tether) */
   double sign;     /* +1: it lengthens, -1: it shortens */
   double base;     /* its stretched length with nothing commanded */
   double target;   /* the travel wanted, m */
   int status;      /* the first failed equilibrium's */
 } travel_ctx;
 
-/* The measured segment's stretched length in the relative equilibrium with
- * the crawl's segments at their t = 0 lengths plus factor * d. */
+/* The measured tether's stretched length (its pieces' summed) in the
+ * relative equilibrium with the crawl's segments at their t = 0 lengths plus
+ * factor * d. */
 static double equilibrium_length_at(travel_ctx *c, double d)
 {
   tb_system *sys = c->sys;
@@ -764,7 +766,10 @@ static double equilibrium_length_at(travel_ctx *c, double d)
   const int st = tb_equilibrium_solve(sys->nbodies, sys->bodies, sys->nsegments, c->seg, &c->gravity, &sys->orbit,
                                       &sys->attitude, c->lengths, c->offsets, &eq);
   if (st != TB_SIM_OK && c->status == TB_SIM_OK) c->status = st;
-  return st == TB_SIM_OK ? c->lengths[c->measured] : NAN;
+  if (st != TB_SIM_OK) return NAN;
+  double sum = 0;
+  for (int k = c->first; k <= c->last; k++) sum += c->lengths[k];
+  return sum;
 }
 
 /* travel(d) - target: the change of the measured segment's stretched length */
@@ -792,6 +797,9 @@ int tb_system_crawl_distance_for(tb_system *sys, double travelled, double *comma
   if (status != TB_SIM_OK) return status;
   travel_ctx c = {.sys = sys, .measured = lengthens >= 0 ? lengthens : shortens, .sign = lengthens >= 0 ? 1.0 : -1.0,
                   .target = travelled};
+  const tb_segment *mg = &sys->segments[c.measured];
+  c.first = mg->span_name ? mg->span_first : c.measured;
+  c.last = mg->span_name ? mg->span_last : c.measured;
   c.seg = malloc((size_t)sys->nsegments * sizeof *c.seg);
   c.lengths = malloc((size_t)sys->nsegments * sizeof *c.lengths);
   c.offsets = malloc((size_t)sys->nbodies * sizeof *c.offsets);

@@ -250,8 +250,9 @@ int tb_system_sun_direction(tb_system *sys, double t, double sun[3]);
  * crawler by `travelled` metres in the static stretched equilibrium: the
  * relative equilibrium (tb_system_prepare's) with the crawling segments'
  * unstretched lengths changed by +-d (and a balance's by f d), the
- * lengthening segment's stretched length (else the shortening one's)
- * changed by `travelled`; solved for d with GSL's Brent root finder to
+ * lengthening segment's stretched length (else the shortening one's; a
+ * piece's: its whole tether's, tb_system_set_crawl_tether) changed by
+ * `travelled`; solved for d with GSL's Brent root finder to
  * 1e-12 of it (docs/elevator-scenarios.md). Call after tb_system_set_crawl;
  * the system is not changed (set the law's distance to *commanded). */
 int tb_system_crawl_distance_for(tb_system *sys, double travelled, double *commanded);

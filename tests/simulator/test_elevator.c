@@ -601,8 +601,9 @@ Test(elevator, re_against_mht_and_the_re_time_constants, .timeout = 180)
 /* The elevator system with beads in s2 and s3 (nb each, node-based: nb + 1
  * equal pieces, Kevlar's 1.131e-3 kg/m), the pieces next to the elevator
  * crawling (docs/elevator-scenarios.md, "Massive tethers"). Bodies: lower,
- * station, s2.b1 .. nb, elevator, s3.b1 .. nb, upper. */
-static tb_system *beaded_elevator(int nb, int *elevator)
+ * station, s2.b1 .. nb, elevator, s3.b1 .. nb, upper. d: those two pieces
+ * changed by +-d before the start (the beads' masses stay). */
+static tb_system *beaded_elevator(int nb, double d, int *elevator)
 {
   tb_system *sys = tb_system_create();
   cr_assert_not_null(sys);
@@ -632,7 +633,8 @@ static tb_system *beaded_elevator(int nb, int *elevator)
       }
       cr_assert_geq(idx, 0);
       snprintf(name, sizeof name, "%s.s%d", tn[k], b);
-      cr_assert_geq(tb_system_add_segment(sys, name, prev, piece, E_EA, 0), 0);
+      const double shift = k == 0 && b == nb + 1 ? d : k == 1 && b == 1 ? -d : 0.0;
+      cr_assert_geq(tb_system_add_segment(sys, name, prev, piece + shift, E_EA, 0), 0);
       prev = idx;
     }
   }
@@ -648,7 +650,7 @@ Test(elevator, crawl_on_beaded_tethers)
   char path[PATH_MAX];
   scratch_path(&s, "beads.csv", path, sizeof path);
   int elevator = -1;
-  tb_system *sys = beaded_elevator(2, &elevator);
+  tb_system *sys = beaded_elevator(2, 0.0, &elevator);
   cr_assert_eq(elevator, 4);
   const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3};
   assert_sim(sys, tb_system_set_crawl(sys, 3, 4, &law, 1000.0), TB_SIM_OK);
@@ -724,4 +726,48 @@ Test(elevator, crawl_on_beaded_tethers)
   tb_table_free(t);
   unlink(path);
   rmdir(s.dir);
+}
+
+/* s2's stretched length (its three pieces summed) with its piece next to
+ * the elevator d longer and s3's d shorter, less that with d = 0. */
+static double beaded_static_travel(double d)
+{
+  double L[2];
+  for (int j = 0; j < 2; j++) {
+    int e;
+    tb_system *sys = beaded_elevator(2, j ? d : 0.0, &e);
+    assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+    L[j] = 0;
+    for (int k = 1; k <= 3; k++) L[j] += tb_system_equilibrium_length(sys, k);
+    tb_system_free(sys);
+  }
+  return L[1] - L[0];
+}
+
+Test(elevator, commanded_distance_on_beaded_tethers)
+{
+  /* With beads the travel is the whole tether's: s2's pieces summed (the
+   * other pieces' stretch changes with the tension too). */
+  int e;
+  tb_system *sys = beaded_elevator(2, 0.0, &e);
+  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 400.0, 4.0, 1000.0, NAN, 1e-3};
+  assert_sim(sys, tb_system_set_crawl(sys, 3, 4, &law, 1000.0), TB_SIM_OK);
+  double piece = NAN, whole = NAN;
+  assert_sim(sys, tb_system_crawl_distance_for(sys, 10.0, &piece), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl_tether(sys, 3, 1, 3, "s2"), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl_tether(sys, 4, 4, 6, "s3"), TB_SIM_OK);
+  assert_sim(sys, tb_system_crawl_distance_for(sys, 10.0, &whole), TB_SIM_OK);
+  tb_system_free(sys);
+  const double t_whole = beaded_static_travel(whole), t_piece = beaded_static_travel(piece);
+  cr_log_info("beaded: commanded %.17g m (the piece alone: %.17g m), static travel %.12f m (%.12f m); massless %.17g m",
+              whole, piece, t_whole, t_piece, E_COMMANDED);
+  /* the root finder's 1e-12 of the travel, as for the massless chain */
+  cr_assert(fabs(t_whole - 10.0) < 1e-10, "travel %.12f m", t_whole);
+  /* Negative control: measured on the crawling piece alone the command
+   * travels 10.0022 m: the other two pieces' stretch changes with the
+   * tension (667 m x 0.18 N / EA), beyond 1 mm. */
+  cr_assert(fabs(t_piece - 10.0) > 1e-3, "the piece's command travels %.12f m", t_piece);
+  /* the tethers' 22.6 kg change the tensions by 0.2 N (5e-4 of them) and
+   * the command from the massless chain's by 2.4e-5 m: within 1e-4 m */
+  cr_assert(fabs(whole - E_COMMANDED) < 1e-4, "commanded %.17g m, massless %.17g m", whole, E_COMMANDED);
 }
