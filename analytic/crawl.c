@@ -184,16 +184,16 @@ static double ramp_residual(double t, void *p) {
   return d - q->target;
 }
 
-/* Time at which dl reaches (1 - tau) D, which has no closed-form inverse on
- * the ramps: Brent over the whole law, where dl increases strictly from
- * -(1 - tau) D below the target to tau D above it. */
-static int ramp_duration(const ramp_law *r, double tau, double *t_c) {
+/* Time at which dl reaches level (0 < level <= D), which has no closed-form
+ * inverse on the ramps: Brent over the whole law, where dl increases
+ * strictly from -level below the target to D - level above it. */
+static int ramp_time_at(const ramp_law *r, double level, double *t_c) {
   const double t_end = r->T1 + r->T2 + r->T3;
-  if (tau == 0.0) {
+  if (level == r->D) {
     *t_c = t_end;
     return TB_ANALYTIC_OK;
   }
-  ramp_target q = {r, (1.0 - tau) * r->D};
+  ramp_target q = {r, level};
   gsl_root_fsolver *solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!solver) return TB_ANALYTIC_ENOCONVERGE;
   gsl_function F = {ramp_residual, &q};
@@ -228,7 +228,7 @@ static int ramp_summarize(const tb_crawl_law *law, tb_crawl_summary *out) {
   const double h0 = r.kappa * (1.0 - sech2(r.kappa)) / r.N; /* h'(0) */
   out->peak_acceleration = out->start_acceleration = r.V * h0 / r.T1;
   out->peak_deceleration = r.V * h0 / r.T3;
-  return ramp_duration(&r, law->tau, &out->duration);
+  return ramp_time_at(&r, (1.0 - law->tau) * r.D, &out->duration);
 }
 
 /* ---- the API ---- */
@@ -251,4 +251,18 @@ int tb_crawl_summarize(const tb_crawl_law *law, tb_crawl_summary *out) {
   if (s) return s;
   if (!out) return TB_ANALYTIC_EDOMAIN;
   return law->kind == TB_CRAWL_RE ? re_summarize(law, out) : ramp_summarize(law, out);
+}
+
+int tb_crawl_time_at(const tb_crawl_law *law, double level, double *t) {
+  const int s = tb_crawl_check(law);
+  if (s) return s;
+  const double D = law->distance;
+  if (!t || !(level > 0) || !(law->kind == TB_CRAWL_RE ? level < D : level <= D)) return TB_ANALYTIC_EDOMAIN;
+  if (law->kind == TB_CRAWL_RE) {
+    /* dl = D s^gamma: the logistic at (level/D)^(1/gamma) */
+    *t = re_time_of(law, pow(level / D, 1.0 / law->gamma));
+    return TB_ANALYTIC_OK;
+  }
+  const ramp_law r = ramp_of(law);
+  return ramp_time_at(&r, level, t);
 }

@@ -231,6 +231,13 @@ typedef struct {
  * their ends; the MHT and MIMCL duration is a root (Brent). */
 int tb_crawl_summarize(const tb_crawl_law *law, tb_crawl_summary *out);
 
+/* The time dl first reaches `level`, 0 < level < D (MHT, MIMCL: also D, at
+ * their end): where a crawl meets a bead at that material distance. dl
+ * never decreases, so the time is unique: RE in closed form,
+ * Dt - (1/alpha) ln[(D/level)^(1/gamma) - 1]; the ramps by Brent's root
+ * finder to a few ulp of t. TB_ANALYTIC_EDOMAIN for a level outside. */
+int tb_crawl_time_at(const tb_crawl_law *law, double level, double *t);
+
 #ifdef __cplusplus
 }
 #endif

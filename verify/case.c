@@ -832,7 +832,11 @@ static int crawl_fit(tb_case_spec *c, char *why, size_t n, const char **field)
     const double piece = end_piece(s);
     if (!(piece > L->distance)) {
       *field = "distance";
-      if (s->mass > 0)
+      double t;
+      if (s->mass > 0 && tb_crawl_time_at(L, piece, &t) == TB_ANALYTIC_OK)
+        snprintf(why, n, "%.17g m would pass a bead of '%s' at t = %.1f s (its piece next to the crawler is %.17g m at "
+                 "%d beads): a crawl does not pass beads", L->distance, s->name, c->crawl.start + t, piece, s->beads);
+      else if (s->mass > 0)
         snprintf(why, n, "%.17g m would pass a bead of '%s' (its piece next to the crawler is %.17g m at %d beads): "
                  "a crawl does not pass beads", L->distance, s->name, piece, s->beads);
       else snprintf(why, n, "%.17g m would use up '%s' (%.17g m unstretched)", L->distance, s->name, s->length);

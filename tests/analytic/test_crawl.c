@@ -459,3 +459,45 @@ Test(crawl, domain) {
   cr_assert_str_eq(tb_analytic_strerror(TB_ANALYTIC_EDOMAIN),
                    "argument outside the analytic solution's domain of validity");
 }
+
+/* Where a crawl meets a bead: the time dl first reaches a level (the bead's
+ * material distance from the crawler's start), RE in closed form, the
+ * ramps by Brent. dl there is the level within 1e-12 of D (RE: the closed
+ * form's rounding, pow and log of O(1) numbers; the ramps: Brent's few ulp
+ * of t times dl' <= 1.3 D / 1000 s); a time 1 ms later is off by
+ * dl' x 1e-3 s, above 1e-9 D at these levels (measured 2.5e-8 D or more:
+ * the negative control). */
+Test(crawl, time_at_a_level) {
+  const tb_crawl_law laws[3] = {re_law(400, 1000), ramp_law(TB_CRAWL_MHT, 10.0), ramp_law(TB_CRAWL_MIMCL, 4000.0)};
+  static const double frac[] = {0.01, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99};
+  double worst_late = INFINITY;
+  for (int k = 0; k < 3; k++) {
+    const double D = laws[k].distance;
+    for (size_t i = 0; i < sizeof frac / sizeof *frac; i++) {
+      double t;
+      assert_status(tb_crawl_time_at(&laws[k], frac[i] * D, &t), TB_ANALYTIC_OK);
+      const double off = fabs(dl_at(&laws[k], t) - frac[i] * D);
+      cr_assert(off <= 1e-12 * D, "law %d, level %g D: dl(%.17g s) off by %.3e", k, frac[i], t, off);
+      /* the first time: dl a second earlier is below the level */
+      cr_assert(dl_at(&laws[k], t - 1.0) < frac[i] * D, "law %d, level %g D: not the first time", k, frac[i]);
+      const double late = fabs(dl_at(&laws[k], t + 1e-3) - frac[i] * D);
+      cr_assert(late > 1e-9 * D, "law %d, level %g D: 1 ms late is off by only %.3e", k, frac[i], late);
+      worst_late = fmin(worst_late, late / D);
+    }
+  }
+  cr_log_info("1 ms late: at least %.3e D off", worst_late);
+  /* RE's closed form against its duration: the level (1 - tau) D is t_c */
+  double t;
+  assert_status(tb_crawl_time_at(&laws[0], (1 - 1e-3) * 10.0, &t), TB_ANALYTIC_OK);
+  cr_assert(fabs(t - summary_of(&laws[0]).duration) <= 1e-12 * t, "RE: %.17g against t_c %.17g", t,
+            summary_of(&laws[0]).duration);
+  /* the ramps reach D at their end */
+  assert_status(tb_crawl_time_at(&laws[2], 4000.0, &t), TB_ANALYTIC_OK);
+  cr_assert_eq(t, summary_of(&laws[2]).end);
+  /* outside: not positive, beyond D, RE's D (never reached), no output */
+  assert_status(tb_crawl_time_at(&laws[1], 0.0, &t), TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_crawl_time_at(&laws[1], 10.5, &t), TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_crawl_time_at(&laws[0], 10.0, &t), TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_crawl_time_at(&laws[0], NAN, &t), TB_ANALYTIC_EDOMAIN);
+  assert_status(tb_crawl_time_at(&laws[0], 5.0, NULL), TB_ANALYTIC_EDOMAIN);
+}

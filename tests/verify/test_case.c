@@ -2200,8 +2200,9 @@ Test(case_crawl, massive_segments)
   cr_assert(fabs(sp->crawl.balance_factor - 0.25) > 1e-4);
   /* 4 beads: s3's piece next to the crawler is 1800 m, too short for 2999 m */
   cr_assert_eq(tb_case_set_beads(c, 4), TB_VERIFY_EINVAL);
-  cr_assert_str_eq(tb_case_error(c), "beads: with 4, crawl.distance: 2999 m would pass a bead of 's3' (its piece next "
-                                     "to the crawler is 1800 m at 4 beads): a crawl does not pass beads");
+  /* the RE law (2999 m, 1/alpha = 400 s, gamma 4, Dt = 1000 s) reaches 1800 m at 1797.7 s (tb_crawl_time_at) */
+  cr_assert_str_eq(tb_case_error(c), "beads: with 4, crawl.distance: 2999 m would pass a bead of 's3' at t = 1797.7 s "
+                                     "(its piece next to the crawler is 1800 m at 4 beads): a crawl does not pass beads");
   cr_assert_eq(tb_case_get(c)->segments[2].beads, 2, "a refused bead count leaves the case as it was");
   cr_assert_eq(tb_case_set_beads(c, 1), TB_VERIFY_OK, "%s", tb_case_error(c));
   cr_assert(fabs(tb_case_get(c)->crawl.balance_factor - (500.0 + 0.25 + 2.25) / (2000.0 + 3.0 - 0.75)) <= 1e-15,
