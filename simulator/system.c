@@ -151,7 +151,7 @@ void tb_system_free(tb_system *sys)
   if (!sys) return;
   unprepare(sys);
   for (int i = 0; i < sys->nbodies; i++) free(sys->bodies[i].name);
-  for (int i = 0; i < sys->nsegments; i++) free(sys->segments[i].name);
+  for (int i = 0; i < sys->nsegments; i++) free(sys->segments[i].name), free(sys->segments[i].span_name);
   free(sys->bodies);
   free(sys->segments);
   free(sys->impulse);
@@ -319,7 +319,11 @@ int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_cr
   if (!sys) return TB_SIM_EINVAL;
   tb_clear_error(sys);
   unprepare(sys);
-  for (int k = 0; k < sys->nsegments; k++) sys->segments[k].crawl = 0;
+  for (int k = 0; k < sys->nsegments; k++) {
+    sys->segments[k].crawl = 0;
+    free(sys->segments[k].span_name);
+    sys->segments[k].span_name = NULL;
+  }
   if (!law) return TB_SIM_OK;
   const int ns = sys->nsegments;
   if ((lengthens < -1 || lengthens >= ns) || (shortens < -1 || shortens >= ns) || (lengthens < 0 && shortens < 0) ||
@@ -455,6 +459,38 @@ int tb_system_set_crawl_balance(tb_system *sys, int segment, double factor)
   g->crawl_factor = factor;
   g->crawl_start = c->crawl_start;
   g->law = c->law;
+  return TB_SIM_OK;
+}
+
+int tb_system_set_crawl_tether(tb_system *sys, int segment, int first, int last, const char *name)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  const int ns = sys->nsegments;
+  if (segment < 0 || segment >= ns || !sys->segments[segment].crawl)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl tether: needs a crawling segment (given %d of %d)", segment, ns);
+  if (first < 0 || last >= ns || first > segment || last < segment || first == last)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl tether: %d .. %d must be two or more segments around %d (of %d)",
+                   first, last, segment, ns);
+  if (!valid_chars(name) || reserved_name(name))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl tether: a name of letters, digits, '_', '-' or '.', "
+                   "not t, cm or line");
+  for (int k = first; k <= last; k++)
+    if (k != segment && sys->segments[k].crawl)
+      return tb_fail(sys, TB_SIM_EINVAL, -1, k, "crawl tether: %s crawls too: one crawling piece per tether",
+                     sys->segments[k].name);
+  for (int k = 0; k < ns; k++)
+    if (!strcmp(sys->segments[k].name, name) ||
+        (k != segment && sys->segments[k].span_name && !strcmp(sys->segments[k].span_name, name)))
+      return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl tether: the name '%s' is taken", name);
+  char *copy = copy_string(name);
+  if (!copy) return tb_fail(sys, TB_SIM_ENOMEM, -1, segment, "out of memory");
+  unprepare(sys);
+  tb_segment *g = &sys->segments[segment];
+  free(g->span_name);
+  g->span_name = copy;
+  g->span_first = first;
+  g->span_last = last;
   return TB_SIM_OK;
 }
 
@@ -706,15 +742,17 @@ typedef struct {
   tb_segment *seg; /* scratch copy of the segments */
   tb_gravity gravity;
   double *lengths, *offsets;
-  int measured;    /* the segment whose stretched length is the travel */
+  int measured;    /* the segment whose stretched length is the travel ... */
+  int first, last; /* ... summed over its tether's pieces (tb_system_set_crawl_tether) */
   double sign;     /* +1: it lengthens, -1: it shortens */
   double base;     /* its stretched length with nothing commanded */
   double target;   /* the travel wanted, m */
   int status;      /* the first failed equilibrium's */
 } travel_ctx;
 
-/* The measured segment's stretched length in the relative equilibrium with
- * the crawl's segments at their t = 0 lengths plus factor * d. */
+/* The measured tether's stretched length (its pieces' summed) in the
+ * relative equilibrium with the crawl's segments at their t = 0 lengths plus
+ * factor * d. */
 static double equilibrium_length_at(travel_ctx *c, double d)
 {
   tb_system *sys = c->sys;
@@ -728,7 +766,10 @@ static double equilibrium_length_at(travel_ctx *c, double d)
   const int st = tb_equilibrium_solve(sys->nbodies, sys->bodies, sys->nsegments, c->seg, &c->gravity, &sys->orbit,
                                       &sys->attitude, c->lengths, c->offsets, &eq);
   if (st != TB_SIM_OK && c->status == TB_SIM_OK) c->status = st;
-  return st == TB_SIM_OK ? c->lengths[c->measured] : NAN;
+  if (st != TB_SIM_OK) return NAN;
+  double sum = 0;
+  for (int k = c->first; k <= c->last; k++) sum += c->lengths[k];
+  return sum;
 }
 
 /* travel(d) - target: the change of the measured segment's stretched length */
@@ -756,6 +797,9 @@ int tb_system_crawl_distance_for(tb_system *sys, double travelled, double *comma
   if (status != TB_SIM_OK) return status;
   travel_ctx c = {.sys = sys, .measured = lengthens >= 0 ? lengthens : shortens, .sign = lengthens >= 0 ? 1.0 : -1.0,
                   .target = travelled};
+  const tb_segment *mg = &sys->segments[c.measured];
+  c.first = mg->span_name ? mg->span_first : c.measured;
+  c.last = mg->span_name ? mg->span_last : c.measured;
   c.seg = malloc((size_t)sys->nsegments * sizeof *c.seg);
   c.lengths = malloc((size_t)sys->nsegments * sizeof *c.lengths);
   c.offsets = malloc((size_t)sys->nbodies * sizeof *c.offsets);
