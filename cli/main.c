@@ -2296,6 +2296,17 @@ static int converge_histories(const run_args *a, tb_case *c, tb_study_axis axis,
                         .unpack = history_unpack};
   const double w0 = monotonic_seconds();
   int rs = tb_study_histories_begin(st, c, axis, levels, nres, columns, ncolumns);
+  if (!rs && axis == TB_STUDY_IN_RTOL && !strcmp(s->run.integrator, "auto")) {
+    /* one method at every rtol: auto's own choice changes at rtol 1e-10 */
+    char picked[16] = "";
+    if (tb_runner_fix_integrator(r, c, picked, sizeof picked)) {
+      errorf("tetherbench: converge: %s\n", tb_runner_error(r));
+      rs = TB_VERIFY_EINVAL;
+    } else if (!a->quiet && !rank) {
+      fprintf(stderr, "%s: auto picks %s at the case's rtol %g, and every rtol of the study runs %s\n", s->id, picked,
+              s->run.rtol, picked);
+    }
+  }
   bool pool_failed = false;
   if (!rs && (mpi ? tb_runner_run_many_mpi(r, nres, &pool) : tb_runner_run_many(r, nres, &pool))) {
     clear_jobs(&x.display);

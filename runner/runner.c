@@ -332,6 +332,26 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
   return TB_RUNNER_OK;
 }
 
+int tb_runner_fix_integrator(tb_runner *r, tb_case *c, char *picked, size_t length)
+{
+  if (!r) return TB_RUNNER_EINVAL;
+  const tb_case_spec *s = tb_case_get(c);
+  if (!s) return rfail(r, TB_RUNNER_EINVAL, "tb_runner_fix_integrator: no case");
+  if (strcmp(s->run.integrator, "auto")) {
+    if (picked && length) snprintf(picked, length, "%s", s->run.integrator);
+    return TB_RUNNER_OK;
+  }
+  tb_system *sys = NULL;
+  int status = tb_runner_build(r, c, &sys);
+  if (status) return status;
+  const char *name = tb_integrator_name(tb_system_choose_integrator(sys, s->run.rtol, s->run.dt_out));
+  tb_system_free(sys);
+  if (tb_case_set_run(c, name, NAN, NAN, NAN))
+    return rfail(r, TB_RUNNER_EINVAL, "%s: %s", s->id, tb_case_error(c));
+  if (picked && length) snprintf(picked, length, "%s", name);
+  return TB_RUNNER_OK;
+}
+
 int tb_runner_simulate(tb_runner *r, const tb_case *cs, const char *csv_path, tb_run_stats *stats)
 {
   if (!r) return TB_RUNNER_EINVAL;

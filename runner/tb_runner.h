@@ -51,6 +51,12 @@ int tb_runner_set_max_order(tb_runner *r, int max_order);
 
 /* The case's system, prepared (caller frees it with tb_system_free). */
 int tb_runner_build(tb_runner *r, const tb_case *c, tb_system **system);
+/* A case whose run section names `auto` gets the integrator auto picks for
+ * it at its own rtol and dt_out, written into the case, so that a study that
+ * changes the rtol keeps one method (auto may pick another on either side of
+ * rtol 1e-10). Any other case is left as it is. picked (may be NULL)
+ * receives the integrator's name. */
+int tb_runner_fix_integrator(tb_runner *r, tb_case *c, char *picked, size_t length);
 /* Simulates the case with its run section into csv_path (atomically; "-" is
  * standard output). stats may be NULL. */
 int tb_runner_simulate(tb_runner *r, const tb_case *c, const char *csv_path, tb_run_stats *stats);

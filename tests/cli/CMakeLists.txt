@@ -345,6 +345,9 @@ tb_cli_test(converge_missing_column ARGS "converge|wg1-out-of-plane|--rtols|1e-6
 tb_cli_test(converge_rtol_json ARGS "converge|wg1-out-of-plane|--rtols|1e-7,1e-9,1e-11|--t-end|1000|--quiet|--json"
   RC 0 STDERR EMPTY JSON_LENGTH "columns=6|rtol=3|columns.0.differences=2"
   JSON_EQ "study=self-convergence in rtol|columns.0.column=line.theta|columns.1.column=line.phi|columns.2.column=tether.tension|columns.5.column=subsatellite.z|passed=ON")
+# A study in rtol of a case that names auto says which method runs every rtol.
+tb_cli_test(converge_rtol_auto_says_its_method ARGS "converge|wg1-out-of-plane|--rtols|1e-7,1e-9,1e-11|--t-end|1000" RC 0
+  STDERR_REGEX "^wg1-out-of-plane: auto picks bdf at the case's rtol 1e-13, and every rtol of the study runs bdf\n")
 tb_cli_test(converge_rtol_wrong_order ARGS "converge|wg1-out-of-plane|--rtols|1e-7,1e-9,1e-11|--t-end|1000|--quiet|--expect-order|2"
   RC 1 STDERR EMPTY
   STDOUT_REGEX "line.theta, self-convergence in rtol .*observed order 0.6[0-9]+ \\(two differences\\) \\(NOT as expected\\).*converge wg1-out-of-plane: FAILED\n$")

@@ -12,3 +12,6 @@ target_link_libraries(test_sweep PRIVATE tb_runner)
 # processes): restored bit for bit; another case's or a cut message refused.
 tb_unit_test(test_saved test_saved.c)
 target_link_libraries(test_saved PRIVATE tb_runner)
+# tb_runner_fix_integrator: auto resolved once, at the case's own rtol.
+tb_unit_test(test_fix_integrator test_fix_integrator.c)
+target_link_libraries(test_fix_integrator PRIVATE tb_runner)
