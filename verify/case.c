@@ -1130,7 +1130,7 @@ static int parse_run(parse_ctx *p, map_ref root, tb_case_spec *c)
   c->run.rtol = 1e-10;
   c->run.orbits = c->run.t_end = NAN;
   c->run.period = orbit_period(c);
-  snprintf(c->run.integrator, sizeof c->run.integrator, "bdf");
+  snprintf(c->run.integrator, sizeof c->run.integrator, "auto");
   const int ho = get_number(p, m, "run", "orbits", false, &c->run.orbits);
   if (ho > 0 && need_positive(p, p->value_line, "run.orbits", c->run.orbits, false)) return -1;
   const int oline = p->value_line;

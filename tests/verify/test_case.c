@@ -216,7 +216,7 @@ Test(case_parse, defaults)
   cr_assert_eq(c->segments[0].damping, 0.0);
   cr_assert_eq(c->segments[0].mass, 0.0);
   cr_assert_eq(c->segments[0].discretisation, TB_DISCRETISATION_NODE);
-  cr_assert_str_eq(c->run.integrator, "bdf", "bdf by default");
+  cr_assert_str_eq(c->run.integrator, "auto", "auto by default");
   cr_assert_eq(c->run.rtol, 1e-10, "rtol 1e-10 by default");
   cr_assert_eq(c->run.orbits, 2.0);
   /* t_end = orbits x the Kepler period 2 pi sqrt(a^3/mu), bit for bit */
