@@ -6,8 +6,8 @@
  */
 #include "sim_test.h"
 
-/* Three bodies, two damped segments, J2+J3+J4, inclined orbit, tilted with rates. */
-static tb_system *three_body_system(double m0)
+/* An empty system with J2+J3+J4, an inclined orbit, tilted with rates. */
+static tb_system *tilted_system(void)
 {
   tb_system *sys = tb_system_create();
   cr_assert_not_null(sys);
@@ -17,6 +17,13 @@ static tb_system *three_body_system(double m0)
   assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
   assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
   assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  return sys;
+}
+
+/* Three bodies, two damped segments, J2+J3+J4, inclined orbit, tilted with rates. */
+static tb_system *three_body_system(double m0)
+{
+  tb_system *sys = tilted_system();
   cr_assert_eq(tb_system_add_body(sys, "lower", m0), 0);
   cr_assert_eq(tb_system_add_body(sys, "middle", 60.0), 1);
   cr_assert_eq(tb_system_add_body(sys, "upper", 100.0), 2);
@@ -300,14 +307,7 @@ Test(jacobian, crawling_pieces_of_beaded_tethers_match_differences)
    * 1 and 2), so their l0(t) and l0'(t) enter the Jacobian's blocks of the
    * crawler and the two beads, and the other pieces' stay fixed. Mid-crawl
    * as for the massless crawl (650 s, l0' ~ 2e-2 m/s). */
-  tb_system *sys = tb_system_create();
-  cr_assert_not_null(sys);
-  const tb_gravity g = {T_MU, T_RE, T_J2, T_J3, T_J4, {0, 0, 0}};
-  const tb_orbit o = {T_R300, 0.0, 51.6 * M_PI / 180};
-  const tb_attitude at = {.theta = 0.3, .phi = -0.2, .theta_rate = 2e-4, .phi_rate = -1.5e-4};
-  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  tb_system *sys = tilted_system();
   static const char *const names[5] = {"lower", "seg1.b1", "middle", "seg2.b1", "upper"};
   static const double mass[5] = {80.0, 2.0, 60.0, 3.0, 100.0};
   for (int i = 0; i < 5; i++) cr_assert_eq(tb_system_add_body(sys, names[i], mass[i]), i);
