@@ -1317,10 +1317,11 @@ static int cmd_run(int argc, char **argv)
   end_progress(&ps);
   if (status) print_runner_error(r, status, a.output ? "-o" : NULL);
   else if (!a.quiet || strcmp(path, "-")) {
-    char slack[64] = "";
+    char slack[64] = "", passes[40] = "";
     if (st.slack_transitions) snprintf(slack, sizeof slack, ", %ld slack/taut transitions", st.slack_transitions);
-    fprintf(stderr, "%s: wrote %s (%ld steps, %.3f CPU s, %s, rtol %g%s)\n", s->id, path, st.steps, st.cpu_seconds,
-            tb_integrator_name(st.integrator), s->run.rtol, slack);
+    if (st.bead_passes) snprintf(passes, sizeof passes, ", %ld beads passed", st.bead_passes);
+    fprintf(stderr, "%s: wrote %s (%ld steps, %.3f CPU s, %s, rtol %g%s%s)\n", s->id, path, st.steps, st.cpu_seconds,
+            tb_integrator_name(st.integrator), s->run.rtol, slack, passes);
   }
   tb_runner_free(r);
   free(path);

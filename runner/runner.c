@@ -287,7 +287,8 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
     /* lengthens below shortens: the crawler is the top of one and the bottom of the other */
     const bool up = kl >= 0 && ksh >= 0 && kl < ksh;
     const int sim[3] = {kl < 0 ? -1 : up ? last[0] : first[0], ksh < 0 ? -1 : up ? first[1] : last[1], last[2]};
-    status = tb_system_set_crawl(sys, sim[0], sim[1], &c->crawl.law, c->crawl.start);
+    status = tb_system_set_crawl_pass_gap(sys, c->crawl.pass_gap);
+    if (!status) status = tb_system_set_crawl(sys, sim[0], sim[1], &c->crawl.law, c->crawl.start);
     if (!status && kb >= 0) status = tb_system_set_crawl_balance(sys, sim[2], c->crawl.balance_factor);
     for (int j = 0; !status && j < 3; j++)
       if (ks[j] >= 0 && last[j] > first[j])

@@ -1,5 +1,5 @@
 tb_library(simulator
-  SOURCES model.c dynamics.c equilibrium.c system.c output.c run.c fast_ops.c linear_modes.c status.c
+  SOURCES model.c dynamics.c equilibrium.c system.c output.c run.c crawl_pass.c fast_ops.c linear_modes.c status.c
   HEADER tb_simulator.h
   PUBLIC tb_physics tb_analytic
   PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse

@@ -49,7 +49,9 @@ typedef struct {
   int nslack, nshadow;      /* root functions: slack/taut per segment, then terminators per segment */
   int *roots_found;         /* nslack + nshadow (CVodeGetRootInfo) */
   long restarts;            /* restarts at a terminator */
-  long steps0, rhs0, jac0;  /* CVODE's counts before the last restart */
+  long steps0, rhs0, jac0;  /* the counts before the last restart (a terminator, a bead pass) */
+  long passes;              /* beads passed (tb_crawl_pass) */
+  double t_at;              /* the time the integration has reached */
   struct vel_solver *vel;   /* the velocity-system solver, or NULL (the full matrix) */
 } tb_run_ctx;
 
@@ -662,7 +664,8 @@ static int newton_solver_create(tb_system *sys, tb_solver *s, tb_run_ctx *c)
   return TB_SIM_OK;
 }
 
-static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, tb_run_ctx *c)
+static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, tb_run_ctx *c, double t0,
+                         const double *y0)
 {
   const int n = state_size(sys);
   int status;
@@ -672,11 +675,11 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
   if (!s->y || !s->atol) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
   tb_fast_nvector_ops(s->y); /* SUNDIALS clones its work vectors from y */
   tb_fast_nvector_ops(s->atol);
-  memcpy(N_VGetArrayPointer(s->y), sys->y0, (size_t)n * sizeof(double));
+  memcpy(N_VGetArrayPointer(s->y), y0, (size_t)n * sizeof(double));
   fill_atol(sys, o->rtol, N_VGetArrayPointer(s->atol));
   int flag;
   if (o->integrator == TB_INTEGRATOR_ERK) {
-    s->erk = ERKStepCreate(rhs_cb, 0.0, s->y, s->ctx);
+    s->erk = ERKStepCreate(rhs_cb, t0, s->y, s->ctx);
     if (!s->erk) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "ERKStepCreate failed (out of memory)");
     flag = ERKStepSetErrHandlerFn(s->erk, err_cb, c);
     flag |= ERKStepSetUserData(s->erk, c);
@@ -690,7 +693,7 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
   if (o->integrator == TB_INTEGRATOR_DIRK) {
     /* ARK5(4)8L[2]SA's implicit table: ESDIRK, order 5, A- and L-stable,
      * stiffly accurate; Newton iterations with the analytic Jacobian. */
-    s->ark = ARKStepCreate(NULL, rhs_cb, 0.0, s->y, s->ctx);
+    s->ark = ARKStepCreate(NULL, rhs_cb, t0, s->y, s->ctx);
     if (!s->ark) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "ARKStepCreate failed (out of memory)");
     if ((status = newton_solver_create(sys, s, c)) != TB_SIM_OK) return status;
     flag = ARKStepSetErrHandlerFn(s->ark, err_cb, c);
@@ -722,7 +725,7 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
   s->cvode = CVodeCreate(o->integrator == TB_INTEGRATOR_BDF ? CV_BDF : CV_ADAMS, s->ctx);
   if (!s->cvode) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "CVodeCreate failed (out of memory)");
   flag = CVodeSetErrHandlerFn(s->cvode, err_cb, c);
-  flag |= CVodeInit(s->cvode, rhs_cb, 0.0, s->y);
+  flag |= CVodeInit(s->cvode, rhs_cb, t0, s->y);
   flag |= CVodeSetUserData(s->cvode, c);
   flag |= CVodeSVtolerances(s->cvode, o->rtol, s->atol);
   flag |= CVodeSetMaxNumSteps(s->cvode, -1);
@@ -892,7 +895,9 @@ static int advance(tb_system *sys, const tb_run_options *o, tb_solver *s, tb_run
       }
     } while (t < tout);
   }
-  return flag < 0 ? integration_failed(sys, o, c, flag, t) : TB_SIM_OK;
+  if (flag < 0) return integration_failed(sys, o, c, flag, t);
+  c->t_at = tout;
+  return TB_SIM_OK;
 }
 
 static void collect_stats(const tb_run_options *o, const tb_solver *s, const tb_run_ctx *c, tb_run_stats *st)
@@ -904,6 +909,7 @@ static void collect_stats(const tb_run_options *o, const tb_solver *s, const tb_
     ERKStepGetNumRhsEvals(s->erk, &st->rhs_evals);
     st->jac_evals = 0;
     st->last_order = 6;
+    st->steps += c->steps0, st->rhs_evals += c->rhs0;
     return;
   }
   if (o->integrator == TB_INTEGRATOR_DIRK) {
@@ -913,6 +919,7 @@ static void collect_stats(const tb_run_options *o, const tb_solver *s, const tb_
     ARKStepGetNumRhsEvals(s->ark, &fe, &st->rhs_evals);
     if (ARKStepGetNumJacEvals(s->ark, &v) == 0) st->jac_evals = v;
     st->last_order = 5;
+    st->steps += c->steps0, st->rhs_evals += c->rhs0, st->jac_evals += c->jac0;
     return;
   }
   if (!s->cvode) return;
@@ -921,8 +928,46 @@ static void collect_stats(const tb_run_options *o, const tb_solver *s, const tb_
   CVodeGetLastOrder(s->cvode, &st->last_order);
   st->jac_evals = 0;
   if (o->integrator == TB_INTEGRATOR_BDF && CVodeGetNumJacEvals(s->cvode, &v) == 0) st->jac_evals = v;
-  /* and the counts before the terminators' restarts */
+  /* and the counts before the terminators' restarts and the bead passes' */
   st->steps += c->steps0, st->rhs_evals += c->rhs0, st->jac_evals += c->jac0;
+}
+
+/* CVODE interpolates the rows from steps past them: held at the next bead
+ * pass, so that the state there is a step's, not an interpolant's. */
+static void stop_at_pass(const tb_run_options *o, tb_solver *s, double t_pass)
+{
+  if ((o->integrator == TB_INTEGRATOR_BDF || o->integrator == TB_INTEGRATOR_ADAMS) && isfinite(t_pass))
+    CVodeSetStopTime(s->cvode, t_pass);
+}
+
+/* A bead pass at t (tb_crawl_pass): integrated exactly to t, the state
+ * changed there and a new integrator started from it, with the new
+ * Jacobian pattern (no history across the jump). */
+static int pass_bead(tb_system *sys, const tb_run_options *o, tb_solver *s, tb_run_ctx *c, double t)
+{
+  int status = TB_SIM_OK;
+  if (t > c->t_at && (status = advance(sys, o, s, c, t)) != TB_SIM_OK) return status;
+  double *y = malloc((size_t)c->n * sizeof *y);
+  if (!y) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
+  memcpy(y, N_VGetArrayPointer(s->y), (size_t)c->n * sizeof *y);
+  status = tb_crawl_pass(sys, t, y);
+  if (status == TB_SIM_OK) {
+    tb_run_stats st = {0};
+    const long steps0 = c->steps0, rhs0 = c->rhs0, jac0 = c->jac0;
+    c->steps0 = c->rhs0 = c->jac0 = 0;
+    collect_stats(o, s, c, &st);
+    c->steps0 = steps0 + st.steps, c->rhs0 = rhs0 + st.rhs_evals, c->jac0 = jac0 + st.jac_evals;
+    solver_free(s);
+    memset(s, 0, sizeof *s);
+    free(c->roots_found);
+    c->roots_found = NULL;
+    c->vel = NULL;
+    c->mem = NULL;
+    status = solver_create(sys, o, s, c, t, y);
+    c->passes++;
+  }
+  free(y);
+  return status;
 }
 
 int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv_path, tb_progress_fn progress,
@@ -952,12 +997,21 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
                   .user = user,
                   .t_end = (double)rows * o->dt_out};
   c.c0 = c.last_report = cpu_seconds();
-  status = solver_create(sys, o, &s, &c);
+  tb_segment *saved = NULL;
+  status = tb_crawl_pass_begin(sys, &saved);
+  if (status == TB_SIM_OK) status = solver_create(sys, o, &s, &c, 0.0, sys->y0);
   if (status == TB_SIM_OK) status = tb_output_header(sys, &out);
   if (status == TB_SIM_OK) status = tb_output_row(sys, &out, 0.0, sys->y0);
+  double t_pass = tb_crawl_next_pass(sys);
+  if (status == TB_SIM_OK) stop_at_pass(o, &s, t_pass);
   for (long k = 1; k <= rows && status == TB_SIM_OK; k++) {
     const double tout = (double)k * o->dt_out;
-    status = advance(sys, o, &s, &c, tout);
+    while (status == TB_SIM_OK && t_pass <= tout) {
+      status = pass_bead(sys, o, &s, &c, t_pass);
+      t_pass = tb_crawl_next_pass(sys);
+      if (status == TB_SIM_OK) stop_at_pass(o, &s, t_pass);
+    }
+    if (status == TB_SIM_OK && tout > c.t_at) status = advance(sys, o, &s, &c, tout);
     if (status == TB_SIM_OK) status = tb_output_row(sys, &out, tout, N_VGetArrayPointer(s.y));
     if (status == TB_SIM_OK && progress && !report(&c, tout))
       status = tb_fail(sys, TB_SIM_ESTOPPED, -1, -1, "run stopped by the progress callback at t = %.6g s", tout);
@@ -969,10 +1023,12 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
     stats->factor_seconds = c.factor_s;
     stats->solve_seconds = c.solve_s;
     stats->slack_transitions = c.transitions;
+    stats->bead_passes = c.passes;
     collect_stats(o, &s, &c, stats);
   }
   solver_free(&s);
   free(c.roots_found);
+  tb_crawl_pass_end(sys, saved, c.passes > 0 || status != TB_SIM_OK);
   const int close_status = tb_output_close(sys, &out, status == TB_SIM_OK);
   return status != TB_SIM_OK ? status : close_status;
 }

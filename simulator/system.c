@@ -135,7 +135,7 @@ tb_system *tb_system_create(void)
   return sys;
 }
 
-static void unprepare(tb_system *sys)
+void tb_unprepare(tb_system *sys)
 {
   free(sys->model.eq_length);
   free(sys->model.eq_offset);
@@ -149,7 +149,7 @@ static void unprepare(tb_system *sys)
 void tb_system_free(tb_system *sys)
 {
   if (!sys) return;
-  unprepare(sys);
+  tb_unprepare(sys);
   for (int i = 0; i < sys->nbodies; i++) free(sys->bodies[i].name);
   for (int i = 0; i < sys->nsegments; i++) free(sys->segments[i].name), free(sys->segments[i].span_name);
   free(sys->bodies);
@@ -181,7 +181,7 @@ int tb_system_set_gravity(tb_system *sys, const tb_gravity *g)
   if (!(g->Re > 0) || !isfinite(g->Re)) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "gravity: Re must be positive");
   if (!isfinite(g->J2) || !isfinite(g->J3) || !isfinite(g->J4))
     return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "gravity: J2, J3, J4 must be finite");
-  unprepare(sys);
+  tb_unprepare(sys);
   /* The pole is the computation's (tb_system_prepare tilts it). */
   sys->gravity = (tb_gravity){g->mu, g->Re, g->J2, g->J3, g->J4, {0, 0, 1}};
   return TB_SIM_OK;
@@ -197,7 +197,7 @@ int tb_system_set_orbit(tb_system *sys, const tb_orbit *o)
   if (!(o->eccentricity >= 0 && o->eccentricity < 1))
     return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "orbit: eccentricity must be in [0, 1)");
   if (!isfinite(o->inclination)) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "orbit: inclination must be finite");
-  unprepare(sys);
+  tb_unprepare(sys);
   sys->orbit = *o;
   return TB_SIM_OK;
 }
@@ -211,7 +211,7 @@ int tb_system_set_attitude(tb_system *sys, const tb_attitude *a)
       !isfinite(a->stretch))
     return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "initial: angles, rates and stretch must be finite");
   if (fabs(a->phi) >= M_PI / 2) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "initial: |phi| must be below 90 deg");
-  unprepare(sys);
+  tb_unprepare(sys);
   sys->attitude = *a;
   return TB_SIM_OK;
 }
@@ -227,7 +227,7 @@ int tb_system_set_ring(tb_system *sys, tb_ring_direction direction, int count, c
   if (count > 0 && !coeffs) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "ring: coefficients missing (NULL)");
   for (int k = 0; k < count; k++)
     if (!isfinite(coeffs[k])) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "ring: coefficients must be finite");
-  unprepare(sys);
+  tb_unprepare(sys);
   sys->ring_terms[direction] = count;
   for (int k = 0; k < count; k++) sys->ring[direction][k] = coeffs[k];
   return TB_SIM_OK;
@@ -246,7 +246,7 @@ int tb_system_set_impulse(tb_system *sys, int body, const double dv[3])
     sys->impulse = calloc((size_t)sys->cap_bodies * 3, sizeof *sys->impulse);
     if (!sys->impulse) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "out of memory");
   }
-  unprepare(sys);
+  tb_unprepare(sys);
   for (int j = 0; j < 3; j++) sys->impulse[3 * body + j] = dv[j];
   return TB_SIM_OK;
 }
@@ -274,7 +274,7 @@ int tb_system_add_body(tb_system *sys, const char *name, double mass)
   }
   char *copy = copy_string(name);
   if (!copy) return tb_fail(sys, TB_SIM_ENOMEM, index, -1, "out of memory");
-  unprepare(sys);
+  tb_unprepare(sys);
   sys->bodies[sys->nbodies] = (tb_body){copy, mass, isinf(mass) ? 0.0 : 1.0 / mass, 0.0};
   return sys->nbodies++;
 }
@@ -307,7 +307,7 @@ int tb_system_add_segment(tb_system *sys, const char *name, int lower, double le
   }
   char *copy = copy_string(name);
   if (!copy) return tb_fail(sys, TB_SIM_ENOMEM, -1, index, "out of memory");
-  unprepare(sys);
+  tb_unprepare(sys);
   sys->segments[sys->nsegments] = (tb_segment){.name = copy, .lower = lower, .upper = lower + 1, .length = length,
                                                .EA = EA, .damping = damping, .damper = -1,
                                                .thermal = -1};
@@ -318,7 +318,7 @@ int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_cr
 {
   if (!sys) return TB_SIM_EINVAL;
   tb_clear_error(sys);
-  unprepare(sys);
+  tb_unprepare(sys);
   for (int k = 0; k < sys->nsegments; k++) {
     sys->segments[k].crawl = 0;
     free(sys->segments[k].span_name);
@@ -338,7 +338,8 @@ int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_cr
     if (a->upper != b->lower && b->upper != a->lower)
       return tb_fail(sys, TB_SIM_EINVAL, -1, shortens, "crawl: %s and %s do not meet at a body", a->name, b->name);
   }
-  if (shortens >= 0 && !(sys->segments[shortens].length > law->distance))
+  /* (with a pass gap the crawl may pass beads: the run checks the reach) */
+  if (shortens >= 0 && !(sys->pass_gap > 0) && !(sys->segments[shortens].length > law->distance))
     return tb_fail(sys, TB_SIM_EINVAL, -1, shortens, "crawl: %s (%.17g m) must be longer than the distance %.17g m",
                    sys->segments[shortens].name, sys->segments[shortens].length, law->distance);
   for (int k = 0; k < ns; k++) {
@@ -359,7 +360,7 @@ int tb_system_set_damper(tb_system *sys, int segment, double stiffness, double d
     return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "damper: no segment %d (of %d)", segment, sys->nsegments);
   tb_segment *g = &sys->segments[segment];
   if (stiffness == 0) {
-    unprepare(sys);
+    tb_unprepare(sys);
     sys->ndampers -= g->damper_k > 0;
     g->damper_k = g->damper_c = 0;
     return TB_SIM_OK;
@@ -367,7 +368,7 @@ int tb_system_set_damper(tb_system *sys, int segment, double stiffness, double d
   if (!(stiffness > 0) || !isfinite(stiffness) || !(dashpot > 0) || !isfinite(dashpot))
     return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "%s: damper: stiffness and dashpot must be positive and finite",
                    g->name);
-  unprepare(sys);
+  tb_unprepare(sys);
   sys->ndampers += g->damper_k == 0;
   g->damper_k = stiffness;
   g->damper_c = dashpot;
@@ -382,7 +383,7 @@ int tb_system_set_environment(tb_system *sys, const tb_environment *e)
   if (!sys) return TB_SIM_EINVAL;
   tb_clear_error(sys);
   if (!e) {
-    unprepare(sys);
+    tb_unprepare(sys);
     sys->has_env = false;
     return TB_SIM_OK;
   }
@@ -405,7 +406,7 @@ int tb_system_set_environment(tb_system *sys, const tb_environment *e)
     return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "environment: thermal needs a positive density, heat capacity and "
                    "initial temperature, absorptivity and albedo in [0, 1], emissivity in (0, 1], a finite expansion, "
                    "fluxes and shadow width >= 0");
-  unprepare(sys);
+  tb_unprepare(sys);
   sys->env = *e;
   sys->has_env = true;
   return TB_SIM_OK;
@@ -418,7 +419,7 @@ int tb_system_set_body_drag(tb_system *sys, int body, double cd, double area)
   if (body < 0 || body >= sys->nbodies) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "drag: no body %d", body);
   if (!finite_nonneg(cd) || !finite_nonneg(area))
     return tb_fail(sys, TB_SIM_EINVAL, body, -1, "%s: drag: cd and area must be >= 0 and finite", sys->bodies[body].name);
-  unprepare(sys);
+  tb_unprepare(sys);
   sys->bodies[body].cd_area = cd * area;
   return TB_SIM_OK;
 }
@@ -433,6 +434,17 @@ int tb_system_sun_direction(tb_system *sys, double t, double sun[3])
   if (status != TB_SIM_OK) return status;
   double flux;
   tb_env_sun(&sys->model, t, sun, &flux);
+  return TB_SIM_OK;
+}
+
+int tb_system_set_crawl_pass_gap(tb_system *sys, double gap)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  if (!(gap >= 0) || !isfinite(gap))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "crawl pass gap: must be >= 0 and finite (given %g m)", gap);
+  tb_unprepare(sys);
+  sys->pass_gap = gap;
   return TB_SIM_OK;
 }
 
@@ -454,7 +466,7 @@ int tb_system_set_crawl_balance(tb_system *sys, int segment, double factor)
   if (!(g->length + factor * c->law.distance > 0))
     return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl balance: %s (%.17g m) would be used up by %.17g x %.17g m",
                    g->name, g->length, factor, c->law.distance);
-  unprepare(sys);
+  tb_unprepare(sys);
   g->crawl = 2;
   g->crawl_factor = factor;
   g->crawl_start = c->crawl_start;
@@ -485,7 +497,7 @@ int tb_system_set_crawl_tether(tb_system *sys, int segment, int first, int last,
       return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl tether: the name '%s' is taken", name);
   char *copy = copy_string(name);
   if (!copy) return tb_fail(sys, TB_SIM_ENOMEM, -1, segment, "out of memory");
-  unprepare(sys);
+  tb_unprepare(sys);
   tb_segment *g = &sys->segments[segment];
   free(g->span_name);
   g->span_name = copy;
@@ -548,7 +560,7 @@ static int prepare_failed(tb_system *sys, double *x, double *u, int status)
 {
   free(x);
   free(u);
-  unprepare(sys);
+  tb_unprepare(sys);
   return status;
 }
 

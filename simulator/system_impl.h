@@ -153,6 +153,7 @@ struct tb_system {
   bool no_slack_roots;       /* runs step over slack/taut transitions (tests) */
   bool normal_atol_floored;  /* out-of-plane atol floored as the in-plane (tests) */
   int newton_matrix;         /* tb_system_set_newton_matrix (tests): 0 reduced where it applies, 1 full, -1 reduced with a sign error */
+  double pass_gap;           /* tb_system_set_crawl_pass_gap: m; 0: the crawl passes no bead */
 
   int nbodies, cap_bodies;
   tb_body *bodies;
@@ -182,6 +183,8 @@ TB_HIDDEN void tb_clear_error(tb_system *sys);
 /* The message of a failed equilibrium solve, as prepare writes it. */
 struct tb_equilibrium_result;
 TB_HIDDEN int tb_fail_equilibrium(tb_system *sys, int status, const struct tb_equilibrium_result *eq, const char *prefix);
+/* Drops the prepared model (the next use prepares again). */
+TB_HIDDEN void tb_unprepare(tb_system *sys);
 /* Checks run options; TB_SIM_EINVAL with the message otherwise. */
 TB_HIDDEN int tb_check_run_options(tb_system *sys, const tb_run_options *options);
 /* Output rows of a run: t = k dt_out, k = 0 .. tb_output_last_row(options). */
@@ -295,6 +298,23 @@ typedef struct tb_equilibrium_result {
 TB_HIDDEN int tb_equilibrium_solve(int nbodies, const tb_body *bodies, int nsegments, const tb_segment *segments,
                          const tb_gravity *gravity, const tb_orbit *orbit, const tb_attitude *attitude,
                          double *lengths, double *offsets, tb_equilibrium *out);
+
+/* ---- crawl_pass.c: a crawler passing beads ---- */
+
+/* The time at which the shortening piece next to the crawler reaches the
+ * pass gap (or, without one, zero length), or INFINITY: no crawl, a
+ * massless shortening segment, or no bead within the law's distance. */
+TB_HIDDEN double tb_crawl_next_pass(const tb_system *sys);
+/* At that time t, with the prepared model and its state y (changed in
+ * place): the bead changes side (the file's comment), the pieces are
+ * rewired and the Jacobian's pattern rebuilt. A failure (no pass gap, the
+ * end of the tether, a damper) has its message. */
+TB_HIDDEN int tb_crawl_pass(tb_system *sys, double t, double *y);
+/* Around a run that may pass beads: a copy of the builder's segments
+ * (*saved NULL when no pass can happen), and putting it back (the model
+ * dropped if a pass rewired it). */
+TB_HIDDEN int tb_crawl_pass_begin(tb_system *sys, tb_segment **saved);
+TB_HIDDEN void tb_crawl_pass_end(tb_system *sys, tb_segment *saved, bool passed);
 
 /* ---- output.c ---- */
 

@@ -97,6 +97,8 @@ typedef struct {
    * found by CVODE's root finding: bdf and adams; 0 for erk and dirk
    * (docs/simulator.md, "Slack and taut again"). */
   long slack_transitions;
+  /* Beads the crawler passed (tb_system_set_crawl_pass_gap). */
+  long bead_passes;
 } tb_run_stats;
 
 /* What a progress callback is told: the simulated time reached, the final
@@ -186,6 +188,19 @@ int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_cr
  * name.tension (the crawling piece's: the tension at the crawler). Call
  * after tb_system_set_crawl (which removes it) and _balance. */
 int tb_system_set_crawl_tether(tb_system *sys, int segment, int first, int last, const char *name);
+/* A crawl that passes the beads of massive tethers (both crawling segments
+ * pieces of longer tethers, tb_system_set_crawl_tether): when the
+ * shortening piece's unstretched length falls to `gap` (m), the bead at its
+ * far end changes side. The crawler and the bead exchange places about
+ * their common centre of mass, their common velocity kept (mass, momentum
+ * and centre of mass conserved exactly), the piece between them takes the
+ * strain and strain rate of the side the bead joins, and the pieces are
+ * rewired with each tether's material kept; the error is first order in gap
+ * (docs/elevator-scenarios.md, "Passing beads"). 0 (the default): no
+ * passes, and a crawl longer than the shortening piece is refused (by
+ * tb_system_set_crawl, so set the gap first). A crawl that would bring the
+ * crawler within the gap of a tether's far end fails its run there. */
+int tb_system_set_crawl_pass_gap(tb_system *sys, double gap);
 /* Tether 1's balance of the crawl (a feedforward, not a feedback): segment's
  * unstretched length l0 + factor dl(t - start) with the crawl's law and
  * start (call after tb_system_set_crawl, which removes it). A factor of

@@ -52,6 +52,18 @@ int tb_system_set_newton_matrix(tb_system *sys, int how);
  * makes it the negative control's. */
 int tb_system_velocity_solve(tb_system *sys, double t, const double *y, double gamma, const double *b, double *x);
 int tb_system_rhs(tb_system *sys, double t, const double *y, double *ydot);
+/* A bead pass at (t, y) as a run makes it (tb_system_set_crawl_pass_gap;
+ * y changed in place), with the shortening piece's l0 at t as the gap. The
+ * system stays rewired and prepared (its rhs, Jacobian and the functions
+ * below see the new pieces) until it is changed: for tests only. */
+int tb_system_crawl_pass(tb_system *sys, double t, double *y);
+/* Body's position and velocity offsets from the reference point at (t, y),
+ * on the computation's axes. */
+int tb_system_body_offset(tb_system *sys, double t, const double *y, int body, double d[3], double v[3]);
+/* Segment k's unstretched length at t, its stretch l - l0 at (t, y) and its
+ * end bodies. */
+int tb_system_segment_state(tb_system *sys, double t, const double *y, int k, double *l0, double *stretch,
+                            int *lower, int *upper);
 /* Dense copy of the analytic Jacobian (n*n, row-major) at (t, y). */
 int tb_system_jacobian_dense(tb_system *sys, double t, const double *y, double *J);
 

@@ -817,8 +817,10 @@ static double lumped_above(const tb_case_segment *s)
 
 /* What a crawl needs of the segments at their bead counts (parse time and
  * tb_case_set_beads): the shortening segment's piece next to the crawler
- * longer than the distance (massive: the beads stay at their material
- * coordinates, and passing one is not done), and tether 1's balance factor
+ * longer than the distance, or, on a massive tether, a pass gap (the crawl
+ * passes its beads, the lengthening tether massive too, and stops short of
+ * its far end by more than the gap: pass j is at dl = j p - gap, p the
+ * pieces' length, the end at length - gap), and tether 1's balance factor
  * m_crawler / m_below, each the mass that moves: the crawler with the half
  * pieces lumped into it, and everything below the balancing piece (the
  * bodies, every bead, the half pieces lumped into those bodies). Returns 0
@@ -829,16 +831,34 @@ static int crawl_fit(tb_case_spec *c, char *why, size_t n, const char **field)
   const tb_crawl_law *L = &c->crawl.law;
   if (b >= 0) {
     const tb_case_segment *s = &c->segments[b];
-    const double piece = end_piece(s);
-    if (!(piece > L->distance)) {
+    const double piece = end_piece(s), gap = c->crawl.pass_gap;
+    if (gap > 0 && s->mass > 0 && piece - gap <= L->distance) {
+      *field = "pass_gap";
+      if (!(gap < piece)) {
+        snprintf(why, n, "%.17g m is not shorter than the pieces of '%s' (%.17g m at %d beads)", gap, s->name, piece,
+                 s->beads);
+        return -1;
+      }
+      if (a < 0 || !(c->segments[a].mass > 0)) {
+        snprintf(why, n, "a crawl passes beads only between two massive tethers ('%s' is massless)",
+                 a < 0 ? "lengthens" : c->segments[a].name);
+        return -1;
+      }
+      if (!(L->distance < s->length - gap)) {
+        *field = "distance";
+        snprintf(why, n, "%.17g m would bring the crawler within the pass gap (%.17g m) of the end of '%s' (%.17g m)",
+                 L->distance, gap, s->name, s->length);
+        return -1;
+      }
+    } else if (!(piece > L->distance)) {
       *field = "distance";
       double t;
       if (s->mass > 0 && tb_crawl_time_at(L, piece, &t) == TB_ANALYTIC_OK)
         snprintf(why, n, "%.17g m would pass a bead of '%s' at t = %.1f s (its piece next to the crawler is %.17g m at "
-                 "%d beads): a crawl does not pass beads", L->distance, s->name, c->crawl.start + t, piece, s->beads);
+                 "%d beads): give crawl.pass_gap to pass beads", L->distance, s->name, c->crawl.start + t, piece, s->beads);
       else if (s->mass > 0)
         snprintf(why, n, "%.17g m would pass a bead of '%s' (its piece next to the crawler is %.17g m at %d beads): "
-                 "a crawl does not pass beads", L->distance, s->name, piece, s->beads);
+                 "give crawl.pass_gap to pass beads", L->distance, s->name, piece, s->beads);
       else snprintf(why, n, "%.17g m would use up '%s' (%.17g m unstretched)", L->distance, s->name, s->length);
       return -1;
     }
@@ -866,7 +886,7 @@ static int crawl_fit(tb_case_spec *c, char *why, size_t n, const char **field)
 static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
 {
   static const char *const keys[] = {"law", "distance", "alpha_inv", "gamma", "delay", "chi", "tau",
-                                     "start", "lengthens", "shortens", "balances", NULL};
+                                     "start", "lengthens", "shortens", "balances", "pass_gap", NULL};
   c->crawl.lengthens = c->crawl.shortens = c->crawl.balances = -1;
   map_ref m;
   if (get_map(p, root, "", "crawl", false, &m)) return -1;
@@ -913,6 +933,9 @@ static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
   if (!(c->crawl.start >= 0) || isinf(c->crawl.start))
     return fail(p, p->value_line, "crawl.start", "must be >= 0 and finite");
   if (tb_crawl_check(L)) return fail(p, m.line, "crawl", "the law's parameters are out of range");
+  c->crawl.pass_gap = 0;
+  const int hg = get_number(p, m, "crawl", "pass_gap", false, &c->crawl.pass_gap);
+  if (hg < 0 || (hg && need_positive(p, p->value_line, "crawl.pass_gap", c->crawl.pass_gap, false))) return -1;
   int sline = m.line;
   if (crawl_segment(p, m, "lengthens", c, &c->crawl.lengthens, &sline) < 0 ||
       crawl_segment(p, m, "shortens", c, &c->crawl.shortens, &sline) < 0)

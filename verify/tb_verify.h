@@ -197,6 +197,7 @@ typedef struct {
     int lengthens, shortens; /* segment indices, or -1 (one of them may be absent) */
     int balances;            /* tether 1's balance: a segment below the crawler, or -1 */
     double balance_factor;   /* its l0 + factor dl: m_crawler / (the masses below it) */
+    double pass_gap;         /* m: where the crawler passes a bead (tb_system_set_crawl_pass_gap); 0: no passes */
     int line;
   } crawl;
   tb_case_environment environment;

@@ -771,3 +771,169 @@ Test(elevator, commanded_distance_on_beaded_tethers)
    * the command from the massless chain's by 2.4e-5 m: within 1e-4 m */
   cr_assert(fabs(whole - E_COMMANDED) < 1e-4, "commanded %.17g m, massless %.17g m", whole, E_COMMANDED);
 }
+
+/* ---- passing beads (docs/elevator-scenarios.md, "Passing beads") ---- */
+
+/* beaded_elevator(nb, d) crawling: s2's piece next to the elevator
+ * lengthens, s3's shortens, each tether's pieces named as one. */
+static void crawl_beaded(tb_system *sys, int nb, double gap, const tb_crawl_law *law, double start)
+{
+  assert_sim(sys, tb_system_set_crawl_pass_gap(sys, gap), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl(sys, nb + 1, nb + 2, law, start), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl_tether(sys, nb + 1, 1, nb + 1, "s2"), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl_tether(sys, nb + 2, nb + 2, 2 * nb + 2, "s3"), TB_SIM_OK);
+}
+
+Test(elevator, bead_pass_conserves_mass_momentum_and_centre)
+{
+  /* Two beads per tether; s3's piece next to the elevator (4, elevator to
+   * s3.b1) already down to the gap, 0.01 m: the pass at t = 0. Bodies:
+   * lower 0, station 1, s2.b1 2, s2.b2 3, elevator 4, s3.b1 5, s3.b2 6,
+   * upper 7; the bead closing in at 1 m/s along the line. */
+  const int nb = 2;
+  int elevator = -1;
+  const double gap = 0.01, d = 3000.0 - gap;
+  tb_system *sys = beaded_elevator(nb, d, &elevator);
+  const tb_crawl_law law = {TB_CRAWL_RE, 2000.0, 100.0, 4.0, 500.0, NAN, 1e-3};
+  crawl_beaded(sys, nb, gap, &law, 1000.0);
+  const int n = tb_system_state_size(sys), nbody = tb_system_body_count(sys), nseg = tb_system_segment_count(sys);
+  double *y = malloc(sizeof(double) * (size_t)n);
+  cr_assert_not_null(y);
+  assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+  y[6 * 5 + 3] -= 1.0; /* s3.b1 towards the elevator (the line is along x at t = 0) */
+  double d0[8][3], v0[8][3], d1[8][3], v1[8][3], mass[8], l0[2][7], st[2][7];
+  int lo[2][7], up[2][7];
+  for (int i = 0; i < nbody; i++) {
+    assert_sim(sys, tb_system_body_offset(sys, 0.0, y, i, d0[i], v0[i]), TB_SIM_OK);
+    mass[i] = 0;
+  }
+  mass[4] = 5000.0, mass[5] = 1440.0 * M_PI * 1e-6 / 4.0 * 3000.0; /* beaded_elevator's */
+  for (int k = 0; k < nseg; k++)
+    assert_sim(sys, tb_system_segment_state(sys, 0.0, y, k, &l0[0][k], &st[0][k], &lo[0][k], &up[0][k]), TB_SIM_OK);
+  assert_sim(sys, tb_system_crawl_pass(sys, 0.0, y), TB_SIM_OK);
+  for (int i = 0; i < nbody; i++) assert_sim(sys, tb_system_body_offset(sys, 0.0, y, i, d1[i], v1[i]), TB_SIM_OK);
+  for (int k = 0; k < nseg; k++)
+    assert_sim(sys, tb_system_segment_state(sys, 0.0, y, k, &l0[1][k], &st[1][k], &lo[1][k], &up[1][k]), TB_SIM_OK);
+  /* the rewiring: s2.s3 now ends at s3.b1, s3.s1 runs s3.b1 -> elevator, s3.s2 elevator -> s3.b2 */
+  cr_assert(lo[1][3] == 3 && up[1][3] == 5 && lo[1][4] == 5 && up[1][4] == 4 && lo[1][5] == 4 && up[1][5] == 6,
+            "pieces 3..5: %d-%d %d-%d %d-%d", lo[1][3], up[1][3], lo[1][4], up[1][4], lo[1][5], up[1][5]);
+  cr_assert_eq(tb_system_crawler(sys), elevator);
+  /* only the pair moves, to the digit */
+  for (int i = 0; i < nbody; i++)
+    if (i != 4 && i != 5)
+      for (int j = 0; j < 3; j++) cr_assert(d1[i][j] == d0[i][j] && v1[i][j] == v0[i][j], "body %d moved", i);
+  const double M = mass[4] + mass[5];
+  double dX = 0, dP = 0, P = 0, r0 = 0, r1 = 0, dot = 0;
+  for (int j = 0; j < 3; j++) {
+    dX = fmax(dX, fabs((mass[4] * (d1[4][j] - d0[4][j]) + mass[5] * (d1[5][j] - d0[5][j])) / M));
+    dP = fmax(dP, fabs(mass[4] * (v1[4][j] - v0[4][j]) + mass[5] * (v1[5][j] - v0[5][j])));
+    P = fmax(P, fabs(mass[4] * v0[4][j] + mass[5] * v0[5][j]));
+    const double a = d0[5][j] - d0[4][j], b = d1[5][j] - d1[4][j];
+    r0 += a * a, r1 += b * b, dot += a * b;
+  }
+  r0 = sqrt(r0), r1 = sqrt(r1);
+  cr_log_info("bead pass: centre of mass moved %.3e m, momentum changed %.3e kg m/s (of %.3e); separation %.9f -> %.9f m",
+              dX, dP, P, r0, r1);
+  /* The pair's centre of mass and momentum are kept to rounding: offsets of
+   * 1e3 m round at 1e-13 m, 1e-10 m is a thousand of those; the momentum,
+   * 5e4 kg m/s, at 1e-11, 1e-8 likewise. Controls: the exchange done by
+   * mirroring the bead through the crawler alone moves the centre by
+   * 2 m_b |r| / M (1.4e-5 m here); the bead stuck to the crawler's velocity
+   * changes the momentum by m_b |v_b - v_c| (3.4 kg m/s here). */
+  cr_assert_lt(dX, 1e-10, "centre of mass moved %.3e m", dX);
+  cr_assert_lt(dP, 1e-8, "momentum changed %.3e kg m/s", dP);
+  double du = 0;
+  for (int j = 0; j < 3; j++) du += (v0[5][j] - v0[4][j]) * (v0[5][j] - v0[4][j]);
+  cr_assert_gt(2.0 * mass[5] * r0 / M, 1e4 * 1e-10, "control: the naive exchange's shift");
+  cr_assert_gt(mass[5] * sqrt(du), 1e4 * 1e-8, "control: the stuck bead's momentum change");
+  /* the bead on the other side, as far but for S's stretch taking L's
+   * strain: gap (e_L - e_S), 1.4e-5 m here (the elevator 3 km up, s2's
+   * tension 77 N above s3's); to 1e-11 m, S's stretch being formed from
+   * 1e3 m offsets (1e-13 m) */
+  cr_assert_lt(dot, -0.999999 * r0 * r1, "the bead is not across the crawler");
+  const double expected = gap * (st[0][3] / l0[0][3] - st[0][4] / l0[0][4]);
+  cr_assert_lt(fabs((r1 - r0) - expected), 1e-11, "separation %.12f -> %.12f m, expected a change of %.6e m", r0, r1,
+               expected);
+  /* each tether's material kept (the l0 sums, to rounding of 1e3 m); S at the
+   * gap, with L's strain: its stretch gap e_L to 1e-11 m (formed from body
+   * offsets of up to 1e4 m from the reference point, which round at 2e-12 m) */
+  double s2a = 0, s2b = 0, s3a = 0, s3b = 0;
+  for (int k = 1; k <= 3; k++) s2a += l0[0][k];
+  for (int k = 4; k <= 6; k++) s3a += l0[0][k];
+  for (int k = 1; k <= 4; k++) s2b += l0[1][k];
+  for (int k = 5; k <= 6; k++) s3b += l0[1][k];
+  cr_assert_lt(fabs(s2b - s2a), 1e-9, "s2's material %.12f -> %.12f m", s2a, s2b);
+  cr_assert_lt(fabs(s3b - s3a), 1e-9, "s3's material %.12f -> %.12f m", s3a, s3b);
+  cr_assert_lt(fabs(l0[1][4] - gap), 1e-12, "S's l0 %.15f", l0[1][4]);
+  const double strain_L = st[0][3] / l0[0][3], strain_S = st[1][4] / l0[1][4];
+  cr_assert_lt(fabs(st[1][4] - strain_L * gap), 1e-11, "S's strain %.10e, L's %.10e", strain_S, strain_L);
+  free(y);
+  tb_system_free(sys);
+}
+
+/* The elevator's position and the station's specific force along the run
+ * (columns elevator.x and station.fx). */
+static void passing_run(double gap, double rtol, const char *path, tb_run_stats *st, tb_crawl_law *law)
+{
+  const int nb = 8;
+  int elevator = -1;
+  tb_system *sys = beaded_elevator(nb, 0.0, &elevator);
+  *law = (tb_crawl_law){TB_CRAWL_RE, 2500.0, 100.0, 4.0, 500.0, NAN, 1e-3};
+  crawl_beaded(sys, nb, gap, law, 100.0);
+  const tb_run_options o = {TB_INTEGRATOR_BDF, rtol, 1500.0, 5.0, 0};
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, st), TB_SIM_OK);
+  tb_system_free(sys);
+}
+
+Test(elevator, crawl_passes_several_beads)
+{
+  /* Eight beads per tether: s3's pieces are 1000 m, so the 2500 m crawl
+   * (RE, 1/alpha = 100 s, from t = 100 s) passes s3.b1 and s3.b2. */
+  scratch_dir s;
+  scratch_make(&s);
+  char path[3][PATH_MAX];
+  static const double gaps[3] = {0.04, 0.02, 0.01};
+  tb_run_stats st;
+  tb_crawl_law law;
+  tb_table *t[3];
+  for (int g = 0; g < 3; g++) {
+    char name[32];
+    snprintf(name, sizeof name, "pass%d.csv", g);
+    scratch_path(&s, name, path[g], sizeof path[g]);
+    passing_run(gaps[g], 1e-9, path[g], &st, &law);
+    cr_assert_eq(st.bead_passes, 2, "gap %g: %ld beads passed", gaps[g], st.bead_passes);
+    t[g] = load_table(path[g]);
+  }
+  const size_t rows = tb_table_rows(t[2]);
+  cr_assert_eq(rows, 301);
+  const double *tt = col(t[2], "t"), *l2 = col(t[2], "s2.l0"), *l3 = col(t[2], "s3.l0");
+  /* Through the passes each tether's unstretched length is the law's, to
+   * rounding of 1e4 m (1e-9 m is 1e3 of those); a pass that lost its gap of
+   * material would be 0.01 m off. */
+  double worst = 0;
+  for (size_t i = 0; i < rows; i++) {
+    double dl, rate;
+    cr_assert_eq(tb_crawl_eval(&law, tt[i] - 100.0, &dl, &rate, NULL), 0);
+    worst = fmax(worst, fmax(fabs(l2[i] - (1000.0 + dl)), fabs(l3[i] - (9000.0 - dl))));
+  }
+  cr_assert_lt(worst, 1e-9, "l0 off the law by %.3e m", worst);
+  /* First order in the gap: the runs' differences in the elevator's
+   * position halve with the gap (for 0.04 and 0.02 against 0.01 a ratio of
+   * 3 is first order, 5 second; measured 3.26, order 1.18). The integration's error is far below the
+   * gap's 1e-5 m: at rtol 1e-10 the differences and the order (1.177) are
+   * those of 1e-9 (1.179) to three digits. Control: the order is 1 within 0.25,
+   * where a scheme with a fixed error (none in the gap) gives 0 and a
+   * second-order one 2. */
+  double d[2] = {0, 0};
+  for (int g = 0; g < 2; g++) {
+    const double *a = col(t[g], "elevator.x"), *b = col(t[2], "elevator.x");
+    for (size_t i = 0; i < rows; i++) d[g] = fmax(d[g], fabs(a[i] - b[i]));
+  }
+  /* d[0] = C (0.04 - 0.01), d[1] = C (0.02 - 0.01) for first order: ratio 3 */
+  const double order = log2(d[0] / d[1] - 1.0);
+  cr_log_info("passing beads: elevator.x differences %.3e (0.04) and %.3e (0.02) from gap 0.01: order %.3f", d[0], d[1],
+              order);
+  cr_assert_lt(fabs(order - 1.0), 0.25, "order in the gap %.3f (differences %.3e, %.3e)", order, d[0], d[1]);
+  cr_assert_lt(d[1], 1e-2 * 0.01, "the pass's error %.3e m exceeds 1e-2 of the gap", d[1]);
+  for (int g = 0; g < 3; g++) tb_table_free(t[g]);
+}

@@ -299,6 +299,58 @@ Test(jacobian, crawling_segments_match_differences)
   tb_system_free(sys);
 }
 
+/* d(acceleration of body i)/d(position of body j), largest entry of the block. */
+static double coupling(tb_system *sys, const double *J, int i, int j)
+{
+  const int n = tb_system_state_size(sys), r0 = body_base(sys, i) + 3, c0 = body_base(sys, j);
+  double m = 0;
+  for (int r = 0; r < 3; r++)
+    for (int c = 0; c < 3; c++) m = fmax(m, fabs(J[(size_t)(r0 + r) * (size_t)n + c0 + c]));
+  return m;
+}
+
+Test(jacobian, after_a_bead_pass_matches_differences)
+{
+  /* The crawler passing a bead (docs/elevator-scenarios.md, "Passing
+   * beads") rewires three pieces: lower -seg1.b1- middle -seg2.b1- upper
+   * becomes seg1.b1 - seg2.b1 - middle - upper, so the Jacobian's pattern
+   * changes. After the pass, mid-crawl, the analytic Jacobian matches
+   * central differences of the rewired equations. */
+  tb_system *sys = tilted_system();
+  static const char *const names[5] = {"lower", "seg1.b1", "middle", "seg2.b1", "upper"};
+  static const double mass[5] = {80.0, 2.0, 60.0, 3.0, 100.0};
+  for (int i = 0; i < 5; i++) cr_assert_eq(tb_system_add_body(sys, names[i], mass[i]), i);
+  cr_assert_eq(tb_system_add_segment(sys, "seg1.s1", 0, 200.0, 1e5, 2e5), 0);
+  cr_assert_eq(tb_system_add_segment(sys, "seg1.s2", 1, 200.0, 1e5, 2e5), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "seg2.s1", 2, 300.0, 2e5, 5e5), 2);
+  cr_assert_eq(tb_system_add_segment(sys, "seg2.s2", 3, 300.0, 2e5, 5e5), 3);
+  const tb_crawl_law law = {TB_CRAWL_RE, 400.0, 100.0, 4.0, 500.0, 0.0, 1e-3};
+  assert_sim(sys, tb_system_set_crawl_pass_gap(sys, 1.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 100.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl_tether(sys, 1, 0, 1, "seg1"), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl_tether(sys, 2, 2, 3, "seg2"), TB_SIM_OK);
+  double y[36], e[3];
+  line_direction(attitude_theta, attitude_phi, e);
+  assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+  perturb(sys, y, e);
+  assert_sim(sys, tb_system_crawl_pass(sys, 650.0, y), TB_SIM_OK);
+  cr_assert_eq(tb_system_crawler(sys), 2);
+  compare_columns(sys, 650.0, y, 1000.0, 0, true, "after a bead pass, mid-crawl");
+  /* Negative control: the pattern is the rewired one. seg1.b1 now pulls on
+   * seg2.b1 and no longer on the crawler (a stale pattern, or stale
+   * neighbours in the equations, keeps the old coupling). */
+  const int n = tb_system_state_size(sys);
+  double *J = malloc(sizeof(double) * (size_t)n * (size_t)n);
+  cr_assert_not_null(J);
+  assert_sim(sys, tb_system_jacobian_dense(sys, 650.0, y, J), TB_SIM_OK);
+  cr_assert_eq(coupling(sys, J, 1, 2), 0.0, "seg1.b1 still coupled to the crawler");
+  cr_assert_gt(coupling(sys, J, 1, 3), 1.0, "seg1.b1 not coupled to the bead passed");
+  cr_assert_gt(coupling(sys, J, 2, 4), 1.0, "the crawler not coupled to the upper body");
+  cr_assert_eq(coupling(sys, J, 3, 4), 0.0, "the bead passed still coupled to the upper body");
+  free(J);
+  tb_system_free(sys);
+}
+
 Test(jacobian, crawling_pieces_of_beaded_tethers_match_differences)
 {
   /* A massive tether's crawl (docs/elevator-scenarios.md, "Massive

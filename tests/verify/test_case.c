@@ -2176,7 +2176,8 @@ Test(case_crawl, massive_segments)
                            "and shortens), whose side fixes the piece that changes");
   /* Beside the crawler: s3's piece next to it is 9000/(N + 1) m (node) or
    * half a cell (cell), which the distance must not use up: passing a bead
-   * is refused, at parse time and when converge sets the bead count. */
+   * is refused without a pass gap, at parse time and when converge sets
+   * the bead count. */
   static const char head[] = "id: t\n" EARTH "orbit: {altitude: 400.0e+3}\n"                 /* 1-3 */
                              "bodies:\n  - {name: p, mass: 2000}\n  - {name: a, mass: 1000}\n" /* 4-6 */
                              "  - {name: e, mass: 500}\n  - {name: b, mass: 800}\n"           /* 7-8 */
@@ -2203,7 +2204,7 @@ Test(case_crawl, massive_segments)
   cr_assert_eq(tb_case_set_beads(c, 4), TB_VERIFY_EINVAL);
   /* the RE law (2999 m, 1/alpha = 400 s, gamma 4, Dt = 1000 s) reaches 1800 m at 1797.7 s (tb_crawl_time_at) */
   cr_assert_str_eq(tb_case_error(c), "beads: with 4, crawl.distance: 2999 m would pass a bead of 's3' at t = 1797.7 s "
-                                     "(its piece next to the crawler is 1800 m at 4 beads): a crawl does not pass beads");
+                                     "(its piece next to the crawler is 1800 m at 4 beads): give crawl.pass_gap to pass beads");
   cr_assert_eq(tb_case_get(c)->segments[2].beads, 2, "a refused bead count leaves the case as it was");
   cr_assert_eq(tb_case_set_beads(c, 1), TB_VERIFY_OK, "%s", tb_case_error(c));
   cr_assert(fabs(tb_case_get(c)->crawl.balance_factor - (500.0 + 0.25 + 2.25) / (2000.0 + 3.0 - 0.75)) <= 1e-15,
@@ -2211,11 +2212,26 @@ Test(case_crawl, massive_segments)
   tb_case_free(c);
   snprintf(text, sizeof text, head, "", "3000", "");
   expect_parse_error(text, "t.yaml:14: crawl.distance: 3000 m would pass a bead of 's3' (its piece next to the crawler "
-                           "is 3000 m at 2 beads): a crawl does not pass beads");
+                           "is 3000 m at 2 beads): give crawl.pass_gap to pass beads");
   /* cell-centred: the end pieces are half a cell, 9000/4 m */
   snprintf(text, sizeof text, head, ", discretisation: cell", "2250", "");
   expect_parse_error(text, "t.yaml:14: crawl.distance: 2250 m would pass a bead of 's3' (its piece next to the crawler "
-                           "is 2250 m at 2 beads): a crawl does not pass beads");
+                           "is 2250 m at 2 beads): give crawl.pass_gap to pass beads");
+  /* with a pass gap the crawl passes beads (docs/elevator-scenarios.md,
+   * "Passing beads"): 3000 m passes s3.b1 at 3000 - 0.01 m */
+  snprintf(text, sizeof text, head, "", "3000", ", pass_gap: 0.01");
+  c = parse_ok(text);
+  cr_assert_eq(tb_case_get(c)->crawl.pass_gap, 0.01);
+  /* ... and keeps clear of the far end: the end at 9000 - 0.01 m, whatever the bead count */
+  cr_assert_eq(tb_case_set_beads(c, 8), TB_VERIFY_OK, "%s", tb_case_error(c));
+  tb_case_free(c);
+  snprintf(text, sizeof text, head, "", "8999.99", ", pass_gap: 0.01");
+  expect_parse_error(text, "t.yaml:14: crawl.distance: 8999.9899999999998 m would bring the crawler within the pass gap "
+                           "(0.01 m) of the end of 's3' (9000 m)");
+  snprintf(text, sizeof text, head, "", "3000", ", pass_gap: 3000");
+  expect_parse_error(text, "t.yaml:14: crawl.pass_gap: 3000 m is not shorter than the pieces of 's3' (3000 m at 2 beads)");
+  snprintf(text, sizeof text, head, "", "3000", ", pass_gap: -1");
+  expect_parse_error(text, "t.yaml:14: crawl.pass_gap: must be positive and finite");
 }
 
 Test(case_crawl, balance)

@@ -124,7 +124,7 @@ static double direct_value(const char *id, const char *expected, double t)
       law = (tb_crawl_law){TB_CRAWL_RE, d, 400, 4, 1000, NAN, 1e-3};
     else if (!strcmp(id, "elevator-re-vs-mht")) law = (tb_crawl_law){TB_CRAWL_MHT, 10, 400, 4, NAN, 0.2, 1e-3};
     /* the MIMCL cases command the crawls that travel 4 km, 2 m and 9.75 m (test_elevator.c) */
-    else if (!strcmp(id, "elevator-mimcl-4km"))
+    else if (!strcmp(id, "elevator-mimcl-4km") || !strcmp(id, "elevator-mimcl-4km-beads"))
       law = (tb_crawl_law){TB_CRAWL_MIMCL, 3964.1096765163793, 400, 4, NAN, 0.2, 1e-3};
     else if (!strcmp(id, "elevator-mimcl-2m"))
       law = (tb_crawl_law){TB_CRAWL_MIMCL, 1.984662475723177, 400, 4, NAN, 0.2, 1e-3};
