@@ -521,12 +521,18 @@ int tb_runner_reference(tb_runner *r, tb_case *c, const char *path, double *erro
   const double rtol = s->run.rtol, coarse_rtol = fmin(10 * rtol, 1e-2);
   tb_table *fine = tb_table_create(), *coarse = tb_table_create();
   if (!fine || !coarse) status = rfail(r, TB_RUNNER_ENOMEM, "out of memory");
+  /* auto's choice follows the start and the rtol; the error estimate rests
+   * on BDF's error falling about as rtol (reference/README.md), so a case
+   * that leaves the method to auto has its reference made with bdf */
+  const bool by_auto = !strcmp(s->run.integrator, "auto");
+  if (!status && by_auto && tb_case_set_run(c, "bdf", NAN, NAN, NAN))
+    status = rfail(r, TB_RUNNER_EINVAL, "%s", tb_case_error(c));
   tb_run_stats st = {0};
   if (!status) status = tb_runner_simulate(r, c, fine_path, &st);
   if (!status && tb_case_set_run(c, NULL, coarse_rtol, NAN, NAN))
     status = rfail(r, TB_RUNNER_EINVAL, "%s", tb_case_error(c));
   if (!status) status = tb_runner_simulate(r, c, coarse_path, NULL);
-  tb_case_set_run(c, NULL, rtol, NAN, NAN); /* as it was */
+  tb_case_set_run(c, by_auto ? "auto" : NULL, rtol, NAN, NAN); /* as it was */
   if (!status && (tb_table_load(fine, fine_path) || tb_table_load(coarse, coarse_path)))
     status = rfail(r, TB_RUNNER_EIO, "%s%s", tb_table_error(fine), tb_table_error(coarse));
   double err[TB_CASE_MAX_CHECKS];

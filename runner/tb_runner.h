@@ -65,7 +65,9 @@ int tb_runner_simulate(tb_runner *r, const tb_case *c, const char *csv_path, tb_
 int tb_runner_linear_modes(tb_runner *r, const tb_case *c, int max_modes, double *omega);
 
 /* Regenerates case c's reference output (reference/README.md): simulates
- * it with its run section, and again at 10 times its rtol; writes path
+ * it with its run section (bdf where it names auto: the estimate below
+ * rests on BDF's error falling about as rtol), and again at 10 times its
+ * rtol; writes path
  * atomically in the uniform format with t and the column of every check
  * whose expected is "reference", every row of the run, and each column's
  * error estimate |run - run at 10 rtol| / max |run| (the "error_estimate.COL"

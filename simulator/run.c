@@ -578,16 +578,23 @@ static void solver_free(tb_solver *s)
 /* Absolute tolerances: rtol times the scale of the departure from the
  * reference configuration (tb_system_prepare) and the speed at which the
  * frame sweeps it; the out-of-plane components on their own scale. */
-static void fill_atol(const tb_system *sys, double rtol, double *atol)
+/* The absolute tolerance of the offsets in the orbit plane, m: never below
+ * 64 ulps of the longest segment, since there the reference configuration
+ * turns, so segment vectors carry the round-off of their length, and asking
+ * for less makes the steps chase it. */
+static double in_plane_atol(const tb_system *sys, double rtol)
 {
-  /* In the orbit plane never below 64 ulps of the longest segment: there the
-   * reference configuration turns, so segment vectors carry the round-off
-   * of their length, and asking for less makes the steps chase it. Out of
-   * the plane it has no component: segment vectors are differences of the
-   * offsets themselves, and only their own 64 ulps bound the tolerance. */
   double longest = 0;
   for (int k = 0; k < sys->nsegments; k++) longest = fmax(longest, sys->model.eq_length[k]);
-  const double L = fmax(rtol * sys->atol_length, 64 * DBL_EPSILON * longest) / rtol;
+  return fmax(rtol * sys->atol_length, 64 * DBL_EPSILON * longest);
+}
+
+static void fill_atol(const tb_system *sys, double rtol, double *atol)
+{
+  /* In the orbit plane: in_plane_atol. Out of the plane the reference
+   * configuration has no component: segment vectors are differences of the
+   * offsets themselves, and only their own 64 ulps bound the tolerance. */
+  const double L = in_plane_atol(sys, rtol) / rtol;
   /* A start without out-of-plane offsets gives no scale for the motion the
    * plane's may drive there: the in-plane one. */
   const double Lz = sys->atol_normal == 0 || sys->normal_atol_floored
@@ -994,22 +1001,82 @@ static double fastest_mode(const tb_system *sys)
   return sqrt(w2);
 }
 
+/* How loudly the start rings the longitudinal modes (m): each segment's
+ * departure from its quasi-static length at t = 0 (an unstretched release,
+ * a stretch, a longitudinal ring) and its ends' closing speed over its own
+ * spring-mass frequency (an impulse along the line), summed end to end. A
+ * rigid turn of the chain at any rate has no closing speed, and the tilted
+ * start has the tilted attitude's quasi-static stretch, so a quiet start
+ * gives 0 (a lateral ring: second order in its slopes). Negative: the
+ * quasi-static lengths could not be found. */
+static double start_ring(const tb_system *sys)
+{
+  const int nb = sys->nbodies, ns = sys->nsegments;
+  const tb_model *m = &sys->model;
+  double *qs = malloc((size_t)ns * sizeof *qs), *x = malloc((size_t)nb * sizeof *x);
+  tb_segment *at0 = malloc((size_t)ns * sizeof *at0);
+  int status = qs && x && at0 ? TB_SIM_OK : TB_SIM_ENOMEM;
+  if (status == TB_SIM_OK) {
+    /* the quasi-static lengths of the start's attitude, as prepare solves
+     * them for every start but an unstretched one */
+    tb_attitude a = sys->attitude;
+    a.unstretched = 0;
+    for (int k = 0; k < ns; k++) {
+      at0[k] = sys->segments[k];
+      at0[k].length = tb_segment_l0(&sys->segments[k], 0.0, NULL);
+      at0[k].crawl = 0;
+    }
+    tb_equilibrium eq;
+    status = tb_equilibrium_solve(nb, sys->bodies, ns, at0, &m->gravity, &sys->orbit, &a, qs, x, &eq);
+  }
+  double ring = -1;
+  if (status == TB_SIM_OK) {
+    ring = 0;
+    for (int k = 0; k < ns; k++) {
+      const int i = sys->segments[k].lower, j = i + 1;
+      const double *p = sys->y0 + body_offset(i), *q = sys->y0 + body_offset(j);
+      /* positions and velocities from the reference configuration's */
+      const double d[3] = {q[0] - p[0] + m->eq_offset[j] - m->eq_offset[i], q[1] - p[1], q[2] - p[2]};
+      const double v[3] = {q[3] - p[3], q[4] - p[4] + m->orbit_rate * (m->eq_offset[j] - m->eq_offset[i]), q[5] - p[5]};
+      const double l = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const double closing = (d[0] * v[0] + d[1] * v[1] + d[2] * v[2]) / l;
+      const double mi = sys->bodies[i].mass, mj = sys->bodies[j].mass;
+      const double inv = (isfinite(mi) ? 1 / mi : 0) + (isfinite(mj) ? 1 / mj : 0);
+      const double w = sqrt(sys->segments[k].EA / at0[k].length * inv);
+      ring += fabs(l - qs[k]) + fabs(closing) / w;
+    }
+  }
+  free(qs);
+  free(x);
+  free(at0);
+  return ring;
+}
+
 /* The rule (docs/simulator.md, "Choosing the integrator"), from the
  * built-in cases and the TSS-like chain of bench/work_precision.py: a chain
  * of beads on undamped segments whose fastest mode is far quicker than the
  * output (more than 100 radians of it between rows: it is not the motion of
  * interest) is stiff with undamped modes on the imaginary axis, where BDF of
  * order 3 to 5 is not stable; the A-stable ESDIRK then takes the steps the
- * slow motion needs, down to rtol 1e-10. Everything else (two bodies,
- * damped segments, modes resolved by the output, tighter rtol) is cheapest
- * or as cheap with BDF. */
+ * slow motion needs, down to rtol 1e-10. Otherwise, a start that rings the
+ * undamped longitudinal modes at more than 100 times the offsets' absolute
+ * tolerance makes every method follow the ringing: at order 5 a step may
+ * then turn the mode by at most (1/100)^(1/6) = 0.46 rad, below BDF's bound
+ * on the imaginary axis, so accuracy sets the steps, and Adams (orders up
+ * to 12, fixed-point steps with no Jacobian or factorisation) takes fewer
+ * and cheaper ones. Everything else (a quiet start: the quasi-static stretch,
+ * where BDF steps over the unexcited modes; damped segments, which drain
+ * the ringing; tighter rtol on a stiff chain) is cheapest or as cheap with
+ * BDF. */
 tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt_out)
 {
   if (!sys || tb_system_prepare(sys) != TB_SIM_OK) return TB_INTEGRATOR_BDF;
   bool damped = false;
   for (int k = 0; k < sys->nsegments; k++) damped |= sys->segments[k].damping > 0 || sys->segments[k].damper_k > 0;
   const bool stiff = fastest_mode(sys) * dt_out > 100;
-  return sys->nbodies > 3 && !damped && stiff && rtol >= 1e-10 ? TB_INTEGRATOR_DIRK : TB_INTEGRATOR_BDF;
+  if (sys->nbodies > 3 && !damped && stiff && rtol >= 1e-10) return TB_INTEGRATOR_DIRK;
+  if (!damped && start_ring(sys) > 100 * in_plane_atol(sys, rtol)) return TB_INTEGRATOR_ADAMS;
+  return TB_INTEGRATOR_BDF;
 }
 
 /* ---- tests ---- */

@@ -59,9 +59,13 @@ tb_convergence_test(converge_lateral_cell modes-lateral-free 4,8)
 # columns (theta 0.93, phi 0.90, tension 0.83, the subsatellite's x, y, z
 # 0.83 to 0.86), 0.82 to 0.88 over wg3-massless's. 0.85 +- 0.15 takes orders 3 to 5 and a
 # controller that does a little better; an integrator whose error does not
-# follow its tolerance (order near 0) fails.
-tb_convergence_test(converge_wg1_rtol wg1-out-of-plane "" --rtols 1e-7,1e-9,1e-11,1e-13 --expect-order 0.85:0.15)
-tb_convergence_test(converge_wg3_massless_rtol wg3-massless "" --rtols 1e-7,1e-9,1e-11,1e-13 --expect-order 0.85:0.15)
+# follow its tolerance (order near 0) fails. The study names bdf: `auto`
+# picks adams for these ringing starts, whose orders up to 12 give 0.94 to
+# 1.02 on wg3-massless, above this band for BDF (wg1: 0.94 to 0.98).
+tb_convergence_test(converge_wg1_rtol wg1-out-of-plane "" --rtols 1e-7,1e-9,1e-11,1e-13 --integrator bdf
+                    --expect-order 0.85:0.15)
+tb_convergence_test(converge_wg3_massless_rtol wg3-massless "" --rtols 1e-7,1e-9,1e-11,1e-13 --integrator bdf
+                    --expect-order 0.85:0.15)
 # In beads: the node chain's O(N^-2). Over the first 600 s of wg2 (before
 # the string modes' phase errors build up) the libration angles and the
 # subsatellite's position converge at 2.01, 1.81, 1.87 and 1.81 over

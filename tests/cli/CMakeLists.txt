@@ -341,14 +341,16 @@ tb_cli_test(converge_missing_column ARGS "converge|wg1-out-of-plane|--rtols|1e-6
 # A study that runs (0.1 s): the reference checks' six columns (the tension's
 # peak and peak time read one), each with its
 # order and error estimate; and the same study failing an order it does not
-# have (over 1000 s the order in rtol is 0.66 and 0.70, not 2).
+# have (over 1000 s the order in rtol of bdf is 0.66 and 0.70, not 2; auto
+# would run adams here, 0.80).
 tb_cli_test(converge_rtol_json ARGS "converge|wg1-out-of-plane|--rtols|1e-7,1e-9,1e-11|--t-end|1000|--quiet|--json"
   RC 0 STDERR EMPTY JSON_LENGTH "columns=6|rtol=3|columns.0.differences=2"
   JSON_EQ "study=self-convergence in rtol|columns.0.column=line.theta|columns.1.column=line.phi|columns.2.column=tether.tension|columns.5.column=subsatellite.z|passed=ON")
-# A study in rtol of a case that names auto says which method runs every rtol.
+# A study in rtol of a case that names auto says which method runs every rtol
+# (adams: wg1 is released at zero tension, docs/simulator.md).
 tb_cli_test(converge_rtol_auto_says_its_method ARGS "converge|wg1-out-of-plane|--rtols|1e-7,1e-9,1e-11|--t-end|1000" RC 0
-  STDERR_REGEX "^wg1-out-of-plane: auto picks bdf at the case's rtol 1e-13, and every rtol of the study runs bdf\n")
-tb_cli_test(converge_rtol_wrong_order ARGS "converge|wg1-out-of-plane|--rtols|1e-7,1e-9,1e-11|--t-end|1000|--quiet|--expect-order|2"
+  STDERR_REGEX "^wg1-out-of-plane: auto picks adams at the case's rtol 1e-13, and every rtol of the study runs adams\n")
+tb_cli_test(converge_rtol_wrong_order ARGS "converge|wg1-out-of-plane|--rtols|1e-7,1e-9,1e-11|--t-end|1000|--integrator|bdf|--quiet|--expect-order|2"
   RC 1 STDERR EMPTY
   STDOUT_REGEX "line.theta, self-convergence in rtol .*observed order 0.6[0-9]+ \\(two differences\\) \\(NOT as expected\\).*converge wg1-out-of-plane: FAILED\n$")
 

@@ -9,6 +9,7 @@
 #include "sim_test.h"
 
 #include <fcntl.h>
+#include <float.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -1216,14 +1217,22 @@ Test(run, max_order_and_auto)
   for (size_t i = 0; i < sizeof bad / sizeof *bad; i++)
     assert_error(sys, tb_system_run(sys, &bad[i].o, "/nonexistent/x.csv", NULL, NULL, NULL), TB_SIM_EINVAL,
                  bad[i].message);
-  /* two bodies, massless segment: bdf; an undamped bead chain with rows far
-   * apart on its fastest mode (about 2.5 rad/s here): dirk, but bdf at rtol
-   * below 1e-10 or with rows that resolve the fast modes */
+  /* two bodies, massless segment, quiet start: bdf; an undamped bead chain
+   * with rows far apart on its fastest mode (about 2.5 rad/s here): dirk,
+   * even from a start that rings it (1 m end to end, 5e-5 of L); below rtol
+   * 1e-10 or with rows that resolve the fast modes that loud start gives
+   * adams, and the same chain from its quasi-static stretch bdf */
   cr_assert_eq(tb_system_choose_integrator(sys, 1e-8, 100.0), TB_INTEGRATOR_BDF);
   tb_system *chain = ringing_chain();
   cr_assert_eq(tb_system_choose_integrator(chain, 1e-8, 100.0), TB_INTEGRATOR_DIRK);
-  cr_assert_eq(tb_system_choose_integrator(chain, 1e-11, 100.0), TB_INTEGRATOR_BDF);
-  cr_assert_eq(tb_system_choose_integrator(chain, 1e-8, 1.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(chain, 1e-11, 100.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(tb_system_choose_integrator(chain, 1e-8, 1.0), TB_INTEGRATOR_ADAMS);
+  tb_system *quiet = ringing_chain();
+  assert_sim(quiet, tb_system_set_ring(quiet, TB_RING_LONGITUDINAL, 0, NULL), TB_SIM_OK);
+  cr_assert_eq(tb_system_choose_integrator(quiet, 1e-8, 100.0), TB_INTEGRATOR_DIRK);
+  cr_assert_eq(tb_system_choose_integrator(quiet, 1e-11, 100.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(quiet, 1e-8, 1.0), TB_INTEGRATOR_BDF);
+  tb_system_free(quiet);
   /* and a run with auto says which one ran */
   char path[] = "/tmp/tb_auto_XXXXXX";
   const int fd = mkstemp(path);
@@ -1239,6 +1248,90 @@ Test(run, max_order_and_auto)
   cr_assert_str_eq(tb_integrator_name(TB_INTEGRATOR_DIRK), "dirk");
   tb_system_free(chain);
   tb_system_free(sys);
+}
+
+/* auto on a start that rings the longitudinal mode (docs/simulator.md,
+ * "Choosing the integrator"): the 1 km dumbbell (static stretch 0.1 m,
+ * bobbing at 0.2 rad/s, rows every 10 s), rtol 1e-8. Loud is a ring above
+ * 100 times the offsets' absolute tolerance, max(rtol A, 64 DBL_EPSILON
+ * l): A the largest offset component at t = 0 (at least 1e-6 l), l the
+ * stretched length. Each loud start has a quiet one of the same system
+ * beside it as its negative control, the threshold's at 0.9 and 1.1 of it. */
+static tb_system *auto_dumbbell(const tb_attitude *at, int impulse_body, const double dv[3], double damping)
+{
+  tb_system *sys = tb_system_create();
+  const tb_orbit o = {T_R300, 0, 28.5 * M_PI / 180};
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, at), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "orbiter", 1e5), 0);
+  cr_assert_eq(tb_system_add_body(sys, "sub", 500.0), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "tether", 0, 1000.0, 2e4, damping), 0);
+  if (dv) assert_sim(sys, tb_system_set_impulse(sys, impulse_body, dv), TB_SIM_OK);
+  return sys;
+}
+
+static tb_integrator auto_pick(const tb_attitude *at, int impulse_body, const double dv[3], double damping)
+{
+  tb_system *sys = auto_dumbbell(at, impulse_body, dv, damping);
+  const tb_integrator i = tb_system_choose_integrator(sys, 1e-8, 10.0);
+  tb_system_free(sys);
+  return i;
+}
+
+/* The quiet start's stretched length and the subsatellite's distance from
+ * the CM. */
+static void dumbbell_lengths(const tb_attitude *at, double *l, double *x_sub)
+{
+  tb_system *sys = auto_dumbbell(at, 0, NULL, 0);
+  double p0[3], p1[3], v[3];
+  assert_sim(sys, tb_system_initial_body_state(sys, 0, p0, v), TB_SIM_OK);
+  assert_sim(sys, tb_system_initial_body_state(sys, 1, p1, v), TB_SIM_OK);
+  *l = diff3(p0, p1);
+  *x_sub = sqrt(p1[0] * p1[0] + p1[1] * p1[1] + p1[2] * p1[2]);
+  tb_system_free(sys);
+}
+
+Test(run, auto_picks_adams_where_the_start_rings)
+{
+  const double d = 10 * M_PI / 180, rtol = 1e-8;
+  const tb_attitude tilted = {.theta = d};
+  /* quiet: tilted 10 deg, and tilted and turning at twice the orbit rate (a
+   * rigid turn has no closing speed; the quasi-static stretch is the
+   * tilted, turning line's) */
+  cr_assert_eq(auto_pick(&tilted, 0, NULL, 0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(auto_pick(&(tb_attitude){.theta = d, .phi = d, .theta_rate = 2.3e-3, .phi_rate = 1e-3}, 0, NULL, 0),
+               TB_INTEGRATOR_BDF);
+  /* released at zero tension (0.1 m short of the static stretch): adams */
+  cr_assert_eq(auto_pick(&(tb_attitude){.theta = d, .unstretched = 1}, 0, NULL, 0), TB_INTEGRATOR_ADAMS);
+  /* the same release with damped segments: the ringing decays, bdf */
+  cr_assert_eq(auto_pick(&(tb_attitude){.theta = d, .unstretched = 1}, 0, NULL, 10.0), TB_INTEGRATOR_BDF);
+  /* tilted, A is the subsatellite's across-line offset x_sub sin(10 deg)
+   * (172.8 m; its stretch adds 2e-7 of it): a stretch on either side of
+   * 100 rtol A, lengthening and shortening */
+  double l, x_sub;
+  dumbbell_lengths(&tilted, &l, &x_sub);
+  const double tilted_threshold = 100 * rtol * x_sub * sin(d);
+  cr_assert(tilted_threshold > 100 * 64 * DBL_EPSILON * l, "rtol A is above the 64-ulp floor");
+  cr_assert_eq(auto_pick(&(tb_attitude){.theta = d, .stretch = 1.1 * tilted_threshold}, 0, NULL, 0),
+               TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(auto_pick(&(tb_attitude){.theta = d, .stretch = 0.9 * tilted_threshold}, 0, NULL, 0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(auto_pick(&(tb_attitude){.theta = d, .stretch = -1.1 * tilted_threshold}, 0, NULL, 0),
+               TB_INTEGRATOR_ADAMS);
+  /* on the vertical, an impulse leaves the offsets at 0: A = 1e-6 l, and
+   * the 64-ulp floor binds (1.4e-14 l against 1e-14 l); the ring is the
+   * closing speed over the mode's 0.2005 rad/s, sqrt(EA/l0 (1/m1 + 1/m2)),
+   * on either body */
+  dumbbell_lengths(&(tb_attitude){0}, &l, &x_sub);
+  const double threshold = 100 * fmax(rtol * 1e-6 * l, 64 * DBL_EPSILON * l);
+  cr_assert_float_eq(threshold, 100 * 64 * DBL_EPSILON * l, 1e-30);
+  const double w = sqrt(2e4 / 1000.0 * (1 / 1e5 + 1 / 500.0));
+  cr_assert_eq(auto_pick(&(tb_attitude){0}, 1, (double[3]){1.1 * threshold * w, 0, 0}, 0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(auto_pick(&(tb_attitude){0}, 1, (double[3]){0.9 * threshold * w, 0, 0}, 0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(auto_pick(&(tb_attitude){0}, 0, (double[3]){-1.1 * threshold * w, 0, 0}, 0), TB_INTEGRATOR_ADAMS);
+  /* across the line it starts a swing; the ring it adds through the swing
+   * rate's change of the quasi-static stretch the estimate leaves out: bdf */
+  cr_assert_eq(auto_pick(&(tb_attitude){0}, 1, (double[3]){0, 10 * threshold * w, 10 * threshold * w}, 0),
+               TB_INTEGRATOR_BDF);
 }
 
 /* ---- slack phases ---- */
