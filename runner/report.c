@@ -875,7 +875,8 @@ static void plot_difference(tb_report *r, int ci, plot *p, int plot_id)
  * beads over wg2's first 600 s (as the ctest converge_wg2_beads, at levels
  * a factor sqrt(2) apart: four differences, so the order has a standard
  * error), and the integration's order in rtol on wg3-massless (as
- * converge_wg3_massless_rtol). */
+ * converge_wg3_massless_rtol, with bdf: its band is BDF's orders 3 to 5,
+ * and auto runs adams on that impulse). */
 typedef struct {
   const char *id;
   tb_study_axis axis;
@@ -887,13 +888,14 @@ typedef struct {
   double expect_order, order_tolerance;
   int modes;                /* 1: the frequency checks' study in beads (tb_study_run), their errors
                                against the continuum's frequencies; 0: histories */
+  const char *integrator;   /* NULL: the case's */
 } study_spec;
 
 static const study_spec study_specs[] = {
-  {"modes-longitudinal-fixed", TB_STUDY_IN_BEADS, 3, {8, 16, 32}, NAN, 0, {NULL}, 2, 0.25, 1},
+  {"modes-longitudinal-fixed", TB_STUDY_IN_BEADS, 3, {8, 16, 32}, NAN, 0, {NULL}, 2, 0.25, 1, NULL},
   {"wg2-bowed-tether", TB_STUDY_IN_BEADS, 5, {16, 23, 32, 45, 64}, 600, 4,
-   {"line.theta", "line.phi", "subsatellite.x", "subsatellite.z"}, 2, 0.25, 0},
-  {"wg3-massless", TB_STUDY_IN_RTOL, 4, {1e-7, 1e-9, 1e-11, 1e-13}, NAN, 0, {NULL}, 0.85, 0.15, 0},
+   {"line.theta", "line.phi", "subsatellite.x", "subsatellite.z"}, 2, 0.25, 0, NULL},
+  {"wg3-massless", TB_STUDY_IN_RTOL, 4, {1e-7, 1e-9, 1e-11, 1e-13}, NAN, 0, {NULL}, 0.85, 0.15, 0, "bdf"},
 };
 #define NSTUDIES (int)(sizeof study_specs / sizeof study_specs[0])
 
@@ -940,7 +942,7 @@ static void run_studies(tb_report *r, tb_runner *runner, int jobs)
     const clock_t c0 = clock();
     if (!c || !st) {
       snprintf(sr->message, sizeof sr->message, "out of memory");
-    } else if (tb_case_load(c, sp->id) || tb_case_set_run(c, NULL, NAN, sp->t_end, NAN)) {
+    } else if (tb_case_load(c, sp->id) || tb_case_set_run(c, sp->integrator, NAN, sp->t_end, NAN)) {
       snprintf(sr->message, sizeof sr->message, "%s", tb_case_error(c));
     } else if (sp->modes && run_modes_study(st, c, sp, runner, jobs)) {
       snprintf(sr->message, sizeof sr->message, "%s", tb_study_error(st)[0] ? tb_study_error(st) : tb_runner_error(runner));
@@ -1359,6 +1361,7 @@ static void html_studies(const tb_report *r, FILE *f)
     fprintf(f, "<h3 id=\"study-%s-%s\">%s in %s</h3>\n<p>%s: %s", sp->id, study_axis_word(sp), sp->id,
             study_axis_word(sp), study_axis_word(sp), levels);
     if (isfinite(sp->t_end)) fprintf(f, "; t_end %g s", sp->t_end);
+    if (sp->integrator) fprintf(f, "; integrator %s", sp->integrator);
     fprintf(f, "; expected order %g &plusmn; %g.</p>\n", sp->expect_order, sp->order_tolerance);
     if (!sr->st) {
       fputs("<p class=\"error\">the study could not be made: ", f), put_html(f, sr->message), fputs("</p>\n", f);
@@ -1465,6 +1468,7 @@ static void md_studies(const tb_report *r, FILE *f)
     study_levels(sp, levels, sizeof levels);
     fprintf(f, "\n### %s in %s\n\n%s: %s", sp->id, study_axis_word(sp), study_axis_word(sp), levels);
     if (isfinite(sp->t_end)) fprintf(f, "; t\\_end %g s", sp->t_end);
+    if (sp->integrator) fprintf(f, "; integrator %s", sp->integrator);
     fprintf(f, "; expected order %g +- %g.\n", sp->expect_order, sp->order_tolerance);
     if (!sr->st) {
       fputs("\nthe study could not be made: ", f), put_md(f, sr->message), fputs("\n", f);

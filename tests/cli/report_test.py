@@ -48,7 +48,8 @@ MODES_STUDY = ("modes-longitudinal-fixed", "beads", [8, 16, 32], ["--beads", "8,
 STUDIES = [("wg2-bowed-tether", "beads", [16, 23, 32, 45, 64],
             ["--beads", "16,23,32,45,64", "--t-end", "600", "--columns",
              "line.theta,line.phi,subsatellite.x,subsatellite.z"]),
-           ("wg3-massless", "rtol", [1e-7, 1e-9, 1e-11, 1e-13], ["--rtols", "1e-7,1e-9,1e-11,1e-13"])]
+           ("wg3-massless", "rtol", [1e-7, 1e-9, 1e-11, 1e-13],
+            ["--rtols", "1e-7,1e-9,1e-11,1e-13", "--integrator", "bdf"])]
 INTEGRATORS = ["bdf", "adams", "erk", "dirk"]
 WP_RTOLS = [1e-6, 1e-8, 1e-10]
 
