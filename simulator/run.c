@@ -1108,6 +1108,28 @@ static double start_ring(const tb_system *sys)
   return ring;
 }
 
+/* How loudly the crawl rings them (m): a law that steps its acceleration
+ * at its start (MHT and MIMCL are dl = 0 before it, dl'' > 0 after; RE is
+ * smooth through it) drives the crawler's longitudinal mode as a step of
+ * force, which leaves it ringing at a0 / omega^2, omega that of the crawler
+ * between the two crawling segments. */
+static double crawl_ring(const tb_system *sys)
+{
+  double k = 0, a0 = 0;
+  int crawler = -1;
+  for (int q = 0; q < sys->nsegments; q++) {
+    const tb_segment *g = &sys->segments[q];
+    if (g->crawl != 1 && g->crawl != -1) continue;
+    k += g->EA / tb_segment_l0(g, 0.0, NULL);
+    tb_crawl_summary sum;
+    if (g->law.kind != TB_CRAWL_RE && tb_crawl_summarize(&g->law, &sum) == TB_ANALYTIC_OK) a0 = fabs(sum.start_acceleration);
+  }
+  crawler = tb_system_crawler(sys);
+  if (!(a0 > 0) || !(k > 0)) return 0;
+  const double m = crawler >= 0 ? sys->bodies[crawler].mass : INFINITY;
+  return isfinite(m) ? a0 * m / k : 0;
+}
+
 /* The rule (docs/simulator.md, "Choosing the integrator"), from the
  * built-in cases and the TSS-like chain of bench/work_precision.py: a chain
  * of beads on undamped segments whose fastest mode is far quicker than the
@@ -1131,7 +1153,7 @@ tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt
   for (int k = 0; k < sys->nsegments; k++) damped |= sys->segments[k].damping > 0 || sys->segments[k].damper_k > 0;
   const bool stiff = fastest_mode(sys) * dt_out > 100;
   if (sys->nbodies > 3 && !damped && stiff && rtol >= 1e-10) return TB_INTEGRATOR_DIRK;
-  if (!damped && start_ring(sys) > 100 * in_plane_atol(sys, rtol)) return TB_INTEGRATOR_ADAMS;
+  if (!damped && start_ring(sys) + crawl_ring(sys) > 100 * in_plane_atol(sys, rtol)) return TB_INTEGRATOR_ADAMS;
   return TB_INTEGRATOR_BDF;
 }
 

@@ -937,3 +937,45 @@ Test(elevator, crawl_passes_several_beads)
   cr_assert_lt(d[1], 1e-2 * 0.01, "the pass's error %.3e m exceeds 1e-2 of the gap", d[1]);
   for (int g = 0; g < 3; g++) tb_table_free(t[g]);
 }
+
+Test(elevator, auto_hears_the_crawl_law)
+{
+  /* A law that steps its acceleration at its start (MIMCL, MHT) rings the
+   * elevator's longitudinal mode at a0 m_e / k (k: the two crawling
+   * segments' stiffness, EA/l0 each); `auto` runs adams above 100 times the
+   * offsets' absolute tolerance, as for a ringing start (docs/simulator.md,
+   * "Choosing the integrator"). At rest on the vertical the offsets' scale
+   * is 1e-6 of the line and, at rtol 1e-13, the 64-ulp floor of the longest
+   * segment binds. The ring is linear in the distance, so the threshold is
+   * a distance: 1.1 times it adams, 0.9 bdf. */
+  const double rtol = 1e-13;
+  tb_system *sys = elevator_system(E_LOWER_MASS, 0.0);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  const double threshold = 100 * 64 * DBL_EPSILON * tb_system_equilibrium_length(sys, 0);
+  cr_assert_gt(threshold, 100 * rtol * 1e-6 * 21.0e3, "the floor binds");
+  tb_crawl_law law = {TB_CRAWL_MIMCL, 3964.1096765163793, 400, 4, NAN, 0.2, 1e-3};
+  tb_crawl_summary sum;
+  cr_assert_eq(tb_crawl_summarize(&law, &sum), TB_ANALYTIC_OK);
+  const double ring_per_m = sum.start_acceleration / law.distance * 5000.0 / (E_EA / 1000.0 + E_EA / 9000.0);
+  const double at_threshold = threshold / ring_per_m;
+  cr_log_info("the 4 km MIMCL crawl rings %.3e m; adams from a distance of %.3e m", ring_per_m * law.distance,
+              at_threshold);
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  law.distance = 1.1 * at_threshold;
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  law.distance = 0.9 * at_threshold;
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
+  /* RE is smooth through its start: bdf, at any distance */
+  const tb_crawl_law re = {TB_CRAWL_RE, 3964.1096765163793, 400, 4, 1000, NAN, 1e-3};
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &re, 1000.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
+  /* the MIMCL crawl with a damper on s2: the ringing decays, bdf */
+  law.distance = 3964.1096765163793;
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_damper(sys, 1, E_EA / 1000.0, 1e5), TB_SIM_OK);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
+  tb_system_free(sys);
+}
