@@ -1578,7 +1578,16 @@ static int check_case(const tb_case *c, const run_args *a, tb_json *j, bool tabl
 static void reference_written(FILE *out, FILE *err, const tb_case_spec *s, const char *path, const double *estimate,
                               int ncol)
 {
-  report_to(err, "%s: wrote %s (rtol %g; error estimates from a run at 10 rtol)\n", s->id, path, s->run.rtol);
+  if (s->reference.continuum) {
+    char counts[64];
+    int n = 0;
+    for (int i = 0; i < s->reference.nbeads; i++)
+      n += snprintf(counts + n, sizeof counts - (size_t)n, "%s%d", i ? ", " : "", s->reference.beads[i]);
+    report_to(err, "%s: wrote %s (the continuum: %d beads, rtol %g; error estimates from %s beads (Richardson) and a "
+              "run at 10 rtol)\n", s->id, path, s->reference.beads[s->reference.nbeads - 1], s->run.rtol, counts);
+  } else {
+    report_to(err, "%s: wrote %s (rtol %g; error estimates from a run at 10 rtol)\n", s->id, path, s->run.rtol);
+  }
   for (int k = 0, j = 0; k < s->nchecks && j < ncol; k++) {
     bool first = !strcmp(s->checks[k].expected, "reference");
     for (int i = 0; i < k && first; i++)

@@ -465,9 +465,14 @@ static double relative_difference(const double *a, const double *b, size_t rows)
   return m > 0 ? d / m : d;
 }
 
+/* A continuum reference's own metadata (NULL for the bead model's). */
+typedef struct {
+  const double *orders, *order_errors; /* per column: the observed order in beads and its standard error */
+} continuum_meta;
+
 static int write_reference(tb_runner *r, const tb_case_spec *s, const char *integrator, const tb_table *fine,
                            const char *const *columns, int ncolumns, const double *errors, double coarse_rtol,
-                           const char *path)
+                           const continuum_meta *cm, const char *path)
 {
   /* the uniform writer (tb_table_write: atomic, regular files only) on a
    * table of the fine run's t and reference columns, with the metadata */
@@ -487,14 +492,111 @@ static int write_reference(tb_runner *r, const tb_case_spec *s, const char *inte
   char regenerate[2 * sizeof s->id + 64];
   snprintf(regenerate, sizeof regenerate, "tetherbench reference %s -o reference/%s/reference.csv", s->id, s->id);
   if (!st) st = tb_table_set_meta(out, "regenerate", regenerate);
+  if (cm) {
+    if (!st) st = tb_table_set_meta(out, "reference.model", "continuum");
+    int n = 0;
+    for (int i = 0; i < s->reference.nbeads; i++)
+      n += snprintf(value + n, sizeof value - (size_t)n, "%s%d", i ? "," : "", s->reference.beads[i]);
+    if (!st) st = tb_table_set_meta(out, "reference.beads", value);
+  }
   for (int k = 0; !st && k < ncolumns; k++) {
     snprintf(key, sizeof key, "error_estimate.%s", columns[k]);
     snprintf(value, sizeof value, "%.3g", errors[k]);
     st = tb_table_set_meta(out, key, value);
+    if (cm && !st) {
+      snprintf(key, sizeof key, "observed_order.%s", columns[k]);
+      if (isnan(cm->order_errors[k])) snprintf(value, sizeof value, "%.3f", cm->orders[k]);
+      else snprintf(value, sizeof value, "%.3f +- %.3f", cm->orders[k], cm->order_errors[k]);
+      st = tb_table_set_meta(out, key, value);
+    }
   }
   if (!st) st = tb_table_write(out, path);
   const int status = st ? rfail(r, TB_RUNNER_EIO, "%s", tb_table_error(out)) : TB_RUNNER_OK;
   tb_table_free(out);
+  return status;
+}
+
+/* A run of a copy of case c at `beads` (every massive segment; 0: as it
+ * is), bdf where c names auto, at rtol (NAN: the case's), loaded into out. */
+static int reference_run(tb_runner *r, const tb_case *c, int beads, double rtol, tb_table *out, tb_run_stats *st)
+{
+  tb_case *copy = tb_case_create();
+  if (!copy || tb_case_copy(copy, c)) {
+    tb_case_free(copy);
+    return rfail(r, TB_RUNNER_ENOMEM, "out of memory");
+  }
+  const bool by_auto = !strcmp(tb_case_get(copy)->run.integrator, "auto");
+  int status = TB_RUNNER_OK;
+  if ((beads > 0 && tb_case_set_beads(copy, beads)) || tb_case_set_run(copy, by_auto ? "bdf" : NULL, rtol, NAN, NAN))
+    status = rfail(r, TB_RUNNER_EINVAL, "%s", tb_case_error(copy));
+  char path[4096];
+  if (!status) status = temp_csv(r, path, sizeof path);
+  if (!status) {
+    status = tb_runner_simulate(r, copy, path, st);
+    if (!status && tb_table_load(out, path)) status = rfail(r, TB_RUNNER_EIO, "%s", tb_table_error(out));
+    remove(path);
+  }
+  tb_case_free(copy);
+  return status;
+}
+
+/* The continuum reference (reference/README.md): the finest bead count's
+ * run, each column's error the Richardson estimate of that run's departure
+ * from the continuum, d / ((N_f / N_p)^(p - s) - 1) from the finest
+ * difference d with the observed order p less its standard error s (p alone
+ * from three counts), plus its rtol error (the run against one at 10 rtol). */
+static int continuum_reference(tb_runner *r, tb_case *c, const char *path, const char *const *columns, int ncolumns,
+                               double *err)
+{
+  const tb_case_spec *s = tb_case_get(c);
+  const int n = s->reference.nbeads;
+  tb_table *runs[4] = {NULL}, *coarse = tb_table_create();
+  tb_run_stats st = {0};
+  const double coarse_rtol = fmin(10 * s->run.rtol, 1e-2);
+  int status = coarse ? TB_RUNNER_OK : rfail(r, TB_RUNNER_ENOMEM, "out of memory");
+  for (int i = 0; i < n && !status; i++) {
+    if (!(runs[i] = tb_table_create())) status = rfail(r, TB_RUNNER_ENOMEM, "out of memory");
+    else status = reference_run(r, c, s->reference.beads[i], NAN, runs[i], &st);
+  }
+  if (!status) status = reference_run(r, c, s->reference.beads[n - 1], coarse_rtol, coarse, NULL);
+  double orders[TB_CASE_MAX_CHECKS], order_errors[TB_CASE_MAX_CHECKS];
+  for (int k = 0; k < ncolumns && !status; k++) {
+    double N[4], d[3], amp = 0;
+    const double *fine = tb_table_column(runs[n - 1], columns[k]), *cc = tb_table_column(coarse, columns[k]);
+    const size_t rows = tb_table_rows(runs[n - 1]);
+    for (int i = 0; i < n && !status; i++) {
+      N[i] = s->reference.beads[i];
+      if (!tb_table_column(runs[i], columns[k]) || tb_table_rows(runs[i]) != rows)
+        status = rfail(r, TB_RUNNER_EINVAL, "%s: the records at %d beads have no column %s, or other rows", s->source,
+                       s->reference.beads[i], columns[k]);
+    }
+    if (status || !cc || tb_table_rows(coarse) != rows) {
+      if (!status) status = rfail(r, TB_RUNNER_EINVAL, "%s: the record has no column %s", s->source, columns[k]);
+      break;
+    }
+    for (int i = 0; i + 1 < n; i++) {
+      const double *a = tb_table_column(runs[i], columns[k]), *b = tb_table_column(runs[i + 1], columns[k]);
+      d[i] = 0;
+      for (size_t j = 0; j < rows; j++) d[i] = fmax(d[i], fabs(b[j] - a[j]));
+    }
+    for (size_t j = 0; j < rows; j++) amp = fmax(amp, fabs(fine[j]));
+    tb_convergence fit;
+    if (tb_convergence_fit_differences(N, d, n, &fit) != TB_COMPARE_OK || !(fit.order > 0) || isinf(fit.order)) {
+      status = rfail(r, TB_RUNNER_EINVAL, "%s: %s does not converge in beads over %d .. %d (%s)", s->source, columns[k],
+                     s->reference.beads[0], s->reference.beads[n - 1], fit.message[0] ? fit.message : "order <= 0");
+      break;
+    }
+    const double p = isnan(fit.order_stderr) ? fit.order : fit.order - fit.order_stderr;
+    const double beads_error = p > 0 ? d[n - 2] / (pow(N[n - 1] / N[n - 2], p) - 1.0) : INFINITY;
+    orders[k] = fit.order, order_errors[k] = fit.order_stderr;
+    err[k] = (amp > 0 ? beads_error / amp : beads_error) + relative_difference(fine, cc, rows);
+  }
+  const continuum_meta cm = {orders, order_errors};
+  if (!status)
+    status = write_reference(r, s, tb_integrator_name(st.integrator), runs[n - 1], columns, ncolumns, err, coarse_rtol,
+                             &cm, path);
+  for (int i = 0; i < n; i++) tb_table_free(runs[i]);
+  tb_table_free(coarse);
   return status;
 }
 
@@ -512,6 +614,12 @@ int tb_runner_reference(tb_runner *r, tb_case *c, const char *path, double *erro
     if (!seen) columns[ncolumns++] = s->checks[k].column;
   }
   if (!ncolumns) return rfail(r, TB_RUNNER_EINVAL, "%s: no check compares with the reference (expected: reference)", s->source);
+  if (s->reference.continuum) {
+    double err[TB_CASE_MAX_CHECKS];
+    const int status = continuum_reference(r, c, path, columns, ncolumns, err);
+    for (int k = 0; k < ncolumns && k < max_columns && errors && !status; k++) errors[k] = err[k];
+    return status ? status : ncolumns;
+  }
   char fine_path[4096], coarse_path[4096];
   int status = temp_csv(r, fine_path, sizeof fine_path);
   if (status) return status;
@@ -545,7 +653,8 @@ int tb_runner_reference(tb_runner *r, tb_case *c, const char *path, double *erro
       err[k] = relative_difference(a, b, tb_table_rows(fine));
   }
   if (!status)
-    status = write_reference(r, s, tb_integrator_name(st.integrator), fine, columns, ncolumns, err, coarse_rtol, path);
+    status = write_reference(r, s, tb_integrator_name(st.integrator), fine, columns, ncolumns, err, coarse_rtol, NULL,
+                             path);
   for (int k = 0; k < ncolumns && k < max_columns && errors && !status; k++) errors[k] = err[k];
   tb_table_free(fine);
   tb_table_free(coarse);

@@ -136,6 +136,16 @@ add_test(NAME check_harris_priester_control_exponential
                  ${CMAKE_CURRENT_BINARY_DIR}/harris-priester-exponential.yaml)
 set_tests_properties(check_harris_priester_control_exponential PROPERTIES LABELS benchmark
                      PASS_REGULAR_EXPRESSION "drag_at_start +FAIL[^\n]*\n[^\n]*bulge_swing +FAIL.*exit status 1")
+# The continuum reference's control: wg2's tether in 32 node beads (a
+# model too coarse for the checks, which admit 64) fails every check of
+# wg2-bowed-tether-continuum (docs/working-group-cases.md), where against a
+# bead-model reference another bead count would be n/a.
+add_test(NAME check_wg2_continuum_control_32_beads
+         COMMAND sh -c "sed 's/tether_overrides: {beads: 64}/tether_overrides: {beads: 32}/' \"$1\" > \"$3\" && grep -q 'beads: 32}' \"$3\" && \"$2\" check \"$3\"; echo \"exit status $?\""
+                 sh ${PROJECT_SOURCE_DIR}/testcases/wg2-bowed-tether-continuum.yaml $<TARGET_FILE:tetherbench>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wg2-continuum-32.yaml)
+set_tests_properties(check_wg2_continuum_control_32_beads PROPERTIES LABELS benchmark
+                     PASS_REGULAR_EXPRESSION "theta_history +FAIL[^\n]*\n[^\n]*phi_history +FAIL[^\n]*\n[^\n]*bow_in_history +FAIL[^\n]*\n[^\n]*bow_out_history +FAIL[^\n]*\n[^\n]*subsatellite_x_history +FAIL[^\n]*\n[^\n]*subsatellite_z_history +FAIL.*exit status 1")
 if(TB_LONG_TESTS)
   tb_convergence_test(converge_longitudinal_fixed_long modes-longitudinal-fixed 8,16,32,64,128 --expect-order 2:0.25)
   tb_convergence_test(converge_longitudinal_two_masses_long modes-longitudinal-two-masses 8,16,32,64,128 --expect-order 2:0.25)

@@ -976,6 +976,52 @@ static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
   return 0;
 }
 
+/* reference: {model: continuum, beads: [N1, N2, N3]}: the case's reference
+ * output is the continuum's, from three bead counts (reference/README.md). */
+static int parse_reference(parse_ctx *p, map_ref root, tb_case_spec *c)
+{
+  static const char *const keys[] = {"model", "beads", NULL};
+  memset(&c->reference, 0, sizeof c->reference);
+  map_ref m;
+  if (get_map(p, root, "", "reference", false, &m)) return -1;
+  if (!m.map) return 0;
+  if (check_keys(p, m, "reference", keys)) return -1;
+  c->reference.line = m.line;
+  char model[32];
+  int line;
+  if (get_string(p, m, "reference", "model", true, model, sizeof model, &line) < 0) return -1;
+  if (strcmp(model, "continuum") && strcmp(model, "bead-model"))
+    return fail(p, line, "reference.model", "'%s' is not continuum or bead-model", model);
+  bool massive = false;
+  for (int k = 0; k < c->nsegments; k++) massive |= c->segments[k].mass > 0;
+  struct fy_node *seq = lookup(m, "beads", &line);
+  if (!strcmp(model, "bead-model")) {
+    if (seq) return fail(p, line, "reference.beads", "only a continuum reference is made from bead counts");
+    return 0;
+  }
+  if (!massive) return fail(p, m.line, "reference.model", "a continuum reference needs a segment with mass (beads)");
+  if (!seq || fy_node_get_type(seq) != FYNT_SEQUENCE || fy_node_sequence_item_count(seq) < 3 ||
+      fy_node_sequence_item_count(seq) > 4)
+    return fail(p, seq ? line : m.line, "reference.beads",
+                "give 3 or 4 bead counts, increasing (the finest is the reference; 4 give the order's error bar)");
+  void *it = NULL;
+  struct fy_node *item;
+  for (int k = 0; (item = fy_node_sequence_iterate(seq, &it)); k++) {
+    char f[40];
+    snprintf(f, sizeof f, "reference.beads[%d]", k);
+    const int il = item_line(item, line);
+    double v;
+    if (scalar_number(p, item, il, f, &v)) return -1;
+    if (!(v >= 1 && v <= TB_CASE_MAX_BEADS) || v != floor(v))
+      return fail(p, il, f, "must be a whole number from 1 to %d", TB_CASE_MAX_BEADS);
+    if (k > 0 && !(v > c->reference.beads[k - 1])) return fail(p, il, f, "the counts must increase");
+    c->reference.beads[k] = (int)v;
+    c->reference.nbeads = k + 1;
+  }
+  c->reference.continuum = 1;
+  return 0;
+}
+
 /* A positive finite number of map m (required). */
 static int env_positive(parse_ctx *p, map_ref m, const char *where, const char *key, double *v)
 {
@@ -2018,7 +2064,7 @@ static int parse_document(parse_ctx *p, struct fy_document *doc, tb_case_spec *c
   map_ref r = {root, 1};
   static const char *const keys[] = {"id",      "description", "gravity", "orbit",           "orbit_overrides",
                                      "system",  "bodies",      "tether",  "tether_overrides", "initial",
-                                     "run",     "checks",      "crawl",   "environment", NULL};
+                                     "run",     "checks",      "crawl",   "environment",      "reference", NULL};
   int idline;
   if (!root || fy_node_get_type(root) != FYNT_MAPPING)
     return fail(p, 1, "case", "the document must be a mapping (id:, gravity:, orbit:, bodies:, ...)");
@@ -2026,7 +2072,8 @@ static int parse_document(parse_ctx *p, struct fy_document *doc, tb_case_spec *c
       check_id(p, idline, c->id) ||
       get_string(p, r, "", "description", false, c->description, sizeof c->description, NULL) < 0 ||
       parse_gravity(p, r, c) || parse_orbit(p, r, c) || parse_bodies(p, r, c) || parse_tether(p, r, c) ||
-      parse_initial(p, r, c) || parse_crawl(p, r, c) || parse_environment(p, r, c) || parse_run(p, r, c) || check_generated_names(p, c) ||
+      parse_initial(p, r, c) || parse_crawl(p, r, c) || parse_environment(p, r, c) || parse_run(p, r, c) ||
+      parse_reference(p, r, c) || check_generated_names(p, c) ||
       check_above_surface(p, c) || parse_checks(p, r, c))
     return -1;
   return 0;

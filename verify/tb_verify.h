@@ -200,6 +200,16 @@ typedef struct {
     double pass_gap;         /* m: where the crawler passes a bead (tb_system_set_crawl_pass_gap); 0: no passes */
     int line;
   } crawl;
+  /* What the case's reference output is of (reference/README.md): its own
+   * bead model (the default), or the continuum, from runs at the nbeads
+   * (3 or 4) increasing bead counts beads[] (`reference: {model:
+   * continuum, beads: [...]}`), whose checks against it apply to any model. */
+  struct {
+    int continuum;
+    int nbeads;
+    int beads[4];
+    int line;
+  } reference;
   tb_case_environment environment;
   int nchecks;
   tb_check_spec checks[TB_CASE_MAX_CHECKS];

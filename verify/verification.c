@@ -917,7 +917,7 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
   }
   double expected = 0;
   r->applicable = 1;
-  if ((x.bead_model || (x.reference && massive_case(c))) && !same_discretisation(c, t)) {
+  if ((x.bead_model || (x.reference && massive_case(c) && !c->reference.continuum)) && !same_discretisation(c, t)) {
     r->applicable = 0;
     r->passed = 1;
     r->measured = r->expected = r->rel_error = NAN;
@@ -1032,6 +1032,10 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
     if (!isfinite(r->rel_error))
       snprintf(r->hint, sizeof r->hint, "the measured value is not finite: a NaN or infinity in the record, or a "
                "quantity the record leaves undefined; it never passes");
+    else if (x.reference && c->reference.continuum)
+      snprintf(r->hint, sizeof r->hint, "the history departs from the continuous tether's (reference/%s) by more than "
+               "the tolerance: a tether resolved too coarsely (the reason says how fine a model it admits), other "
+               "physics or another initial state", c->id);
     else if (x.reference)
       snprintf(r->hint, sizeof r->hint, "the history departs from the reference output (reference/%s) by more than "
                "its error estimate and the allowance: different physics (gravity, masses, EA as the case gives them), "

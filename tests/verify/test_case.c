@@ -2472,3 +2472,39 @@ Test(case_environment, its_columns)
                      "'s.temperature' is not a column of this case's record (line.theta, line.phi, cm.rx.., BODY.x.., "
                      "SEGMENT.length, SEGMENT.tension)");
 }
+
+Test(case_parse, continuum_reference)
+{
+  /* reference: {model: continuum, beads: [...]}: the case's reference is
+   * the continuous tether's (reference/README.md, "Continuum references") */
+  static const char head[] = "id: t\n" EARTH "orbit: {altitude: 400.0e+3}\n"               /* 1-3 */
+                             "bodies:\n  - {name: a, mass: 1000}\n  - {name: b, mass: 500}\n" /* 4-6 */
+                             "tether:\n  - {name: s, length: 1000, EA: 2.0e+4%s}\n"         /* 7-8 */
+                             "run: {t_end: 100, dt_out: 10}\n"                              /* 9 */
+                             "reference: %s\n";                                              /* 10 */
+  char text[1024];
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: continuum, beads: [8, 16, 32, 64]}");
+  tb_case *c = parse_ok(text);
+  const tb_case_spec *sp = tb_case_get(c);
+  cr_assert_eq(sp->reference.continuum, 1);
+  cr_assert_eq(sp->reference.nbeads, 4);
+  cr_assert(sp->reference.beads[0] == 8 && sp->reference.beads[3] == 64);
+  tb_case_free(c);
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: bead-model}");
+  c = parse_ok(text);
+  cr_assert_eq(tb_case_get(c)->reference.continuum, 0);
+  tb_case_free(c);
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: exact}");
+  expect_parse_error(text, "t.yaml:10: reference.model: 'exact' is not continuum or bead-model");
+  snprintf(text, sizeof text, head, "", "{model: continuum, beads: [8, 16, 32]}");
+  expect_parse_error(text, "t.yaml:10: reference.model: a continuum reference needs a segment with mass (beads)");
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: continuum, beads: [8, 16]}");
+  expect_parse_error(text, "t.yaml:10: reference.beads: give 3 or 4 bead counts, increasing (the finest is the "
+                           "reference; 4 give the order's error bar)");
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: continuum, beads: [8, 32, 16]}");
+  expect_parse_error(text, "t.yaml:10: reference.beads[2]: the counts must increase");
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: continuum, beads: [8, 16.5, 32]}");
+  expect_parse_error(text, "t.yaml:10: reference.beads[1]: must be a whole number from 1 to 1024");
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: bead-model, beads: [8, 16, 32]}");
+  expect_parse_error(text, "t.yaml:10: reference.beads: only a continuum reference is made from bead counts");
+}
