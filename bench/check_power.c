@@ -44,7 +44,9 @@ static kind kind_of(const char *name)
 static bool sees(tb_measure m, kind k)
 {
   switch (k) {
-  case FREQUENCY: return m == TB_MEASURE_FREQUENCY || m == TB_MEASURE_PEAK_TIME || m == TB_MEASURE_CROSSING_TIME;
+  case FREQUENCY:
+    return m == TB_MEASURE_FREQUENCY || m == TB_MEASURE_PEAK_TIME || m == TB_MEASURE_CROSSING_TIME ||
+           m == TB_MEASURE_SLACK_INTERVALS;
   case AMPLITUDE:
     return m == TB_MEASURE_AMPLITUDE || m == TB_MEASURE_MAX_DEVIATION || m == TB_MEASURE_PEAK ||
            m == TB_MEASURE_MEAN_CHANGE || m == TB_MEASURE_MAX_CHANGE || m == TB_MEASURE_BAND_AMPLITUDE ||

@@ -70,13 +70,13 @@ bool tb_segment_tension_rw(const tb_segment *s, double t, const double r[3], con
   *l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   for (int i = 0; i < 3; i++) u[i] = r[i] / *l;
   *T = 0.0;
-  if (!(stretch > 0)) return false; /* slack: a tether does not push */
+  if (!(stretch > 0) && !s->pushes) return false; /* slack: a tether does not push */
   double l0_rate;
   const double l0 = tb_segment_l0(s, t, &l0_rate);
   const double strain = stretch / l0;
   const double rate = ((u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) - *l * l0_rate / l0) / l0;
   const double T_ = s->EA * strain + s->damping * rate + damper_force;
-  if (T_ <= 0) return false;
+  if (T_ <= 0 && !s->pushes) return false;
   *T = T_;
   return true;
 }

@@ -78,6 +78,9 @@ typedef struct {
   /* Its temperature's state y[thermal] (the environment's thermal model;
    * assigned by prepare, after the dampers'; -1: none). */
   int thermal;
+  /* Tests only (tb_system_set_tension_only_off): the segment pushes when
+   * compressed, as a simulator that ignores the tension-only law would. */
+  bool pushes;
 } tb_segment;
 
 /* Unstretched length of segment s at time t and its rate (rate may be NULL). */

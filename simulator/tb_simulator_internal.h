@@ -35,6 +35,11 @@ int tb_system_erk_workaround_compiled(void);
  * locating them and restarting there (on: non-zero), so that a test and
  * bench/ can show what locating them is worth. */
 int tb_system_set_slack_roots_off(tb_system *sys, int on);
+/* Makes every segment of the system push when compressed, its tension
+ * EA strain of either sign (on: non-zero): a simulator that ignores the
+ * tension-only law, so that a test can show the slack-intervals check
+ * catches one. */
+int tb_system_set_tension_only_off(tb_system *sys, int on);
 /* Makes the system's runs floor the out-of-plane absolute tolerances at 64
  * ulps of the longest segment, as the in-plane ones (on: non-zero): the rule
  * before each direction had its own, so that a test can show what the

@@ -95,6 +95,12 @@ add_test(NAME reference_wg1_cheap
          COMMAND tetherbench reference wg1-out-of-plane --rtol 1e-12 -o ${CMAKE_CURRENT_BINARY_DIR}/wg1-cheap.csv
                  --against ${PROJECT_SOURCE_DIR}/reference/wg1-out-of-plane/reference.csv)
 set_tests_properties(reference_wg1_cheap PROPERTIES LABELS convergence)
+# The same for wg3-impulse-slack (rtol 1e-12 against the 1e-13 reference:
+# its tension history differs by its error estimate, 3.6e-6).
+add_test(NAME reference_wg3_slack_cheap
+         COMMAND tetherbench reference wg3-impulse-slack --rtol 1e-12 -o ${CMAKE_CURRENT_BINARY_DIR}/wg3-slack-cheap.csv
+                 --against ${PROJECT_SOURCE_DIR}/reference/wg3-impulse-slack/reference.csv)
+set_tests_properties(reference_wg3_slack_cheap PROPERTIES LABELS convergence)
 # The reference files are those their checksums name (reference/SHA256SUMS):
 # a reference changed by hand or by a regeneration not recorded there fails.
 # Negative control: a copy with one digit changed fails the same check.
@@ -116,6 +122,21 @@ add_test(NAME reference_wg1_off_rows
          COMMAND sh -c "\"$1\" run wg1-out-of-plane --dt-out 2.5 --quiet -o \"$2\" && \"$1\" validate wg1-out-of-plane \"$2\""
                  sh $<TARGET_FILE:tetherbench> ${CMAKE_CURRENT_BINARY_DIR}/wg1-2.5s.csv)
 set_tests_properties(reference_wg1_off_rows PROPERTIES LABELS benchmark)
+# Slack intervals from rows every 1 s, twice the case's 0.5 s: the
+# crossing rule's straight line through other rows than the reference's
+# moves them by 0.028 s of the 0.035 s tolerance.
+add_test(NAME reference_wg3_slack_off_rows
+         COMMAND sh -c "\"$1\" run wg3-impulse-slack --dt-out 1 --quiet -o \"$2\" && \"$1\" validate wg3-impulse-slack \"$2\""
+                 sh $<TARGET_FILE:tetherbench> ${CMAKE_CURRENT_BINARY_DIR}/wg3-slack-1s.csv)
+set_tests_properties(reference_wg3_slack_off_rows PROPERTIES LABELS benchmark)
+# wg3-impulse-slack's slack-intervals check through validate: the suite's
+# record passes; one interval's end 1.01 tolerances late, one interval
+# missing, and a tether that pushes each fail (exit 1) naming the interval
+# (tests/cli/slack_intervals.py; 0.99 tolerances passes).
+add_test(NAME slack_intervals_controls
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/slack_intervals.py $<TARGET_FILE:tetherbench>
+                 ${CMAKE_CURRENT_BINARY_DIR}/slack-intervals)
+set_tests_properties(slack_intervals_controls PROPERTIES LABELS benchmark PASS_REGULAR_EXPRESSION "\ncontrols caught\n")
 # The same for the elevator's crawl (docs/elevator-scenarios.md): rows every
 # 1 s depart from the 5 s reference by 4.6e-7 of the 9.4e-6 tolerance.
 add_test(NAME reference_elevator_off_rows

@@ -72,9 +72,10 @@ typedef enum {
   TB_MEASURE_CROSSING_TIME,    /* the first time column - column(t = 0) reaches the check's level, s */
   TB_MEASURE_MEAN,             /* the plain time mean of the column over the check's window */
   TB_MEASURE_SLOPE,            /* the least-squares slope of the column against another (`against`) over the window */
-  TB_MEASURE_BAND_JUMP         /* the change of the band's line's phasor from the window's first half to its second */
+  TB_MEASURE_BAND_JUMP,        /* the change of the band's line's phasor from the window's first half to its second */
+  TB_MEASURE_SLACK_INTERVALS   /* the largest shift, s, of a zero-tension interval's start or end from the reference's */
 } tb_measure;
-#define TB_MEASURE_COUNT 18
+#define TB_MEASURE_COUNT 19
 /* The measure's name in case files ("frequency", "max-out-of-plane", ...). */
 const char *tb_measure_name(tb_measure measure);
 

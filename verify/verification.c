@@ -547,13 +547,153 @@ int tb_column_peak(const double *t, const double *x, size_t n, double *value, do
   return TB_VERIFY_OK;
 }
 
+/* ---- slack intervals ---- */
+
+/* The crossing time on the taut side of a zero-tension run: the zero of
+ * the straight line through the two taut rows next to it (p the one next
+ * to the run, q the one beyond), limited to the span from row p to the
+ * run's nearest row (at time edge); where that line does not fall towards
+ * zero (one taut row only, or the tension rising towards the run) the
+ * middle of that span. A tension-only segment's tension is EA strain, and
+ * the strain crosses zero at a nonzero rate: the line through the taut
+ * rows is its first-order Taylor model, where the slack rows (all zero)
+ * carry no information. */
+static double slack_crossing(double tp, double xp, double tq, double xq, bool have_q, double edge)
+{
+  if (!have_q || !(xq > xp) || !(xp > 0)) return 0.5 * (tp + edge);
+  const double z = tp - xp * (tq - tp) / (xq - xp);
+  const double lo = fmin(tp, edge), hi = fmax(tp, edge);
+  return fmin(hi, fmax(lo, z));
+}
+
+int tb_column_slack_intervals(const double *t, const double *x, size_t n, double *start, double *end, size_t max,
+                              size_t *count)
+{
+  if (!t || !x || !count || n < 2 || (max && (!start || !end))) return TB_VERIFY_EINVAL;
+  size_t k = 0;
+  for (size_t i = 0; i < n;) {
+    /* a row is slack when its tension is zero; a negative one is a push,
+     * which a tension-only segment cannot carry: not slack */
+    if (x[i] != 0) {
+      i++;
+      continue;
+    }
+    size_t j = i;
+    while (j < n && x[j] == 0) j++; /* rows i .. j-1 slack */
+    double s, e;
+    if (i == 0) s = t[0];
+    else s = slack_crossing(t[i - 1], x[i - 1], i >= 2 ? t[i - 2] : 0, i >= 2 ? x[i - 2] : 0, i >= 2 && x[i - 2] != 0,
+                            t[i]);
+    if (j == n) e = t[n - 1];
+    else e = slack_crossing(t[j], x[j], j + 1 < n ? t[j + 1] : 0, j + 1 < n ? x[j + 1] : 0, j + 1 < n && x[j + 1] != 0,
+                            t[j - 1]);
+    if (k < max) {
+      start[k] = s;
+      end[k] = e;
+    }
+    k++;
+    i = j;
+  }
+  *count = k;
+  return TB_VERIFY_OK;
+}
+
+typedef struct {
+  double *start, *end;
+  size_t n;
+} slack_list;
+
+static int slack_list_of(const double *t, const double *x, size_t n, slack_list *l)
+{
+  l->start = l->end = NULL;
+  l->n = 0;
+  size_t count = 0;
+  if (n < 2) return TB_VERIFY_OK;
+  tb_column_slack_intervals(t, x, n, NULL, NULL, 0, &count);
+  if (!count) return TB_VERIFY_OK;
+  l->start = malloc(count * sizeof *l->start);
+  l->end = malloc(count * sizeof *l->end);
+  if (!l->start || !l->end) {
+    free(l->start);
+    free(l->end);
+    l->start = l->end = NULL;
+    return TB_VERIFY_ENOMEM;
+  }
+  tb_column_slack_intervals(t, x, n, l->start, l->end, count, &l->n);
+  return TB_VERIFY_OK;
+}
+
+/* The record's intervals (m) against the reference's (r), paired by
+ * overlap: each reference interval must overlap exactly one of the
+ * record's and that one no other. The largest shift of a start or an end
+ * (s) into *measured, INFINITY when the pairing fails; note says which
+ * interval is missing, split, extra or (on a shift) moved most. */
+static void compare_slack(const slack_list *r, const slack_list *m, double *measured, char *note, size_t notelen)
+{
+  *measured = 0;
+  note[0] = 0;
+  size_t j = 0; /* the record's first interval not yet paired */
+  double worst = -1;
+  for (size_t k = 0; k < r->n; k++) {
+    /* record intervals wholly before this reference interval overlap none */
+    if (j < m->n && m->end[j] < r->start[k]) {
+      *measured = INFINITY;
+      snprintf(note, notelen, "the record's tension is zero from %.6g to %.6g s, where the reference's is not "
+               "(between its intervals %zu and %zu); the record has %zu slack intervals, the reference %zu", m->start[j],
+               m->end[j], k, k + 1, m->n, r->n);
+      return;
+    }
+    size_t over = 0;
+    while (j + over < m->n && m->start[j + over] <= r->end[k]) over++;
+    if (over == 0) {
+      *measured = INFINITY;
+      snprintf(note, notelen, "slack interval %zu of the reference's %zu (%.6g to %.6g s) is missing: the record's "
+               "tension is not zero in it (the record has %zu slack intervals)", k + 1, r->n, r->start[k], r->end[k],
+               m->n);
+      return;
+    }
+    if (over > 1) {
+      *measured = INFINITY;
+      snprintf(note, notelen, "slack interval %zu of the reference's %zu (%.6g to %.6g s) is split: the record's "
+               "tension is zero from %.6g to %.6g s and again from %.6g s", k + 1, r->n, r->start[k], r->end[k],
+               m->start[j], m->end[j], m->start[j + 1]);
+      return;
+    }
+    if (k + 1 < r->n && m->end[j] >= r->start[k + 1]) {
+      *measured = INFINITY;
+      snprintf(note, notelen, "slack intervals %zu and %zu of the reference's %zu (%.6g to %.6g s and %.6g to %.6g "
+               "s) are one in the record (%.6g to %.6g s): its tension does not rise between them", k + 1, k + 2, r->n,
+               r->start[k], r->end[k], r->start[k + 1], r->end[k + 1], m->start[j], m->end[j]);
+      return;
+    }
+    const double ds = m->start[j] - r->start[k], de = m->end[j] - r->end[k];
+    const double d = fmax(fabs(ds), fabs(de));
+    if (d > worst) {
+      worst = d;
+      const bool at_end = fabs(de) >= fabs(ds);
+      snprintf(note, notelen, "slack interval %zu of %zu (the reference's %.6g to %.6g s): the record's %s at %.9g s, "
+               "%.3g s %s", k + 1, r->n, r->start[k], r->end[k], at_end ? "ends" : "starts",
+               at_end ? m->end[j] : m->start[j], d, (at_end ? de : ds) > 0 ? "later" : "earlier");
+    }
+    j++;
+  }
+  if (j < m->n) {
+    *measured = INFINITY;
+    snprintf(note, notelen, "the record's tension is zero from %.6g to %.6g s, after the reference's last slack "
+             "interval; the record has %zu slack intervals, the reference %zu", m->start[j], m->end[j], m->n, r->n);
+    return;
+  }
+  *measured = worst < 0 ? 0 : worst;
+}
+
 /* The largest departure of a record's column from the case's reference
  * output, over the largest |reference|, compared at the record's times
  * (reference_at), with expected 0; or for the peak measures the record's
  * peak (value or time) and the reference's. Times outside the reference
  * are refused. */
 static int reference_deviation(tb_verification *v, const tb_case_spec *c, const tb_check_spec *k, const double *tt,
-                               const double *col, size_t rows, double *measured, double *expected)
+                               const double *col, size_t rows, double *measured, double *expected, char *note,
+                               size_t notelen)
 {
   const char *text = tb_reference_text(c->id);
   if (!text)
@@ -585,7 +725,27 @@ static int reference_deviation(tb_verification *v, const tb_case_spec *c, const 
       if (!poly) {
         status = vfail(v, TB_VERIFY_ENOMEM, "out of memory");
       } else {
-        if (k->measure == TB_MEASURE_PEAK || k->measure == TB_MEASURE_PEAK_TIME) {
+        if (k->measure == TB_MEASURE_SLACK_INTERVALS) {
+          /* the same rule on both: at the same rows its error is common to them */
+          slack_list ms, es;
+          bool finite = true;
+          for (size_t i = 0; i < rows; i++) finite &= isfinite(col[i]) != 0;
+          *measured = NAN; /* a value that is not finite: never passes */
+          if (finite) {
+            if (slack_list_of(tt, col, rows, &ms) || slack_list_of(rt, rv, n, &es)) {
+              status = vfail(v, TB_VERIFY_ENOMEM, "out of memory");
+              free(ms.start);
+              free(ms.end);
+            } else {
+              compare_slack(&es, &ms, measured, note, notelen);
+              free(ms.start);
+              free(ms.end);
+              free(es.start);
+              free(es.end);
+            }
+          }
+          *expected = 0;
+        } else if (k->measure == TB_MEASURE_PEAK || k->measure == TB_MEASURE_PEAK_TIME) {
           double mv, mt, ev, et;
           column_peak(tt, col, rows, poly, &mv, &mt);
           column_peak(rt, rv, n, poly, &ev, &et);
@@ -900,7 +1060,7 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
   const tb_table *t = rec->table;
   const size_t rows = rec->rows;
   const double *tt = tb_table_column(t, "t");
-  char why[512] = "";
+  char why[512] = "", note[sizeof r->hint] = "";
   memset(r, 0, sizeof *r);
   snprintf(r->name, sizeof r->name, "%s", k->name);
   r->measure = k->measure;
@@ -950,10 +1110,11 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
   switch (k->measure) {
   case TB_MEASURE_PEAK:
   case TB_MEASURE_PEAK_TIME: /* expected: reference (tb_check_validate) */
+  case TB_MEASURE_SLACK_INTERVALS:
   case TB_MEASURE_MAX_DEVIATION: {
     r->expected = 0;
     if (x.reference) {
-      const int st = reference_deviation(v, c, k, tt, col, rows, &r->measured, &r->expected);
+      const int st = reference_deviation(v, c, k, tt, col, rows, &r->measured, &r->expected, note, sizeof note);
       if (st) return st;
       break;
     }
@@ -1029,7 +1190,9 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
   } else if (!r->passed) {
     char diag[256] = "";
     diagnose(c, &x, r->measured, r->expected, diag, sizeof diag);
-    if (!isfinite(r->rel_error))
+    if (k->measure == TB_MEASURE_SLACK_INTERVALS && note[0])
+      snprintf(r->hint, sizeof r->hint, "%s; %s", note, tb_measure_hint(k->measure));
+    else if (!isfinite(r->rel_error))
       snprintf(r->hint, sizeof r->hint, "the measured value is not finite: a NaN or infinity in the record, or a "
                "quantity the record leaves undefined; it never passes");
     else if (x.reference)

@@ -78,5 +78,12 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
  * time, between rows too (verification.c: the peak measures); NAN for both
  * when a value is not finite. TB_VERIFY_EINVAL for fewer rows. */
 int tb_column_peak(const double *t, const double *x, size_t n, double *value, double *when);
+/* The intervals in which tension column x (n rows at times t, increasing)
+ * is zero, their start and end times by the slack-intervals rule
+ * (docs/cases.md, "Checks"): up to max of them into start[], end[], their
+ * number into *count (which may exceed max). TB_VERIFY_EINVAL on NULL or
+ * n < 2. */
+int tb_column_slack_intervals(const double *t, const double *x, size_t n, double *start, double *end, size_t max,
+                              size_t *count);
 
 #endif

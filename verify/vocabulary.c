@@ -884,6 +884,10 @@ static const measure_entry measures[TB_MEASURE_COUNT] = {
                             "the oscillation in the band is not kicked as the case's physics says at the window's "
                             "middle: an abrupt change of the forcing there (a terminator crossing) missing, smoothed, "
                             "or one where there is none"},
+  [TB_MEASURE_SLACK_INTERVALS] = {"slack-intervals", NEEDS_SIGNAL, KIND(TB_OUTPUT_SERIES), false, false,
+                                  "the tether goes slack and taut at other times than the reference's: the bobbing's "
+                                  "frequency (EA, the masses), the impulse, or the tension-only law (a tether that "
+                                  "pushes never goes slack)"},
 };
 
 const char *tb_measure_name(tb_measure m)
@@ -1050,7 +1054,16 @@ int tb_check_validate(const tb_case_spec *c, const tb_check_spec *k, char *why, 
              m->zero && !m->kinds ? " (it expects zero)" : "");
     return -1;
   }
-  if ((k->measure == TB_MEASURE_PEAK || k->measure == TB_MEASURE_PEAK_TIME) && !x.reference) {
+  if (k->measure == TB_MEASURE_SLACK_INTERVALS) {
+    const char *dot = strrchr(k->column, '.');
+    if (!dot || strcmp(dot, ".tension")) {
+      *field = "column";
+      snprintf(why, whylen, "%s reads a segment's tension (SEGMENT.tension), not '%s'", m->name, k->column);
+      return -1;
+    }
+  }
+  if ((k->measure == TB_MEASURE_PEAK || k->measure == TB_MEASURE_PEAK_TIME ||
+       k->measure == TB_MEASURE_SLACK_INTERVALS) && !x.reference) {
     snprintf(why, whylen, "%s compares with the case's reference output: write expected: reference", m->name);
     return -1;
   }
@@ -1133,7 +1146,8 @@ const char *tb_control_applies(const char *kind, tb_measure m)
     const char *kind;
     unsigned measures;
   } controls[] = {
-    {"frequency", 1u << TB_MEASURE_FREQUENCY | 1u << TB_MEASURE_PEAK_TIME | 1u << TB_MEASURE_CROSSING_TIME},
+    {"frequency", 1u << TB_MEASURE_FREQUENCY | 1u << TB_MEASURE_PEAK_TIME | 1u << TB_MEASURE_CROSSING_TIME |
+                      1u << TB_MEASURE_SLACK_INTERVALS},
     {"amplitude", 1u << TB_MEASURE_AMPLITUDE | 1u << TB_MEASURE_MAX_DEVIATION | 1u << TB_MEASURE_PEAK |
                       1u << TB_MEASURE_MEAN_CHANGE | 1u << TB_MEASURE_MAX_CHANGE | 1u << TB_MEASURE_BAND_AMPLITUDE |
                       1u << TB_MEASURE_MEAN | 1u << TB_MEASURE_SLOPE | 1u << TB_MEASURE_BAND_JUMP},

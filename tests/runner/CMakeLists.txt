@@ -15,3 +15,9 @@ target_link_libraries(test_saved PRIVATE tb_runner)
 # tb_runner_fix_integrator: auto resolved once, at the case's own rtol.
 tb_unit_test(test_fix_integrator test_fix_integrator.c)
 target_link_libraries(test_fix_integrator PRIVATE tb_runner)
+# A simulator that ignores the tension-only law (the suite's own, its
+# segments pushing: an internal switch of tb_simulator_internal.h) against
+# wg3-impulse-slack's slack-intervals check.
+tb_unit_test(test_slack test_slack.c)
+target_link_libraries(test_slack PRIVATE tb_runner)
+target_include_directories(test_slack PRIVATE ${PROJECT_SOURCE_DIR}/simulator)

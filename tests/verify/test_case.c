@@ -188,7 +188,7 @@ Test(case_parse, every_check_field)
                                                       "energy-drift", "axial-momentum-drift", "jacobi-drift",
                                                       "energy-increase", "decay-rate", "peak", "peak-time",
                                                       "mean-change", "max-change", "band-amplitude", "crossing-time",
-                                                      "mean", "slope", "band-jump"};
+                                                      "mean", "slope", "band-jump", "slack-intervals"};
   for (int i = 0; i < TB_MEASURE_COUNT; i++) {
     cr_assert_str_eq(tb_measure_name((tb_measure)i), names[i]);
     cr_assert_eq(tb_measure_parse(names[i]), i);
@@ -443,7 +443,8 @@ Test(case_errors, bad_measure)
   /* The field carries its item, as every other message does. */
   assert_parse_error(text, "t.yaml:15: checks[0].measure: 'freq' is not one of frequency, amplitude, max-deviation, "
                            "max-out-of-plane, energy-drift, axial-momentum-drift, jacobi-drift, energy-increase, "
-                           "decay-rate, peak, peak-time, mean-change, max-change, band-amplitude, crossing-time, mean, slope, band-jump");
+                           "decay-rate, peak, peak-time, mean-change, max-change, band-amplitude, crossing-time, mean, slope, band-jump, "
+                           "slack-intervals");
 }
 
 Test(case_errors, check_without_reason)
@@ -1030,7 +1031,7 @@ Test(case_rules, messages_escape_bytes)
   expect_parse_error(text, "t.yaml:14: checks[0].measure: '\\xc2\\x9b2J' is not one of frequency, amplitude, "
                            "max-deviation, max-out-of-plane, energy-drift, axial-momentum-drift, jacobi-drift, "
                            "energy-increase, decay-rate, peak, peak-time, mean-change, max-change, band-amplitude, "
-                   "crossing-time, mean, slope, band-jump");
+                   "crossing-time, mean, slope, band-jump, slack-intervals");
 }
 
 Test(case_rules, infinite_masses)

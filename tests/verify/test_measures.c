@@ -804,6 +804,101 @@ Test(peak_measures, the_highest_peak_between_rows_is_found)
 }
 
 
+/* ---- the slack-intervals rule (tb_column_slack_intervals) ---- */
+
+/* A tension-only tether's tension max(0, A (cos w t - c)): zero where
+ * cos w t < c, the crossings at +-acos(c)/w + 2 pi k/w. */
+static double tension_only(double t, double w, double c) { return fmax(0.0, 40.0 * (cos(w * t) - c)); }
+
+Test(slack_measure, the_crossings_of_a_clipped_cosine)
+{
+  /* the 97 s cycle of wg3-impulse-slack, the tension zero 44 % of it */
+  const double w = 2 * M_PI / 97.0, c = cos(0.56 * M_PI);
+  enum { N = 2000 };
+  double t[N], x[N];
+  for (int h = 0; h < 2; h++) {
+    const double dt = h ? 1.0 : 0.5;
+    for (size_t i = 0; i < N; i++) t[i] = 0.3 + dt * (double)i, x[i] = tension_only(t[i], w, c);
+    double s[64], e[64];
+    size_t n;
+    cr_assert_eq(tb_column_slack_intervals(t, x, N, s, e, 64, &n), TB_VERIFY_OK);
+    /* periods wholly inside t[0] .. t[N-1]: every slack phase */
+    const double a = acos(c) / w, P = 2 * M_PI / w;
+    size_t expected = 0;
+    for (int k = 0; a + k * P < t[N - 1]; k++) expected++;
+    cr_assert_eq(n, expected, "dt %g: %zu intervals, %zu expected", dt, n, expected);
+    double worst = 0;
+    for (size_t k = 0; k < n; k++) {
+      const double s0 = a + (double)k * P, e0 = P - a + (double)k * P;
+      cr_assert(s[k] < e[k]);
+      if (e0 > t[N - 1]) { /* open at the record's end: its last row's time */
+        cr_assert(k == n - 1 && e[k] == t[N - 1]);
+        worst = fmax(worst, fabs(s[k] - s0));
+        continue;
+      }
+      worst = fmax(worst, fmax(fabs(s[k] - s0), fabs(e[k] - e0)));
+    }
+    /* the straight line through the two taut rows next to a crossing errs
+     * by (x''/2x') d (d + h) to leading order, d the crossing's distance
+     * from the nearer row: at most h^2 w |cot w t0| at d = h, w t0 = 0.56
+     * pi (0.0031 s at 0.5 s, 0.012 s at 1 s; measured 2.3e-3 and 6.7e-3 s
+     * over these 22 and 42 crossings); a rule taking the first slack row's time would err by
+     * up to h */
+    const double bound = dt * dt * w * fabs(cos(0.56 * M_PI) / sin(0.56 * M_PI));
+    cr_log_info("dt %g: %zu intervals, largest error %.3e s (leading-order bound %.3e s)", dt, n, worst, bound);
+    cr_assert_leq(worst, 1.0 * bound, "dt %g: %.3e s", dt, worst);
+    cr_assert_geq(worst, 0.25 * bound, "dt %g: the rule's error is of the size its bound says (%.3e s)", dt, worst);
+  }
+  /* count only, with max 0 */
+  size_t n;
+  cr_assert_eq(tb_column_slack_intervals(t, x, N, NULL, NULL, 0, &n), TB_VERIFY_OK);
+  cr_assert_gt(n, 0);
+  cr_assert_eq(tb_column_slack_intervals(t, x, 1, NULL, NULL, 0, &n), TB_VERIFY_EINVAL);
+}
+
+Test(slack_measure, edges_and_what_is_not_slack)
+{
+  const double t[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
+  double s[4], e[4];
+  size_t n;
+  /* slack from the first row, and open at the last: the rows' own times */
+  const double open[] = {0, 0, 2, 4, 6, 4, 2, 0, 0, 0};
+  cr_assert_eq(tb_column_slack_intervals(t, open, 10, s, e, 4, &n), TB_VERIFY_OK);
+  cr_assert_eq(n, 2);
+  /* the first ends on the line through rows 2 and 3 (zero at 1.0); the
+   * second starts on the line through rows 5 and 6 (zero at 7.0) */
+  cr_assert(s[0] == 0 && e[0] == 1.0 && s[1] == 7.0 && e[1] == 9, "%g %g %g %g", s[0], e[0], s[1], e[1]);
+  /* the line through rows 1 (3 N) and 2 (1 N) falls to zero at 2.5, inside
+   * 2 .. 3; rows 5 (0.1 N) and 6 (10 N) rise from zero at 5 - 0.1/9.9 */
+  const double lines[] = {5, 3, 1, 0, 0, 0.1, 10, 20, 30, 40};
+  cr_assert_eq(tb_column_slack_intervals(t, lines, 10, s, e, 4, &n), TB_VERIFY_OK);
+  cr_assert_eq(n, 1);
+  cr_assert_float_eq(s[0], 2.5, 1e-15);
+  cr_assert_float_eq(e[0], 5.0 - 0.1 / 9.9, 1e-15);
+  /* a line that crosses beyond the span is held to it: rows 1 and 2 (9.9,
+   * 9.8 N) reach zero at 100 s, held to the first slack row (3); rows 5
+   * and 6 (1, 1.0001 N) at -9995 s, held to the last slack row (4) */
+  const double held[] = {10, 9.9, 9.8, 0, 0, 1, 1.0001, 20, 30, 40};
+  cr_assert_eq(tb_column_slack_intervals(t, held, 10, s, e, 4, &n), TB_VERIFY_OK);
+  cr_assert_eq(n, 1);
+  cr_assert(s[0] == 3.0 && e[0] == 4.0, "%g %g", s[0], e[0]);
+  /* one taut row only (row 2), or a line rising towards the slack rows
+   * (rows 7, 8: 2 N, 3 N before row 9): the middle of the span */
+  const double lone[] = {0, 0, 3, 0, 0, 1, 2, 2, 3, 0};
+  cr_assert_eq(tb_column_slack_intervals(t, lone, 10, s, e, 4, &n), TB_VERIFY_OK);
+  cr_assert_eq(n, 3);
+  cr_assert(e[0] == 1.5 && s[1] == 2.5 && e[1] == 4.0 && s[2] == 8.5 && e[2] == 9.0, "%g %g %g %g %g", e[0], s[1],
+            e[1], s[2], e[2]);
+  /* negative tension is a push, not slack: no interval */
+  const double push[] = {5, 3, 1, -1, -3, -1, 1, 3, 5, 7};
+  cr_assert_eq(tb_column_slack_intervals(t, push, 10, s, e, 4, &n), TB_VERIFY_OK);
+  cr_assert_eq(n, 0);
+  /* more intervals than room: all counted, the first max written */
+  const double many[] = {0, 1, 0, 1, 0, 1, 0, 1, 0, 1};
+  cr_assert_eq(tb_column_slack_intervals(t, many, 10, s, e, 2, &n), TB_VERIFY_OK);
+  cr_assert_eq(n, 5);
+}
+
 /* ---- the windowed measures: mean, slope, mean-change, max-change, band-amplitude, band-jump, crossing-time ---- */
 
 typedef struct {
