@@ -31,12 +31,12 @@ checks:
     column: state
     expected: zero
     tolerance: 1.0e-8
-    reason: "zonal gravity and an undamped tension-only tether conserve E through the slack phases (the elastic energy EA (l - l0)^2/(2 l0) while taut, 0 while slack, and its force are continuous at l = l0); correct integrations reach 2.7e-10 (this suite, bdf rtol 1.0e-13), 1.2e-9 (bdf 1.0e-12), 3.0e-10 (adams 1.0e-12), 2.5e-10 (erk 1.0e-12), 4.7e-11 (dirk 1.0e-12) and 6.8e-9 (bdf 1.0e-11); a 1.0e-6 error of the relative velocities gives 1e-6"
+    reason: "an undamped tension-only tether in zonal gravity conserves E through the slack phases (EA (l - l0)^2/(2 l0) while taut, 0 while slack: continuous, as its force is); reached: 2.7e-10 (bdf rtol 1.0e-13), 1.2e-9 (bdf 1.0e-12), 4.7e-11 to 3.0e-10 (adams, erk, dirk 1.0e-12), DOP853 peer 1.8e-9 (CM offsets, 1.0e-12) and 7.8e-10 (inertial, 1.0e-13; 6.4e-7 at 1.0e-12, stepping over the transitions); a 1.0e-6 error of the relative velocities gives 1e-6"
     control: {kind: velocity-drift, size: 1.0e-6}
   - name: slack_intervals
     measure: slack-intervals
     column: tether.tension
     expected: reference
     tolerance: 0.035
-    reason: "each of the 56 zero-tension intervals' start and end against the reference's, in s: error estimate 6.9e-5 s (bdf rtol 1.0e-13 against 1.0e-12; 5.8e-4 s at 1.0e-11, 4.2e-3 s at 1.0e-10); adams, erk and dirk at rtol 1.0e-12 and 1.0e-11 reach 1.4e-5 to 8.0e-5 s; records every 1 s 0.028 s and every 0.25 s 7.8e-3 s (the crossing rule's error, common to both at the reference's 0.5 s rows, is not at others): allowance 1.25 x 0.028 s"
+    reason: "the 56 zero-tension intervals' starts and ends against the reference's, s: error estimate 6.9e-5 (bdf rtol 1.0e-13 against 1.0e-12; 5.8e-4 at 1.0e-11); adams, erk, dirk at 1.0e-12 and 1.0e-11 1.4e-5 to 8.0e-5; DOP853 peer 1.9e-4 (CM offsets, 1.0e-12), 6.6e-5 (inertial, 1.0e-13); records every 1 s 0.028 and every 0.25 s 7.8e-3 (the crossing rule's error, common to both at the reference's 0.5 s rows, is not at others): allowance 1.25 x 0.028"
     control: {kind: frequency, size: 1.0e-5}
