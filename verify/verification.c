@@ -638,7 +638,7 @@ static void compare_slack(const slack_list *r, const slack_list *m, double *meas
     /* record intervals wholly before this reference interval overlap none */
     if (j < m->n && m->end[j] < r->start[k]) {
       *measured = INFINITY;
-      snprintf(note, notelen, "the record's tension is zero from %.6g to %.6g s, where the reference's is not "
+      snprintf(note, notelen, "the record's tension is zero from %.3f to %.3f s, where the reference's is not "
                "(between its intervals %zu and %zu); the record has %zu slack intervals, the reference %zu", m->start[j],
                m->end[j], k, k + 1, m->n, r->n);
       return;
@@ -647,22 +647,22 @@ static void compare_slack(const slack_list *r, const slack_list *m, double *meas
     while (j + over < m->n && m->start[j + over] <= r->end[k]) over++;
     if (over == 0) {
       *measured = INFINITY;
-      snprintf(note, notelen, "slack interval %zu of the reference's %zu (%.6g to %.6g s) is missing: the record's "
+      snprintf(note, notelen, "slack interval %zu of the reference's %zu (%.3f to %.3f s) is missing: the record's "
                "tension is not zero in it (the record has %zu slack intervals)", k + 1, r->n, r->start[k], r->end[k],
                m->n);
       return;
     }
     if (over > 1) {
       *measured = INFINITY;
-      snprintf(note, notelen, "slack interval %zu of the reference's %zu (%.6g to %.6g s) is split: the record's "
-               "tension is zero from %.6g to %.6g s and again from %.6g s", k + 1, r->n, r->start[k], r->end[k],
+      snprintf(note, notelen, "slack interval %zu of the reference's %zu (%.3f to %.3f s) is split: the record's "
+               "tension is zero from %.3f to %.3f s and again from %.3f s", k + 1, r->n, r->start[k], r->end[k],
                m->start[j], m->end[j], m->start[j + 1]);
       return;
     }
     if (k + 1 < r->n && m->end[j] >= r->start[k + 1]) {
       *measured = INFINITY;
-      snprintf(note, notelen, "slack intervals %zu and %zu of the reference's %zu (%.6g to %.6g s and %.6g to %.6g "
-               "s) are one in the record (%.6g to %.6g s): its tension does not rise between them", k + 1, k + 2, r->n,
+      snprintf(note, notelen, "slack intervals %zu and %zu of the reference's %zu (%.3f to %.3f s and %.3f to %.3f "
+               "s) are one in the record (%.3f to %.3f s): its tension does not rise between them", k + 1, k + 2, r->n,
                r->start[k], r->end[k], r->start[k + 1], r->end[k + 1], m->start[j], m->end[j]);
       return;
     }
@@ -671,7 +671,7 @@ static void compare_slack(const slack_list *r, const slack_list *m, double *meas
     if (d > worst) {
       worst = d;
       const bool at_end = fabs(de) >= fabs(ds);
-      snprintf(note, notelen, "slack interval %zu of %zu (the reference's %.6g to %.6g s): the record's %s at %.9g s, "
+      snprintf(note, notelen, "slack interval %zu of %zu (the reference's %.3f to %.3f s): the record's %s at %.9g s, "
                "%.3g s %s", k + 1, r->n, r->start[k], r->end[k], at_end ? "ends" : "starts",
                at_end ? m->end[j] : m->start[j], d, (at_end ? de : ds) > 0 ? "later" : "earlier");
     }
@@ -679,7 +679,7 @@ static void compare_slack(const slack_list *r, const slack_list *m, double *meas
   }
   if (j < m->n) {
     *measured = INFINITY;
-    snprintf(note, notelen, "the record's tension is zero from %.6g to %.6g s, after the reference's last slack "
+    snprintf(note, notelen, "the record's tension is zero from %.3f to %.3f s, after the reference's last slack "
              "interval; the record has %zu slack intervals, the reference %zu", m->start[j], m->end[j], m->n, r->n);
     return;
   }

@@ -2048,6 +2048,43 @@ Test(case_rules, peak_measures_need_the_reference)
   tb_case_free(c);
 }
 
+/* slack-intervals reads a tension and compares with the reference only; a
+ * control of the kind that moves times (frequency) applies, one that
+ * scales the column (amplitude: zero stays zero) does not. */
+Test(case_rules, slack_intervals_needs_a_tension_and_the_reference)
+{
+  static const char head[] =
+    "id: p\n" EARTH "orbit: {altitude: 300000.0}\n"
+    "bodies: [{name: a, mass: 1000}, {name: b, mass: 100}]\n"
+    "tether: [{name: s, length: 1000, EA: 1.0e+4}]\n"
+    "run: {orbits: 1, dt_out: 5}\n"
+    "checks:\n";
+  static const struct {
+    const char *check, *error;
+  } bad[] = {
+    {"  - {name: k, measure: slack-intervals, column: s.length, expected: reference, tolerance: 0.1, reason: r}\n",
+     "t.yaml:8: checks[0].column: slack-intervals reads a segment's tension (SEGMENT.tension), not 's.length'"},
+    {"  - {name: k, measure: slack-intervals, column: s.tension, expected: zero, tolerance: 0.1, reason: r}\n",
+     "t.yaml:8: checks[0].expected: slack-intervals cannot compare with 'zero'"},
+    {"  - {name: k, measure: slack-intervals, column: s.tension, expected: reference, tolerance: 0.1, reason: r, "
+     "control: {kind: amplitude, size: 1.0e-3}}\n",
+     "t.yaml:8: checks[0].control.kind: 'amplitude': slack-intervals cannot see this kind of error"},
+  };
+  char text[2048];
+  tb_case *c = tb_case_create();
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    snprintf(text, sizeof text, "%s%s", head, bad[i].check);
+    cr_assert_eq(tb_case_parse(c, "t.yaml", text, strlen(text)), TB_VERIFY_ECASE, "%s", bad[i].check);
+    cr_assert(strstr(tb_case_error(c), bad[i].error), "%s\nexpected: %s", tb_case_error(c), bad[i].error);
+  }
+  /* the control: a tension, the reference, a clock error */
+  snprintf(text, sizeof text, "%s%s", head,
+           "  - {name: k, measure: slack-intervals, column: s.tension, expected: reference, tolerance: 0.1, "
+           "reason: r, control: {kind: frequency, size: 1.0e-5}}\n");
+  cr_assert_eq(tb_case_parse(c, "t.yaml", text, strlen(text)), TB_VERIFY_OK, "%s", tb_case_error(c));
+  tb_case_free(c);
+}
+
 /* ---- crawl: the elevator's controlled segments (docs/cases.md, "Crawl") ---- */
 
 /* Three bodies (station, elevator, upper) on two massless segments; lines 1-13. */
