@@ -62,6 +62,12 @@ tb_convergence_test(converge_lateral_cell modes-lateral-free 4,8)
 # follow its tolerance (order near 0) fails.
 tb_convergence_test(converge_wg1_rtol wg1-out-of-plane "" --rtols 1e-7,1e-9,1e-11,1e-13 --expect-order 0.85:0.15)
 tb_convergence_test(converge_wg3_massless_rtol wg3-massless "" --rtols 1e-7,1e-9,1e-11,1e-13 --expect-order 0.85:0.15)
+# Through 56 slack phases (wg3-impulse-slack, 112 transitions at every
+# rtol): the tension history at 0.859 over 1e-10 .. 1e-13 (differences
+# 2.2e-2, 3.1e-3, 4.2e-4 N of its 117 N: a factor 7.1 and 7.3 per decade);
+# from 1e-9 the first step is pre-asymptotic (a factor 3.0), from 1e-7 the
+# order over the study is 0.51. 0.3 s.
+tb_convergence_test(converge_wg3_slack_rtol wg3-impulse-slack "" --rtols 1e-10,1e-11,1e-12,1e-13 --expect-order 0.85:0.15)
 # In beads: the node chain's O(N^-2). Over the first 600 s of wg2 (before
 # the string modes' phase errors build up) the libration angles and the
 # subsatellite's position converge at 2.01, 1.81, 1.87 and 1.81 over
