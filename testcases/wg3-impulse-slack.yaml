@@ -6,7 +6,7 @@ description: "Working Group case 3 with slack phases: 2 m/s to the subsatellite 
 # subsatellite, radially down, toward the orbiter. Why 2 m/s: the static
 # stretch is 13.317 m and the bobbing 0.077653 rad/s
 # (`tetherbench database tss1`), so 1.034 m/s just reaches zero tension;
-# twice that takes the tether slack at 1.71 m/s, crossing zero tension
+# twice that takes the tether slack at about 1.7 m/s, crossing zero tension
 # cleanly (the tension falls at EA v/L = 5.1 N/s), and the gravity gradient
 # (3 n^2 L = 0.080 m/s^2) pulls it taut again 43 s later: 56 slack phases in
 # the orbit, each 42.6 s, 97.1 s apart, with no damping to end them. The
@@ -15,7 +15,10 @@ description: "Working Group case 3 with slack phases: 2 m/s to the subsatellite 
 # finding on the segment's strain: 112 in the orbit, docs/simulator.md).
 # Rows every 0.5 s: the slack-intervals rule's straight line through the
 # two taut rows next to each crossing errs by 0.011 s at 0.5 s and 0.038 s
-# at 1 s (against the crossings of a 0.01 s run), as h^1.8.
+# at 1 s (against the crossings of a 0.01 s run), as h^1.8. One orbit:
+# 0.2 CPU s with the suite's simulator. The reference
+# (reference/wg3-impulse-slack) holds t and tether.tension; the intervals
+# it gives are in docs/working-group-cases.md.
 system: tss1
 orbit: tss1-orbit
 initial:
