@@ -67,7 +67,10 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     os.chdir(work)
-    subprocess.run([exe, "run", CASE, "--quiet", "-o", "own.csv"], check=True, timeout=120)
+    # the reference's own run (bdf, its rtol): its record is the reference's,
+    # so the shift is 0 and the controls below move it by their own size
+    # only (auto runs adams on this impulse: 3.2e-5 s from it)
+    subprocess.run([exe, "run", CASE, "--integrator", "bdf", "--quiet", "-o", "own.csv"], check=True, timeout=120)
     rc, checks = validate(exe, "own.csv")
     slack = checks["slack_intervals"]
     tol = slack["tolerance"]
