@@ -1191,7 +1191,7 @@ static int evaluate(tb_verification *v, const tb_case *cs, tb_record *rec, const
     char diag[256] = "";
     diagnose(c, &x, r->measured, r->expected, diag, sizeof diag);
     if (k->measure == TB_MEASURE_SLACK_INTERVALS && note[0])
-      snprintf(r->hint, sizeof r->hint, "%s; %s", note, tb_measure_hint(k->measure));
+      snprintf(r->hint, sizeof r->hint, "%.300s; %s", note, tb_measure_hint(k->measure)); /* the note first: which interval */
     else if (!isfinite(r->rel_error))
       snprintf(r->hint, sizeof r->hint, "the measured value is not finite: a NaN or infinity in the record, or a "
                "quantity the record leaves undefined; it never passes");
