@@ -290,6 +290,13 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
     status = tb_system_set_crawl_pass_gap(sys, c->crawl.pass_gap);
     if (!status) status = tb_system_set_crawl(sys, sim[0], sim[1], &c->crawl.law, c->crawl.start);
     if (!status && kb >= 0) status = tb_system_set_crawl_balance(sys, sim[2], c->crawl.balance_factor);
+    if (!status && c->crawl.feedback_body >= 0) {
+      int held = -1; /* the case's body among the simulator's */
+      for (int q = 0; q < tb_system_body_count(sys); q++)
+        if (r->origin->body_of[q] == c->crawl.feedback_body) held = q;
+      status = tb_system_set_crawl_feedback(sys, sim[2], held, c->crawl.feedback_gain, c->crawl.feedback_lead,
+                                            c->crawl.feedback_lag);
+    }
     for (int j = 0; !status && j < 3; j++)
       if (ks[j] >= 0 && last[j] > first[j])
         status = tb_system_set_crawl_tether(sys, sim[j], first[j], last[j], c->segments[ks[j]].name);

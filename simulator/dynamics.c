@@ -221,7 +221,7 @@ void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
     /* The dashpot yields to its spring's force whether or not the segment
      * pulls (a slack segment's damper relaxes). */
     if (sg->damper >= 0) ydot[sg->damper] = fd / sg->damper_c;
-    if (!tb_segment_tension_rw(sg, t, r, w, stretch, fd, u, &l, &T)) continue;
+    if (!tb_segment_tension_rw(sg, t, y, r, w, stretch, fd, u, &l, &T)) continue;
     double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
     const double fa = T * m->bodies[sg->lower].inv_mass, fb = T * m->bodies[sg->upper].inv_mass;
     for (int j = 0; j < 3; j++) {
@@ -230,6 +230,7 @@ void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
     }
   }
   if (m->env) environment_rhs(m, &tq, y, ydot);
+  if (m->feedback) ydot[m->control] = tb_feedback_rate(m, &tq, y);
 }
 
 /* ---- pattern ---- */
@@ -291,13 +292,15 @@ static int dampers_at(int i, int nsegments, const tb_segment *segments)
 
 int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *segments)
 {
-  int nd = 0, nt = 0, ntd = 0;
+  int nd = 0, nt = 0, ntd = 0, control = -1, cseg = -1;
   for (int k = 0; k < nsegments; k++) {
     nd += segments[k].damper >= 0;
     nt += segments[k].thermal >= 0;
     ntd += segments[k].thermal >= 0 && segments[k].damper >= 0;
+    if (segments[k].control >= 0) control = segments[k].control, cseg = k;
   }
-  const int n = 6 * nb + nd + nt;
+  const int nc = control >= 0;
+  const int n = 6 * nb + nd + nt + nc;
   /* Diagonal blocks are kept (zero where the physics has none) so that
    * I - gamma J never needs new entries. */
   bool ok = true;
@@ -314,10 +317,14 @@ int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *seg
   p->colptr = malloc((size_t)(n + 1) * sizeof *p->colptr);
   /* Blocks, then per damper: its row in the 3 + 3 columns of d_a and d_b,
    * and its own column (v_a, v_b, z). */
-  p->nnz = 9 * p->nblocks + 13 * nd + 7 * nt + ntd;
+  /* The CM feedback: its row in every body's 6 columns, its column (v_a,
+   * v_b, itself). */
+  p->nnz = 9 * p->nblocks + 13 * nd + 7 * nt + ntd + nc * (6 * nb + 7);
   p->rowind = malloc((size_t)p->nnz * sizeof *p->rowind);
   if (!ok || !p->body_blocks || !p->segment_blocks || !p->colptr || !p->rowind) return TB_SIM_ENOMEM;
-  for (int k = 0; k < nsegments; k++) p->segment_blocks[k] = (tb_segment_blocks){.za = -1, .zb = -1, .zcol = -1, .tcol = -1};
+  for (int k = 0; k < nsegments; k++)
+    p->segment_blocks[k] = (tb_segment_blocks){.za = -1, .zb = -1, .zcol = -1, .tcol = -1, .ccol = -1};
+  for (int i = 0; i < nb; i++) p->body_blocks[i] = (tb_body_blocks){.cd = -1, .cv = -1};
 
   qsort(p->blocks, (size_t)p->nblocks, sizeof *p->blocks, cmp_block);
   int offset = 0;
@@ -327,7 +334,8 @@ int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *seg
     /* A position column block also holds the rows of the dashpots at that
      * body, after the blocks' rows (their indices are larger: sorted). */
     const int count = last - first, extra = cb % 2 == 0 ? dampers_at(cb / 2, nsegments, segments) : 0;
-    const int stride = 3 * count + extra;
+    /* and, last (the largest index), the CM feedback's row */
+    const int stride = 3 * count + extra + nc;
     for (int c = 0; c < 3; c++) p->colptr[3 * cb + c] = offset + c * stride;
     for (int b = first; b < last; b++) {
       tb_block *blk = &p->blocks[b];
@@ -348,6 +356,13 @@ int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *seg
         if (sg->lower == i) sb->za = at, sb->za_stride = stride;
         else sb->zb = at, sb->zb_stride = stride;
       }
+    }
+    if (nc) {
+      const int at = offset + 3 * count + extra;
+      for (int c = 0; c < 3; c++) p->rowind[at + c * stride] = control;
+      tb_body_blocks *bb = &p->body_blocks[cb / 2];
+      if (cb % 2 == 0) bb->cd = at, bb->cd_stride = stride;
+      else bb->cv = at, bb->cv_stride = stride;
     }
     offset += 3 * stride;
     first = last;
@@ -383,12 +398,26 @@ int tb_pattern_build(tb_pattern *p, int nb, int nsegments, const tb_segment *seg
     if (sg->damper >= 0) p->rowind[offset++] = sg->damper;
     p->rowind[offset++] = sg->thermal;
   }
+  /* The CM feedback's column: the balancing segment's tension on both
+   * ends, and the controller's own lag. */
+  if (nc) {
+    const tb_segment *sg = &segments[cseg];
+    p->colptr[control] = offset;
+    p->segment_blocks[cseg].ccol = offset;
+    for (int r = 0; r < 3; r++) {
+      p->rowind[offset + r] = 3 * blk_v(sg->lower) + r;
+      p->rowind[offset + 3 + r] = 3 * blk_v(sg->upper) + r;
+    }
+    p->rowind[offset + 6] = control;
+    offset += 7;
+  }
   p->colptr[n] = offset;
 
-  for (int i = 0; i < nb; i++)
-    p->body_blocks[i] = (tb_body_blocks){
-      .dd = find_block(p, blk_d(i), blk_d(i)), .dv = find_block(p, blk_d(i), blk_v(i)),
-      .vd = find_block(p, blk_v(i), blk_d(i)), .vv = find_block(p, blk_v(i), blk_v(i))};
+  for (int i = 0; i < nb; i++) {
+    tb_body_blocks *bb = &p->body_blocks[i];
+    bb->dd = find_block(p, blk_d(i), blk_d(i)), bb->dv = find_block(p, blk_d(i), blk_v(i));
+    bb->vd = find_block(p, blk_v(i), blk_d(i)), bb->vv = find_block(p, blk_v(i), blk_v(i));
+  }
   for (int k = 0; k < nsegments; k++) {
     int a = segments[k].lower, b = segments[k].upper;
     tb_segment_blocks *sb = &p->segment_blocks[k];
@@ -424,13 +453,32 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
     put(p, values, p->body_blocks[i].dv, identity, 1.0);
     put(p, values, p->body_blocks[i].vd, G, 1.0);
   }
+  if (m->feedback) {
+    /* z' = (-z - (gain/plant)(e + lead e'))/lag, e and e' linear in the
+     * departures (tb_feedback_error): the body's minus the mass-weighted mean,
+     * along e_hat = (c, s, 0) and its rate n (-s, c, 0). */
+    const tb_cm_feedback *f = m->feedback;
+    double W = 0;
+    for (int i = 0; i < m->nbodies; i++) W += m->bodies[i].mass;
+    const double g = -f->gain / (f->plant * f->lag), c = tq.c, s = tq.s, n = tq.n;
+    const double pos[3] = {c - f->lead * n * s, s + f->lead * n * c, 0}, vel[3] = {f->lead * c, f->lead * s, 0};
+    for (int i = 0; i < m->nbodies; i++) {
+      const tb_body_blocks *bb = &p->body_blocks[i];
+      const double wi = g * ((i == f->body) - m->bodies[i].mass / W);
+      for (int j = 0; j < 3; j++) {
+        values[bb->cd + j * bb->cd_stride] = wi * pos[j];
+        values[bb->cv + j * bb->cv_stride] = wi * vel[j];
+      }
+    }
+    values[p->segment_blocks[f->segment].ccol + 6] = -1.0 / f->lag;
+  }
   for (int k = 0; k < m->nsegments; k++) {
     const tb_segment *s = &m->segments[k];
     double r[3], w[3], u[3], l, T;
     const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
     const double fd = tb_damper_force(s, y, stretch);
     const tb_segment_blocks *sb = &p->segment_blocks[k];
-    const bool taut = tb_segment_tension_rw(s, t, r, w, stretch, fd, u, &l, &T);
+    const bool taut = tb_segment_tension_rw(s, t, y, r, w, stretch, fd, u, &l, &T);
     if (s->damper >= 0) {
       /* z' = kd (l - l0 - z)/c: dl/dd_b = u, dl/dd_a = -u, whether or not
        * the segment pulls; its force kd (l - l0 - z) pulls only when taut. */
@@ -476,7 +524,16 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
      */
     double uw = 0, l0_rate;
     for (int j = 0; j < 3; j++) uw += u[j] * w[j];
-    const double l0 = tb_segment_l0(s, t, &l0_rate);
+    const double l0 = tb_segment_l0_y(s, t, y, &l0_rate);
+    if (sb->ccol >= 0) {
+      /* the feedback's z: l0 + z and the stretch - z, so dT/dz = -(EA/l0)(1 + stretch/l0) */
+      const double dTz = -s->EA / l0 * (1.0 + stretch / l0);
+      const double ia = m->bodies[s->lower].inv_mass, ib = m->bodies[s->upper].inv_mass;
+      for (int r3 = 0; r3 < 3; r3++) {
+        values[sb->ccol + r3] = ia * dTz * u[r3];
+        values[sb->ccol + 3 + r3] = -ib * dTz * u[r3];
+      }
+    }
     const double kl = s->EA / l0, cl = s->damping / l0, kc = kl - cl * l0_rate / l0 + (s->damper >= 0 ? s->damper_k : 0.0);
     double dTdr[3], Kr[9], Kw[9];
     for (int j = 0; j < 3; j++) dTdr[j] = kc * u[j] + cl * (w[j] - uw * u[j]) / l;
@@ -512,7 +569,7 @@ void tb_slack_functions(const tb_model *m, double t, const double *y, double *g)
      * holds it at exactly 0 for microseconds, a zero that root finding
      * cannot bracket (CVODE fails with "root found at and very near t"). */
     double l0_rate;
-    const double l0 = tb_segment_l0(s, t, &l0_rate);
+    const double l0 = tb_segment_l0_y(s, t, y, &l0_rate);
     const double elastic = s->EA * (stretch / l0 + SLACK_STRAIN_OFFSET);
     const double viscous = s->damping * ((r[0] * w[0] + r[1] * w[1] + r[2] * w[2]) / l - l * l0_rate / l0) / l0;
     /* continuous, and positive where tb_segment_tension_rw pulls */

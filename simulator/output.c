@@ -54,14 +54,15 @@ static int span_count(const tb_model *m)
 }
 
 /* The crawl's columns: S.l0, S.l0_rate, S.length_rate per crawling segment
- * (S.length, S.tension too for a piece's whole tether),
+ * (S.length, S.tension too for a piece's whole tether; S.l0_feedback,
+ * S.cm_error for the CM feedback's segment),
  * B.fx, B.fy, B.fz per body, the crawler's B.f_along, B.f_across,
  * B.f_normal, and B.dev_in, B.dev_out, B.dev per interior body. */
 static int crawl_columns(const tb_model *m)
 {
   int crawler;
   const int n = crawl_count(m, &crawler);
-  return n ? 3 * n + 2 * span_count(m) + 3 * m->nbodies + (crawler >= 0 ? 3 : 0) + 3 * (m->nbodies > 2 ? m->nbodies - 2 : 0) : 0;
+  return n ? 3 * n + 2 * span_count(m) + 2 * (m->feedback != NULL) + 3 * m->nbodies + (crawler >= 0 ? 3 : 0) + 3 * (m->nbodies > 2 ? m->nbodies - 2 : 0) : 0;
 }
 
 /* S.damper_force per damped segment (tb_system_set_damper). */
@@ -160,7 +161,7 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
   for (int k = 0; k < m->nsegments; k++) {
     double r[3], w[3], u[3], l, T;
     const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    tb_segment_tension_rw(&m->segments[k], t, r, w, stretch, tb_damper_force(&m->segments[k], y, stretch), u, &l, &T);
+    tb_segment_tension_rw(&m->segments[k], t, y, r, w, stretch, tb_damper_force(&m->segments[k], y, stretch), u, &l, &T);
     row[c++] = T;
     row[c++] = l;
   }
@@ -220,10 +221,10 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       double l0 = 0, rate = 0, length = 0, length_rate = 0, tension = 0;
       for (int q = q0; q <= q1; q++) {
         double r[3], w[3], u[3], l, T, lr;
-        l0 += tb_segment_l0(&m->segments[q], t, &lr);
-        rate += lr;
+        l0 += tb_segment_l0_y(&m->segments[q], t, y, &lr);
+        rate += lr + (m->segments[q].control >= 0 ? tb_feedback_rate(m, &tq, y) : 0.0);
         const double stretch = tb_segment_vectors(m, &tq, y, q, r, w);
-        tb_segment_tension_rw(&m->segments[q], t, r, w, stretch, tb_damper_force(&m->segments[q], y, stretch), u, &l,
+        tb_segment_tension_rw(&m->segments[q], t, y, r, w, stretch, tb_damper_force(&m->segments[q], y, stretch), u, &l,
                               &T);
         length += l;
         /* the actual length's rate: the ends' relative velocity along the segment */
@@ -234,6 +235,12 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       row[c++] = rate;
       row[c++] = length_rate;
       if (sg->span_name) row[c++] = length, row[c++] = tension;
+      if (sg->control >= 0) {
+        double err, rate_err;
+        tb_feedback_error(m, &tq, y, &err, &rate_err);
+        row[c++] = y[sg->control];
+        row[c++] = err;
+      }
     }
   /* What an accelerometer on each body reads: the specific force of the
    * tethers (tension / mass; gravity is not felt) and, with drag, of the
@@ -248,7 +255,7 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       if (sg->lower != i && sg->upper != i) continue;
       double r[3], w[3], u[3], l, T;
       const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-      tb_segment_tension_rw(sg, t, r, w, stretch, tb_damper_force(sg, y, stretch), u, &l, &T);
+      tb_segment_tension_rw(sg, t, y, r, w, stretch, tb_damper_force(sg, y, stretch), u, &l, &T);
       const double sign = sg->lower == i ? 1.0 : -1.0;
       for (int j = 0; j < 3; j++) f[j] += sign * T * m->bodies[i].inv_mass * u[j];
       if (i == crawler && sg->lower == i) memcpy(up, u, sizeof up);
@@ -309,6 +316,7 @@ static void write_header(const tb_system *sys, FILE *f)
         const char *name = sys->segments[k].span_name ? sys->segments[k].span_name : sys->segments[k].name;
         fprintf(f, ",%s.l0,%s.l0_rate,%s.length_rate", name, name, name);
         if (sys->segments[k].span_name) fprintf(f, ",%s.length,%s.tension", name, name);
+        if (sys->segments[k].control >= 0) fprintf(f, ",%s.l0_feedback,%s.cm_error", name, name);
       }
     for (int i = 0; i < sys->nbodies; i++) {
       fprintf(f, ",%s.fx,%s.fy,%s.fz", sys->bodies[i].name, sys->bodies[i].name, sys->bodies[i].name);

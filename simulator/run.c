@@ -546,8 +546,8 @@ static SUNLinearSolver vel_solver_create(const tb_system *sys, SUNContext ctx, t
 }
 
 /* The velocity system applies where the state is 6 numbers a body: a
- * damper's elongation and the thermal model's temperatures are first-order
- * states outside the structure. */
+ * damper's elongation, the thermal model's temperatures and the CM
+ * feedback's length are first-order states outside the structure. */
 static bool use_velocity_system(const tb_system *sys)
 {
   return state_size(sys) == 6 * sys->nbodies && sys->newton_matrix != 1;
@@ -612,6 +612,8 @@ static void fill_atol(const tb_system *sys, double rtol, double *atol)
   /* a dashpot's elongation is a length like the offsets */
   for (int k = 0; k < sys->nsegments; k++)
     if (sys->segments[k].damper >= 0) atol[sys->segments[k].damper] = rtol * L;
+  /* the CM feedback's length like the offsets */
+  if (sys->model.control >= 0) atol[sys->model.control] = rtol * L;
   /* a temperature to rtol of the initial one */
   for (int k = 0; k < sys->nsegments; k++)
     if (sys->segments[k].thermal >= 0) atol[sys->segments[k].thermal] = rtol * sys->env.temperature0;
@@ -1166,7 +1168,8 @@ int tb_system_velocity_solve(tb_system *sys, double t, const double *y, double g
   int status = tb_system_prepare(sys);
   if (status != TB_SIM_OK) return status;
   if (!y || !b || !x) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "velocity solve: y, b or x is NULL");
-  if (sys->ndampers) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "velocity solve: the system has dampers");
+  if (state_size(sys) != 6 * sys->nbodies)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "velocity solve: the system has dampers, temperatures or a CM feedback");
   const int n = state_size(sys);
   tb_run_ctx c = {.model = &sys->model, .n = n};
   tb_solver s = {0};

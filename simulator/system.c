@@ -132,6 +132,7 @@ tb_system *tb_system_create(void)
   sys->error_body = sys->error_segment = -1;
   sys->gravity = (tb_gravity){.mu = TB_EARTH_MU, .Re = TB_EARTH_RADIUS};
   sys->orbit = (tb_orbit){.radius = TB_EARTH_RADIUS + 300e3};
+  sys->feedback.segment = -1;
   return sys;
 }
 
@@ -310,7 +311,7 @@ int tb_system_add_segment(tb_system *sys, const char *name, int lower, double le
   tb_unprepare(sys);
   sys->segments[sys->nsegments] = (tb_segment){.name = copy, .lower = lower, .upper = lower + 1, .length = length,
                                                .EA = EA, .damping = damping, .damper = -1,
-                                               .thermal = -1};
+                                               .thermal = -1, .control = -1};
   return sys->nsegments++;
 }
 
@@ -319,6 +320,7 @@ int tb_system_set_crawl(tb_system *sys, int lengthens, int shortens, const tb_cr
   if (!sys) return TB_SIM_EINVAL;
   tb_clear_error(sys);
   tb_unprepare(sys);
+  sys->feedback.segment = -1;
   for (int k = 0; k < sys->nsegments; k++) {
     sys->segments[k].crawl = 0;
     free(sys->segments[k].span_name);
@@ -467,10 +469,34 @@ int tb_system_set_crawl_balance(tb_system *sys, int segment, double factor)
     return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl balance: %s (%.17g m) would be used up by %.17g x %.17g m",
                    g->name, g->length, factor, c->law.distance);
   tb_unprepare(sys);
+  sys->feedback.segment = -1;
   g->crawl = 2;
   g->crawl_factor = factor;
   g->crawl_start = c->crawl_start;
   g->law = c->law;
+  return TB_SIM_OK;
+}
+
+int tb_system_set_crawl_feedback(tb_system *sys, int segment, int body, double gain, double lead, double lag)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  if (segment < 0 || segment >= sys->nsegments || sys->segments[segment].crawl != 2)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment,
+                   "crawl feedback: needs the balancing segment (tb_system_set_crawl_balance; given %d of %d)", segment,
+                   sys->nsegments);
+  const tb_segment *g = &sys->segments[segment];
+  if (body < 0 || body >= sys->nbodies)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "crawl feedback: no body %d (of %d)", body, sys->nbodies);
+  if (!isfinite(gain) || !(lead >= 0) || !isfinite(lead) || !(lag > 0) || !isfinite(lag))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment,
+                   "crawl feedback: the gain must be finite, the lead >= 0 and the lag > 0, both finite");
+  if (g->damping != 0)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment,
+                   "%s: crawl feedback: the feedback's rate is not in the Kelvin-Voigt strain rate (give damping 0)",
+                   g->name);
+  tb_unprepare(sys);
+  sys->feedback = (tb_cm_feedback){.segment = segment, .body = body, .gain = gain, .lead = lead, .lag = lag};
   return TB_SIM_OK;
 }
 
@@ -619,6 +645,35 @@ int tb_system_prepare(tb_system *sys)
                               tb_fail(sys, TB_SIM_EINVAL, -1, k, "%s: the thermal strain's rate with Kelvin-Voigt "
                                       "damping is not modelled (give damping 0 or no thermal model)",
                                       sys->segments[k].name));
+  /* The CM feedback's state comes last. */
+  tb_cm_feedback *fb = &sys->feedback;
+  for (int k = 0; k < ns; k++) sys->segments[k].control = -1;
+  m->feedback = NULL;
+  m->control = -1;
+  if (fb->segment >= 0) {
+    tb_segment *g = &sys->segments[fb->segment];
+    const char *why = g->damper_k > 0 ? "a damper on the segment (its state would follow the feedback's length)"
+                      : thermal       ? "the thermal model (the thermal strain of the feedback's length)"
+                      : sys->pass_gap > 0 ? "a pass gap (passes rewire the balancing tether)"
+                                          : NULL;
+    double W = 0, below = 0;
+    for (int i = 0; i < nb; i++) {
+      W += sys->bodies[i].mass;
+      if (i <= g->lower) below += sys->bodies[i].mass;
+    }
+    if (!why && !isfinite(W)) why = "an infinite mass (the CM is that body)";
+    if (why)
+      return prepare_failed(sys, x, NULL,
+                            tb_fail(sys, TB_SIM_EINVAL, -1, fb->segment, "%s: crawl feedback: not modelled with %s",
+                                    g->name, why));
+    /* quasi-static de/dz: lengthening the segment moves the bodies above it
+     * up by z (m_below / M) relative to the CM, those below down by
+     * z (m_above / M) */
+    fb->plant = fb->body > g->lower ? below / W : -(W - below) / W;
+    fb->e0 = 0;
+    m->control = g->control = state_size(sys) - 1;
+    m->feedback = fb;
+  }
   m->env = sys->has_env ? &sys->env : NULL;
   if (m->env) {
     /* equatorial -> computation: Rx(-inclination) Rz(-raan) (x to the node,
@@ -722,6 +777,12 @@ int tb_system_prepare(tb_system *sys)
   /* the tethers start at the thermal strain's reference temperature */
   for (int k = 0; k < ns; k++)
     if (sys->segments[k].thermal >= 0) sys->y0[sys->segments[k].thermal] = sys->env.temperature0;
+  /* the feedback starts at z = 0, its error measured from the start's */
+  if (m->feedback) {
+    const tb_turn q0 = tb_turn_at(m, 0.0);
+    double rate;
+    tb_feedback_error(m, &q0, sys->y0, &fb->e0, &rate);
+  }
   /* Offsets are integrated to rtol of the initial departure, or of 1e-6 of
    * the tether's length when the start is the equilibrium itself. */
   sys->atol_length = fmax(dmax, 1e-6 * sys->length_scale);

@@ -78,10 +78,35 @@ typedef struct {
   /* Its temperature's state y[thermal] (the environment's thermal model;
    * assigned by prepare, after the dampers'; -1: none). */
   int thermal;
+  /* The CM feedback's state y[control] (tb_system_set_crawl_feedback; the
+   * last state, assigned by prepare; -1: none): the feedback's part z of the
+   * balancing segment's unstretched length, l0 = length + f dl(t - start) + z. */
+  int control;
 } tb_segment;
+
+/* The closed-loop CM control on a balancing segment (tb_system_set_crawl_feedback,
+ * docs/elevator-scenarios.md "Tether 1's CM feedback"): with the error
+ * e = e_hat(t).(d_body - d_cm) - e0 (e_hat = (cos nt, sin nt, 0), the
+ * reference configuration's radial axis; e0 its value at t = 0),
+ *   lag z' = -z - (gain / plant) (e + lead e').
+ * segment -1: none. */
+typedef struct {
+  int segment, body;
+  double gain, lead, lag;
+  double plant; /* de/dz quasi-static: the mass below the segment over the whole (prepare) */
+  double e0;    /* the error's offset at the start (prepare) */
+} tb_cm_feedback;
 
 /* Unstretched length of segment s at time t and its rate (rate may be NULL). */
 TB_HIDDEN double tb_segment_l0(const tb_segment *s, double t, double *rate);
+/* The same with the CM feedback's part y[control] (y NULL: none, as at t = 0);
+ * the rate is the feed-forward's alone (the feedback's z' enters where the
+ * Kelvin-Voigt damping would use it only, and a segment with feedback has
+ * none: tb_system_set_crawl_feedback). */
+static inline double tb_segment_l0_y(const tb_segment *s, double t, const double *y, double *rate)
+{
+  return tb_segment_l0(s, t, rate) + (s->control >= 0 && y ? y[s->control] : 0.0);
+}
 
 /* ---- dynamics.c: the Jacobian's block pattern ---- */
 
@@ -95,6 +120,10 @@ typedef struct {
 /* Block ids the Jacobian fill writes, per body and per segment. */
 typedef struct {
   int dd, dv, vd, vv;
+  /* With the CM feedback: the controller's row in this body's position
+   * columns (entry c at cd + c * cd_stride) and velocity columns (cv
+   * likewise); -1 without it. */
+  int cd, cd_stride, cv, cv_stride;
 } tb_body_blocks;
 typedef struct {
   int va_db, vb_da, va_vb, vb_va;
@@ -105,6 +134,9 @@ typedef struct {
   /* Its temperature's column: rows v_a (3), v_b (3), z (1, with a damper),
    * T (1) from tcol on; -1 without the thermal model. */
   int tcol;
+  /* The CM feedback's column (its balancing segment only): rows v_a (3),
+   * v_b (3), the controller (1) from ccol on; -1 otherwise. */
+  int ccol;
 } tb_segment_blocks;
 
 typedef struct {
@@ -135,6 +167,8 @@ typedef struct {
   tb_pattern pattern;
   const tb_environment *env; /* NULL: none (the system's copy) */
   double eq_to_comp[9];    /* the equatorial axes to the computation's (row-major) */
+  const tb_cm_feedback *feedback; /* NULL: none (the system's) */
+  int control;             /* the feedback's state, or -1 */
 } tb_model;
 
 struct tb_system {
@@ -154,6 +188,7 @@ struct tb_system {
   bool normal_atol_floored;  /* out-of-plane atol floored as the in-plane (tests) */
   int newton_matrix;         /* tb_system_set_newton_matrix (tests): 0 reduced where it applies, 1 full, -1 reduced with a sign error */
   double pass_gap;           /* tb_system_set_crawl_pass_gap: m; 0: the crawl passes no bead */
+  tb_cm_feedback feedback;   /* tb_system_set_crawl_feedback; segment -1: none */
 
   int nbodies, cap_bodies;
   tb_body *bodies;
@@ -193,10 +228,12 @@ TB_HIDDEN long tb_output_last_row(const tb_run_options *options);
 /* The state: per body its departure delta from the reference configuration
  * and the rate of that departure (6 numbers a body), then one dashpot
  * elongation per damped segment, in segment order, then with the thermal
- * model every segment's temperature, in segment order. */
+ * model every segment's temperature, in segment order, then the CM
+ * feedback's length z (tb_system_set_crawl_feedback). */
 static inline int state_size(const tb_system *sys)
 {
-  return 6 * sys->nbodies + sys->ndampers + (sys->has_env && sys->env.thermal ? sys->nsegments : 0);
+  return 6 * sys->nbodies + sys->ndampers + (sys->has_env && sys->env.thermal ? sys->nsegments : 0) +
+         (sys->feedback.segment >= 0);
 }
 static inline int body_offset(int i) { return 6 * i; }
 
@@ -226,8 +263,13 @@ TB_HIDDEN bool tb_segment_tension(const tb_segment *s, const double *da, const d
  * rate w and its stretch l - l0(t) (given separately: see
  * tb_segment_vectors). Strain e = (l - l0)/l0, its rate
  * e' = (l' l0 - l l0')/l0^2 (a crawling segment's l0 changes). */
-TB_HIDDEN bool tb_segment_tension_rw(const tb_segment *s, double t, const double r[3], const double w[3],
-                           double stretch, double damper_force, double u[3], double *l, double *T);
+TB_HIDDEN bool tb_segment_tension_rw(const tb_segment *s, double t, const double *y, const double r[3],
+                                     const double w[3], double stretch, double damper_force, double u[3], double *l,
+                                     double *T);
+/* The CM feedback's error e and its rate at (t, y) (docs/elevator-scenarios.md). */
+TB_HIDDEN void tb_feedback_error(const tb_model *m, const tb_turn *q, const double *y, double *e, double *rate);
+/* The feedback's z' at (t, y). */
+TB_HIDDEN double tb_feedback_rate(const tb_model *m, const tb_turn *q, const double *y);
 /* The force of segment s's damper, k (stretch - z), at state y (0 without
  * one): added to the tension, which stays >= 0. */
 static inline double tb_damper_force(const tb_segment *s, const double *y, double stretch)

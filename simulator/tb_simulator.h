@@ -209,6 +209,20 @@ int tb_system_set_crawl_pass_gap(tb_system *sys, double gap);
  * (quasi-statically, the stretch's change aside). Its S.l0, S.l0_rate are
  * in the output. */
 int tb_system_set_crawl_balance(tb_system *sys, int segment, double factor);
+/* Closes the loop on that balance (call after it; tb_system_set_crawl and
+ * tb_system_set_crawl_balance remove it): the balancing segment's l0 gains
+ * a state z, l0 + factor dl(t - start) + z, driven by the error e of body's
+ * offset from the CM along the reference configuration's radial axis
+ * (its value at t = 0 subtracted):
+ *   lag z' = -z - (gain / g) (e + lead e'),
+ * g the quasi-static de/dz (m_below / M for a body above the segment). A
+ * lead compensator: stable on the segment's undamped longitudinal mode for
+ * lead > lag, gain >= 0 (docs/elevator-scenarios.md, "Tether 1's CM
+ * feedback"); the low-frequency error is divided by 1 + gain. The segment
+ * has no Kelvin-Voigt damping; prepare refuses a damper on it, the thermal
+ * model, a pass gap and an infinite mass. The output adds S.l0_feedback (z);
+ * S.l0 and S.l0_rate include it. */
+int tb_system_set_crawl_feedback(tb_system *sys, int segment, int body, double gain, double lead, double lag);
 /* A longitudinal damper on a segment: a spring of `stiffness` (N/m) in
  * series with a dashpot (N s/m), the pair in parallel with the segment
  * (docs/analytic/longitudinal-damper.md). Its state is the dashpot's elongation z: the damper's

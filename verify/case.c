@@ -883,11 +883,50 @@ static int crawl_fit(tb_case_spec *c, char *why, size_t n, const char **field)
   return 0;
 }
 
+/* crawl.feedback: {holds: BODY, gain: K, lead: T_d, lag: T_l}, the balance
+ * closed on BODY's offset from the CM (docs/elevator-scenarios.md, "Tether
+ * 1's CM feedback"). */
+static int parse_feedback(parse_ctx *p, map_ref crawl, tb_case_spec *c)
+{
+  static const char *const keys[] = {"holds", "gain", "lead", "lag", NULL};
+  map_ref m;
+  if (get_map(p, crawl, "crawl", "feedback", false, &m)) return -1;
+  if (!m.map) return 0;
+  if (check_keys(p, m, "crawl.feedback", keys)) return -1;
+  if (c->crawl.balances < 0) return fail(p, m.line, "crawl.feedback", "a feedback closes the balance: give crawl.balances");
+  for (int k = 0; k < c->nsegments; k++)
+    if (c->segments[k].mass > 0)
+      return fail(p, m.line, "crawl.feedback", "'%s' is massive: the feedback is modelled on massless tethers only",
+                  c->segments[k].name);
+  char name[TB_NAME_MAX];
+  int line;
+  if (get_string(p, m, "crawl.feedback", "holds", true, name, sizeof name, &line) < 0) return -1;
+  for (int i = 0; i < c->nbodies; i++)
+    if (!strcmp(c->bodies[i].name, name)) c->crawl.feedback_body = i;
+  if (c->crawl.feedback_body < 0) return fail(p, line, "crawl.feedback.holds", "'%s' is not a body", name);
+  if (c->crawl.feedback_body <= c->crawl.balances)
+    return fail(p, line, "crawl.feedback.holds", "'%s' must be above the balancing segment '%s'", name,
+                c->segments[c->crawl.balances].name);
+  double *K = &c->crawl.feedback_gain, *lead = &c->crawl.feedback_lead, *lag = &c->crawl.feedback_lag;
+  if (get_number(p, m, "crawl.feedback", "gain", true, K) < 0) return -1;
+  if (!(*K >= 0) || isinf(*K)) return fail(p, p->value_line, "crawl.feedback.gain", "must be >= 0 and finite");
+  if (get_number(p, m, "crawl.feedback", "lag", true, lag) < 0 ||
+      need_positive(p, p->value_line, "crawl.feedback.lag", *lag, false) ||
+      get_number(p, m, "crawl.feedback", "lead", true, lead) < 0 ||
+      need_positive(p, p->value_line, "crawl.feedback.lead", *lead, false))
+    return -1;
+  if (!(*lead > *lag))
+    return fail(p, p->value_line, "crawl.feedback.lead",
+                "%.17g s must exceed the lag %.17g s (the loop is stable on an undamped longitudinal mode only "
+                "with a lead)", *lead, *lag);
+  return 0;
+}
+
 static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
 {
   static const char *const keys[] = {"law", "distance", "alpha_inv", "gamma", "delay", "chi", "tau",
-                                     "start", "lengthens", "shortens", "balances", "pass_gap", NULL};
-  c->crawl.lengthens = c->crawl.shortens = c->crawl.balances = -1;
+                                     "start", "lengthens", "shortens", "balances", "pass_gap", "feedback", NULL};
+  c->crawl.lengthens = c->crawl.shortens = c->crawl.balances = c->crawl.feedback_body = -1;
   map_ref m;
   if (get_map(p, root, "", "crawl", false, &m)) return -1;
   if (!m.map) return 0;
@@ -965,6 +1004,7 @@ static int parse_crawl(parse_ctx *p, map_ref root, tb_case_spec *c)
     if (k > (a < b ? a : b))
       return fail(p, bline, "crawl.balances", "'%s' must be below the crawler", c->segments[k].name);
   }
+  if (parse_feedback(p, m, c)) return -1;
   char why[300];
   const char *field = "";
   if (crawl_fit(c, why, sizeof why, &field)) {

@@ -198,6 +198,10 @@ typedef struct {
     int balances;            /* tether 1's balance: a segment below the crawler, or -1 */
     double balance_factor;   /* its l0 + factor dl: m_crawler / (the masses below it) */
     double pass_gap;         /* m: where the crawler passes a bead (tb_system_set_crawl_pass_gap); 0: no passes */
+    /* The balance's CM feedback (crawl.feedback; tb_system_set_crawl_feedback):
+     * body feedback_body's offset from the CM held; -1: none (open loop). */
+    int feedback_body;
+    double feedback_gain, feedback_lead, feedback_lag; /* 1, s, s */
     int line;
   } crawl;
   tb_case_environment environment;

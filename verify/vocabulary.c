@@ -971,6 +971,10 @@ static bool known_column(const tb_case_spec *c, const char *col)
            /* a massive one's whole length and its tension at the crawler (its pieces have their own) */
            (c->segments[k].mass > 0 && (!strcmp(q, "length") || !strcmp(q, "tension")))))
         return true;
+    /* the CM feedback's length and error (crawl.feedback) */
+    if (c->crawl.feedback_body >= 0 && !strcmp(owner, c->segments[c->crawl.balances].name) &&
+        (!strcmp(q, "l0_feedback") || !strcmp(q, "cm_error")))
+      return true;
     /* the interior bodies' deflections from the line through the end bodies */
     static const char *const dq[] = {"dev_in", "dev_out", "dev", NULL};
     for (int i = 1; i + 1 < c->nbodies; i++)

@@ -8,7 +8,7 @@ if(NOT TARGET tb_compare OR NOT TARGET tb_analytic)
   return()
 endif()
 tb_unit_test(test_simulator test_jacobian.c test_system.c test_run.c test_linear_modes.c test_fast_ops.c
-  test_elevator.c test_damper.c test_environment.c)
+  test_elevator.c test_damper.c test_environment.c test_feedback.c)
 target_link_libraries(test_simulator PRIVATE tb_simulator tb_compare tb_analytic PkgConfig::tb_gsl m)
 # test_fast_ops.c compares fast_ops.c with SUNDIALS' own serial vector and sparse matrix.
 target_link_libraries(test_simulator PRIVATE SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse)

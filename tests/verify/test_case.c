@@ -2257,6 +2257,30 @@ Test(case_crawl, balance)
   expect_parse_error(text, "t.yaml:22: crawl.balances: 's3' already crawls");
   snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s9\n", head);
   expect_parse_error(text, "t.yaml:22: crawl.balances: 's9' is not a segment of the tether");
+  /* the balance's CM feedback (docs/elevator-scenarios.md, "Tether 1's CM feedback") */
+  snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s1\n  feedback: {holds: a, gain: 2, lead: 100, lag: 20}\n", head);
+  c = parse_ok(text);
+  cr_assert_eq(tb_case_get(c)->crawl.feedback_body, 1);
+  cr_assert_eq(tb_case_get(c)->crawl.feedback_gain, 2.0);
+  cr_assert_eq(tb_case_get(c)->crawl.feedback_lead, 100.0);
+  cr_assert_eq(tb_case_get(c)->crawl.feedback_lag, 20.0);
+  tb_case_free(c);
+  snprintf(text, sizeof text, "%s  shortens: s3\n  feedback: {holds: a, gain: 2, lead: 100, lag: 20}\n", head);
+  expect_parse_error(text, "t.yaml:22: crawl.feedback: a feedback closes the balance: give crawl.balances");
+  snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s1\n  feedback: {holds: a, gain: -2, lead: 100, lag: 20}\n", head);
+  expect_parse_error(text, "t.yaml:23: crawl.feedback.gain: must be >= 0 and finite");
+  snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s1\n  feedback: {holds: a, gain: 2, lead: 100, lag: 0}\n", head);
+  expect_parse_error(text, "t.yaml:23: crawl.feedback.lag: must be positive and finite");
+  snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s1\n  feedback: {holds: a, gain: 2, lead: 20, lag: 100}\n", head);
+  expect_parse_error(text, "t.yaml:23: crawl.feedback.lead: 20 s must exceed the lag 100 s (the loop is stable on an undamped longitudinal mode only with a lead)");
+  snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s1\n  feedback: {holds: p, gain: 2, lead: 100, lag: 20}\n", head);
+  expect_parse_error(text, "t.yaml:23: crawl.feedback.holds: 'p' must be above the balancing segment 's1'");
+  snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s1\n  feedback: {holds: q, gain: 2, lead: 100, lag: 20}\n", head);
+  expect_parse_error(text, "t.yaml:23: crawl.feedback.holds: 'q' is not a body");
+  snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s1\n  feedback: {holds: a, gain: 2, lead: 100, lag: 20, kp: 1}\n", head);
+  expect_parse_error(text, "t.yaml:23: crawl.feedback.kp: unknown key");
+  snprintf(text, sizeof text, "%s  shortens: s3\n  balances: s1\n  feedback: {holds: a, lead: 100, lag: 20}\n", head);
+  expect_parse_error(text, "t.yaml:23: crawl.feedback.gain: missing");
 }
 
 /* ---- tether[k].damper (docs/analytic/longitudinal-damper.md) ---- */
