@@ -454,20 +454,21 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
     put(p, values, p->body_blocks[i].vd, G, 1.0);
   }
   if (m->feedback) {
-    /* z' = (-z - (gain/plant)(e + lead e'))/lag, e and e' linear in the
-     * departures (tb_feedback_error): the body's minus the mass-weighted mean,
-     * along e_hat = (c, s, 0) and its rate n (-s, c, 0). */
+    /* z' = (-z - (gain/plant)(e + lead e'))/lag: e and e' through the
+     * bodies' share in the CM and the held body's own (tb_feedback_geometry) */
     const tb_cm_feedback *f = m->feedback;
+    tb_feedback_geometry fg;
+    tb_feedback_geometry_at(m, &tq, y, &fg);
     double W = 0;
     for (int i = 0; i < m->nbodies; i++) W += m->bodies[i].mass;
-    const double g = -f->gain / (f->plant * f->lag), c = tq.c, s = tq.s, n = tq.n;
-    const double pos[3] = {c - f->lead * n * s, s + f->lead * n * c, 0}, vel[3] = {f->lead * c, f->lead * s, 0};
+    const double g = -f->gain / (f->plant * f->lag);
     for (int i = 0; i < m->nbodies; i++) {
       const tb_body_blocks *bb = &p->body_blocks[i];
-      const double wi = g * ((i == f->body) - m->bodies[i].mass / W);
+      const double w = m->bodies[i].mass / W, sw = (i == f->body) - w;
       for (int j = 0; j < 3; j++) {
-        values[bb->cd + j * bb->cd_stride] = wi * pos[j];
-        values[bb->cv + j * bb->cv_stride] = wi * vel[j];
+        const double de = sw * fg.ex[j] + w * fg.Prho_A[j], dr = sw * fg.PV_A[j] + w * fg.G[j];
+        values[bb->cd + j * bb->cd_stride] = g * (de + f->lead * dr);
+        values[bb->cv + j * bb->cv_stride] = g * f->lead * de;
       }
     }
     values[p->segment_blocks[f->segment].ccol + 6] = -1.0 / f->lag;

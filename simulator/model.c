@@ -90,31 +90,51 @@ bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
                                0.0, u, l, T);
 }
 
-void tb_feedback_error(const tb_model *m, const tb_turn *q, const double *y, double *e, double *rate)
+void tb_feedback_geometry_at(const tb_model *m, const tb_turn *q, const double *y, tb_feedback_geometry *g)
 {
-  /* Linear in the state: the departures' mass-weighted mean q_cm, and the
-   * reference configuration's offsets x (from the CM: their mean is 0 to
-   * round-off, kept). */
+  /* The CM's offset from the reference point and its velocity from the
+   * bodies' offsets (as the output's row_values forms them), the held
+   * body's rho and nu relative to it, the CM's local vertical ex. */
   const tb_cm_feedback *f = m->feedback;
-  double W = 0, xc = 0, qc[6] = {0};
+  double R[3], V[3], dcm[3] = {0}, vcm[3] = {0}, W = 0, rho[3], nu[3];
+  tb_reference_point(m, q, R, V);
   for (int i = 0; i < m->nbodies; i++) {
-    const double w = m->bodies[i].mass, *qi = y + body_offset(i);
-    W += w;
-    xc += w * m->eq_offset[i];
-    for (int j = 0; j < 6; j++) qc[j] += w * qi[j];
+    double d[3], v[3];
+    tb_body_offset(m, q, y, i, d, v);
+    for (int j = 0; j < 3; j++) dcm[j] += m->bodies[i].mass * d[j], vcm[j] += m->bodies[i].mass * v[j];
+    W += m->bodies[i].mass;
   }
-  const double *qs = y + body_offset(f->body);
-  double p[6];
-  for (int j = 0; j < 6; j++) p[j] = qs[j] - qc[j] / W;
-  const double n = q->n, c = q->c, s = q->s;
-  *e = (m->eq_offset[f->body] - xc / W) + c * p[0] + s * p[1] - f->e0;
-  *rate = n * (-s * p[0] + c * p[1]) + c * p[3] + s * p[4];
+  double ds[3], vs[3], Rc[3], Vc[3];
+  tb_body_offset(m, q, y, f->body, ds, vs);
+  for (int j = 0; j < 3; j++) {
+    dcm[j] /= W, vcm[j] /= W;
+    rho[j] = ds[j] - dcm[j], nu[j] = vs[j] - vcm[j];
+    Rc[j] = R[j] + dcm[j], Vc[j] = V[j] + vcm[j];
+  }
+  const double A = sqrt(Rc[0] * Rc[0] + Rc[1] * Rc[1] + Rc[2] * Rc[2]);
+  double *ex = g->ex;
+  for (int j = 0; j < 3; j++) ex[j] = Rc[j] / A;
+  const double a = rho[0] * ex[0] + rho[1] * ex[1] + rho[2] * ex[2];
+  const double b = Vc[0] * ex[0] + Vc[1] * ex[1] + Vc[2] * ex[2];
+  const double cn = nu[0] * ex[0] + nu[1] * ex[1] + nu[2] * ex[2];
+  const double rv = rho[0] * Vc[0] + rho[1] * Vc[1] + rho[2] * Vc[2];
+  double Prho[3], PV[3], Pnu[3];
+  for (int j = 0; j < 3; j++) Prho[j] = rho[j] - a * ex[j], PV[j] = Vc[j] - b * ex[j], Pnu[j] = nu[j] - cn * ex[j];
+  g->e = a - f->e0;
+  /* e' = nu.ex + rho.P Vcm / A (ex' = P Vcm / A) */
+  g->rate = cn + (rho[0] * PV[0] + rho[1] * PV[1] + rho[2] * PV[2]) / A;
+  /* d/dRcm of e' at fixed rho, nu: P nu / A - (rho.Vcm) ex / A^2 - (b P rho + a P Vcm) / A^2 + a b ex / A^2 */
+  for (int j = 0; j < 3; j++) {
+    g->Prho_A[j] = Prho[j] / A;
+    g->PV_A[j] = PV[j] / A;
+    g->G[j] = Pnu[j] / A + ((a * b - rv) * ex[j] - b * Prho[j] - a * PV[j]) / (A * A);
+  }
 }
 
 double tb_feedback_rate(const tb_model *m, const tb_turn *q, const double *y)
 {
   const tb_cm_feedback *f = m->feedback;
-  double e, rate;
-  tb_feedback_error(m, q, y, &e, &rate);
-  return (-y[m->control] - f->gain / f->plant * (e + f->lead * rate)) / f->lag;
+  tb_feedback_geometry g;
+  tb_feedback_geometry_at(m, q, y, &g);
+  return (-y[m->control] - f->gain / f->plant * (g.e + f->lead * g.rate)) / f->lag;
 }

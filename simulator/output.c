@@ -236,10 +236,10 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       row[c++] = length_rate;
       if (sg->span_name) row[c++] = length, row[c++] = tension;
       if (sg->control >= 0) {
-        double err, rate_err;
-        tb_feedback_error(m, &tq, y, &err, &rate_err);
+        tb_feedback_geometry fg;
+        tb_feedback_geometry_at(m, &tq, y, &fg);
         row[c++] = y[sg->control];
-        row[c++] = err;
+        row[c++] = fg.e;
       }
     }
   /* What an accelerometer on each body reads: the specific force of the

@@ -780,8 +780,9 @@ int tb_system_prepare(tb_system *sys)
   /* the feedback starts at z = 0, its error measured from the start's */
   if (m->feedback) {
     const tb_turn q0 = tb_turn_at(m, 0.0);
-    double rate;
-    tb_feedback_error(m, &q0, sys->y0, &fb->e0, &rate);
+    tb_feedback_geometry g0;
+    tb_feedback_geometry_at(m, &q0, sys->y0, &g0);
+    fb->e0 = g0.e;
   }
   /* Offsets are integrated to rtol of the initial departure, or of 1e-6 of
    * the tether's length when the start is the equilibrium itself. */

@@ -86,8 +86,8 @@ typedef struct {
 
 /* The closed-loop CM control on a balancing segment (tb_system_set_crawl_feedback,
  * docs/elevator-scenarios.md "Tether 1's CM feedback"): with the error
- * e = e_hat(t).(d_body - d_cm) - e0 (e_hat = (cos nt, sin nt, 0), the
- * reference configuration's radial axis; e0 its value at t = 0),
+ * e = ex.(d_body - d_cm) - e0 (ex the CM's local vertical; e0 its value at
+ * t = 0: the output's B.x less its start),
  *   lag z' = -z - (gain / plant) (e + lead e').
  * segment -1: none. */
 typedef struct {
@@ -266,8 +266,17 @@ TB_HIDDEN bool tb_segment_tension(const tb_segment *s, const double *da, const d
 TB_HIDDEN bool tb_segment_tension_rw(const tb_segment *s, double t, const double *y, const double r[3],
                                      const double w[3], double stretch, double damper_force, double u[3], double *l,
                                      double *T);
-/* The CM feedback's error e and its rate at (t, y) (docs/elevator-scenarios.md). */
-TB_HIDDEN void tb_feedback_error(const tb_model *m, const tb_turn *q, const double *y, double *e, double *rate);
+/* The CM feedback's error at (t, y) (docs/elevator-scenarios.md): e =
+ * rho.ex - e0, rho the held body's offset from the CM, ex the CM's local
+ * vertical (as the output's B.x), its rate, and what the Jacobian needs:
+ * with w = m_i / M and s = [i is the held body], de/dq_i = de'/dv_i =
+ * (s - w) ex + w Prho_A, de'/dq_i = (s - w) PV_A + w G (q_i, v_i body i's
+ * departure and its rate; P = I - ex ex^T, A = |R_cm|). */
+typedef struct {
+  double e, rate;
+  double ex[3], Prho_A[3], PV_A[3], G[3];
+} tb_feedback_geometry;
+TB_HIDDEN void tb_feedback_geometry_at(const tb_model *m, const tb_turn *q, const double *y, tb_feedback_geometry *g);
 /* The feedback's z' at (t, y). */
 TB_HIDDEN double tb_feedback_rate(const tb_model *m, const tb_turn *q, const double *y);
 /* The force of segment s's damper, k (stretch - z), at state y (0 without

@@ -212,8 +212,8 @@ int tb_system_set_crawl_balance(tb_system *sys, int segment, double factor);
 /* Closes the loop on that balance (call after it; tb_system_set_crawl and
  * tb_system_set_crawl_balance remove it): the balancing segment's l0 gains
  * a state z, l0 + factor dl(t - start) + z, driven by the error e of body's
- * offset from the CM along the reference configuration's radial axis
- * (its value at t = 0 subtracted):
+ * offset from the CM along the CM's local vertical (the output's B.x; its
+ * value at t = 0 subtracted):
  *   lag z' = -z - (gain / g) (e + lead e'),
  * g the quasi-static de/dz (m_below / M for a body above the segment). A
  * lead compensator: stable on the segment's undamped longitudinal mode for

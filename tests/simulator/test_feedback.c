@@ -2,7 +2,8 @@
  * test_feedback.c - tether 1's CM feedback (tb_system_set_crawl_feedback,
  * docs/elevator-scenarios.md "Tether 1's CM feedback"): its Jacobian row and
  * column against differences, the hold it reaches against the open loop's,
- * its negative control (gain 0 holds no better than the open loop), and the builder's and prepare's refusals.
+ * its negative controls (gain 0 holds no better than the open loop, a sign
+ * error diverges), and the builder's and prepare's refusals.
  */
 #include "sim_test.h"
 
@@ -80,9 +81,9 @@ Test(feedback, jacobian_matches_differences)
       col += j == 24 && i != 24 && Jij != 0;
     }
   }
-  /* row z: the in-plane position and velocity components of 4 bodies (z'
-   * reads e along (c, s, 0)) and z itself; column z: s1's ends' 3 + 3 */
-  cr_assert_eq(row, 4 * 4 + 1, "%d non-zero entries in the feedback's row", row);
+  /* row z: every position and velocity component of the 4 bodies (the CM's
+   * local vertical turns with each) and z itself; column z: s1's ends' 3 + 3 */
+  cr_assert_eq(row, 4 * 6 + 1, "%d non-zero entries in the feedback's row", row);
   cr_assert_eq(col, 6, "%d non-zero entries in the feedback's column", col);
   tb_system_free(sys);
 }
@@ -127,6 +128,46 @@ Test(feedback, holds_the_station_closer_than_the_open_loop, .timeout = 120)
   /* negative control: the gain 0 leaves the feedforward alone (z decays from 0: stays 0) */
   cr_assert(fabs(none - open) < 1e-6 * open, "gain 0: %.6e m, open loop %.6e m", none, open);
   cr_assert(none > 2.5e-3, "gain 0 passes the hold: %.4e m", none);
+}
+
+/* The largest |s1.cm_error| of a run to 150 s (before the crawl) from the
+ * start with z = 1 mm: the loop's own response to a step of its length. */
+static double step_response(double gain)
+{
+  scratch_dir sd;
+  scratch_make(&sd);
+  char path[PATH_MAX];
+  scratch_path(&sd, "step.csv", path, sizeof path);
+  tb_system *sys = elevator();
+  assert_sim(sys, tb_system_set_crawl_feedback(sys, 0, 1, gain, 100.0, 20.0), TB_SIM_OK);
+  double y[25];
+  assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+  y[24] = 1e-3;
+  assert_sim(sys, tb_system_set_initial_state(sys, y), TB_SIM_OK);
+  const tb_run_options o = {TB_INTEGRATOR_BDF, 1e-12, 150.0, 1.0, 0};
+  assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, NULL), TB_SIM_OK);
+  tb_system_free(sys);
+  tb_table *t = tb_table_create();
+  cr_assert_eq(tb_table_load(t, path), 0, "%s", tb_table_error(t));
+  const double *e = column(t, "s1.cm_error");
+  double worst = 0;
+  for (size_t i = 0; i < tb_table_rows(t); i++) worst = fmax(worst, fabs(e[i]));
+  tb_table_free(t);
+  return worst;
+}
+
+Test(feedback, a_sign_error_diverges)
+{
+  /* z = 1 mm would move the station g z = 39.5 um from the CM
+   * quasi-statically; the loop (K = 2) takes it back within its lag, before
+   * s1's 270 s mode moves the station: measured 4.29e-6 m, bound 1e-5 m.
+   * The sign error (K = -2: a root at +1/19 s in the single-mode model)
+   * grows it instead: measured 8.98e-3 m by 150 s, over 100 times the
+   * loop's and above 1 mm. (Run no further: the divergence slackens s1,
+   * and the run then grinds through the slack/taut events.) */
+  const double good = step_response(2.0), bad = step_response(-2.0);
+  cr_assert(good > 0 && good < 1e-5, "K = 2: %.3e m", good);
+  cr_assert(bad > 1e-3 && bad > 100 * good, "K = -2: %.3e m, K = 2: %.3e m", bad, good);
 }
 
 Test(feedback, refusals)
