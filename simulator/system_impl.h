@@ -82,6 +82,9 @@ typedef struct {
    * last state, assigned by prepare; -1: none): the feedback's part z of the
    * balancing segment's unstretched length, l0 = length + f dl(t - start) + z. */
   int control;
+  /* Tests only (tb_system_set_tension_only_off): the segment pushes when
+   * compressed, as a simulator that ignores the tension-only law would. */
+  bool pushes;
 } tb_segment;
 
 /* The closed-loop CM control on a balancing segment (tb_system_set_crawl_feedback,

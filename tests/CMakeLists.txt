@@ -66,6 +66,14 @@ tb_convergence_test(converge_wg1_rtol wg1-out-of-plane "" --rtols 1e-7,1e-9,1e-1
                     --expect-order 0.85:0.15)
 tb_convergence_test(converge_wg3_massless_rtol wg3-massless "" --rtols 1e-7,1e-9,1e-11,1e-13 --integrator bdf
                     --expect-order 0.85:0.15)
+# Through 56 slack phases (wg3-impulse-slack, 112 transitions at every
+# rtol): the tension history at 0.859 over 1e-10 .. 1e-13 (differences
+# 2.2e-2, 3.1e-3, 4.2e-4 N of its 117 N: a factor 7.1 and 7.3 per decade);
+# from 1e-9 the first step is pre-asymptotic (a factor 3.0), from 1e-7 the
+# order over the study is 0.51. 0.3 s. BDF's band, so it names bdf (auto
+# runs adams on this impulse).
+tb_convergence_test(converge_wg3_slack_rtol wg3-impulse-slack "" --rtols 1e-10,1e-11,1e-12,1e-13
+                    --integrator bdf --expect-order 0.85:0.15)
 # In beads: the node chain's O(N^-2). Over the first 600 s of wg2 (before
 # the string modes' phase errors build up) the libration angles and the
 # subsatellite's position converge at 2.01, 1.81, 1.87 and 1.81 over
@@ -99,6 +107,12 @@ add_test(NAME reference_wg1_cheap
          COMMAND tetherbench reference wg1-out-of-plane --rtol 1e-12 -o ${CMAKE_CURRENT_BINARY_DIR}/wg1-cheap.csv
                  --against ${PROJECT_SOURCE_DIR}/reference/wg1-out-of-plane/reference.csv)
 set_tests_properties(reference_wg1_cheap PROPERTIES LABELS convergence)
+# The same for wg3-impulse-slack (rtol 1e-12 against the 1e-13 reference:
+# its tension history differs by its error estimate, 3.6e-6).
+add_test(NAME reference_wg3_slack_cheap
+         COMMAND tetherbench reference wg3-impulse-slack --rtol 1e-12 -o ${CMAKE_CURRENT_BINARY_DIR}/wg3-slack-cheap.csv
+                 --against ${PROJECT_SOURCE_DIR}/reference/wg3-impulse-slack/reference.csv)
+set_tests_properties(reference_wg3_slack_cheap PROPERTIES LABELS convergence)
 # The reference files are those their checksums name (reference/SHA256SUMS):
 # a reference changed by hand or by a regeneration not recorded there fails.
 # Negative control: a copy with one digit changed fails the same check.
@@ -120,6 +134,21 @@ add_test(NAME reference_wg1_off_rows
          COMMAND sh -c "\"$1\" run wg1-out-of-plane --dt-out 2.5 --quiet -o \"$2\" && \"$1\" validate wg1-out-of-plane \"$2\""
                  sh $<TARGET_FILE:tetherbench> ${CMAKE_CURRENT_BINARY_DIR}/wg1-2.5s.csv)
 set_tests_properties(reference_wg1_off_rows PROPERTIES LABELS benchmark)
+# Slack intervals from rows every 1 s, twice the case's 0.5 s: the
+# crossing rule's straight line through other rows than the reference's
+# moves them by 0.028 s of the 0.035 s tolerance.
+add_test(NAME reference_wg3_slack_off_rows
+         COMMAND sh -c "\"$1\" run wg3-impulse-slack --dt-out 1 --quiet -o \"$2\" && \"$1\" validate wg3-impulse-slack \"$2\""
+                 sh $<TARGET_FILE:tetherbench> ${CMAKE_CURRENT_BINARY_DIR}/wg3-slack-1s.csv)
+set_tests_properties(reference_wg3_slack_off_rows PROPERTIES LABELS benchmark)
+# wg3-impulse-slack's slack-intervals check through validate: the suite's
+# record passes; one interval's end 1.01 tolerances late, one interval
+# missing, and a tether that pushes each fail (exit 1) naming the interval
+# (tests/cli/slack_intervals.py; 0.99 tolerances passes).
+add_test(NAME slack_intervals_controls
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/slack_intervals.py $<TARGET_FILE:tetherbench>
+                 ${CMAKE_CURRENT_BINARY_DIR}/slack-intervals)
+set_tests_properties(slack_intervals_controls PROPERTIES LABELS benchmark PASS_REGULAR_EXPRESSION "\ncontrols caught\n")
 # The same for the elevator's crawl (docs/elevator-scenarios.md): rows every
 # 1 s depart from the 5 s reference by 4.6e-7 of the 9.4e-6 tolerance.
 add_test(NAME reference_elevator_off_rows
@@ -136,6 +165,16 @@ add_test(NAME check_harris_priester_control_exponential
                  ${CMAKE_CURRENT_BINARY_DIR}/harris-priester-exponential.yaml)
 set_tests_properties(check_harris_priester_control_exponential PROPERTIES LABELS benchmark
                      PASS_REGULAR_EXPRESSION "drag_at_start +FAIL[^\n]*\n[^\n]*bulge_swing +FAIL.*exit status 1")
+# The continuum reference's control: wg2's tether in 32 node beads (a
+# model too coarse for the checks, which admit 64) fails every check of
+# wg2-bowed-tether-continuum (docs/working-group-cases.md), where against a
+# bead-model reference another bead count would be n/a.
+add_test(NAME check_wg2_continuum_control_32_beads
+         COMMAND sh -c "sed 's/tether_overrides: {beads: 64}/tether_overrides: {beads: 32}/' \"$1\" > \"$3\" && grep -q 'beads: 32}' \"$3\" && \"$2\" check \"$3\"; echo \"exit status $?\""
+                 sh ${PROJECT_SOURCE_DIR}/testcases/wg2-bowed-tether-continuum.yaml $<TARGET_FILE:tetherbench>
+                 ${CMAKE_CURRENT_BINARY_DIR}/wg2-continuum-32.yaml)
+set_tests_properties(check_wg2_continuum_control_32_beads PROPERTIES LABELS benchmark
+                     PASS_REGULAR_EXPRESSION "theta_history +FAIL[^\n]*\n[^\n]*phi_history +FAIL[^\n]*\n[^\n]*bow_in_history +FAIL[^\n]*\n[^\n]*bow_out_history +FAIL[^\n]*\n[^\n]*subsatellite_x_history +FAIL[^\n]*\n[^\n]*subsatellite_z_history +FAIL.*exit status 1")
 if(TB_LONG_TESTS)
   tb_convergence_test(converge_longitudinal_fixed_long modes-longitudinal-fixed 8,16,32,64,128 --expect-order 2:0.25)
   tb_convergence_test(converge_longitudinal_two_masses_long modes-longitudinal-two-masses 8,16,32,64,128 --expect-order 2:0.25)

@@ -188,7 +188,7 @@ Test(case_parse, every_check_field)
                                                       "energy-drift", "axial-momentum-drift", "jacobi-drift",
                                                       "energy-increase", "decay-rate", "peak", "peak-time",
                                                       "mean-change", "max-change", "band-amplitude", "crossing-time",
-                                                      "mean", "slope", "band-jump"};
+                                                      "mean", "slope", "band-jump", "slack-intervals"};
   for (int i = 0; i < TB_MEASURE_COUNT; i++) {
     cr_assert_str_eq(tb_measure_name((tb_measure)i), names[i]);
     cr_assert_eq(tb_measure_parse(names[i]), i);
@@ -443,7 +443,8 @@ Test(case_errors, bad_measure)
   /* The field carries its item, as every other message does. */
   assert_parse_error(text, "t.yaml:15: checks[0].measure: 'freq' is not one of frequency, amplitude, max-deviation, "
                            "max-out-of-plane, energy-drift, axial-momentum-drift, jacobi-drift, energy-increase, "
-                           "decay-rate, peak, peak-time, mean-change, max-change, band-amplitude, crossing-time, mean, slope, band-jump");
+                           "decay-rate, peak, peak-time, mean-change, max-change, band-amplitude, crossing-time, mean, slope, band-jump, "
+                           "slack-intervals");
 }
 
 Test(case_errors, check_without_reason)
@@ -1030,7 +1031,7 @@ Test(case_rules, messages_escape_bytes)
   expect_parse_error(text, "t.yaml:14: checks[0].measure: '\\xc2\\x9b2J' is not one of frequency, amplitude, "
                            "max-deviation, max-out-of-plane, energy-drift, axial-momentum-drift, jacobi-drift, "
                            "energy-increase, decay-rate, peak, peak-time, mean-change, max-change, band-amplitude, "
-                   "crossing-time, mean, slope, band-jump");
+                   "crossing-time, mean, slope, band-jump, slack-intervals");
 }
 
 Test(case_rules, infinite_masses)
@@ -2047,6 +2048,43 @@ Test(case_rules, peak_measures_need_the_reference)
   tb_case_free(c);
 }
 
+/* slack-intervals reads a tension and compares with the reference only; a
+ * control of the kind that moves times (frequency) applies, one that
+ * scales the column (amplitude: zero stays zero) does not. */
+Test(case_rules, slack_intervals_needs_a_tension_and_the_reference)
+{
+  static const char head[] =
+    "id: p\n" EARTH "orbit: {altitude: 300000.0}\n"
+    "bodies: [{name: a, mass: 1000}, {name: b, mass: 100}]\n"
+    "tether: [{name: s, length: 1000, EA: 1.0e+4}]\n"
+    "run: {orbits: 1, dt_out: 5}\n"
+    "checks:\n";
+  static const struct {
+    const char *check, *error;
+  } bad[] = {
+    {"  - {name: k, measure: slack-intervals, column: s.length, expected: reference, tolerance: 0.1, reason: r}\n",
+     "t.yaml:8: checks[0].column: slack-intervals reads a segment's tension (SEGMENT.tension), not 's.length'"},
+    {"  - {name: k, measure: slack-intervals, column: s.tension, expected: zero, tolerance: 0.1, reason: r}\n",
+     "t.yaml:8: checks[0].expected: slack-intervals cannot compare with 'zero'"},
+    {"  - {name: k, measure: slack-intervals, column: s.tension, expected: reference, tolerance: 0.1, reason: r, "
+     "control: {kind: amplitude, size: 1.0e-3}}\n",
+     "t.yaml:8: checks[0].control.kind: 'amplitude': slack-intervals cannot see this kind of error"},
+  };
+  char text[2048];
+  tb_case *c = tb_case_create();
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    snprintf(text, sizeof text, "%s%s", head, bad[i].check);
+    cr_assert_eq(tb_case_parse(c, "t.yaml", text, strlen(text)), TB_VERIFY_ECASE, "%s", bad[i].check);
+    cr_assert(strstr(tb_case_error(c), bad[i].error), "%s\nexpected: %s", tb_case_error(c), bad[i].error);
+  }
+  /* the control: a tension, the reference, a clock error */
+  snprintf(text, sizeof text, "%s%s", head,
+           "  - {name: k, measure: slack-intervals, column: s.tension, expected: reference, tolerance: 0.1, "
+           "reason: r, control: {kind: frequency, size: 1.0e-5}}\n");
+  cr_assert_eq(tb_case_parse(c, "t.yaml", text, strlen(text)), TB_VERIFY_OK, "%s", tb_case_error(c));
+  tb_case_free(c);
+}
+
 /* ---- crawl: the elevator's controlled segments (docs/cases.md, "Crawl") ---- */
 
 /* Three bodies (station, elevator, upper) on two massless segments; lines 1-13. */
@@ -2495,4 +2533,40 @@ Test(case_environment, its_columns)
   expect_check_error(damper_head, "max-deviation", "s.temperature", "reference", NULL, "column", AT_COLUMN,
                      "'s.temperature' is not a column of this case's record (line.theta, line.phi, cm.rx.., BODY.x.., "
                      "SEGMENT.length, SEGMENT.tension)");
+}
+
+Test(case_parse, continuum_reference)
+{
+  /* reference: {model: continuum, beads: [...]}: the case's reference is
+   * the continuous tether's (reference/README.md, "Continuum references") */
+  static const char head[] = "id: t\n" EARTH "orbit: {altitude: 400.0e+3}\n"               /* 1-3 */
+                             "bodies:\n  - {name: a, mass: 1000}\n  - {name: b, mass: 500}\n" /* 4-6 */
+                             "tether:\n  - {name: s, length: 1000, EA: 2.0e+4%s}\n"         /* 7-8 */
+                             "run: {t_end: 100, dt_out: 10}\n"                              /* 9 */
+                             "reference: %s\n";                                              /* 10 */
+  char text[1024];
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: continuum, beads: [8, 16, 32, 64]}");
+  tb_case *c = parse_ok(text);
+  const tb_case_spec *sp = tb_case_get(c);
+  cr_assert_eq(sp->reference.continuum, 1);
+  cr_assert_eq(sp->reference.nbeads, 4);
+  cr_assert(sp->reference.beads[0] == 8 && sp->reference.beads[3] == 64);
+  tb_case_free(c);
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: bead-model}");
+  c = parse_ok(text);
+  cr_assert_eq(tb_case_get(c)->reference.continuum, 0);
+  tb_case_free(c);
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: exact}");
+  expect_parse_error(text, "t.yaml:10: reference.model: 'exact' is not continuum or bead-model");
+  snprintf(text, sizeof text, head, "", "{model: continuum, beads: [8, 16, 32]}");
+  expect_parse_error(text, "t.yaml:10: reference.model: a continuum reference needs a segment with mass (beads)");
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: continuum, beads: [8, 16]}");
+  expect_parse_error(text, "t.yaml:10: reference.beads: give 3 or 4 bead counts, increasing (the finest is the "
+                           "reference; 4 give the order's error bar)");
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: continuum, beads: [8, 32, 16]}");
+  expect_parse_error(text, "t.yaml:10: reference.beads[2]: the counts must increase");
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: continuum, beads: [8, 16.5, 32]}");
+  expect_parse_error(text, "t.yaml:10: reference.beads[1]: must be a whole number from 1 to 1024");
+  snprintf(text, sizeof text, head, ", mass: 5, beads: 8", "{model: bead-model, beads: [8, 16, 32]}");
+  expect_parse_error(text, "t.yaml:10: reference.beads: only a continuum reference is made from bead counts");
 }
