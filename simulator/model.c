@@ -57,22 +57,22 @@ double tb_segment_vectors(const tb_model *m, const tb_turn *tq, const double *y,
   const double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   /* A crawling segment: l0(t) - l0(0) is the law's dl, formed apart. */
   const double l00 = sg->crawl ? tb_segment_l0(sg, 0.0, NULL) : sg->length;
-  const double dl0 = sg->crawl ? tb_segment_l0(sg, tq->t, NULL) - l00 : 0.0;
+  const double dl0 = (sg->crawl ? tb_segment_l0(sg, tq->t, NULL) - l00 : 0.0) + (sg->control >= 0 ? y[sg->control] : 0.0);
   const double stretch = (dx - l00) - dl0 + (2.0 * dx * p + ee) / (l + dx);
   if (sg->thermal < 0) return stretch;
   /* the thermal strain lengthens the unstretched segment by l0 alpha (T - T0) */
   return stretch - (l00 + dl0) * m->env->expansion * (y[sg->thermal] - m->env->temperature0);
 }
 
-bool tb_segment_tension_rw(const tb_segment *s, double t, const double r[3], const double w[3], double stretch,
-                           double damper_force, double u[3], double *l, double *T)
+bool tb_segment_tension_rw(const tb_segment *s, double t, const double *y, const double r[3], const double w[3],
+                           double stretch, double damper_force, double u[3], double *l, double *T)
 {
   *l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   for (int i = 0; i < 3; i++) u[i] = r[i] / *l;
   *T = 0.0;
   if (!(stretch > 0) && !s->pushes) return false; /* slack: a tether does not push */
   double l0_rate;
-  const double l0 = tb_segment_l0(s, t, &l0_rate);
+  const double l0 = tb_segment_l0_y(s, t, y, &l0_rate);
   const double strain = stretch / l0;
   const double rate = ((u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) - *l * l0_rate / l0) / l0;
   const double T_ = s->EA * strain + s->damping * rate + damper_force;
@@ -86,6 +86,55 @@ bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
 {
   const double r[3] = {db[0] - da[0], db[1] - da[1], db[2] - da[2]};
   const double w[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
-  return tb_segment_tension_rw(s, 0.0, r, w, sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - tb_segment_l0(s, 0.0, NULL),
+  return tb_segment_tension_rw(s, 0.0, NULL, r, w, sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - tb_segment_l0(s, 0.0, NULL),
                                0.0, u, l, T);
+}
+
+void tb_feedback_geometry_at(const tb_model *m, const tb_turn *q, const double *y, tb_feedback_geometry *g)
+{
+  /* The CM's offset from the reference point and its velocity from the
+   * bodies' offsets (as the output's row_values forms them), the held
+   * body's rho and nu relative to it, the CM's local vertical ex. */
+  const tb_cm_feedback *f = m->feedback;
+  double R[3], V[3], dcm[3] = {0}, vcm[3] = {0}, W = 0, rho[3], nu[3];
+  tb_reference_point(m, q, R, V);
+  for (int i = 0; i < m->nbodies; i++) {
+    double d[3], v[3];
+    tb_body_offset(m, q, y, i, d, v);
+    for (int j = 0; j < 3; j++) dcm[j] += m->bodies[i].mass * d[j], vcm[j] += m->bodies[i].mass * v[j];
+    W += m->bodies[i].mass;
+  }
+  double ds[3], vs[3], Rc[3], Vc[3];
+  tb_body_offset(m, q, y, f->body, ds, vs);
+  for (int j = 0; j < 3; j++) {
+    dcm[j] /= W, vcm[j] /= W;
+    rho[j] = ds[j] - dcm[j], nu[j] = vs[j] - vcm[j];
+    Rc[j] = R[j] + dcm[j], Vc[j] = V[j] + vcm[j];
+  }
+  const double A = sqrt(Rc[0] * Rc[0] + Rc[1] * Rc[1] + Rc[2] * Rc[2]);
+  double *ex = g->ex;
+  for (int j = 0; j < 3; j++) ex[j] = Rc[j] / A;
+  const double a = rho[0] * ex[0] + rho[1] * ex[1] + rho[2] * ex[2];
+  const double b = Vc[0] * ex[0] + Vc[1] * ex[1] + Vc[2] * ex[2];
+  const double cn = nu[0] * ex[0] + nu[1] * ex[1] + nu[2] * ex[2];
+  const double rv = rho[0] * Vc[0] + rho[1] * Vc[1] + rho[2] * Vc[2];
+  double Prho[3], PV[3], Pnu[3];
+  for (int j = 0; j < 3; j++) Prho[j] = rho[j] - a * ex[j], PV[j] = Vc[j] - b * ex[j], Pnu[j] = nu[j] - cn * ex[j];
+  g->e = a - f->e0;
+  /* e' = nu.ex + rho.P Vcm / A (ex' = P Vcm / A) */
+  g->rate = cn + (rho[0] * PV[0] + rho[1] * PV[1] + rho[2] * PV[2]) / A;
+  /* d/dRcm of e' at fixed rho, nu: P nu / A - (rho.Vcm) ex / A^2 - (b P rho + a P Vcm) / A^2 + a b ex / A^2 */
+  for (int j = 0; j < 3; j++) {
+    g->Prho_A[j] = Prho[j] / A;
+    g->PV_A[j] = PV[j] / A;
+    g->G[j] = Pnu[j] / A + ((a * b - rv) * ex[j] - b * Prho[j] - a * PV[j]) / (A * A);
+  }
+}
+
+double tb_feedback_rate(const tb_model *m, const tb_turn *q, const double *y)
+{
+  const tb_cm_feedback *f = m->feedback;
+  tb_feedback_geometry g;
+  tb_feedback_geometry_at(m, q, y, &g);
+  return (-y[m->control] - f->gain / f->plant * (g.e + f->lead * g.rate)) / f->lag;
 }
