@@ -1118,7 +1118,6 @@ static double start_ring(const tb_system *sys)
 static double crawl_ring(const tb_system *sys)
 {
   double k = 0, a0 = 0;
-  int crawler = -1;
   for (int q = 0; q < sys->nsegments; q++) {
     const tb_segment *g = &sys->segments[q];
     if (g->crawl != 1 && g->crawl != -1) continue;
@@ -1126,7 +1125,7 @@ static double crawl_ring(const tb_system *sys)
     tb_crawl_summary sum;
     if (g->law.kind != TB_CRAWL_RE && tb_crawl_summarize(&g->law, &sum) == TB_ANALYTIC_OK) a0 = fabs(sum.start_acceleration);
   }
-  crawler = tb_system_crawler(sys);
+  const int crawler = tb_system_crawler(sys);
   if (!(a0 > 0) || !(k > 0)) return 0;
   const double m = crawler >= 0 ? sys->bodies[crawler].mass : INFINITY;
   return isfinite(m) ? a0 * m / k : 0;

@@ -134,4 +134,31 @@ static inline const double *column(const tb_table *t, const char *name)
   return c;
 }
 
+/* The representative elevator system (docs/elevator-scenarios.md): Kevlar 29,
+ * 1 mm, E = 70 GPa: EA = E pi d^2/4. */
+#define E_EA (70.0e9 * M_PI * 1.0e-6 / 4.0)
+#define E_R (T_RE + 400.0e3)
+/* The lower platform's mass the cases write (kg, rounded to 0.1 kg). */
+#define E_LOWER_MASS 10496.6
+
+/* d: the elevator moved d up the tether before the start (s2 = 1000 m + d,
+ * s3 = 9000 m - d), as a crawl leaves it. */
+static inline tb_system *elevator_system(double lower_mass, double d)
+{
+  tb_system *sys = tb_system_create();
+  cr_assert_not_null(sys);
+  const tb_gravity g = {T_MU, T_RE, T_J2, 0, 0, {0, 0, 0}};
+  const tb_orbit o = {E_R, 0.0, 28.5 * M_PI / 180};
+  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "lower", lower_mass), 0);
+  cr_assert_eq(tb_system_add_body(sys, "station", 2.4e5), 1);
+  cr_assert_eq(tb_system_add_body(sys, "elevator", 5000.0), 2);
+  cr_assert_eq(tb_system_add_body(sys, "upper", 1.0e4), 3);
+  cr_assert_eq(tb_system_add_segment(sys, "s1", 0, 10.0e3, E_EA, 0), 0);
+  cr_assert_eq(tb_system_add_segment(sys, "s2", 1, 1.0e3 + d, E_EA, 0), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "s3", 2, 9.0e3 - d, E_EA, 0), 2);
+  return sys;
+}
+
 #endif

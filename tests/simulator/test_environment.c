@@ -17,9 +17,6 @@
 #define RHO_450 1.585e-12
 #define H_450 60.828e3
 
-#define E_EA (70.0e9 * M_PI * 1.0e-6 / 4.0)
-#define E_R (T_RE + 400.0e3)
-#define E_LOWER_MASS 10496.6
 #define E_INC (28.5 * M_PI / 180)
 
 Test(environment, exponential_density_at_stated_altitudes)

@@ -7,27 +7,12 @@
  */
 #include "sim_test.h"
 
-#define E_EA (70.0e9 * M_PI * 1.0e-6 / 4.0)
-#define E_R (T_RE + 400.0e3)
-#define E_LOWER_MASS 10496.6
 
 /* The elevator1 system (testcases/database.yaml), crawling as
  * elevator-balanced-100: s2 lengthens, s3 shortens, s1 balances. */
 static tb_system *elevator(void)
 {
-  tb_system *sys = tb_system_create();
-  cr_assert_not_null(sys);
-  const tb_gravity g = {T_MU, T_RE, T_J2, 0, 0, {0, 0, 0}};
-  const tb_orbit o = {E_R, 0.0, 28.5 * M_PI / 180};
-  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
-  cr_assert_eq(tb_system_add_body(sys, "lower", E_LOWER_MASS), 0);
-  cr_assert_eq(tb_system_add_body(sys, "station", 2.4e5), 1);
-  cr_assert_eq(tb_system_add_body(sys, "elevator", 5000.0), 2);
-  cr_assert_eq(tb_system_add_body(sys, "upper", 1.0e4), 3);
-  cr_assert_eq(tb_system_add_segment(sys, "s1", 0, 10.0e3, E_EA, 0), 0);
-  cr_assert_eq(tb_system_add_segment(sys, "s2", 1, 1.0e3, E_EA, 0), 1);
-  cr_assert_eq(tb_system_add_segment(sys, "s3", 2, 9.0e3, E_EA, 0), 2);
+  tb_system *sys = elevator_system(E_LOWER_MASS, 0.0);
   const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3};
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
   assert_sim(sys, tb_system_set_crawl_balance(sys, 0, 5000.0 / E_LOWER_MASS), TB_SIM_OK);

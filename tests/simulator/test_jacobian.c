@@ -299,6 +299,29 @@ Test(jacobian, crawling_segments_match_differences)
   tb_system_free(sys);
 }
 
+/* Two tethers of two damped pieces each, one bead in each (bodies lower,
+ * seg1.b1, middle, seg2.b1, upper), the crawler (middle) between them, in
+ * the tilted frame: the pieces next to it crawl from 100 s (RE, 1/alpha =
+ * 100 s, Dt = 500 s) over `distance`, passing beads at `gap` (0: none). */
+static const char *const two_tether_bodies[5] = {"lower", "seg1.b1", "middle", "seg2.b1", "upper"};
+
+static tb_system *two_tether_crawl(double distance, double gap)
+{
+  tb_system *sys = tilted_system();
+  static const double mass[5] = {80.0, 2.0, 60.0, 3.0, 100.0};
+  for (int i = 0; i < 5; i++) cr_assert_eq(tb_system_add_body(sys, two_tether_bodies[i], mass[i]), i);
+  cr_assert_eq(tb_system_add_segment(sys, "seg1.s1", 0, 200.0, 1e5, 2e5), 0);
+  cr_assert_eq(tb_system_add_segment(sys, "seg1.s2", 1, 200.0, 1e5, 2e5), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "seg2.s1", 2, 300.0, 2e5, 5e5), 2);
+  cr_assert_eq(tb_system_add_segment(sys, "seg2.s2", 3, 300.0, 2e5, 5e5), 3);
+  const tb_crawl_law law = {TB_CRAWL_RE, distance, 100.0, 4.0, 500.0, 0.0, 1e-3};
+  assert_sim(sys, tb_system_set_crawl_pass_gap(sys, gap), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 100.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl_tether(sys, 1, 0, 1, "seg1"), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_crawl_tether(sys, 2, 2, 3, "seg2"), TB_SIM_OK);
+  return sys;
+}
+
 /* d(acceleration of body i)/d(position of body j), largest entry of the block. */
 static double coupling(tb_system *sys, const double *J, int i, int j)
 {
@@ -316,19 +339,7 @@ Test(jacobian, after_a_bead_pass_matches_differences)
    * becomes seg1.b1 - seg2.b1 - middle - upper, so the Jacobian's pattern
    * changes. After the pass, mid-crawl, the analytic Jacobian matches
    * central differences of the rewired equations. */
-  tb_system *sys = tilted_system();
-  static const char *const names[5] = {"lower", "seg1.b1", "middle", "seg2.b1", "upper"};
-  static const double mass[5] = {80.0, 2.0, 60.0, 3.0, 100.0};
-  for (int i = 0; i < 5; i++) cr_assert_eq(tb_system_add_body(sys, names[i], mass[i]), i);
-  cr_assert_eq(tb_system_add_segment(sys, "seg1.s1", 0, 200.0, 1e5, 2e5), 0);
-  cr_assert_eq(tb_system_add_segment(sys, "seg1.s2", 1, 200.0, 1e5, 2e5), 1);
-  cr_assert_eq(tb_system_add_segment(sys, "seg2.s1", 2, 300.0, 2e5, 5e5), 2);
-  cr_assert_eq(tb_system_add_segment(sys, "seg2.s2", 3, 300.0, 2e5, 5e5), 3);
-  const tb_crawl_law law = {TB_CRAWL_RE, 400.0, 100.0, 4.0, 500.0, 0.0, 1e-3};
-  assert_sim(sys, tb_system_set_crawl_pass_gap(sys, 1.0), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 100.0), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_crawl_tether(sys, 1, 0, 1, "seg1"), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_crawl_tether(sys, 2, 2, 3, "seg2"), TB_SIM_OK);
+  tb_system *sys = two_tether_crawl(400.0, 1.0);
   double y[36], e[3];
   line_direction(attitude_theta, attitude_phi, e);
   assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
@@ -359,18 +370,7 @@ Test(jacobian, crawling_pieces_of_beaded_tethers_match_differences)
    * 1 and 2), so their l0(t) and l0'(t) enter the Jacobian's blocks of the
    * crawler and the two beads, and the other pieces' stay fixed. Mid-crawl
    * as for the massless crawl (650 s, l0' ~ 2e-2 m/s). */
-  tb_system *sys = tilted_system();
-  static const char *const names[5] = {"lower", "seg1.b1", "middle", "seg2.b1", "upper"};
-  static const double mass[5] = {80.0, 2.0, 60.0, 3.0, 100.0};
-  for (int i = 0; i < 5; i++) cr_assert_eq(tb_system_add_body(sys, names[i], mass[i]), i);
-  cr_assert_eq(tb_system_add_segment(sys, "seg1.s1", 0, 200.0, 1e5, 2e5), 0);
-  cr_assert_eq(tb_system_add_segment(sys, "seg1.s2", 1, 200.0, 1e5, 2e5), 1);
-  cr_assert_eq(tb_system_add_segment(sys, "seg2.s1", 2, 300.0, 2e5, 5e5), 2);
-  cr_assert_eq(tb_system_add_segment(sys, "seg2.s2", 3, 300.0, 2e5, 5e5), 3);
-  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, 0.0, 1e-3};
-  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 100.0), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_crawl_tether(sys, 1, 0, 1, "seg1"), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_crawl_tether(sys, 2, 2, 3, "seg2"), TB_SIM_OK);
+  tb_system *sys = two_tether_crawl(10.0, 0.0);
   cr_assert_eq(tb_system_crawler(sys), 2);
   double y[36], e[3];
   line_direction(attitude_theta, attitude_phi, e);
@@ -389,8 +389,11 @@ Test(jacobian, crawling_pieces_of_beaded_tethers_match_differences)
   for (int i = 0; i < 5; i++) {
     double diff = 0;
     for (int j = 3; j < 6; j++) diff = fmax(diff, fabs(f1[body_base(sys, i) + j] - f0[body_base(sys, i) + j]));
-    if (i >= 1 && i <= 3) cr_assert_gt(diff, 1e-4, "%s: the crawl changes no acceleration (%g m/s^2)", names[i], diff);
-    else cr_assert_eq(diff, 0.0, "%s: the crawl reaches past the pieces beside the crawler (%g m/s^2)", names[i], diff);
+    if (i >= 1 && i <= 3)
+      cr_assert_gt(diff, 1e-4, "%s: the crawl changes no acceleration (%g m/s^2)", two_tether_bodies[i], diff);
+    else
+      cr_assert_eq(diff, 0.0, "%s: the crawl reaches past the pieces beside the crawler (%g m/s^2)",
+                   two_tether_bodies[i], diff);
   }
   tb_system_free(sys);
 }
