@@ -51,7 +51,8 @@ static int run(const options *o, int beads, double rtol, bool tilted, const char
   else if (tb_case_parse(c, "bench-beads", text, strlen(text)) || tb_case_set_beads(c, beads) ||
            tb_case_set_run(c, o->integrator, rtol, orbits * tb_case_get(c)->run.period, NAN))
     fprintf(stderr, "%s\n", tb_case_error(c));
-  else if (tb_runner_set_max_order(r, o->max_order) || (s = tb_runner_simulate(r, c, path, st)))
+  else if (tb_runner_set_max_order(r, o->max_order) || tb_runner_set_time_split(r, 1) ||
+           (s = tb_runner_simulate(r, c, path, st)))
     fprintf(stderr, "%s\n", tb_runner_error(r));
   tb_runner_free(r);
   tb_case_free(c);

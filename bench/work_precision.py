@@ -97,8 +97,10 @@ def run_ours(exe, case, args, rtol, out):
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)}: {r.stderr.strip()}")
-    m = re.search(r"([0-9.]+) CPU s", r.stderr)
-    return float(m.group(1))
+    # integration only, as the peers' solve_ivp call: the run's CPU less its
+    # writing of the CSV rows
+    m = re.search(r"([0-9.]+) CPU s, ([0-9.]+) s of it writing", r.stderr)
+    return float(m.group(1)) - float(m.group(2))
 
 
 def run_peer(case, args, rtol, out, initial_from):

@@ -1320,8 +1320,11 @@ static int cmd_run(int argc, char **argv)
     char slack[64] = "", passes[40] = "";
     if (st.slack_transitions) snprintf(slack, sizeof slack, ", %ld slack/taut transitions", st.slack_transitions);
     if (st.bead_passes) snprintf(passes, sizeof passes, ", %ld beads passed", st.bead_passes);
-    fprintf(stderr, "%s: wrote %s (%ld steps, %.3f CPU s, %s, rtol %g%s%s)\n", s->id, path, st.steps, st.cpu_seconds,
-            tb_integrator_name(st.integrator), s->run.rtol, slack, passes);
+    /* dirk's table depends on the system: named */
+    const bool table = st.integrator == TB_INTEGRATOR_DIRK && st.method;
+    fprintf(stderr, "%s: wrote %s (%ld steps, %.3f CPU s, %.3f s of it writing, %s%s%s, rtol %g%s%s)\n", s->id, path,
+            st.steps, st.cpu_seconds, st.output_seconds, tb_integrator_name(st.integrator), table ? " " : "",
+            table ? st.method : "", s->run.rtol, slack, passes);
   }
   tb_runner_free(r);
   free(path);

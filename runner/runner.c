@@ -36,6 +36,7 @@ struct tb_runner {
   void *progress_user;
   double output_limit;
   int max_order;           /* tb_run_options.max_order for every run; 0: the method's own */
+  bool time_split;         /* tb_runner_set_time_split */
   origin_map *origin;
 };
 
@@ -107,6 +108,13 @@ int tb_runner_set_max_order(tb_runner *r, int max_order)
   if (max_order < 0 || max_order > 12)
     return rfail(r, TB_RUNNER_EINVAL, "max order: %d is not in 0 .. 12", max_order);
   r->max_order = max_order;
+  return TB_RUNNER_OK;
+}
+
+int tb_runner_set_time_split(tb_runner *r, int on)
+{
+  if (!r) return TB_RUNNER_EINVAL;
+  r->time_split = on != 0;
   return TB_RUNNER_OK;
 }
 
@@ -389,6 +397,7 @@ int tb_runner_simulate(tb_runner *r, const tb_case *cs, const char *csv_path, tb
     return rfail(r, TB_RUNNER_ELIMIT, "the output would be %.3g MB (%ld rows every %g s over %g s): above the limit of %.4g MB",
                  bytes / 1e6, rows, o.dt_out, o.t_end, r->output_limit / 1e6);
   }
+  tb_system_set_time_split(sys, r->time_split);
   const int s = tb_system_run(sys, &o, csv_path, r->progress, r->progress_user, stats);
   if (s != TB_SIM_OK) {
     status = s == TB_SIM_EIO       ? TB_RUNNER_EIO

@@ -48,6 +48,9 @@ int tb_runner_set_output_limit(tb_runner *r, double bytes);
 /* The largest order of bdf and adams for every run (tb_run_options.max_order;
  * default 0: the method's own, 5 and 12). */
 int tb_runner_set_max_order(tb_runner *r, int max_order);
+/* on non-zero: every run measures where its time went (tb_system_set_time_split);
+ * default 0. */
+int tb_runner_set_time_split(tb_runner *r, int on);
 
 /* The case's system, prepared (caller frees it with tb_system_free). */
 int tb_runner_build(tb_runner *r, const tb_case *c, tb_system **system);

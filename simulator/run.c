@@ -44,6 +44,8 @@ typedef struct {
   bool nonfinite;           /* the last RHS evaluation met a non-finite state or derivative */
   double nonfinite_t;       /* at this time */
   char sundials_message[256]; /* SUNDIALS' last error or warning text */
+  bool time_split;          /* measure rhs_s .. solve_s (tb_system_set_time_split) */
+  int dirk_table;           /* dirk's ARKODE_DIRKTableID, chosen once a run (dirk_table) */
   double rhs_s, jac_s, factor_s, solve_s; /* time spent in each part (tb_run_stats) */
   long transitions;         /* slack/taut transitions located */
   int nslack, nshadow;      /* root functions: slack/taut per segment, then terminators per segment */
@@ -63,6 +65,14 @@ static double now_seconds(void)
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The split's clock, read only when asked for: two reads around every
+ * evaluation and solve cost about 3 % of a 10-bead run. */
+static double split_start(const tb_run_ctx *c) { return c->time_split ? now_seconds() : 0.0; }
+static void split_add(const tb_run_ctx *c, double *part, double t0)
+{
+  if (c->time_split) *part += now_seconds() - t0;
 }
 
 /* CPU seconds of the calling thread: a run's own, also when other runs use
@@ -127,13 +137,13 @@ static int rhs_cb(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
   if (c->stopped) return -1;
   const double *yv = N_VGetArrayPointer(y);
   double *f = N_VGetArrayPointer(ydot);
-  const double t0 = now_seconds();
+  const double t0 = split_start(c);
   c->nonfinite = !all_finite(yv, c->n);
   if (!c->nonfinite) {
     tb_rhs_eval(c->model, t, yv, f);
     c->nonfinite = !all_finite(f, c->n);
   }
-  c->rhs_s += now_seconds() - t0;
+  split_add(c, &c->rhs_s, t0);
   if (c->nonfinite) {
     c->nonfinite_t = t;
     return 1;
@@ -149,14 +159,14 @@ static int jac_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *use
 {
   (void)fy, (void)t1, (void)t2, (void)t3;
   tb_run_ctx *c = user;
-  const double t0 = now_seconds();
+  const double t0 = split_start(c);
   const tb_pattern *p = &c->model->pattern;
   /* CVODE may hand back a matrix it has modified; restore the fixed pattern. */
   sunindextype *cp = SUNSparseMatrix_IndexPointers(J), *ri = SUNSparseMatrix_IndexValues(J);
   for (int col = 0; col <= c->n; col++) cp[col] = p->colptr[col];
   for (int q = 0; q < p->nnz; q++) ri[q] = p->rowind[q];
   tb_jacobian_fill(c->model, t, N_VGetArrayPointer(y), SUNSparseMatrix_Data(J));
-  c->jac_s += now_seconds() - t0;
+  split_add(c, &c->jac_s, t0);
   return 0;
 }
 
@@ -197,17 +207,17 @@ static int tk_space(SUNLinearSolver S, long *rw, long *iw) { return SUNLinSolSpa
 
 static int tk_setup(SUNLinearSolver S, SUNMatrix A)
 {
-  const double t0 = now_seconds();
+  const double t0 = split_start(tk(S)->c);
   const int r = SUNLinSolSetup(tk(S)->klu, A);
-  tk(S)->c->factor_s += now_seconds() - t0;
+  split_add(tk(S)->c, &tk(S)->c->factor_s, t0);
   return r;
 }
 
 static int tk_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
 {
-  const double t0 = now_seconds();
+  const double t0 = split_start(tk(S)->c);
   const int r = SUNLinSolSolve(tk(S)->klu, A, x, b, tol);
-  tk(S)->c->solve_s += now_seconds() - t0;
+  split_add(tk(S)->c, &tk(S)->c->solve_s, t0);
   return r;
 }
 
@@ -310,14 +320,14 @@ static void vs_fill(vel_solver *v, double gamma)
 static int vs_linsys(tb_run_ctx *c, double t, N_Vector y, int jok, int *jcur, double gamma)
 {
   vel_solver *v = c->vel;
-  const double t0 = now_seconds();
+  const double t0 = split_start(c);
   if (!jok) {
     tb_jacobian_fill(c->model, t, N_VGetArrayPointer(y), v->J);
     for (int e = 0; e < 9 * v->nkb; e++) v->kval[e] = v->J[v->kq[e]];
   }
   *jcur = !jok;
   vs_fill(v, gamma);
-  c->jac_s += now_seconds() - t0;
+  split_add(c, &c->jac_s, t0);
   return 0;
 }
 
@@ -344,9 +354,9 @@ static int cv_linsys_cb(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix A, sun
 static int vs_setup(SUNLinearSolver S, SUNMatrix A)
 {
   (void)A; /* it is vs(S)->V */
-  const double t0 = now_seconds();
+  const double t0 = split_start(vs(S)->c);
   const int r = SUNLinSolSetup(vs(S)->klu, vs(S)->V);
-  vs(S)->c->factor_s += now_seconds() - t0;
+  split_add(vs(S)->c, &vs(S)->c->factor_s, t0);
   return r;
 }
 
@@ -355,7 +365,7 @@ static int vs_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
 {
   (void)A;
   vel_solver *v = vs(S);
-  const double t0 = now_seconds();
+  const double t0 = split_start(v->c);
   const double *bb = N_VGetArrayPointer(b), g = v->gamma;
   double *xx = N_VGetArrayPointer(x), *bv = N_VGetArrayPointer(v->bv);
   const double *xv = N_VGetArrayPointer(v->xv);
@@ -379,7 +389,7 @@ static int vs_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
       xx[6 * i + k] = bb[6 * i + k] + g * xv[3 * i + k];
       xx[6 * i + 3 + k] = xv[3 * i + k];
     }
-  v->c->solve_s += now_seconds() - t0;
+  split_add(v->c, &v->c->solve_s, t0);
   return r;
 }
 
@@ -673,6 +683,8 @@ static int newton_solver_create(tb_system *sys, tb_solver *s, tb_run_ctx *c)
   return TB_SIM_OK;
 }
 
+static ARKODE_DIRKTableID dirk_table(const tb_system *sys);
+
 static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, tb_run_ctx *c, double t0,
                          const double *y0)
 {
@@ -700,15 +712,15 @@ static int solver_create(tb_system *sys, const tb_run_options *o, tb_solver *s, 
     return TB_SIM_OK;
   }
   if (o->integrator == TB_INTEGRATOR_DIRK) {
-    /* ARK5(4)8L[2]SA's implicit table: ESDIRK, order 5, A- and L-stable,
-     * stiffly accurate; Newton iterations with the analytic Jacobian. */
+    /* An ESDIRK of order 5, A- and L-stable, stiffly accurate (dirk_table);
+     * Newton iterations with the analytic Jacobian. */
     s->ark = ARKStepCreate(NULL, rhs_cb, t0, s->y, s->ctx);
     if (!s->ark) return tb_fail(sys, TB_SIM_ENOMEM, -1, -1, "ARKStepCreate failed (out of memory)");
     if ((status = newton_solver_create(sys, s, c)) != TB_SIM_OK) return status;
     flag = ARKStepSetErrHandlerFn(s->ark, err_cb, c);
     flag |= ARKStepSetUserData(s->ark, c);
     flag |= ARKStepSVtolerances(s->ark, o->rtol, s->atol);
-    flag |= ARKStepSetTableNum(s->ark, ARKODE_ARK548L2SA_DIRK_8_4_5, ARKODE_ERK_NONE);
+    flag |= ARKStepSetTableNum(s->ark, (ARKODE_DIRKTableID)c->dirk_table, ARKODE_ERK_NONE);
     flag |= ARKStepSetMaxNumSteps(s->ark, -1);
     flag |= ARKStepSetLinearSolver(s->ark, s->LS, s->A);
     flag |= c->vel ? ARKStepSetLinSysFn(s->ark, ark_linsys_cb) : ARKStepSetJacFn(s->ark, jac_cb);
@@ -979,6 +991,26 @@ static int pass_bead(tb_system *sys, const tb_run_options *o, tb_solver *s, tb_r
   return status;
 }
 
+/* A row written, its CPU time added to the output's (tb_run_stats.output_seconds). */
+static int timed_row(tb_system *sys, tb_output *out, double t, const double *y, double *seconds)
+{
+  const double t0 = cpu_seconds();
+  const int status = tb_output_row(sys, out, t, y);
+  *seconds += cpu_seconds() - t0;
+  return status;
+}
+
+static const char *method_name(const tb_run_ctx *c, tb_integrator integrator)
+{
+  switch (integrator) {
+  case TB_INTEGRATOR_BDF: return "BDF";
+  case TB_INTEGRATOR_ADAMS: return "Adams-Moulton";
+  case TB_INTEGRATOR_ERK: return "Verner 6(5)";
+  case TB_INTEGRATOR_DIRK: return c->dirk_table == ARKODE_ESDIRK547L2SA_7_4_5 ? "ESDIRK5(4)7L[2]SA" : "ARK5(4)8L[2]SA";
+  default: return "";
+  }
+}
+
 int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv_path, tb_progress_fn progress,
                   void *user, tb_run_stats *stats)
 {
@@ -1004,13 +1036,20 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
                   .integrator = o->integrator,
                   .progress = progress,
                   .user = user,
-                  .t_end = (double)rows * o->dt_out};
+                  .t_end = (double)rows * o->dt_out,
+                  .time_split = sys->time_split,
+                  /* from the system as it starts: a bead pass's short piece does not change it */
+                  .dirk_table = dirk_table(sys)};
+  if (stats) stats->method = method_name(&c, o->integrator);
+  double output_s = 0;
   c.c0 = c.last_report = cpu_seconds();
   tb_segment *saved = NULL;
   status = tb_crawl_pass_begin(sys, &saved);
   if (status == TB_SIM_OK) status = solver_create(sys, o, &s, &c, 0.0, sys->y0);
+  const double h0 = cpu_seconds();
   if (status == TB_SIM_OK) status = tb_output_header(sys, &out);
-  if (status == TB_SIM_OK) status = tb_output_row(sys, &out, 0.0, sys->y0);
+  output_s += cpu_seconds() - h0;
+  if (status == TB_SIM_OK) status = timed_row(sys, &out, 0.0, sys->y0, &output_s);
   double t_pass = tb_crawl_next_pass(sys);
   if (status == TB_SIM_OK) stop_at_pass(o, &s, t_pass);
   for (long k = 1; k <= rows && status == TB_SIM_OK; k++) {
@@ -1021,7 +1060,7 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
       if (status == TB_SIM_OK) stop_at_pass(o, &s, t_pass);
     }
     if (status == TB_SIM_OK && tout > c.t_at) status = advance(sys, o, &s, &c, tout);
-    if (status == TB_SIM_OK) status = tb_output_row(sys, &out, tout, N_VGetArrayPointer(s.y));
+    if (status == TB_SIM_OK) status = timed_row(sys, &out, tout, N_VGetArrayPointer(s.y), &output_s);
     if (status == TB_SIM_OK && progress && !report(&c, tout))
       status = tb_fail(sys, TB_SIM_ESTOPPED, -1, -1, "run stopped by the progress callback at t = %.6g s", tout);
   }
@@ -1031,6 +1070,7 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
     stats->jacobian_seconds = c.jac_s;
     stats->factor_seconds = c.factor_s;
     stats->solve_seconds = c.solve_s;
+    stats->output_seconds = output_s;
     stats->slack_transitions = c.transitions;
     stats->bead_passes = c.passes;
     collect_stats(o, &s, &c, stats);
@@ -1057,6 +1097,25 @@ static double fastest_mode(const tb_system *sys)
     w2 = fmax(w2, 2 * g->EA / g->length * inv);
   }
   return sqrt(w2);
+}
+
+/* dirk's table (docs/simulator.md, "The two dirk tables"). Both are
+ * ESDIRKs of order 5 with an embedded order 4, L-stable and stiffly
+ * accurate. ESDIRK5(4)7L[2]SA has 6 implicit stages to ARK5(4)8L[2]SA's 7,
+ * but its embedded method tells the stiff modes' content louder (|R - R^|
+ * 0.11 to 0.024 at h omega = 5, 0.35 to 0.20 at infinity), so its steps
+ * shrink when many modes are both stiff and awake. On the TSS-like chain of
+ * bench/work_precision.py, at matched error 1e-8 (instructions): 30 % fewer
+ * at 10 beads (fastest mode 2600 times the orbit rate), 12 % at 30 (7560),
+ * 3 % at 35 (8800); 7 % more at 40 (10000), 11 % at 50, 33 % at 100; and
+ * 40 % more CPU on modes-lateral-free (45000). */
+#define DIRK_SEVEN_STAGES_BELOW 9000.0
+static ARKODE_DIRKTableID dirk_table(const tb_system *sys)
+{
+  if (sys->dirk_stages) return sys->dirk_stages == 7 ? ARKODE_ESDIRK547L2SA_7_4_5 : ARKODE_ARK548L2SA_DIRK_8_4_5;
+  const double n = sys->model.orbit_rate;
+  return n > 0 && fastest_mode(sys) < DIRK_SEVEN_STAGES_BELOW * n ? ARKODE_ESDIRK547L2SA_7_4_5
+                                                                   : ARKODE_ARK548L2SA_DIRK_8_4_5;
 }
 
 /* How loudly the start rings the longitudinal modes (m): each segment's

@@ -65,7 +65,7 @@ typedef enum {
   TB_INTEGRATOR_BDF = 0,   /* CVODE BDF + Newton + KLU: stiff tethers */
   TB_INTEGRATOR_ADAMS = 1, /* CVODE Adams-Moulton + fixed point: smooth, non-stiff */
   TB_INTEGRATOR_ERK = 2,   /* ARKODE ERK, Verner 6(5): non-stiff, high order */
-  TB_INTEGRATOR_DIRK = 3,  /* ARKODE ESDIRK ARK5(4)8L[2]SA + Newton + KLU: A-stable, order 5 */
+  TB_INTEGRATOR_DIRK = 3,  /* ARKODE ESDIRK of order 5 (7 or 8 stages, by stiffness) + Newton + KLU: A-stable */
   TB_INTEGRATOR_AUTO = 4   /* one of the above, chosen by tb_system_choose_integrator */
 } tb_integrator;
 #define TB_INTEGRATOR_NAMES "bdf, adams, erk, dirk, auto"
@@ -80,6 +80,8 @@ typedef struct {
 
 typedef struct {
   tb_integrator integrator; /* the one that ran (auto resolved) */
+  const char *method;   /* its method: "BDF", "Adams-Moulton", "Verner 6(5)", or dirk's table,
+                           "ESDIRK5(4)7L[2]SA" or "ARK5(4)8L[2]SA"; a static string */
   double cpu_seconds;   /* CPU time the calling thread spent on the run (its own, with other runs on other threads) */
   long steps;
   long rhs_evals;
@@ -92,7 +94,8 @@ typedef struct {
    * (KLU's, with the velocity system's elimination around them); the rest
    * of cpu_seconds is the integrator's own work (vector operations, norms,
    * step control) and the output. */
-  double rhs_seconds, jacobian_seconds, factor_seconds, solve_seconds;
+  double rhs_seconds, jacobian_seconds, factor_seconds, solve_seconds; /* 0 unless tb_system_set_time_split */
+  double output_seconds; /* CPU seconds of cpu_seconds spent formatting and writing the output */
   /* Slack/taut transitions (a segment's tension reaching or leaving zero)
    * found by CVODE's root finding: bdf and adams; 0 for erk and dirk
    * (docs/simulator.md, "Slack and taut again"). */
@@ -324,6 +327,10 @@ int tb_system_output_size(tb_system *sys, const tb_run_options *options, long *r
  * part that ran) and progress may be NULL. */
 int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv_path,
                   tb_progress_fn progress, void *user, tb_run_stats *stats);
+/* on non-zero: later runs fill tb_run_stats' rhs_seconds .. solve_seconds
+ * (a clock read around every evaluation and solve: about 3 % of a 10-bead
+ * run's CPU); 0 (the default): they stay 0. */
+int tb_system_set_time_split(tb_system *sys, int on);
 
 /* Exact modes of the linearised model: the relative equilibrium (all bodies
  * on the local vertical, one orbit rate n) linearised in the frame turning at

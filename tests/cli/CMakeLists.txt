@@ -93,7 +93,7 @@ tb_cli_test(max_order_of_erk ARGS "check|libration-in-1km|--integrator|erk|--max
 tb_cli_test(max_order_of_auto ARGS "check|libration-in-1km|--integrator|auto|--max-order|2" RC 2 STDOUT EMPTY
   STDERR "tetherbench: max order 2: auto chooses the method and its order (give bdf or adams)")
 tb_cli_test(auto_says_what_ran ARGS "run|libration-out-tss|--integrator|auto|-o|out.csv|--t-end|200" RC 0
-  STDERR_REGEX "^libration-out-tss: wrote out\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, bdf, rtol 1e-10\\)\n$")
+  STDERR_REGEX "^libration-out-tss: wrote out\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, [0-9.]+ s of it writing, bdf, rtol 1e-10\\)\n$")
 tb_cli_test(run_without_case ARGS "run" RC 2
   STDERR "tetherbench: give a CASE (built-in id or YAML file$<SEMICOLON> see 'tetherbench list')")
 tb_cli_test(run_json_refused ARGS "run|libration-in-1km|--json" RC 2
@@ -177,10 +177,10 @@ tb_cli_test(case_without_checks IN_DATA ARGS "check|no-checks.yaml" RC 2
 
 # ---- runs ----
 tb_cli_test(run_short ARGS "run|libration-in-1km|--t-end|2000|-o|out.csv" RC 0 STDOUT EMPTY
-  STDERR_REGEX "^libration-in-1km: wrote out\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, bdf, rtol 1e-12\\)\n$"
+  STDERR_REGEX "^libration-in-1km: wrote out\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, [0-9.]+ s of it writing, bdf, rtol 1e-12\\)\n$"
   FILE out.csv FILE_REGEX "^# tetherbench-csv: 1\n# case: libration-in-1km\n")
 tb_cli_test(run_options ARGS "run|libration-in-1km|--t-end|100|--dt-out|5|--integrator|erk|--rtol|1e-9|-o|o.csv" RC 0
-  STDERR_REGEX "^libration-in-1km: wrote o\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, erk, rtol 1e-09\\)\n$"
+  STDERR_REGEX "^libration-in-1km: wrote o\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, [0-9.]+ s of it writing, erk, rtol 1e-09\\)\n$"
   FILE o.csv FILE_REGEX "\n100,[^\n]*\n$")
 # --t-end 5 with the case's dt_out of 20 s: the option given is to blame.
 tb_cli_test(run_bad_run_options ARGS "run|libration-in-1km|--t-end|5|-o|x.csv" RC 2 STDOUT EMPTY
@@ -255,14 +255,14 @@ tb_cli_test(run_output_unwritable_directory UNPRIVILEGED SETUP "mkdir ro && chmo
 # 361 characters (./ 177 times): longer than any fixed buffer of 256 or 360.
 string(REPEAT "./" 177 dots)
 tb_cli_test(run_output_long_path ARGS "run|libration-in-1km|--t-end|100|-o|${dots}out.csv" RC 0 STDOUT EMPTY
-  STDERR_REGEX "^libration-in-1km: wrote (\\./)+out\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, bdf, rtol 1e-12\\)\n$"
+  STDERR_REGEX "^libration-in-1km: wrote (\\./)+out\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, [0-9.]+ s of it writing, bdf, rtol 1e-12\\)\n$"
   FILE out.csv FILE_REGEX "^# tetherbench-csv: 1\n# case: libration-in-1km\n.*\n100,[^\n]*\n$")
 # Beyond PATH_MAX: the OS's reason survives the message's length.
 string(REPEAT "./" 2100 dots)
 tb_cli_test(run_output_path_too_long ARGS "run|libration-in-1km|--t-end|100|-o|${dots}out.csv" RC 2 STDOUT EMPTY
   STDERR_REGEX "^tetherbench: -o: (\\./)+out\\.csv: cannot check the output path: File name too long\n$")
 tb_cli_test(run_output_stdout ARGS "run|libration-in-1km|--t-end|100|-o|-" RC 0
-  STDERR_REGEX "^libration-in-1km: wrote - \\([0-9]+ steps, [0-9.]+ CPU s, bdf, rtol 1e-12\\)\n$"
+  STDERR_REGEX "^libration-in-1km: wrote - \\([0-9]+ steps, [0-9.]+ CPU s, [0-9.]+ s of it writing, bdf, rtol 1e-12\\)\n$"
   STDOUT_REGEX "^# tetherbench-csv: 1\n# case: libration-in-1km\n(# [^\n]+\n)+t,cm\\.rx,[^\n]*\n0,[^\n]*\n(.*\n)?100,[^\n]*\n$")
 # Output that cannot be written is never exit 0.
 tb_cli_test(run_output_stdout_full ARGS "run|libration-in-1km|--t-end|100|-o|-" STDOUT_FILE /dev/full RC 2
@@ -601,7 +601,7 @@ if(TB_SCRIPT)
     STDOUT_REGEX "\r${esc}.Kplanar-equatorial-j2j4: +[0-9.]+%  t = [0-9.]+ of [0-9.]+ s, [0-9]+ steps, [0-9.]+ CPU s, ~[0-9]+ s left.*\r${esc}.Kplanar-equatorial-j2j4: wrote p\\.csv \\([0-9]+ steps"
     FILE p.csv)
   tb_cli_test(progress_quiet PTY ARGS "run|planar-equatorial-j2j4|--quiet|-o|p.csv" RC 0
-    STDOUT_REGEX "^planar-equatorial-j2j4: wrote p\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, bdf, rtol 1e-10\\)\r?\n$"
+    STDOUT_REGEX "^planar-equatorial-j2j4: wrote p\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, [0-9.]+ s of it writing, bdf, rtol 1e-10\\)\r?\n$"
     FILE p.csv)
 endif()
 

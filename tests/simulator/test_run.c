@@ -962,10 +962,12 @@ Test(run, equatorial_j3_breaks_planarity)
  * the plane and ringing longitudinally (0.5 m), so every mode is excited. */
 enum { RING_BEADS = 8 };
 
-static tb_system *ringing_chain_damped(double damping)
+/* The TSS-like chain of bench/work_precision.py: `beads` segments of a 20 km,
+ * 146 kg tether between 1e5 kg and 500 kg, tilted 5 deg, its longitudinal
+ * modes rung. */
+static tb_system *tss_chain(int beads, double EA, double damping)
 {
-  const int beads = RING_BEADS;
-  const double L = 20e3, mt = 146.0, EA = 6e4;
+  const double L = 20e3, mt = 146.0;
   tb_system *sys = tb_system_create();
   const tb_orbit o = {T_R300, 0, 28.5 * M_PI / 180};
   const tb_attitude at = {.theta = 5 * M_PI / 180};
@@ -986,6 +988,8 @@ static tb_system *ringing_chain_damped(double damping)
   }
   return sys;
 }
+
+static tb_system *ringing_chain_damped(double damping) { return tss_chain(RING_BEADS, 6e4, damping); }
 
 static tb_system *ringing_chain(void) { return ringing_chain_damped(0.0); }
 
@@ -1042,17 +1046,19 @@ Test(run, every_integrator_meets_its_tolerance_on_a_ringing_chain)
   assert_sim(sys, tb_system_run(sys, &tight, ref, NULL, NULL, NULL), TB_SIM_OK);
   const struct {
     tb_integrator integrator;
-    int max_order;
-  } methods[] = {{TB_INTEGRATOR_BDF, 0}, {TB_INTEGRATOR_ERK, 0}, {TB_INTEGRATOR_DIRK, 0}};
+    int max_order, dirk_stages;
+  } methods[] = {{TB_INTEGRATOR_BDF, 0, 0}, {TB_INTEGRATOR_ERK, 0, 0}, {TB_INTEGRATOR_DIRK, 0, 7}, {TB_INTEGRATOR_DIRK, 0, 8}};
   const double rtols[] = {1e-6, 1e-8};
   for (size_t m = 0; m < sizeof methods / sizeof *methods; m++)
     for (int q = 0; q < 2; q++) {
       const tb_run_options o = {methods[m].integrator, rtols[q], t_end, dt, methods[m].max_order};
       tb_run_stats st;
+      assert_sim(sys, tb_system_set_dirk_stages(sys, methods[m].dirk_stages), TB_SIM_OK);
       assert_sim(sys, tb_system_run(sys, &o, run_path, NULL, NULL, &st), TB_SIM_OK);
+      assert_sim(sys, tb_system_set_dirk_stages(sys, 0), TB_SIM_OK);
       const double e = largest_body_difference(ref, run_path, 20e3);
-      cr_log_info("%s (max order %d) rtol %.0e: error %.3e of L, %ld steps, last order %d",
-                  tb_integrator_name(o.integrator), o.max_order, rtols[q], e, st.steps, st.last_order);
+      cr_log_info("%s %s (max order %d) rtol %.0e: error %.3e of L, %ld steps, last order %d",
+                  tb_integrator_name(o.integrator), st.method, o.max_order, rtols[q], e, st.steps, st.last_order);
       assert_le("error / L", e, 10 * rtols[q]);
       if (o.integrator == TB_INTEGRATOR_ERK && tb_system_erk_workaround_compiled()) {
         assert_sim(sys, tb_system_set_erk_table_as_shipped(sys, 1), TB_SIM_OK);
@@ -1066,6 +1072,81 @@ Test(run, every_integrator_meets_its_tolerance_on_a_ringing_chain)
   tb_system_free(sys);
   unlink(ref);
   unlink(run_path);
+  rmdir(s.dir);
+}
+
+/* Where the time went is measured only when asked (tb_system_set_time_split:
+ * a clock read around every evaluation and solve); the output's share and
+ * the method's name always. Each figure is a sum of clock differences over
+ * the run, so asked for it is positive and within the run's own time. */
+Test(run, time_split_only_when_asked)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "out.csv", path, sizeof path);
+  tb_system *sys = tss_chain(RING_BEADS, 6e4, 0.0);
+  const tb_integrator methods[] = {TB_INTEGRATOR_BDF, TB_INTEGRATOR_ADAMS, TB_INTEGRATOR_ERK, TB_INTEGRATOR_DIRK};
+  const char *names[] = {"BDF", "Adams-Moulton", "Verner 6(5)", "ESDIRK5(4)7L[2]SA"};
+  for (int m = 0; m < 4; m++)
+    for (int on = 0; on < 2; on++) {
+      const tb_run_options o = {methods[m], 1e-6, 600.0, 10.0, 0};
+      tb_run_stats st;
+      assert_sim(sys, tb_system_set_time_split(sys, on), TB_SIM_OK);
+      assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, &st), TB_SIM_OK);
+      cr_log_info("%s, split %s: cpu %.4f s, rhs %.4f, jacobian %.4f, factor %.4f, solve %.4f, output %.4f", st.method,
+                  on ? "on" : "off", st.cpu_seconds, st.rhs_seconds, st.jacobian_seconds, st.factor_seconds,
+                  st.solve_seconds, st.output_seconds);
+      cr_assert_str_eq(st.method, names[m]);
+      cr_assert(st.output_seconds > 0, "output seconds: %g", st.output_seconds);
+      assert_le("output seconds", st.output_seconds, st.cpu_seconds);
+      if (!on) {
+        cr_assert(st.rhs_seconds == 0 && st.jacobian_seconds == 0 && st.factor_seconds == 0 && st.solve_seconds == 0,
+                  "%s: the split measured without being asked", names[m]);
+        continue;
+      }
+      cr_assert(st.rhs_seconds > 0, "rhs seconds: %g", st.rhs_seconds);
+      /* wall clock against CPU: a margin for a thread descheduled inside an evaluation */
+      assert_le("split seconds", st.rhs_seconds + st.jacobian_seconds + st.factor_seconds + st.solve_seconds,
+                1.5 * st.cpu_seconds + 0.01);
+      if (methods[m] == TB_INTEGRATOR_BDF || methods[m] == TB_INTEGRATOR_DIRK) cr_assert(st.solve_seconds > 0, "solve seconds: %g", st.solve_seconds);
+    }
+  tb_system_free(sys);
+  unlink(path);
+  rmdir(s.dir);
+}
+
+/* dirk's table by the rule (docs/simulator.md, "The two dirk tables"): the
+ * 7-stage one below omega_max = 9000 n, the 8-stage one above. The chain's
+ * EA puts its fastest two-body mode (the middle segments', 4 EA / (l m)
+ * squared) at 0.9 and 1.1 times the bound; the 8- and 64-segment chains of
+ * the benchmark's tether fall on either side (omega_max / n about 2000 and
+ * 16000). A one-second run names the table in tb_run_stats.method. */
+Test(run, dirk_table_follows_the_stiffness)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "run.csv", path, sizeof path);
+  const double n = sqrt(T_MU / (T_R300 * T_R300 * T_R300)), l = 20e3 / RING_BEADS, m = 146.0 / RING_BEADS;
+  const struct {
+    int beads;
+    double EA;
+    const char *method;
+  } cases[] = {{RING_BEADS, pow(0.9 * 9000 * n, 2) * l * m / 4, "ESDIRK5(4)7L[2]SA"},
+               {RING_BEADS, pow(1.1 * 9000 * n, 2) * l * m / 4, "ARK5(4)8L[2]SA"},
+               {RING_BEADS, 6e4, "ESDIRK5(4)7L[2]SA"},
+               {64, 6e4, "ARK5(4)8L[2]SA"}};
+  for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
+    tb_system *sys = tss_chain(cases[k].beads, cases[k].EA, 0.0);
+    const tb_run_options o = {TB_INTEGRATOR_DIRK, 1e-6, 1.0, 1.0, 0};
+    tb_run_stats st;
+    assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, &st), TB_SIM_OK);
+    cr_log_info("%d segments, EA %.6g N: %s", cases[k].beads, cases[k].EA, st.method);
+    cr_assert_str_eq(st.method, cases[k].method, "%d segments, EA %.6g N", cases[k].beads, cases[k].EA);
+    tb_system_free(sys);
+  }
+  unlink(path);
   rmdir(s.dir);
 }
 
