@@ -11,10 +11,11 @@
  */
 typedef double complex cplx;
 
-int tb_gravity_has_zonal(const tb_gravity *g)
-{
-  return g->J2 != 0.0 || g->J3 != 0.0 || g->J4 != 0.0;
-}
+/* Inline for the tidal acceleration, called once per body and evaluation
+ * (the exported function is called through the PLT, even from here). */
+static inline int has_zonal(const tb_gravity *g) { return g->J2 != 0.0 || g->J3 != 0.0 || g->J4 != 0.0; }
+
+int tb_gravity_has_zonal(const tb_gravity *g) { return has_zonal(g); }
 
 static const double *pole_of(const tb_gravity *g)
 {
@@ -96,7 +97,7 @@ void tb_gravity_tidal_prepare(const tb_gravity *g, const double R[3], tb_tidal_p
   p->Rn = sqrt(p->R2);
   p->inv_R3 = 1.0 / (p->R2 * p->Rn);
   p->zonal[0] = p->zonal[1] = p->zonal[2] = 0.0;
-  if (tb_gravity_has_zonal(g)) zonal_accel_real(g, R, p->zonal);
+  if (has_zonal(g)) zonal_accel_real(g, R, p->zonal);
 }
 
 void tb_gravity_tidal_at(const tb_gravity *g, const tb_tidal_point *p, const double d[3], double a[3])
@@ -105,22 +106,23 @@ void tb_gravity_tidal_at(const tb_gravity *g, const tb_tidal_point *p, const dou
    * Point mass, Encke's way: (R+d)/r^3 - R/R^3 = d/r^3 + R (R^3 - r^3)/(R^3 r^3),
    * with R^2 - r^2 = -(2 R.d + d.d) formed from d alone and
    * R^3 - r^3 = (R^2 - r^2)(R^2 + R r + r^2)/(R + r): no large terms cancel.
+   * Formed in locals: a may alias p or g for all the compiler knows.
    */
-  const double *R = p->R;
-  double rr[3];
-  for (int i = 0; i < 3; i++) rr[i] = R[i] + d[i];
-  const double r2 = dot3(rr, rr), rn = sqrt(r2);
-  const double dR2 = -(2.0 * dot3(R, d) + dot3(d, d)); /* R^2 - r^2 */
+  const double R0 = p->R[0], R1 = p->R[1], R2 = p->R[2], d0 = d[0], d1 = d[1], d2 = d[2];
+  const double rr[3] = {R0 + d0, R1 + d1, R2 + d2};
+  const double r2 = rr[0] * rr[0] + rr[1] * rr[1] + rr[2] * rr[2], rn = sqrt(r2);
+  const double dR2 = -(2.0 * (R0 * d0 + R1 * d1 + R2 * d2) + (d0 * d0 + d1 * d1 + d2 * d2)); /* R^2 - r^2 */
   const double dR3 = dR2 * (p->R2 + p->Rn * rn + r2) / (p->Rn + rn);
-  const double inv_r3 = 1.0 / (r2 * rn), k = dR3 * p->inv_R3;
-  for (int i = 0; i < 3; i++) a[i] = -g->mu * inv_r3 * (d[i] + R[i] * k);
-  if (tb_gravity_has_zonal(g)) {
+  const double inv_r3 = 1.0 / (r2 * rn), k = dR3 * p->inv_R3, f = -g->mu * inv_r3;
+  double a0 = f * (d0 + R0 * k), a1 = f * (d1 + R1 * k), a2 = f * (d2 + R2 * k);
+  if (has_zonal(g)) {
     /* Zonal terms are ~1e-3 of the central term, so plain differencing keeps
      * about 13 digits of their tidal part. */
-    double a1[3];
-    zonal_accel_real(g, rr, a1);
-    for (int i = 0; i < 3; i++) a[i] += a1[i] - p->zonal[i];
+    double z[3];
+    zonal_accel_real(g, rr, z);
+    a0 += z[0] - p->zonal[0], a1 += z[1] - p->zonal[1], a2 += z[2] - p->zonal[2];
   }
+  a[0] = a0, a[1] = a1, a[2] = a2;
 }
 
 void tb_gravity_tidal(const tb_gravity *g, const double R[3], const double d[3], double a[3])

@@ -99,16 +99,17 @@ static void segment_midpoint(const tb_model *m, const tb_turn *q, const double *
                              double vm[3], double u[3], double *l)
 {
   const tb_segment *sg = &m->segments[k];
-  double R[3], V[3], da[3], va[3], db[3], vb[3], r[3], w[3];
+  double R[3], V[3], da[3], va[3], db[3], vb[3];
   tb_reference_point(m, q, R, V);
   tb_body_offset(m, q, y, sg->lower, da, va);
   tb_body_offset(m, q, y, sg->upper, db, vb);
-  tb_segment_vectors(m, q, y, k, r, w);
-  *l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  tb_segment_state st;
+  tb_segment_eval(m, q, y, k, &st);
+  *l = st.l;
   for (int j = 0; j < 3; j++) {
     rm[j] = R[j] + 0.5 * (da[j] + db[j]);
     vm[j] = V[j] + 0.5 * (va[j] + vb[j]);
-    u[j] = r[j] / *l;
+    u[j] = st.u[j];
   }
 }
 
@@ -204,30 +205,28 @@ void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
   const double n2 = tq.n * tq.n, c = tq.c, s = tq.s;
   for (int i = 0; i < m->nbodies; i++) {
     const double *q = y + body_offset(i);
-    double *dq = ydot + body_offset(i), d[3], v[3];
-    tb_body_offset(m, &tq, y, i, d, v);
-    memcpy(dq, q + 3, 3 * sizeof *dq);
-    tb_gravity_tidal_at(&m->gravity, &ref, d, dq + 3);
-    const double x = m->eq_offset[i];
-    dq[3] += a0[0] + n2 * x * c;
-    dq[4] += a0[1] + n2 * x * s;
-    dq[5] += a0[2];
+    double *dq = ydot + body_offset(i), d[3], v[3], g[3];
+    tb_body_offset(m, &tq, y, i, d, v); /* inline: v is not formed */
+    tb_gravity_tidal_at(&m->gravity, &ref, d, g);
+    const double nx = n2 * m->eq_offset[i];
+    dq[0] = q[3], dq[1] = q[4], dq[2] = q[5];
+    dq[3] = g[0] + (a0[0] + nx * c);
+    dq[4] = g[1] + (a0[1] + nx * s);
+    dq[5] = g[2] + a0[2];
   }
   for (int k = 0; k < m->nsegments; k++) {
     const tb_segment *sg = &m->segments[k];
-    double r[3], w[3], u[3], l, T;
-    const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    const double fd = tb_damper_force(sg, y, stretch);
+    tb_segment_state st;
+    const bool taut = tb_segment_eval(m, &tq, y, k, &st);
     /* The dashpot yields to its spring's force whether or not the segment
      * pulls (a slack segment's damper relaxes). */
-    if (sg->damper >= 0) ydot[sg->damper] = fd / sg->damper_c;
-    if (!tb_segment_tension_rw(sg, t, y, r, w, stretch, fd, u, &l, &T)) continue;
+    if (sg->damper >= 0) ydot[sg->damper] = st.fd / sg->damper_c;
+    if (!taut) continue;
     double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
-    const double fa = T * m->bodies[sg->lower].inv_mass, fb = T * m->bodies[sg->upper].inv_mass;
-    for (int j = 0; j < 3; j++) {
-      aa[j] += fa * u[j];
-      ab[j] -= fb * u[j];
-    }
+    const double fa = st.T * m->bodies[sg->lower].inv_mass, fb = st.T * m->bodies[sg->upper].inv_mass;
+    const double u0 = st.u[0], u1 = st.u[1], u2 = st.u[2];
+    aa[0] += fa * u0, aa[1] += fa * u1, aa[2] += fa * u2;
+    ab[0] -= fb * u0, ab[1] -= fb * u1, ab[2] -= fb * u2;
   }
   if (m->env) environment_rhs(m, &tq, y, ydot);
   if (m->feedback) ydot[m->control] = tb_feedback_rate(m, &tq, y);
@@ -475,11 +474,10 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
   }
   for (int k = 0; k < m->nsegments; k++) {
     const tb_segment *s = &m->segments[k];
-    double r[3], w[3], u[3], l, T;
-    const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    const double fd = tb_damper_force(s, y, stretch);
+    tb_segment_state st;
+    const bool taut = tb_segment_eval(m, &tq, y, k, &st);
+    const double *u = st.u, *w = st.w, l = st.l, T = st.T, stretch = st.stretch;
     const tb_segment_blocks *sb = &p->segment_blocks[k];
-    const bool taut = tb_segment_tension_rw(s, t, y, r, w, stretch, fd, u, &l, &T);
     if (s->damper >= 0) {
       /* z' = kd (l - l0 - z)/c: dl/dd_b = u, dl/dd_a = -u, whether or not
        * the segment pulls; its force kd (l - l0 - z) pulls only when taut. */
@@ -523,9 +521,9 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
      * -(c l0'/l0^2) u to dT/dr (the strain rate's -l l0'/l0^2 term), a
      * damper kd u (its force kd (l - l0 - z)).
      */
-    double uw = 0, l0_rate;
+    double uw = 0;
     for (int j = 0; j < 3; j++) uw += u[j] * w[j];
-    const double l0 = tb_segment_l0_y(s, t, y, &l0_rate);
+    const double l0 = st.l0, l0_rate = st.l0_rate;
     if (sb->ccol >= 0) {
       /* the feedback's z: l0 + z and the stretch - z, so dT/dz = -(EA/l0)(1 + stretch/l0) */
       const double dTz = -s->EA / l0 * (1.0 + stretch / l0);
@@ -563,17 +561,15 @@ void tb_slack_functions(const tb_model *m, double t, const double *y, double *g)
   const tb_turn tq = tb_turn_at(m, t);
   for (int k = 0; k < m->nsegments; k++) {
     const tb_segment *s = &m->segments[k];
-    double r[3], w[3];
-    const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    const double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    tb_segment_state st;
+    tb_segment_eval(m, &tq, y, k, &st);
+    const double *r = st.r, *w = st.w, l = st.l, l0 = st.l0, l0_rate = st.l0_rate, stretch = st.stretch;
     /* The strain is offset by SLACK_STRAIN_OFFSET: an unstretched start
      * holds it at exactly 0 for microseconds, a zero that root finding
      * cannot bracket (CVODE fails with "root found at and very near t"). */
-    double l0_rate;
-    const double l0 = tb_segment_l0_y(s, t, y, &l0_rate);
     const double elastic = s->EA * (stretch / l0 + SLACK_STRAIN_OFFSET);
     const double viscous = s->damping * ((r[0] * w[0] + r[1] * w[1] + r[2] * w[2]) / l - l * l0_rate / l0) / l0;
-    /* continuous, and positive where tb_segment_tension_rw pulls */
-    g[k] = fmin(elastic, elastic + viscous + tb_damper_force(s, y, stretch));
+    /* continuous, and positive where tb_segment_eval pulls */
+    g[k] = fmin(elastic, elastic + viscous + st.fd);
   }
 }

@@ -159,11 +159,10 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
     if (i == m->nbodies - 1) memcpy(last, p, sizeof p);
   }
   for (int k = 0; k < m->nsegments; k++) {
-    double r[3], w[3], u[3], l, T;
-    const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    tb_segment_tension_rw(&m->segments[k], t, y, r, w, stretch, tb_damper_force(&m->segments[k], y, stretch), u, &l, &T);
-    row[c++] = T;
-    row[c++] = l;
+    tb_segment_state st;
+    tb_segment_eval(m, &tq, y, k, &st);
+    row[c++] = st.T;
+    row[c++] = st.l;
   }
   const int ncrawl = crawl_count(m, NULL);
   double *env_row = row + row_columns(m) - environment_columns(m);
@@ -207,8 +206,9 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
    * adds to the tension while the segment is taut. */
   for (int k = 0; k < m->nsegments; k++)
     if (m->segments[k].damper >= 0) {
-      double r[3], w[3];
-      row[c++] = tb_damper_force(&m->segments[k], y, tb_segment_vectors(m, &tq, y, k, r, w));
+      tb_segment_state st;
+      tb_segment_eval(m, &tq, y, k, &st);
+      row[c++] = st.fd;
     }
   if (!ncrawl) return;
   int crawler;
@@ -220,16 +220,14 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       const int q0 = sg->span_name ? sg->span_first : k, q1 = sg->span_name ? sg->span_last : k;
       double l0 = 0, rate = 0, length = 0, length_rate = 0, tension = 0;
       for (int q = q0; q <= q1; q++) {
-        double r[3], w[3], u[3], l, T, lr;
-        l0 += tb_segment_l0_y(&m->segments[q], t, y, &lr);
-        rate += lr + (m->segments[q].control >= 0 ? tb_feedback_rate(m, &tq, y) : 0.0);
-        const double stretch = tb_segment_vectors(m, &tq, y, q, r, w);
-        tb_segment_tension_rw(&m->segments[q], t, y, r, w, stretch, tb_damper_force(&m->segments[q], y, stretch), u, &l,
-                              &T);
-        length += l;
+        tb_segment_state st;
+        tb_segment_eval(m, &tq, y, q, &st);
+        l0 += st.l0;
+        rate += st.l0_rate + (m->segments[q].control >= 0 ? tb_feedback_rate(m, &tq, y) : 0.0);
+        length += st.l;
         /* the actual length's rate: the ends' relative velocity along the segment */
-        length_rate += dot3(r, w) / sqrt(dot3(r, r));
-        if (q == k) tension = T;
+        length_rate += dot3(st.r, st.w) / st.l;
+        if (q == k) tension = st.T;
       }
       row[c++] = l0;
       row[c++] = rate;
@@ -253,12 +251,11 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
     for (int k = 0; k < m->nsegments; k++) {
       const tb_segment *sg = &m->segments[k];
       if (sg->lower != i && sg->upper != i) continue;
-      double r[3], w[3], u[3], l, T;
-      const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-      tb_segment_tension_rw(sg, t, y, r, w, stretch, tb_damper_force(sg, y, stretch), u, &l, &T);
+      tb_segment_state st;
+      tb_segment_eval(m, &tq, y, k, &st);
       const double sign = sg->lower == i ? 1.0 : -1.0;
-      for (int j = 0; j < 3; j++) f[j] += sign * T * m->bodies[i].inv_mass * u[j];
-      if (i == crawler && sg->lower == i) memcpy(up, u, sizeof up);
+      for (int j = 0; j < 3; j++) f[j] += sign * st.T * m->bodies[i].inv_mass * st.u[j];
+      if (i == crawler && sg->lower == i) memcpy(up, st.u, sizeof up);
       if (m->env && m->env->drag) {
         double F[3];
         tb_env_segment_drag(m, &tq, y, k, F);

@@ -252,8 +252,15 @@ TB_HIDDEN tb_turn tb_turn_at(const tb_model *m, double t);
 
 /* The reference circle: R_ref = radius (cos nt, sin nt, 0) and its velocity. */
 TB_HIDDEN void tb_reference_point(const tb_model *m, const tb_turn *q, double R[3], double V[3]);
-/* Body i's offset d from R_ref and its velocity offset v at (t, y). */
-TB_HIDDEN void tb_body_offset(const tb_model *m, const tb_turn *q, const double *y, int i, double d[3], double v[3]);
+/* Body i's offset d from R_ref and its velocity offset v at (t, y). Inline:
+ * the state equations' loop over the bodies uses d alone. */
+static inline void tb_body_offset(const tb_model *m, const tb_turn *tq, const double *y, int i, double d[3], double v[3])
+{
+  const double n = tq->n, c = tq->c, s = tq->s, x = m->eq_offset[i];
+  const double *q = y + body_offset(i);
+  d[0] = x * c + q[0], d[1] = x * s + q[1], d[2] = q[2];
+  v[0] = -n * x * s + q[3], v[1] = n * x * c + q[4], v[2] = q[5];
+}
 
 /* Tension of a segment from the relative positions and velocities of its
  * ends: unit vector u (lower to upper), length l, tension T >= 0, and whether
@@ -262,13 +269,6 @@ TB_HIDDEN bool tb_segment_tension(const tb_segment *s, const double *da, const d
                         const double *db, const double *vb, double u[3], double *l,
                         double *T);
 
-/* The same at time t from the segment's vector r (lower to upper end), its
- * rate w and its stretch l - l0(t) (given separately: see
- * tb_segment_vectors). Strain e = (l - l0)/l0, its rate
- * e' = (l' l0 - l l0')/l0^2 (a crawling segment's l0 changes). */
-TB_HIDDEN bool tb_segment_tension_rw(const tb_segment *s, double t, const double *y, const double r[3],
-                                     const double w[3], double stretch, double damper_force, double u[3], double *l,
-                                     double *T);
 /* The CM feedback's error at (t, y) (docs/elevator-scenarios.md): e =
  * rho.ex - e0, rho the held body's offset from the CM, ex the CM's local
  * vertical (as the output's B.x), its rate, and what the Jacobian needs:
@@ -296,6 +296,24 @@ static inline double tb_damper_force(const tb_segment *s, const double *y, doubl
  * so that EA stretch / l0 is the thermo-elastic tension. */
 TB_HIDDEN double tb_segment_vectors(const tb_model *m, const tb_turn *q, const double *y, int k, double r[3],
                           double w[3]);
+
+/* Everything about segment k at (t, y) that the state equations, their
+ * Jacobian and the output use, formed in one pass: l's square root and
+ * l0(t) evaluated once. */
+typedef struct {
+  double r[3], w[3];  /* the vector lower to upper end and its rate (tb_segment_vectors) */
+  double u[3];        /* r / l */
+  double l;           /* |r| */
+  double stretch;     /* l - l0, formed from small quantities (tb_segment_vectors) */
+  double l0;          /* the unstretched length at t with the feedback's part (tb_segment_l0_y) */
+  double l0_rate;     /* its feed-forward rate */
+  double fd;          /* the damper's force (tb_damper_force) */
+  double T;           /* the tension EA e + c e' + fd, with strain e = stretch/l0 and its rate
+                       * e' = (l' l0 - l l0')/l0^2; 0 while slack */
+  bool taut;          /* whether the segment pulls (a tether does not push) */
+} tb_segment_state;
+/* Fills s for segment k at (t, y) (q = tb_turn_at(m, t)); returns s->taut. */
+TB_HIDDEN bool tb_segment_eval(const tb_model *m, const tb_turn *q, const double *y, int k, tb_segment_state *s);
 
 /* ---- dynamics.c ---- */
 
