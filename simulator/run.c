@@ -5,6 +5,7 @@
  */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -109,11 +110,20 @@ static double current_time(const tb_run_ctx *c)
 
 /* ---- SUNDIALS callbacks ---- */
 
+/* Whether every entry is finite, on every right-hand side (twice): an
+ * exponent field of all ones (infinity, NaN), and only that, carries into
+ * the sign bit when one is added at its lowest bit, so one OR over the
+ * vector and one test at the end, with no branch per entry (vectorised). */
 static bool all_finite(const double *v, int n)
 {
-  for (int i = 0; i < n; i++)
-    if (!isfinite(v[i])) return false;
-  return true;
+  const uint64_t exponent = 0x7ff0000000000000u, exponent_one = 0x0010000000000000u;
+  uint64_t carry = 0;
+  for (int i = 0; i < n; i++) {
+    uint64_t bits;
+    memcpy(&bits, v + i, sizeof bits);
+    carry |= (bits & exponent) + exponent_one;
+  }
+  return !(carry >> 63);
 }
 
 /* 0: done; 1: recoverable (a non-finite state: SUNDIALS retries with a
