@@ -35,6 +35,7 @@
 #ifndef TB_SYSTEM_IMPL_H
 #define TB_SYSTEM_IMPL_H
 
+#include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
 
@@ -312,8 +313,87 @@ typedef struct {
                        * e' = (l' l0 - l l0')/l0^2; 0 while slack */
   bool taut;          /* whether the segment pulls (a tether does not push) */
 } tb_segment_state;
-/* Fills s for segment k at (t, y) (q = tb_turn_at(m, t)); returns s->taut. */
-TB_HIDDEN bool tb_segment_eval(const tb_model *m, const tb_turn *q, const double *y, int k, tb_segment_state *s);
+
+/*
+ * Segment k's vector r and rate w at (t, y), its length l = |r|, its
+ * unstretched length l0(t) (with the feedback's part) and the feed-forward's
+ * rate, and its stretch l - l0 (returned): what tb_segment_vectors and
+ * tb_segment_eval share, l0(t) formed once for both the stretch and the
+ * tension. Inline, as tb_segment_eval: the state equations use them once
+ * per segment and evaluation.
+ */
+static inline double tb_segment_geometry(const tb_model *m, const tb_turn *tq, const double *y, int k, double r[3],
+                                         double w[3], double *l_out, double *l0_out, double *l0_rate)
+{
+  const tb_segment *sg = &m->segments[k];
+  const double n = tq->n, c = tq->c, s = tq->s;
+  const double dx = m->eq_length[k]; /* = eq_offset[upper] - eq_offset[lower], unrounded */
+  const double *qa = y + body_offset(sg->lower), *qb = y + body_offset(sg->upper);
+  const double e[3] = {qb[0] - qa[0], qb[1] - qa[1], qb[2] - qa[2]};
+  const double r0 = dx * c + e[0], r1 = dx * s + e[1], r2 = e[2];
+  r[0] = r0, r[1] = r1, r[2] = r2;
+  w[0] = -n * dx * s + (qb[3] - qa[3]), w[1] = n * dx * c + (qb[4] - qa[4]), w[2] = qb[5] - qa[5];
+  /* l^2 = dx^2 + 2 dx p + e.e with p = e along the turned segment, so
+   * l - dx = (2 dx p + e.e)/(l + dx); dx - l0 is the equilibrium stretch. */
+  const double p = c * e[0] + s * e[1], ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+  const double l = sqrt(r0 * r0 + r1 * r1 + r2 * r2);
+  const double control = sg->control >= 0 ? y[sg->control] : 0.0;
+  double l00 = sg->length, dl0 = 0.0 + control, l0 = sg->length + control;
+  *l0_rate = 0.0;
+  if (sg->crawl) {
+    /* A crawling segment: l0(t) - l0(0) is the law's dl, formed apart. */
+    const double l0t = tb_segment_l0(sg, tq->t, l0_rate);
+    l00 = tb_segment_l0(sg, 0.0, NULL);
+    dl0 = (l0t - l00) + control;
+    l0 = l0t + control;
+  }
+  *l_out = l;
+  *l0_out = l0;
+  const double stretch = (dx - l00) - dl0 + (2.0 * dx * p + ee) / (l + dx);
+  if (sg->thermal < 0) return stretch;
+  /* the thermal strain lengthens the unstretched segment by l0 alpha (T - T0) */
+  return stretch - (l00 + dl0) * m->env->expansion * (y[sg->thermal] - m->env->temperature0);
+}
+
+/* Kelvin-Voigt tension EA e + c e' + the damper's force, with the strain
+ * e = stretch/l0 and its rate e' = (l' l0 - l l0')/l0^2, l' = u.w. */
+static inline double tb_kelvin_voigt(const tb_segment *s, double l, double stretch, double uw, double l0,
+                                     double l0_rate, double damper_force)
+{
+  const double strain = stretch / l0;
+  /* l0' = 0 (a fixed length) leaves u.w as it is: the same bits without the division */
+  const double rate = (l0_rate != 0.0 ? uw - l * l0_rate / l0 : uw) / l0;
+  return s->EA * strain + s->damping * rate + damper_force;
+}
+
+/* Fills st for segment k at (t, y) (q = tb_turn_at(m, t)); returns st->taut. */
+static inline bool tb_segment_eval(const tb_model *m, const tb_turn *q, const double *y, int k, tb_segment_state *st)
+{
+  const tb_segment *sg = &m->segments[k];
+  double r[3], w[3], l, l0, l0_rate;
+  const double stretch = tb_segment_geometry(m, q, y, k, r, w, &l, &l0, &l0_rate);
+  const double u[3] = {r[0] / l, r[1] / l, r[2] / l};
+  const double fd = tb_damper_force(sg, y, stretch);
+  double T = 0.0;
+  bool taut = false;
+  /* slack: a tether does not push */
+  if (stretch > 0 || sg->pushes) {
+    T = tb_kelvin_voigt(sg, l, stretch, u[0] * w[0] + u[1] * w[1] + u[2] * w[2], l0, l0_rate, fd);
+    taut = T > 0 || sg->pushes;
+    if (!taut) T = 0.0;
+  }
+  *st = (tb_segment_state){.r = {r[0], r[1], r[2]},
+                           .w = {w[0], w[1], w[2]},
+                           .u = {u[0], u[1], u[2]},
+                           .l = l,
+                           .stretch = stretch,
+                           .l0 = l0,
+                           .l0_rate = l0_rate,
+                           .fd = fd,
+                           .T = T,
+                           .taut = taut};
+  return taut;
+}
 
 /* ---- dynamics.c ---- */
 
