@@ -100,6 +100,17 @@ void tb_gravity_tidal_prepare(const tb_gravity *g, const double R[3], tb_tidal_p
   if (has_zonal(g)) zonal_accel_real(g, R, p->zonal);
 }
 
+/* The zonal terms' part of tb_gravity_tidal_at, apart: the point mass's
+ * path then needs no stack frame. Zonal terms are ~1e-3 of the central
+ * term, so plain differencing keeps about 13 digits of their tidal part. */
+static __attribute__((noinline)) void add_zonal_tidal(const tb_gravity *g, const tb_tidal_point *p, const double rr[3],
+                                                      double a[3])
+{
+  double z[3];
+  zonal_accel_real(g, rr, z);
+  for (int i = 0; i < 3; i++) a[i] += z[i] - p->zonal[i];
+}
+
 void tb_gravity_tidal_at(const tb_gravity *g, const tb_tidal_point *p, const double d[3], double a[3])
 {
   /*
@@ -114,15 +125,8 @@ void tb_gravity_tidal_at(const tb_gravity *g, const tb_tidal_point *p, const dou
   const double dR2 = -(2.0 * (R0 * d0 + R1 * d1 + R2 * d2) + (d0 * d0 + d1 * d1 + d2 * d2)); /* R^2 - r^2 */
   const double dR3 = dR2 * (p->R2 + p->Rn * rn + r2) / (p->Rn + rn);
   const double inv_r3 = 1.0 / (r2 * rn), k = dR3 * p->inv_R3, f = -g->mu * inv_r3;
-  double a0 = f * (d0 + R0 * k), a1 = f * (d1 + R1 * k), a2 = f * (d2 + R2 * k);
-  if (has_zonal(g)) {
-    /* Zonal terms are ~1e-3 of the central term, so plain differencing keeps
-     * about 13 digits of their tidal part. */
-    double z[3];
-    zonal_accel_real(g, rr, z);
-    a0 += z[0] - p->zonal[0], a1 += z[1] - p->zonal[1], a2 += z[2] - p->zonal[2];
-  }
-  a[0] = a0, a[1] = a1, a[2] = a2;
+  a[0] = f * (d0 + R0 * k), a[1] = f * (d1 + R1 * k), a[2] = f * (d2 + R2 * k);
+  if (has_zonal(g)) add_zonal_tidal(g, p, rr, a);
 }
 
 void tb_gravity_tidal(const tb_gravity *g, const double R[3], const double d[3], double a[3])
