@@ -2,7 +2,9 @@
  * model.c - the prepared model's geometry: the reference configuration
  * turning at the equilibrium's rate, each body's offset from the reference
  * point, the segments' vectors, stretch and tension. Pure functions of a
- * tb_model and the state (system_impl.h: the layers).
+ * tb_model and the state (system_impl.h: the layers). A segment's whole
+ * evaluation, tb_segment_eval, is inline there: once per segment and
+ * right-hand side, a call cost a sixth of the evaluation.
  */
 #include <math.h>
 
@@ -33,52 +35,11 @@ void tb_reference_point(const tb_model *m, const tb_turn *q, double R[3], double
   V[0] = -n * r * s, V[1] = n * r * c, V[2] = 0;
 }
 
-void tb_body_offset(const tb_model *m, const tb_turn *tq, const double *y, int i, double d[3], double v[3])
-{
-  const double n = tq->n, c = tq->c, s = tq->s, x = m->eq_offset[i];
-  const double *q = y + body_offset(i);
-  d[0] = x * c + q[0], d[1] = x * s + q[1], d[2] = q[2];
-  v[0] = -n * x * s + q[3], v[1] = n * x * c + q[4], v[2] = q[5];
-}
-
 double tb_segment_vectors(const tb_model *m, const tb_turn *tq, const double *y, int k, double r[3],
                           double w[3])
 {
-  const tb_segment *sg = &m->segments[k];
-  const double n = tq->n, c = tq->c, s = tq->s;
-  const double dx = m->eq_length[k]; /* = eq_offset[upper] - eq_offset[lower], unrounded */
-  const double *qa = y + body_offset(sg->lower), *qb = y + body_offset(sg->upper);
-  const double e[3] = {qb[0] - qa[0], qb[1] - qa[1], qb[2] - qa[2]};
-  r[0] = dx * c + e[0], r[1] = dx * s + e[1], r[2] = e[2];
-  w[0] = -n * dx * s + (qb[3] - qa[3]), w[1] = n * dx * c + (qb[4] - qa[4]), w[2] = qb[5] - qa[5];
-  /* l^2 = dx^2 + 2 dx p + e.e with p = e along the turned segment, so
-   * l - dx = (2 dx p + e.e)/(l + dx); dx - l0 is the equilibrium stretch. */
-  const double p = c * e[0] + s * e[1], ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
-  const double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  /* A crawling segment: l0(t) - l0(0) is the law's dl, formed apart. */
-  const double l00 = sg->crawl ? tb_segment_l0(sg, 0.0, NULL) : sg->length;
-  const double dl0 = (sg->crawl ? tb_segment_l0(sg, tq->t, NULL) - l00 : 0.0) + (sg->control >= 0 ? y[sg->control] : 0.0);
-  const double stretch = (dx - l00) - dl0 + (2.0 * dx * p + ee) / (l + dx);
-  if (sg->thermal < 0) return stretch;
-  /* the thermal strain lengthens the unstretched segment by l0 alpha (T - T0) */
-  return stretch - (l00 + dl0) * m->env->expansion * (y[sg->thermal] - m->env->temperature0);
-}
-
-bool tb_segment_tension_rw(const tb_segment *s, double t, const double *y, const double r[3], const double w[3],
-                           double stretch, double damper_force, double u[3], double *l, double *T)
-{
-  *l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  for (int i = 0; i < 3; i++) u[i] = r[i] / *l;
-  *T = 0.0;
-  if (!(stretch > 0) && !s->pushes) return false; /* slack: a tether does not push */
-  double l0_rate;
-  const double l0 = tb_segment_l0_y(s, t, y, &l0_rate);
-  const double strain = stretch / l0;
-  const double rate = ((u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) - *l * l0_rate / l0) / l0;
-  const double T_ = s->EA * strain + s->damping * rate + damper_force;
-  if (T_ <= 0 && !s->pushes) return false;
-  *T = T_;
-  return true;
+  double l, l0, l0_rate;
+  return tb_segment_geometry(m, tq, y, k, r, w, &l, &l0, &l0_rate);
 }
 
 bool tb_segment_tension(const tb_segment *s, const double *da, const double *va, const double *db,
@@ -86,8 +47,17 @@ bool tb_segment_tension(const tb_segment *s, const double *da, const double *va,
 {
   const double r[3] = {db[0] - da[0], db[1] - da[1], db[2] - da[2]};
   const double w[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
-  return tb_segment_tension_rw(s, 0.0, NULL, r, w, sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) - tb_segment_l0(s, 0.0, NULL),
-                               0.0, u, l, T);
+  double l0_rate;
+  const double l0 = tb_segment_l0(s, 0.0, &l0_rate);
+  *l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  const double stretch = *l - l0;
+  for (int i = 0; i < 3; i++) u[i] = r[i] / *l;
+  *T = 0.0;
+  if (!(stretch > 0) && !s->pushes) return false; /* slack: a tether does not push */
+  const double T_ = tb_kelvin_voigt(s, *l, stretch, u[0] * w[0] + u[1] * w[1] + u[2] * w[2], l0, l0_rate, 0.0);
+  if (T_ <= 0 && !s->pushes) return false;
+  *T = T_;
+  return true;
 }
 
 void tb_feedback_geometry_at(const tb_model *m, const tb_turn *q, const double *y, tb_feedback_geometry *g)
