@@ -83,6 +83,7 @@ static const char usage[] =
   "CASE is a built-in case id (see 'list') or the path of a YAML case file.\n"
   "run options (override the case's run: section):\n"
   "  --integrator bdf|adams|erk|dirk|auto   --max-order K (bdf, adams)   --rtol X\n"
+  "  --dirk-stages 7|8 (dirk's table: ESDIRK5(4)7L[2]SA, or ARK5(4)8L[2]SA, the default)\n"
   "  --t-end SECONDS   --dt-out SECONDS\n"
   "  --max-output-mb N (default 1024)   --quiet (no progress line)\n"
   "--junit FILE.xml (suite, validate, converge): also write the checks as a JUnit\n"
@@ -242,7 +243,7 @@ static int parse_jobs(const char *cmd, const char *text, int *jobs)
 
 typedef struct {
   const char *case_arg, *output, *integrator;
-  double rtol, t_end, dt_out, max_output_mb, max_order;
+  double rtol, t_end, dt_out, max_output_mb, max_order, dirk_stages;
   bool json, quiet, initial_state;
 } run_args;
 
@@ -264,7 +265,8 @@ static int parse_positive(const char *opt, const char *text, double *v)
 /* allowed: which of -o, --initial-state the command takes. */
 static int parse_run_args(int argc, char **argv, run_args *a, bool allow_output, bool allow_state)
 {
-  *a = (run_args){.rtol = NAN, .t_end = NAN, .dt_out = NAN, .max_output_mb = NAN, .max_order = NAN};
+  *a = (run_args){.rtol = NAN, .t_end = NAN, .dt_out = NAN, .max_output_mb = NAN, .max_order = NAN,
+               .dirk_stages = NAN};
   for (int i = 0; i < argc; i++) {
     const char *o = argv[i];
     const bool has_value = i + 1 < argc;
@@ -287,6 +289,10 @@ static int parse_run_args(int argc, char **argv, run_args *a, bool allow_output,
       if (a->max_order != floor(a->max_order) || a->max_order > 12)
         return fprintf(stderr, "tetherbench: --max-order: '%s' is not an order (1 to 5 for bdf, 1 to 12 for adams)\n",
                        argv[i]), -1;
+    } else if (!strcmp(o, "--dirk-stages") && has_value) {
+      if (parse_positive(o, argv[++i], &a->dirk_stages)) return -1;
+      if (a->dirk_stages != 7 && a->dirk_stages != 8)
+        return fprintf(stderr, "tetherbench: --dirk-stages: '%s' is not 7 or 8\n", argv[i]), -1;
     } else if (allow_output && !strcmp(o, "-o") && has_value) {
       if (a->output) return fprintf(stderr, "tetherbench: -o: given twice\n"), -1;
       a->output = argv[++i];
@@ -355,6 +361,7 @@ static tb_runner *make_runner(const run_args *a, progress_state *ps)
   /* --help's default, in the option's unit (MB, not the library's 1 GiB) */
   tb_runner_set_output_limit(r, (isnan(a->max_output_mb) ? 1024 : a->max_output_mb) * 1e6);
   if (!isnan(a->max_order)) tb_runner_set_max_order(r, (int)a->max_order);
+  if (!isnan(a->dirk_stages)) tb_runner_set_dirk_stages(r, (int)a->dirk_stages);
   return r;
 }
 

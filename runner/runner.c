@@ -37,6 +37,7 @@ struct tb_runner {
   double output_limit;
   int max_order;           /* tb_run_options.max_order for every run; 0: the method's own */
   bool time_split;         /* tb_runner_set_time_split */
+  int dirk_stages;         /* tb_runner_set_dirk_stages: 0 (8) or 7 */
   origin_map *origin;
 };
 
@@ -115,6 +116,14 @@ int tb_runner_set_time_split(tb_runner *r, int on)
 {
   if (!r) return TB_RUNNER_EINVAL;
   r->time_split = on != 0;
+  return TB_RUNNER_OK;
+}
+
+int tb_runner_set_dirk_stages(tb_runner *r, int stages)
+{
+  if (!r) return TB_RUNNER_EINVAL;
+  if (stages != 0 && stages != 7 && stages != 8) return rfail(r, TB_RUNNER_EINVAL, "dirk stages: %d is not 7 or 8", stages);
+  r->dirk_stages = stages;
   return TB_RUNNER_OK;
 }
 
@@ -398,6 +407,7 @@ int tb_runner_simulate(tb_runner *r, const tb_case *cs, const char *csv_path, tb
                  bytes / 1e6, rows, o.dt_out, o.t_end, r->output_limit / 1e6);
   }
   tb_system_set_time_split(sys, r->time_split);
+  tb_system_set_dirk_stages(sys, r->dirk_stages);
   const int s = tb_system_run(sys, &o, csv_path, r->progress, r->progress_user, stats);
   if (s != TB_SIM_OK) {
     status = s == TB_SIM_EIO       ? TB_RUNNER_EIO

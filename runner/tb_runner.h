@@ -51,6 +51,8 @@ int tb_runner_set_max_order(tb_runner *r, int max_order);
 /* on non-zero: every run measures where its time went (tb_system_set_time_split);
  * default 0. */
 int tb_runner_set_time_split(tb_runner *r, int on);
+/* dirk's table for every run: 8 (default) or 7 stages (tb_system_set_dirk_stages). */
+int tb_runner_set_dirk_stages(tb_runner *r, int stages);
 
 /* The case's system, prepared (caller frees it with tb_system_free). */
 int tb_runner_build(tb_runner *r, const tb_case *c, tb_system **system);

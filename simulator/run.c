@@ -1048,7 +1048,6 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
                   .user = user,
                   .t_end = (double)rows * o->dt_out,
                   .time_split = sys->time_split,
-                  /* from the system as it starts: a bead pass's short piece does not change it */
                   .dirk_table = dirk_table(sys)};
   if (stats) stats->method = method_name(&c, o->integrator);
   double output_s = 0;
@@ -1109,23 +1108,15 @@ static double fastest_mode(const tb_system *sys)
   return sqrt(w2);
 }
 
-/* dirk's table (docs/simulator.md, "The two dirk tables"). Both are
- * ESDIRKs of order 5 with an embedded order 4, L-stable and stiffly
- * accurate. ESDIRK5(4)7L[2]SA has 6 implicit stages to ARK5(4)8L[2]SA's 7,
- * but its embedded method tells the stiff modes' content louder (|R - R^|
- * 0.11 to 0.024 at h omega = 5, 0.35 to 0.20 at infinity), so its steps
- * shrink when many modes are both stiff and awake. On the TSS-like chain of
- * bench/work_precision.py, at matched error 1e-8 (instructions): 30 % fewer
- * at 10 beads (fastest mode 2600 times the orbit rate), 12 % at 30 (7560),
- * 3 % at 35 (8800); 7 % more at 40 (10000), 11 % at 50, 33 % at 100; and
- * 40 % more CPU on modes-lateral-free (45000). */
-#define DIRK_SEVEN_STAGES_BELOW 9000.0
+/* dirk's table (docs/simulator.md, "The two dirk tables"): ARK5(4)8L[2]SA
+ * unless tb_system_set_dirk_stages asks for the 7-stage ESDIRK5(4)7L[2]SA,
+ * whose estimate is the more pessimistic (its error about rtol / 80 on the
+ * work-precision chain, the 8-stage's rtol / 2): at a given rtol it takes
+ * 1.4 to 2.5 times the CPU on every built-in case, at a given error it is
+ * the cheaper on quiet chains of few beads. */
 static ARKODE_DIRKTableID dirk_table(const tb_system *sys)
 {
-  if (sys->dirk_stages) return sys->dirk_stages == 7 ? ARKODE_ESDIRK547L2SA_7_4_5 : ARKODE_ARK548L2SA_DIRK_8_4_5;
-  const double n = sys->model.orbit_rate;
-  return n > 0 && fastest_mode(sys) < DIRK_SEVEN_STAGES_BELOW * n ? ARKODE_ESDIRK547L2SA_7_4_5
-                                                                   : ARKODE_ARK548L2SA_DIRK_8_4_5;
+  return sys->dirk_stages == 7 ? ARKODE_ESDIRK547L2SA_7_4_5 : ARKODE_ARK548L2SA_DIRK_8_4_5;
 }
 
 /* How loudly the start rings the longitudinal modes (m): each segment's

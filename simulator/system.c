@@ -997,7 +997,8 @@ int tb_system_set_dirk_stages(tb_system *sys, int stages)
 {
   if (!sys) return TB_SIM_EINVAL;
   tb_clear_error(sys);
-  if (stages != 0 && stages != 7 && stages != 8) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "dirk stages: %d is not 0, 7 or 8", stages);
+  if (stages != 0 && stages != 7 && stages != 8)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "dirk stages: %d is not 7 or 8", stages);
   sys->dirk_stages = stages;
   return TB_SIM_OK;
 }

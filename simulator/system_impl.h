@@ -191,7 +191,7 @@ struct tb_system {
   bool no_slack_roots;       /* runs step over slack/taut transitions (tests) */
   bool normal_atol_floored;  /* out-of-plane atol floored as the in-plane (tests) */
   bool time_split;           /* tb_system_set_time_split */
-  int dirk_stages;           /* tb_system_set_dirk_stages (tests): 7 or 8 forced, 0 the rule */
+  int dirk_stages;           /* tb_system_set_dirk_stages: 7, or 8 (0: 8) */
   int newton_matrix;         /* tb_system_set_newton_matrix (tests): 0 reduced where it applies, 1 full, -1 reduced with a sign error */
   double pass_gap;           /* tb_system_set_crawl_pass_gap: m; 0: the crawl passes no bead */
   tb_cm_feedback feedback;   /* tb_system_set_crawl_feedback; segment -1: none */

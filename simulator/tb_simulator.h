@@ -65,7 +65,7 @@ typedef enum {
   TB_INTEGRATOR_BDF = 0,   /* CVODE BDF + Newton + KLU: stiff tethers */
   TB_INTEGRATOR_ADAMS = 1, /* CVODE Adams-Moulton + fixed point: smooth, non-stiff */
   TB_INTEGRATOR_ERK = 2,   /* ARKODE ERK, Verner 6(5): non-stiff, high order */
-  TB_INTEGRATOR_DIRK = 3,  /* ARKODE ESDIRK of order 5 (7 or 8 stages, by stiffness) + Newton + KLU: A-stable */
+  TB_INTEGRATOR_DIRK = 3,  /* ARKODE ESDIRK of order 5 (8 stages; 7: tb_system_set_dirk_stages) + Newton + KLU: A-stable */
   TB_INTEGRATOR_AUTO = 4   /* one of the above, chosen by tb_system_choose_integrator */
 } tb_integrator;
 #define TB_INTEGRATOR_NAMES "bdf, adams, erk, dirk, auto"
@@ -331,6 +331,10 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
  * (a clock read around every evaluation and solve: about 3 % of a 10-bead
  * run's CPU); 0 (the default): they stay 0. */
 int tb_system_set_time_split(tb_system *sys, int on);
+/* dirk's Butcher table for later runs (docs/simulator.md, "The two dirk
+ * tables"): 8 (the default, also 0) ARK5(4)8L[2]SA, 7 ESDIRK5(4)7L[2]SA;
+ * anything else is refused (TB_SIM_EINVAL). */
+int tb_system_set_dirk_stages(tb_system *sys, int stages);
 
 /* Exact modes of the linearised model: the relative equilibrium (all bodies
  * on the local vertical, one orbit rate n) linearised in the frame turning at

@@ -31,9 +31,6 @@ int tb_system_set_named_temporary(tb_system *sys, int on);
  * is needed. tb_system_erk_workaround_compiled: 1 where it is built in. */
 int tb_system_set_erk_table_as_shipped(tb_system *sys, int on);
 int tb_system_erk_workaround_compiled(void);
-/* dirk's table forced (tests): 7 ESDIRK5(4)7L[2]SA, 8 ARK5(4)8L[2]SA, 0 the
- * rule (docs/simulator.md, "The two dirk tables"). */
-int tb_system_set_dirk_stages(tb_system *sys, int stages);
 /* Makes the system's runs step over slack/taut transitions instead of
  * locating them and restarting there (on: non-zero), so that a test and
  * bench/ can show what locating them is worth. */

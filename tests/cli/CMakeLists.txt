@@ -182,6 +182,13 @@ tb_cli_test(run_short ARGS "run|libration-in-1km|--t-end|2000|-o|out.csv" RC 0 S
 tb_cli_test(run_options ARGS "run|libration-in-1km|--t-end|100|--dt-out|5|--integrator|erk|--rtol|1e-9|-o|o.csv" RC 0
   STDERR_REGEX "^libration-in-1km: wrote o\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, [0-9.]+ s of it writing, erk, rtol 1e-09\\)\n$"
   FILE o.csv FILE_REGEX "\n100,[^\n]*\n$")
+# dirk names its table; --dirk-stages 7 picks the other one, anything but 7 or 8 is refused.
+tb_cli_test(run_dirk_default ARGS "run|libration-in-1km|--t-end|200|--integrator|dirk|--rtol|1e-8|-o|d.csv" RC 0
+  STDERR_REGEX "^libration-in-1km: wrote d\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, [0-9.]+ s of it writing, dirk ARK5\\(4\\)8L\\[2\\]SA, rtol 1e-08\\)\n$")
+tb_cli_test(run_dirk_seven_stages ARGS "run|libration-in-1km|--t-end|200|--integrator|dirk|--dirk-stages|7|--rtol|1e-8|-o|d.csv" RC 0
+  STDERR_REGEX "^libration-in-1km: wrote d\\.csv \\([0-9]+ steps, [0-9.]+ CPU s, [0-9.]+ s of it writing, dirk ESDIRK5\\(4\\)7L\\[2\\]SA, rtol 1e-08\\)\n$")
+tb_cli_test(run_dirk_stages_refused ARGS "run|libration-in-1km|--integrator|dirk|--dirk-stages|6|-o|d.csv" RC 2 STDOUT EMPTY
+  STDERR "tetherbench: --dirk-stages: '6' is not 7 or 8" NO_FILE d.csv)
 # --t-end 5 with the case's dt_out of 20 s: the option given is to blame.
 tb_cli_test(run_bad_run_options ARGS "run|libration-in-1km|--t-end|5|-o|x.csv" RC 2 STDOUT EMPTY
   STDERR "tetherbench: --t-end: the case's dt_out: 20 s is longer than the run (t_end 5 s)" NO_FILE x.csv)

@@ -1087,7 +1087,7 @@ Test(run, time_split_only_when_asked)
   scratch_path(&s, "out.csv", path, sizeof path);
   tb_system *sys = tss_chain(RING_BEADS, 6e4, 0.0);
   const tb_integrator methods[] = {TB_INTEGRATOR_BDF, TB_INTEGRATOR_ADAMS, TB_INTEGRATOR_ERK, TB_INTEGRATOR_DIRK};
-  const char *names[] = {"BDF", "Adams-Moulton", "Verner 6(5)", "ESDIRK5(4)7L[2]SA"};
+  const char *names[] = {"BDF", "Adams-Moulton", "Verner 6(5)", "ARK5(4)8L[2]SA"};
   for (int m = 0; m < 4; m++)
     for (int on = 0; on < 2; on++) {
       const tb_run_options o = {methods[m], 1e-6, 600.0, 10.0, 0};
@@ -1116,36 +1116,28 @@ Test(run, time_split_only_when_asked)
   rmdir(s.dir);
 }
 
-/* dirk's table by the rule (docs/simulator.md, "The two dirk tables"): the
- * 7-stage one below omega_max = 9000 n, the 8-stage one above. The chain's
- * EA puts its fastest two-body mode (the middle segments', 4 EA / (l m)
- * squared) at 0.9 and 1.1 times the bound; the 8- and 64-segment chains of
- * the benchmark's tether fall on either side (omega_max / n about 2000 and
- * 16000). A one-second run names the table in tb_run_stats.method. */
-Test(run, dirk_table_follows_the_stiffness)
+/* dirk's table: ARK5(4)8L[2]SA unless 7 stages are asked for
+ * (docs/simulator.md, "The two dirk tables"); the run names it. */
+Test(run, dirk_stages_choose_the_table)
 {
   scratch_dir s;
   scratch_make(&s);
   char path[PATH_MAX];
   scratch_path(&s, "run.csv", path, sizeof path);
-  const double n = sqrt(T_MU / (T_R300 * T_R300 * T_R300)), l = 20e3 / RING_BEADS, m = 146.0 / RING_BEADS;
+  tb_system *sys = tss_chain(RING_BEADS, 6e4, 0.0);
   const struct {
-    int beads;
-    double EA;
+    int stages;
     const char *method;
-  } cases[] = {{RING_BEADS, pow(0.9 * 9000 * n, 2) * l * m / 4, "ESDIRK5(4)7L[2]SA"},
-               {RING_BEADS, pow(1.1 * 9000 * n, 2) * l * m / 4, "ARK5(4)8L[2]SA"},
-               {RING_BEADS, 6e4, "ESDIRK5(4)7L[2]SA"},
-               {64, 6e4, "ARK5(4)8L[2]SA"}};
+  } cases[] = {{-1, "ARK5(4)8L[2]SA"}, {7, "ESDIRK5(4)7L[2]SA"}, {8, "ARK5(4)8L[2]SA"}, {0, "ARK5(4)8L[2]SA"}};
   for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
-    tb_system *sys = tss_chain(cases[k].beads, cases[k].EA, 0.0);
-    const tb_run_options o = {TB_INTEGRATOR_DIRK, 1e-6, 1.0, 1.0, 0};
+    if (cases[k].stages >= 0) assert_sim(sys, tb_system_set_dirk_stages(sys, cases[k].stages), TB_SIM_OK);
+    const tb_run_options o = {TB_INTEGRATOR_DIRK, 1e-6, 100.0, 100.0, 0};
     tb_run_stats st;
     assert_sim(sys, tb_system_run(sys, &o, path, NULL, NULL, &st), TB_SIM_OK);
-    cr_log_info("%d segments, EA %.6g N: %s", cases[k].beads, cases[k].EA, st.method);
-    cr_assert_str_eq(st.method, cases[k].method, "%d segments, EA %.6g N", cases[k].beads, cases[k].EA);
-    tb_system_free(sys);
+    cr_assert_str_eq(st.method, cases[k].method, "stages %d", cases[k].stages);
   }
+  assert_error(sys, tb_system_set_dirk_stages(sys, 6), TB_SIM_EINVAL, "dirk stages: 6 is not 7 or 8");
+  tb_system_free(sys);
   unlink(path);
   rmdir(s.dir);
 }
