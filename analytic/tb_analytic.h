@@ -141,6 +141,16 @@ int tb_damper_mode(double k, double kd, double c, double m, double *decay, doubl
  * problem) with this damper on its tether instead of Kelvin-Voigt damping:
  * roots of the quintic of docs/analytic/longitudinal-damper.md; its modes as tb_dumbbell_damped's. */
 int tb_dumbbell_maxwell(const tb_dumbbell *d, double kd, double c, tb_dumbbell_damped_modes *out);
+/* The damper in series instead (the seed report's): a unit, spring kd in
+ * parallel with dashpot c, in series with the segment's stiffness k. Mode:
+ * m c s^3 + m (k + kd) s^2 + k c s + k kd = 0. Best dashpot, closed form
+ * (docs/analytic/longitudinal-damper.md): w = (kappa/(1 + kappa))^(1/4),
+ * c = kd / (w^3 omega0), damping ratio (1/w^2 - 1)/2, root modulus w omega0
+ * (kd = k: c = 2^(3/4) kd/omega0, zeta = (sqrt 2 - 1)/2). Domains and
+ * outputs as tb_damper_tuning, tb_damper_mode and tb_dumbbell_maxwell. */
+int tb_damper_series_tuning(double k, double kd, double m, tb_damper_tuned *out);
+int tb_damper_series_mode(double k, double kd, double c, double m, double *decay, double *omega);
+int tb_dumbbell_series_damper(const tb_dumbbell *d, double kd, double c, tb_dumbbell_damped_modes *out);
 
 /* ---- Massive tether (continuum) and discrete chains ---- */
 

@@ -558,6 +558,7 @@ static int cmd_show(int argc, char **argv)
         tb_json_object(&j, "damper");
         tb_json_number(&j, "stiffness", g->damper_stiffness);
         tb_json_number(&j, "dashpot", g->damper_dashpot);
+        if (g->damper_series) tb_json_string(&j, "arrangement", "series");
         tb_json_close_object(&j);
       }
       tb_json_number(&j, "mass", g->mass);
@@ -691,7 +692,10 @@ static int cmd_show(int argc, char **argv)
     for (int k = 0; k < s->nsegments; k++) {
       const tb_case_segment *g = &s->segments[k];
       printf("  %-20s length %.17g m, EA %.17g N, damping %.17g N s", g->name, g->length, g->EA, g->damping);
-      if (g->damper_stiffness > 0)
+      if (g->damper_stiffness > 0 && g->damper_series)
+        printf(", series damper: spring %.17g N/m in parallel with dashpot %.17g N s/m, the unit in series with the "
+               "tether", g->damper_stiffness, g->damper_dashpot);
+      else if (g->damper_stiffness > 0)
         printf(", damper: spring %.17g N/m in series with dashpot %.17g N s/m", g->damper_stiffness, g->damper_dashpot);
       if (g->mass > 0)
         printf(", mass %.17g kg in %d %s beads", g->mass, g->beads,

@@ -218,10 +218,12 @@ void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
     double r[3], w[3], u[3], l, T;
     const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
     const double fd = tb_damper_force(sg, y, stretch);
+    const bool taut = tb_segment_tension_rw(sg, t, y, r, w, tb_elastic_stretch(sg, y, stretch), fd, u, &l, &T);
     /* The dashpot yields to its spring's force whether or not the segment
-     * pulls (a slack segment's damper relaxes). */
-    if (sg->damper >= 0) ydot[sg->damper] = fd / sg->damper_c;
-    if (!tb_segment_tension_rw(sg, t, y, r, w, stretch, fd, u, &l, &T)) continue;
+     * pulls (a slack segment's damper relaxes); a series unit's dashpot to
+     * the tension less its spring's force (slack: T = 0, it relaxes). */
+    if (sg->damper >= 0) ydot[sg->damper] = (sg->damper_series ? T - sg->damper_k * y[sg->damper] : fd) / sg->damper_c;
+    if (!taut) continue;
     double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
     const double fa = T * m->bodies[sg->lower].inv_mass, fb = T * m->bodies[sg->upper].inv_mass;
     for (int j = 0; j < 3; j++) {
@@ -479,8 +481,25 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
     const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
     const double fd = tb_damper_force(s, y, stretch);
     const tb_segment_blocks *sb = &p->segment_blocks[k];
-    const bool taut = tb_segment_tension_rw(s, t, y, r, w, stretch, fd, u, &l, &T);
-    if (s->damper >= 0) {
+    const bool taut = tb_segment_tension_rw(s, t, y, r, w, tb_elastic_stretch(s, y, stretch), fd, u, &l, &T);
+    if (s->damper >= 0 && s->damper_series) {
+      /* c z' = T - kd z with T = (EA/l0)(l - l0 - z) while taut: dT/dd_b =
+       * (EA/l0) u = -dT/dd_a, dT/dz = -EA/l0; slack, T = 0: z' = -kd z/c.
+       * The tension's pull on the ends, T u on the lower body, -T u on the
+       * upper, has the column of z. */
+      const double ke = s->EA / tb_segment_l0_y(s, t, y, NULL), ic = 1.0 / s->damper_c;
+      values[sb->zcol + 6] = -(s->damper_k + (taut ? ke : 0.0)) * ic;
+      if (taut) {
+        for (int c = 0; c < 3; c++) {
+          values[sb->zb + c * sb->zb_stride] += ke * ic * u[c];
+          values[sb->za + c * sb->za_stride] -= ke * ic * u[c];
+        }
+        for (int r3 = 0; r3 < 3; r3++) {
+          values[sb->zcol + r3] = -m->bodies[s->lower].inv_mass * ke * u[r3];
+          values[sb->zcol + 3 + r3] = m->bodies[s->upper].inv_mass * ke * u[r3];
+        }
+      }
+    } else if (s->damper >= 0) {
       /* z' = kd (l - l0 - z)/c: dl/dd_b = u, dl/dd_a = -u, whether or not
        * the segment pulls; its force kd (l - l0 - z) pulls only when taut. */
       const double g = s->damper_k / s->damper_c;
@@ -535,7 +554,7 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
         values[sb->ccol + 3 + r3] = -ib * dTz * u[r3];
       }
     }
-    const double kl = s->EA / l0, cl = s->damping / l0, kc = kl - cl * l0_rate / l0 + (s->damper >= 0 ? s->damper_k : 0.0);
+    const double kl = s->EA / l0, cl = s->damping / l0, kc = kl - cl * l0_rate / l0 + (s->damper >= 0 && !s->damper_series ? s->damper_k : 0.0);
     double dTdr[3], Kr[9], Kw[9];
     for (int j = 0; j < 3; j++) dTdr[j] = kc * u[j] + cl * (w[j] - uw * u[j]) / l;
     for (int a = 0; a < 3; a++)
@@ -571,7 +590,7 @@ void tb_slack_functions(const tb_model *m, double t, const double *y, double *g)
      * cannot bracket (CVODE fails with "root found at and very near t"). */
     double l0_rate;
     const double l0 = tb_segment_l0_y(s, t, y, &l0_rate);
-    const double elastic = s->EA * (stretch / l0 + SLACK_STRAIN_OFFSET);
+    const double elastic = s->EA * (tb_elastic_stretch(s, y, stretch) / l0 + SLACK_STRAIN_OFFSET);
     const double viscous = s->damping * ((r[0] * w[0] + r[1] * w[1] + r[2] * w[2]) / l - l * l0_rate / l0) / l0;
     /* continuous, and positive where tb_segment_tension_rw pulls */
     g[k] = fmin(elastic, elastic + viscous + tb_damper_force(s, y, stretch));

@@ -110,7 +110,10 @@ int tb_equilibrium_solve(int nb, const tb_body *bodies, int ns, const tb_segment
         out->compressed = k;
         break;
       }
-      double l = segments[k].length * (1.0 + T / segments[k].EA);
+      /* a series damper's unit (tb_system_set_series_damper) adds its
+       * static deformation T/kd */
+      double l = segments[k].length * (1.0 + T / segments[k].EA) +
+                 (segments[k].damper_series && segments[k].damper_k > 0 ? T / segments[k].damper_k : 0.0);
       change = fmax(change, fabs(l - lengths[k]) / l);
       lengths[k] = l;
     }

@@ -332,6 +332,12 @@ int tb_system_linear_modes(tb_system *sys, int max_modes, double *omega)
   if (max_modes > 0 && !omega) return tb_fail(sys, TB_SIM_EINVAL, -1, -1, "linear modes: omega is NULL");
   int status = tb_system_prepare(sys);
   if (status != TB_SIM_OK) return status;
+  /* the unit's spring and dashpot make the segment's stiffness depend on
+   * the frequency: not an undamped mode */
+  for (int k = 0; k < sys->nsegments; k++)
+    if (sys->segments[k].damper_series)
+      return tb_fail(sys, TB_SIM_EINVAL, -1, k, "linear modes: %s: a series damper is not modelled",
+                     sys->segments[k].name);
   status = check_equilibrium_exists(sys);
   if (status != TB_SIM_OK) return status;
   if (max_modes == 0) return 0;

@@ -161,7 +161,8 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
   for (int k = 0; k < m->nsegments; k++) {
     double r[3], w[3], u[3], l, T;
     const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-    tb_segment_tension_rw(&m->segments[k], t, y, r, w, stretch, tb_damper_force(&m->segments[k], y, stretch), u, &l, &T);
+    tb_segment_tension_rw(&m->segments[k], t, y, r, w, tb_elastic_stretch(&m->segments[k], y, stretch),
+                          tb_damper_force(&m->segments[k], y, stretch), u, &l, &T);
     row[c++] = T;
     row[c++] = l;
   }
@@ -204,11 +205,12 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
   row[c++] = bow_in;
   row[c++] = bow_out;
   /* The damper's force (its spring's, = the dashpot's): signed, what it
-   * adds to the tension while the segment is taut. */
+   * adds to the tension while the segment is taut; a series unit's spring
+   * force kd z (the tension in static equilibrium). */
   for (int k = 0; k < m->nsegments; k++)
     if (m->segments[k].damper >= 0) {
       double r[3], w[3];
-      row[c++] = tb_damper_force(&m->segments[k], y, tb_segment_vectors(m, &tq, y, k, r, w));
+      row[c++] = tb_damper_output_force(&m->segments[k], y, tb_segment_vectors(m, &tq, y, k, r, w));
     }
   if (!ncrawl) return;
   int crawler;
@@ -224,7 +226,8 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
         l0 += tb_segment_l0_y(&m->segments[q], t, y, &lr);
         rate += lr + (m->segments[q].control >= 0 ? tb_feedback_rate(m, &tq, y) : 0.0);
         const double stretch = tb_segment_vectors(m, &tq, y, q, r, w);
-        tb_segment_tension_rw(&m->segments[q], t, y, r, w, stretch, tb_damper_force(&m->segments[q], y, stretch), u, &l,
+        tb_segment_tension_rw(&m->segments[q], t, y, r, w, tb_elastic_stretch(&m->segments[q], y, stretch),
+                              tb_damper_force(&m->segments[q], y, stretch), u, &l,
                               &T);
         length += l;
         /* the actual length's rate: the ends' relative velocity along the segment */
@@ -255,7 +258,7 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       if (sg->lower != i && sg->upper != i) continue;
       double r[3], w[3], u[3], l, T;
       const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-      tb_segment_tension_rw(sg, t, y, r, w, stretch, tb_damper_force(sg, y, stretch), u, &l, &T);
+      tb_segment_tension_rw(sg, t, y, r, w, tb_elastic_stretch(sg, y, stretch), tb_damper_force(sg, y, stretch), u, &l, &T);
       const double sign = sg->lower == i ? 1.0 : -1.0;
       for (int j = 0; j < 3; j++) f[j] += sign * T * m->bodies[i].inv_mass * u[j];
       if (i == crawler && sg->lower == i) memcpy(up, u, sizeof up);

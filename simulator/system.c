@@ -374,7 +374,29 @@ int tb_system_set_damper(tb_system *sys, int segment, double stiffness, double d
   sys->ndampers += g->damper_k == 0;
   g->damper_k = stiffness;
   g->damper_c = dashpot;
+  g->damper_series = false;
   return TB_SIM_OK;
+}
+
+int tb_system_set_series_damper(tb_system *sys, int segment, double stiffness, double dashpot)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  if (segment < 0 || segment >= sys->nsegments)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment, "series damper: no segment %d (of %d)", segment, sys->nsegments);
+  tb_segment *g = &sys->segments[segment];
+  if (stiffness == 0) return tb_system_set_damper(sys, segment, 0.0, 0.0);
+  if (!(stiffness > 0) || !isfinite(stiffness) || !(dashpot > 0) || !isfinite(dashpot))
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment,
+                   "%s: series damper: stiffness and dashpot must be positive and finite", g->name);
+  /* the tether's strain rate would hold the unit's own rate z': T and z'
+   * would be implicit in each other */
+  if (g->damping > 0)
+    return tb_fail(sys, TB_SIM_EINVAL, -1, segment,
+                   "%s: series damper: not modelled with Kelvin-Voigt damping on the segment (give damping 0)", g->name);
+  const int status = tb_system_set_damper(sys, segment, stiffness, dashpot);
+  if (status == TB_SIM_OK) g->damper_series = true;
+  return status;
 }
 
 static bool finite_nonneg(double x) { return x >= 0 && isfinite(x); }
@@ -640,6 +662,13 @@ int tb_system_prepare(tb_system *sys)
   for (int k = 0; k < ns; k++) sys->segments[k].thermal = thermal ? 6 * nb + sys->ndampers + k : -1;
   if (thermal)
     for (int k = 0; k < ns; k++)
+      if (sys->segments[k].damper_series)
+        return prepare_failed(sys, x, NULL,
+                              tb_fail(sys, TB_SIM_EINVAL, -1, k, "%s: the thermal strain with a series damper is "
+                                      "not modelled (give a parallel damper or no thermal model)",
+                                      sys->segments[k].name));
+  if (thermal)
+    for (int k = 0; k < ns; k++)
       if (sys->segments[k].damping > 0)
         return prepare_failed(sys, x, NULL,
                               tb_fail(sys, TB_SIM_EINVAL, -1, k, "%s: the thermal strain's rate with Kelvin-Voigt "
@@ -771,9 +800,15 @@ int tb_system_prepare(tb_system *sys)
   /* Each damper starts relaxed in the equilibrium (zero force there): its
    * dashpot has the equilibrium's stretch, so that a ringing start (a
    * displacement quicker than the dashpot) meets the damper's spring. */
-  for (int k = 0; k < ns; k++)
-    if (sys->segments[k].damper >= 0)
-      sys->y0[sys->segments[k].damper] = m->eq_length[k] - tb_segment_l0(&sys->segments[k], 0.0, NULL);
+  /* A series unit starts at its static deformation, z = T/kd: the stretch
+   * l - l0 = T (l0/EA + 1/kd) of the equilibrium (equilibrium.c) shared in
+   * proportion to the compliances, so that z' = (T - kd z)/c = 0. */
+  for (int k = 0; k < ns; k++) {
+    const tb_segment *g = &sys->segments[k];
+    if (g->damper < 0) continue;
+    const double l0 = tb_segment_l0(g, 0.0, NULL), stretch = m->eq_length[k] - l0;
+    sys->y0[g->damper] = g->damper_series ? stretch / (1.0 + g->damper_k * l0 / g->EA) : stretch;
+  }
   /* the tethers start at the thermal strain's reference temperature */
   for (int k = 0; k < ns; k++)
     if (sys->segments[k].thermal >= 0) sys->y0[sys->segments[k].thermal] = sys->env.temperature0;

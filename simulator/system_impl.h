@@ -72,9 +72,14 @@ typedef struct {
   /* A longitudinal damper (tb_system_set_damper): a spring damper_k (N/m) in
    * series with a dashpot damper_c (N s/m), the pair in parallel with the
    * segment. Its state is the dashpot's elongation z, y[damper] (assigned by
-   * prepare; -1: none): force k (l - l0 - z), z' = k (l - l0 - z) / c. */
+   * prepare; -1: none): force k (l - l0 - z), z' = k (l - l0 - z) / c.
+   * damper_series (tb_system_set_series_damper): instead a unit, spring
+   * damper_k in parallel with dashpot damper_c, in series with the tether;
+   * z is the unit's deformation, the tether's own stretch l - l0 - z:
+   * T = EA (l - l0 - z)/l0 (>= 0), c z' = T - k z. */
   double damper_k, damper_c;
   int damper;
+  bool damper_series;
   /* Its temperature's state y[thermal] (the environment's thermal model;
    * assigned by prepare, after the dampers'; -1: none). */
   int thermal;
@@ -282,11 +287,24 @@ typedef struct {
 TB_HIDDEN void tb_feedback_geometry_at(const tb_model *m, const tb_turn *q, const double *y, tb_feedback_geometry *g);
 /* The feedback's z' at (t, y). */
 TB_HIDDEN double tb_feedback_rate(const tb_model *m, const tb_turn *q, const double *y);
-/* The force of segment s's damper, k (stretch - z), at state y (0 without
- * one): added to the tension, which stays >= 0. */
+/* The force of segment s's parallel damper, k (stretch - z), at state y (0
+ * without one, or with a series unit: it adds nothing beside the tether):
+ * added to the tension, which stays >= 0. */
 static inline double tb_damper_force(const tb_segment *s, const double *y, double stretch)
 {
-  return s->damper >= 0 ? s->damper_k * (stretch - y[s->damper]) : 0.0;
+  return s->damper >= 0 && !s->damper_series ? s->damper_k * (stretch - y[s->damper]) : 0.0;
+}
+/* The stretch the tether's own elasticity carries: l - l0, less a series
+ * unit's deformation z. */
+static inline double tb_elastic_stretch(const tb_segment *s, const double *y, double stretch)
+{
+  return s->damper >= 0 && s->damper_series ? stretch - y[s->damper] : stretch;
+}
+/* The output's S.damper_force: the parallel damper's force, or a series
+ * unit's spring force k z (its dashpot carries T - k z). */
+static inline double tb_damper_output_force(const tb_segment *s, const double *y, double stretch)
+{
+  return s->damper_series ? s->damper_k * y[s->damper] : tb_damper_force(s, y, stretch);
 }
 /* Segment k's vector and rate at (t, y), formed as the turned equilibrium
  * segment plus the difference of the ends' departures, and its stretch

@@ -230,6 +230,18 @@ int tb_system_set_crawl_feedback(tb_system *sys, int segment, int body, double g
  * never pushes) and z' = kd (l - l0 - z)/c; it starts relaxed in the
  * equilibrium. stiffness 0 removes it. The output adds S.damper_force. */
 int tb_system_set_damper(tb_system *sys, int segment, double stiffness, double dashpot);
+/* The seed report's arrangement instead (it replaces a parallel damper on
+ * the segment): a unit, a spring of `stiffness` (N/m) in parallel with a
+ * dashpot (N s/m), in series with the segment's elastic tether
+ * (docs/analytic/longitudinal-damper.md, "The damper in series"). Its
+ * state is the unit's deformation z: the tether's own stretch is
+ * l - l0 - z, T = max(0, EA (l - l0 - z)/l0) and c z' = T - kd z (slack:
+ * the unit relaxes). The equilibrium includes the unit's static
+ * deformation T/kd, and so do z(0) and tb_system_crawl_distance_for. Not
+ * with Kelvin-Voigt damping on the segment (refused here), nor with the
+ * thermal model or tb_system_linear_modes (refused there). stiffness 0
+ * removes it. The output adds S.damper_force = kd z, the unit's spring force. */
+int tb_system_set_series_damper(tb_system *sys, int segment, double stiffness, double dashpot);
 /* The environment's "simple" models (docs/environment.md): aerodynamic
  * drag in an exponential atmosphere co-rotating with the planet, and the
  * tethers' temperature with its thermal strain. */

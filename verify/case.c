@@ -591,11 +591,12 @@ static int parse_tether(parse_ctx *p, map_ref root, tb_case_spec *c)
     s->beads = (int)beads;
     {
       /* the longitudinal damper: both numbers, on a massless segment */
-      static const char *const dkeys[] = {"stiffness", "dashpot", NULL};
+      static const char *const dkeys[] = {"stiffness", "dashpot", "arrangement", NULL};
       char dw[48];
       snprintf(dw, sizeof dw, "%s.damper", where);
       map_ref dm;
       s->damper_stiffness = s->damper_dashpot = 0;
+      s->damper_series = 0;
       if (get_map(p, m, where, "damper", false, &dm)) return -1;
       if (dm.map) {
         if (check_keys(p, dm, dw, dkeys)) return -1;
@@ -608,6 +609,16 @@ static int parse_tether(parse_ctx *p, map_ref root, tb_case_spec *c)
         if (get_number(p, dm, dw, "dashpot", true, &s->damper_dashpot) < 0 ||
             need_positive(p, p->value_line, f, s->damper_dashpot, false))
           return -1;
+        /* parallel (a Maxwell element beside the segment) or series (a
+         * Kelvin-Voigt unit in line with it: the seed report's) */
+        char arr[16] = "parallel";
+        int aline;
+        if (get_string(p, dm, dw, "arrangement", false, arr, sizeof arr, &aline) < 0) return -1;
+        snprintf(f, sizeof f, "%s.arrangement", dw);
+        if (!strcmp(arr, "series")) s->damper_series = 1;
+        else if (strcmp(arr, "parallel")) return fail(p, aline, f, "'%s' is not parallel or series", arr);
+        if (s->damper_series && s->damping > 0)
+          return fail(p, aline, f, "series: not modelled with the segment's Kelvin-Voigt damping (give damping 0)");
       }
     }
     if (get_string(p, m, where, "discretisation", false, disc, sizeof disc, &dline) < 0) return -1;

@@ -182,6 +182,15 @@ typedef struct {
   double T_tidal; /* (R x F_t).z: its torque about the axis */
 } row_energy;
 
+/* A series damper's unit deformation z = F/kd at row k (its spring force F
+ * the record's S.damper_force), 0 otherwise: the tether's own length is
+ * l - z. */
+static double series_deformation(const tb_record *r, int s, size_t k)
+{
+  const tb_case_segment *g = &r->spec->segments[s];
+  return r->damper[s] && g->damper_series ? r->damper[s][k] / g->damper_stiffness : 0.0;
+}
+
 static void energy_of_row(const tb_record *r, size_t k, row_energy *out)
 {
   const tb_case_spec *c = r->spec;
@@ -214,7 +223,7 @@ static void energy_of_row(const tb_record *r, size_t k, row_energy *out)
     }
   }
   for (int s = 0; s < c->nsegments; s++) {
-    const double l = r->len[s][k], l0 = c->segments[s].length;
+    const double l0 = c->segments[s].length, l = r->len[s][k] - series_deformation(r, s, k);
     if (l > l0) E += 0.5 * c->segments[s].EA / l0 * (l - l0) * (l - l0);
     /* the damper's spring: F^2 / (2 kd) (its dashpot only dissipates) */
     if (r->damper[s]) E += 0.5 * r->damper[s][k] * r->damper[s][k] / c->segments[s].damper_stiffness;
@@ -304,7 +313,7 @@ static double jacobi_change(const tb_record *r, size_t k, const double z[3], dou
     }
   }
   for (int s = 0; s < c->nsegments; s++) {
-    const double l = r->len[s][k], l0 = c->segments[s].length;
+    const double l0 = c->segments[s].length, l = r->len[s][k] - series_deformation(r, s, k);
     if (l > l0) Jr += 0.5 * c->segments[s].EA / l0 * (l - l0) * (l - l0);
     if (r->damper[s]) Jr += 0.5 * r->damper[s][k] * r->damper[s][k] / c->segments[s].damper_stiffness;
   }

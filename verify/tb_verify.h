@@ -95,8 +95,11 @@ typedef struct {
   char name[TB_NAME_MAX];
   double length, EA, damping;  /* unstretched m, N, Kelvin-Voigt N s */
   /* damper: {stiffness, dashpot}: a spring (N/m) in series with a dashpot
-   * (N s/m), in parallel with the segment (docs/analytic/longitudinal-damper.md); 0: none */
+   * (N s/m), in parallel with the segment (docs/analytic/longitudinal-damper.md); 0: none.
+   * arrangement: series (damper_series): a spring in parallel with a
+   * dashpot, the unit in series with the segment's elastic tether. */
   double damper_stiffness, damper_dashpot;
+  int damper_series;
   double mass;                 /* tether mass, kg; 0: massless */
   int beads;                   /* beads the mass is split into (mass > 0) */
   tb_discretisation discretisation;

@@ -19,6 +19,7 @@
 
 static const char *const plane_choices[] = {"in", "out", NULL};
 static const char *const ends_choices[] = {"fixed-fixed", "free-free", NULL};
+static const char *const arrangement_choices[] = {"parallel", "series", NULL};
 
 #define KEY_MU {"mu", TB_EARTH_MU, "gravitational parameter, m^3/s^2", NULL}
 #define KEY_RE {"Re", TB_EARTH_RADIUS, "planet radius (altitude origin, zonal reference), m", NULL}
@@ -173,10 +174,12 @@ static int eval_damper(const keyset *ks, tb_solution_result *r)
   if (j2_in_range(ks, r)) return TB_VERIFY_EINVAL;
   const tb_dumbbell d = dumbbell_of(ks);
   const double kd = K(ks, "damper_stiffness"), c = K(ks, "dashpot");
+  const bool series = K(ks, "arrangement") == 1;
   tb_dumbbell_damped_modes m;
-  int s = tb_dumbbell_maxwell(&d, kd, c, &m);
+  int s = series ? tb_dumbbell_series_damper(&d, kd, c, &m) : tb_dumbbell_maxwell(&d, kd, c, &m);
   tb_damper_tuned t;
-  if (!s) s = tb_damper_tuning(d.EA / d.length, kd, d.m1 / (d.m1 + d.m2) * d.m2, &t);
+  const double k = d.EA / d.length, mr = d.m1 / (d.m1 + d.m2) * d.m2;
+  if (!s) s = series ? tb_damper_series_tuning(k, kd, mr, &t) : tb_damper_tuning(k, kd, mr, &t);
   if (s) return failed(r, tb_analytic_strerror(s));
   put1(r, "decay_longitudinal", "1/s", m.decay_longitudinal);
   put1(r, "omega_longitudinal", "rad/s", m.omega_longitudinal);
@@ -398,6 +401,7 @@ static int case_damper(case_keys *ck)
     return refuse(ck, "needs a damper: {stiffness, dashpot} on the tether, without Kelvin-Voigt damping");
   set(ck, "damper_stiffness", g->damper_stiffness);
   set(ck, "dashpot", g->damper_dashpot);
+  set(ck, "arrangement", g->damper_series);
   return 0;
 }
 
@@ -537,12 +541,14 @@ static const solution_entry solutions[] = {
      {"decay_libration", "1/s", TB_OUTPUT_RATE, 1}, {"omega_libration", "rad/s", TB_OUTPUT_FREQUENCY, 1}}},
    eval_damped, case_damped},
   {{"damper-dumbbell",
-    "the elastic dumbbell with a longitudinal damper (spring in series with a dashpot): its modes, the tuned dashpot",
-    "docs/analytic/longitudinal-damper.md", N_ORBIT_KEYS + 7,
+    "the elastic dumbbell with a longitudinal damper (parallel: spring in series with a dashpot; series: spring and "
+    "dashpot side by side, in line with the tether): its modes, the tuned dashpot",
+    "docs/analytic/longitudinal-damper.md", N_ORBIT_KEYS + 8,
     {ORBIT_KEYS, {"m1", 5000, "lower mass, kg", NULL}, {"m2", 5000, "upper mass, kg", NULL},
      {"EA", 2.5e5, "axial stiffness, N", NULL}, {"length", 1.0e4, "unstretched length, m", NULL},
      {"J2", 0, "J2 (equatorial orbit); 0: spherical", NULL},
-     {"damper_stiffness", 25, "the damper's spring, N/m", NULL}, {"dashpot", 148.65, "the dashpot, N s/m", NULL}},
+     {"damper_stiffness", 25, "the damper's spring, N/m", NULL}, {"dashpot", 148.65, "the dashpot, N s/m", NULL},
+     {"arrangement", 0, "parallel | series", arrangement_choices}},
     7,
     {{"decay_longitudinal", "1/s", TB_OUTPUT_RATE, 1}, {"omega_longitudinal", "rad/s", TB_OUTPUT_FREQUENCY, 1},
      {"zeta_longitudinal", "", TB_OUTPUT_OTHER, 1}, {"decay_libration", "1/s", TB_OUTPUT_RATE, 1},

@@ -203,6 +203,16 @@ tb_cli_test(validate_pass PRE "run|libration-in-1km|-o|1km.csv" ARGS "validate|l
 tb_cli_test(validate_fail PRE "run|libration-in-1km|--integrator|erk|--rtol|1e-4|-o|loose.csv"
   ARGS "validate|libration-in-1km|loose.csv" RC 1 STDERR EMPTY
   STDOUT_REGEX "\nlibration-in-1km +omega_libration +FAIL [^\n]*\n +omega_linearised +FAIL [^\n]*\n  omega_libration failed: [0-9.e-]+ against a tolerance of 1e-07\n    tolerance: the solution neglects [^\n]+\n    likely cause: [^\n]+\n  omega_linearised failed: [0-9.e-]+ against a tolerance of 1e-08\n    tolerance: the linearised model's mode [^\n]+\n    likely cause: [^\n]+\nlibration-in-1km on loose\\.csv: FAILED\n$")
+# The energy with a series damper (docs/analytic/longitudinal-damper.md): the
+# series run's record passes damper-series-ringdown's energy check, and fails
+# it when the case calls the unit a parallel damper (its deformation then
+# counts as the tether's stretch: 3.9e-4 of rise).
+tb_cli_test(validate_series_damper PRE "run|damper-series-ringdown|-o|series.csv"
+  ARGS "validate|damper-series-ringdown|series.csv" RC 0 STDERR EMPTY
+  STDOUT_REGEX "\ndamper-series-ringdown +energy_never_increases +pass ")
+tb_cli_test(validate_series_damper_as_parallel PRE "run|damper-series-ringdown|-o|series.csv"
+  ARGS "validate|${cli_data}/damper-series-as-parallel.yaml|series.csv" RC 1 STDERR EMPTY
+  STDOUT_REGEX "\ndamper-series-ringdown +energy_never_increases +FAIL +[0-9.e-]+ ")
 tb_cli_test(validate_json PRE "run|libration-in-1km|-o|1km.csv" ARGS "validate|libration-in-1km|1km.csv|--json"
   RC 0 STDERR EMPTY JSON_EQ "case=libration-in-1km|passed=ON|checks.0.name=omega_libration|checks.0.passed=ON")
 tb_cli_test(validate_bad_csv IN_DATA ARGS "validate|libration-in-1km|bad-number.csv" RC 2

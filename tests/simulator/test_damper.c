@@ -196,14 +196,24 @@ static tb_system *ringing_dumbbell(double stretch)
  * (GSL's simplex over decay, omega and the real root, linear least squares
  * for the rest) starts from `guess` (decay, omega, real root).
  */
+static ringdown ring_down_with(bool series, double c, double from, double to, const double guess[3], double w_lib);
 static ringdown ring_down(double c, double from, double to, const double guess[3], double w_lib)
+{
+  return ring_down_with(false, c, from, to, guess, w_lib);
+}
+
+/* The same with the damper in parallel (series false) or a unit kd = k in
+ * series with the tether (tb_system_set_series_damper). */
+static ringdown ring_down_with(bool series, double c, double from, double to, const double guess[3], double w_lib)
 {
   scratch_dir s;
   scratch_make(&s);
   char path[PATH_MAX];
   scratch_path(&s, "ringdown.csv", path, sizeof path);
   tb_system *sys = ringing_dumbbell(1.0);
-  if (c > 0) assert_sim(sys, tb_system_set_damper(sys, 0, D_K, c), TB_SIM_OK);
+  if (c > 0)
+    assert_sim(sys, series ? tb_system_set_series_damper(sys, 0, D_K, c) : tb_system_set_damper(sys, 0, D_K, c),
+               TB_SIM_OK);
   const double T = 2 * M_PI / 0.1;
   const tb_run_options opt = {TB_INTEGRATOR_BDF, 1e-12, ceil(to * T), 0.5, 0};
   assert_sim(sys, tb_system_run(sys, &opt, path, NULL, NULL, NULL), TB_SIM_OK);
@@ -393,4 +403,444 @@ Test(damper, slack_segment_carries_no_damper_force, .timeout = 60)
   /* while slack the damper's spring is compressed (it would push: -116 N
    * measured): what the tension-only rule withholds */
   cr_assert_lt(most_pushing, -1.0, "damper force while slack %g N", most_pushing);
+}
+
+/* ==== the damper in series (tb_system_set_series_damper): a unit, spring kd
+ * in parallel with dashpot c, in line with the segment's elastic tether
+ * (the seed report's arrangement; docs/analytic/longitudinal-damper.md) ==== */
+
+/* damped_chain's three bodies with a series unit on both segments (no
+ * Kelvin-Voigt damping: refused with a series unit). */
+static tb_system *series_chain(void)
+{
+  tb_system *sys = tb_system_create();
+  cr_assert_not_null(sys);
+  const tb_gravity g = {T_MU, T_RE, T_J2, T_J3, T_J4, {0, 0, 0}};
+  const tb_orbit o = {T_R300, 0.0, 51.6 * M_PI / 180};
+  const tb_attitude at = {.theta = 0.3, .phi = -0.2, .theta_rate = 2e-4, .phi_rate = -1.5e-4};
+  assert_sim(sys, tb_system_set_gravity(sys, &g), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_orbit(sys, &o), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_attitude(sys, &at), TB_SIM_OK);
+  cr_assert_eq(tb_system_add_body(sys, "lower", 80.0), 0);
+  cr_assert_eq(tb_system_add_body(sys, "middle", 60.0), 1);
+  cr_assert_eq(tb_system_add_body(sys, "upper", 100.0), 2);
+  cr_assert_eq(tb_system_add_segment(sys, "seg1", 0, 400.0, 1e5, 0), 0);
+  cr_assert_eq(tb_system_add_segment(sys, "seg2", 1, 600.0, 2e5, 0), 1);
+  assert_sim(sys, tb_system_set_series_damper(sys, 0, 250.0, 900.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_series_damper(sys, 1, 333.0, 2500.0), TB_SIM_OK);
+  return sys;
+}
+
+enum { SN = 20 };
+
+/* Entries of J (dense, row-major) that differ from central differences of
+ * the state equations at (t, y) beyond the tolerance of
+ * jacobian_matches_differences (same steps and reasons); the worst
+ * relative difference of the dampers' non-zero entries, and their count. */
+static int series_mismatches(tb_system *sys, double t, const double *y, const double *J, double *worst, int *entries)
+{
+  double yp[SN], ym[SN], fp[SN], fm[SN];
+  const double zonal = 3 * (fabs(T_J2) + fabs(T_J3) + fabs(T_J4)) * T_MU / (T_R300 * T_R300);
+  int bad = 0;
+  *worst = 0, *entries = 0;
+  for (int j = 0; j < SN; j++) {
+    const double h = 1e-6 * (j >= 18 || j % 6 < 3 ? 1000.0 : 1.2e-3 * 1000.0);
+    memcpy(yp, y, sizeof yp);
+    memcpy(ym, y, sizeof ym);
+    yp[j] += h, ym[j] -= h;
+    assert_sim(sys, tb_system_rhs(sys, t, yp, fp), TB_SIM_OK);
+    assert_sim(sys, tb_system_rhs(sys, t, ym, fm), TB_SIM_OK);
+    const double step = yp[j] - ym[j];
+    for (int i = 0; i < SN; i++) {
+      const double fd = (fp[i] - fm[i]) / step, Jij = J[i * SN + j];
+      const double tol = 1e-7 * fabs(Jij) + (64 * DBL_EPSILON * fmax(fabs(fp[i]), fabs(fm[i])) + 8 * DBL_EPSILON * zonal) / step;
+      if (!(fabs(fd - Jij) <= tol)) {
+        if (bad++ < 4) cr_log_info("J[%d][%d] = %.15e, differences %.15e (diff %.3e > %.3e)", i, j, Jij, fd, fabs(fd - Jij), tol);
+      }
+      if ((i >= 18 || j >= 18) && (Jij != 0 || fd != 0)) {
+        if (Jij != 0) (*entries)++;
+        *worst = fmax(*worst, fabs(fd - Jij) / fmax(fabs(Jij), fabs(fd)));
+      }
+    }
+  }
+  return bad;
+}
+
+/* The series chain's state off equilibrium as jacobian_matches_differences
+ * moves it (along the line by 1e-3 of the distance from body 0: 0.4 and
+ * 0.6 m of stretch, far above the units' deformation), each unit z1, z2. */
+static void series_state(tb_system *sys, double *y, double dz1, double dz2)
+{
+  assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+  const double e[3] = {cos(-0.2) * cos(0.3), cos(-0.2) * sin(0.3), sin(-0.2)};
+  static const double dp[3][3] = {{0.7, -1.3, 2.1}, {-2.4, 0.9, -0.5}, {1.6, 3.2, -1.1}};
+  static const double dv[3][3] = {{0.03, -0.02, 0.01}, {-0.015, 0.04, -0.025}, {0.02, 0.01, 0.035}};
+  double s = 0;
+  for (int i = 0; i < 3; i++) {
+    if (i > 0) s += tb_system_equilibrium_length(sys, i - 1);
+    const double pe = dp[i][0] * e[0] + dp[i][1] * e[1] + dp[i][2] * e[2];
+    for (int j = 0; j < 3; j++) {
+      y[6 * i + j] += 1e-3 * s * e[j] + (dp[i][j] - pe * e[j]);
+      y[6 * i + 3 + j] += dv[i][j];
+    }
+  }
+  y[18] += dz1, y[19] += dz2;
+}
+
+/*
+ * Every entry against central differences, taut (each unit 5 cm off its
+ * static deformation) and with seg1 slack (its unit deformed 5 cm beyond
+ * the segment's whole stretch: the tether itself is slack, T = 0, and the
+ * unit relaxes, z' = -kd z/c). Taut: per unit the row of z in both ends'
+ * positions (3 + 3) and z itself, the column of z in both ends' velocity
+ * rows (3 + 3): 13 each; slack seg1 keeps its diagonal alone. Negative
+ * controls: the smallest damper entry dropped, and the unit's diagonal
+ * with kd alone (the tether's EA/l0 left out, as if slack), are found.
+ */
+Test(series_damper, jacobian_matches_differences)
+{
+  tb_system *sys = series_chain();
+  cr_assert_eq(tb_system_state_size(sys), SN, "one state per unit after the bodies'");
+  double y[SN], J[SN * SN], worst;
+  int entries;
+  series_state(sys, y, 0.05, -0.05);
+  assert_sim(sys, tb_system_jacobian_dense(sys, 1234.5, y, J), TB_SIM_OK);
+  cr_assert_eq(series_mismatches(sys, 1234.5, y, J, &worst, &entries), 0, "taut: entries differ");
+  cr_log_info("series units, taut: %d non-zero entries in their rows and columns, worst relative difference %.2e",
+              entries, worst);
+  cr_assert_eq(entries, 26);
+  /* the smallest of them dropped: found */
+  int smallest = -1;
+  for (int q = 0; q < SN * SN; q++)
+    if ((q / SN >= 18 || q % SN >= 18) && J[q] != 0 && (smallest < 0 || fabs(J[q]) < fabs(J[smallest]))) smallest = q;
+  double Jbad[SN * SN];
+  memcpy(Jbad, J, sizeof J);
+  Jbad[smallest] = 0;
+  cr_assert_gt(series_mismatches(sys, 1234.5, y, Jbad, &worst, &entries), 0, "entry [%d][%d] = %g dropped: not found",
+               smallest / SN, smallest % SN, J[smallest]);
+  memcpy(Jbad, J, sizeof J);
+  Jbad[18 * SN + 18] = -250.0 / 900.0;
+  cr_assert_gt(series_mismatches(sys, 1234.5, y, Jbad, &worst, &entries), 0, "diagonal without EA/l0: not found");
+
+  /* seg1 slack: its tension from z' = (T - kd z)/c at this state, the
+   * tether's stretch T l0/EA, and the unit deformed 5 cm beyond it */
+  series_state(sys, y, 0.0, -0.05);
+  double f[SN];
+  assert_sim(sys, tb_system_rhs(sys, 1234.5, y, f), TB_SIM_OK);
+  const double T1 = 900.0 * f[18] + 250.0 * y[18];
+  cr_assert_gt(T1, 0.0);
+  y[18] += T1 * 400.0 / 1e5 + 0.05;
+  assert_sim(sys, tb_system_jacobian_dense(sys, 1234.5, y, J), TB_SIM_OK);
+  cr_assert_eq(series_mismatches(sys, 1234.5, y, J, &worst, &entries), 0, "seg1 slack: entries differ");
+  cr_log_info("seg1 slack: %d non-zero entries, worst relative difference %.2e", entries, worst);
+  cr_assert_eq(entries, 14, "slack: seg1's unit relaxes alone (its diagonal), seg2's 13");
+  assert_rel(J[18 * SN + 18], -250.0 / 900.0, 1e-15);
+  tb_system_free(sys);
+}
+
+Test(series_damper, builder_refusals_and_replacement)
+{
+  tb_system *sys = series_chain();
+  assert_error_at(sys, tb_system_set_series_damper(sys, 2, 1.0, 1.0), TB_SIM_EINVAL, "series damper: no segment 2 (of 2)",
+                  -1, 2);
+  assert_error_at(sys, tb_system_set_series_damper(sys, 1, 1.0, 0.0), TB_SIM_EINVAL,
+                  "seg2: series damper: stiffness and dashpot must be positive and finite", -1, 1);
+  assert_error(sys, tb_system_set_series_damper(sys, 1, INFINITY, 1.0), TB_SIM_EINVAL,
+               "seg2: series damper: stiffness and dashpot must be positive and finite");
+  cr_assert_eq(tb_system_state_size(sys), 20);
+  /* a parallel damper replaces the unit (one state), stiffness 0 removes it */
+  assert_sim(sys, tb_system_set_damper(sys, 0, 250.0, 900.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_state_size(sys), 20);
+  assert_sim(sys, tb_system_set_series_damper(sys, 0, 0.0, 0.0), TB_SIM_OK);
+  cr_assert_eq(tb_system_state_size(sys), 19);
+  tb_system_free(sys);
+  /* Kelvin-Voigt damping on the segment: the tether's strain rate would hold z' */
+  sys = damped_chain();
+  assert_error_at(sys, tb_system_set_series_damper(sys, 1, 333.0, 2500.0), TB_SIM_EINVAL,
+                  "seg2: series damper: not modelled with Kelvin-Voigt damping on the segment (give damping 0)", -1, 1);
+  tb_system_free(sys);
+  /* the linear modes refuse it (the unit's stiffness depends on the frequency) */
+  sys = series_chain();
+  double omega[4];
+  assert_error_at(sys, tb_system_linear_modes(sys, 4, omega), TB_SIM_EINVAL,
+                  "linear modes: seg1: a series damper is not modelled", -1, 0);
+  tb_system_free(sys);
+}
+
+/* The ring-down dumbbell with a series unit kd, dashpot c. */
+static tb_system *series_dumbbell(double kd, double c, double stretch)
+{
+  tb_system *sys = ringing_dumbbell(stretch);
+  assert_sim(sys, tb_system_set_series_damper(sys, 0, kd, c), TB_SIM_OK);
+  return sys;
+}
+
+/* Largest body acceleration (m/s^2) and |z'| (m/s) of the state equations at (0, y). */
+static void rates_at(tb_system *sys, const double *y, double *accel, double *zrate)
+{
+  double f[13];
+  assert_sim(sys, tb_system_rhs(sys, 0.0, y, f), TB_SIM_OK);
+  *accel = 0;
+  for (int i = 0; i < 2; i++) *accel = fmax(*accel, norm3(f + 6 * i + 3));
+  *zrate = fabs(f[12]);
+}
+
+/*
+ * The seed report's statement: with kd = EA/l0 the unit deforms as much as
+ * the tether stretches at the start (z = T/kd, the tether's l - l0 - z =
+ * T l0/EA), and the start is a static equilibrium: no body accelerates, the
+ * unit does not creep. The tension is the undamped dumbbell's to the
+ * relative change of the length (the tidal pull grows with it: 4e-4 here).
+ * Measured scale: T/m_r = 0.04 m/s^2 (T = 100 N on 2500 kg). Negative
+ * controls: the unit's deformation left out of the start (z = 0, the
+ * bodies where they are: the tether carries all of the stretch) and left
+ * out of the equilibrium (the bodies at the undamped length, z = T/kd: the
+ * tether carries almost none) both accelerate at ~T/m.
+ */
+Test(series_damper, static_deformation_equals_the_elastic_stretch)
+{
+  tb_damper_tuned tuned;
+  cr_assert_eq(tb_damper_series_tuning(D_K, D_K, D_M / 2, &tuned), TB_ANALYTIC_OK);
+  tb_system *plain = ringing_dumbbell(0.0);
+  assert_sim(plain, tb_system_prepare(plain), TB_SIM_OK);
+  const double lp = tb_system_equilibrium_length(plain, 0), Tp = D_EA * (lp - D_L0) / D_L0;
+  tb_system_free(plain);
+  static const double ratios[2] = {1.0, 0.5}; /* kd / (EA/l0) */
+  for (int q = 0; q < 2; q++) {
+    const double kd = ratios[q] * D_K;
+    tb_system *sys = series_dumbbell(kd, tuned.dashpot, 0.0);
+    double y[13];
+    assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+    const double l = tb_system_equilibrium_length(sys, 0), z = y[12], elastic = l - D_L0 - z, T = kd * z;
+    cr_log_info("kd = %g EA/l0: unit %.12f m, tether %.12f m (ratio %.15f), T = %.9f N (undamped %.9f N)", ratios[q], z,
+                elastic, z / elastic, T, Tp);
+    /* z/(l - l0 - z) = EA/(kd l0): to the rounding of the 8 m stretch */
+    assert_rel(z / elastic, 1.0 / ratios[q], 1e-12);
+    /* the tension is the tether's own: kd z = EA (l - l0 - z)/l0 */
+    assert_rel(T, D_EA * elastic / D_L0, 1e-12);
+    /* and the undamped one's, to the tidal pull's growth with the length */
+    cr_assert(fabs(T / Tp - 1) <= 2 * (l - lp) / lp, "T %.9f N, undamped %.9f N", T, Tp);
+    double a, zr;
+    rates_at(sys, y, &a, &zr);
+    cr_log_info("  at the start: acceleration %.2e m/s^2, z' %.2e m/s", a, zr);
+    /* equilibrium: 1e-12 of T/m_r (measured ~1e-16 m/s^2), and z' to 1e-12 of T/c */
+    cr_assert_lt(a, 1e-12 * T / (D_M / 2), "accelerates %.3e m/s^2", a);
+    cr_assert_lt(zr, 1e-12 * T / tuned.dashpot, "z' = %.3e m/s", zr);
+    /* negative controls */
+    double yb[13];
+    memcpy(yb, y, sizeof yb);
+    yb[12] = 0;
+    rates_at(sys, yb, &a, &zr);
+    cr_log_info("  z(0) = 0: acceleration %.3e m/s^2, z' %.3e m/s", a, zr);
+    cr_assert_gt(a, 0.1 * T / (D_M / 2));
+    memcpy(yb, y, sizeof yb);
+    /* the bodies moved together by z (each z/2 along the vertical: the
+     * equilibrium lies along x), the undamped length */
+    yb[0] += 0.5 * z, yb[6] -= 0.5 * z;
+    rates_at(sys, yb, &a, &zr);
+    cr_log_info("  bodies at the length without the unit: acceleration %.3e m/s^2, z' %.3e m/s", a, zr);
+    cr_assert_gt(a, 0.1 * T / (D_M / 2));
+    tb_system_free(sys);
+  }
+}
+
+/* Largest |l - l_eq| (m) of a 200 s run from y (rows every 0.5 s). */
+static double length_excursion(tb_system *sys, const double *y)
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "start.csv", path, sizeof path);
+  if (y) assert_sim(sys, tb_system_set_initial_state(sys, y), TB_SIM_OK);
+  const tb_run_options opt = {TB_INTEGRATOR_BDF, 1e-11, 200.0, 0.5, 0};
+  assert_sim(sys, tb_system_run(sys, &opt, path, NULL, NULL, NULL), TB_SIM_OK);
+  const double leq = tb_system_equilibrium_length(sys, 0);
+  tb_table *t = load_table(path);
+  const double *L = column(t, "tether.length");
+  double worst = 0;
+  for (size_t i = 0; i < tb_table_rows(t); i++) worst = fmax(worst, fabs(L[i] - leq));
+  tb_table_free(t);
+  return worst;
+}
+
+/* The equilibrium start does not ring: over three periods the length stays
+ * at its equilibrium value to 1e-6 m (the run's rtol 1e-11 of the 10 km
+ * scale is 1e-7 m; the libration's slow modulation of the stretch ~1e-9 m);
+ * with z(0) = 0 (the unit's deformation left out) it rings by metres. */
+Test(series_damper, equilibrium_start_does_not_ring, .timeout = 60)
+{
+  tb_damper_tuned tuned;
+  cr_assert_eq(tb_damper_series_tuning(D_K, D_K, D_M / 2, &tuned), TB_ANALYTIC_OK);
+  tb_system *sys = series_dumbbell(D_K, tuned.dashpot, 0.0);
+  const double still = length_excursion(sys, NULL);
+  double y[13];
+  assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+  const double z0 = y[12];
+  y[12] = 0;
+  const double rings = length_excursion(sys, y);
+  cr_log_info("from the equilibrium: |l - l_eq| <= %.3e m; with z(0) = 0 (the unit's %.6f m left out): %.4f m", still,
+              z0, rings);
+  cr_assert_lt(still, 1e-6);
+  cr_assert_gt(rings, 0.1 * z0);
+  tb_system_free(sys);
+}
+
+/* The elevator (sim_test.h) moved d up the tether, a series unit on every
+ * segment, its spring the segment's EA/l0 at d = 0 (the dashpot does not
+ * enter the statics). */
+static tb_system *series_elevator(double d)
+{
+  tb_system *sys = elevator_system(E_LOWER_MASS, d);
+  static const double l0[3] = {10.0e3, 1.0e3, 9.0e3};
+  for (int k = 0; k < 3; k++) assert_sim(sys, tb_system_set_series_damper(sys, k, E_EA / l0[k], 1.0e3), TB_SIM_OK);
+  return sys;
+}
+
+/* s2's stretched length (m) and its unit's deformation z2 (m) in the
+ * equilibrium at d. */
+static void series_elevator_s2(double d, double *length, double *z2)
+{
+  tb_system *sys = series_elevator(d);
+  double y[27];
+  cr_assert_eq(tb_system_state_size(sys), 27);
+  assert_sim(sys, tb_system_initial_state(sys, y), TB_SIM_OK);
+  *length = tb_system_equilibrium_length(sys, 1);
+  *z2 = y[25];
+  tb_system_free(sys);
+}
+
+/* The commanded crawl for 10 m travelled with series units kd = EA/l0 on
+ * every segment (E_SERIES_COMMANDED: elevator-re-400-series-dampers writes it). */
+#define E_SERIES_COMMANDED 9.9194807616132774
+
+/* Largest body acceleration (m/s^2) and |z'| (m/s) at the series
+ * elevator's start at d; zero_units: its units' deformation left out (z = 0). */
+static void series_elevator_rates(double d, bool zero_units, double *accel, double *zrate)
+{
+  tb_system *e = series_elevator(d);
+  double y[27], f[27];
+  assert_sim(e, tb_system_initial_state(e, y), TB_SIM_OK);
+  if (zero_units) y[24] = y[25] = y[26] = 0;
+  assert_sim(e, tb_system_rhs(e, 0.0, y, f), TB_SIM_OK);
+  *accel = *zrate = 0;
+  for (int i = 0; i < 4; i++) *accel = fmax(*accel, norm3(f + 6 * i + 3));
+  for (int k = 24; k < 27; k++) *zrate = fmax(*zrate, fabs(f[k]));
+  tb_system_free(e);
+}
+
+/*
+ * The pre-solve with the units (the report: "Because of the tethers'
+ * elasticity and the longitudinal dampers the controlled tether length is
+ * shorter than the traveled distance"): the commanded d moves s2's
+ * stretched length, the units' deformation included, by 10 m between the
+ * equilibria at 0 and d, and both are equilibria of the state equations
+ * (no body accelerates, no unit creeps, to 1e-12 of T/m = 0.08 m/s^2 at the
+ * elevator: measured below 1e-15). The units make the command shorter than
+ * the undamped one (9.92329 m): their deformation T/kd follows the
+ * tensions' change, while a tether's stretch also grows with its length.
+ * Negative controls: the undamped command travels 10.0038 m with the units
+ * (the pre-solve without them: 3.8 mm, far beyond the root finder's
+ * 1e-10 m), and the start with z = 0 accelerates at 0.04 m/s^2.
+ */
+Test(series_damper, crawl_presolve_includes_the_units)
+{
+  tb_system *sys = series_elevator(0.0);
+  const tb_crawl_law law = {TB_CRAWL_RE, 10.0, 400.0, 4.0, 1000.0, NAN, 1e-3};
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  double ds = NAN;
+  assert_sim(sys, tb_system_crawl_distance_for(sys, 10.0, &ds), TB_SIM_OK);
+  tb_system_free(sys);
+  sys = elevator_system(E_LOWER_MASS, 0.0);
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  double dp = NAN;
+  assert_sim(sys, tb_system_crawl_distance_for(sys, 10.0, &dp), TB_SIM_OK);
+  tb_system_free(sys);
+  double L0, z0, L1, z1, Lp, zp;
+  series_elevator_s2(0.0, &L0, &z0);
+  series_elevator_s2(ds, &L1, &z1);
+  series_elevator_s2(dp, &Lp, &zp);
+  cr_log_info("commanded %.17g m with the units (without %.17g m); s2's unit %.9f -> %.9f m; travel %.15f m; the "
+              "undamped command travels %.15f m", ds, dp, z0, z1, L1 - L0, Lp - L0);
+  /* the root finder's 1e-12 of the travel, with the equilibrium's rounding (1e-12 m) */
+  cr_assert(fabs(L1 - L0 - 10.0) < 1e-10, "travel %.12f m", L1 - L0);
+  cr_assert(fabs(Lp - L0 - 10.0) > 1e-3, "the undamped command travels %.12f m", Lp - L0);
+  cr_assert_lt(ds, dp, "the units shorten the command");
+  /* the value the case writes, to its 17 digits */
+  cr_assert(fabs(ds - E_SERIES_COMMANDED) < 1e-12, "commanded %.17g, the case writes %.17g", ds, E_SERIES_COMMANDED);
+  const double scale = 1e-12 * 409.0 / 5000.0; /* T/m at the elevator: s2's 409 N on 5000 kg */
+  for (int q = 0; q < 2; q++) {
+    double a, zr;
+    series_elevator_rates(q ? ds : 0.0, false, &a, &zr);
+    cr_log_info("start at d = %g m: acceleration %.2e m/s^2, z' %.2e m/s", q ? ds : 0.0, a, zr);
+    cr_assert_lt(a, scale);
+    cr_assert_lt(zr, scale * 5000.0 / 1.0e3); /* T/c to 1e-12 */
+  }
+  double a, zr;
+  series_elevator_rates(ds, true, &a, &zr);
+  cr_log_info("z = 0 at the start: acceleration %.3e m/s^2, z' %.3e m/s", a, zr);
+  cr_assert_gt(a, 1e-3);
+}
+
+/* The series unit's real root (its creep), from the cubic
+ * m c s^3 + m (k + kd) s^2 + k c s + k kd (m = m_r, kd = k): 1/s. */
+static double series_real_root(double c)
+{
+  const double m = D_M / 2, a[4] = {D_K * D_K, D_K * c, m * 2 * D_K, m * c};
+  double z[6];
+  gsl_poly_complex_workspace *w = gsl_poly_complex_workspace_alloc(4);
+  cr_assert_not_null(w);
+  cr_assert_eq(gsl_poly_complex_solve(a, 4, w, z), GSL_SUCCESS);
+  gsl_poly_complex_workspace_free(w);
+  for (int i = 0; i < 3; i++)
+    if (z[2 * i + 1] == 0) return -z[2 * i];
+  cr_assert_fail("no real root");
+  return NAN;
+}
+
+/*
+ * The ring-down with the unit in series (kd = k) against the in-orbit
+ * quintic (tb_dumbbell_series_damper) for c/c_opt = 1/4, 1, 4, fitted as
+ * the parallel damper's (same fit, window and tolerance 1e-6 omega: the
+ * quintic's neglected O((L/R)^2) and the fit's 1e-9 m residual); the
+ * optimum damps best and its ratio is the closed form's to the orbit's 1/K.
+ * A wrong sign in the unit's equation (c z' = kd z - T) makes the unit
+ * unstable and the mode grow: the check fails by 100 %; the smallest error
+ * it is there for: a dashpot 2e-5 off at c_opt/4 (decay ~ 1/c there: 1.5e-6 omega).
+ */
+Test(series_damper, measured_decay_matches_the_derivation_and_the_optimum_is_best, .timeout = 120)
+{
+  tb_damper_tuned tuned;
+  cr_assert_eq(tb_damper_series_tuning(D_K, D_K, D_M / 2, &tuned), TB_ANALYTIC_OK);
+  const tb_dumbbell d = {.mu = T_MU, .radius = T_R300, .Re = T_RE, .m1 = D_M, .m2 = D_M, .EA = D_EA, .length = D_L0};
+  static const double factor[3] = {0.25, 1.0, 4.0};
+  double zeta[3];
+  for (int i = 0; i < 3; i++) {
+    const double c = factor[i] * tuned.dashpot, lam = series_real_root(c);
+    tb_dumbbell_damped_modes m;
+    cr_assert_eq(tb_dumbbell_series_damper(&d, D_K, c, &m), TB_ANALYTIC_OK);
+    const double guess[3] = {1.2 * m.decay_longitudinal, 0.97 * m.omega_longitudinal, 0.7 * lam};
+    const ringdown r = ring_down_with(true, c, 1.0, 8.0, guess, m.omega_libration);
+    const double zx = m.decay_longitudinal / hypot(m.decay_longitudinal, m.omega_longitudinal);
+    cr_log_info("series c/c_opt %.2f (c = %.4f N s/m): zeta measured %.6f, derived %.6f; decay %.6e 1/s (derived "
+                "%.6e), omega %.6f rad/s (%.6f), real root %.5f (%.5f), fit rms %.1e m; differences / omega: decay "
+                "%.1e, omega %.1e",
+                factor[i], c, r.zeta, zx, r.decay, m.decay_longitudinal, r.omega, m.omega_longitudinal, r.real_decay,
+                lam, r.rms, fabs(r.decay - m.decay_longitudinal) / m.omega_longitudinal,
+                fabs(r.omega - m.omega_longitudinal) / m.omega_longitudinal);
+    cr_assert(fabs(r.decay - m.decay_longitudinal) <= 1e-6 * m.omega_longitudinal,
+              "c/c_opt %g: decay %.8e measured, %.8e derived", factor[i], r.decay, m.decay_longitudinal);
+    cr_assert(fabs(r.omega - m.omega_longitudinal) <= 1e-6 * m.omega_longitudinal,
+              "c/c_opt %g: omega %.8e measured, %.8e derived", factor[i], r.omega, m.omega_longitudinal);
+    zeta[i] = r.zeta;
+    if (i == 0) {
+      /* negative control: the derivation for a dashpot 2e-5 off is told apart */
+      tb_dumbbell_damped_modes w;
+      cr_assert_eq(tb_dumbbell_series_damper(&d, D_K, c * (1 + 2e-5), &w), TB_ANALYTIC_OK);
+      cr_log_info("  a dashpot 2e-5 off: decay differs by %.1e omega", fabs(r.decay - w.decay_longitudinal) / w.omega_longitudinal);
+      cr_assert_gt(fabs(r.decay - w.decay_longitudinal), 1e-6 * w.omega_longitudinal);
+    }
+  }
+  cr_assert_lt(zeta[0], zeta[1] - 1e-3);
+  cr_assert_lt(zeta[2], zeta[1] - 1e-3);
+  cr_assert(fabs(zeta[1] - tuned.zeta) <= 1e-3 * tuned.zeta, "zeta %.6f, closed form %.6f", zeta[1], tuned.zeta);
 }

@@ -2356,10 +2356,61 @@ Test(case_damper, parsed_and_refused)
   expect_parse_error(text, "t.yaml:9: tether[0].damper: a damper needs a massless segment");
 }
 
+/* arrangement: parallel (the default) or series (the seed report's unit in
+ * line with the tether); a series unit beside Kelvin-Voigt damping is refused. */
+Test(case_damper, arrangement_parsed_and_refused)
+{
+  char text[2048];
+  damper_text(text, sizeof text,
+              "  - {name: s, length: 1000, EA: 2.0e+4, damper: {stiffness: 20, dashpot: 148.5, arrangement: series}}\n");
+  tb_case *c = parse_ok(text);
+  cr_assert_eq(tb_case_get(c)->segments[0].damper_series, 1);
+  cr_assert_eq(tb_case_get(c)->segments[0].damper_stiffness, 20.0);
+  tb_case_free(c);
+  damper_text(text, sizeof text,
+              "  - {name: s, length: 1000, EA: 2.0e+4, damper: {stiffness: 20, dashpot: 148.5, arrangement: parallel}}\n");
+  c = parse_ok(text);
+  cr_assert_eq(tb_case_get(c)->segments[0].damper_series, 0);
+  tb_case_free(c);
+  damper_text(text, sizeof text, "  - {name: s, length: 1000, EA: 2.0e+4, damper: {stiffness: 20, dashpot: 148.5}}\n");
+  c = parse_ok(text);
+  cr_assert_eq(tb_case_get(c)->segments[0].damper_series, 0, "parallel by default");
+  tb_case_free(c);
+  damper_text(text, sizeof text,
+              "  - {name: s, length: 1000, EA: 2.0e+4, damper: {stiffness: 20, dashpot: 1, arrangement: serial}}\n");
+  expect_parse_error(text, "t.yaml:9: tether[0].damper.arrangement: 'serial' is not parallel or series");
+  damper_text(text, sizeof text,
+              "  - {name: s, length: 1000, EA: 2.0e+4, damper: {stiffness: 20, dashpot: 1, arrangement: [series]}}\n");
+  expect_parse_error(text, "t.yaml:9: tether[0].damper.arrangement: must be text");
+  damper_text(text, sizeof text,
+              "  - {name: s, length: 1000, EA: 2.0e+4, damping: 30, damper: {stiffness: 20, dashpot: 1, arrangement: series}}\n");
+  expect_parse_error(text, "t.yaml:9: tether[0].damper.arrangement: series: not modelled with the segment's "
+                           "Kelvin-Voigt damping (give damping 0)");
+  /* Kelvin-Voigt damping beside the parallel damper stays allowed */
+  damper_text(text, sizeof text,
+              "  - {name: s, length: 1000, EA: 2.0e+4, damping: 30, damper: {stiffness: 20, dashpot: 1, arrangement: parallel}}\n");
+  tb_case_free(parse_ok(text));
+}
+
 static const char damper_head[] =
   "id: t\n" EARTH "orbit: {altitude: 300.0e+3}\n"
   "bodies: [{name: a, mass: 5000}, {name: b, mass: 5000}]\n"
   "tether: [{name: s, length: 1.0e+4, EA: 2.5e+5, damper: {stiffness: 25, dashpot: 148.65}}]\nrun: {orbits: 1, dt_out: 10}\n";
+
+static const char series_head[] =
+  "id: t\n" EARTH "orbit: {altitude: 300.0e+3}\n"
+  "bodies: [{name: a, mass: 5000}, {name: b, mass: 5000}]\n"
+  "tether: [{name: s, length: 1.0e+4, EA: 2.5e+5, damper: {stiffness: 25, dashpot: 420.45, arrangement: series}}]\n"
+  "run: {orbits: 1, dt_out: 10}\n";
+
+Test(case_damper, checks_that_fit_a_series_damped_case)
+{
+  expect_check_ok(series_head, "decay-rate", "s.length", "damper-dumbbell.decay_longitudinal", NULL);
+  expect_check_ok(series_head, "energy-increase", "state", "zero", NULL);
+  expect_check_ok(series_head, "frequency", "s.damper_force", "damper-dumbbell.omega_longitudinal", NULL);
+  expect_check_error(series_head, "decay-rate", "s.length", "damped-dumbbell.decay_longitudinal", NULL, "expected",
+                     AT_EXPECTED, "damped-dumbbell has a damper: compare with damper-dumbbell");
+}
 
 Test(case_damper, checks_that_fit_a_damped_case)
 {
