@@ -177,6 +177,12 @@ static double direct_value(const char *id, const char *expected, double t)
     cr_assert_eq(tb_dumbbell_maxwell(&d, 25, 148.65088937534014, &m), TB_ANALYTIC_OK);
     return m.decay_longitudinal;
   }
+  if (!strcmp(id, "damper-series-ringdown") && !strcmp(expected, "damper-dumbbell.decay_longitudinal")) {
+    const tb_dumbbell d = {MU, R300, 0.0, RE, 5000, 5000, 2.5e+5, 1.0e+4};
+    tb_dumbbell_damped_modes m;
+    cr_assert_eq(tb_dumbbell_series_damper(&d, 25, 420.44820762685737, &m), TB_ANALYTIC_OK);
+    return m.decay_longitudinal;
+  }
   if (!strcmp(id, "planar-equatorial-j3") && !strcmp(expected, "j3-plane-offset.max")) {
     /* docs/analytic/planar-invariance.md: 2 a_z / n^2 = 3 |J3| R (Re/R)^3 */
     const double R = R300, q = RE / R, J3 = -2.53265649e-6;
