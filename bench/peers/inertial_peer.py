@@ -403,6 +403,9 @@ class Case:
                     raise CaseError(f"tether.{name}.damper: only on a massless segment")
                 if not isinstance(dmp, dict) or "stiffness" not in dmp or "dashpot" not in dmp:
                     raise CaseError(f"tether.{name}.damper: {{stiffness: N/m, dashpot: N s/m}}")
+                if dmp.get("arrangement", "parallel") != "parallel":
+                    # a series unit changes the statics and the tension law: not written here
+                    raise CaseError(f"tether.{name}.damper.arrangement: only parallel is modelled by this peer")
                 kd = num(dmp["stiffness"], f"tether.{name}.damper.stiffness")
                 cd = num(dmp["dashpot"], f"tether.{name}.damper.dashpot")
                 if not (kd > 0 and cd > 0):
