@@ -222,7 +222,9 @@ void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
     /* The dashpot yields to its spring's force whether or not the segment
      * pulls (a slack segment's damper relaxes); a series unit's dashpot to
      * the tension less its spring's force (slack: T = 0, it relaxes). */
-    if (sg->damper >= 0) ydot[sg->damper] = (sg->damper_series ? T - sg->damper_k * y[sg->damper] : fd) / sg->damper_c;
+    if (sg->damper >= 0)
+      ydot[sg->damper] = (sg->damper_series ? (sg->series_flipped ? -1.0 : 1.0) * (T - sg->damper_k * y[sg->damper]) : fd) /
+                         sg->damper_c;
     if (!taut) continue;
     double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
     const double fa = T * m->bodies[sg->lower].inv_mass, fb = T * m->bodies[sg->upper].inv_mass;
@@ -487,7 +489,7 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
        * (EA/l0) u = -dT/dd_a, dT/dz = -EA/l0; slack, T = 0: z' = -kd z/c.
        * The tension's pull on the ends, T u on the lower body, -T u on the
        * upper, has the column of z. */
-      const double ke = s->EA / tb_segment_l0_y(s, t, y, NULL), ic = 1.0 / s->damper_c;
+      const double ke = s->EA / tb_segment_l0_y(s, t, y, NULL), ic = (s->series_flipped ? -1.0 : 1.0) / s->damper_c;
       values[sb->zcol + 6] = -(s->damper_k + (taut ? ke : 0.0)) * ic;
       if (taut) {
         for (int c = 0; c < 3; c++) {

@@ -1046,6 +1046,14 @@ int tb_system_set_tension_only_off(tb_system *sys, int on)
   return TB_SIM_OK;
 }
 
+int tb_system_set_series_sign_error(tb_system *sys, int on)
+{
+  if (!sys) return TB_SIM_EINVAL;
+  tb_clear_error(sys);
+  for (int k = 0; k < sys->nsegments; k++) sys->segments[k].series_flipped = on != 0;
+  return TB_SIM_OK;
+}
+
 int tb_system_set_normal_atol_floored(tb_system *sys, int on)
 {
   if (!sys) return TB_SIM_EINVAL;

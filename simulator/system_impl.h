@@ -90,6 +90,8 @@ typedef struct {
   /* Tests only (tb_system_set_tension_only_off): the segment pushes when
    * compressed, as a simulator that ignores the tension-only law would. */
   bool pushes;
+  /* Tests only (tb_system_set_series_sign_error): a series unit's c z' = kd z - T. */
+  bool series_flipped;
 } tb_segment;
 
 /* The closed-loop CM control on a balancing segment (tb_system_set_crawl_feedback,

@@ -40,6 +40,10 @@ int tb_system_set_slack_roots_off(tb_system *sys, int on);
  * tension-only law, so that a test can show the slack-intervals check
  * catches one. */
 int tb_system_set_tension_only_off(tb_system *sys, int on);
+/* Flips the sign of every series damper's equation, c z' = kd z - T (on:
+ * non-zero; the Jacobian's row of z with it): a simulator with that error,
+ * so that a test can show the ring-down checks catch one. */
+int tb_system_set_series_sign_error(tb_system *sys, int on);
 /* Makes the system's runs floor the out-of-plane absolute tolerances at 64
  * ulps of the longest segment, as the in-plane ones (on: non-zero): the rule
  * before each direction had its own, so that a test can show what the

@@ -844,3 +844,66 @@ Test(series_damper, measured_decay_matches_the_derivation_and_the_optimum_is_bes
   cr_assert_lt(zeta[2], zeta[1] - 1e-3);
   cr_assert(fabs(zeta[1] - tuned.zeta) <= 1e-3 * tuned.zeta, "zeta %.6f, closed form %.6f", zeta[1], tuned.zeta);
 }
+
+/* The ring's amplitude (m) of the ring-down dumbbell with the tuned series
+ * unit over its periods [1, 2) and [2, 3) (of the derived 2 pi/omega),
+ * the unit's equation flipped or not (tb_system_set_series_sign_error). */
+static void series_ring_amplitudes(bool flipped, double period, double a[2])
+{
+  scratch_dir s;
+  scratch_make(&s);
+  char path[PATH_MAX];
+  scratch_path(&s, "flip.csv", path, sizeof path);
+  tb_damper_tuned tuned;
+  cr_assert_eq(tb_damper_series_tuning(D_K, D_K, D_M / 2, &tuned), TB_ANALYTIC_OK);
+  tb_system *sys = series_dumbbell(D_K, tuned.dashpot, 1.0);
+  assert_sim(sys, tb_system_set_series_sign_error(sys, flipped), TB_SIM_OK);
+  const tb_run_options opt = {TB_INTEGRATOR_BDF, 1e-10, ceil(3 * period), 0.25, 0};
+  assert_sim(sys, tb_system_run(sys, &opt, path, NULL, NULL, NULL), TB_SIM_OK);
+  const double leq = tb_system_equilibrium_length(sys, 0);
+  tb_system_free(sys);
+  tb_table *t = load_table(path);
+  const double *tt = column(t, "t"), *L = column(t, "tether.length");
+  /* half the peak-to-peak excursion: a slow drift of the mean (the
+   * libration the ring excites modulates the static stretch) cancels to
+   * first order, where the largest |l - l_eq| would carry it */
+  double hi[2] = {-INFINITY, -INFINITY}, lo[2] = {INFINITY, INFINITY};
+  for (size_t i = 0; i < tb_table_rows(t); i++) {
+    const int p = (int)floor(tt[i] / period) - 1;
+    if (p == 0 || p == 1) hi[p] = fmax(hi[p], L[i] - leq), lo[p] = fmin(lo[p], L[i] - leq);
+  }
+  for (int p = 0; p < 2; p++) a[p] = 0.5 * (hi[p] - lo[p]);
+  tb_table_free(t);
+}
+
+/*
+ * The ring-down's period-to-period ratio against the derived decay
+ * (tb_dumbbell_series_damper): exp(-decay 2 pi/omega) = 0.265 at the
+ * optimum; measured 0.26513 (2.3e-3 off; 4.4e-3 and 5.2e-3 over the next
+ * periods): the tolerance 1e-2 leaves twice that for the libration's drift
+ * of the mean across half a period (its 2e-4 m over 3100 s: 3e-3 of the
+ * 5 mm ring by the fourth period), the unit's real root having died out
+ * after the first (e^-6.4) and the 0.25 s rows catching the peaks to 5e-5. The
+ * negative control is the sign error the unit's equation can carry,
+ * c z' = kd z - T: the unit is unstable, the ring grows and the ratio
+ * (0.121 measured) is far from the derived one.
+ */
+Test(series_damper, sign_error_in_the_unit_makes_the_ring_grow, .timeout = 60)
+{
+  tb_damper_tuned tuned;
+  cr_assert_eq(tb_damper_series_tuning(D_K, D_K, D_M / 2, &tuned), TB_ANALYTIC_OK);
+  const tb_dumbbell d = {.mu = T_MU, .radius = T_R300, .Re = T_RE, .m1 = D_M, .m2 = D_M, .EA = D_EA, .length = D_L0};
+  tb_dumbbell_damped_modes m;
+  cr_assert_eq(tb_dumbbell_series_damper(&d, D_K, tuned.dashpot, &m), TB_ANALYTIC_OK);
+  const double period = 2 * M_PI / m.omega_longitudinal, want = exp(-m.decay_longitudinal * period);
+  double right[2], flipped[2];
+  series_ring_amplitudes(false, period, right);
+  series_ring_amplitudes(true, period, flipped);
+  cr_log_info("period-to-period ratio %.5f (derived %.5f); with c z' = kd z - T: %.3g (amplitudes %.3g, %.3g m)",
+              right[1] / right[0], want, flipped[1] / flipped[0], flipped[0], flipped[1]);
+  assert_rel(right[1] / right[0], want, 1e-2);
+  cr_assert(!(fabs(flipped[1] / flipped[0] / want - 1) <= 1e-2), "the flipped unit rings as the right one");
+  /* the unit runs away (z' = kd z/c once the tether is slack): the ring
+   * outgrows the 1 m start (4.9 km measured in the second period) */
+  cr_assert_gt(flipped[0], 1.0, "the flipped unit's ring does not grow");
+}

@@ -566,6 +566,19 @@ Test(environment, builder_refusals)
                   "s: the thermal strain's rate with Kelvin-Voigt damping is not modelled (give damping 0 or no thermal "
                   "model)", -1, 0);
   tb_system_free(sys);
+  /* a series damper with the thermal strain: refused by prepare (a parallel one is modelled) */
+  sys = tb_system_create();
+  cr_assert_eq(tb_system_add_body(sys, "a", 1000), 0);
+  cr_assert_eq(tb_system_add_body(sys, "b", 500), 1);
+  cr_assert_eq(tb_system_add_segment(sys, "s", 0, 1000, 2e4, 0), 0);
+  assert_sim(sys, tb_system_set_series_damper(sys, 0, 20.0, 100.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_set_environment(sys, &env), TB_SIM_OK);
+  assert_error_at(sys, tb_system_prepare(sys), TB_SIM_EINVAL,
+                  "s: the thermal strain with a series damper is not modelled (give a parallel damper or no thermal "
+                  "model)", -1, 0);
+  assert_sim(sys, tb_system_set_damper(sys, 0, 20.0, 100.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  tb_system_free(sys);
 }
 
 Test(environment, no_environment_changes_nothing)
