@@ -262,8 +262,9 @@ int tb_runner_build(tb_runner *r, const tb_case *cs, tb_system **out)
       const int st = tb_system_add_segment(sys, name, prev, len, below->EA, below->damping);
       if (st < 0) status = st;
       else if (below->damper_stiffness > 0) /* massless (case.c) */
-        status = below->damper_series ? tb_system_set_series_damper(sys, st, below->damper_stiffness, below->damper_dashpot)
-                                      : tb_system_set_damper(sys, st, below->damper_stiffness, below->damper_dashpot);
+        status = below->damper_series
+                   ? tb_system_set_series_damper(sys, st, below->damper_stiffness, below->damper_dashpot)
+                   : tb_system_set_damper(sys, st, below->damper_stiffness, below->damper_dashpot);
     }
     if (i == c->initial.impulse_body) impulse_index = idx;
     prev = idx;

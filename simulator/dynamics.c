@@ -222,9 +222,10 @@ void tb_rhs_eval(const tb_model *m, double t, const double *y, double *ydot)
     /* The dashpot yields to its spring's force whether or not the segment
      * pulls (a slack segment's damper relaxes); a series unit's dashpot to
      * the tension less its spring's force (slack: T = 0, it relaxes). */
-    if (sg->damper >= 0)
-      ydot[sg->damper] = (sg->damper_series ? (sg->series_flipped ? -1.0 : 1.0) * (T - sg->damper_k * y[sg->damper]) : fd) /
-                         sg->damper_c;
+    if (sg->damper >= 0) {
+      const double sign = sg->series_flipped ? -1.0 : 1.0;
+      ydot[sg->damper] = (sg->damper_series ? sign * (T - sg->damper_k * y[sg->damper]) : fd) / sg->damper_c;
+    }
     if (!taut) continue;
     double *aa = ydot + body_offset(sg->lower) + 3, *ab = ydot + body_offset(sg->upper) + 3;
     const double fa = T * m->bodies[sg->lower].inv_mass, fb = T * m->bodies[sg->upper].inv_mass;
@@ -556,7 +557,8 @@ void tb_jacobian_fill(const tb_model *m, double t, const double *y, double *valu
         values[sb->ccol + 3 + r3] = -ib * dTz * u[r3];
       }
     }
-    const double kl = s->EA / l0, cl = s->damping / l0, kc = kl - cl * l0_rate / l0 + (s->damper >= 0 && !s->damper_series ? s->damper_k : 0.0);
+    const double kl = s->EA / l0, cl = s->damping / l0;
+    const double kc = kl - cl * l0_rate / l0 + (s->damper >= 0 && !s->damper_series ? s->damper_k : 0.0);
     double dTdr[3], Kr[9], Kw[9];
     for (int j = 0; j < 3; j++) dTdr[j] = kc * u[j] + cl * (w[j] - uw * u[j]) / l;
     for (int a = 0; a < 3; a++)

@@ -258,7 +258,8 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
       if (sg->lower != i && sg->upper != i) continue;
       double r[3], w[3], u[3], l, T;
       const double stretch = tb_segment_vectors(m, &tq, y, k, r, w);
-      tb_segment_tension_rw(sg, t, y, r, w, tb_elastic_stretch(sg, y, stretch), tb_damper_force(sg, y, stretch), u, &l, &T);
+      tb_segment_tension_rw(sg, t, y, r, w, tb_elastic_stretch(sg, y, stretch), tb_damper_force(sg, y, stretch), u, &l,
+                            &T);
       const double sign = sg->lower == i ? 1.0 : -1.0;
       for (int j = 0; j < 3; j++) f[j] += sign * T * m->bodies[i].inv_mass * u[j];
       if (i == crawler && sg->lower == i) memcpy(up, u, sizeof up);

@@ -453,10 +453,10 @@ static int series_mismatches(tb_system *sys, double t, const double *y, const do
     const double step = yp[j] - ym[j];
     for (int i = 0; i < SN; i++) {
       const double fd = (fp[i] - fm[i]) / step, Jij = J[i * SN + j];
-      const double tol = 1e-7 * fabs(Jij) + (64 * DBL_EPSILON * fmax(fabs(fp[i]), fabs(fm[i])) + 8 * DBL_EPSILON * zonal) / step;
-      if (!(fabs(fd - Jij) <= tol)) {
-        if (bad++ < 4) cr_log_info("J[%d][%d] = %.15e, differences %.15e (diff %.3e > %.3e)", i, j, Jij, fd, fabs(fd - Jij), tol);
-      }
+      const double tol =
+        1e-7 * fabs(Jij) + (64 * DBL_EPSILON * fmax(fabs(fp[i]), fabs(fm[i])) + 8 * DBL_EPSILON * zonal) / step;
+      if (!(fabs(fd - Jij) <= tol) && bad++ < 4)
+        cr_log_info("J[%d][%d] = %.15e, differences %.15e (diff %.3e > %.3e)", i, j, Jij, fd, fabs(fd - Jij), tol);
       if ((i >= 18 || j >= 18) && (Jij != 0 || fd != 0)) {
         if (Jij != 0) (*entries)++;
         *worst = fmax(*worst, fabs(fd - Jij) / fmax(fabs(Jij), fabs(fd)));
@@ -836,7 +836,8 @@ Test(series_damper, measured_decay_matches_the_derivation_and_the_optimum_is_bes
       /* negative control: the derivation for a dashpot 2e-5 off is told apart */
       tb_dumbbell_damped_modes w;
       cr_assert_eq(tb_dumbbell_series_damper(&d, D_K, c * (1 + 2e-5), &w), TB_ANALYTIC_OK);
-      cr_log_info("  a dashpot 2e-5 off: decay differs by %.1e omega", fabs(r.decay - w.decay_longitudinal) / w.omega_longitudinal);
+      cr_log_info("  a dashpot 2e-5 off: decay differs by %.1e omega",
+                  fabs(r.decay - w.decay_longitudinal) / w.omega_longitudinal);
       cr_assert_gt(fabs(r.decay - w.decay_longitudinal), 1e-6 * w.omega_longitudinal);
     }
   }
