@@ -203,12 +203,13 @@ static void row_values(const tb_model *m, double t, const double *y, double *row
   row[c++] = bow_in;
   row[c++] = bow_out;
   /* The damper's force (its spring's, = the dashpot's): signed, what it
-   * adds to the tension while the segment is taut. */
+   * adds to the tension while the segment is taut; a series unit's spring
+   * force kd z (the tension in static equilibrium). */
   for (int k = 0; k < m->nsegments; k++)
     if (m->segments[k].damper >= 0) {
       tb_segment_state st;
       tb_segment_eval(m, &tq, y, k, &st);
-      row[c++] = st.fd;
+      row[c++] = tb_damper_output_force(&m->segments[k], y, st.stretch);
     }
   if (!ncrawl) return;
   int crawler;

@@ -73,9 +73,14 @@ typedef struct {
   /* A longitudinal damper (tb_system_set_damper): a spring damper_k (N/m) in
    * series with a dashpot damper_c (N s/m), the pair in parallel with the
    * segment. Its state is the dashpot's elongation z, y[damper] (assigned by
-   * prepare; -1: none): force k (l - l0 - z), z' = k (l - l0 - z) / c. */
+   * prepare; -1: none): force k (l - l0 - z), z' = k (l - l0 - z) / c.
+   * damper_series (tb_system_set_series_damper): instead a unit, spring
+   * damper_k in parallel with dashpot damper_c, in series with the tether;
+   * z is the unit's deformation, the tether's own stretch l - l0 - z:
+   * T = EA (l - l0 - z)/l0 (>= 0), c z' = T - k z. */
   double damper_k, damper_c;
   int damper;
+  bool damper_series;
   /* Its temperature's state y[thermal] (the environment's thermal model;
    * assigned by prepare, after the dampers'; -1: none). */
   int thermal;
@@ -86,6 +91,8 @@ typedef struct {
   /* Tests only (tb_system_set_tension_only_off): the segment pushes when
    * compressed, as a simulator that ignores the tension-only law would. */
   bool pushes;
+  /* Tests only (tb_system_set_series_sign_error): a series unit's c z' = kd z - T. */
+  bool series_flipped;
 } tb_segment;
 
 /* The closed-loop CM control on a balancing segment (tb_system_set_crawl_feedback,
@@ -285,11 +292,24 @@ typedef struct {
 TB_HIDDEN void tb_feedback_geometry_at(const tb_model *m, const tb_turn *q, const double *y, tb_feedback_geometry *g);
 /* The feedback's z' at (t, y). */
 TB_HIDDEN double tb_feedback_rate(const tb_model *m, const tb_turn *q, const double *y);
-/* The force of segment s's damper, k (stretch - z), at state y (0 without
- * one): added to the tension, which stays >= 0. */
+/* The force of segment s's parallel damper, k (stretch - z), at state y (0
+ * without one, or with a series unit: it adds nothing beside the tether):
+ * added to the tension, which stays >= 0. */
 static inline double tb_damper_force(const tb_segment *s, const double *y, double stretch)
 {
-  return s->damper >= 0 ? s->damper_k * (stretch - y[s->damper]) : 0.0;
+  return s->damper >= 0 && !s->damper_series ? s->damper_k * (stretch - y[s->damper]) : 0.0;
+}
+/* The stretch the tether's own elasticity carries: l - l0, less a series
+ * unit's deformation z. */
+static inline double tb_elastic_stretch(const tb_segment *s, const double *y, double stretch)
+{
+  return s->damper >= 0 && s->damper_series ? stretch - y[s->damper] : stretch;
+}
+/* The output's S.damper_force: the parallel damper's force, or a series
+ * unit's spring force k z (its dashpot carries T - k z). */
+static inline double tb_damper_output_force(const tb_segment *s, const double *y, double stretch)
+{
+  return s->damper_series ? s->damper_k * y[s->damper] : tb_damper_force(s, y, stretch);
 }
 /* Segment k's vector and rate at (t, y), formed as the turned equilibrium
  * segment plus the difference of the ends' departures, and its stretch
@@ -376,11 +396,13 @@ static inline bool tb_segment_eval(const tb_model *m, const tb_turn *q, const do
   const double stretch = tb_segment_geometry(m, q, y, k, r, w, &l, &l0, &l0_rate);
   const double u[3] = {r[0] / l, r[1] / l, r[2] / l};
   const double fd = tb_damper_force(sg, y, stretch);
+  /* the tether's own stretch: less a series unit's deformation */
+  const double elastic = tb_elastic_stretch(sg, y, stretch);
   double T = 0.0;
   bool taut = false;
   /* slack: a tether does not push */
-  if (stretch > 0 || sg->pushes) {
-    T = tb_kelvin_voigt(sg, l, stretch, u[0] * w[0] + u[1] * w[1] + u[2] * w[2], l0, l0_rate, fd);
+  if (elastic > 0 || sg->pushes) {
+    T = tb_kelvin_voigt(sg, l, elastic, u[0] * w[0] + u[1] * w[1] + u[2] * w[2], l0, l0_rate, fd);
     taut = T > 0 || sg->pushes;
     if (!taut) T = 0.0;
   }

@@ -122,6 +122,9 @@ static double direct_value(const char *id, const char *expected, double t)
     else if (!strcmp(id, "elevator-re-400") || !strcmp(id, "elevator-damped-400") ||
              !strcmp(id, "elevator-re-400-aero-thermal") || !strcmp(id, "elevator-re-400-beads"))
       law = (tb_crawl_law){TB_CRAWL_RE, d, 400, 4, 1000, NAN, 1e-3};
+    /* with the units in series the command is re-solved (test_damper.c, E_SERIES_COMMANDED) */
+    else if (!strcmp(id, "elevator-re-400-series-dampers"))
+      law = (tb_crawl_law){TB_CRAWL_RE, 9.9194807616132774, 400, 4, 1000, NAN, 1e-3};
     else if (!strcmp(id, "elevator-re-vs-mht")) law = (tb_crawl_law){TB_CRAWL_MHT, 10, 400, 4, NAN, 0.2, 1e-3};
     /* the MIMCL cases command the crawls that travel 4 km, 2 m and 9.75 m (test_elevator.c) */
     else if (!strcmp(id, "elevator-mimcl-4km") || !strcmp(id, "elevator-mimcl-4km-beads"))
@@ -175,6 +178,12 @@ static double direct_value(const char *id, const char *expected, double t)
     const tb_dumbbell d = {MU, R300, 0.0, RE, 5000, 5000, 2.5e+5, 1.0e+4};
     tb_dumbbell_damped_modes m;
     cr_assert_eq(tb_dumbbell_maxwell(&d, 25, 148.65088937534014, &m), TB_ANALYTIC_OK);
+    return m.decay_longitudinal;
+  }
+  if (!strcmp(id, "damper-series-ringdown") && !strcmp(expected, "damper-dumbbell.decay_longitudinal")) {
+    const tb_dumbbell d = {MU, R300, 0.0, RE, 5000, 5000, 2.5e+5, 1.0e+4};
+    tb_dumbbell_damped_modes m;
+    cr_assert_eq(tb_dumbbell_series_damper(&d, 25, 420.44820762685737, &m), TB_ANALYTIC_OK);
     return m.decay_longitudinal;
   }
   if (!strcmp(id, "planar-equatorial-j3") && !strcmp(expected, "j3-plane-offset.max")) {
