@@ -58,7 +58,7 @@ OURS = [("tetherbench bdf", ["--integrator", "bdf"]),
         ("tetherbench bdf order <= 2", ["--integrator", "bdf", "--max-order", "2"]),
         ("tetherbench erk", ["--integrator", "erk"]),
         ("tetherbench dirk", ["--integrator", "dirk"]),
-        ("tetherbench dirk, 7 stages", ["--integrator", "dirk", "--dirk-stages", "7"])]
+        ("tetherbench dirk 7-stage", ["--integrator", "dirk", "--dirk-stages", "7"])]
 # the peers in the two formulations a user would write: inertial body states
 # (absolute tolerances rtol times the orbit radius and speed) and offsets
 # from the CM (rtol times the tether's size)
