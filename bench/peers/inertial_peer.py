@@ -403,14 +403,18 @@ class Case:
                     raise CaseError(f"tether.{name}.damper: only on a massless segment")
                 if not isinstance(dmp, dict) or "stiffness" not in dmp or "dashpot" not in dmp:
                     raise CaseError(f"tether.{name}.damper: {{stiffness: N/m, dashpot: N s/m}}")
-                if dmp.get("arrangement", "parallel") != "parallel":
-                    # a series unit changes the statics and the tension law: not written here
-                    raise CaseError(f"tether.{name}.damper.arrangement: only parallel is modelled by this peer")
+                arr = str(dmp.get("arrangement", "parallel"))
+                if arr not in ("parallel", "series"):
+                    raise CaseError(f"tether.{name}.damper.arrangement: parallel or series, not {arr!r}")
+                if arr == "series" and c != 0.0:
+                    # the tether's strain rate would contain z': T and z' implicit in each other
+                    raise CaseError(f"tether.{name}.damper.arrangement: series: not modelled with the "
+                                    "segment's Kelvin-Voigt damping (give damping 0)")
                 kd = num(dmp["stiffness"], f"tether.{name}.damper.stiffness")
                 cd = num(dmp["dashpot"], f"tether.{name}.damper.dashpot")
                 if not (kd > 0 and cd > 0):
                     raise CaseError(f"tether.{name}.damper: stiffness and dashpot must be positive")
-                dampers[name] = (kd, cd)
+                dampers[name] = (kd, cd, arr == "series")
             return name, L, EA, c, mt, N, disc
 
         if not bodies:  # free tether
@@ -463,6 +467,13 @@ class Case:
         self.kd = np.array([dampers.get(p[0], (0.0, 0.0))[0] for p in pieces])
         self.cd = np.array([dampers.get(p[0], (0.0, 1.0))[1] for p in pieces])
         self.damped = [k for k, p in enumerate(pieces) if p[0] in dampers]
+        # 1: the damper is the seed report's unit in series with the tether
+        # (docs/analytic/longitudinal-damper.md, "The damper in series")
+        self.series = np.array([1 if dampers.get(p[0], (0.0, 1.0, False))[2] else 0 for p in pieces],
+                               dtype=np.int64)
+        # the equilibrium tension of every piece (initial_state): a series
+        # unit starts at its static deformation T/kd
+        self.eq_tension = np.zeros(len(pieces))
         self.zidx = np.full(len(pieces), -1, dtype=np.int64)
         self.l0_base = self.l0.copy()
         self.crawl = None
@@ -600,7 +611,7 @@ def _zonal_accel(x, yy, z, mu, Re, J2, J3, J4):
     return arad * x, arad * yy, arad * z + az
 
 
-def _add_tensions(y, dy, base, invm, l0, l0dot, EA, damp, kd, cd, zidx):
+def _add_tensions(y, dy, base, invm, l0, l0dot, EA, damp, kd, cd, zidx, ser):
     """Add each taut segment's tension to the accelerations of the bodies it
     joins. Body i's position is y[base+6i : base+6i+3], its velocity the next
     three; segment k joins bodies k and k+1 (tension-only, Kelvin-Voigt).
@@ -609,7 +620,11 @@ def _add_tensions(y, dy, base, invm, l0, l0dot, EA, damp, kd, cd, zidx):
     A segment with zidx[k] >= 0 carries a longitudinal damper (spring kd in
     series with dashpot cd, its elongation z = y[zidx[k]]): F = kd (l - l0 - z)
     adds to the tension, z' = F/cd also while slack
-    (docs/analytic/longitudinal-damper.md)."""
+    (docs/analytic/longitudinal-damper.md). With ser[kk] = 1 the damper is
+    instead a unit (spring kd beside dashpot cd) in line with the tether, z
+    its deformation: the tether's own stretch is l - l0 - z,
+    T = max(0, EA (l - l0 - z)/l0) and cd z' = T - kd z (no Kelvin-Voigt
+    term: refused with a series unit)."""
     for kk in range(invm.shape[0] - 1):
         i = base + 6 * kk
         j = i + 6
@@ -620,6 +635,22 @@ def _add_tensions(y, dy, base, invm, l0, l0dot, EA, damp, kd, cd, zidx):
         L0 = l0[kk]
         F = 0.0
         zk = zidx[kk]
+        if zk >= 0 and ser[kk] != 0:
+            zu = y[zk]
+            T = EA[kk] * (l - L0 - zu) / L0
+            if T < 0.0:
+                T = 0.0              # slack: the unit relaxes, cd z' = -kd z
+            dy[zk] = (T - kd[kk] * zu) / cd[kk]
+            if T > 0:
+                fi = T * invm[kk] / l
+                fj = T * invm[kk + 1] / l
+                dy[i + 3] += fi * dx
+                dy[i + 4] += fi * dyy
+                dy[i + 5] += fi * dz
+                dy[j + 3] -= fj * dx
+                dy[j + 4] -= fj * dyy
+                dy[j + 5] -= fj * dz
+            continue
         if zk >= 0:
             F = kd[kk] * (l - L0 - y[zk])
             dy[zk] = F / cd[kk]
@@ -640,7 +671,7 @@ def _add_tensions(y, dy, base, invm, l0, l0dot, EA, damp, kd, cd, zidx):
                 dy[j + 5] -= fj * uz
 
 
-def _rhs_loops(y, dy, invm, l0, l0dot, EA, damp, kd, cd, zidx, mu, Re, J2, J3, J4):
+def _rhs_loops(y, dy, invm, l0, l0dot, EA, damp, kd, cd, zidx, ser, mu, Re, J2, J3, J4):
     """Right-hand side, explicit loops (compiled by numba when available).
     State layout: body i at y[6i:6i+3] (position), y[6i+3:6i+6] (velocity);
     piece k joins bodies k and k+1."""
@@ -657,11 +688,11 @@ def _rhs_loops(y, dy, invm, l0, l0dot, EA, damp, kd, cd, zidx, mu, Re, J2, J3, J
         dy[b + 3] = g * x + zx
         dy[b + 4] = g * yy + zy
         dy[b + 5] = g * z + zz
-    _add_tensions(y, dy, 0, invm, l0, l0dot, EA, damp, kd, cd, zidx)
+    _add_tensions(y, dy, 0, invm, l0, l0dot, EA, damp, kd, cd, zidx, ser)
     return dy
 
 
-def _rhs_numpy(y, invm, l0, l0dot, EA, damp, kd, cd, zidx, mu, Re, J2, J3, J4):
+def _rhs_numpy(y, invm, l0, l0dot, EA, damp, kd, cd, zidx, ser, mu, Re, J2, J3, J4):
     """The same right-hand side, vectorised with numpy (no numba)."""
     nb = invm.shape[0]
     st = y[:6 * nb].reshape(-1, 6)
@@ -672,18 +703,24 @@ def _rhs_numpy(y, invm, l0, l0dot, EA, damp, kd, cd, zidx, mu, Re, J2, J3, J4):
     u = d / l[:, None]
     rate = (np.sum(u * (v[1:] - v[:-1]), axis=1) * l0 - l * l0dot) / (l0 * l0)
     has = zidx >= 0
-    F = np.where(has, kd * (l - l0 - y[np.where(has, zidx, 0)]), 0.0)
+    zv = np.where(has, y[np.where(has, zidx, 0)], 0.0)
+    par = has & (ser == 0)
+    F = np.where(par, kd * (l - l0 - zv), 0.0)
     T = EA * (l - l0) / l0 + damp * rate + F
     T = np.where((l > l0) & (T > 0), T, 0.0)
+    # a series unit: the tether's own stretch l - l0 - z carries the tension
+    Ts = np.maximum(EA * (l - l0 - zv) / l0, 0.0)
+    T = np.where(ser != 0, Ts, T)
     Fv = T[:, None] * u
     acc[:-1] += Fv * invm[:-1, None]
     acc[1:] -= Fv * invm[1:, None]
     out = np.concatenate((np.concatenate((v, acc), axis=1).ravel(), np.zeros(y.size - 6 * nb)))
-    out[zidx[has]] = F[has] / cd[has]
+    zdot = np.where(ser != 0, (Ts - kd * zv) / cd, F / cd)
+    out[zidx[has]] = zdot[has]
     return out
 
 
-def _rhs_rel_loops(y, dy, mass, invm, iinf, l0, l0dot, EA, damp, kd, cd, zidx, mu, Re, J2, J3, J4):
+def _rhs_rel_loops(y, dy, mass, invm, iinf, l0, l0dot, EA, damp, kd, cd, zidx, ser, mu, Re, J2, J3, J4):
     """Right-hand side of the relative formulation: y[0:6] the CM's inertial
     position and velocity (or the infinite body's), then per body its offset
     from it and that offset's rate. The tidal difference g(R + d) - g(R) is
@@ -739,7 +776,7 @@ def _rhs_rel_loops(y, dy, mass, invm, iinf, l0, l0dot, EA, damp, kd, cd, zidx, m
         b = 6 + 6 * iinf
         for q in range(6):
             dy[b + q] = 0.0
-    _add_tensions(y, dy, 6, invm, l0, l0dot, EA, damp, kd, cd, zidx)
+    _add_tensions(y, dy, 6, invm, l0, l0dot, EA, damp, kd, cd, zidx, ser)
     return dy
 
 
@@ -762,13 +799,13 @@ def zindex(case, base):
 
 def seg_args(case, zidx):
     """A function of t giving the segment arguments of the kernels
-    (l0, l0dot, EA, damp, kd, cd, zidx) at t: constant without a crawl."""
+    (l0, l0dot, EA, damp, kd, cd, zidx, ser) at t: constant without a crawl."""
     if case.crawl is None:
-        fixed = (case.l0, np.zeros_like(case.l0), case.EA, case.damp, case.kd, case.cd, zidx)
+        fixed = (case.l0, np.zeros_like(case.l0), case.EA, case.damp, case.kd, case.cd, zidx, case.series)
         return lambda t: fixed
     def at(t):
         l0, l0d = case.l0_at(t)
-        return (l0, l0d, case.EA, case.damp, case.kd, case.cd, zidx)
+        return (l0, l0d, case.EA, case.damp, case.kd, case.cd, zidx, case.series)
     return at
 
 
@@ -804,9 +841,17 @@ def tensions(case, r, v, t=None, z=None):
     rate = (np.sum(u * (v[..., 1:, :] - v[..., :-1, :]), axis=-1) * l0 - l * l0d) / (l0 * l0)
     F = np.zeros_like(l)
     for j, k in enumerate(case.damped):
-        F[..., k] = case.kd[k] * (l[..., k] - l0[..., k] - z[..., j])
+        if not case.series[k]:
+            F[..., k] = case.kd[k] * (l[..., k] - l0[..., k] - z[..., j])
     T = case.EA * (l - l0) / l0 + case.damp * rate + F
-    return np.where((l > l0) & (T > 0), T, 0.0), l, F, l0, l0d
+    T = np.where((l > l0) & (T > 0), T, 0.0)
+    for j, k in enumerate(case.damped):
+        if case.series[k]:
+            # the unit in series: the tether's own stretch l - l0 - z; the
+            # record's damper force is the unit's spring's, kd z
+            T[..., k] = np.maximum(case.EA[k] * (l[..., k] - l0[..., k] - z[..., j]) / l0[..., k], 0.0)
+            F[..., k] = case.kd[k] * z[..., j]
+    return T, l, F, l0, l0d
 
 
 # --------------------------------------------------------------------------
@@ -853,7 +898,11 @@ def initial_state(case, verbose=False, relative=False):
         kappa = (phd**2 + math.cos(ph)**2 * (thd + math.sqrt(w2))**2
                  + n2 * (3 * math.cos(ph)**2 * math.cos(th)**2 - 1))
         s = kappa / (w2 + 2 * n2)
+        # a series unit adds its static deformation s T/kd to the length
+        # (docs/analytic/longitudinal-damper.md, "The damper in series")
+        ser = case.series != 0
         lnew = case.l0 * (1.0 + s * T / case.EA)
+        lnew[ser] += s * T[ser] / case.kd[ser]
         change = np.max(np.abs(lnew - l) / lnew)
         l = lnew
         if change < 4e-16:
@@ -868,6 +917,8 @@ def initial_state(case, verbose=False, relative=False):
                         f"(tensions {s * T}); the attitude cannot be held")
     if verbose:
         print(f"initial state: {it + 1} iterations, n = {n!r}, s = {s!r}", file=sys.stderr)
+    case.eq_tension = s * T  # the equilibrium's tensions: a series unit starts at s T/kd
+    case.eq_stretch = l - case.l0  # and its stretches: a parallel damper starts relaxed there
 
     # stretch
     x = x * (1.0 + case.stretch / (x[-1] - x[0]))
@@ -925,12 +976,24 @@ def initial_state(case, verbose=False, relative=False):
     return pos @ rot.T, vel @ rot.T
 
 
-def damper_start(case, d):
-    """Each damper's dashpot elongation at t = 0: the segment's stretch l - l0
-    in the initial (equilibrium) state, so that the damper starts relaxed
-    (docs/cases.md, "Bodies and tether"). d: (nb, 3) positions or offsets."""
+def damper_start(case, d=None, fcsv=None):
+    """Each damper's state at t = 0 (docs/cases.md, "Bodies and tether").
+    Without d: from the stretched equilibrium of initial_state, before any
+    `stretch` or ring (a ringing start meets the damper's spring): a
+    parallel damper's dashpot elongation is the segment's equilibrium
+    stretch l - l0 (the damper relaxed), a series unit's deformation its
+    static T/kd. With d ((nb, 3) positions or offsets from a record's t = 0
+    row) and fcsv (that row's S.damper_force, or None): parallel
+    z = l - l0 - F/kd (F = 0 without the column), series z = F/kd."""
+    if d is None:
+        return np.array([case.eq_tension[k] / case.kd[k] if case.series[k] else case.eq_stretch[k]
+                         for k in case.damped])
     l = np.linalg.norm(d[1:] - d[:-1], axis=1)
-    return np.array([l[k] - case.l0[k] for k in case.damped])
+    z = []
+    for j, k in enumerate(case.damped):
+        F = 0.0 if fcsv is None else fcsv[j]
+        z.append(F / case.kd[k] if case.series[k] else l[k] - case.l0[k] - F / case.kd[k])
+    return np.array(z)
 
 
 def cm_state(case, r, v):
@@ -975,7 +1038,14 @@ def state_from_csv(case, path):
     except KeyError as exc:
         raise CaseError(f"{path}: missing column {exc.args[0]}")
     Q = orf_axes(rc, vc)  # rows: axes; inertial = offset @ Q
-    return rc + off @ Q, vc + voff @ Q
+    fs = None
+    names = [f"{case.piece_names[k]}.damper_force" for k in case.damped]
+    if names and all(n in col for n in names):
+        fs = [col[n] for n in names]
+    elif any(case.series[k] for k in case.damped):
+        # a series unit's deformation is not in the geometry: z = S.damper_force/kd
+        raise CaseError(f"{path}: missing column {[n for n in names if n not in col][0]} (a series unit's state)")
+    return rc + off @ Q, vc + voff @ Q, fs
 
 
 # --------------------------------------------------------------------------
@@ -1113,13 +1183,13 @@ def simulate_relative(case, out, rtol, method, t_end, dt_out, initial_from, use_
     K = int(math.floor(t_end / dt_out * (1 + 1e-12) + 1e-9))
     t_eval = np.arange(K + 1) * dt_out
     if initial_from:
-        r0, v0 = state_from_csv(case, initial_from)
+        r0, v0, zs = state_from_csv(case, initial_from)
         rc, vc = cm_state(case, r0, v0)
         dr, dv = r0 - rc, v0 - vc
     else:
         _, _, (rc, vc, dr, dv) = initial_state(case, relative=True)
     nb = len(case.names)
-    z0 = damper_start(case, dr)
+    z0 = damper_start(case, dr, zs) if initial_from else damper_start(case)
     y0 = np.concatenate((rc, vc, np.concatenate((dr, dv), axis=1).ravel(), z0))
     # offsets: rtol of the tether's size unless given (--atol-pos), rates that over 1/n
     ao = rtol * max(np.max(np.abs(dr)), 1.0) if atol_offset is None else atol_offset
@@ -1172,7 +1242,7 @@ def simulate(case, out, rtol, atol_pos=None, atol_vel=None, method="DOP853",
         # inertial coordinates (for cross-checks of the initial state)
         _, _, (rc, vc, dr, dv) = initial_state(case, relative=True)
         write_csv(case, out, np.zeros(1), None, None, (rc[None], vc[None], dr[None], dv[None]),
-                  damper_start(case, dr)[None])
+                  damper_start(case)[None])
         return 0.0, time.process_time() - cpu0
     t_end = case.t_end if t_end is None else t_end
     dt_out = case.dt_out if dt_out is None else dt_out
@@ -1181,11 +1251,11 @@ def simulate(case, out, rtol, atol_pos=None, atol_vel=None, method="DOP853",
     K = int(math.floor(t_end / dt_out * (1 + 1e-12) + 1e-9))
     t_eval = np.arange(K + 1) * dt_out
     if initial_from:
-        r0, v0 = state_from_csv(case, initial_from)
-        z0 = damper_start(case, r0)
+        r0, v0, zs = state_from_csv(case, initial_from)
+        z0 = damper_start(case, r0, zs)
     else:
-        r0, v0, (_, _, d0, _) = initial_state(case, relative=True)
-        z0 = damper_start(case, d0)
+        r0, v0, _ = initial_state(case, relative=True)
+        z0 = damper_start(case)
     y0 = np.concatenate((np.concatenate((r0, v0), axis=1).ravel(), z0))
     nb = len(case.names)
     # default absolute tolerances: rtol times the position scale (the CM's
@@ -1297,6 +1367,7 @@ def self_test():
           f"({res / floor:.2f} x the rounding floor eps R EA/(l0 m))")
     ok &= res < 4 * floor
     ok &= _self_test_crawl(rng)
+    ok &= _self_test_series(rng)
     print("self-test:", "passed" if ok else "FAILED")
     return 0 if ok else 1
 
@@ -1353,7 +1424,7 @@ run: {{t_end: 1000, dt_out: 5}}
     print(f"self-test: balances: f = {fb!r} (m_c / m_0 = {5e3 / 1e4!r})")
     ok &= fb == 0.5
     r0, v0, (_, _, d0, _) = initial_state(case, relative=True)
-    z0 = damper_start(case, d0)
+    z0 = damper_start(case)
     y = np.concatenate((np.concatenate((r0, v0), axis=1).ravel(), z0))
     y = y + rng.normal(size=y.size) * 1e-3
     zi = zindex(case, 6 * len(case.names))
@@ -1363,6 +1434,153 @@ run: {{t_end: 1000, dt_out: 5}}
     d = np.max(np.abs(a1 - a2) / (np.abs(a1) + 1e-30))
     print(f"self-test: crawl and dampers, loop vs numpy right-hand side: worst relative {d:.2e}")
     ok &= d < 1e-12
+    return ok
+
+
+def _case_from_text(text, tag):
+    path = os.path.join(tempfile.gettempdir(), f"peer-self-test-{tag}-{os.getpid()}.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    try:
+        return Case(path)
+    finally:
+        os.unlink(path)
+
+
+def _ringdown_case(kd, arrangement="series", stretch=0.0, c=420.44820762685737):
+    """The ring-down dumbbell of docs/analytic/longitudinal-damper.md: 2 x
+    5000 kg on 10 km, EA = 2.5e5 N (k = 25 N/m, omega0 = 0.1 rad/s), 300 km
+    equatorial, point mass; c the series rule's c_opt = 2^(3/4) kd/omega0."""
+    return _case_from_text(f"""
+id: self-test-series
+gravity: {{mu: 3.986004418e+14, Re: 6378137.0}}
+orbit: {{altitude: 300.0e+3, inclination_deg: 0}}
+bodies: [{{name: lower, mass: 5000}}, {{name: upper, mass: 5000}}]
+tether:
+  - {{name: tether, length: 1.0e+4, EA: 2.5e+5, damper: {{stiffness: {kd!r}, dashpot: {c!r}, arrangement: {arrangement}}}}}
+initial: {{stretch: {stretch!r}}}
+run: {{t_end: 620, dt_out: 0.5}}
+""", "series")
+
+
+def _fit_ring(t, y, sigma, omega, lam, Om):
+    """Decay and frequency of the damped pair in y(t): variable projection
+    on y = a + b cos Om t + c sin Om t + e^(-sigma t) (A cos omega t +
+    B sin omega t) + C e^(-lam t) (the libration's modulation of the stretch
+    at its frequency Om, the pair, the unit's real root)."""
+    from scipy.optimize import least_squares
+    tt = t - t[0]
+    def basis(p):
+        sg, om, lm = p
+        e = np.exp(-sg * tt)
+        return np.stack([np.ones_like(tt), np.cos(Om * tt), np.sin(Om * tt), e * np.cos(om * tt), e * np.sin(om * tt),
+                         np.exp(-lm * tt)], axis=1)
+    def res(p):
+        X = basis(p)
+        beta = np.linalg.lstsq(X, y, rcond=None)[0]
+        return X @ beta - y
+    sol = least_squares(res, [sigma, omega, lam], x_scale=[sigma, omega, lam], xtol=1e-15, ftol=1e-15, gtol=1e-15)
+    return sol.x[0], sol.x[1], float(np.max(np.abs(sol.fun)))
+
+
+def _self_test_series(rng):
+    """The series unit (docs/analytic/longitudinal-damper.md, "The damper in
+    series"): its static deformation, the equilibrium it holds, the
+    right-hand side (loop vs numpy, a slack tether included) and the tuned
+    ring-down's decay and frequency against the series quintic."""
+    ok = True
+    # statics: z = T/kd, the tether's own stretch T l0/EA; kd = EA/l0 makes
+    # them equal (the report's statement), kd = EA/(2 l0) the unit's twice
+    for kd, want in ((25.0, 1.0), (12.5, 2.0)):
+        case = _ringdown_case(kd)
+        _, _, (rc, vc, dr, dv) = initial_state(case, relative=True)
+        z0 = damper_start(case)
+        l = np.linalg.norm(dr[1] - dr[0])
+        ratio = z0[0] / (l - case.l0[0] - z0[0])
+        # the unit creeps by (T - kd z)/c at the start: zero in the equilibrium,
+        # to the rounding of l (eps l EA/(l0 c) of it)
+        floor = np.finfo(float).eps * l * case.EA[0] / case.l0[0] / case.cd[0]
+        y = np.concatenate((rc, vc, np.concatenate((dr, dv), axis=1).ravel(), z0))
+        segs = seg_args(case, zindex(case, 6 + 6 * len(case.names)))(0.0)
+        dy = _rhs_rel_loops(y, np.zeros_like(y), case.mass, case.invm, -1, *segs,
+                            case.mu, case.Re, case.J2, case.J3, case.J4)
+        print(f"self-test: series unit kd = {kd:g} N/m: deformation {z0[0]!r} m, tether stretch "
+              f"{l - case.l0[0] - z0[0]!r} m, ratio {ratio:.15f} (want {want:g}); creep {dy[-1]:.1e} m/s "
+              f"({abs(dy[-1]) / floor:.2f} x the rounding floor)")
+        ok &= abs(ratio - want) < 1e-12 and abs(dy[-1]) < 4 * floor
+        if kd == 25.0:
+            # docs: 4.018301428604 m each
+            ok &= abs(z0[0] - 4.018301428604) < 1e-11
+    # right-hand side: a chain of series and parallel units, one tether slack
+    case = _case_from_text(f"""
+id: self-test-series-chain
+gravity: {{mu: {EARTH['mu']!r}, Re: {EARTH['Re']!r}, J2: {EARTH['J2']!r}, J3: {EARTH['J3']!r}}}
+orbit: {{altitude: 400.0e+3, inclination_deg: 28.5}}
+bodies: [{{name: a, mass: 1.0e+4}}, {{name: b, mass: 2.0e+5}}, {{name: c, mass: 5.0e+3}}, {{name: d, mass: 1.0e+4}}]
+tether:
+  - {{name: s1, length: 1.0e+4, EA: 5.5e+4, damper: {{stiffness: 5.5, dashpot: 395.0, arrangement: series}}}}
+  - {{name: s2, length: 1000.0, EA: 5.5e+4, damper: {{stiffness: 55.0, dashpot: 140.0}}}}
+  - {{name: s3, length: 9000.0, EA: 5.5e+4, damper: {{stiffness: 6.1, dashpot: 240.0, arrangement: series}}}}
+initial: {{in_plane_deg: 10}}
+run: {{t_end: 1000, dt_out: 5}}
+""", "series-chain")
+    r0, v0, (_, _, d0, _) = initial_state(case, relative=True)
+    z0 = damper_start(case)
+    l3 = np.linalg.norm(d0[3] - d0[2])
+    z0[-1] = 1.5 * (l3 - case.l0[2])   # s3's unit deformed past the segment's stretch: the tether is slack
+    y = np.concatenate((np.concatenate((r0, v0), axis=1).ravel(), z0))
+    y[:-3] = y[:-3] + rng.normal(size=y.size - 3) * 1e-3
+    args = (case.invm, *seg_args(case, zindex(case, 6 * len(case.names)))(0.0),
+            case.mu, case.Re, case.J2, case.J3, case.J4)
+    a1 = _rhs_numpy(y, *args)
+    a2 = _rhs_loops(y, np.zeros_like(y), *args)
+    d = np.max(np.abs(a1 - a2) / (np.abs(a1) + 1e-30))
+    T, _, F, _, _ = tensions(case, r0[None], v0[None], None, z0[None])
+    print(f"self-test: series units, loop vs numpy right-hand side: worst relative {d:.2e}; "
+          f"slack s3: tension {T[0, 2]!r}, unit relaxing at {a2[-1]:.4e} m/s (-kd z/c {-6.1 * y[-1] / 240.0:.4e})")
+    ok &= d < 1e-12 and T[0, 2] == 0.0 and abs(a2[-1] / (-6.1 * y[-1] / 240.0) - 1) < 1e-15 and T[0, 0] > 0
+    if HAVE_NUMBA:
+        a3 = _rhs_jit(y, np.zeros_like(y), *args)
+        d = np.max(np.abs(a3 - a2) / (np.abs(a2) + 1e-30))
+        print(f"self-test: series units, numba vs loop right-hand side: worst relative {d:.2e}")
+        ok &= d < 1e-12
+    # the tuned ring-down (damper-series-ringdown, run to 620 s): decay and
+    # frequency fitted from one period to eight against the series quintic
+    # (tetherbench analytic damper-dumbbell m1=5000 m2=5000 EA=2.5e5
+    # length=1e4 altitude=300e3 damper_stiffness=25 dashpot=420.44820762685737
+    # arrangement=series: decay_longitudinal, omega_longitudinal and the
+    # libration's omega_libration); the same numbers read as a parallel
+    # damper (without arrangement=series: decay 0.014178303395172353) must miss
+    want_s, want_w, om_lib = 0.01741344334299888, 0.082276275429995036, 0.0020026908590003098
+    m, k, kd, c = 2500.0, 25.0, 25.0, 420.44820762685737
+    lam = -min(np.roots([m * c, m * (k + kd), k * c, k * kd]).real)  # the unit's real root
+    fits = {}
+    for arr in ("series", "parallel"):
+        case = _ringdown_case(25.0, arr, stretch=1.0)
+        path = os.path.join(tempfile.gettempdir(), f"peer-self-test-ring-{os.getpid()}.csv")
+        try:
+            simulate_relative(case, path, 1e-12, "DOP853", case.t_end, case.dt_out, None, HAVE_NUMBA)
+            with open(path) as f:
+                lines = [ln for ln in f if not ln.startswith("#")]
+        finally:
+            if os.path.exists(path):
+                os.unlink(path)
+        head = lines[0].strip().split(",")
+        data = np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]])
+        t, l = data[:, head.index("t")], data[:, head.index("tether.length")]
+        T0 = 2 * math.pi / want_w
+        sel = (t >= T0) & (t <= 8 * T0)
+        fits[arr] = _fit_ring(t[sel], l[sel], want_s, want_w, lam, om_lib)
+    sg, om, resid = fits["series"]
+    ds, dw = abs(sg - want_s) / want_w, abs(om - want_w) / want_w
+    dp = abs(fits["parallel"][0] - want_s) / want_w
+    print(f"self-test: series ring-down: decay {sg:.10g} 1/s, omega {om:.10g} rad/s against the quintic's "
+          f"{want_s:.10g}, {want_w:.10g}: {ds:.1e}, {dw:.1e} omega (fit residual {resid:.1e} m); "
+          f"read as parallel: decay {fits['parallel'][0]:.6g} ({dp:.1e} omega off)")
+    # 1e-6 omega: the tolerance of the suite's own fit of this run (docs:
+    # measured 2.6e-8, 1.4e-7 omega); a dashpot 2e-5 off at c_opt/4 moves
+    # the derived decay by 1.5e-6 omega
+    ok &= ds < 1e-6 and dw < 1e-6 and dp > 1e-2
     return ok
 
 

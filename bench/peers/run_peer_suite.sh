@@ -53,14 +53,7 @@ if [ -n "${PEER_CASES:-}" ]; then
   ids=()
   for id in "${given[@]}"; do
     if [ "$id" = elevator ]; then
-      for f in "$root"/testcases/elevator-*.yaml; do
-        # the peer models parallel dampers only (inertial_peer.py refuses a series unit)
-        if grep -q 'arrangement: series' "$f"; then
-          echo "skipped $(basename "$f" .yaml): series dampers, not modelled by the peer" >&2
-          continue
-        fi
-        ids+=("$(basename "$f" .yaml)")
-      done
+      for f in "$root"/testcases/elevator-*.yaml; do ids+=("$(basename "$f" .yaml)"); done
     else
       ids+=("$id")
     fi
