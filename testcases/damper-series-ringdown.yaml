@@ -34,12 +34,12 @@ checks:
     column: state
     expected: zero
     tolerance: 1.0e-7
-    reason: "dE/dt = -c z'^2 <= 0 with the unit's spring energy kd z^2/2 in E (z = tether.damper_force/kd; the tether's own stretch l - l0 - z), so E never rises above its lowest value so far; measured 0 in CM-relative coordinates (the unit counted as parallel: 3.9e-4, tests/cli); 1e-7 as damper-ringdown's, for a simulator in inertial axes (rounding of 6.7e6 m coordinates); a velocity error growing to 2.1e-7 is the smallest that shows"
+    reason: "dE/dt = -c z'^2 <= 0 with the unit's spring energy kd z^2/2 in E (z = tether.damper_force/kd; the tether's own stretch l - l0 - z), so E never rises above its lowest value so far; measured 0 in CM-relative coordinates (the unit counted as parallel: 3.9e-4, tests/cli); the peer (bench/peers) 0, inertial 2.3e-11, 7.3e-13 (rtol 1e-11, 1e-12); 1e-7 as damper-ringdown's, for a simulator in inertial axes (rounding of 6.7e6 m coordinates); a velocity error growing to 2.1e-7 is the smallest that shows"
     control: {kind: velocity-drift, size: 1.0e-6}
   - name: decay_rate
     measure: decay-rate
     column: tether.length
     expected: damper-dumbbell.decay_longitudinal
     tolerance: 1.0e-3
-    reason: "the exact linear solution (the series quintic of docs/analytic/longitudinal-damper.md; simulated, fitted to 3e-8 omega); the measure's two-window spectral estimate is biased 2.8e-4 here by the unit's real root and the libration's slow modulation of the stretch: 1e-3 is 3.6 times that; a dashpot half or twice the optimum moves the decay by 40 % and 23 %, the parallel damper's quintic for the same numbers by 19 %"
+    reason: "the exact linear solution (the series quintic of docs/analytic/longitudinal-damper.md; simulated, fitted to 3e-8 omega); the measure's two-window spectral estimate is biased 2.8e-4 here (the independent peer: 2.79e-4) by the unit's real root and the libration's slow modulation of the stretch: 1e-3 is 3.6 times that; a dashpot half or twice the optimum moves the decay by 40 % and 23 %, the parallel damper's quintic for the same numbers by 19 %"
     control: {kind: decay, size: 3.0e-3}

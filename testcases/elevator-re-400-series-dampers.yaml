@@ -55,35 +55,35 @@ checks:
     column: s2.l0_rate
     expected: re-law.dl_rate
     tolerance: 1.0e-9
-    reason: "the controlled rate of s2's unstretched length against the RE law's closed form dl'(t - 1000 s): the same formula here, deviation 0 (written with 17 digits); 1e-9 allows another evaluation of the closed form (rounding ~1e-15); a law 1e-8 too large fails it (any error of the lag, Dt, gamma or 1/alpha is far larger)"
+    reason: "the controlled rate of s2's unstretched length against the RE law's closed form dl'(t - 1000 s): the same formula here, deviation 0 (written with 17 digits; the independent peer's too); 1e-9 allows another evaluation of the closed form (rounding ~1e-15); a law 1e-8 too large fails it (any error of the lag, Dt, gamma or 1/alpha is far larger)"
     control: {kind: amplitude, size: 1.0e-8}
   - name: station_accel_history
     measure: max-deviation
     column: station.fx
     expected: reference
     tolerance: 2.1e-08
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.2e-08; correct simulators reach dirk 2.3e-09, erk 2e-09 (rtol 1e-12), dirk 2.7e-09, erk 1.8e-09 (1e-13), dirk 2.5e-09 and 3e-09, erk 1.5e-09 and 2e-09 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 2.95e-09"
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.2e-08; correct simulators reach dirk 2.3e-09, erk 2e-09 (rtol 1e-12), dirk 2.7e-09, erk 1.8e-09 (1e-13), dirk 2.5e-09 and 3e-09, erk 1.5e-09 and 2e-09 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows); the independent peer (bench/peers) 2.8e-09, 1.7e-09, 1.6e-09 (1e-11, 1e-12, 1e-13): the estimate + 3 x 2.95e-09"
     control: {kind: amplitude, size: 6.3e-08}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
     tolerance: 1.4e-09
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 8.49e-10; correct simulators reach dirk 1.5e-10, erk 1.4e-10 (rtol 1e-12), dirk 1.5e-10, erk 1.2e-10 (1e-13), dirk 1.5e-10 and 2e-10, erk 9.9e-11 and 1.4e-10 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 2.8 x 1.99e-10 (the rule's 3 x would give 1.45e-09; not loosened)"
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 8.49e-10; correct simulators reach dirk 1.5e-10, erk 1.4e-10 (rtol 1e-12), dirk 1.5e-10, erk 1.2e-10 (1e-13), dirk 1.5e-10 and 2e-10, erk 9.9e-11 and 1.4e-10 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows); the independent peer (bench/peers) 1.7e-10, 1.1e-10, 1.1e-10 (1e-11, 1e-12, 1e-13): the estimate + 2.8 x 1.99e-10 (the rule's 3 x would give 1.45e-09; not loosened)"
     control: {kind: amplitude, size: 4.2e-09}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
     tolerance: 8.9e-11
-    reason: "s2's tension (the tether's own, EA (l - l0 - z)/l0): the reference (bdf, rtol 1.0e-13) has an error estimate of 5.82e-11; correct simulators reach dirk 9.6e-12, erk 7e-12 (rtol 1e-12), dirk 1e-11, erk 7.9e-12 (1e-13), dirk 7.7e-12 and 8e-12, erk 6.6e-12 and 7.9e-12 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 1.04e-11"
+    reason: "s2's tension (the tether's own, EA (l - l0 - z)/l0): the reference (bdf, rtol 1.0e-13) has an error estimate of 5.82e-11; correct simulators reach dirk 9.6e-12, erk 7e-12 (rtol 1e-12), dirk 1e-11, erk 7.9e-12 (1e-13), dirk 7.7e-12 and 8e-12, erk 6.6e-12 and 7.9e-12 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows); the independent peer (bench/peers) 1e-11, 7.1e-12, 6.8e-12 (1e-11, 1e-12, 1e-13): the estimate + 3 x 1.04e-11"
     control: {kind: amplitude, size: 2.7e-10}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
     tolerance: 1.0e-08
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 7.41e-09; correct simulators reach dirk 8.7e-10, erk 8.3e-10 (rtol 1e-12), dirk 8.7e-10, erk 8.4e-10 (1e-13), dirk 8.4e-10 and 8.3e-10, erk 8.4e-10 and 8.4e-10 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 8.72e-10"
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 7.41e-09; correct simulators reach dirk 8.7e-10, erk 8.3e-10 (rtol 1e-12), dirk 8.7e-10, erk 8.4e-10 (1e-13), dirk 8.4e-10 and 8.3e-10, erk 8.4e-10 and 8.4e-10 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows); the independent peer (bench/peers) 8.3e-10, 8.4e-10, 8.3e-10 (1e-11, 1e-12, 1e-13): the estimate + 3 x 8.72e-10"
     control: {kind: amplitude, size: 3.0e-08}
   - name: crawl_end_time
     measure: crossing-time
@@ -91,7 +91,7 @@ checks:
     level: 9.9095612808516638   # (1 - tau) x the commanded 9.9194807616132774 m: the law's end as its duration defines it
     expected: 5317
     tolerance: 0.0019
-    reason: "the time the controlled length of s2 comes within tau = 1e-3 of its end (t_F: the law's duration + the 1000 s lag) against the report's 5317 s, within the issue's 10 s (measured 5317.378 s: the law's, as elevator-re-400's); linear interpolation between the 5 s rows errs by under 1e-3 s there; a clock or a law 15 s late fails it"
+    reason: "the time the controlled length of s2 comes within tau = 1e-3 of its end (t_F: the law's duration + the 1000 s lag) against the report's 5317 s, within the issue's 10 s (measured 5317.378 s: the law's, as elevator-re-400's; the independent peer's the same); linear interpolation between the 5 s rows errs by under 1e-3 s there; a clock or a law 15 s late fails it"
     control: {kind: frequency, size: 0.0028}
   - name: travel_after_crawl
     measure: mean-change
@@ -99,14 +99,14 @@ checks:
     window: {from: 5817.4, to: 11371.0}   # one orbital period (5553.6 s) from 500 s after the crawl's end
     expected: 10
     tolerance: 1.0e-2
-    reason: "the elevator-station distance's change averaged over one orbital period after the crawl against the 10 m the pre-solved command travels in the static equilibrium with the units: the issue's 1 %; measured 9.9821 m: the librating system's mean lies 1.8 cm below the static value, twice elevator-re-400's 0.9 cm, as the units double s2's compliance (the J2 ripple too: 9.9 cm peak to peak); a travel 1.5 % long fails it"
+    reason: "the elevator-station distance's change averaged over one orbital period after the crawl against the 10 m the pre-solved command travels in the static equilibrium with the units: the issue's 1 %; measured 9.9821 m (the independent peer: 9.9821 m, rtol 1e-11 to 1e-13): the librating system's mean lies 1.8 cm below the static value, twice elevator-re-400's 0.9 cm, as the units double s2's compliance (the J2 ripple too: 9.9 cm peak to peak); a travel 1.5 % long fails it"
     control: {kind: amplitude, size: 1.5e-2}
   - name: station_accel_change
     measure: max-change
     column: station.fx
     expected: zero
     tolerance: 9.80665e-5
-    reason: "the largest change of the station's radial specific force over the run (the crawl's reaction and the J2-driven libration) below the issue's 1e-5 g (9.80665e-5 m/s^2); measured 9.8e-8 g (9.59e-7 m/s^2, elevator-re-400's 1.14e-6); a station accelerated 111 times as hard fails it"
+    reason: "the largest change of the station's radial specific force over the run (the crawl's reaction and the J2-driven libration) below the issue's 1e-5 g (9.80665e-5 m/s^2); measured 9.8e-8 g (9.59e-7 m/s^2, elevator-re-400's 1.14e-6; the independent peer 9.59e-7); a station accelerated 111 times as hard fails it"
     control: {kind: amplitude, size: 110}
   - name: swing_after_crawl
     measure: band-amplitude
@@ -115,7 +115,7 @@ checks:
     band: {from: 600, to: 700}   # s: the elevator's in-plane swing between s2 and s3 (653 s)
     expected: zero
     tolerance: 1.0e-6
-    reason: "the swing the crawl leaves in the elevator's along-tether acceleration (m/s^2, Hann, the largest line with a period of 600 to 700 s: the in-plane swing between s2 and s3, 653 s, which the longitudinal units do not damp), at most 1e-6: measured 1.04e-7 (elevator-re-400: 1.0e-7); a record with 11 times its swing fails it"
+    reason: "the swing the crawl leaves in the elevator's along-tether acceleration (m/s^2, Hann, the largest line with a period of 600 to 700 s: the in-plane swing between s2 and s3, 653 s, which the longitudinal units do not damp), at most 1e-6: measured 1.04e-7 (elevator-re-400: 1.0e-7; the independent peer 1.04e-7); a record with 11 times its swing fails it"
     control: {kind: amplitude, size: 11}
   - name: ringing_after_crawl
     measure: band-amplitude
@@ -124,7 +124,7 @@ checks:
     band: {from: 59, to: 73}   # s: the damped longitudinal mode (66.0 s; undamped 56.2 s)
     expected: zero
     tolerance: 1.0e-9
-    reason: "the ringing of the longitudinal mode after the crawl (m/s^2, Hann, the largest line with a period of 59 to 73 s: the units move the undamped 56.2 s mode to 66.0 s and damp it at zeta 0.193, a linear chain of the four masses along the vertical), at most 1e-9 as elevator-re-400's: measured 3.0e-12, a quarter of the undamped case's 1.3e-11; a record with 401 times this ringing fails it"
+    reason: "the ringing of the longitudinal mode after the crawl (m/s^2, Hann, the largest line with a period of 59 to 73 s: the units move the undamped 56.2 s mode to 66.0 s and damp it at zeta 0.193, a linear chain of the four masses along the vertical), at most 1e-9 as elevator-re-400's: measured 3.0e-12 (the independent peer 3.0e-12), a quarter of the undamped case's 1.3e-11; a record with 401 times this ringing fails it"
     control: {kind: amplitude, size: 400}
   - name: overshoot_during_crawl
     measure: band-amplitude
@@ -133,7 +133,7 @@ checks:
     band: {from: 59, to: 73}
     expected: zero
     tolerance: 1.0e-9
-    reason: "the elevator's longitudinal acceleration overshooting the law's during the manoeuvre (m/s^2, Hann, the largest line of 59 to 73 s, the damped mode's 66.0 s), at most 1e-9 as elevator-re-400's: measured 4.5e-11 (RE's continuous start leaves little to damp: elevator-re-400 4.2e-11 in its own band); a record with 31 times this overshoot fails it"
+    reason: "the elevator's longitudinal acceleration overshooting the law's during the manoeuvre (m/s^2, Hann, the largest line of 59 to 73 s, the damped mode's 66.0 s), at most 1e-9 as elevator-re-400's: measured 4.5e-11 (the independent peer 4.5e-11; RE's continuous start leaves little to damp: elevator-re-400 4.2e-11 in its own band); a record with 31 times this overshoot fails it"
     control: {kind: amplitude, size: 30}
   - name: rest_gravity_gradient
     measure: mean
@@ -148,7 +148,7 @@ checks:
     # (40-digit arithmetic)
     expected: -3.9109486599327642e-3
     tolerance: 1.0e-4
-    reason: "the elevator's accelerometer at rest along its tether against the gravity gradient at its distance from the CM in the equilibrium with the units' static deformation: measured -3.9107723e-3 m/s^2, 4.5e-5 above it (the J2-driven libration, as elevator-re-400's 4.7e-5); 1e-4 is twice that; the equilibrium without the units' deformation (elevator-re-400's value, -3.8815e-3) is 7.5e-3 off and fails; a reading 2e-4 high fails it"
+    reason: "the elevator's accelerometer at rest along its tether against the gravity gradient at its distance from the CM in the equilibrium with the units' static deformation: measured -3.9107723e-3 m/s^2 (the independent peer the same), 4.5e-5 above it (the J2-driven libration, as elevator-re-400's 4.7e-5); 1e-4 is twice that; the equilibrium without the units' deformation (elevator-re-400's value, -3.8815e-3) is 7.5e-3 off and fails; a reading 2e-4 high fails it"
     control: {kind: amplitude, size: 2.0e-4}
   - name: rest_libration_ripple
     measure: max-change
@@ -156,5 +156,5 @@ checks:
     window: {from: 0, to: 500}   # before the crawl
     expected: zero
     tolerance: 1.0e-6
-    reason: "the at-rest reading's largest change over the window (m/s^2): the libration J2 drives from rest at 28.5 deg, measured 5.8e-7 (elevator-re-400: 6.0e-7; the longitudinal and swing modes start at rest in the relative equilibrium, the units at their static deformation); 1e-6 leaves 1.7 times that; a ripple twice as large fails it"
+    reason: "the at-rest reading's largest change over the window (m/s^2): the libration J2 drives from rest at 28.5 deg, measured 5.8e-7 (the independent peer 5.8e-7; elevator-re-400: 6.0e-7; the longitudinal and swing modes start at rest in the relative equilibrium, the units at their static deformation); 1e-6 leaves 1.7 times that; a ripple twice as large fails it"
     control: {kind: amplitude, size: 1.0}
