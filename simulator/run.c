@@ -1111,9 +1111,9 @@ static double fastest_mode(const tb_system *sys)
 /* dirk's table (docs/simulator.md, "The two dirk tables"): ARK5(4)8L[2]SA
  * unless tb_system_set_dirk_stages asks for the 7-stage ESDIRK5(4)7L[2]SA,
  * whose estimate is the more pessimistic (its error about rtol / 80 on the
- * work-precision chain, the 8-stage's rtol / 2): at a given rtol it takes
- * 1.4 to 2.5 times the CPU on every built-in case, at a given error it is
- * the cheaper on quiet chains of few beads. */
+ * work-precision chain, the 8-stage's rtol / 2): at a given rtol it was the
+ * dearer on every built-in case tried (1.01 to 2.5 times the CPU), at a
+ * given error it is the cheaper on quiet chains of few beads. */
 static ARKODE_DIRKTableID dirk_table(const tb_system *sys)
 {
   return sys->dirk_stages == 7 ? ARKODE_ESDIRK547L2SA_7_4_5 : ARKODE_ARK548L2SA_DIRK_8_4_5;
