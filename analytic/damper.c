@@ -33,14 +33,11 @@ int tb_damper_tuning(double k, double kd, double m, tb_damper_tuned *out)
   return TB_ANALYTIC_OK;
 }
 
-int tb_damper_mode(double k, double kd, double c, double m, double *decay, double *omega)
+/* The oscillatory pair of a cubic in p = s/omega0 (coefficients lowest
+ * power first, GSL's companion-matrix roots): its decay and frequency in
+ * 1/s; TB_ANALYTIC_EDOMAIN when all three roots are real (overdamped). */
+static int oscillatory_root(const double a[4], double w0, double *decay, double *omega)
 {
-  if (!decay || !omega || !(k > 0) || !(kd > 0) || !(m > 0) || !(c > 0) || !isfinite(k) || !isfinite(kd) ||
-      !isfinite(m) || !isfinite(c))
-    return TB_ANALYTIC_EDOMAIN;
-  const double w0 = sqrt(k / m), beta = c * w0 / kd, kappa = kd / k;
-  /* beta p^3 + p^2 + beta (1 + kappa) p + 1, lowest power first */
-  const double a[4] = {1.0, beta * (1.0 + kappa), 1.0, beta};
   double z[6];
   gsl_poly_complex_workspace *ws = gsl_poly_complex_workspace_alloc(4);
   if (!ws) return TB_ANALYTIC_ENOCONVERGE;
@@ -54,6 +51,17 @@ int tb_damper_mode(double k, double kd, double c, double m, double *decay, doubl
   *decay = -z[2 * best] * w0;
   *omega = fabs(z[2 * best + 1]) * w0;
   return TB_ANALYTIC_OK;
+}
+
+int tb_damper_mode(double k, double kd, double c, double m, double *decay, double *omega)
+{
+  if (!decay || !omega || !(k > 0) || !(kd > 0) || !(m > 0) || !(c > 0) || !isfinite(k) || !isfinite(kd) ||
+      !isfinite(m) || !isfinite(c))
+    return TB_ANALYTIC_EDOMAIN;
+  const double w0 = sqrt(k / m), beta = c * w0 / kd, kappa = kd / k;
+  /* beta p^3 + p^2 + beta (1 + kappa) p + 1, lowest power first */
+  const double a[4] = {1.0, beta * (1.0 + kappa), 1.0, beta};
+  return oscillatory_root(a, w0, decay, omega);
 }
 
 int tb_dumbbell_maxwell(const tb_dumbbell *d, double kd, double c, tb_dumbbell_damped_modes *out)
@@ -131,19 +139,7 @@ int tb_damper_series_mode(double k, double kd, double c, double m, double *decay
   const double w0 = sqrt(k / m), beta = c * w0 / kd, kappa = kd / k;
   /* beta p^3 + (1 + kappa)/kappa p^2 + beta p + 1, lowest power first */
   const double a[4] = {1.0, beta, (1.0 + kappa) / kappa, beta};
-  double z[6];
-  gsl_poly_complex_workspace *ws = gsl_poly_complex_workspace_alloc(4);
-  if (!ws) return TB_ANALYTIC_ENOCONVERGE;
-  const int status = gsl_poly_complex_solve(a, 4, ws, z);
-  gsl_poly_complex_workspace_free(ws);
-  if (status) return TB_ANALYTIC_ENOCONVERGE;
-  int best = 0;
-  for (int i = 1; i < 3; i++)
-    if (fabs(z[2 * i + 1]) > fabs(z[2 * best + 1])) best = i;
-  if (!(fabs(z[2 * best + 1]) > 0)) return TB_ANALYTIC_EDOMAIN; /* overdamped: no oscillation */
-  *decay = -z[2 * best] * w0;
-  *omega = fabs(z[2 * best + 1]) * w0;
-  return TB_ANALYTIC_OK;
+  return oscillatory_root(a, w0, decay, omega);
 }
 
 int tb_dumbbell_series_damper(const tb_dumbbell *d, double kd, double c, tb_dumbbell_damped_modes *out)
