@@ -13,3 +13,6 @@ target_link_libraries(check_power PRIVATE tb_runner m)
 # Each case as its file specifies (the elevator scenarios by default).
 add_executable(bench_cases bench_cases.c)
 target_link_libraries(bench_cases PRIVATE tb_runner)
+# Each built-in case with every integrator, and how auto's pick compares.
+add_executable(bench_integrators bench_integrators.c)
+target_link_libraries(bench_integrators PRIVATE tb_runner)

@@ -1191,6 +1191,43 @@ static double crawl_ring(const tb_system *sys)
   return isfinite(m) ? a0 * m / k : 0;
 }
 
+/* How loudly the Sun rings them (m): with the thermal model each terminator
+ * crossing steps a segment's heating by up to absorptivity S d l (the Sun
+ * across it), so its unstretched length's rate steps by l0 |expansion| times
+ * that over its heat capacity; like a closing speed, such a step leaves its
+ * spring-mass mode ringing at the rate over the mode's frequency. */
+static double thermal_ring(const tb_system *sys)
+{
+  const tb_environment *e = &sys->env;
+  if (!sys->has_env || !e->thermal) return 0;
+  const double heating = e->absorptivity * e->solar_constant * e->tether_diameter /
+                         (e->heat_capacity * e->tether_density * 0.25 * M_PI * e->tether_diameter * e->tether_diameter);
+  double ring = 0;
+  for (int k = 0; k < sys->nsegments; k++) {
+    const tb_segment *g = &sys->segments[k];
+    const double l0 = tb_segment_l0(g, 0.0, NULL);
+    const double w = sqrt(g->EA / l0 * (sys->bodies[g->lower].inv_mass + sys->bodies[g->upper].inv_mass));
+    if (w > 0) ring += l0 * fabs(e->expansion) * heating / w;
+  }
+  return isfinite(ring) ? ring : 0;
+}
+
+/* The fastest decay rate the damping adds (1/s): a Kelvin-Voigt segment's
+ * damping over its mass, a damper's dashpot relaxing its spring (and, in
+ * series, the tether's). */
+static double damping_rate(const tb_system *sys)
+{
+  double rate = 0;
+  for (int k = 0; k < sys->nsegments; k++) {
+    const tb_segment *g = &sys->segments[k];
+    const double l0 = tb_segment_l0(g, 0.0, NULL);
+    if (g->damping > 0)
+      rate = fmax(rate, g->damping / l0 * (sys->bodies[g->lower].inv_mass + sys->bodies[g->upper].inv_mass));
+    if (g->damper_k > 0) rate = fmax(rate, (g->damper_k + (g->damper_series ? g->EA / l0 : 0)) / g->damper_c);
+  }
+  return rate;
+}
+
 /* The rule (docs/simulator.md, "Choosing the integrator"), from the
  * built-in cases and the TSS-like chain of bench/work_precision.py: a chain
  * of beads on undamped segments whose fastest mode is far quicker than the
@@ -1203,10 +1240,13 @@ static double crawl_ring(const tb_system *sys)
  * then turn the mode by at most (1/100)^(1/6) = 0.46 rad, below BDF's bound
  * on the imaginary axis, so accuracy sets the steps, and Adams (orders up
  * to 12, fixed-point steps with no Jacobian or factorisation) takes fewer
- * and cheaper ones. Everything else (a quiet start: the quasi-static stretch,
- * where BDF steps over the unexcited modes; damped segments, which drain
- * the ringing; tighter rtol on a stiff chain) is cheapest or as cheap with
- * BDF. */
+ * and cheaper ones; so too where damped segments drain the ring, unless the
+ * damping decays faster than twice the fastest mode, where Adams'
+ * fixed-point iteration would bind before the ring does. The ring may come
+ * from the start, the crawl law or the Sun (the thermal strain stepped at
+ * each terminator crossing). Everything else (a quiet start: the
+ * quasi-static stretch, where BDF steps over the unexcited modes; tighter
+ * rtol on a stiff chain) is cheapest or as cheap with BDF. */
 tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt_out)
 {
   if (!sys || tb_system_prepare(sys) != TB_SIM_OK) return TB_INTEGRATOR_BDF;
@@ -1214,7 +1254,12 @@ tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt
   for (int k = 0; k < sys->nsegments; k++) damped |= sys->segments[k].damping > 0 || sys->segments[k].damper_k > 0;
   const bool stiff = fastest_mode(sys) * dt_out > 100;
   if (sys->nbodies > 3 && !damped && stiff && rtol >= 1e-10) return TB_INTEGRATOR_DIRK;
-  if (!damped && start_ring(sys) + crawl_ring(sys) > 100 * in_plane_atol(sys, rtol)) return TB_INTEGRATOR_ADAMS;
+  /* Adams' fixed-point iteration converges while h times the fastest decay
+   * rate stays below about 1; a loud ring already holds h omega_max below
+   * 0.46, so damping slower than 2 omega_max costs Adams no steps. */
+  const bool light = !damped || damping_rate(sys) < 2 * fastest_mode(sys);
+  if (light && start_ring(sys) + crawl_ring(sys) + thermal_ring(sys) > 100 * in_plane_atol(sys, rtol))
+    return TB_INTEGRATOR_ADAMS;
   return TB_INTEGRATOR_BDF;
 }
 

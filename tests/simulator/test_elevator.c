@@ -945,10 +945,17 @@ Test(elevator, auto_hears_the_crawl_law)
   const tb_crawl_law re = {TB_CRAWL_RE, 3964.1096765163793, 400, 4, 1000, NAN, 1e-3};
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &re, 1000.0), TB_SIM_OK);
   cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
-  /* the MIMCL crawl with a damper on s2: the ringing decays, bdf */
+  /* the MIMCL crawl with a damper on s2 (spring k = EA/l0): adams while the
+   * dashpot's relaxation k/c is below twice the fastest mode's estimate
+   * (s2's, sqrt(2 k (1/m_station + 1/m_elevator))), bdf above it */
   law.distance = 3964.1096765163793;
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
-  assert_sim(sys, tb_system_set_damper(sys, 1, E_EA / 1000.0, 1e5), TB_SIM_OK);
+  const double k = E_EA / 1000.0, c_bound = k / (2 * sqrt(2 * k * (1 / 2.4e5 + 1 / 5000.0)));
+  assert_sim(sys, tb_system_set_damper(sys, 1, k, 1e5), TB_SIM_OK);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  assert_sim(sys, tb_system_set_damper(sys, 1, k, 1.1 * c_bound), TB_SIM_OK);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  assert_sim(sys, tb_system_set_damper(sys, 1, k, 0.9 * c_bound), TB_SIM_OK);
   cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
   tb_system_free(sys);
 }

@@ -443,6 +443,45 @@ static double lower_drag_closed_form(double H, double *record)
   return F;
 }
 
+/* auto and the Sun (docs/simulator.md, "Choosing the integrator"): each
+ * terminator crossing steps a segment's heating by up to absorptivity S d
+ * per metre, its unstretched length's rate by l0 |expansion| times that over
+ * the heat capacity, and that rings its spring-mass mode at the rate over
+ * the mode's frequency; summed over the segments, a ring above 100 times
+ * the offsets' absolute tolerance (at rtol 1e-14 the 64-ulp floor of the
+ * longest segment) runs adams. The case's expansion coefficient (-2e-6 /K)
+ * rings 0.1 m: adams; drag alone is quiet, and an expansion at 0.9 of the
+ * threshold's is too (its negative control at 1.1). */
+Test(environment, auto_hears_the_terminator)
+{
+  const double rtol = 1e-14;
+  tb_environment env = case_environment(1, 1);
+  const double heating = env.absorptivity * env.solar_constant * env.tether_diameter /
+                         (env.heat_capacity * env.tether_density * 0.25 * M_PI * env.tether_diameter * env.tether_diameter);
+  const double l0[3] = {10.0e3, 1.0e3, 9.0e3}, m[4] = {E_LOWER_MASS, 2.4e5, 5000.0, 1.0e4};
+  double ring_per_alpha = 0;
+  for (int k = 0; k < 3; k++) ring_per_alpha += l0[k] * heating / sqrt(E_EA / l0[k] * (1 / m[k] + 1 / m[k + 1]));
+  cr_log_info("the case's thermal model rings %.3e m", ring_per_alpha * fabs(env.expansion));
+  tb_system *sys = env_system(&env);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  const double threshold = 100 * 64 * DBL_EPSILON * tb_system_equilibrium_length(sys, 0);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  tb_system_free(sys);
+  const tb_environment drag_only = case_environment(1, 0);
+  sys = env_system(&drag_only);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
+  tb_system_free(sys);
+  const double at_threshold = threshold / ring_per_alpha;
+  env.expansion = -1.1 * at_threshold;
+  sys = env_system(&env);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  tb_system_free(sys);
+  env.expansion = -0.9 * at_threshold;
+  sys = env_system(&env);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
+  tb_system_free(sys);
+}
+
 Test(environment, drag_force_against_the_closed_form)
 {
   double rec;

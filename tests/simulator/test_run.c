@@ -1376,8 +1376,15 @@ Test(run, auto_picks_adams_where_the_start_rings)
                TB_INTEGRATOR_BDF);
   /* released at zero tension (0.1 m short of the static stretch): adams */
   cr_assert_eq(auto_pick(&(tb_attitude){.theta = d, .unstretched = 1}, 0, NULL, 0), TB_INTEGRATOR_ADAMS);
-  /* the same release with damped segments: the ringing decays, bdf */
-  cr_assert_eq(auto_pick(&(tb_attitude){.theta = d, .unstretched = 1}, 0, NULL, 10.0), TB_INTEGRATOR_BDF);
+  /* the same release with damped segments: adams while the damping's decay
+   * rate, damping / l0 (1/m_a + 1/m_b), is below twice the fastest mode's
+   * estimate sqrt(2 EA/l0 (1/m_a + 1/m_b)) (light: 10 N s, and 0.9 of the
+   * bound), bdf above it (1.1 times: the fixed-point iteration would bind) */
+  const double inv = 1 / 1e5 + 1 / 500.0, heavy = 2 * sqrt(2 * 2e4 / 1000.0 * inv) * 1000.0 / inv;
+  const tb_attitude released = {.theta = d, .unstretched = 1};
+  cr_assert_eq(auto_pick(&released, 0, NULL, 10.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(auto_pick(&released, 0, NULL, 0.9 * heavy), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(auto_pick(&released, 0, NULL, 1.1 * heavy), TB_INTEGRATOR_BDF);
   /* tilted, A is the subsatellite's across-line offset x_sub sin(10 deg)
    * (172.8 m; its stretch adds 2e-7 of it): a stretch on either side of
    * 100 rtol A, lengthening and shortening */
