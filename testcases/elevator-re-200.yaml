@@ -1,75 +1,100 @@
 id: elevator-re-200
-description: "space elevator: a 10 m crawl, RE law 1/alpha = 200 s, Dt = 500 s, gamma 4, after a 1000 s settling lag (t_F = 3159 s), four masses on massless Kevlar tethers"
+description: "space elevator: a 10 m crawl, RE law 1/alpha = 200 s, Dt = 500 s, gamma 4, after a 1000 s settling lag (t_F = 3159 s), four masses on massless Kevlar tethers with the seed report's longitudinal damper in series with every segment"
 # The seed report's four-mass elevator model (docs/elevator-scenarios.md):
 # lower platform, space station, elevator, upper platform on three massless
-# tension-only tethers, undamped (the report's series dampers are not
-# modelled). Representative values, the report gives none: station
-# 2.4e+5 kg; elevator 5000 kg, 1 km above the station; upper platform
-# 1.0e+4 kg at the top of the 10 km upper tether (s2 + s3); lower tether s1
-# 10 km; the lower platform's 10 496.6 kg puts the system CM at the station
-# in the stretched equilibrium (solved with GSL's Brent root finder:
-# tests/simulator/test_elevator.c). Tethers Kevlar 29, 1 mm, E = 70 GPa:
+# tension-only tethers, each with the report's damper arrangement: a unit
+# (a spring kd beside a dashpot c) in series with the tether's elastic part
+# (docs/analytic/longitudinal-damper.md, "The damper in series"), the units
+# of elevator-re-400-series-dampers. The unit's deformation z takes the
+# tension, c z' = T - kd z, T = EA (l - l0 - z)/l0. Tuned as the report
+# says, "to the frequencies of the associated tether segments at the
+# start": kd = EA/l0, and the series rule's dashpot for the segment's
+# two-body mode (reduced mass m_r of its end bodies, omega0 = sqrt(kd/m_r)):
+# c = 2^(3/4) kd/omega0 (`tetherbench analytic damper-dumbbell m1=.. m2=..
+# EA=.. length=.. damper_stiffness=.. arrangement=series`: dashpot_tuned):
+# s1 kd 5.4977871437821379 N/m, m_r 10 056.75 kg, c 395.45355523833092 N s/m;
+# s2 kd 54.977871437821379 N/m, m_r 4 897.96 kg, c 872.71821059999843 N s/m;
+# s3 kd 6.1086523819801532 N/m, m_r 3 333.33 kg, c 239.98526408120756 N s/m.
+# Lateral motion is left undamped, as in the report. Representative
+# values, the report gives none: station 2.4e+5 kg; elevator 5000 kg, 1 km
+# above the station; upper platform 1.0e+4 kg at the top of the 10 km upper
+# tether (s2 + s3); lower tether s1 10 km; the lower platform's 10 496.6 kg
+# as in elevator-re-400 (the units double every segment's static stretch,
+# so the CM lies 0.1285 m below the station; tetherbench show
+# elevator-re-200 --initial-state). Tethers Kevlar 29, 1 mm, E = 70 GPa:
 # EA = E pi d^2/4 = 54 977.87 N. The orbit: the data base's elevator-orbit
-# (400 km circular, 28.5 deg, J2).
+# (400 km circular, 28.5 deg, J2). The undamped contrast is the pair
+# elevator-re-400 / elevator-re-400-series-dampers.
 # The crawl: s2's unstretched length grows by dl(t - 1000 s) of the RE law
-# (9.9232863110544312 m: the commanded crawl that moves the elevator 10 m
-# from the station in the static stretched equilibrium, solved with GSL's
-# Brent root finder, tb_system_crawl_distance_for, asserted in
-# tests/simulator/test_elevator.c; 10 m commanded would travel 10.077 m;
-# 1/alpha = 200 s, gamma = 4, Dt = 500 s), s3's shrinks by as much;
-# the law's duration to within tau = 1e-3 of the end is t_c, so t_F = 1000 s
-# + t_c = 3159 s (the report's Fig.: DESIGN.md section 6).
+# (1/alpha = 200 s, gamma = 4, Dt = 500 s), s3's shrinks by as much, over
+# 9.9194807616132774 m: the commanded crawl that moves the elevator 10 m from
+# the station in the static stretched equilibrium with the units' static
+# deformation T/kd included, solved with GSL's Brent root finder to 1e-12
+# of the travel (tb_system_crawl_distance_for, asserted in
+# tests/simulator/test_damper.c, crawl_presolve_includes_the_units; the
+# static equilibrium does not depend on the law); the undamped elevator's
+# 9.9232863110544312 m would travel 10.0038 m here; the law's duration to
+# within tau = 1e-3 of the end is t_c, so t_F = 1000 s + t_c = 3159 s
+# (the report's Fig.: DESIGN.md section 6).
 orbit: elevator-orbit
-system: elevator1   # the data base's four masses on massless tethers s1, s2, s3 (testcases/database.yaml; tetherbench database elevator1)
-crawl: {law: re, distance: 9.9232863110544312, alpha_inv: 200, gamma: 4, delay: 500, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
+bodies:   # lower end first
+  - {name: lower, mass: 10496.6}      # kg, as elevator-re-400
+  - {name: station, mass: 2.4e+5}     # kg, representative
+  - {name: elevator, mass: 5000}      # kg, representative
+  - {name: upper, mass: 1.0e+4}       # kg, representative
+tether:
+  - {name: s1, length: 10.0e+3, EA: 54977.871437821379, damper: {stiffness: 5.4977871437821379, dashpot: 395.45355523833092, arrangement: series}}  # lower tether
+  - {name: s2, length: 1000, EA: 54977.871437821379, damper: {stiffness: 54.977871437821379, dashpot: 872.71821059999843, arrangement: series}}     # station to elevator: lengthens
+  - {name: s3, length: 9000, EA: 54977.871437821379, damper: {stiffness: 6.1086523819801532, dashpot: 239.98526408120756, arrangement: series}}      # elevator to upper platform: shortens
+crawl: {law: re, distance: 9.9194807616132774, alpha_inv: 200, gamma: 4, delay: 500, tau: 1.0e-3, start: 1000, lengthens: s2, shortens: s3}
 run:
   t_end: 10000
-  dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s (tb_system_linear_modes, equatorial)
+  dt_out: 5     # the fastest mode (the elevator between s2 and s3, longitudinal) is 56.2 s undamped, 66.0 s with the units
   integrator: auto
-  rtol: 1.0e-13   # the station's acceleration differs by 2.4e-2 of its largest between rtol 1e-10 and 1e-9, 5.4e-7 between 1e-13 and 1e-12
+  rtol: 1.0e-13   # as elevator-re-400 and elevator-re-400-series-dampers
 checks:
   - name: l0_rate_law
     measure: max-deviation
     column: s2.l0_rate
     expected: re-law.dl_rate
     tolerance: 1.0e-9
-    reason: "the controlled rate of s2's unstretched length against the RE law's closed form dl'(t - 1000 s): the same formula here, deviation 0 (written with 17 digits); 1e-9 allows another evaluation of the closed form (rounding ~1e-15); a law 1e-8 too large fails it (any error of the lag, Dt, gamma or 1/alpha is far larger)"
+    reason: "the controlled rate of s2's unstretched length against the RE law's closed form dl'(t - 1000 s): the same formula here, deviation 0 (written with 17 digits; the independent peer's too); 1e-9 allows another evaluation of the closed form (rounding ~1e-15); a law 1e-8 too large fails it (any error of the lag, Dt, gamma or 1/alpha is far larger)"
     control: {kind: amplitude, size: 1.0e-8}
   - name: station_accel_history
     measure: max-deviation
     column: station.fx
     expected: reference
-    tolerance: 1.2e-06
-    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 7.43e-07; correct simulators reach dirk 1.2e-07, erk 1.2e-07 (rtol 1e-12), dirk 1.2e-07, erk 1.3e-07 (1e-13), 1.3e-07 and 6.9e-08 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3 x 1.33e-07"
-    control: {kind: amplitude, size: 3.6e-06}
+    tolerance: 3.0e-07
+    reason: "the station's radial specific force: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.27e-07; correct simulators reach dirk 5.6e-08, erk 5.4e-08 (rtol 1e-12), dirk 5.6e-08, erk 5.4e-08 (1e-13), dirk 5.4e-08 and 5.4e-08, erk 5.4e-08 and 5.4e-08 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows); the independent peer (bench/peers) 5.5e-08, 5.4e-08, 5.4e-08 (1e-11, 1e-12, 1e-13): the estimate + 3 x 5.58e-08"
+    control: {kind: amplitude, size: 9.0e-07}
   - name: elevator_accel_history
     measure: max-deviation
     column: elevator.f_along
     expected: reference
-    tolerance: 5.3e-08
-    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 3.57e-08; correct simulators reach dirk 4.5e-09, erk 5.1e-09 (rtol 1e-12), dirk 4.7e-09, erk 5.2e-09 (1e-13), 9.3e-09 and 4.1e-09 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 1.9 x 9.29e-09 (the rule's 3 x would give 6.4e-08; not loosened)"
-    control: {kind: amplitude, size: 1.6e-07}
+    tolerance: 2.4e-08
+    reason: "the elevator's specific force along s3: the reference (bdf, rtol 1.0e-13) has an error estimate of 1.03e-08; correct simulators reach dirk 4.4e-09, erk 4.3e-09 (rtol 1e-12), dirk 4.4e-09, erk 4.2e-09 (1e-13), dirk 4.3e-09 and 4.2e-09, erk 4.2e-09 and 4.3e-09 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows); the independent peer (bench/peers) 4.3e-09, 4.3e-09, 4.3e-09 (1e-11, 1e-12, 1e-13): the estimate + 3 x 4.4e-09"
+    control: {kind: amplitude, size: 7.2e-08}
   - name: s2_tension_history
     measure: max-deviation
     column: s2.tension
     expected: reference
-    tolerance: 3.8e-09
-    reason: "s2's tension: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.49e-09; correct simulators reach dirk 3.7e-10, erk 4.1e-10 (rtol 1e-12), dirk 3.8e-10, erk 4.1e-10 (1e-13), 4.5e-10 and 2.1e-10 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 2.9 x 4.52e-10 (the rule's 3 x would give 3.8e-09; not loosened)"
-    control: {kind: amplitude, size: 1.1e-08}
+    tolerance: 1.1e-09
+    reason: "s2's tension (the tether's own, EA (l - l0 - z)/l0): the reference (bdf, rtol 1.0e-13) has an error estimate of 4.52e-10; correct simulators reach dirk 2e-10, erk 1.9e-10 (rtol 1e-12), dirk 1.9e-10, erk 1.9e-10 (1e-13), dirk 1.9e-10 and 1.9e-10, erk 1.9e-10 and 1.9e-10 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows); the independent peer (bench/peers) 1.9e-10, 1.9e-10, 1.9e-10 (1e-11, 1e-12, 1e-13): the estimate + 3 x 1.95e-10"
+    control: {kind: amplitude, size: 3.3e-09}
   - name: theta_history
     measure: max-deviation
     column: line.theta
     expected: reference
-    tolerance: 8.5e-09
-    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 5.76e-09; correct simulators reach dirk 8.9e-10, erk 8.6e-10 (rtol 1e-12), dirk 8.9e-10, erk 8.6e-10 (1e-13), 5.3e-10 and 5.1e-10 (rows every 2.5 s, 1 s; compared at the reference's rows): the estimate + 3.1 x 8.9e-10 (the rule's 3 x would give 8.4e-09; not loosened)"
-    control: {kind: amplitude, size: 2.6e-08}
+    tolerance: 6.3e-09
+    reason: "the line's in-plane angle: the reference (bdf, rtol 1.0e-13) has an error estimate of 2.66e-09; correct simulators reach dirk 1.2e-09, erk 1.2e-09 (rtol 1e-12), dirk 1.2e-09, erk 1.2e-09 (1e-13), dirk 1.2e-09 and 1.2e-09, erk 1.2e-09 and 1.2e-09 (rtol 1e-12, rows every 2.5 s, 1 s; compared at the reference's rows); the independent peer (bench/peers) 1.2e-09, 1.2e-09, 1.2e-09 (1e-11, 1e-12, 1e-13): the estimate + 3 x 1.19e-09"
+    control: {kind: amplitude, size: 1.9e-08}
   - name: crawl_end_time
     measure: crossing-time
     column: s2.l0
-    level: 9.913363024743377   # (1 - tau) x the commanded 9.9232863110544312 m: the law's end as its duration defines it
+    level: 9.9095612808516638   # (1 - tau) x the commanded 9.9194807616132774 m: the law's end as its duration defines it
     expected: 3159
     tolerance: 0.0032
-    reason: "the time the controlled length of s2 comes within tau = 1e-3 of its end (t_F: the law's duration + the 1000 s lag) against the report's 3159 s, within the issue's 10 s; linear interpolation between the 5 s rows errs by under 1e-3 s there; a clock or a law 15 s late fails it"
+    reason: "the time the controlled length of s2 comes within tau = 1e-3 of its end (t_F: the law's duration + the 1000 s lag) against the report's 3159 s, within the issue's 10 s (measured 3158.697 s: the law's, as without the units; the independent peer's the same); linear interpolation between the 5 s rows errs by under 1e-3 s there; a clock or a law 15 s late fails it"
     control: {kind: frequency, size: 0.0047}
   - name: travel_after_crawl
     measure: mean-change
@@ -77,22 +102,22 @@ checks:
     window: {from: 3658.7, to: 9212.3}   # one orbital period (5553.6 s) from 500 s after the crawl's end
     expected: 10
     tolerance: 1.0e-2
-    reason: "the elevator-station distance's change averaged over one orbital period after the crawl against the 10 m the pre-solved command travels in the static equilibrium: the issue's 1 %; the period averages the J2 ripple (5 cm peak to peak), and the mean of the librating system lies about 1 cm below the static value (9.9883 m measured); a travel 1.5 % long fails it"
+    reason: "the elevator-station distance's change averaged over one orbital period after the crawl against the 10 m the pre-solved command travels in the static equilibrium with the units: the issue's 1 %; measured 9.9765 m (the independent peer: 9.9765 m, rtol 1e-11 to 1e-13): the librating system's mean lies 2.3 cm below the static value (9.9883 m without the units), as the units double s2's compliance (the J2 ripple too: 10.0 cm peak to peak); a travel 1.5 % long fails it"
     control: {kind: amplitude, size: 1.5e-2}
   - name: station_accel_change
     measure: max-change
     column: station.fx
     expected: zero
     tolerance: 9.80665e-5
-    reason: "the largest change of the station's radial specific force over the run (the crawl's reaction and the J2-driven libration) below the issue's 1e-5 g (9.80665e-5 m/s^2); measured 1.4e-7 g; a station accelerated 81 times as hard fails it"
+    reason: "the largest change of the station's radial specific force over the run (the crawl's reaction and the J2-driven libration) below the issue's 1e-5 g (9.80665e-5 m/s^2); measured 1.4e-7 g (1.33e-6 m/s^2; 1.4e-7 g without the units; the independent peer the same); a station accelerated 81 times as hard fails it"
     control: {kind: amplitude, size: 80}
   - name: swing_after_crawl
     measure: band-amplitude
     column: elevator.f_along
     window: {from: 3158.7, to: 10000}   # from the crawl's end t_F to the run's end
-    band: {from: 600, to: 700}   # s: the elevator's in-plane swing between s2 and s3 (653 s, tb_system_linear_modes)
+    band: {from: 600, to: 700}   # s: the elevator's in-plane swing between s2 and s3 (653 s, tb_system_linear_modes), which the longitudinal units do not damp
     expected: zero
     tolerance: 1.0e-6
     bound: lower
-    reason: "the swing the crawl leaves in the elevator's along-tether acceleration (m/s^2, Hann, the largest line with a period of 600 to 700 s), at least 1e-6: a law whose time scale is near the swing's period or shorter drives it through the climb's Coriolis force (measured 5.4e-6; 1/alpha = 400 s leaves 1.0e-7, the threshold 10 times that); a simulator without the Coriolis coupling or the crawl's reaction fails it, as does this record with its swing cut to 3 %"
+    reason: "the swing the crawl leaves in the elevator's along-tether acceleration (m/s^2, Hann, the largest line of 600 to 700 s) at least 1e-6: a law near the swing's period or faster drives it (the climb's Coriolis force), which the longitudinal units leave undamped (measured 5.46e-6, the peer the same; 5.4e-6 undamped; 1/alpha = 400 s with the units leaves 1.04e-7, the threshold 10 times that); a simulator without the Coriolis coupling or the crawl's reaction fails, as does this record with 3 % of its swing"
     control: {kind: amplitude, size: -0.97}

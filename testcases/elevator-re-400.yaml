@@ -93,7 +93,7 @@ checks:
     band: {from: 600, to: 700}   # s: the elevator's in-plane swing between s2 and s3 (653 s, tb_system_linear_modes)
     expected: zero
     tolerance: 1.0e-6
-    reason: "the swing the crawl leaves in the elevator's along-tether acceleration (m/s^2, Hann, the largest line with a period of 600 to 700 s), at most 1e-6: 1/alpha = 400 s is slow against the swing's 653 s period (measured 1.0e-7; 1/alpha = 200 s leaves 5.4e-6 and 100 s 2.5e-5, the threshold 5 times below); a record with 11 times its swing fails it"
+    reason: "the swing the crawl leaves in the elevator's along-tether acceleration (m/s^2, Hann, the largest line with a period of 600 to 700 s), at most 1e-6: 1/alpha = 400 s is slow against the swing's 653 s period (measured 1.0e-7; 1/alpha = 200 s leaves 5.5e-6 and 100 s 2.5e-5 with the series units, elevator-re-200 and -100, the threshold 5 times below); a record with 11 times its swing fails it"
     control: {kind: amplitude, size: 11}
   - name: ringing_after_crawl
     measure: band-amplitude

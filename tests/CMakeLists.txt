@@ -150,7 +150,8 @@ add_test(NAME slack_intervals_controls
                  ${CMAKE_CURRENT_BINARY_DIR}/slack-intervals)
 set_tests_properties(slack_intervals_controls PROPERTIES LABELS benchmark PASS_REGULAR_EXPRESSION "\ncontrols caught\n")
 # The same for the elevator's crawl (docs/elevator-scenarios.md): rows every
-# 1 s depart from the 5 s reference by 4.6e-7 of the 9.4e-6 tolerance.
+# 1 s depart from the 5 s reference by 1.7e-8 (station.fx) against its 3.4e-7
+# tolerance.
 add_test(NAME reference_elevator_off_rows
          COMMAND sh -c "\"$1\" run elevator-re-100 --dt-out 1 --quiet -o \"$2\" && \"$1\" validate elevator-re-100 \"$2\""
                  sh $<TARGET_FILE:tetherbench> ${CMAKE_CURRENT_BINARY_DIR}/elevator-1s.csv)

@@ -710,7 +710,8 @@ static void series_elevator_s2(double d, double *length, double *z2)
 }
 
 /* The commanded crawl for 10 m travelled with series units kd = EA/l0 on
- * every segment (E_SERIES_COMMANDED: elevator-re-400-series-dampers writes it). */
+ * every segment (E_SERIES_COMMANDED: elevator-re-400-series-dampers,
+ * elevator-re-100 and elevator-re-200 write it). */
 #define E_SERIES_COMMANDED 9.9194807616132774
 
 /* Largest body acceleration (m/s^2) and |z'| (m/s) at the series
@@ -767,6 +768,19 @@ Test(series_damper, crawl_presolve_includes_the_units)
   cr_assert_lt(ds, dp, "the units shorten the command");
   /* the value the case writes, to its 17 digits */
   cr_assert(fabs(ds - E_SERIES_COMMANDED) < 1e-12, "commanded %.17g, the case writes %.17g", ds, E_SERIES_COMMANDED);
+  /* the pre-solve is of the static equilibria alone: the other RE cases'
+   * laws (1/alpha = 100 s and 200 s, Dt = 500 s) command the same crawl */
+  static const double alpha_inv[] = {100.0, 200.0};
+  for (int i = 0; i < 2; i++) {
+    const tb_crawl_law li = {TB_CRAWL_RE, 10.0, alpha_inv[i], 4.0, 500.0, NAN, 1e-3};
+    sys = series_elevator(0.0);
+    assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &li, 1000.0), TB_SIM_OK);
+    double di = NAN;
+    assert_sim(sys, tb_system_crawl_distance_for(sys, 10.0, &di), TB_SIM_OK);
+    tb_system_free(sys);
+    cr_assert(fabs(di - E_SERIES_COMMANDED) < 1e-12, "1/alpha = %g s: commanded %.17g, the case writes %.17g",
+              alpha_inv[i], di, E_SERIES_COMMANDED);
+  }
   const double scale = 1e-12 * 409.0 / 5000.0; /* T/m at the elevator: s2's 409 N on 5000 kg */
   for (int q = 0; q < 2; q++) {
     double a, zr;

@@ -117,14 +117,14 @@ static double direct_value(const char *id, const char *expected, double t)
     /* the RE cases command the crawl that travels 10 m (test_elevator.c) */
     const double d = 9.9232863110544312;
     if (!strcmp(id, "elevator-balanced-100")) law = (tb_crawl_law){TB_CRAWL_RE, 10, 100, 4, 500, NAN, 1e-3};
-    else if (!strcmp(id, "elevator-re-100")) law = (tb_crawl_law){TB_CRAWL_RE, d, 100, 4, 500, NAN, 1e-3};
-    else if (!strcmp(id, "elevator-re-200")) law = (tb_crawl_law){TB_CRAWL_RE, d, 200, 4, 500, NAN, 1e-3};
     else if (!strcmp(id, "elevator-re-400") || !strcmp(id, "elevator-damped-400") ||
              !strcmp(id, "elevator-re-400-aero-thermal") || !strcmp(id, "elevator-re-400-beads"))
       law = (tb_crawl_law){TB_CRAWL_RE, d, 400, 4, 1000, NAN, 1e-3};
     /* with the units in series the command is re-solved (test_damper.c, E_SERIES_COMMANDED) */
     else if (!strcmp(id, "elevator-re-400-series-dampers"))
       law = (tb_crawl_law){TB_CRAWL_RE, 9.9194807616132774, 400, 4, 1000, NAN, 1e-3};
+    else if (!strcmp(id, "elevator-re-100")) law = (tb_crawl_law){TB_CRAWL_RE, 9.9194807616132774, 100, 4, 500, NAN, 1e-3};
+    else if (!strcmp(id, "elevator-re-200")) law = (tb_crawl_law){TB_CRAWL_RE, 9.9194807616132774, 200, 4, 500, NAN, 1e-3};
     else if (!strcmp(id, "elevator-re-vs-mht")) law = (tb_crawl_law){TB_CRAWL_MHT, 10, 400, 4, NAN, 0.2, 1e-3};
     /* the MIMCL cases command the crawls that travel 4 km, 2 m and 9.75 m (test_elevator.c) */
     else if (!strcmp(id, "elevator-mimcl-4km") || !strcmp(id, "elevator-mimcl-4km-beads"))
