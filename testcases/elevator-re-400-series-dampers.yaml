@@ -158,3 +158,21 @@ checks:
     tolerance: 1.0e-6
     reason: "the at-rest reading's largest change over the window (m/s^2): the libration J2 drives from rest at 28.5 deg, measured 5.8e-7 (the independent peer 5.8e-7; elevator-re-400: 6.0e-7; the longitudinal and swing modes start at rest in the relative equilibrium, the units at their static deformation); 1e-6 leaves 1.7 times that; a ripple twice as large fails it"
     control: {kind: amplitude, size: 1.0}
+  - name: start_kick
+    measure: band-jump
+    column: elevator.f_along
+    window: {from: 800, to: 1200}   # the law's start (1000 s) at the middle: three periods of the damped 66 s mode either side
+    band: {from: 59, to: 73}   # s: the damped longitudinal mode (66.0 s)
+    expected: zero
+    tolerance: 1.0e-8
+    reason: "the kick RE's start gives the damped longitudinal mode (m/s^2, the change of the 59 to 73 s band's phasor across the law's start, 200 s either side), at most 1e-8: RE's acceleration starts continuously, measured 5.3e-11 (dirk, erk 5.3e-11 to 5.6e-11, the peer 5.3e-11); MHT's start step leaves 4.78e-6 (elevator-re-vs-mht's overshoot_during_crawl, at least 1e-6): RE lower than MHT; a start step of 0.3 % of the law's peak (1.297e-5 m/s^2) reaches it; a record with 201 times this kick fails it"
+    control: {kind: amplitude, size: 200}
+  - name: end_kick
+    measure: band-jump
+    column: elevator.f_along
+    window: {from: 5117.4, to: 5517.4}   # the crawl's end t_F at the middle, as start_kick
+    band: {from: 59, to: 73}   # s: the damped longitudinal mode (66.0 s)
+    expected: zero
+    tolerance: 1.0e-8
+    reason: "the ring RE's end leaves in the damped longitudinal mode (m/s^2, the change of the 59 to 73 s band's phasor across t_F, 200 s either side), at most 1e-8: RE's deceleration fades continuously, measured 3.2e-10 (dirk, erk 2.8e-10 to 3.2e-10, the peer 3.2e-10); MHT's end step leaves 2.48e-6 (elevator-re-vs-mht's ringing_after_crawl, at least 1e-6): RE lower than MHT; a record with 201 times this ring fails it"
+    control: {kind: amplitude, size: 200}

@@ -102,7 +102,7 @@ checks:
     band: {from: 50, to: 62}   # s: the longitudinal mode of the elevator between s2 and s3 (56.2 s)
     expected: zero
     tolerance: 1.0e-9
-    reason: "the ringing of the longitudinal mode after the crawl (m/s^2, Hann, the largest line with a period of 50 to 62 s), at most 1e-9 (1e-4 of the law's peak acceleration): RE's acceleration is continuous and leaves 1.3e-11; correct simulators at rtol 1e-12 leave under 1e-10 (dirk, erk); MHT's steps leave 2.92e-5 (elevator-re-vs-mht, its lower bound 1e-6): the report's finding, RE lower than MHT; a record with 101 times this ringing fails it"
+    reason: "the ringing of the longitudinal mode after the crawl (m/s^2, Hann, the largest line with a period of 50 to 62 s), at most 1e-9 (1e-4 of the law's peak acceleration): RE's acceleration is continuous and leaves 1.3e-11 (dirk, erk at 1e-12: under 1e-10); MHT's steps leave 2.9e-5 on this undamped system (re_against_mht_and_the_re_time_constants, test_elevator.c; with the units: elevator-re-400-series-dampers, elevator-re-vs-mht): RE lower than MHT; a record with 101 times this ringing fails it"
     control: {kind: amplitude, size: 100}
   - name: overshoot_during_crawl
     measure: band-amplitude
@@ -111,7 +111,7 @@ checks:
     band: {from: 50, to: 62}   # s: the longitudinal mode of the elevator between s2 and s3 (56.2 s)
     expected: zero
     tolerance: 1.0e-9
-    reason: "the elevator's longitudinal acceleration overshooting the law's during the manoeuvre (m/s^2, Hann, the largest line of 50 to 62 s), at most 1e-9 (8e-5 of the law's peak 1.297e-5): RE's acceleration starts continuously and leaves 4.2e-11 (dirk, erk at rtol 1e-12: 4.5e-11); MHT's start step leaves 2.01e-5 (elevator-re-vs-mht, its lower bound 1e-6): RE lower than MHT; a record with 31 times this overshoot fails it"
+    reason: "the elevator's longitudinal acceleration overshooting the law's during the manoeuvre (m/s^2, Hann, the largest line of 50 to 62 s), at most 1e-9 (8e-5 of the law's peak 1.297e-5): RE's acceleration starts continuously and leaves 4.2e-11 (dirk, erk at rtol 1e-12: 4.5e-11); MHT's start step (2.0e-5) rings this undamped mode by about the step (overshoot 1.06 of its peak in re_against_mht_and_the_re_time_constants): RE lower than MHT; a record with 31 times this overshoot fails it"
     control: {kind: amplitude, size: 30}
   - name: rest_gravity_gradient
     measure: mean

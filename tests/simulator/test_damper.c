@@ -711,7 +711,7 @@ static void series_elevator_s2(double d, double *length, double *z2)
 
 /* The commanded crawl for 10 m travelled with series units kd = EA/l0 on
  * every segment (E_SERIES_COMMANDED: elevator-re-400-series-dampers,
- * elevator-re-100 and elevator-re-200 write it). */
+ * elevator-re-100, elevator-re-200 and elevator-re-vs-mht write it). */
 #define E_SERIES_COMMANDED 9.9194807616132774
 
 /* Largest body acceleration (m/s^2) and |z'| (m/s) at the series
@@ -769,17 +769,20 @@ Test(series_damper, crawl_presolve_includes_the_units)
   /* the value the case writes, to its 17 digits */
   cr_assert(fabs(ds - E_SERIES_COMMANDED) < 1e-12, "commanded %.17g, the case writes %.17g", ds, E_SERIES_COMMANDED);
   /* the pre-solve is of the static equilibria alone: the other RE cases'
-   * laws (1/alpha = 100 s and 200 s, Dt = 500 s) command the same crawl */
-  static const double alpha_inv[] = {100.0, 200.0};
-  for (int i = 0; i < 2; i++) {
-    const tb_crawl_law li = {TB_CRAWL_RE, 10.0, alpha_inv[i], 4.0, 500.0, NAN, 1e-3};
+   * laws (1/alpha = 100 s and 200 s, Dt = 500 s) and elevator-re-vs-mht's
+   * MHT law command the same crawl */
+  static const tb_crawl_law others[] = {{TB_CRAWL_RE, 10.0, 100.0, 4.0, 500.0, NAN, 1e-3},
+                                        {TB_CRAWL_RE, 10.0, 200.0, 4.0, 500.0, NAN, 1e-3},
+                                        {TB_CRAWL_MHT, 10.0, 400.0, 4.0, NAN, 0.2, 1e-3}};
+  for (int i = 0; i < 3; i++) {
+    const tb_crawl_law li = others[i];
     sys = series_elevator(0.0);
     assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &li, 1000.0), TB_SIM_OK);
     double di = NAN;
     assert_sim(sys, tb_system_crawl_distance_for(sys, 10.0, &di), TB_SIM_OK);
     tb_system_free(sys);
-    cr_assert(fabs(di - E_SERIES_COMMANDED) < 1e-12, "1/alpha = %g s: commanded %.17g, the case writes %.17g",
-              alpha_inv[i], di, E_SERIES_COMMANDED);
+    cr_assert(fabs(di - E_SERIES_COMMANDED) < 1e-12, "law %d: commanded %.17g, the cases write %.17g", i, di,
+              E_SERIES_COMMANDED);
   }
   const double scale = 1e-12 * 409.0 / 5000.0; /* T/m at the elevator: s2's 409 N on 5000 kg */
   for (int q = 0; q < 2; q++) {

@@ -125,7 +125,8 @@ static double direct_value(const char *id, const char *expected, double t)
       law = (tb_crawl_law){TB_CRAWL_RE, 9.9194807616132774, 400, 4, 1000, NAN, 1e-3};
     else if (!strcmp(id, "elevator-re-100")) law = (tb_crawl_law){TB_CRAWL_RE, 9.9194807616132774, 100, 4, 500, NAN, 1e-3};
     else if (!strcmp(id, "elevator-re-200")) law = (tb_crawl_law){TB_CRAWL_RE, 9.9194807616132774, 200, 4, 500, NAN, 1e-3};
-    else if (!strcmp(id, "elevator-re-vs-mht")) law = (tb_crawl_law){TB_CRAWL_MHT, 10, 400, 4, NAN, 0.2, 1e-3};
+    else if (!strcmp(id, "elevator-re-vs-mht"))
+      law = (tb_crawl_law){TB_CRAWL_MHT, 9.9194807616132774, 400, 4, NAN, 0.2, 1e-3};
     /* the MIMCL cases command the crawls that travel 4 km, 2 m and 9.75 m (test_elevator.c) */
     else if (!strcmp(id, "elevator-mimcl-4km") || !strcmp(id, "elevator-mimcl-4km-beads"))
       law = (tb_crawl_law){TB_CRAWL_MIMCL, 3964.1096765163793, 400, 4, NAN, 0.2, 1e-3};
