@@ -1,6 +1,7 @@
 id: elevator-mimcl-4km-beads
-description: "space elevator: elevator-mimcl-4km (the 4 km MIMCL crawl) on massive Kevlar tethers; the elevator passes two beads of s3 (docs/elevator-scenarios.md, 'Passing beads')"
-# elevator-mimcl-4km's system and crawl with the tethers' own mass, as in
+description: "space elevator: elevator-mimcl-4km's 4 km MIMCL crawl, without its series units, on massive Kevlar tethers; the elevator passes two beads of s3 (docs/elevator-scenarios.md, 'Passing beads')"
+# elevator-mimcl-4km's system without its series units (a damper needs a
+# massless segment) and crawl with the tethers' own mass, as in
 # elevator-re-400-beads: Kevlar 29, 1 mm, density 1440 kg/m^3,
 # 1.1309733552923255e-3 kg/m, node-based beads (docs/cases.md, 'Bodies and
 # tether'): 1 bead in s1 (two 5000 m pieces) and s2 (two 500 m pieces), 4 in
@@ -9,8 +10,8 @@ description: "space elevator: elevator-mimcl-4km (the 4 km MIMCL crawl) on massi
 # 3600 m up s3, and passes each where the piece between them is down to
 # pass_gap (its law's dl = 1800 - 0.001 m at t = 2574.28 s, 3600 - 0.001 m
 # at t = 4080.20 s): the bead changes side, momentum and centre of mass
-# kept, and joins s2. The command is elevator-mimcl-4km's (solved for the
-# massless chain).
+# kept, and joins s2. The command, 3964.1096765163793 m, is solved for the
+# undamped massless chain (tests/simulator/test_elevator.c).
 orbit: elevator-orbit
 bodies:   # lower end first
   - {name: lower, mass: 10496.6}      # kg: elevator-re-400's (the CM at the station, massless tethers)

@@ -739,9 +739,12 @@ static void series_elevator_rates(double d, bool zero_units, double *accel, doub
  * elevator: measured below 1e-15). The units make the command shorter than
  * the undamped one (9.92329 m): their deformation T/kd follows the
  * tensions' change, while a tether's stretch also grows with its length.
+ * The same pre-solve gives the MIMCL cases' commands for 4 km, 2 m and
+ * 9.75 m travelled (3962.58, 1.98390, 9.67149 m with the units).
  * Negative controls: the undamped command travels 10.0038 m with the units
  * (the pre-solve without them: 3.8 mm, far beyond the root finder's
- * 1e-10 m), and the start with z = 0 accelerates at 0.04 m/s^2.
+ * 1e-10 m), the undamped MIMCL commands 4001.54, 2.00077 and 9.75374 m,
+ * and the start with z = 0 accelerates at 0.04 m/s^2.
  */
 Test(series_damper, crawl_presolve_includes_the_units)
 {
@@ -783,6 +786,29 @@ Test(series_damper, crawl_presolve_includes_the_units)
     tb_system_free(sys);
     cr_assert(fabs(di - E_SERIES_COMMANDED) < 1e-12, "law %d: commanded %.17g, the cases write %.17g", i, di,
               E_SERIES_COMMANDED);
+  }
+  /* the MIMCL cases' travels with the units: 4 km, 2 m and 9.75 m (the
+   * commanded distances they write), each to the root finder's 1e-12 */
+  static const double travels[] = {4000.0, 2.0, 9.75};
+  static const double written[] = {3962.5843952627629, 1.9839013688328051, 9.6714945372770327};
+  /* negative control: the undamped commands (test_elevator.c) miss by over 1e-4 of the travel here */
+  static const double undamped[] = {3964.1096765163793, 1.984662475723177, 9.675204947525188};
+  const tb_crawl_law mimcl = {TB_CRAWL_MIMCL, 10.0, 400.0, 4.0, NAN, 0.2, 1e-3};
+  for (int i = 0; i < 3; i++) {
+    sys = series_elevator(0.0);
+    assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &mimcl, 1000.0), TB_SIM_OK);
+    double di = NAN;
+    assert_sim(sys, tb_system_crawl_distance_for(sys, travels[i], &di), TB_SIM_OK);
+    tb_system_free(sys);
+    double Li, zi;
+    series_elevator_s2(di, &Li, &zi);
+    cr_log_info("MIMCL: commanded %.17g m for %g m travelled with the units (travel %.15f m)", di, travels[i], Li - L0);
+    cr_assert(fabs(Li - L0 - travels[i]) < 1e-12 * travels[i] + 1e-10, "travel %.12f m of %g", Li - L0, travels[i]);
+    cr_assert(fabs(di - written[i]) < 1e-13 * travels[i] + 1e-14, "commanded %.17g, the case writes %.17g", di,
+              written[i]);
+    series_elevator_s2(undamped[i], &Li, &zi);
+    cr_log_info("MIMCL: the undamped command travels %.9f m of %g", Li - L0, travels[i]);
+    cr_assert(fabs(Li - L0 - travels[i]) > 1e-4 * travels[i], "the undamped command travels %.12f m", Li - L0);
   }
   const double scale = 1e-12 * 409.0 / 5000.0; /* T/m at the elevator: s2's 409 N on 5000 kg */
   for (int q = 0; q < 2; q++) {

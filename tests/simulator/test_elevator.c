@@ -287,8 +287,9 @@ Test(elevator, commanded_distance_for_10_m_travelled)
   cr_assert(fabs(static_travel(10.0) - 10.0) > 1e-2, "10 m commanded travels %.6f m", static_travel(10.0));
   assert_error(sys, tb_system_crawl_distance_for(sys, -1.0, &d), TB_SIM_EINVAL,
                "crawl distance: the travelled distance must be positive and finite");
-  /* the MIMCL cases' travels: 4 km, 2 m and 9.75 m (the commanded
-   * distances they write) */
+  /* the MIMCL travels: 4 km, 2 m and 9.75 m on the undamped chain
+   * (elevator-mimcl-4km-beads writes the first; with the series units the
+   * MIMCL cases' commands are test_damper.c's) */
   static const double travels[] = {4000.0, 2.0, 9.75};
   static const double written[] = {3964.1096765163793, 1.984662475723177, 9.675204947525188};
   for (int i = 0; i < 3; i++) {

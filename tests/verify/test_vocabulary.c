@@ -127,13 +127,16 @@ static double direct_value(const char *id, const char *expected, double t)
     else if (!strcmp(id, "elevator-re-200")) law = (tb_crawl_law){TB_CRAWL_RE, 9.9194807616132774, 200, 4, 500, NAN, 1e-3};
     else if (!strcmp(id, "elevator-re-vs-mht"))
       law = (tb_crawl_law){TB_CRAWL_MHT, 9.9194807616132774, 400, 4, NAN, 0.2, 1e-3};
-    /* the MIMCL cases command the crawls that travel 4 km, 2 m and 9.75 m (test_elevator.c) */
-    else if (!strcmp(id, "elevator-mimcl-4km") || !strcmp(id, "elevator-mimcl-4km-beads"))
+    /* the MIMCL cases command the crawls that travel 4 km, 2 m and 9.75 m (test_elevator.c undamped) */
+    else if (!strcmp(id, "elevator-mimcl-4km-beads"))
       law = (tb_crawl_law){TB_CRAWL_MIMCL, 3964.1096765163793, 400, 4, NAN, 0.2, 1e-3};
+    /* with the units in series (test_damper.c, crawl_presolve_includes_the_units) */
+    else if (!strcmp(id, "elevator-mimcl-4km"))
+      law = (tb_crawl_law){TB_CRAWL_MIMCL, 3962.5843952627629, 400, 4, NAN, 0.2, 1e-3};
     else if (!strcmp(id, "elevator-mimcl-2m"))
-      law = (tb_crawl_law){TB_CRAWL_MIMCL, 1.984662475723177, 400, 4, NAN, 0.2, 1e-3};
+      law = (tb_crawl_law){TB_CRAWL_MIMCL, 1.9839013688328051, 400, 4, NAN, 0.2, 1e-3};
     else if (!strcmp(id, "elevator-mimcl-9.75m"))
-      law = (tb_crawl_law){TB_CRAWL_MIMCL, 9.675204947525188, 400, 4, NAN, 0.2, 1e-3};
+      law = (tb_crawl_law){TB_CRAWL_MIMCL, 9.6714945372770327, 400, 4, NAN, 0.2, 1e-3};
     else return NAN;
     double rate;
     cr_assert_eq(tb_crawl_eval(&law, t - 1000.0, NULL, &rate, NULL), TB_ANALYTIC_OK);
