@@ -2,8 +2,9 @@ id: elevator-re-400
 description: "space elevator: a 10 m crawl, RE law 1/alpha = 400 s, Dt = 1000 s, gamma 4, after a 1000 s settling lag (t_F = 5317 s), four masses on massless Kevlar tethers"
 # The seed report's four-mass elevator model (docs/elevator-scenarios.md):
 # lower platform, space station, elevator, upper platform on three massless
-# tension-only tethers, undamped (the report's series dampers are not
-# modelled). Representative values, the report gives none: station
+# tension-only tethers, undamped: the contrast to
+# elevator-re-400-series-dampers, the same crawl with the report's series
+# dampers. Representative values, the report gives none: station
 # 2.4e+5 kg; elevator 5000 kg, 1 km above the station; upper platform
 # 1.0e+4 kg at the top of the 10 km upper tether (s2 + s3); lower tether s1
 # 10 km; the lower platform's 10 496.6 kg puts the system CM at the station
