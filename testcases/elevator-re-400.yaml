@@ -2,8 +2,9 @@ id: elevator-re-400
 description: "space elevator: a 10 m crawl, RE law 1/alpha = 400 s, Dt = 1000 s, gamma 4, after a 1000 s settling lag (t_F = 5317 s), four masses on massless Kevlar tethers"
 # The seed report's four-mass elevator model (docs/elevator-scenarios.md):
 # lower platform, space station, elevator, upper platform on three massless
-# tension-only tethers, undamped (the report's series dampers are not
-# modelled). Representative values, the report gives none: station
+# tension-only tethers, undamped: the contrast to
+# elevator-re-400-series-dampers, the same crawl with the report's series
+# dampers. Representative values, the report gives none: station
 # 2.4e+5 kg; elevator 5000 kg, 1 km above the station; upper platform
 # 1.0e+4 kg at the top of the 10 km upper tether (s2 + s3); lower tether s1
 # 10 km; the lower platform's 10 496.6 kg puts the system CM at the station
@@ -93,7 +94,7 @@ checks:
     band: {from: 600, to: 700}   # s: the elevator's in-plane swing between s2 and s3 (653 s, tb_system_linear_modes)
     expected: zero
     tolerance: 1.0e-6
-    reason: "the swing the crawl leaves in the elevator's along-tether acceleration (m/s^2, Hann, the largest line with a period of 600 to 700 s), at most 1e-6: 1/alpha = 400 s is slow against the swing's 653 s period (measured 1.0e-7; 1/alpha = 200 s leaves 5.4e-6 and 100 s 2.5e-5, the threshold 5 times below); a record with 11 times its swing fails it"
+    reason: "the swing the crawl leaves in the elevator's along-tether acceleration (m/s^2, Hann, the largest line with a period of 600 to 700 s), at most 1e-6: 1/alpha = 400 s is slow against the swing's 653 s period (measured 1.0e-7; 1/alpha = 200 s leaves 5.5e-6 and 100 s 2.5e-5 with the series units, elevator-re-200 and -100, the threshold 5 times below); a record with 11 times its swing fails it"
     control: {kind: amplitude, size: 11}
   - name: ringing_after_crawl
     measure: band-amplitude
@@ -102,7 +103,7 @@ checks:
     band: {from: 50, to: 62}   # s: the longitudinal mode of the elevator between s2 and s3 (56.2 s)
     expected: zero
     tolerance: 1.0e-9
-    reason: "the ringing of the longitudinal mode after the crawl (m/s^2, Hann, the largest line with a period of 50 to 62 s), at most 1e-9 (1e-4 of the law's peak acceleration): RE's acceleration is continuous and leaves 1.3e-11; correct simulators at rtol 1e-12 leave under 1e-10 (dirk, erk); MHT's steps leave 2.92e-5 (elevator-re-vs-mht, its lower bound 1e-6): the report's finding, RE lower than MHT; a record with 101 times this ringing fails it"
+    reason: "the ringing of the longitudinal mode after the crawl (m/s^2, Hann, the largest line with a period of 50 to 62 s), at most 1e-9 (1e-4 of the law's peak acceleration): RE's acceleration is continuous and leaves 1.3e-11 (dirk, erk at 1e-12: under 1e-10); MHT's steps leave 2.9e-5 on this undamped system (re_against_mht_and_the_re_time_constants, test_elevator.c; with the units: elevator-re-400-series-dampers, elevator-re-vs-mht): RE lower than MHT; a record with 101 times this ringing fails it"
     control: {kind: amplitude, size: 100}
   - name: overshoot_during_crawl
     measure: band-amplitude
@@ -111,7 +112,7 @@ checks:
     band: {from: 50, to: 62}   # s: the longitudinal mode of the elevator between s2 and s3 (56.2 s)
     expected: zero
     tolerance: 1.0e-9
-    reason: "the elevator's longitudinal acceleration overshooting the law's during the manoeuvre (m/s^2, Hann, the largest line of 50 to 62 s), at most 1e-9 (8e-5 of the law's peak 1.297e-5): RE's acceleration starts continuously and leaves 4.2e-11 (dirk, erk at rtol 1e-12: 4.5e-11); MHT's start step leaves 2.01e-5 (elevator-re-vs-mht, its lower bound 1e-6): RE lower than MHT; a record with 31 times this overshoot fails it"
+    reason: "the elevator's longitudinal acceleration overshooting the law's during the manoeuvre (m/s^2, Hann, the largest line of 50 to 62 s), at most 1e-9 (8e-5 of the law's peak 1.297e-5): RE's acceleration starts continuously and leaves 4.2e-11 (dirk, erk at rtol 1e-12: 4.5e-11); MHT's start step (2.0e-5) rings this undamped mode by about the step (overshoot 1.06 of its peak in re_against_mht_and_the_re_time_constants): RE lower than MHT; a record with 31 times this overshoot fails it"
     control: {kind: amplitude, size: 30}
   - name: rest_gravity_gradient
     measure: mean
