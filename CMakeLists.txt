@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(tetherbench VERSION 0.2.0 LANGUAGES C
+project(tetherbench VERSION 0.3.0 LANGUAGES C
         DESCRIPTION "Analytic benchmark solutions and checks for space-tether dynamics simulators")
 
 set(CMAKE_C_STANDARD 17)

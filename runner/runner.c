@@ -371,7 +371,7 @@ int tb_runner_fix_integrator(tb_runner *r, tb_case *c, char *picked, size_t leng
   tb_system *sys = NULL;
   int status = tb_runner_build(r, c, &sys);
   if (status) return status;
-  const char *name = tb_integrator_name(tb_system_choose_integrator(sys, s->run.rtol, s->run.dt_out));
+  const char *name = tb_integrator_name(tb_system_choose_integrator(sys, s->run.rtol, s->run.t_end, s->run.dt_out));
   tb_system_free(sys);
   if (tb_case_set_run(c, name, NAN, NAN, NAN))
     return rfail(r, TB_RUNNER_EINVAL, "%s: %s", s->id, tb_case_error(c));

@@ -1033,7 +1033,7 @@ int tb_system_run(tb_system *sys, const tb_run_options *options, const char *csv
   status = tb_system_prepare(sys);
   if (status != TB_SIM_OK) return status;
   tb_run_options resolved = *options;
-  if (resolved.integrator == TB_INTEGRATOR_AUTO) resolved.integrator = tb_system_choose_integrator(sys, resolved.rtol, resolved.dt_out);
+  if (resolved.integrator == TB_INTEGRATOR_AUTO) resolved.integrator = tb_system_choose_integrator(sys, resolved.rtol, resolved.t_end, resolved.dt_out);
   const tb_run_options *o = &resolved;
   if (stats) stats->integrator = o->integrator;
 
@@ -1228,6 +1228,34 @@ static double damping_rate(const tb_system *sys)
   return rate;
 }
 
+/* The slowest decay rate of the segments' longitudinal two-body modes
+ * (1/s), each on its own spring between its two bodies: a Kelvin-Voigt
+ * segment's damping / (2 l0 m_r) (its slow root when overdamped), a
+ * damper's from its cubic (tb_analytic.h);
+ * 0 where a segment is undamped. */
+static double slowest_decay(const tb_system *sys)
+{
+  double slowest = INFINITY;
+  for (int k = 0; k < sys->nsegments; k++) {
+    const tb_segment *g = &sys->segments[k];
+    const double inv = sys->bodies[g->lower].inv_mass + sys->bodies[g->upper].inv_mass;
+    if (!(inv > 0)) continue;
+    const double l0 = tb_segment_l0(g, 0.0, NULL), stiffness = g->EA / l0;
+    double decay = 0, omega;
+    if (g->damper_k > 0) {
+      const int status = g->damper_series ? tb_damper_series_mode(stiffness, g->damper_k, g->damper_c, 1 / inv, &decay, &omega)
+                                          : tb_damper_mode(stiffness, g->damper_k, g->damper_c, 1 / inv, &decay, &omega);
+      if (status != TB_ANALYTIC_OK) decay = 0;
+    } else if (g->damping > 0) {
+      /* sigma = c / (2 l0 m_r); overdamped, the slow root w0^2 / (sigma + sqrt(sigma^2 - w0^2)) */
+      const double sigma = g->damping * inv / (2 * l0), w0 = sqrt(stiffness * inv);
+      decay = sigma <= w0 ? sigma : w0 * w0 / (sigma + sqrt(sigma * sigma - w0 * w0));
+    }
+    slowest = fmin(slowest, decay);
+  }
+  return isfinite(slowest) ? slowest : 0;
+}
+
 /* The rule (docs/simulator.md, "Choosing the integrator"), from the
  * built-in cases and the TSS-like chain of bench/work_precision.py: a chain
  * of beads on undamped segments whose fastest mode is far quicker than the
@@ -1240,14 +1268,15 @@ static double damping_rate(const tb_system *sys)
  * then turn the mode by at most (1/100)^(1/6) = 0.46 rad, below BDF's bound
  * on the imaginary axis, so accuracy sets the steps, and Adams (orders up
  * to 12, fixed-point steps with no Jacobian or factorisation) takes fewer
- * and cheaper ones; so too where damped segments drain the ring, unless the
- * damping decays faster than twice the fastest mode, where Adams'
- * fixed-point iteration would bind before the ring does. The ring may come
+ * and cheaper ones; so too where damped segments drain the ring, as long
+ * as it stays loud for half the run or more and the damping decays no
+ * faster than twice the fastest mode (there Adams' fixed-point iteration
+ * would bind before the ring does). The ring may come
  * from the start, the crawl law or the Sun (the thermal strain stepped at
  * each terminator crossing). Everything else (a quiet start: the
  * quasi-static stretch, where BDF steps over the unexcited modes; tighter
  * rtol on a stiff chain) is cheapest or as cheap with BDF. */
-tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt_out)
+tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double t_end, double dt_out)
 {
   if (!sys || tb_system_prepare(sys) != TB_SIM_OK) return TB_INTEGRATOR_BDF;
   bool damped = false;
@@ -1257,10 +1286,15 @@ tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt
   /* Adams' fixed-point iteration converges while h times the fastest decay
    * rate stays below about 1; a loud ring already holds h omega_max below
    * 0.46, so damping slower than 2 omega_max costs Adams no steps. */
-  const bool light = !damped || damping_rate(sys) < 2 * fastest_mode(sys);
-  if (light && start_ring(sys) + crawl_ring(sys) + thermal_ring(sys) > 100 * in_plane_atol(sys, rtol))
-    return TB_INTEGRATOR_ADAMS;
-  return TB_INTEGRATOR_BDF;
+  if (damped && damping_rate(sys) >= 2 * fastest_mode(sys)) return TB_INTEGRATOR_BDF;
+  const double ring = start_ring(sys) + crawl_ring(sys) + thermal_ring(sys), loud = 100 * in_plane_atol(sys, rtol);
+  if (!(ring > loud)) return TB_INTEGRATOR_BDF;
+  /* Damping drains the ring to the loud threshold in log(ring / loud) over
+   * the slowest decay rate; the motion is quiet after that, where BDF's
+   * steps are the longer, so adams only while the ring lasts for half the
+   * run or more. */
+  const double decay = slowest_decay(sys);
+  return decay > 0 && log(ring / loud) / decay < 0.5 * t_end ? TB_INTEGRATOR_BDF : TB_INTEGRATOR_ADAMS;
 }
 
 /* ---- tests ---- */

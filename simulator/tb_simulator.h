@@ -361,12 +361,13 @@ int tb_system_set_dirk_stages(tb_system *sys, int stages);
 int tb_system_linear_modes(tb_system *sys, int max_modes, double *omega);
 
 const char *tb_integrator_name(tb_integrator integrator);
-/* What TB_INTEGRATOR_AUTO runs for this system at rtol with rows every
- * dt_out seconds, from its segments, masses and damping and from how
- * loudly its start (attitude, stretch, ring, impulses) rings the
- * longitudinal modes (prepares the system; TB_INTEGRATOR_BDF if it cannot
- * be prepared). The rule: docs/simulator.md, "Choosing the integrator". */
-tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double dt_out);
+/* What TB_INTEGRATOR_AUTO runs for this system at rtol over a run of t_end
+ * seconds with rows every dt_out seconds, from its segments, masses and
+ * damping and from how loudly, and for how long, its start (attitude,
+ * stretch, ring, impulses), crawl and Sun ring the longitudinal modes
+ * (prepares the system; TB_INTEGRATOR_BDF if it cannot be prepared). The
+ * rule: docs/simulator.md, "Choosing the integrator". */
+tb_integrator tb_system_choose_integrator(tb_system *sys, double rtol, double t_end, double dt_out);
 /* The largest order tb_run_options.max_order may give the integrator: 5 for
  * bdf, 12 for adams, 0 for those of fixed order (erk, dirk) and auto. */
 int tb_integrator_max_order(tb_integrator integrator);

@@ -935,17 +935,17 @@ Test(elevator, auto_hears_the_crawl_law)
   cr_log_info("the 4 km MIMCL crawl rings %.3e m; adams from a distance of %.3e m", ring_per_m * law.distance,
               at_threshold);
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
-  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_ADAMS);
   law.distance = 1.1 * at_threshold;
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
-  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_ADAMS);
   law.distance = 0.9 * at_threshold;
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
-  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_BDF);
   /* RE is smooth through its start: bdf, at any distance */
   const tb_crawl_law re = {TB_CRAWL_RE, 3964.1096765163793, 400, 4, 1000, NAN, 1e-3};
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &re, 1000.0), TB_SIM_OK);
-  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_BDF);
   /* the MIMCL crawl with a damper on s2 (spring k = EA/l0): adams while the
    * dashpot's relaxation k/c is below twice the fastest mode's estimate
    * (s2's, sqrt(2 k (1/m_station + 1/m_elevator))), bdf above it */
@@ -953,10 +953,48 @@ Test(elevator, auto_hears_the_crawl_law)
   assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
   const double k = E_EA / 1000.0, c_bound = k / (2 * sqrt(2 * k * (1 / 2.4e5 + 1 / 5000.0)));
   assert_sim(sys, tb_system_set_damper(sys, 1, k, 1e5), TB_SIM_OK);
-  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_ADAMS);
   assert_sim(sys, tb_system_set_damper(sys, 1, k, 1.1 * c_bound), TB_SIM_OK);
-  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_ADAMS);
   assert_sim(sys, tb_system_set_damper(sys, 1, k, 0.9 * c_bound), TB_SIM_OK);
-  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_BDF);
+  tb_system_free(sys);
+}
+
+/* The report's series units on all three segments (the tuned values of
+ * testcases/elevator-re-400-series-dampers.yaml) drain the 4 km MIMCL
+ * crawl's ring: it stays loud for log(ring / threshold) over the slowest of
+ * the three segments' decay rates (tb_damper_series_mode), and auto runs
+ * adams only where that lasts half the run or more (docs/simulator.md,
+ * "Choosing the integrator"): bdf over the case's 11 000 s, adams over
+ * 0.9 of twice that time, bdf over 1.1 of it. */
+Test(elevator, auto_weighs_how_long_a_damped_ring_lasts)
+{
+  const double rtol = 1e-13;
+  tb_system *sys = elevator_system(E_LOWER_MASS, 0.0);
+  const double kd[3] = {5.4977871437821379, 54.977871437821379, 6.1086523819801532};
+  const double c[3] = {395.45355523833092, 872.71821059999843, 239.98526408120756};
+  const double l0[3] = {10.0e3, 1.0e3, 9.0e3}, m[4] = {E_LOWER_MASS, 2.4e5, 5000.0, 1.0e4};
+  double slowest = INFINITY;
+  for (int k = 0; k < 3; k++) {
+    assert_sim(sys, tb_system_set_series_damper(sys, k, kd[k], c[k]), TB_SIM_OK);
+    double decay, omega;
+    cr_assert_eq(tb_damper_series_mode(E_EA / l0[k], kd[k], c[k], 1 / (1 / m[k] + 1 / m[k + 1]), &decay, &omega),
+                 TB_ANALYTIC_OK);
+    slowest = fmin(slowest, decay);
+  }
+  tb_crawl_law law = {TB_CRAWL_MIMCL, 3964.1096765163793, 400, 4, NAN, 0.2, 1e-3};
+  tb_crawl_summary sum;
+  cr_assert_eq(tb_crawl_summarize(&law, &sum), TB_ANALYTIC_OK);
+  assert_sim(sys, tb_system_set_crawl(sys, 1, 2, &law, 1000.0), TB_SIM_OK);
+  assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
+  const double ring = sum.start_acceleration * 5000.0 / (E_EA / 1000.0 + E_EA / 9000.0);
+  const double threshold = 100 * 64 * DBL_EPSILON * tb_system_equilibrium_length(sys, 0);
+  const double lasts = log(ring / threshold) / slowest;
+  cr_log_info("the damped ring of %.3e m stays loud for %.0f s (slowest decay %.4e /s)", ring, lasts, slowest);
+  cr_assert_lt(2 * lasts, 11000.0, "the case's run is the longer");
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 0.9 * 2 * lasts, 5.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 1.1 * 2 * lasts, 5.0), TB_INTEGRATOR_BDF);
   tb_system_free(sys);
 }

@@ -465,20 +465,20 @@ Test(environment, auto_hears_the_terminator)
   tb_system *sys = env_system(&env);
   assert_sim(sys, tb_system_prepare(sys), TB_SIM_OK);
   const double threshold = 100 * 64 * DBL_EPSILON * tb_system_equilibrium_length(sys, 0);
-  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_ADAMS);
   tb_system_free(sys);
   const tb_environment drag_only = case_environment(1, 0);
   sys = env_system(&drag_only);
-  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_BDF);
   tb_system_free(sys);
   const double at_threshold = threshold / ring_per_alpha;
   env.expansion = -1.1 * at_threshold;
   sys = env_system(&env);
-  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_ADAMS);
   tb_system_free(sys);
   env.expansion = -0.9 * at_threshold;
   sys = env_system(&env);
-  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 5.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(sys, rtol, 11000.0, 5.0), TB_INTEGRATOR_BDF);
   tb_system_free(sys);
 }
 

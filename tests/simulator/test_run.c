@@ -1295,16 +1295,16 @@ Test(run, max_order_and_auto)
    * even from a start that rings it (1 m end to end, 5e-5 of L); below rtol
    * 1e-10 or with rows that resolve the fast modes that loud start gives
    * adams, and the same chain from its quasi-static stretch bdf */
-  cr_assert_eq(tb_system_choose_integrator(sys, 1e-8, 100.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(sys, 1e-8, 5400.0, 100.0), TB_INTEGRATOR_BDF);
   tb_system *chain = ringing_chain();
-  cr_assert_eq(tb_system_choose_integrator(chain, 1e-8, 100.0), TB_INTEGRATOR_DIRK);
-  cr_assert_eq(tb_system_choose_integrator(chain, 1e-11, 100.0), TB_INTEGRATOR_ADAMS);
-  cr_assert_eq(tb_system_choose_integrator(chain, 1e-8, 1.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(tb_system_choose_integrator(chain, 1e-8, 5400.0, 100.0), TB_INTEGRATOR_DIRK);
+  cr_assert_eq(tb_system_choose_integrator(chain, 1e-11, 5400.0, 100.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(tb_system_choose_integrator(chain, 1e-8, 5400.0, 1.0), TB_INTEGRATOR_ADAMS);
   tb_system *quiet = ringing_chain();
   assert_sim(quiet, tb_system_set_ring(quiet, TB_RING_LONGITUDINAL, 0, NULL), TB_SIM_OK);
-  cr_assert_eq(tb_system_choose_integrator(quiet, 1e-8, 100.0), TB_INTEGRATOR_DIRK);
-  cr_assert_eq(tb_system_choose_integrator(quiet, 1e-11, 100.0), TB_INTEGRATOR_BDF);
-  cr_assert_eq(tb_system_choose_integrator(quiet, 1e-8, 1.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(quiet, 1e-8, 5400.0, 100.0), TB_INTEGRATOR_DIRK);
+  cr_assert_eq(tb_system_choose_integrator(quiet, 1e-11, 5400.0, 100.0), TB_INTEGRATOR_BDF);
+  cr_assert_eq(tb_system_choose_integrator(quiet, 1e-8, 5400.0, 1.0), TB_INTEGRATOR_BDF);
   tb_system_free(quiet);
   /* and a run with auto says which one ran */
   char path[] = "/tmp/tb_auto_XXXXXX";
@@ -1343,10 +1343,20 @@ static tb_system *auto_dumbbell(const tb_attitude *at, int impulse_body, const d
   return sys;
 }
 
+/* over one orbit, or t_end seconds */
+static tb_integrator auto_pick_over(const tb_attitude *at, int impulse_body, const double dv[3], double damping,
+                                    double t_end)
+{
+  tb_system *sys = auto_dumbbell(at, impulse_body, dv, damping);
+  const tb_integrator i = tb_system_choose_integrator(sys, 1e-8, t_end, 10.0);
+  tb_system_free(sys);
+  return i;
+}
+
 static tb_integrator auto_pick(const tb_attitude *at, int impulse_body, const double dv[3], double damping)
 {
   tb_system *sys = auto_dumbbell(at, impulse_body, dv, damping);
-  const tb_integrator i = tb_system_choose_integrator(sys, 1e-8, 10.0);
+  const tb_integrator i = tb_system_choose_integrator(sys, 1e-8, 5430.0, 10.0);
   tb_system_free(sys);
   return i;
 }
@@ -1376,15 +1386,20 @@ Test(run, auto_picks_adams_where_the_start_rings)
                TB_INTEGRATOR_BDF);
   /* released at zero tension (0.1 m short of the static stretch): adams */
   cr_assert_eq(auto_pick(&(tb_attitude){.theta = d, .unstretched = 1}, 0, NULL, 0), TB_INTEGRATOR_ADAMS);
-  /* the same release with damped segments: adams while the damping's decay
-   * rate, damping / l0 (1/m_a + 1/m_b), is below twice the fastest mode's
-   * estimate sqrt(2 EA/l0 (1/m_a + 1/m_b)) (light: 10 N s, and 0.9 of the
-   * bound), bdf above it (1.1 times: the fixed-point iteration would bind) */
+  /* the same release with damped segments: light damping (10 N s, decay
+   * 1e-5 /s) leaves the ring loud for far longer than the orbit, adams;
+   * damping whose rate, damping / l0 (1/m_a + 1/m_b), is above twice the
+   * fastest mode's estimate sqrt(2 EA/l0 (1/m_a + 1/m_b)) would bind the
+   * fixed-point iteration, bdf (1.1 times the bound; its negative control at
+   * 0.9, over 20 s, well within the time its ring stays loud) */
   const double inv = 1 / 1e5 + 1 / 500.0, heavy = 2 * sqrt(2 * 2e4 / 1000.0 * inv) * 1000.0 / inv;
   const tb_attitude released = {.theta = d, .unstretched = 1};
   cr_assert_eq(auto_pick(&released, 0, NULL, 10.0), TB_INTEGRATOR_ADAMS);
-  cr_assert_eq(auto_pick(&released, 0, NULL, 0.9 * heavy), TB_INTEGRATOR_ADAMS);
-  cr_assert_eq(auto_pick(&released, 0, NULL, 1.1 * heavy), TB_INTEGRATOR_BDF);
+  cr_assert_eq(auto_pick_over(&released, 0, NULL, 0.9 * heavy, 20.0), TB_INTEGRATOR_ADAMS);
+  cr_assert_eq(auto_pick_over(&released, 0, NULL, 1.1 * heavy, 20.0), TB_INTEGRATOR_BDF);
+  /* and over a whole orbit the heavily damped ring is drained within 1 %
+   * of it: bdf */
+  cr_assert_eq(auto_pick(&released, 0, NULL, 0.9 * heavy), TB_INTEGRATOR_BDF);
   /* tilted, A is the subsatellite's across-line offset x_sub sin(10 deg)
    * (172.8 m; its stretch adds 2e-7 of it): a stretch on either side of
    * 100 rtol A, lengthening and shortening */
